@@ -1,0 +1,1 @@
+namespace Lintel.Dat.Tests; public class Smoke { [Xunit.Fact] public void Ok() { } }
