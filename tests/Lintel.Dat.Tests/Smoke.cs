@@ -1,1 +1,0 @@
-namespace Lintel.Dat.Tests; public class Smoke { [Xunit.Fact] public void Ok() { } }
