@@ -1,0 +1,375 @@
+using System.Buffers;
+using System.Buffers.Binary;
+using System.Collections.Concurrent;
+using System.IO.Compression;
+using System.IO.MemoryMappedFiles;
+using Lintel.Dat.Records;
+
+namespace Lintel.Dat.Container;
+
+/// <summary>
+/// A dat file opened read-only through a memory map. Safe for any number of concurrent readers: the
+/// file is never reopened per lookup, parsed directory nodes are cached, and a lookup of a cached path
+/// allocates nothing. Spans handed out point into the map and are valid until <see cref="Dispose"/>.
+/// </summary>
+public sealed unsafe class DatFile : IDisposable
+{
+    /// <summary>A well-formed tree of 61-entry nodes never gets near this depth; deeper means a loop.</summary>
+    public const int MaxTreeDepth = 24;
+
+    /// <summary>Upper bound on the inflated size of a compressed entry.</summary>
+    public const int MaxUncompressedSize = 256 << 20;
+
+    private readonly MemoryMappedFile _map;
+    private readonly MemoryMappedViewAccessor _view;
+    private readonly byte* _base;
+    private readonly ConcurrentDictionary<uint, DirectoryNode> _nodes = new();
+    private int _entryCount = -1;
+    private bool _disposed;
+
+    private DatFile(string path, FileStream stream)
+    {
+        Path = path;
+        Length = stream.Length;
+        if (Length < DatHeader.ByteSize)
+        {
+            stream.Dispose();
+            throw new DatFormatException($"a {DatHeader.ByteSize}-byte header, but the file has only {Length} bytes", path, fileOffset: 0);
+        }
+        _map = MemoryMappedFile.CreateFromFile(stream, null, 0, MemoryMappedFileAccess.Read, HandleInheritability.None, leaveOpen: false);
+        _view = _map.CreateViewAccessor(0, 0, MemoryMappedFileAccess.Read);
+        byte* p = null;
+        _view.SafeMemoryMappedViewHandle.AcquirePointer(ref p);
+        _base = p + _view.PointerOffset;
+        try
+        {
+            Header = DatHeader.Read(new ReadOnlySpan<byte>(_base, DatHeader.ByteSize), Length, path);
+        }
+        catch
+        {
+            Dispose();
+            throw;
+        }
+    }
+
+    /// <summary>Opens a dat for reading. Throws <see cref="DatFormatException"/> if the header is not valid.</summary>
+    public static DatFile Open(string path)
+    {
+        var full = System.IO.Path.GetFullPath(path);
+        var stream = new FileStream(full, FileMode.Open, FileAccess.Read, FileShare.Read | FileShare.Delete, 1, FileOptions.RandomAccess);
+        return new DatFile(path, stream);
+    }
+
+    public string Path { get; }
+    public long Length { get; }
+    public DatHeader Header { get; }
+    public DatKind Kind => Header.Kind;
+    public int BlockSize => Header.BlockSize;
+
+    /// <summary>The raw bytes of the file at an absolute offset, checked against the file's end.</summary>
+    public ReadOnlySpan<byte> RawSpan(long offset, int length)
+    {
+        ObjectDisposedException.ThrowIf(_disposed, this);
+        if (offset < 0 || length < 0 || offset + length > Length)
+            throw new DatFormatException($"{length} bytes at offset 0x{offset:X} inside a file of {Length} bytes", Path, fileOffset: offset);
+        return new ReadOnlySpan<byte>(_base + offset, length);
+    }
+
+    // ---- directory ----
+
+    internal DirectoryNode GetNode(uint offset)
+    {
+        if (_nodes.TryGetValue(offset, out var node)) return node;
+        Span<byte> buf = stackalloc byte[DirectoryNode.ByteSize];
+        ReadChain(offset, DirectoryNode.ByteSize, buf, null);
+        node = DirectoryNode.Parse(buf, offset, Length, Path);
+        return _nodes.GetOrAdd(offset, node);
+    }
+
+    /// <summary>Looks up an entry by id. No allocation once the nodes on the path are cached.</summary>
+    public bool TryGetEntry(uint id, out DatEntry entry)
+    {
+        uint offset = Header.RootOffset;
+        for (int depth = 0; offset != 0; depth++)
+        {
+            if (depth >= MaxTreeDepth)
+                throw new DatFormatException($"a B-tree at most {MaxTreeDepth} levels deep (the directory loops)", Path, id, offset);
+            var node = GetNode(offset);
+            int i = Array.BinarySearch(node.Ids, id);
+            if (i >= 0)
+            {
+                entry = node.Entries[i];
+                return true;
+            }
+            if (node.IsLeaf) break;
+            offset = node.Children[~i];
+        }
+        entry = default;
+        return false;
+    }
+
+    public bool Contains(uint id) => TryGetEntry(id, out _);
+
+    public DatEntry GetEntry(uint id) =>
+        TryGetEntry(id, out var e) ? e : throw new DatEntryNotFoundException(Path, id);
+
+    /// <summary>
+    /// Every entry with min ≤ id ≤ max, in ascending id order. Subtrees outside the range are skipped;
+    /// a node reached twice (a looping directory) throws.
+    /// </summary>
+    public IEnumerable<DatEntry> Entries(uint min = 0, uint max = uint.MaxValue)
+    {
+        if (Header.RootOffset == 0) yield break;
+        var visited = new HashSet<uint>();
+        var stack = new Stack<(DirectoryNode Node, int Next)>();
+        stack.Push((Visit(Header.RootOffset, visited, 0), 0));
+        while (stack.Count > 0)
+        {
+            var (node, next) = stack.Pop();
+            int n = node.Entries.Length;
+            if (next == 0 && !node.IsLeaf)
+            {
+                // Start at the first child that can hold ids ≥ min.
+                int i = Array.BinarySearch(node.Ids, min);
+                next = i >= 0 ? i * 2 + 1 : ~i * 2;
+            }
+            if (node.IsLeaf)
+            {
+                int i = Array.BinarySearch(node.Ids, min);
+                for (int k = i >= 0 ? i : ~i; k < n; k++)
+                {
+                    if (node.Ids[k] > max) yield break;
+                    yield return node.Entries[k];
+                }
+                continue;
+            }
+            // Internal node: slots alternate child(0), entry(0), child(1), ..., child(n). next indexes those 2n+1 slots.
+            if (next > 2 * n) continue;
+            if ((next & 1) == 0)
+            {
+                int child = next / 2;
+                stack.Push((node, next + 1));
+                stack.Push((Visit(node.Children[child], visited, stack.Count), 0));
+            }
+            else
+            {
+                int k = next / 2;
+                if (node.Ids[k] > max) yield break;
+                if (node.Ids[k] >= min) yield return node.Entries[k];
+                stack.Push((node, next + 1));
+            }
+        }
+    }
+
+    private DirectoryNode Visit(uint offset, HashSet<uint> visited, int depth)
+    {
+        if (!visited.Add(offset))
+            throw new DatFormatException("a directory tree, but a node is reached twice (the B-tree loops)", Path, fileOffset: offset);
+        if (depth >= MaxTreeDepth)
+            throw new DatFormatException($"a B-tree at most {MaxTreeDepth} levels deep", Path, fileOffset: offset);
+        return GetNode(offset);
+    }
+
+    /// <summary>Number of entries (walks the directory once, then cached).</summary>
+    public int Count
+    {
+        get
+        {
+            if (_entryCount < 0)
+            {
+                int n = 0;
+                foreach (var _ in Entries()) n++;
+                _entryCount = n;
+            }
+            return _entryCount;
+        }
+    }
+
+    // ---- payloads ----
+
+    /// <summary>Copies a stored chain of <paramref name="size"/> bytes starting at <paramref name="offset"/>.</summary>
+    internal void ReadChain(uint offset, int size, Span<byte> destination, uint? id)
+    {
+        int bs = Header.BlockSize, payload = bs - 4, copied = 0;
+        long pos = offset;
+        // A chain that revisits a block loops. Short chains (the common case) check a stack list; long ones a set.
+        int blocks = Math.Max(1, (size + payload - 1) / payload);
+        Span<uint> seenSmall = stackalloc uint[Math.Min(blocks, 32)];
+        HashSet<long>? seenLarge = blocks > 32 ? new HashSet<long>() : null;
+        for (int index = 0; ; index++)
+        {
+            if (seenLarge != null ? !seenLarge.Add(pos) : seenSmall[..index].Contains((uint)pos))
+                throw new DatFormatException($"a block chain that ends, but block 0x{pos:X} is visited twice (the chain loops)", Path, id, pos);
+            if (seenLarge == null) seenSmall[index] = (uint)pos;
+            if (pos < DatHeader.ByteSize || pos + 4 > Length)
+                throw new DatFormatException($"a block inside the file after {copied} of {size} bytes, found offset 0x{pos:X}", Path, id, pos);
+            int take = Math.Min(payload, size - copied);
+            if (pos + 4 + take > Length)
+                throw new DatFormatException($"{take} bytes of block data at 0x{pos + 4:X}, past the end of the file ({Length} bytes)", Path, id, pos);
+            new ReadOnlySpan<byte>(_base + pos + 4, take).CopyTo(destination[copied..]);
+            copied += take;
+            if (copied >= size) return;
+            uint next = BinaryPrimitives.ReadUInt32LittleEndian(new ReadOnlySpan<byte>(_base + pos, 4));
+            if (next == 0)
+                throw new DatFormatException($"a next block after {copied} of {size} bytes, but the chain ends (next = 0)", Path, id, pos);
+            pos = next;
+        }
+    }
+
+    private void CheckStoredSize(in DatEntry e)
+    {
+        ObjectDisposedException.ThrowIf(_disposed, this);
+        if (e.Size > Length)
+            throw new DatFormatException($"an entry size no larger than the file ({Length} bytes), found {e.Size}", Path, e.Id, e.Offset);
+    }
+
+    /// <summary>The payload length after decompression.</summary>
+    public int GetPayloadLength(in DatEntry e)
+    {
+        CheckStoredSize(e);
+        if (!e.IsCompressed) return (int)e.Size;
+        if (e.Size < 4)
+            throw new DatFormatException($"a compressed entry of at least 4 bytes, found {e.Size}", Path, e.Id, e.Offset);
+        Span<byte> len = stackalloc byte[4];
+        ReadChain(e.Offset, 4, len, e.Id);
+        uint n = BinaryPrimitives.ReadUInt32LittleEndian(len);
+        if (n > MaxUncompressedSize || n > (e.Size - 4L) * 1032 + 64)
+            throw new DatFormatException($"a plausible uncompressed length for {e.Size} compressed bytes, found {n}", Path, e.Id, e.Offset + 4);
+        return (int)n;
+    }
+
+    /// <summary>
+    /// The payload as a span into the map, without copying, when it is stored uncompressed in a single block.
+    /// </summary>
+    public bool TryGetContiguousPayload(in DatEntry e, out ReadOnlySpan<byte> payload)
+    {
+        CheckStoredSize(e);
+        if (!e.IsCompressed && e.Size <= Header.BlockPayload && e.Offset >= DatHeader.ByteSize && e.Offset + 4L + e.Size <= Length)
+        {
+            payload = new ReadOnlySpan<byte>(_base + e.Offset + 4, (int)e.Size);
+            return true;
+        }
+        payload = default;
+        return false;
+    }
+
+    /// <summary>Copies (and inflates) an entry's payload into <paramref name="destination"/>; returns its length.</summary>
+    public int ReadPayload(in DatEntry e, Span<byte> destination)
+    {
+        int length = GetPayloadLength(e);
+        if (destination.Length < length)
+            throw new ArgumentException($"destination holds {destination.Length} bytes; the payload of 0x{e.Id:X8} needs {length}", nameof(destination));
+        if (!e.IsCompressed)
+        {
+            ReadChain(e.Offset, length, destination, e.Id);
+            return length;
+        }
+        byte[] stored = ArrayPool<byte>.Shared.Rent((int)e.Size);
+        try
+        {
+            ReadChain(e.Offset, (int)e.Size, stored, e.Id);
+            Inflate(stored.AsSpan(4, (int)e.Size - 4), destination[..length], e);
+            return length;
+        }
+        finally
+        {
+            ArrayPool<byte>.Shared.Return(stored);
+        }
+    }
+
+    private void Inflate(ReadOnlySpan<byte> zlib, Span<byte> destination, in DatEntry e)
+    {
+        try
+        {
+            fixed (byte* src = zlib)
+            {
+                using var ms = new UnmanagedMemoryStream(src, zlib.Length);
+                using var z = new ZLibStream(ms, CompressionMode.Decompress);
+                int total = 0;
+                while (total < destination.Length)
+                {
+                    int n = z.Read(destination[total..]);
+                    if (n == 0) break;
+                    total += n;
+                }
+                if (total != destination.Length)
+                    throw new DatFormatException($"{destination.Length} bytes from the zlib stream, got {total}", Path, e.Id, e.Offset);
+            }
+        }
+        catch (InvalidDataException ex)
+        {
+            throw new DatFormatException($"a valid zlib stream ({ex.Message})", Path, e.Id, e.Offset, inner: ex);
+        }
+    }
+
+    /// <summary>The payload of an entry as a new array (inflated if compressed).</summary>
+    public byte[] ReadBytes(in DatEntry e)
+    {
+        var buffer = new byte[GetPayloadLength(e)];
+        ReadPayload(e, buffer);
+        return buffer;
+    }
+
+    public byte[] ReadBytes(uint id) => ReadBytes(GetEntry(id));
+
+    /// <summary>Parses an entry as a typed record; format errors carry this file and the record's file offset.</summary>
+    public T ReadRecord<T>(uint id)
+        where T : IDatRecord<T>
+    {
+        var e = GetEntry(id);
+        return ParseRecord<T>(e);
+    }
+
+    public T ParseRecord<T>(in DatEntry e)
+        where T : IDatRecord<T>
+    {
+        if (TryGetContiguousPayload(e, out var span)) return Parse<T>(span, e);
+        int length = GetPayloadLength(e);
+        byte[] rented = ArrayPool<byte>.Shared.Rent(length);
+        try
+        {
+            ReadPayload(e, rented);
+            return Parse<T>(rented.AsSpan(0, length), e);
+        }
+        finally
+        {
+            ArrayPool<byte>.Shared.Return(rented);
+        }
+    }
+
+    private T Parse<T>(ReadOnlySpan<byte> payload, in DatEntry e)
+        where T : IDatRecord<T>
+    {
+        try
+        {
+            return DatRecord.Parse<T>(payload, e.Id);
+        }
+        catch (DatFormatException ex)
+        {
+            throw ex.WithContext(Path, e.Id, ex.PayloadOffset is long p && !e.IsCompressed ? PayloadToFileOffset(e, p) : e.Offset);
+        }
+    }
+
+    /// <summary>Maps an offset inside an uncompressed payload to its absolute file offset by walking the chain.</summary>
+    public long PayloadToFileOffset(in DatEntry e, long payloadOffset)
+    {
+        int payload = Header.BlockPayload;
+        long pos = e.Offset;
+        for (long skip = payloadOffset; skip >= payload; skip -= payload)
+        {
+            if (pos < DatHeader.ByteSize || pos + 4 > Length) return e.Offset;
+            pos = BinaryPrimitives.ReadUInt32LittleEndian(new ReadOnlySpan<byte>(_base + pos, 4));
+            if (pos == 0) return e.Offset;
+        }
+        return pos + 4 + payloadOffset % payload;
+    }
+
+    public void Dispose()
+    {
+        if (_disposed) return;
+        _disposed = true;
+        _view.SafeMemoryMappedViewHandle.ReleasePointer();
+        _view.Dispose();
+        _map.Dispose();
+    }
+}
