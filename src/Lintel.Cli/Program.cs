@@ -1,1 +1,1 @@
-return 0;
+return Lintel.Cli.LintelCli.Run(args, Console.Out, Console.Error);

@@ -1,0 +1,171 @@
+using System.Buffers.Binary;
+using Lintel.Dat.Records;
+
+namespace Lintel.Dat.Container;
+
+/// <summary>One thing wrong with a dat: which entry (if any), where in the file, and what.</summary>
+public sealed record DatProblem(uint? Id, long? FileOffset, string Message)
+{
+    public override string ToString() =>
+        $"{(Id is uint id ? $"0x{id:X8}" : "(directory)")} @ {(FileOffset is long o ? $"0x{o:X}" : "?")}: {Message}";
+}
+
+/// <summary>The result of verifying a dat.</summary>
+public sealed record DatVerifyReport(string File, int Entries, int TypedRecords, int RawRecords, IReadOnlyList<DatProblem> Problems)
+{
+    public bool IsClean => Problems.Count == 0;
+}
+
+/// <summary>
+/// Checks a whole dat: the header, every directory node (counts, order, key ranges, loops), every block chain
+/// (inside the file, no loops, no block used twice, next = 0 on the last block) and parses every record
+/// Lintel has a type for. Problems are collected, not thrown, so one run reports them all.
+/// </summary>
+public static class DatVerifier
+{
+    /// <summary>Stop collecting after this many problems (a badly broken file would otherwise list millions).</summary>
+    public const int MaxProblems = 1000;
+
+    public static DatVerifyReport Verify(DatFile dat, IProgress<(int Done, int Total)>? progress = null, CancellationToken cancel = default)
+    {
+        var problems = new List<DatProblem>();
+        void Add(uint? id, long? offset, string message)
+        {
+            if (problems.Count < MaxProblems) problems.Add(new DatProblem(id, offset, message));
+        }
+
+        var h = dat.Header;
+        if (h.FileSize != dat.Length)
+            Add(null, 0x148, $"header file size {h.FileSize} differs from the real length {dat.Length}");
+
+        int bs = h.BlockSize;
+        long blockCount = (dat.Length + bs - 1) / bs;
+        var owner = new int[blockCount]; // 0 = free, otherwise 1 + index of the chain that uses the block
+        var chainNames = new List<string>();
+        var entries = new List<DatEntry>();
+
+        void WalkChain(uint offset, long size, uint? id, string name)
+        {
+            int chain = chainNames.Count + 1;
+            chainNames.Add(name);
+            long pos = offset, left = size;
+            int per = bs - 4;
+            while (true)
+            {
+                if (pos < DatHeader.ByteSize || pos + 4 > dat.Length)
+                {
+                    Add(id, pos, $"{name}: block offset 0x{pos:X} is outside the file");
+                    return;
+                }
+                long block = pos / bs;
+                if (pos % bs != h.FirstBlockOffset % bs)
+                    Add(id, pos, $"{name}: block offset 0x{pos:X} is not on a block boundary");
+                if (owner[block] == chain)
+                {
+                    Add(id, pos, $"{name}: chain loops back to block 0x{pos:X}");
+                    return;
+                }
+                if (owner[block] != 0)
+                    Add(id, pos, $"{name}: block 0x{pos:X} is also used by {chainNames[owner[block] - 1]}");
+                owner[block] = chain;
+                uint next = BinaryPrimitives.ReadUInt32LittleEndian(dat.RawSpan(pos, 4));
+                long take = Math.Min(per, left);
+                if (pos + 4 + take > dat.Length)
+                {
+                    Add(id, pos, $"{name}: block data runs past the end of the file");
+                    return;
+                }
+                left -= take;
+                if (left <= 0)
+                {
+                    if (next != 0) Add(id, pos, $"{name}: last block has next = 0x{next:X}, expected 0");
+                    return;
+                }
+                if (next == 0)
+                {
+                    Add(id, pos, $"{name}: chain ends with {left} of {size} bytes unread");
+                    return;
+                }
+                pos = next;
+            }
+        }
+
+        // Directory: depth-first with key bounds, so misplaced ids and loops are found.
+        var visited = new HashSet<uint>();
+        var stack = new Stack<(uint Offset, ulong Min, ulong Max, int Depth)>();
+        if (h.RootOffset != 0) stack.Push((h.RootOffset, 0, uint.MaxValue, 0));
+        while (stack.Count > 0 && problems.Count < MaxProblems)
+        {
+            cancel.ThrowIfCancellationRequested();
+            var (offset, min, max, depth) = stack.Pop();
+            if (!visited.Add(offset))
+            {
+                Add(null, offset, "directory node reached twice (the B-tree loops)");
+                continue;
+            }
+            if (depth >= DatFile.MaxTreeDepth)
+            {
+                Add(null, offset, $"directory deeper than {DatFile.MaxTreeDepth} levels");
+                continue;
+            }
+            WalkChain(offset, DirectoryNode.ByteSize, null, $"directory node 0x{offset:X}");
+            DirectoryNode node;
+            try
+            {
+                node = dat.GetNode(offset);
+            }
+            catch (DatFormatException ex)
+            {
+                Add(ex.RecordId, ex.FileOffset ?? offset, ex.Expected);
+                continue;
+            }
+            for (int i = 0; i < node.Ids.Length; i++)
+            {
+                if (node.Ids[i] < min || node.Ids[i] > max)
+                    Add(node.Ids[i], offset, $"id is outside its subtree's range 0x{min:X8}..0x{max:X8}");
+                entries.Add(node.Entries[i]);
+            }
+            for (int c = node.Children.Length - 1; c >= 0; c--)
+            {
+                ulong lo = c == 0 ? min : node.Ids[c - 1] + 1UL;
+                ulong hi = c == node.Ids.Length ? max : node.Ids[c] - 1UL;
+                stack.Push((node.Children[c], lo, hi, depth + 1));
+            }
+        }
+
+        entries.Sort((a, b) => a.Id.CompareTo(b.Id));
+        int typed = 0, raw = 0;
+        for (int i = 0; i < entries.Count && problems.Count < MaxProblems; i++)
+        {
+            cancel.ThrowIfCancellationRequested();
+            var e = entries[i];
+            if (i > 0 && entries[i - 1].Id == e.Id) Add(e.Id, e.Offset, "id appears twice in the directory");
+            if (e.Size > dat.Length)
+            {
+                Add(e.Id, e.Offset, $"entry size {e.Size} is larger than the file");
+                continue;
+            }
+            WalkChain(e.Offset, e.Size, e.Id, $"entry 0x{e.Id:X8}");
+            var type = DatRecordTypes.Classify(dat.Kind, e.Id);
+            if (!DatRecordTypes.IsTyped(type))
+            {
+                raw++;
+                continue;
+            }
+            try
+            {
+                DatRecordTypes.Read(dat, e.Id);
+                typed++;
+            }
+            catch (DatFormatException ex)
+            {
+                Add(e.Id, ex.FileOffset ?? e.Offset, $"{type}: {ex.Expected}");
+            }
+            if ((i & 255) == 0) progress?.Report((i, entries.Count));
+        }
+        progress?.Report((entries.Count, entries.Count));
+        if (problems.Count >= MaxProblems)
+            problems.Add(new DatProblem(null, null, $"stopped after {MaxProblems} problems"));
+        return new DatVerifyReport(dat.Path, entries.Count, typed, raw, problems);
+    }
+}
