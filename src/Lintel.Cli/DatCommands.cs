@@ -18,6 +18,8 @@ internal static class DatCommands
         dat.Subcommands.Add(Show(console));
         dat.Subcommands.Add(Verify(console));
         dat.Subcommands.Add(Texture(console));
+        dat.Subcommands.Add(Put(console));
+        dat.Subcommands.Add(Remove(console));
         return dat;
     }
 
@@ -220,6 +222,44 @@ internal static class DatCommands
             var outPath = p.GetValue(output)!;
             WritePng(outPath, image);
             console.Out.WriteLine($"wrote {outPath} ({image.Width}×{image.Height})");
+            return 0;
+        }));
+        return cmd;
+    }
+
+    private static Command Put(CliConsole console)
+    {
+        var file = FileArgument();
+        var id = new Argument<string>("id") { Description = "Entry id, hex or decimal." };
+        var from = new Option<string>("--from") { Description = "File whose bytes become the entry's payload.", Required = true };
+        var compress = new Option<bool>("--compress") { Description = "Store zlib-compressed (not understood by the retail client)." };
+        var cmd = new Command("put", "Insert or replace one entry. The dat is rewritten beside itself and renamed into place, so an interruption never damages it.") { file, id, from, compress };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            uint key = CliIds.Parse(p.GetValue(id)!);
+            var payload = File.ReadAllBytes(p.GetValue(from)!);
+            using var editor = DatEditor.Open(p.GetValue(file)!);
+            bool existed = editor.Contains(key);
+            editor.Put(key, payload, p.GetValue(compress));
+            editor.Commit();
+            console.Out.WriteLine($"{(existed ? "replaced" : "inserted")} {CliIds.Hex(key)} ({payload.Length:N0} bytes)");
+            return 0;
+        }));
+        return cmd;
+    }
+
+    private static Command Remove(CliConsole console)
+    {
+        var file = FileArgument();
+        var id = new Argument<string>("id") { Description = "Entry id, hex or decimal." };
+        var cmd = new Command("rm", "Delete one entry (crash-safe, like put).") { file, id };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            uint key = CliIds.Parse(p.GetValue(id)!);
+            using var editor = DatEditor.Open(p.GetValue(file)!);
+            if (!editor.Delete(key)) throw new DatEntryNotFoundException(editor.Path, key);
+            editor.Commit();
+            console.Out.WriteLine($"deleted {CliIds.Hex(key)}");
             return 0;
         }));
         return cmd;

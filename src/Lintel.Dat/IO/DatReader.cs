@@ -85,20 +85,42 @@ public ref struct DatReader
     /// Validates a count read from the file: it must be non-negative and the elements (each at least
     /// <paramref name="minElementSize"/> bytes) must fit in what is left. Stops hostile counts before allocation.
     /// </summary>
-    public readonly int CheckCount(long count, int minElementSize, string what)
+    public readonly int CheckCount(long count, int minElementSize, string what) => CheckCountAt(count, minElementSize, what, _pos);
+
+    private readonly int CheckCountAt(long count, int minElementSize, string what, int countOffset)
     {
         if (count < 0)
-            throw Error($"{what}: a non-negative count, found {count}");
+            throw new DatFormatException($"{what}: a non-negative count, found {count}", recordId: RecordId, payloadOffset: countOffset);
         long need = count * Math.Max(minElementSize, 0);
         if (count > int.MaxValue || need > Remaining)
-            throw Error($"{what}: count {count} needs at least {need} bytes but only {Remaining} remain");
+            throw new DatFormatException($"{what}: count {count} needs at least {need} bytes but only {Remaining} remain", recordId: RecordId, payloadOffset: countOffset);
         return (int)count;
     }
 
-    public int ReadCount32(int minElementSize, string what) => CheckCount(ReadUInt32(what), minElementSize, what);
-    public int ReadCountSigned32(int minElementSize, string what) => CheckCount(ReadInt32(what), minElementSize, what);
-    public int ReadCount16(int minElementSize, string what) => CheckCount(ReadUInt16(what), minElementSize, what);
-    public int ReadCountCompressed(int minElementSize, string what) => CheckCount(ReadCompressedUInt(what), minElementSize, what);
+    // The Read*Count helpers report a bad count at the offset of the count field itself.
+    public int ReadCount32(int minElementSize, string what)
+    {
+        int at = _pos;
+        return CheckCountAt(ReadUInt32(what), minElementSize, what, at);
+    }
+
+    public int ReadCountSigned32(int minElementSize, string what)
+    {
+        int at = _pos;
+        return CheckCountAt(ReadInt32(what), minElementSize, what, at);
+    }
+
+    public int ReadCount16(int minElementSize, string what)
+    {
+        int at = _pos;
+        return CheckCountAt(ReadUInt16(what), minElementSize, what, at);
+    }
+
+    public int ReadCountCompressed(int minElementSize, string what)
+    {
+        int at = _pos;
+        return CheckCountAt(ReadCompressedUInt(what), minElementSize, what, at);
+    }
 
     /// <summary>Skips to the next multiple of 4 counted from the start of the payload.</summary>
     public void Align4()

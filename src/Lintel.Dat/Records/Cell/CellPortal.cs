@@ -1,0 +1,72 @@
+using System.Text.Json.Serialization;
+using Lintel.Dat.IO;
+
+namespace Lintel.Dat.Records;
+
+/// <summary>
+/// One portal of an <see cref="EnvCell"/> (8 bytes): u16 flags, u16 polygon id, u16 other cell, u16 other portal.
+/// </summary>
+public sealed class CellPortal
+{
+    /// <summary>Serialised size.</summary>
+    public const int Size = 8;
+
+    /// <summary>Raw flags, unknown bits included (see <see cref="PortalFlags"/>).</summary>
+    public PortalFlags Flags { get; set; }
+
+    /// <summary>Key into the cell's CellStruct drawing-polygon dictionary; that polygon is the portal.</summary>
+    public ushort PolygonId { get; set; }
+
+    /// <summary>Low 16 bits of the neighbouring EnvCell, or 0xFFFF when the portal opens to the outside.</summary>
+    public ushort OtherCellId { get; set; }
+
+    /// <summary>Index of the reciprocal portal in the neighbour's portal list.</summary>
+    public ushort OtherPortalId { get; set; }
+
+    /// <summary>True when <see cref="OtherCellId"/> is the 0xFFFF "outside" sentinel.</summary>
+    [JsonIgnore]
+    public bool ExitsToOutside => OtherCellId == CellDatIds.OutsideCell;
+
+    /// <summary>Flag bit 0.</summary>
+    [JsonIgnore]
+    public bool ExactMatch
+    {
+        get => (Flags & PortalFlags.ExactMatch) != 0;
+        set => Flags = value ? Flags | PortalFlags.ExactMatch : Flags & ~PortalFlags.ExactMatch;
+    }
+
+    /// <summary>
+    /// The CLIENT's <c>portal_side</c>: true iff raw bit 0x2 (<see cref="PortalFlags.PortalSideBit"/>, which
+    /// DRW/ACE name "PortalSide") is CLEAR. Setting true clears the bit.
+    /// </summary>
+    [JsonIgnore]
+    public bool PortalSide
+    {
+        get => (Flags & PortalFlags.PortalSideBit) == 0;
+        set => Flags = value ? Flags & ~PortalFlags.PortalSideBit : Flags | PortalFlags.PortalSideBit;
+    }
+
+    /// <summary>
+    /// Full id of the neighbouring cell, widened with the landblock part of <paramref name="referringId"/>
+    /// (normally the owning EnvCell's id); null when the portal exits to the outside.
+    /// </summary>
+    public uint? OtherCellFullId(uint referringId) =>
+        ExitsToOutside ? null : CellDatIds.CellId(referringId, OtherCellId);
+
+    public static CellPortal Read(ref DatReader reader) => new()
+    {
+        Flags = (PortalFlags)reader.ReadUInt16("cell portal flags"),
+        PolygonId = reader.ReadUInt16("cell portal polygon id"),
+        OtherCellId = reader.ReadUInt16("cell portal other cell id"),
+        OtherPortalId = reader.ReadUInt16("cell portal other portal id"),
+    };
+
+    public void Write(DatWriter writer)
+    {
+        ArgumentNullException.ThrowIfNull(writer);
+        writer.WriteUInt16((ushort)Flags);
+        writer.WriteUInt16(PolygonId);
+        writer.WriteUInt16(OtherCellId);
+        writer.WriteUInt16(OtherPortalId);
+    }
+}

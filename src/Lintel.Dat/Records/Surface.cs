@@ -1,0 +1,106 @@
+using System.Text.Json.Serialization;
+using Lintel.Dat.IO;
+
+namespace Lintel.Dat.Records;
+
+/// <summary>The type flags of a <see cref="Surface"/> (spec §3.9). Unknown bits are kept.</summary>
+[Flags]
+public enum SurfaceType : uint
+{
+    None = 0,
+    Base1Solid = 0x1,
+    Base1Image = 0x2,
+    Base1ClipMap = 0x4,
+    Translucent = 0x10,
+    Diffuse = 0x20,
+    Luminous = 0x40,
+    Alpha = 0x100,
+    InvAlpha = 0x200,
+    Additive = 0x10000,
+    Detail = 0x20000,
+    Gouraud = 0x10000000,
+    Stippled = 0x40000000,
+    Perspective = 0x80000000,
+}
+
+/// <summary>
+/// A Surface (portal dat 0x08……): how a polygon is filled — a texture (+ palette) or a solid colour, and
+/// its translucency, luminosity and diffuse factors. The payload has <b>no</b> id; <see cref="Id"/> comes from
+/// <see cref="DatReader.RecordId"/>. Layout: u32 type flags; if flags &amp; (Base1Image | Base1ClipMap) the
+/// SurfaceTexture id and palette id, otherwise one ColorARGB; then three f32.
+/// </summary>
+public sealed class Surface : IDatRecord<Surface>
+{
+    /// <summary>Flags that mean the surface is textured rather than a solid colour.</summary>
+    public const uint TextureFlagsMask = (uint)(SurfaceType.Base1Image | SurfaceType.Base1ClipMap);
+
+    /// <summary>The file id (not stored in the payload).</summary>
+    public uint Id { get; set; }
+
+    /// <summary>The type flags exactly as stored.</summary>
+    public uint TypeFlags { get; set; }
+
+    /// <summary>Typed view of <see cref="TypeFlags"/>.</summary>
+    [JsonIgnore]
+    public SurfaceType Type
+    {
+        get => (SurfaceType)TypeFlags;
+        set => TypeFlags = (uint)value;
+    }
+
+    /// <summary>True when the payload carries texture + palette ids (flags &amp; 0x6), false when it carries <see cref="Color"/>.</summary>
+    [JsonIgnore]
+    public bool HasTexture => (TypeFlags & TextureFlagsMask) != 0;
+
+    /// <summary>True when Base1ClipMap (0x4) is set: black texels are see-through (see <c>TextureDecodeOptions.ClipMap</c>).</summary>
+    [JsonIgnore]
+    public bool IsClipMap => (TypeFlags & (uint)SurfaceType.Base1ClipMap) != 0;
+
+    /// <summary>SurfaceTexture id (0x05……). Only stored when <see cref="HasTexture"/>.</summary>
+    public uint OrigTextureId { get; set; }
+
+    /// <summary>Palette id (0x04……), 0 when unused. Only stored when <see cref="HasTexture"/>.</summary>
+    public uint OrigPaletteId { get; set; }
+
+    /// <summary>Solid colour. Only stored when not <see cref="HasTexture"/>.</summary>
+    public ColorArgb Color { get; set; }
+
+    public float Translucency { get; set; }
+    public float Luminosity { get; set; }
+    public float Diffuse { get; set; }
+
+    public static Surface Read(ref DatReader reader)
+    {
+        var s = new Surface { Id = reader.RecordId, TypeFlags = reader.ReadUInt32("surface type flags") };
+        if (s.HasTexture)
+        {
+            s.OrigTextureId = reader.ReadUInt32("surface texture id");
+            s.OrigPaletteId = reader.ReadUInt32("surface palette id");
+        }
+        else
+        {
+            s.Color = reader.ReadColor();
+        }
+        s.Translucency = reader.ReadSingle("surface translucency");
+        s.Luminosity = reader.ReadSingle("surface luminosity");
+        s.Diffuse = reader.ReadSingle("surface diffuse");
+        return s;
+    }
+
+    public void Write(DatWriter writer)
+    {
+        writer.WriteUInt32(TypeFlags);
+        if (HasTexture)
+        {
+            writer.WriteUInt32(OrigTextureId);
+            writer.WriteUInt32(OrigPaletteId);
+        }
+        else
+        {
+            writer.WriteColor(Color);
+        }
+        writer.WriteSingle(Translucency);
+        writer.WriteSingle(Luminosity);
+        writer.WriteSingle(Diffuse);
+    }
+}
