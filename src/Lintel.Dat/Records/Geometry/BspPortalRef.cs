@@ -1,0 +1,7 @@
+namespace Lintel.Dat.Records;
+
+/// <summary>
+/// A portal reference in a drawing-tree <c>PORT</c> node (4 bytes): u16 polygon id (key into the drawing
+/// polygons), then u16 portal index. ACE names the same two shorts the other way round; the bytes are the same.
+/// </summary>
+public record struct BspPortalRef(ushort PolygonId, ushort PortalIndex);
