@@ -1,0 +1,67 @@
+using System.Numerics;
+
+namespace Lintel.World.Cells;
+
+/// <summary>
+/// Retail <c>CEnvCell</c>: a building room, cellar or dungeon room. Its geometry (shared with every cell that
+/// uses the same Environment and CellStruct) is in cell space; <see cref="ObjCell.Frame"/> places it in its
+/// landblock — anywhere, not necessarily inside the landblock's 192 m square.
+/// </summary>
+public sealed class EnvCell : ObjCell
+{
+    public EnvCell(CellId id, AFrame frame, IReadOnlyList<CellId> stabList, bool seenOutside, CellStructure structure,
+        IReadOnlyList<EnvCellPortal> portals, IReadOnlyList<StaticObject> statics, IReadOnlyList<uint> surfaceIds, uint environmentId)
+        : base(id, frame, stabList, seenOutside)
+    {
+        Structure = structure;
+        Portals = portals;
+        Statics = statics;
+        SurfaceIds = surfaceIds;
+        EnvironmentId = environmentId;
+    }
+
+    public CellStructure Structure { get; }
+
+    /// <summary>Retail <c>CCellPortal</c>s: interior neighbours and exits to the outside.</summary>
+    public IReadOnlyList<EnvCellPortal> Portals { get; }
+
+    public IReadOnlyList<StaticObject> Statics { get; }
+
+    /// <summary>Full Surface ids (0x08……) that the CellStruct's polygon surface indices refer to.</summary>
+    public IReadOnlyList<uint> SurfaceIds { get; }
+
+    /// <summary>Full Environment id (0x0D……).</summary>
+    public uint EnvironmentId { get; }
+
+    /// <summary>True when some portal opens to the outside.</summary>
+    public bool HasExitPortal
+    {
+        get
+        {
+            for (int i = 0; i < Portals.Count; i++)
+                if (Portals[i].ExitsToOutside) return true;
+            return false;
+        }
+    }
+
+    public override bool PointInCell(Vector3 landblockPoint) => Structure.CellBsp.PointInCell(Frame.GlobalToLocal(landblockPoint));
+
+    public override BoundingType SphereIntersectsCell(Sphere landblockSphere) =>
+        Structure.CellBsp.SphereIntersectsCell(Frame.GlobalToLocal(landblockSphere.Center), landblockSphere.Radius);
+}
+
+/// <summary>
+/// Retail <c>CCellPortal</c>: a portal polygon of the cell's structure leading to another EnvCell of the same
+/// landblock, or to the outside (<see cref="ExitsToOutside"/>).
+/// </summary>
+/// <param name="OtherCell">The neighbour, or <see cref="CellId.None"/> for an exit.</param>
+/// <param name="OtherPortalIndex">Index of the reciprocal portal in the neighbour's list.</param>
+/// <param name="PolygonIndex">Index into <see cref="CellStructure.PortalPolygons"/>.</param>
+/// <param name="PortalSide">The client's <c>portal_side</c> (raw flag bit 0x2 clear).</param>
+public sealed record EnvCellPortal(CellId OtherCell, ushort OtherPortalIndex, int PolygonIndex, bool ExactMatch, bool PortalSide, ushort RawFlags)
+{
+    public bool ExitsToOutside => OtherCell == CellId.None;
+}
+
+/// <summary>A static object placed in a cell or landblock: a GfxObj (0x01……) or Setup (0x02……) and its frame.</summary>
+public readonly record struct StaticObject(uint ModelId, AFrame Frame);

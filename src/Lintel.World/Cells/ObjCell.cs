@@ -1,0 +1,45 @@
+namespace Lintel.World.Cells;
+
+/// <summary>
+/// Retail <c>CObjCell</c>: a cell of the one cell graph shared by physics and rendering — an outdoor
+/// <see cref="LandCell"/> or an interior <see cref="EnvCell"/>. Compare cells by <see cref="Id"/>: a landblock
+/// that is unloaded and loaded again yields new cell objects with the same ids.
+/// </summary>
+public abstract class ObjCell
+{
+    protected ObjCell(CellId id, AFrame frame, IReadOnlyList<CellId> stabList, bool seenOutside)
+    {
+        Id = id;
+        Frame = frame;
+        StabList = stabList;
+        SeenOutside = seenOutside;
+    }
+
+    public CellId Id { get; }
+
+    /// <summary>Cell-to-landblock frame (retail <c>pos</c>).</summary>
+    public AFrame Frame { get; }
+
+    /// <summary>The static visibility set (retail <c>stab_list</c>), widened to full ids.</summary>
+    public IReadOnlyList<CellId> StabList { get; }
+
+    /// <summary>Retail <c>seen_outside</c>: this cell can see the outdoors. Always true for land cells.</summary>
+    public bool SeenOutside { get; }
+
+    /// <summary>Retail <c>point_in_cell</c> for a point in this cell's landblock-local coordinates.</summary>
+    public abstract bool PointInCell(System.Numerics.Vector3 landblockPoint);
+
+    /// <summary>Retail <c>sphere_intersects_cell</c> for a sphere in landblock-local coordinates.</summary>
+    public abstract BoundingType SphereIntersectsCell(Sphere landblockSphere);
+
+    /// <summary>True when <paramref name="id"/> is in this cell's stab list.</summary>
+    public bool StabListContains(CellId id)
+    {
+        var list = StabList;
+        for (int i = 0; i < list.Count; i++)
+            if (list[i] == id) return true;
+        return false;
+    }
+
+    public override string ToString() => $"{GetType().Name} {Id}";
+}

@@ -1,0 +1,223 @@
+using System.Collections.Concurrent;
+using System.Numerics;
+using Lintel.Dat.Container;
+using Lintel.Dat.Records;
+using Lintel.World.Bsp;
+using Lintel.World.Cells;
+using Lintel.World.Terrain;
+using DatEnvCell = Lintel.Dat.Records.EnvCell;
+using DatGfxObj = Lintel.Dat.Records.GfxObj;
+
+namespace Lintel.World.Sources;
+
+/// <summary>
+/// Builds landblocks from a folder holding client_cell_1.dat and client_portal.dat (retail or Lintel-written).
+/// Geometry shared between cells (Environments' CellStructs, building shells) is built once and cached.
+/// Thread-safe: the dats are memory-mapped read-only and the caches are concurrent.
+/// </summary>
+public sealed class DatWorldSource : IWorldSource, IDisposable
+{
+    public const string CellDatName = "client_cell_1.dat";
+    public const string PortalDatName = "client_portal.dat";
+
+    private readonly ConcurrentDictionary<(uint Env, uint Struct), CellStructure> _structures = new();
+    private readonly ConcurrentDictionary<uint, BuildingModel> _models = new();
+    private readonly float[] _heightTable;
+
+    private DatWorldSource(string directory, DatFile cell, DatFile portal)
+    {
+        Directory = directory;
+        Cell = cell;
+        Portal = portal;
+        if (!portal.Contains(Region.DefaultId))
+            throw new WorldDataException($"{portal.Path}: no Region 0x{Region.DefaultId:X8}; the terrain height table lives there");
+        Region = portal.ReadRecord<Region>(Region.DefaultId);
+        _heightTable = Region.LandDefs.LandHeightTable;
+    }
+
+    /// <summary>Opens the two dats in <paramref name="directory"/> (file names matched case-insensitively).</summary>
+    public static DatWorldSource Open(string directory)
+    {
+        if (!System.IO.Directory.Exists(directory))
+            throw new DirectoryNotFoundException($"{directory}: no such folder");
+        string Find(string name) =>
+            System.IO.Directory.EnumerateFiles(directory).FirstOrDefault(f => string.Equals(Path.GetFileName(f), name, StringComparison.OrdinalIgnoreCase))
+            ?? throw new FileNotFoundException($"{directory}: no {name} (a world folder needs {CellDatName} and {PortalDatName})");
+        var cellPath = Find(CellDatName);
+        var portalPath = Find(PortalDatName);
+        var cell = DatFile.Open(cellPath);
+        try
+        {
+            var portal = DatFile.Open(portalPath);
+            try
+            {
+                if (cell.Kind != DatKind.Cell) throw new WorldDataException($"{cellPath}: a cell dat (dataset type 2), found {cell.Kind}");
+                if (portal.Kind != DatKind.Portal) throw new WorldDataException($"{portalPath}: a portal dat (dataset type 1), found {portal.Kind}");
+                return new DatWorldSource(directory, cell, portal);
+            }
+            catch
+            {
+                portal.Dispose();
+                throw;
+            }
+        }
+        catch
+        {
+            cell.Dispose();
+            throw;
+        }
+    }
+
+    public string Directory { get; }
+    public DatFile Cell { get; }
+    public DatFile Portal { get; }
+    public Region Region { get; }
+
+    /// <summary>Landblock parts (0xXXYY) that have a LandBlock record, ascending.</summary>
+    public IEnumerable<ushort> LandblockIds()
+    {
+        foreach (var e in Cell.Entries())
+            if ((e.Id & 0xFFFF) == CellId.LandBlockPart && e.Id != DatIteration.RecordId) yield return (ushort)(e.Id >> 16);
+    }
+
+    public Landblock? LoadLandblock(ushort landblock)
+    {
+        var blockId = new CellId(((uint)landblock << 16) | CellId.LandBlockPart);
+        if (!Cell.Contains(blockId)) return null;
+        var terrain = LandblockTerrain.FromDat(Cell.ReadRecord<LandBlock>(blockId), _heightTable);
+        var infoId = blockId.LandBlockInfoId;
+        var info = Cell.Contains(infoId) ? Cell.ReadRecord<LandBlockInfo>(infoId) : null;
+
+        var envCells = new List<Cells.EnvCell>((int)Math.Min(info?.NumCells ?? 0, 0xFEFE));
+        if (info != null)
+        {
+            if (info.NumCells > CellId.LastEnvCell - CellId.FirstEnvCell + 1)
+                throw new WorldDataException($"{Cell.Path}: landblock info {infoId} claims {info.NumCells} EnvCells; at most {CellId.LastEnvCell - CellId.FirstEnvCell + 1} ids exist");
+            for (uint n = 0; n < info.NumCells; n++)
+            {
+                var id = blockId.WithCellPart((ushort)(CellId.FirstEnvCell + n));
+                if (!Cell.Contains(id))
+                    throw new WorldDataException($"{Cell.Path}: landblock info {infoId} lists {info.NumCells} EnvCells but {id} is missing");
+                envCells.Add(BuildEnvCell(id, Cell.ReadRecord<DatEnvCell>(id)));
+            }
+        }
+
+        var buildings = new List<Building>();
+        var buildingByCell = new Dictionary<int, Building>();
+        if (info != null)
+        {
+            for (int i = 0; i < info.Buildings.Count; i++)
+            {
+                var b = BuildBuilding(blockId, i, info.Buildings[i]);
+                buildings.Add(b);
+                buildingByCell.TryAdd(b.LandCell.CellPart, b); // retail CSortCell holds one building
+            }
+        }
+
+        var landCells = new LandCell[LandDefs.CellsPerBlock * LandDefs.CellsPerBlock];
+        for (int cx = 0; cx < LandDefs.CellsPerBlock; cx++)
+            for (int cy = 0; cy < LandDefs.CellsPerBlock; cy++)
+            {
+                var id = CellId.LandCell(blockId.LandblockX, blockId.LandblockY, cx, cy);
+                var (first, second) = terrain.CellTriangles(cx, cy);
+                landCells[cx * LandDefs.CellsPerBlock + cy] = new LandCell(id, first, second, buildingByCell.GetValueOrDefault(id.CellPart));
+            }
+
+        var statics = info?.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame))).ToList() ?? [];
+        return new Landblock(landblock, terrain, landCells, envCells, buildings, statics);
+    }
+
+    private Cells.EnvCell BuildEnvCell(CellId id, DatEnvCell rec)
+    {
+        uint envId = rec.EnvironmentFullId;
+        var structure = GetStructure(envId, rec.CellStructure, id);
+        var portals = new EnvCellPortal[rec.Portals.Count];
+        for (int i = 0; i < portals.Length; i++)
+        {
+            var p = rec.Portals[i];
+            int polygonIndex = -1;
+            for (int k = 0; k < structure.PortalPolygons.Count; k++)
+                if (structure.PortalPolygons[k].PolygonId == p.PolygonId) polygonIndex = k;
+            if (polygonIndex < 0)
+                throw new WorldDataException($"EnvCell {id}: portal {i} names polygon {p.PolygonId}, which is not in the portal list of Environment 0x{envId:X8} structure {rec.CellStructure}");
+            var other = p.ExitsToOutside ? CellId.None : id.WithCellPart(p.OtherCellId);
+            portals[i] = new EnvCellPortal(other, p.OtherPortalId, polygonIndex, p.ExactMatch, p.PortalSide, (ushort)p.Flags);
+        }
+        var stabs = new CellId[rec.VisibleCells.Count];
+        for (int i = 0; i < stabs.Length; i++) stabs[i] = id.WithCellPart(rec.VisibleCells[i]);
+        var statics = new StaticObject[rec.StaticObjects.Count];
+        for (int i = 0; i < statics.Length; i++) statics[i] = new StaticObject(rec.StaticObjects[i].Id, AFrame.FromDat(rec.StaticObjects[i].Frame));
+        var surfaces = new uint[rec.Surfaces.Count];
+        for (int i = 0; i < surfaces.Length; i++) surfaces[i] = rec.SurfaceFullId(i);
+        return new Cells.EnvCell(id, AFrame.FromDat(rec.Position), stabs, rec.SeenOutside, structure, portals, statics, surfaces, envId);
+    }
+
+    private CellStructure GetStructure(uint envId, uint structIndex, CellId forCell)
+    {
+        if (_structures.TryGetValue((envId, structIndex), out var cached)) return cached;
+        if (!Portal.Contains(envId))
+            throw new WorldDataException($"EnvCell {forCell}: Environment 0x{envId:X8} is not in {Portal.Path}");
+        var env = Portal.ReadRecord<EnvironmentRecord>(envId);
+        var cs = env.FindCellStruct(structIndex)
+            ?? throw new WorldDataException($"EnvCell {forCell}: Environment 0x{envId:X8} has no cell structure {structIndex}");
+        var portalPolygons = new PortalPolygon[cs.PortalPolygonIds.Count];
+        for (int i = 0; i < portalPolygons.Length; i++)
+        {
+            ushort pid = cs.PortalPolygonIds[i];
+            var poly = cs.FindPolygon(pid) ?? throw new WorldDataException($"Environment 0x{envId:X8} structure {structIndex}: portal polygon {pid} is not a polygon of the structure");
+            portalPolygons[i] = new PortalPolygon(pid, Resolve(poly, cs.Vertices, envId));
+        }
+        var built = new CellStructure(envId, structIndex, CellBsp.FromDat(cs.CellBsp), PhysicsBsp.FromDat(cs.PhysicsBsp, cs.PhysicsPolygons, cs.Vertices), portalPolygons, cs);
+        return _structures.GetOrAdd((envId, structIndex), built);
+    }
+
+    private static Vector3[] Resolve(Polygon polygon, VertexArray vertices, uint ownerId)
+    {
+        var result = new Vector3[polygon.VertexIds.Count];
+        for (int i = 0; i < result.Length; i++)
+        {
+            var v = vertices.Find(polygon.VertexIds[i]) ?? throw new WorldDataException($"0x{ownerId:X8}: polygon {polygon.Id} names vertex {polygon.VertexIds[i]}, which does not exist");
+            result[i] = v.Position;
+        }
+        return result;
+    }
+
+    private Building BuildBuilding(CellId blockId, int index, BuildInfo info)
+    {
+        var model = GetModel(info.ModelId, blockId);
+        var frame = AFrame.FromDat(info.Frame);
+        var portals = new Cells.BuildingPortal[info.Portals.Count];
+        for (int i = 0; i < portals.Length; i++)
+        {
+            var p = info.Portals[i];
+            var stabs = new CellId[p.StabList.Count];
+            for (int k = 0; k < stabs.Length; k++) stabs[k] = blockId.WithCellPart(p.StabList[k]);
+            portals[i] = new Cells.BuildingPortal(blockId.WithCellPart(p.OtherCellId), p.OtherPortalId, stabs, p.ExactMatch, p.PortalSide, (ushort)p.Flags);
+        }
+        var landCell = LandDefs.GetOutsideCellId(blockId, frame.Origin);
+        return new Building(index, info.ModelId, frame, model, portals, landCell, info.NumLeaves);
+    }
+
+    private BuildingModel GetModel(uint modelId, CellId blockId)
+    {
+        if (_models.TryGetValue(modelId, out var cached)) return cached;
+        uint gfxId = modelId;
+        if (modelId >> 24 == 0x02)
+        {
+            if (!Portal.Contains(modelId)) throw new WorldDataException($"landblock {blockId}: building Setup 0x{modelId:X8} is not in {Portal.Path}");
+            var setup = Portal.ReadRecord<Setup>(modelId);
+            if (setup.Parts.Count == 0) throw new WorldDataException($"building Setup 0x{modelId:X8} has no parts");
+            gfxId = setup.Parts[0];
+        }
+        if (!Portal.Contains(gfxId)) throw new WorldDataException($"landblock {blockId}: building model 0x{gfxId:X8} is not in {Portal.Path}");
+        var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
+        var bsp = gfx.PhysicsBsp != null ? PhysicsBsp.FromDat(gfx.PhysicsBsp, gfx.PhysicsPolygons, gfx.Vertices) : null;
+        return _models.GetOrAdd(modelId, new BuildingModel(gfxId, bsp, gfx));
+    }
+
+    public void Dispose()
+    {
+        Cell.Dispose();
+        Portal.Dispose();
+    }
+}
