@@ -2,6 +2,7 @@ using System.CommandLine;
 using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Textures;
+using Lintel.World;
 
 namespace Lintel.Cli;
 
@@ -20,6 +21,7 @@ public static class LintelCli
         var console = new CliConsole(output, error);
         root.Subcommands.Add(DemoCommand.Create(console));
         root.Subcommands.Add(DatCommands.Create(console));
+        foreach (var c in WorldCommands.Create(console)) root.Subcommands.Add(c);
         var parse = root.Parse(args);
         if (parse.Errors.Count > 0)
         {
@@ -43,7 +45,7 @@ public static class LintelCli
             return Usage;
         }
         catch (Exception ex) when (ex is DatFormatException or DatEntryNotFoundException or TextureDecodeException
-            or IOException or UnauthorizedAccessException or InvalidDataException)
+            or WorldDataException or IOException or UnauthorizedAccessException or InvalidDataException)
         {
             console.Error.WriteLine($"lintel: {ex.Message}");
             return Failure;

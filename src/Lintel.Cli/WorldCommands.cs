@@ -1,0 +1,253 @@
+using System.CommandLine;
+using System.Globalization;
+using System.Numerics;
+using Lintel.World;
+using Lintel.World.Cells;
+using Lintel.World.Sources;
+
+namespace Lintel.Cli;
+
+/// <summary>`lintel world …`, `lintel cell` and `lintel locate`: the world model over a folder of dats.</summary>
+internal static class WorldCommands
+{
+    public static IEnumerable<Command> Create(CliConsole console)
+    {
+        var world = new Command("world", "Build the sample world or describe a world (a folder with client_cell_1.dat and client_portal.dat).");
+        world.Subcommands.Add(Build(console));
+        world.Subcommands.Add(Info(console));
+        yield return world;
+        yield return Cell(console);
+        yield return Locate(console);
+    }
+
+    internal static Option<string?> WorldOption() => new("--world") { Description = "World folder (client_cell_1.dat, client_portal.dat, manifest.json). Default: the sample world, built on first use." };
+
+    private static Option<bool> JsonOption() => new("--json") { Description = "Machine-readable JSON output." };
+
+    private static Command Build(CliConsole console)
+    {
+        var output = new Option<string?>("--out") { Description = "Folder to write the world into (default: the sample-world cache)." };
+        var grid = new Option<int?>("--grid") { Description = "Also write an N×N grid dungeon of rooms joined by doorways (N = 32 gives 1,024 cells)." };
+        var corridor = new Option<int?>("--corridor") { Description = "Length of the benchmark corridor dungeon (default 500 cells)." };
+        var cmd = new Command("build", "Write the deterministic sample world as real dats, with manifest.json.") { output, grid, corridor };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            int? n = p.GetValue(grid);
+            if (n is < 1 or > 128) throw new CliUsageException($"--grid {n}: use 1..128");
+            int? c = p.GetValue(corridor);
+            if (c is < 2 or > 20_000) throw new CliUsageException($"--corridor {c}: use 2..20000");
+            var dir = p.GetValue(output) ?? SampleWorldCache.DefaultDirectory;
+            var sw = System.Diagnostics.Stopwatch.StartNew();
+            var manifest = SampleWorldCache.BuildInto(dir, n, c);
+            console.Out.WriteLine($"wrote {dir} in {sw.Elapsed.TotalSeconds:F1} s: {manifest.Places.Count} places, {manifest.Views.Count} views");
+            return 0;
+        }));
+        return cmd;
+    }
+
+    private static Command Info(CliConsole console)
+    {
+        var world = WorldOption();
+        var json = JsonOption();
+        var cmd = new Command("info", "Landblocks, cells, buildings and named places of a world.") { world, json };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            using var opened = OpenedWorld.Open(p.GetValue(world), console);
+            var blocks = opened.Source.LandblockIds().Select(id => opened.Graph.GetLandblock(id)!).ToList();
+            var rows = blocks.Select(b => new
+            {
+                landblock = $"0x{b.Id:X4}",
+                envCells = b.EnvCells.Count,
+                buildings = b.Buildings.Count,
+                allHeightsZero = b.Terrain.AllHeightsZero,
+                seenOutsideCells = b.EnvCells.Count(c => c.SeenOutside),
+                farCells = b.EnvCells.Count(c => !LandDefs.InBlock(c.Frame.Origin, 0)),
+            }).ToList();
+            if (p.GetValue(json))
+            {
+                CliJson.Write(console.Out, new
+                {
+                    world = opened.Directory,
+                    landblocks = rows,
+                    envCells = rows.Sum(r => r.envCells),
+                    buildings = rows.Sum(r => r.buildings),
+                    places = opened.Manifest?.Places.Select(x => new { name = x.Name, cell = x.Cell, position = x.Position, description = x.Description }),
+                    views = opened.Manifest?.Views.Select(v => v.Name),
+                });
+                return 0;
+            }
+            var o = console.Out;
+            o.WriteLine($"world {opened.Directory}");
+            o.WriteLine($"{rows.Count} landblocks, {rows.Sum(r => r.envCells)} EnvCells, {rows.Sum(r => r.buildings)} buildings");
+            foreach (var r in rows)
+                o.WriteLine($"  {r.landblock}  {r.envCells,5} EnvCells ({r.seenOutsideCells} see outside{(r.farCells > 0 ? $", {r.farCells} outside the block's square" : "")})  {r.buildings} buildings{(r.allHeightsZero ? "  terrain all zero (dungeon)" : "")}");
+            if (opened.Manifest is { } m)
+            {
+                o.WriteLine($"{m.Places.Count} places:");
+                foreach (var place in m.Places) o.WriteLine($"  {place.Name,-28} {place.Cell}  ({string.Join(", ", place.Position.Select(F))}){(place.Description != null ? "  " + place.Description : "")}");
+                o.WriteLine($"{m.Views.Count} views: {string.Join(", ", m.Views.Select(v => v.Name))}");
+            }
+            return 0;
+        }));
+        return cmd;
+    }
+
+    private static Command Cell(CliConsole console)
+    {
+        var id = new Argument<string>("id") { Description = "Cell id (0xA9B40100) or a place name from the manifest." };
+        var world = WorldOption();
+        var json = JsonOption();
+        var cmd = new Command("cell", "One cell: portals, stab list, seen_outside and a geometry summary.") { id, world, json };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            using var opened = OpenedWorld.Open(p.GetValue(world), console);
+            var cellId = opened.ResolveCell(p.GetValue(id)!);
+            var cell = opened.Graph.GetVisible(cellId) ?? throw new CliUsageException($"cell {cellId} is not in this world");
+            var summary = Describe(cell);
+            if (p.GetValue(json)) CliJson.Write(console.Out, summary);
+            else WriteCell(console.Out, cell);
+            return 0;
+        }));
+        return cmd;
+    }
+
+    private static object Describe(ObjCell cell)
+    {
+        if (cell is EnvCell e)
+        {
+            var src = e.Structure.Source;
+            return new
+            {
+                id = e.Id.ToString(),
+                kind = "EnvCell",
+                seenOutside = e.SeenOutside,
+                environment = $"0x{e.EnvironmentId:X8}",
+                structure = e.Structure.StructureIndex,
+                origin = Vec(e.Frame.Origin),
+                portals = e.Portals.Select((x, i) => new
+                {
+                    index = i,
+                    to = x.ExitsToOutside ? "outside" : x.OtherCell.ToString(),
+                    otherPortal = x.OtherPortalIndex,
+                    polygon = e.Structure.PortalPolygons[x.PolygonIndex].PolygonId,
+                    portalSide = x.PortalSide,
+                    exactMatch = x.ExactMatch,
+                }),
+                stabList = e.StabList.Select(s => s.ToString()),
+                geometry = new { vertices = src.Vertices.Vertices.Count, drawingPolygons = src.Polygons.Count, physicsPolygons = src.PhysicsPolygons.Count, portalPolygons = src.PortalPolygonIds.Count },
+                statics = e.Statics.Count,
+            };
+        }
+        var l = (LandCell)cell;
+        return new
+        {
+            id = l.Id.ToString(),
+            kind = "LandCell",
+            seenOutside = true,
+            centre = Vec(l.Frame.Origin),
+            triangles = new[] { l.First, l.Second }.Select(t => new[] { Vec(t.A), Vec(t.B), Vec(t.C) }),
+            building = l.Building is { } b ? new { index = b.Index, model = $"0x{b.ModelId:X8}", portals = b.Portals.Select(x => new { to = x.OtherCell.ToString(), otherPortal = x.OtherPortalIndex, stabList = x.StabList.Select(s => s.ToString()) }) } : null,
+        };
+    }
+
+    private static void WriteCell(TextWriter o, ObjCell cell)
+    {
+        if (cell is EnvCell e)
+        {
+            var src = e.Structure.Source;
+            o.WriteLine($"{e.Id}  EnvCell  environment 0x{e.EnvironmentId:X8} structure {e.Structure.StructureIndex}  at ({string.Join(", ", Vec(e.Frame.Origin).Select(F))})");
+            o.WriteLine($"seen_outside {(e.SeenOutside ? "yes" : "no")}");
+            o.WriteLine($"geometry     {src.Vertices.Vertices.Count} vertices, {src.Polygons.Count} drawing polygons, {src.PhysicsPolygons.Count} physics polygons, {src.PortalPolygonIds.Count} portal polygons");
+            o.WriteLine($"portals      {e.Portals.Count}");
+            for (int i = 0; i < e.Portals.Count; i++)
+            {
+                var x = e.Portals[i];
+                o.WriteLine($"  [{i}] → {(x.ExitsToOutside ? "outside (exit portal)" : $"{x.OtherCell} (its portal {x.OtherPortalIndex})")}  polygon {e.Structure.PortalPolygons[x.PolygonIndex].PolygonId}  portal_side {x.PortalSide}");
+            }
+            o.WriteLine($"stab list    {e.StabList.Count}: {string.Join(" ", e.StabList)}");
+            return;
+        }
+        var l = (LandCell)cell;
+        o.WriteLine($"{l.Id}  LandCell ({l.Id.LandCellX}, {l.Id.LandCellY}) of landblock 0x{l.Id.Landblock:X4}, global ({l.Id.GlobalCellX}, {l.Id.GlobalCellY})");
+        o.WriteLine($"triangles    {Tri(l.First)} / {Tri(l.Second)}");
+        if (l.Building is { } b)
+        {
+            o.WriteLine($"building     #{b.Index} model 0x{b.ModelId:X8}, {b.Portals.Count} door(s)");
+            foreach (var x in b.Portals) o.WriteLine($"  door → {x.OtherCell} (its portal {x.OtherPortalIndex}), stab list {string.Join(" ", x.StabList)}");
+        }
+        else o.WriteLine("building     none");
+    }
+
+    private static string Tri(Lintel.World.Terrain.TerrainTriangle t) => $"[{string.Join(" ", new[] { t.A, t.B, t.C }.Select(v => $"({F(v.X)},{F(v.Y)},{F(v.Z)})"))}]";
+
+    private static Command Locate(CliConsole console)
+    {
+        var x = new Argument<float>("x");
+        var y = new Argument<float>("y");
+        var z = new Argument<float>("z");
+        var landblock = new Option<string>("--landblock") { Description = "Landblock (0xA9B4, or any cell id in it).", Required = true };
+        var world = WorldOption();
+        var json = JsonOption();
+        var cmd = new Command("locate", "Which cells contain a landblock-local point, and which one the retail pick chooses (an interior cell wins).") { x, y, z, landblock, world, json };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            var point = new Vector3(p.GetValue(x), p.GetValue(y), p.GetValue(z));
+            if (!float.IsFinite(point.X) || !float.IsFinite(point.Y) || !float.IsFinite(point.Z))
+                throw new CliUsageException($"point ({point.X}, {point.Y}, {point.Z}) is not finite");
+            uint lbValue = CliIds.Parse(p.GetValue(landblock)!, "landblock");
+            ushort lb = lbValue <= 0xFFFF ? (ushort)lbValue : (ushort)(lbValue >> 16);
+            using var opened = OpenedWorld.Open(p.GetValue(world), console);
+            if (opened.Graph.GetLandblock(lb) == null) throw new CliUsageException($"landblock 0x{lb:X4} is not in this world");
+            var loc = CellLocator.Locate(opened.Graph, lb, point);
+            if (p.GetValue(json))
+            {
+                CliJson.Write(console.Out, new { point = Vec(point), landblock = $"0x{lb:X4}", containing = loc.Containing.Select(c => c.Id.ToString()), picked = loc.Picked?.Id.ToString() });
+                return 0;
+            }
+            console.Out.WriteLine($"point ({F(point.X)}, {F(point.Y)}, {F(point.Z)}) in landblock 0x{lb:X4}");
+            foreach (var c in loc.Containing) console.Out.WriteLine($"  contained by {c.Id} ({(c is EnvCell ? "EnvCell" : "LandCell")})");
+            if (loc.Containing.Count == 0) console.Out.WriteLine("  contained by no cell (off the block and in no room)");
+            console.Out.WriteLine($"retail pick: {(loc.Picked?.Id.ToString() ?? "none")}{(loc.Picked is EnvCell ? " (interior wins)" : "")}");
+            return 0;
+        }));
+        return cmd;
+    }
+
+    internal static float[] Vec(Vector3 v) => [MathF.Round(v.X, 3), MathF.Round(v.Y, 3), MathF.Round(v.Z, 3)];
+
+    internal static string F(float v) => v.ToString("0.###", CultureInfo.InvariantCulture);
+}
+
+/// <summary>A world folder opened for a command: its dats, its cell graph and its manifest.</summary>
+internal sealed class OpenedWorld : IDisposable
+{
+    private OpenedWorld(string directory, DatWorldSource source, WorldManifest? manifest)
+    {
+        Directory = directory;
+        Source = source;
+        Manifest = manifest;
+        Graph = new CellGraph(source);
+    }
+
+    public string Directory { get; }
+    public DatWorldSource Source { get; }
+    public CellGraph Graph { get; }
+    public WorldManifest? Manifest { get; }
+
+    /// <summary>Opens --world, or the sample world (building it on first use).</summary>
+    public static OpenedWorld Open(string? worldDir, CliConsole console)
+    {
+        var dir = worldDir ?? SampleWorldCache.GetOrBuild(console);
+        return new OpenedWorld(dir, DatWorldSource.Open(dir), WorldManifest.TryLoadFrom(dir));
+    }
+
+    /// <summary>A cell id, or the cell of a named place.</summary>
+    public CellId ResolveCell(string text)
+    {
+        if (CellId.TryParse(text, out var id)) return id;
+        if (Manifest?.FindPlace(text) is { } place) return place.CellId;
+        throw new CliUsageException($"'{text}' is neither a cell id nor a place in the manifest{(Manifest != null ? $" (places: {string.Join(", ", Manifest.Places.Select(x => x.Name))})" : "")}");
+    }
+
+    public void Dispose() => Source.Dispose();
+}
