@@ -34,7 +34,7 @@ public static class LandDefs
     /// </summary>
     public static bool AdjustToOutside(ref CellId id, ref Vector3 origin)
     {
-        if (!id.IsInRange)
+        if (!id.IsInRange || id.LandblockX == 0xFF || id.LandblockY == 0xFF)
         {
             id = CellId.None;
             return false;

@@ -1,0 +1,27 @@
+using System.Numerics;
+using Lintel.Dat.Records;
+
+namespace Lintel.Physics;
+
+/// <summary>
+/// The collision shape of a body, read from its Setup: up to two spheres (foot first), step-up and step-down
+/// heights. Nothing here is a hard-coded person: a user's own Setup gives its own numbers.
+/// </summary>
+public sealed record BodyShape(Sphere[] Spheres, float StepUpHeight, float StepDownHeight, float Height, float Radius)
+{
+    /// <summary>Retail's dummy sphere for objects whose Setup has none.</summary>
+    public static readonly Sphere DummySphere = new(new Vector3(0, 0, 0.1f), 0.1f);
+
+    public static BodyShape FromSetup(Setup setup)
+    {
+        var spheres = setup.Spheres.Count == 0
+            ? new[] { DummySphere }
+            : setup.Spheres.Take(2).Select(s => new Sphere(s.Center, s.Radius)).ToArray();
+        foreach (var s in spheres)
+            if (!(s.Radius > 0) || !float.IsFinite(s.Radius) || !float.IsFinite(s.Center.X + s.Center.Y + s.Center.Z))
+                throw new ArgumentException($"Setup 0x{setup.Id:X8} has a sphere with centre {s.Center} and radius {s.Radius}; radii must be positive and finite");
+        return new BodyShape(spheres, setup.StepUpHeight, setup.StepDownHeight, setup.Height, setup.Radius);
+    }
+
+    public Sphere Foot => Spheres[0];
+}

@@ -1,0 +1,167 @@
+using System.Numerics;
+using Lintel.World;
+using Lintel.World.Bsp;
+
+namespace Lintel.Physics;
+
+/// <summary>
+/// Retail <c>BSPTREE::find_collisions</c> and its responses, run in the local space cached by
+/// <see cref="SpherePath.CacheLocalSpaceSphere"/> (a cell's or a building part's frame).
+/// </summary>
+public static class BspCollision
+{
+    /// <summary>Retail <c>BSPTREE::find_collisions</c>: the first matching mode wins (placement, walkable probe, step-down, landing, grounded, airborne).</summary>
+    public static TransitionState FindCollisions(Transition t, PhysicsBsp bsp, float scale)
+    {
+        var path = t.SpherePath;
+        var ci = t.CollisionInfo;
+        var a = path.LocalSpaceSphere[0];
+        bool twoSpheres = path.NumSphere > 1;
+        var b = twoSpheres ? path.LocalSpaceSphere[1] : default;
+        var movement = a.Center - path.LocalSpaceCurrCenter[0];
+
+        if (path.InsertType == InsertType.Placement || path.ObstructionEthereal)
+        {
+            bool centerCheck = !path.BuildingCheck || !path.HitsInteriorCell;
+            return bsp.SphereIntersectsSolid(a, centerCheck) || (twoSpheres && bsp.SphereIntersectsSolid(b, centerCheck))
+                ? TransitionState.Collided : TransitionState.OK;
+        }
+        if (path.CheckWalkable)
+            return bsp.HitsWalkable(a, path.LocalSpaceZ, path.WalkableAllowance) ? TransitionState.Collided : TransitionState.OK;
+        if (path.StepDown) return StepSphereDown(t, bsp, a, scale);
+
+        if (path.Collide)
+        {
+            var moved = a;
+            float interp = path.WalkInterp;
+            if (bsp.FindWalkable(ref moved, movement, path.LocalSpaceZ, path.WalkableAllowance, ref interp, out var walkable) && walkable != null)
+            {
+                path.WalkInterp = interp;
+                path.AddOffsetToCheckPos(path.LocalSpaceFrame.LocalToGlobalVector(moved.Center - a.Center) * scale);
+                SetContactPlaneFrom(t, walkable, scale);
+                path.SetWalkable(moved, walkable, path.LocalSpaceZ, path.LocalSpaceFrame, scale);
+                return TransitionState.Adjusted;
+            }
+            return TransitionState.OK;
+        }
+
+        if (t.ObjectInfo.Has(ObjectInfoState.Contact))
+        {
+            if (bsp.SphereIntersectsPoly(a, movement, out var hitA, out _, out var negA)) return StepSphereUp(t, hitA!.Plane.Normal);
+            if (twoSpheres)
+            {
+                if (bsp.SphereIntersectsPoly(b, movement, out var hitB, out _, out var negB)) return SlideSphere(t, hitB!.Plane.Normal);
+                if (negB != null) return NegPolyHit(path, negB, stepUp: false);
+                if (negA != null) return NegPolyHit(path, negA, stepUp: true);
+            }
+            return TransitionState.OK;
+        }
+
+        // Airborne: a hit (a negative one counts too) arms the landing test of the next attempt.
+        bool footHit = bsp.SphereIntersectsPoly(a, movement, out var hit, out _, out var negFoot);
+        if (footHit || negFoot != null)
+        {
+            path.WalkableAllowance = PhysicsGlobals.LandingZ;
+            path.SetCollide(path.LocalSpaceFrame.LocalToGlobalVector((hit ?? negFoot)!.Plane.Normal));
+            return TransitionState.Adjusted;
+        }
+        if (twoSpheres)
+        {
+            bool headHit = bsp.SphereIntersectsPoly(b, movement, out var hitHead, out _, out var negHead);
+            if (headHit || negHead != null)
+            {
+                ci.SetCollisionNormal(path.LocalSpaceFrame.LocalToGlobalVector((hitHead ?? negHead)!.Plane.Normal));
+                return TransitionState.Collided;
+            }
+        }
+        return TransitionState.OK;
+    }
+
+    /// <summary>Retail <c>BSPTREE::step_sphere_down</c>: probe down by StepDownAmt·WalkInterp for a walkable polygon and rest on it.</summary>
+    private static TransitionState StepSphereDown(Transition t, PhysicsBsp bsp, Sphere a, float scale)
+    {
+        var path = t.SpherePath;
+        var movement = path.LocalSpaceZ * (-(path.StepDownAmt * path.WalkInterp) / scale);
+        var moved = a;
+        float interp = path.WalkInterp;
+        if (!bsp.FindWalkable(ref moved, movement, path.LocalSpaceZ, path.WalkableAllowance, ref interp, out var walkable) || walkable == null)
+            return TransitionState.OK;
+        path.WalkInterp = interp;
+        path.AddOffsetToCheckPos(path.LocalSpaceFrame.LocalToGlobalVector(moved.Center - a.Center) * scale);
+        SetContactPlaneFrom(t, walkable, scale);
+        path.SetWalkable(moved, walkable, path.LocalSpaceZ, path.LocalSpaceFrame, scale);
+        return TransitionState.Adjusted;
+    }
+
+    /// <summary>The polygon's plane, from local space into the candidate's landblock frame, as the contact plane.</summary>
+    private static void SetContactPlaneFrom(Transition t, PhysicsPolygon polygon, float scale)
+    {
+        var path = t.SpherePath;
+        var local = polygon.Plane;
+        var n = path.LocalSpaceFrame.LocalToGlobalVector(local.Normal);
+        // The frame is landblock-local to the cell that was tested; re-express the plane in the candidate's landblock.
+        var origin = path.LocalSpaceFrame.Origin - LandDefs.GetBlockOffset(path.LocalSpaceCell, path.CheckPos.Cell);
+        float d = local.D * scale - Vector3.Dot(n, origin);
+        t.CollisionInfo.SetContactPlane(new Plane(n, d), path.CheckPos.Cell, isWater: false);
+    }
+
+    /// <summary>Retail <c>BSPTREE::step_sphere_up</c>.</summary>
+    private static TransitionState StepSphereUp(Transition t, Vector3 localNormal)
+    {
+        var global = t.SpherePath.LocalSpaceFrame.LocalToGlobalVector(localNormal);
+        return t.StepUp(global) ? TransitionState.OK : t.StepUpSlide();
+    }
+
+    /// <summary>Retail <c>BSPTREE::slide_sphere</c>.</summary>
+    private static TransitionState SlideSphere(Transition t, Vector3 localNormal) =>
+        t.SlideSphere(t.SpherePath.LocalSpaceFrame.LocalToGlobalVector(localNormal), t.SpherePath.GlobalCurrCenter[0]);
+
+    private static TransitionState NegPolyHit(SpherePath path, PhysicsPolygon polygon, bool stepUp)
+    {
+        path.SetNegPolyHit(stepUp, path.LocalSpaceFrame.LocalToGlobalVector(polygon.Plane.Normal));
+        return TransitionState.OK;
+    }
+
+    /// <summary>Retail <c>BSPTREE::placement_insert</c>: push the spheres out of whatever solid they start in (up to 20 rounds).</summary>
+    public static TransitionState PlacementInsert(Transition t, PhysicsBsp bsp)
+    {
+        var path = t.SpherePath;
+        var a = path.LocalSpaceSphere[0];
+        var b = path.NumSphere > 1 ? path.LocalSpaceSphere[1] : default;
+        float rad = a.Radius;
+        bool centerCheck = !path.BuildingCheck || !path.HitsInteriorCell;
+        for (int i = 0; i < 20; i++)
+        {
+            if (bsp.SphereIntersectsSolidPoly(a, rad, centerCheck, out bool centerSolid, out var hit))
+            {
+                if (hit != null)
+                {
+                    hit.AdjustToPlacementPoly(ref a, ref b, rad, centerSolid, centerCheck);
+                    continue;
+                }
+            }
+            else if (path.NumSphere < 2)
+            {
+                return Placed(path, a, i);
+            }
+            else if (bsp.SphereIntersectsSolidPoly(b, rad, centerCheck, out centerSolid, out hit))
+            {
+                if (hit != null)
+                {
+                    hit.AdjustToPlacementPoly(ref b, ref a, rad, centerSolid, centerCheck);
+                    continue;
+                }
+            }
+            else return Placed(path, a, i);
+            rad *= 2;
+        }
+        return TransitionState.Collided;
+    }
+
+    private static TransitionState Placed(SpherePath path, Sphere a, int round)
+    {
+        if (round == 0) return TransitionState.OK;
+        path.AddOffsetToCheckPos(path.LocalSpaceFrame.LocalToGlobalVector(a.Center - path.LocalSpaceSphere[0].Center));
+        return TransitionState.Adjusted;
+    }
+}

@@ -1,0 +1,116 @@
+using System.Numerics;
+using Lintel.World;
+using Lintel.World.Cells;
+
+namespace Lintel.Physics;
+
+/// <summary>Per-cell collision dispatch (retail <c>find_collisions</c> of each cell type).</summary>
+public static class CellCollisions
+{
+    public static TransitionState FindCollisions(Transition t, ObjCell cell) => cell switch
+    {
+        EnvCell env => FindEnvCellCollisions(t, env),
+        LandCell land => FindLandCellCollisions(t, land),
+        _ => TransitionState.Invalid,
+    };
+
+    /// <summary>Retail <c>CEnvCell::find_env_collisions</c>: the cell's physics BSP in cell space.</summary>
+    private static TransitionState FindEnvCellCollisions(Transition t, EnvCell cell)
+    {
+        var path = t.SpherePath;
+        path.ObstructionEthereal = false;
+        path.CacheLocalSpaceSphere(cell.Frame, cell.Id, 1);
+        var bsp = cell.Structure.PhysicsBsp;
+        var state = path.InsertType == InsertType.InitialPlacement ? BspCollision.PlacementInsert(t, bsp) : BspCollision.FindCollisions(t, bsp, 1);
+        if (state != TransitionState.OK && !t.ObjectInfo.Has(ObjectInfoState.Contact)) t.CollisionInfo.CollidedWithEnvironment = true;
+        return state;
+    }
+
+    /// <summary>Retail <c>CLandCell::find_collisions</c>: the terrain triangle under the foot, then the building shell.</summary>
+    private static TransitionState FindLandCellCollisions(Transition t, LandCell cell)
+    {
+        var state = FindTerrainCollisions(t, cell);
+        if (state == TransitionState.OK && cell.Building is { } building) state = FindBuildingCollisions(t, cell, building);
+        return state;
+    }
+
+    /// <summary>Retail <c>CLandCell::find_env_collisions</c>: only the triangle directly under sphere 0's low point counts.</summary>
+    private static TransitionState FindTerrainCollisions(Transition t, LandCell cell)
+    {
+        var path = t.SpherePath;
+        var toCell = LandDefs.GetBlockOffset(path.CheckPos.Cell, cell.Id);
+        var low = path.GlobalLowPoint - toCell;
+        Plane plane;
+        if (cell.First.PointInPoly2D(low.X, low.Y)) plane = cell.First.Plane;
+        else if (cell.Second.PointInPoly2D(low.X, low.Y)) plane = cell.Second.Plane;
+        else return TransitionState.OK;
+        var sphere = new Sphere(path.GlobalSphere[0].Center - toCell, path.GlobalSphere[0].Radius);
+        return ValidateWalkable(t, sphere, plane, isWater: false, waterDepth: 0, cell.Id);
+    }
+
+    /// <summary>
+    /// Retail <c>OBJECTINFO::validate_walkable</c> (non-viewer): a vertical correction of the sphere's lowest point
+    /// onto the terrain plane.
+    /// </summary>
+    private static TransitionState ValidateWalkable(Transition t, Sphere sphere, Plane plane, bool isWater, float waterDepth, CellId landCell)
+    {
+        var path = t.SpherePath;
+        var ci = t.CollisionInfo;
+        var info = t.ObjectInfo;
+        float dist = plane.Distance(sphere.Center - new Vector3(0, 0, sphere.Radius)) + waterDepth;
+        bool mayRest = path.StepDown || !info.Has(ObjectInfoState.OnWalkable) || ObjectInfo.IsValidWalkable(plane.Normal);
+        if (dist >= -PhysicsGlobals.Epsilon)
+        {
+            if (dist > PhysicsGlobals.Epsilon) return TransitionState.OK; // airborne over this cell
+            if (mayRest) ci.SetContactPlane(plane, landCell, isWater);
+            if (!info.Has(ObjectInfoState.Contact) && !path.StepDown)
+            {
+                ci.SetCollisionNormal(plane.Normal);
+                ci.CollidedWithEnvironment = true;
+            }
+            return TransitionState.OK;
+        }
+        if (path.CheckWalkable) return TransitionState.Collided; // ground found
+        float z = dist / plane.Normal.Z;
+        if (mayRest)
+        {
+            ci.SetContactPlane(plane, landCell, isWater);
+            if (path.StepDown)
+            {
+                float interp = (1 + z / (path.StepDownAmt * path.WalkInterp)) * path.WalkInterp;
+                if (interp >= path.WalkInterp || interp < -0.1f) return TransitionState.Collided;
+                path.WalkInterp = interp;
+            }
+            path.AddOffsetToCheckPos(new Vector3(0, 0, -z));
+        }
+        if (!info.Has(ObjectInfoState.Contact) && !path.StepDown)
+        {
+            ci.SetCollisionNormal(plane.Normal);
+            ci.CollidedWithEnvironment = true;
+        }
+        return TransitionState.Adjusted;
+    }
+
+    /// <summary>Retail <c>CBuildingObj::find_building_collisions</c>: the shell's physics BSP in the building's frame.</summary>
+    private static TransitionState FindBuildingCollisions(Transition t, LandCell cell, Building building)
+    {
+        var bsp = building.Model.PhysicsBsp;
+        if (bsp == null) return TransitionState.OK;
+        var path = t.SpherePath;
+        path.BuildingCheck = true;
+        path.CacheLocalSpaceSphere(building.Frame, cell.Id, 1);
+        var state = TransitionState.OK;
+        var bound = bsp.BoundingSphere;
+        bool near = false;
+        for (int i = 0; i < path.NumSphere && !near; i++)
+        {
+            var s = path.LocalSpaceSphere[i];
+            float r = s.Radius + bound.Radius;
+            near = Vector3.DistanceSquared(s.Center, bound.Center) - r * r < PhysicsGlobals.Epsilon;
+        }
+        if (near) state = path.InsertType == InsertType.InitialPlacement ? BspCollision.PlacementInsert(t, bsp) : BspCollision.FindCollisions(t, bsp, 1);
+        path.BuildingCheck = false;
+        if (state != TransitionState.OK && !t.ObjectInfo.Has(ObjectInfoState.Contact)) t.CollisionInfo.CollidedWithEnvironment = true;
+        return state;
+    }
+}

@@ -1,0 +1,190 @@
+using System.Numerics;
+using Lintel.World;
+using Lintel.World.Cells;
+
+namespace Lintel.Physics;
+
+/// <summary>
+/// Retail cell discovery: <c>CObjCell::find_cell_list</c> and the <c>find_transit_cells</c> /
+/// <c>add_all_outside_cells</c> / <c>check_building_transit</c> it drives, over the shared <see cref="CellGraph"/>.
+/// </summary>
+public sealed class CellDiscovery
+{
+    private readonly CellGraph _graph;
+
+    public CellDiscovery(CellGraph graph) => _graph = graph;
+
+    public CellGraph Graph => _graph;
+
+    /// <summary>
+    /// Retail <c>CObjCell::find_cell_list</c>: (1) seed — an EnvCell seeds itself, a land position its outdoor
+    /// neighbourhood; (2) expand through portals, transitively; (3) when <paramref name="pick"/>, choose the one
+    /// cell containing sphere 0's centre — an interior cell wins and ends the search; (4) for an interior
+    /// position, prune every candidate that is neither the current cell nor in its stab list. Retail breaks out
+    /// of the pick and still prunes (ACE returns early and skips the prune).
+    /// </summary>
+    public ObjCell? FindCellList(CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, SpherePath? path, bool pick)
+    {
+        array.Clear();
+        var id = pos.Cell;
+        ObjCell? visible = _graph.GetVisible(id);
+
+        if (id.IsEnvCell)
+        {
+            if (path != null) path.HitsInteriorCell = true;
+            if (visible != null) array.Add(visible);
+        }
+        else AddAllOutsideCells(array, pos, numSphere, spheres);
+
+        ObjCell? containing = null;
+        if (visible != null && numSphere > 0)
+        {
+            for (int i = 0; i < array.Count; i++) // the count grows as transit cells are added: a transitive closure
+                FindTransitCells(array[i], array, pos, numSphere, spheres, path);
+
+            if (pick)
+            {
+                for (int i = 0; i < array.Count; i++)
+                {
+                    var cell = array[i];
+                    var p = spheres[0].Center - LandDefs.GetBlockOffset(pos.Cell, cell.Id);
+                    if (!cell.PointInCell(p)) continue;
+                    containing = cell;
+                    if (cell.Id.IsEnvCell)
+                    {
+                        if (path != null) path.HitsInteriorCell = true;
+                        break; // interior wins
+                    }
+                }
+            }
+        }
+
+        if (array.DoNotLoadCells && id.IsEnvCell && visible != null)
+        {
+            for (int i = array.Count - 1; i >= 0; i--)
+            {
+                var cid = array[i].Id;
+                if (cid != visible.Id && !visible.StabListContains(cid)) array.RemoveAt(i);
+            }
+        }
+        return containing;
+    }
+
+    private void FindTransitCells(ObjCell cell, CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, SpherePath? path)
+    {
+        if (cell is EnvCell env) FindEnvTransitCells(env, array, pos, numSphere, spheres);
+        else if (cell is LandCell land)
+        {
+            // Retail CLandCell::find_transit_cells: the neighbourhood again, then the building on this cell.
+            AddAllOutsideCells(array, pos, numSphere, spheres);
+            if (land.Building is { } building) FindBuildingTransitCells(land, building, array, pos, numSphere, spheres, path);
+        }
+    }
+
+    /// <summary>Retail <c>CEnvCell::find_transit_cells</c> (sphere variant).</summary>
+    private void FindEnvTransitCells(EnvCell cell, CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres)
+    {
+        bool checkOutside = false;
+        var toCell = LandDefs.GetBlockOffset(pos.Cell, cell.Id);
+        for (int p = 0; p < cell.Portals.Count; p++)
+        {
+            var portal = cell.Portals[p];
+            var plane = cell.Structure.PortalPolygons[portal.PolygonIndex].Plane;
+            if (portal.ExitsToOutside)
+            {
+                // The exit's plane is infinite here: near it, the outdoor cells become candidates.
+                for (int s = 0; s < numSphere && !checkOutside; s++)
+                {
+                    float d = plane.Distance(cell.Frame.GlobalToLocal(spheres[s].Center - toCell));
+                    float rad = spheres[s].Radius + Geometry.Epsilon;
+                    if (d > -rad && d < rad) checkOutside = true;
+                }
+                continue;
+            }
+            var other = _graph.GetEnvCell(portal.OtherCell);
+            if (other == null) continue;
+            var toOther = LandDefs.GetBlockOffset(pos.Cell, other.Id);
+            for (int s = 0; s < numSphere; s++)
+            {
+                if (other.SphereIntersectsCell(new Sphere(spheres[s].Center - toOther, spheres[s].Radius)) != BoundingType.Outside)
+                {
+                    array.Add(other);
+                    break;
+                }
+            }
+        }
+        if (checkOutside) AddAllOutsideCells(array, pos, numSphere, spheres);
+    }
+
+    /// <summary>Retail <c>CBuildingObj::find_building_transit_cells</c> → <c>CEnvCell::check_building_transit</c>.</summary>
+    private void FindBuildingTransitCells(LandCell land, Building building, CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, SpherePath? path)
+    {
+        for (int i = 0; i < building.Portals.Count; i++)
+        {
+            var portal = building.Portals[i];
+            if (portal.OtherPortalIndex == 0xFFFF) continue;
+            var interior = _graph.GetEnvCell(portal.OtherCell);
+            if (interior == null) continue;
+            var toInterior = LandDefs.GetBlockOffset(pos.Cell, interior.Id);
+            for (int s = 0; s < numSphere; s++)
+            {
+                if (interior.SphereIntersectsCell(new Sphere(spheres[s].Center - toInterior, spheres[s].Radius)) == BoundingType.Outside) continue;
+                if (path != null) path.HitsInteriorCell = true;
+                array.Add(interior);
+                break;
+            }
+        }
+    }
+
+    /// <summary>
+    /// Retail <c>CLandCell::add_all_outside_cells</c> (sphere variant): the land cell under each sphere centre and
+    /// the neighbours whose edge lies within the sphere's radius.
+    /// </summary>
+    public void AddAllOutsideCells(CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres)
+    {
+        if (array.AddedOutside) return;
+        if (numSphere == 0)
+        {
+            var id0 = pos.Cell;
+            var o0 = pos.Frame.Origin;
+            if (LandDefs.AdjustToOutside(ref id0, ref o0)) AddOutsideCell(array, id0.GlobalCellX, id0.GlobalCellY);
+            array.AddedOutside = true;
+            return;
+        }
+        for (int s = 0; s < numSphere; s++)
+        {
+            var id = pos.Cell;
+            var center = spheres[s].Center;
+            if (!LandDefs.AdjustToOutside(ref id, ref center)) break;
+            float px = center.X - MathF.Floor(center.X / LandDefs.CellLength) * LandDefs.CellLength;
+            float py = center.Y - MathF.Floor(center.Y / LandDefs.CellLength) * LandDefs.CellLength;
+            float minRad = spheres[s].Radius, maxRad = LandDefs.CellLength - minRad;
+            int gx = id.GlobalCellX, gy = id.GlobalCellY;
+            AddOutsideCell(array, gx, gy);
+            if (px > maxRad)
+            {
+                AddOutsideCell(array, gx + 1, gy);
+                if (py > maxRad) AddOutsideCell(array, gx + 1, gy + 1);
+                if (py < minRad) AddOutsideCell(array, gx + 1, gy - 1);
+            }
+            if (px < minRad)
+            {
+                AddOutsideCell(array, gx - 1, gy);
+                if (py > maxRad) AddOutsideCell(array, gx - 1, gy + 1);
+                if (py < minRad) AddOutsideCell(array, gx - 1, gy - 1);
+            }
+            if (py > maxRad) AddOutsideCell(array, gx, gy + 1);
+            if (py < minRad) AddOutsideCell(array, gx, gy - 1);
+        }
+        array.AddedOutside = true;
+    }
+
+    private void AddOutsideCell(CellArray array, int gx, int gy)
+    {
+        if (!CellId.TryFromGlobalCell(gx, gy, out var id)) return;
+        if (_graph.GetLandCell(id) is { } cell) array.Add(cell);
+    }
+
+    /// <summary>Retail <c>Position::get_offset</c>-style helper: the displacement from one position to another across landblocks.</summary>
+    public static Vector3 Offset(Position from, Position to) => to.Frame.Origin - from.Frame.Origin + LandDefs.GetBlockOffset(to.Cell, from.Cell) * -1;
+}

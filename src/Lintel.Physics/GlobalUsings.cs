@@ -1,0 +1,2 @@
+global using Plane = Lintel.World.Plane;
+global using Sphere = Lintel.World.Sphere;
