@@ -183,10 +183,7 @@ public sealed class PhysicsBody
         var desired = new Position(Position.Cell, new AFrame(origin, frame.Orientation));
         var delta = origin - frame.Origin;
         if (MathF.Abs(delta.X) < PhysicsGlobals.Epsilon && MathF.Abs(delta.Y) < PhysicsGlobals.Epsilon && MathF.Abs(delta.Z) < PhysicsGlobals.Epsilon)
-        {
-            Velocity = Vector3.Zero;
             return; // no motion this quantum: nothing to sweep, the cell cannot change
-        }
 
         bool wasGrounded = OnWalkable;
         var t = _transition;
