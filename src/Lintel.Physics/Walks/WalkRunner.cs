@@ -1,0 +1,104 @@
+using System.Numerics;
+using Lintel.World;
+using Lintel.World.Sources;
+
+namespace Lintel.Physics.Walks;
+
+/// <summary>A committed cell change during a walk.</summary>
+public sealed record CellChange(int Tick, CellId From, CellId To, Vector3 Position);
+
+/// <summary>The outcome of a walk.</summary>
+public sealed record WalkResult(
+    string Scenario,
+    MembershipMode Mode,
+    int Ticks,
+    IReadOnlyList<CellChange> CellChanges,
+    int SpuriousChanges,
+    CellId FinalCell,
+    Vector3 FinalPosition,
+    float MaxPenetration,
+    bool EndsGrounded,
+    IReadOnlyList<CellId> VisitedCells,
+    long Transitions);
+
+/// <summary>Runs a <see cref="WalkScenario"/> with a physics body on a world, tick by tick.</summary>
+public sealed class WalkRunner
+{
+    private readonly CellGraph _graph;
+    private readonly WorldManifest? _manifest;
+    private readonly BodyShape _shape;
+
+    public WalkRunner(CellGraph graph, WorldManifest? manifest, BodyShape shape)
+    {
+        _graph = graph;
+        _manifest = manifest;
+        _shape = shape;
+    }
+
+    /// <summary>Runs the scenario. <paramref name="onChange"/> sees each cell change as it happens; <paramref name="recorder"/> captures every tick.</summary>
+    public WalkResult Run(WalkScenario scenario, MembershipMode mode, Action<CellChange>? onChange = null, WalkRecorder? recorder = null)
+    {
+        var start = scenario.ResolveStart(_manifest);
+        var body = new PhysicsBody(_graph, _shape, mode);
+        body.Place(start);
+        var changes = new List<CellChange>();
+        var visited = new List<CellId> { body.Cell!.Id };
+        int tick = 0;
+        body.CellChanged += (from, to) =>
+        {
+            var c = new CellChange(tick, from, to, body.Position.Origin);
+            changes.Add(c);
+            if (!visited.Contains(to)) visited.Add(to);
+            onChange?.Invoke(c);
+        };
+        recorder?.WriteHeader(scenario.Name, mode, _shape, scenario.TickSeconds, body.Position);
+        float maxPenetration = Penetration.Measure(_graph, body);
+        for (int r = 0; r < scenario.Repeat; r++)
+        {
+            foreach (var leg in scenario.Legs)
+            {
+                for (int i = 0; i < leg.Ticks; i++)
+                {
+                    tick++;
+                    var walk = WalkVelocity(leg, body, start.Cell);
+                    var before = body.Position;
+                    body.Update(scenario.TickSeconds + 1e-9, walk);
+                    float pen = Penetration.Measure(_graph, body);
+                    if (pen > maxPenetration) maxPenetration = pen;
+                    recorder?.WriteTick(tick, before, walk, body);
+                }
+            }
+        }
+        return new WalkResult(scenario.Name, mode, tick, changes, CountSpurious(changes, _shape.Foot.Radius), body.Cell!.Id,
+            body.Position.Origin, maxPenetration, body.OnWalkable, visited, body.TransitionCount);
+    }
+
+    private static Vector3 WalkVelocity(WalkLeg leg, PhysicsBody body, CellId targetFrame)
+    {
+        if (leg.Velocity is { } v) return new Vector3(v[0], v[1], v[2]);
+        if (leg.Towards is not { } t) return Vector3.Zero;
+        var target = new Vector3(t[0], t[1], t[2]) - LandDefs.GetBlockOffset(targetFrame, body.Position.Cell);
+        var d = target - body.Position.Origin;
+        d.Z = 0;
+        float len = d.Length();
+        if (len < 0.05f) return Vector3.Zero;
+        return d / len * MathF.Min(leg.Speed, len * 30);
+    }
+
+    /// <summary>
+    /// A spurious change is an A→B→A within 10 ticks whose net displacement (from the first change to the
+    /// return) is under one sphere radius: flicker, not a real crossing and return.
+    /// </summary>
+    public static int CountSpurious(IReadOnlyList<CellChange> changes, float radius)
+    {
+        int count = 0;
+        for (int i = 0; i + 1 < changes.Count; i++)
+        {
+            var a = changes[i];
+            var b = changes[i + 1];
+            if (b.To == a.From && b.Tick - a.Tick <= 10 && Vector3.Distance(a.Position, b.Position) < radius + 192 * (a.To.Landblock != a.From.Landblock ? 1 : 0))
+                count++;
+        }
+        return count;
+    }
+}
