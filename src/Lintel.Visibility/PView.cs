@@ -1,0 +1,379 @@
+using System.Numerics;
+using Lintel.World;
+using Lintel.World.Cells;
+
+namespace Lintel.Visibility;
+
+/// <summary>
+/// Retail <c>PView</c>: one portal-visibility traversal rooted at the viewer's physics cell. Produces the
+/// visible cells in draw order, each with the exact screen region (a union of convex polygons) through which
+/// it is seen, and the outside view — the region through which exit portals show the landscape.
+/// An instance keeps its working storage between frames (no allocation per traversal once warm) and no
+/// static state, so several PViews can run at once on different threads over the same <see cref="CellGraph"/>.
+/// Per-cell state is stamped with the traversal number instead of being cleared, so a traversal costs what it
+/// visits, not what is loaded.
+/// </summary>
+public sealed class PView
+{
+    /// <summary>A cell re-entered through new portals more often than this stops accepting new view pieces.</summary>
+    public const int MaxReprocessPerCell = 64;
+
+    private sealed class CellState
+    {
+        public int Stamp;
+        public EnvCell Cell = null!;
+        public readonly List<int> Polygons = new(8);
+        public int Processed;
+        public int Reprocessed;
+        public bool Drawn;
+        public bool Queued;
+        public float Distance;
+    }
+
+    private readonly CellGraph _graph;
+    private readonly Dictionary<CellId, CellState> _states = new();
+    private readonly List<Vector2> _vertices = new(1024);
+    private readonly List<(int Start, int Count)> _polygons = new(256);
+    private readonly List<CellState> _todo = new(64);
+    private readonly List<CellState> _drawList = new(64);
+    private readonly List<int> _outside = new(8);
+    private int _stamp;
+    private Camera _camera;
+    private EnvCell? _stabRoot;
+    private bool _drawLandscape;
+    private int _portalsTested, _clips, _reprocessed;
+
+    public PView(CellGraph graph) => _graph = graph;
+
+    // ---------------------------------------------------------------- the decision
+
+    /// <summary>
+    /// Retail <c>SmartBox::RenderNormalMode</c>: one decision per frame from the viewer's physics cell. A land cell
+    /// draws the landscape (and building interiors through their doors); an EnvCell draws inside, with the
+    /// landscape only through exit portals and only when the cell's <c>seen_outside</c> allows.
+    /// </summary>
+    public FramePlan BuildFrame(Camera camera, CellId root)
+    {
+        var cell = _graph.GetVisible(root) ?? throw new ArgumentException($"cell {root} is not in the world", nameof(root));
+        return cell is EnvCell env ? DrawInside(camera, env) : DrawOutside(camera, (LandCell)cell);
+    }
+
+    /// <summary>Retail <c>PView::DrawInside</c>: stab-list seeded traversal from an EnvCell.</summary>
+    private FramePlan DrawInside(Camera camera, EnvCell root)
+    {
+        BeginFrame(camera);
+        _fullScreenHandle[0] = AddPolygon(ScreenPolygonFull);
+        ConstructView(camera, root, _fullScreenHandle, drawLandscape: root.SeenOutside, stabRoot: root);
+        var steps = new List<PlanStep>();
+        var outside = Region(_outside);
+        bool landscape = !outside.IsEmpty;
+        if (landscape)
+        {
+            steps.Add(new PlanStep(PlanStepKind.Landscape, CellId.None, outside));
+            steps.Add(new PlanStep(PlanStepKind.ClearDepth, CellId.None, outside)); // retail's conditional Z-only clear
+        }
+        foreach (var s in _drawList) steps.Add(new PlanStep(PlanStepKind.Cell, s.Cell.Id, Region(s.Polygons)));
+        return new FramePlan(camera, root.Id, landscape, outside, steps, Stats());
+    }
+
+    /// <summary>The landscape pass: everything outdoors, plus each building interior seen through its doors (retail <c>ConstructView(CBldPortal*)</c>).</summary>
+    private FramePlan DrawOutside(Camera camera, LandCell root)
+    {
+        BeginFrame(camera);
+        var steps = new List<PlanStep> { new(PlanStepKind.Landscape, CellId.None, ScreenRegion.FullScreen) };
+        var seen = new HashSet<CellId>();
+        int portals = 0, clips = 0, cells = 0, reprocessed = 0;
+        for (int dx = -1; dx <= 1; dx++)
+        {
+            for (int dy = -1; dy <= 1; dy++)
+            {
+                int bx = (camera.Landblock >> 8) + dx, by = (camera.Landblock & 0xFF) + dy;
+                if ((uint)bx > 0xFE || (uint)by > 0xFE) continue;
+                var block = _graph.GetLandblock((ushort)(bx << 8 | by));
+                if (block == null) continue;
+                foreach (var building in block.Buildings)
+                {
+                    foreach (var door in building.Portals)
+                    {
+                        portals++;
+                        if (_graph.GetEnvCell(door.OtherCell) is not { } interior || door.OtherPortalIndex >= interior.Portals.Count) continue;
+                        var exit = interior.Portals[door.OtherPortalIndex];
+                        int doorHandle = ProjectDoor(interior, exit);
+                        if (doorHandle < 0) continue;
+                        clips++;
+                        _fullScreenHandle[0] = doorHandle;
+                        ConstructView(camera, interior, _fullScreenHandle, drawLandscape: false, stabRoot: null);
+                        portals += _portalsTested;
+                        clips += _clips;
+                        reprocessed += _reprocessed;
+                        var doorRegion = Region(doorHandle);
+                        steps.Add(new PlanStep(PlanStepKind.ClearDepth, CellId.None, doorRegion));
+                        foreach (var s in _drawList)
+                        {
+                            steps.Add(new PlanStep(PlanStepKind.Cell, s.Cell.Id, Region(s.Polygons)));
+                            if (seen.Add(s.Cell.Id)) cells++;
+                        }
+                    }
+                }
+            }
+        }
+        return new FramePlan(camera, root.Id, true, ScreenRegion.FullScreen, steps, new PViewStats(cells, portals, clips, reprocessed));
+    }
+
+    // ---------------------------------------------------------------- the traversal
+
+    /// <summary>
+    /// The traversal alone from an EnvCell (what <see cref="BuildFrame"/> runs inside), for benchmarks and tools:
+    /// fills <see cref="VisibleCount"/> / <see cref="VisibleCell"/> and the outside view without building a plan.
+    /// Allocation-free once warm.
+    /// </summary>
+    public void ConstructView(Camera camera, EnvCell root)
+    {
+        BeginFrame(camera);
+        _fullScreenHandle[0] = AddPolygon(ScreenPolygonFull);
+        ConstructView(camera, root, _fullScreenHandle, drawLandscape: root.SeenOutside, stabRoot: root);
+    }
+
+    /// <summary>
+    /// Retail <c>PView::ConstructView(CEnvCell*)</c>: breadth-first through the portals, nearest cell first. Each
+    /// portal the eye can look through is projected, clipped exactly against the view pieces its cell gained
+    /// since it was last processed, and handed to the neighbour (merging when the neighbour was already reached,
+    /// which sends it round again). Exit portals add their clipped region to the outside view when the landscape
+    /// may be drawn. Allocation-free once the instance is warm.
+    /// </summary>
+    private void ConstructView(Camera camera, EnvCell root, ReadOnlySpan<int> rootRegion, bool drawLandscape, EnvCell? stabRoot)
+    {
+        _stamp++;
+        _camera = camera;
+        _drawLandscape = drawLandscape;
+        _stabRoot = stabRoot;
+        _todo.Clear();
+        _drawList.Clear();
+        _outside.Clear();
+        _portalsTested = _clips = _reprocessed = 0;
+        var rootState = InitCell(root);
+        foreach (int p in rootRegion) rootState.Polygons.Add(p);
+        Enqueue(rootState);
+        while (_todo.Count > 0)
+        {
+            var state = _todo[^1];
+            _todo.RemoveAt(_todo.Count - 1);
+            state.Queued = false;
+            if (!state.Drawn)
+            {
+                state.Drawn = true;
+                _drawList.Add(state);
+            }
+            ClipPortals(state);
+        }
+    }
+
+    /// <summary>Retail <c>PView::InitCell</c>: a fresh state for this traversal (stamped, never bulk-cleared).</summary>
+    private CellState InitCell(EnvCell cell)
+    {
+        if (!_states.TryGetValue(cell.Id, out var s))
+        {
+            s = new CellState();
+            _states[cell.Id] = s;
+        }
+        if (s.Stamp != _stamp || !ReferenceEquals(s.Cell, cell))
+        {
+            s.Stamp = _stamp;
+            s.Cell = cell;
+            s.Polygons.Clear();
+            s.Processed = 0;
+            s.Reprocessed = 0;
+            s.Drawn = false;
+            s.Queued = false;
+            var centre = cell.Frame.Origin - LandDefs.GetBlockOffset(cell.Id.LandBlockId, CameraBlock);
+            s.Distance = Vector3.DistanceSquared(centre, _camera.Eye);
+        }
+        return s;
+    }
+
+    private CellId CameraBlock => CellId.FromParts((byte)(_camera.Landblock >> 8), (byte)_camera.Landblock, CellId.LandBlockPart);
+
+    /// <summary>Retail <c>InsCellTodoList</c>: keep the todo list ordered so the nearest cell comes out first.</summary>
+    private void Enqueue(CellState s)
+    {
+        if (s.Queued) return;
+        s.Queued = true;
+        int i = _todo.Count;
+        while (i > 0 && _todo[i - 1].Distance < s.Distance) i--;
+        _todo.Insert(i, s);
+    }
+
+    /// <summary>Retail <c>PView::ClipPortals</c> + <c>AddViewToPortals</c> for the view pieces this cell gained since last time.</summary>
+    private void ClipPortals(CellState state)
+    {
+        var cell = state.Cell;
+        int from = state.Processed, to = state.Polygons.Count;
+        state.Processed = to;
+        if (from >= to) return;
+        Span<Vector2> portal = stackalloc Vector2[ScreenClip.MaxVertices];
+        Span<Vector2> clipped = stackalloc Vector2[ScreenClip.MaxVertices];
+        for (int p = 0; p < cell.Portals.Count; p++)
+        {
+            var cp = cell.Portals[p];
+            _portalsTested++;
+            CellState? target = null;
+            if (!cp.ExitsToOutside)
+            {
+                if (_graph.GetEnvCell(cp.OtherCell) is not { } other) continue;
+                if (_stabRoot != null && other.Id != _stabRoot.Id && !_stabRoot.StabListContains(other.Id)) continue; // DrawInside seeds from the stab list
+                target = InitCellIfNew(other);
+                if (target == null) continue; // re-entered too often
+            }
+            else if (!_drawLandscape) continue;
+            int n = ProjectPortalInto(cell, cp, portal, requireEyeOutside: false);
+            if (n == 0) continue;
+            for (int k = from; k < to; k++)
+            {
+                var (start, count) = _polygons[state.Polygons[k]];
+                _clips++;
+                int m = ScreenClip.ClipConvex(portal[..n], System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count), clipped);
+                if (m == 0) continue;
+                int handle = AddPolygon(clipped[..m]);
+                if (target == null) _outside.Add(handle);
+                else AddView(target, handle);
+            }
+        }
+    }
+
+    private CellState? InitCellIfNew(EnvCell other)
+    {
+        var s = InitCell(other);
+        return s.Reprocessed > MaxReprocessPerCell ? null : s;
+    }
+
+    /// <summary>Retail <c>AddToCell</c>: merge a view piece; a cell already processed goes round again with it.</summary>
+    private void AddView(CellState target, int handle)
+    {
+        var (start, count) = _polygons[handle];
+        var verts = System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count);
+        // A piece inside one the cell already has adds nothing.
+        foreach (int existing in target.Polygons)
+            if (ContainsAll(existing, verts)) return;
+        target.Polygons.Add(handle);
+        if (target.Drawn)
+        {
+            target.Reprocessed++;
+            _reprocessed++;
+        }
+        Enqueue(target);
+    }
+
+    private bool ContainsAll(int polygon, ReadOnlySpan<Vector2> points)
+    {
+        var (start, count) = _polygons[polygon];
+        var clip = System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count);
+        foreach (var p in points)
+        {
+            for (int i = 0; i < clip.Length; i++)
+            {
+                var a = clip[i];
+                var b = clip[(i + 1) % clip.Length];
+                if ((b.X - a.X) * (p.Y - a.Y) - (b.Y - a.Y) * (p.X - a.X) < -1e-6f) return false;
+            }
+        }
+        return true;
+    }
+
+    /// <summary>
+    /// Retail InitCell's portal test plus projection: the portal can be looked through when the eye is on the cell's
+    /// side of the portal plane (portal_side), or in the plane itself. Returns the projected, near-clipped polygon.
+    /// </summary>
+    private int ProjectPortalInto(EnvCell cell, EnvCellPortal portal, Span<Vector2> output, bool requireEyeOutside)
+    {
+        var poly = cell.Structure.PortalPolygons[portal.PolygonIndex];
+        var toCamera = LandDefs.GetBlockOffset(cell.Id.LandBlockId, CameraBlock);
+        var eyeLocal = cell.Frame.GlobalToLocal(_camera.Eye + toCamera);
+        float d = poly.Plane.Distance(eyeLocal);
+        bool eyeInside = EyeOnCellSide(portal.PortalSide, d);
+        if (eyeInside == requireEyeOutside && MathF.Abs(d) > Geometry.Epsilon) return 0;
+        Span<Vector3> world = stackalloc Vector3[poly.Vertices.Length];
+        for (int i = 0; i < world.Length; i++) world[i] = cell.Frame.LocalToGlobal(poly.Vertices[i]) - toCamera;
+        int n = ScreenClip.Project(_camera, world, output);
+        if (n == 0 && MathF.Abs(d) < Camera.NearPlane * 2 && InsidePolygon(poly, eyeLocal))
+        {
+            // The eye stands in the doorway: the portal covers the whole view.
+            ScreenPolygonFull.CopyTo(output);
+            return ScreenPolygonFull.Length;
+        }
+        return n;
+    }
+
+    /// <summary>Which side of a portal plane the cell lies on: portal_side true = behind the plane (the neighbour is in front).</summary>
+    private static bool EyeOnCellSide(bool portalSide, float distance) => portalSide ? distance <= Geometry.Epsilon : distance >= -Geometry.Epsilon;
+
+    private static bool InsidePolygon(PortalPolygon poly, Vector3 p)
+    {
+        var n = poly.Plane.Normal;
+        var v = poly.Vertices;
+        for (int i = 0; i < v.Length; i++)
+            if (Vector3.Dot(Vector3.Cross(v[(i + 1) % v.Length] - v[i], p - v[i]), n) < -1e-5f) return false;
+        return true;
+    }
+
+    /// <summary>A building door seen from outside, clipped to the screen; the polygon handle, or −1.</summary>
+    private int ProjectDoor(EnvCell interior, EnvCellPortal exit)
+    {
+        Span<Vector2> buf = stackalloc Vector2[ScreenClip.MaxVertices];
+        Span<Vector2> clipped = stackalloc Vector2[ScreenClip.MaxVertices];
+        int n = ProjectPortalInto(interior, exit, buf, requireEyeOutside: true);
+        if (n == 0) return -1;
+        int m = ScreenClip.ClipConvex(buf[..n], ScreenPolygonFull, clipped);
+        return m == 0 ? -1 : AddPolygon(clipped[..m]);
+    }
+
+    private static readonly Vector2[] ScreenPolygonFull = [new(-1, -1), new(1, -1), new(1, 1), new(-1, 1)];
+
+    private readonly int[] _fullScreenHandle = new int[1];
+
+    /// <summary>Starts a frame: the screen-polygon store is reused, not reallocated.</summary>
+    private void BeginFrame(Camera camera)
+    {
+        _camera = camera;
+        _vertices.Clear();
+        _polygons.Clear();
+    }
+
+    private int AddPolygon(ReadOnlySpan<Vector2> vertices)
+    {
+        int start = _vertices.Count;
+        foreach (var v in vertices) _vertices.Add(v);
+        _polygons.Add((start, vertices.Length));
+        return _polygons.Count - 1;
+    }
+
+    // ---------------------------------------------------------------- results
+
+    /// <summary>The cells drawn by the last traversal, in draw order.</summary>
+    public int VisibleCount => _drawList.Count;
+
+    public CellId VisibleCell(int index) => _drawList[index].Cell.Id;
+
+    /// <summary>Polygons of the outside view of the last traversal.</summary>
+    public int OutsidePolygonCount => _outside.Count;
+
+    private ScreenRegion Region(int handle) => new([Polygon(handle)]);
+
+    private ScreenPolygon Polygon(int handle)
+    {
+        var (start, count) = _polygons[handle];
+        return new ScreenPolygon(_vertices.GetRange(start, count));
+    }
+
+    private ScreenRegion Region(List<int> handles)
+    {
+        var polys = new List<ScreenPolygon>(handles.Count);
+        foreach (int h in handles)
+        {
+            var (start, count) = _polygons[h];
+            polys.Add(new ScreenPolygon(_vertices.GetRange(start, count)));
+        }
+        return new ScreenRegion(polys);
+    }
+
+    private PViewStats Stats() => new(_drawList.Count, _portalsTested, _clips, _reprocessed);
+}
