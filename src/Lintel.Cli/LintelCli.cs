@@ -3,6 +3,7 @@ using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Textures;
 using Lintel.World;
+using Lintel.Physics;
 
 namespace Lintel.Cli;
 
@@ -22,6 +23,10 @@ public static class LintelCli
         root.Subcommands.Add(DemoCommand.Create(console));
         root.Subcommands.Add(DatCommands.Create(console));
         foreach (var c in WorldCommands.Create(console)) root.Subcommands.Add(c);
+        root.Subcommands.Add(WalkCommands.Walk(console));
+        var bench = new Command("bench", "Measure Lintel's hot paths on this machine and world.");
+        bench.Subcommands.Add(WalkCommands.BenchWalk(console));
+        root.Subcommands.Add(bench);
         var parse = root.Parse(args);
         if (parse.Errors.Count > 0)
         {
@@ -45,7 +50,7 @@ public static class LintelCli
             return Usage;
         }
         catch (Exception ex) when (ex is DatFormatException or DatEntryNotFoundException or TextureDecodeException
-            or WorldDataException or IOException or UnauthorizedAccessException or InvalidDataException)
+            or WorldDataException or PlacementException or IOException or UnauthorizedAccessException or InvalidDataException)
         {
             console.Error.WriteLine($"lintel: {ex.Message}");
             return Failure;

@@ -42,11 +42,15 @@ public sealed class WalkScenario
 
     public WalkExpectations? Expect { get; set; }
 
-    public static WalkScenario Load(string path)
+    public static WalkScenario Load(string path) => Parse(File.ReadAllText(path), path);
+
+    /// <summary>Parses scenario JSON; <paramref name="source"/> names it in errors.</summary>
+    public static WalkScenario Parse(string json, string source)
     {
+        var path = source;
         try
         {
-            var s = JsonSerializer.Deserialize<WalkScenario>(File.ReadAllText(path), Json) ?? throw new WorldDataException($"{path}: empty scenario");
+            var s = JsonSerializer.Deserialize<WalkScenario>(json, Json) ?? throw new WorldDataException($"{path}: empty scenario");
             if (string.IsNullOrEmpty(s.Name)) s.Name = Path.GetFileNameWithoutExtension(path);
             s.Validate(path);
             return s;

@@ -21,6 +21,10 @@ public sealed class WorldManifest
 
     public int Version { get; set; } = 1;
     public string Name { get; set; } = "";
+
+    /// <summary>The Setup (0x02……) whose spheres and step heights a walking body uses; retail's human is 0x02000001.</summary>
+    public string BodySetup { get; set; } = "0x02000001";
+
     public List<ManifestPlace> Places { get; set; } = [];
     public List<ManifestView> Views { get; set; } = [];
     public List<ManifestScenario> Scenarios { get; set; } = [];

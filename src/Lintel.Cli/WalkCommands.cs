@@ -1,0 +1,181 @@
+using System.CommandLine;
+using System.Diagnostics;
+using System.Globalization;
+using System.Numerics;
+using Lintel.Dat.Records;
+using Lintel.Physics;
+using Lintel.Physics.Walks;
+using Lintel.World;
+
+namespace Lintel.Cli;
+
+/// <summary>`lintel walk` and `lintel bench walk`: the physics body on a world.</summary>
+internal static class WalkCommands
+{
+    public static Command Walk(CliConsole console)
+    {
+        var scenario = new Option<string?>("--scenario") { Description = "A scenario by name (see --list) or a scenario .json file." };
+        var list = new Option<bool>("--list") { Description = "List the built-in scenarios." };
+        var from = new Option<string?>("--from") { Description = "Ad-hoc walk start: CELL:X,Y,Z (landblock-local metres)." };
+        var to = new Option<string?>("--to") { Description = "Ad-hoc walk target: X,Y,Z in the start cell's landblock frame." };
+        var speed = new Option<float>("--speed") { Description = "Walking speed for --to, m/s.", DefaultValueFactory = _ => 4f };
+        var mode = new Option<string>("--mode") { Description = "swept (retail) or static (the re-derive bug, for comparison).", DefaultValueFactory = _ => "swept" };
+        var record = new Option<string?>("--record") { Description = "Write every tick as JSON lines to this file." };
+        var replay = new Option<string?>("--replay") { Description = "Replay a recorded walk and report the first divergence." };
+        var json = new Option<bool>("--json") { Description = "Machine-readable summary." };
+        var world = WorldCommands.WorldOption();
+        var cmd = new Command("walk", "Walk a physics body through a world and report every cell change.") { scenario, list, from, to, speed, mode, record, replay, world, json };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            if (p.GetValue(list))
+            {
+                foreach (var s in Scenarios.All()) console.Out.WriteLine($"{s.Name,-22} {s.Description}");
+                return 0;
+            }
+            var m = p.GetValue(mode) switch
+            {
+                "swept" => MembershipMode.Swept,
+                "static" => MembershipMode.StaticRederive,
+                var other => throw new CliUsageException($"--mode {other}: use swept or static"),
+            };
+            using var opened = OpenedWorld.Open(p.GetValue(world), console);
+            if (p.GetValue(replay) is string capture)
+            {
+                var r = WalkReplay.Replay(opened.Graph, capture);
+                if (p.GetValue(json)) CliJson.Write(console.Out, new { ticks = r.TicksCompared, divergence = r.Divergence });
+                else console.Out.WriteLine(r.Divergence == null ? $"replayed {r.TicksCompared} ticks: identical" : $"diverged after {r.TicksCompared} ticks: {r.Divergence}");
+                return r.Divergence == null ? 0 : LintelCli.Failure;
+            }
+            WalkScenario sc;
+            if (p.GetValue(scenario) is string name) sc = Scenarios.Find(name);
+            else if (p.GetValue(from) is string f && p.GetValue(to) is string t) sc = AdHoc(f, t, p.GetValue(speed));
+            else throw new CliUsageException("give --scenario NAME, --list, --replay FILE, or --from CELL:X,Y,Z --to X,Y,Z");
+            var shape = BodyShapeFor(opened);
+            var runner = new WalkRunner(opened.Graph, opened.Manifest, shape);
+            bool quiet = p.GetValue(json);
+            using var recorder = p.GetValue(record) is string path ? WalkRecorder.ToFile(path) : null;
+            var result = runner.Run(sc, m, c =>
+            {
+                if (!quiet) console.Out.WriteLine($"tick {c.Tick,5}: {c.From} → {c.To}  at ({F(c.Position.X)}, {F(c.Position.Y)}, {F(c.Position.Z)})");
+            }, recorder);
+            if (quiet)
+            {
+                CliJson.Write(console.Out, new
+                {
+                    scenario = result.Scenario,
+                    mode = m == MembershipMode.Swept ? "swept" : "static",
+                    ticks = result.Ticks,
+                    cellChanges = result.CellChanges.Count,
+                    spuriousChanges = result.SpuriousChanges,
+                    finalCell = result.FinalCell.ToString(),
+                    finalPosition = WorldCommands.Vec(result.FinalPosition),
+                    maxPenetration = result.MaxPenetration,
+                    grounded = result.EndsGrounded,
+                    visitedCells = result.VisitedCells.Select(c => c.ToString()),
+                });
+            }
+            else
+            {
+                console.Out.WriteLine($"{result.Scenario} ({(m == MembershipMode.Swept ? "swept" : "static")}): {result.Ticks} ticks, {result.CellChanges.Count} cell changes, {result.SpuriousChanges} spurious");
+                console.Out.WriteLine($"final cell {result.FinalCell} at ({string.Join(", ", WorldCommands.Vec(result.FinalPosition).Select(F))}), {(result.EndsGrounded ? "grounded" : "airborne")}, max penetration {result.MaxPenetration * 1000:F2} mm");
+            }
+            return 0;
+        }));
+        return cmd;
+    }
+
+    public static Command BenchWalk(CliConsole console)
+    {
+        var seconds = new Option<double>("--seconds") { Description = "How long to measure.", DefaultValueFactory = _ => 3.0 };
+        var json = new Option<bool>("--json") { Description = "Machine-readable result." };
+        var world = WorldCommands.WorldOption();
+        var cmd = new Command("walk", "Transitions per second and bytes allocated per transition, on this machine and world.") { seconds, world, json };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            double s = p.GetValue(seconds);
+            if (!(s > 0) || s > 3600) throw new CliUsageException("--seconds must be in (0, 3600]");
+            using var opened = OpenedWorld.Open(p.GetValue(world), console);
+            var shape = BodyShapeFor(opened);
+            var runner = new WalkRunner(opened.Graph, opened.Manifest, shape);
+            var mix = Scenarios.All().Where(x => x.Name is "cottage-door" or "cellar-stairs" or "dungeon-walk" or "landblock-seam").ToList();
+            if (mix.Count == 0) throw new CliUsageException("this world has none of the benchmark scenarios");
+            foreach (var sc in mix) runner.Run(sc, MembershipMode.Swept); // warm up: load landblocks, JIT
+            long transitions = 0, bytes = 0;
+            var sw = Stopwatch.StartNew();
+            while (sw.Elapsed.TotalSeconds < s)
+            {
+                foreach (var sc in mix)
+                {
+                    long before = GC.GetAllocatedBytesForCurrentThread();
+                    var r = runner.Run(sc, MembershipMode.Swept);
+                    bytes += GC.GetAllocatedBytesForCurrentThread() - before;
+                    transitions += r.Transitions;
+                }
+            }
+            double tps = transitions / sw.Elapsed.TotalSeconds;
+            double bpt = transitions == 0 ? 0 : (double)bytes / transitions;
+            if (p.GetValue(json)) CliJson.Write(console.Out, new { transitionsPerSecond = Math.Round(tps), bytesPerTransition = Math.Round(bpt, 1), transitions, seconds = sw.Elapsed.TotalSeconds });
+            else console.Out.WriteLine($"{tps:N0} transitions/s, {bpt:N1} bytes allocated per transition (whole walks: placement and result records included) over {transitions:N0} transitions");
+            return 0;
+        }));
+        return cmd;
+    }
+
+    internal static BodyShape BodyShapeFor(OpenedWorld world)
+    {
+        var setupText = world.Manifest?.BodySetup ?? "0x02000001";
+        if (!CellId.TryParse(setupText, out var setupId)) throw new CliUsageException($"manifest bodySetup '{setupText}' is not an id");
+        if (!world.Source.Portal.Contains(setupId.Value))
+            throw new CliUsageException($"the world has no body Setup 0x{setupId.Value:X8} in client_portal.dat");
+        return BodyShape.FromSetup(world.Source.Portal.ReadRecord<Setup>(setupId.Value));
+    }
+
+    private static WalkScenario AdHoc(string from, string to, float speed)
+    {
+        int colon = from.IndexOf(':');
+        if (colon < 0) throw new CliUsageException($"--from '{from}': use CELL:X,Y,Z");
+        var start = ParseVector(from[(colon + 1)..], "--from");
+        var target = ParseVector(to, "--to");
+        var dist = Vector2.Distance(new Vector2(start.X, start.Y), new Vector2(target.X, target.Y));
+        int ticks = (int)Math.Clamp(MathF.Ceiling(dist / MathF.Max(speed, 0.1f) * 30) + 30, 1, 100_000);
+        return new WalkScenario
+        {
+            Name = "ad-hoc",
+            StartCell = from[..colon],
+            StartPosition = [start.X, start.Y, start.Z],
+            Legs = [new WalkLeg { Ticks = ticks, Towards = [target.X, target.Y, target.Z], Speed = speed }],
+        };
+    }
+
+    private static Vector3 ParseVector(string text, string what)
+    {
+        var parts = text.Split(',');
+        if (parts.Length != 3 || !parts.All(x => float.TryParse(x, NumberStyles.Float, CultureInfo.InvariantCulture, out var v) && float.IsFinite(v)))
+            throw new CliUsageException($"{what} '{text}': use three finite numbers X,Y,Z");
+        return new Vector3(parts.Select(x => float.Parse(x, CultureInfo.InvariantCulture)).ToArray());
+    }
+
+    private static string F(float v) => WorldCommands.F(v);
+}
+
+/// <summary>The scenarios shipped with Lintel (the repository's scenarios/ folder, embedded), or a file.</summary>
+internal static class Scenarios
+{
+    public static IEnumerable<WalkScenario> All()
+    {
+        var asm = typeof(Scenarios).Assembly;
+        foreach (var name in asm.GetManifestResourceNames().Where(n => n.StartsWith("scenarios/", StringComparison.Ordinal)).Order())
+        {
+            using var stream = asm.GetManifestResourceStream(name)!;
+            using var reader = new StreamReader(stream);
+            yield return WalkScenario.Parse(reader.ReadToEnd(), name);
+        }
+    }
+
+    public static WalkScenario Find(string nameOrPath)
+    {
+        if (nameOrPath.EndsWith(".json", StringComparison.OrdinalIgnoreCase) && File.Exists(nameOrPath)) return WalkScenario.Load(nameOrPath);
+        return All().FirstOrDefault(s => string.Equals(s.Name, nameOrPath, StringComparison.OrdinalIgnoreCase))
+            ?? throw new CliUsageException($"no scenario '{nameOrPath}' (try lintel walk --list)");
+    }
+}
