@@ -1,0 +1,197 @@
+namespace Lintel.Authoring;
+
+/// <summary>What one cell (or one building door, seen from outside) can see.</summary>
+internal sealed record VisibilityResult(SortedSet<int> Visible, bool SeesOutside, bool Exhausted);
+
+/// <summary>
+/// Conservative portal visibility (a superset of the truth). A line of sight from a cell leaves through one of its
+/// portals P₁ and then crosses portals P₂ … Pₖ in order, so Pₖ₊₁ must (a) lie in front of the planes of the
+/// portals already crossed (a line crosses a plane once), (b) not lead back into a cell of the chain (a line
+/// meets a convex cell in one segment), and (c) lie inside the anti-penumbra of the source portal and the current
+/// (clipped) portal: the separating planes through a vertex of one and an edge of the other bound every line
+/// through both. The source portal is narrowed the same way backwards. Anything that survives is kept. A chain is
+/// not followed when its <see cref="MightSee"/> bound holds nothing unseen; a flow over the step budget falls back
+/// to everything reachable, a chain deeper than the depth limit to everything reachable beyond it (supersets).
+/// </summary>
+internal sealed class StabListSolver
+{
+    /// <summary>Slack in metres: clipping keeps points this far behind a plane.</summary>
+    private const double Slack = 1e-6;
+
+    /// <summary>How many of the most recent crossed planes are re-tested (plus the first); the separators do the rest.</summary>
+    private const int RecentPlanes = 8;
+
+    private readonly PortalGraph _graph;
+    private readonly int _budget;
+    private readonly int _maxDepth;
+    private readonly MightSee _might;
+
+    public StabListSolver(PortalGraph graph, int budget, int maxDepth)
+    {
+        _graph = graph;
+        _budget = budget;
+        _maxDepth = maxDepth;
+        _might = new MightSee(graph, Slack);
+    }
+
+    /// <summary>The cells another cell can see through chains of portals (itself excluded) and whether it sees an exit.</summary>
+    public VisibilityResult FromCell(int source)
+    {
+        var flow = new Flow(this, source);
+        var portals = _graph.Cells[source];
+        for (int i = 0; i < portals.Count; i++)
+        {
+            var p = portals[i];
+            if (p.IsExit) flow.SeesOutside = true;
+            else flow.Enter(p.Neighbour, p.NeighbourPortal, p.Polygon, p.Polygon, p.Forward, _might.Cells(source, i), _might.Exit(source, i));
+        }
+        return flow.Finish();
+    }
+
+    /// <summary>The cells seen from outside through exit <paramref name="exitIndex"/> of <paramref name="cell"/> (the cell included).</summary>
+    public VisibilityResult ThroughExit(int cell, int exitIndex)
+    {
+        var exit = _graph.Cells[cell][exitIndex];
+        if (!exit.IsExit) throw new ArgumentException("not an exit portal", nameof(exitIndex));
+        var flow = new Flow(this, -1);
+        flow.Enter(cell, exitIndex, exit.Polygon, exit.Polygon, exit.Forward.Flip(), CellBits.All(_graph.Count), true);
+        return flow.Finish();
+    }
+
+    /// <summary>One flow from a source cell (or from outside): the chain being followed and what it has found.</summary>
+    private sealed class Flow
+    {
+        private readonly StabListSolver _solver;
+        private readonly int _source;
+        private readonly bool[] _onPath;
+        private readonly CellBits _seen;
+        private readonly List<DPlane> _planes = [];
+        private int _steps;
+
+        public Flow(StabListSolver solver, int source)
+        {
+            _solver = solver;
+            _source = source;
+            _onPath = new bool[solver._graph.Count];
+            _seen = new CellBits(solver._graph.Count);
+            if (source >= 0)
+            {
+                _onPath[source] = true;
+                _seen.Add(source);
+            }
+        }
+
+        public SortedSet<int> Visible { get; } = [];
+        public bool SeesOutside { get; set; }
+        public bool Exhausted { get; private set; }
+
+        private void See(int cell)
+        {
+            if (cell == _source) return;
+            Visible.Add(cell);
+            _seen.Add(cell);
+        }
+
+        /// <summary>
+        /// Marks <paramref name="cell"/> visible and follows the chain on through its other portals.
+        /// <paramref name="might"/> / <paramref name="mightExit"/>: what the chain so far can still reveal.
+        /// </summary>
+        public void Enter(int cell, int enteredBy, D3[] source, D3[] pass, DPlane crossed, CellBits might, bool mightExit)
+        {
+            if (Exhausted) return;
+            See(cell);
+            if (!might.HasAnyNotIn(_seen) && !(mightExit && !SeesOutside)) return;
+            if (++_steps > _solver._budget)
+            {
+                Exhausted = true;
+                return;
+            }
+            if (_planes.Count >= _solver._maxDepth)
+            {
+                Reachable([cell], _onPath);
+                return;
+            }
+            _onPath[cell] = true;
+            _planes.Add(crossed);
+            var portals = _solver._graph.Cells[cell];
+            var separators = ReferenceEquals(source, pass) ? [] : Winding.Separators(source, pass, Slack);
+            for (int i = 0; i < portals.Count && !Exhausted; i++)
+            {
+                var q = portals[i];
+                if (i == enteredBy || (!q.IsExit && _onPath[q.Neighbour])) continue;
+                if (q.IsExit ? SeesOutside || !mightExit : !might.Contains(q.Neighbour)) continue;
+                CellBits? next = null;
+                if (!q.IsExit && _seen.Contains(q.Neighbour))
+                {
+                    // Already seen: only worth the clipping if the chain could reveal something new beyond.
+                    next = might.And(_solver._might.Cells(cell, i));
+                    if (!next.HasAnyNotIn(_seen) && !(mightExit && _solver._might.Exit(cell, i) && !SeesOutside)) continue;
+                }
+                var target = ClipToChain(q.Polygon, separators);
+                if (target.Length == 0) continue;
+                if (q.IsExit)
+                {
+                    SeesOutside = true;
+                    continue;
+                }
+                var narrowed = source;
+                foreach (var s in Winding.Separators(target, pass, Slack))
+                {
+                    var n = Winding.ClipFront(narrowed, s, Slack);
+                    if (n.Length == 0) break;
+                    narrowed = n;
+                }
+                var m = _solver._might;
+                Enter(q.Neighbour, q.NeighbourPortal, narrowed, target, q.Forward, next ?? might.And(m.Cells(cell, i)), mightExit && m.Exit(cell, i));
+            }
+            _planes.RemoveAt(_planes.Count - 1);
+            _onPath[cell] = false;
+        }
+
+        private D3[] ClipToChain(D3[] polygon, List<DPlane> separators)
+        {
+            var t = Winding.ClipFront(polygon, _planes[0], Slack);
+            for (int k = Math.Max(1, _planes.Count - RecentPlanes); k < _planes.Count && t.Length > 0; k++)
+                t = Winding.ClipFront(t, _planes[k], Slack);
+            foreach (var s in separators)
+            {
+                if (t.Length == 0) break;
+                t = Winding.ClipFront(t, s, Slack);
+            }
+            return t;
+        }
+
+        public VisibilityResult Finish()
+        {
+            if (Exhausted) Reachable(Visible.Append(_source).Where(c => c >= 0), new bool[_onPath.Length]);
+            return new VisibilityResult(Visible, SeesOutside, Exhausted);
+        }
+
+        // The conservative fallback: every cell connected to the starts without passing a blocked cell, and any exit among them.
+        private void Reachable(IEnumerable<int> starts, bool[] blocked)
+        {
+            var graph = _solver._graph;
+            var reached = new bool[graph.Count];
+            var queue = new Queue<int>();
+            foreach (int c in starts)
+            {
+                reached[c] = true;
+                queue.Enqueue(c);
+            }
+            while (queue.Count > 0)
+            {
+                int c = queue.Dequeue();
+                See(c);
+                foreach (var p in graph.Cells[c])
+                {
+                    if (p.IsExit) SeesOutside = true;
+                    else if (!reached[p.Neighbour] && !blocked[p.Neighbour])
+                    {
+                        reached[p.Neighbour] = true;
+                        queue.Enqueue(p.Neighbour);
+                    }
+                }
+            }
+        }
+    }
+}
