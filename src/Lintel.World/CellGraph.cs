@@ -43,6 +43,17 @@ public sealed class CellGraph
     /// <summary>The landblock 0xXXYY, loading it if needed; null if the world has none.</summary>
     public Landblock? GetLandblock(ushort landblock)
     {
+        // Fast path, allocation-free: the landblock is already loaded (or known to be missing).
+        if (_landblocks.TryGetValue(landblock, out var slot) && slot.Value.IsValueCreated)
+        {
+            Volatile.Write(ref slot.LastUse, Interlocked.Increment(ref _clock));
+            return slot.Value.Value;
+        }
+        return LoadLandblock(landblock);
+    }
+
+    private Landblock? LoadLandblock(ushort landblock)
+    {
         bool added = false;
         var slot = _landblocks.GetOrAdd(landblock, lb =>
         {

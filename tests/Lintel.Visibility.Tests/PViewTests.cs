@@ -1,0 +1,186 @@
+using System.Numerics;
+using Lintel.Samples;
+using Lintel.World;
+using Lintel.World.Sources;
+using Xunit;
+
+namespace Lintel.Visibility.Tests;
+
+/// <summary>A built-once world: the room line building and a sealed dungeon in one landblock.</summary>
+public sealed class LineWorld : IDisposable
+{
+    public const ushort Block = 0xA9B4;
+
+    public LineWorld()
+    {
+        Directory = Path.Combine(Path.GetTempPath(), "lintel-pview-" + Guid.NewGuid().ToString("N"));
+        var line = AuthoredWorlds.RoomLine(Block);
+        var dungeon = AuthoredWorlds.SealedDungeon(Block);
+        // The dungeon's cells follow the building's in the same landblock.
+        var dungeonShifted = new Lintel.Authoring.StructureBuilder("dungeon", Block, firstCellPart: (ushort)(0x0100 + line.Cells.Count), environmentId: 0x0D000200,
+            placement: Lintel.Authoring.Placement.At(new Vector3(1100, 40, 0)));
+        var r1 = dungeonShifted.AddRoom("r1", new Lintel.Authoring.Box3(new(-3, 0, 0), new(3, 6, 4)));
+        var cor = dungeonShifted.AddRoom("corridor", new Lintel.Authoring.Box3(new(-1, 6, 0), new(1, 14, 3)));
+        var r2 = dungeonShifted.AddRoom("r2", new Lintel.Authoring.Box3(new(-3, 14, 0), new(3, 20, 4)));
+        dungeonShifted.Connect(r1, cor, Lintel.Authoring.Opening.Full());
+        dungeonShifted.Connect(cor, r2, Lintel.Authoring.Opening.Full());
+        _ = dungeon;
+        var built = dungeonShifted.Build();
+        AuthoredWorlds.Write(Directory, Block, (x, y) => 0, line, built);
+        Source = DatWorldSource.Open(Directory);
+        Graph = new CellGraph(Source);
+        A = new CellId(line.CellId("a"));
+        B = new CellId(line.CellId("b"));
+        C = new CellId(line.CellId("c"));
+        R1 = new CellId(built.CellId("r1"));
+        R2 = new CellId(built.CellId("r2"));
+    }
+
+    public string Directory { get; }
+    public DatWorldSource Source { get; }
+    public CellGraph Graph { get; }
+    public CellId A { get; }
+    public CellId B { get; }
+    public CellId C { get; }
+    public CellId R1 { get; }
+    public CellId R2 { get; }
+
+    public static Camera Cam(float x, float y, float z, float yaw, float pitch = 0) => new(Block, new Vector3(x, y, z), yaw, pitch, 70, 16f / 9);
+
+    public void Dispose()
+    {
+        Source.Dispose();
+        try
+        {
+            System.IO.Directory.Delete(Directory, true);
+        }
+        catch (IOException)
+        {
+        }
+    }
+}
+
+public class PViewTests : IClassFixture<LineWorld>
+{
+    private readonly LineWorld _w;
+
+    public PViewTests(LineWorld w) => _w = w;
+
+    [Fact]
+    public void LookingThroughTwoDoorwaysSeesTheFarRoomClippedToBoth()
+    {
+        var pv = new PView(_w.Graph);
+        var plan = pv.BuildFrame(LineWorld.Cam(96, 97, 1.6f, 0), _w.A);
+        Assert.Equal(_w.A, plan.Root);
+        Assert.Equal([_w.A, _w.B, _w.C], plan.VisibleCells.ToArray());
+        var regionB = plan.Steps.Single(s => s.Cell == _w.B).Region;
+        var regionC = plan.Steps.Single(s => s.Cell == _w.C).Region;
+        Assert.False(regionC.IsEmpty);
+        // Every vertex of the far room's view lies inside the near doorway's view (the intersection of both portals).
+        foreach (var poly in regionC.Polygons)
+            foreach (var v in poly.Vertices)
+                Assert.True(Inside(regionB, v), $"{v} of room c's view lies outside room b's view");
+        Assert.True(Area(regionC) < Area(regionB));
+    }
+
+    [Fact]
+    public void FromInsideLookingAtTheStreetDoorTheLandscapeIsDrawnThroughIt()
+    {
+        var pv = new PView(_w.Graph);
+        var plan = pv.BuildFrame(LineWorld.Cam(96, 3, 1.6f, 180).InLandblock(LineWorld.Block) with { Eye = new Vector3(96, 99, 1.6f) }, _w.A);
+        Assert.True(plan.LandscapeDrawn);
+        Assert.False(plan.OutsideView.IsEmpty);
+        Assert.Equal(PlanStepKind.Landscape, plan.Steps[0].Kind);
+        Assert.Equal(PlanStepKind.ClearDepth, plan.Steps[1].Kind);
+        Assert.True(Area(plan.OutsideView) < 1.5f, "the outside view is the doorway, not the screen");
+    }
+
+    [Fact]
+    public void FacingAwayFromEveryExitTheLandscapeIsNotDrawn()
+    {
+        var pv = new PView(_w.Graph);
+        var plan = pv.BuildFrame(LineWorld.Cam(96, 98, 1.6f, 0), _w.A);
+        Assert.False(plan.LandscapeDrawn);
+        Assert.True(plan.OutsideView.IsEmpty);
+    }
+
+    [Fact]
+    public void InASealedDungeonTheLandscapeIsNeverRequested()
+    {
+        var pv = new PView(_w.Graph);
+        var r1 = _w.Graph.GetEnvCell(_w.R1)!;
+        Assert.False(r1.SeenOutside);
+        for (int yaw = 0; yaw < 360; yaw += 30)
+        {
+            var plan = pv.BuildFrame(LineWorld.Cam(1100, 43, 1.6f, yaw), _w.R1);
+            Assert.False(plan.LandscapeDrawn);
+            Assert.DoesNotContain(plan.Steps, s => s.Kind == PlanStepKind.Landscape);
+        }
+        var north = pv.BuildFrame(LineWorld.Cam(1100, 41, 1.6f, 0), _w.R1);
+        Assert.Contains(_w.R2, north.VisibleCells);
+    }
+
+    [Fact]
+    public void FromTheStreetTheInteriorIsDrawnThroughTheDoor()
+    {
+        var pv = new PView(_w.Graph);
+        var street = LandDefs.GetOutsideCellId(new CellId(0xA9B4FFFF), new Vector3(96, 90, 0));
+        var plan = pv.BuildFrame(LineWorld.Cam(96, 90, 1.6f, 0), street);
+        Assert.True(plan.LandscapeDrawn);
+        Assert.Contains(_w.A, plan.VisibleCells);
+        var door = plan.Steps.First(s => s.Kind == PlanStepKind.ClearDepth).Region;
+        foreach (var step in plan.Steps.Where(s => s.Kind == PlanStepKind.Cell))
+            foreach (var poly in step.Region.Polygons)
+                foreach (var v in poly.Vertices)
+                    Assert.True(Inside(door, v), "interior drawn outside the door");
+        // Facing away, no interior.
+        var away = pv.BuildFrame(LineWorld.Cam(96, 90, 1.6f, 180), street);
+        Assert.Empty(away.VisibleCells);
+    }
+
+    [Fact]
+    public void TheVisibleSetStaysWithinTheRootsStabList()
+    {
+        var pv = new PView(_w.Graph);
+        var rng = new Random(5);
+        for (int i = 0; i < 500; i++)
+        {
+            var cam = LineWorld.Cam(94.5f + rng.NextSingle() * 3, 96.5f + rng.NextSingle() * 3, 0.5f + rng.NextSingle() * 2, rng.NextSingle() * 360, rng.NextSingle() * 60 - 30);
+            var plan = pv.BuildFrame(cam, _w.A);
+            var root = _w.Graph.GetEnvCell(_w.A)!;
+            Assert.All(plan.VisibleCells, c => Assert.True(c == root.Id || root.StabListContains(c)));
+            Assert.Equal(_w.A, plan.VisibleCells.First());
+        }
+    }
+
+    [Fact]
+    public void TraversalsAllocateNothingOnceWarm()
+    {
+        var pv = new PView(_w.Graph);
+        var root = _w.Graph.GetEnvCell(_w.A)!;
+        var cam = LineWorld.Cam(96, 97, 1.6f, 0);
+        for (int i = 0; i < 50; i++) pv.ConstructView(cam, root);
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        for (int i = 0; i < 1000; i++) pv.ConstructView(cam with { YawDegrees = i % 360 }, root);
+        Assert.Equal(before, GC.GetAllocatedBytesForCurrentThread());
+        Assert.True(pv.VisibleCount >= 1);
+    }
+
+    private static bool Inside(ScreenRegion region, Vector2 v)
+    {
+        foreach (var p in region.Polygons)
+        {
+            bool inside = true;
+            for (int i = 0; i < p.Vertices.Count && inside; i++)
+            {
+                var a = p.Vertices[i];
+                var b = p.Vertices[(i + 1) % p.Vertices.Count];
+                if ((b.X - a.X) * (v.Y - a.Y) - (b.Y - a.Y) * (v.X - a.X) < -1e-4f) inside = false;
+            }
+            if (inside) return true;
+        }
+        return false;
+    }
+
+    private static float Area(ScreenRegion r) => r.Polygons.Sum(p => p.Area);
+}

@@ -1,0 +1,83 @@
+using System.Numerics;
+using Lintel.Authoring;
+using Lintel.Dat;
+using Lintel.Dat.Container;
+using Lintel.Dat.Records;
+
+namespace Lintel.Samples;
+
+/// <summary>
+/// Writes small authored worlds as real dats for tests (shared as a linked source file): one landblock of
+/// terrain at a height function, the given structures, a Region and a person Setup 0x02000001.
+/// </summary>
+internal static class AuthoredWorlds
+{
+    public static string Write(string directory, ushort landblock, Func<float, float, float> height, params BuiltStructure[] structures)
+    {
+        Directory.CreateDirectory(directory);
+        var region = TerrainAuthoring.CreateRegion();
+        var table = region.LandDefs.LandHeightTable;
+        using (var cell = DatEditor.Create(Path.Combine(directory, "client_cell_1.dat"), DatKind.Cell, 256, overwrite: true))
+        {
+            cell.FixedDate = 1_700_000_000;
+            cell.Put(TerrainAuthoring.LandBlock(landblock, table, height));
+            var info = new LandBlockInfoBuilder(landblock);
+            foreach (var s in structures)
+            {
+                info.Add(s);
+                foreach (var r in s.CellDatRecords) cell.Put(r);
+            }
+            cell.Put(info.Build());
+            cell.Put(DatIteration.Complete(1));
+            cell.Commit();
+        }
+        using (var portal = DatEditor.Create(Path.Combine(directory, "client_portal.dat"), DatKind.Portal, 1024, overwrite: true))
+        {
+            portal.FixedDate = 1_700_000_000;
+            portal.Put(region);
+            portal.Put(new Setup
+            {
+                Id = 0x02000001,
+                Spheres = [new DatSphere(new Vector3(0, 0, 0.48f), 0.48f), new DatSphere(new Vector3(0, 0, 1.2f), 0.48f)],
+                Height = 1.8f,
+                Radius = 0.48f,
+                StepUpHeight = 0.6f,
+                StepDownHeight = 1.5f,
+            });
+            foreach (var s in structures)
+                foreach (var r in s.PortalDatRecords) portal.Put(r);
+            portal.Put(DatIteration.Complete(1));
+            portal.Commit();
+        }
+        return directory;
+    }
+
+    /// <summary>
+    /// A building of three 4 m rooms in a line along +Y (a, b, c), joined by doors, with a street door in a's
+    /// south wall; structure origin at landblock (96, 96, 0), yaw 0, on flat ground at z = 0.
+    /// </summary>
+    public static BuiltStructure RoomLine(ushort landblock)
+    {
+        var s = new StructureBuilder("line", landblock, placement: Placement.At(new Vector3(96, 96, 0)));
+        var a = s.AddRoom("a", new Box3(new(-2, 0, 0), new(2, 4, 3)));
+        var b = s.AddRoom("b", new Box3(new(-2, 4, 0), new(2, 8, 3)));
+        var c = s.AddRoom("c", new Box3(new(-2, 8, 0), new(2, 12, 3)));
+        s.Connect(a, b, Opening.Door());
+        s.Connect(b, c, Opening.Door());
+        s.AddExit(a, Face.South, Opening.Door());
+        s.AsBuilding(new BuildingOptions(0x01000A00));
+        return s.Build();
+    }
+
+    /// <summary>A sealed dungeon: two rooms and a corridor, no exits, far outside the block's square.</summary>
+    public static BuiltStructure SealedDungeon(ushort landblock)
+    {
+        var s = new StructureBuilder("dungeon", landblock, environmentId: 0x0D000200, placement: Placement.At(new Vector3(1100, 40, 0)));
+        var r1 = s.AddRoom("r1", new Box3(new(-3, 0, 0), new(3, 6, 4)));
+        var cor = s.AddRoom("corridor", new Box3(new(-1, 6, 0), new(1, 14, 3)));
+        var r2 = s.AddRoom("r2", new Box3(new(-3, 14, 0), new(3, 20, 4)));
+        s.Connect(r1, cor, Opening.Full());
+        s.Connect(cor, r2, Opening.Full());
+        return s.Build();
+    }
+}
