@@ -70,7 +70,7 @@ public class PViewTests : IClassFixture<LineWorld>
     public void LookingThroughTwoDoorwaysSeesTheFarRoomClippedToBoth()
     {
         var pv = new PView(_w.Graph);
-        var plan = pv.BuildFrame(LineWorld.Cam(96, 97, 1.6f, 0), _w.A);
+        var plan = pv.BuildFrame(LineWorld.Cam(99, 100, 1.6f, 0), _w.A);
         Assert.Equal(_w.A, plan.Root);
         Assert.Equal([_w.A, _w.B, _w.C], plan.VisibleCells.ToArray());
         var regionB = plan.Steps.Single(s => s.Cell == _w.B).Region;
@@ -87,7 +87,7 @@ public class PViewTests : IClassFixture<LineWorld>
     public void FromInsideLookingAtTheStreetDoorTheLandscapeIsDrawnThroughIt()
     {
         var pv = new PView(_w.Graph);
-        var plan = pv.BuildFrame(LineWorld.Cam(96, 3, 1.6f, 180).InLandblock(LineWorld.Block) with { Eye = new Vector3(96, 99, 1.6f) }, _w.A);
+        var plan = pv.BuildFrame(LineWorld.Cam(99, 102, 1.6f, 180), _w.A);
         Assert.True(plan.LandscapeDrawn);
         Assert.False(plan.OutsideView.IsEmpty);
         Assert.Equal(PlanStepKind.Landscape, plan.Steps[0].Kind);
@@ -99,7 +99,7 @@ public class PViewTests : IClassFixture<LineWorld>
     public void FacingAwayFromEveryExitTheLandscapeIsNotDrawn()
     {
         var pv = new PView(_w.Graph);
-        var plan = pv.BuildFrame(LineWorld.Cam(96, 98, 1.6f, 0), _w.A);
+        var plan = pv.BuildFrame(LineWorld.Cam(99, 101, 1.6f, 0), _w.A);
         Assert.False(plan.LandscapeDrawn);
         Assert.True(plan.OutsideView.IsEmpty);
     }
@@ -124,8 +124,8 @@ public class PViewTests : IClassFixture<LineWorld>
     public void FromTheStreetTheInteriorIsDrawnThroughTheDoor()
     {
         var pv = new PView(_w.Graph);
-        var street = LandDefs.GetOutsideCellId(new CellId(0xA9B4FFFF), new Vector3(96, 90, 0));
-        var plan = pv.BuildFrame(LineWorld.Cam(96, 90, 1.6f, 0), street);
+        var street = LandDefs.GetOutsideCellId(new CellId(0xA9B4FFFF), new Vector3(99, 93, 0));
+        var plan = pv.BuildFrame(LineWorld.Cam(99, 93, 1.6f, 0), street);
         Assert.True(plan.LandscapeDrawn);
         Assert.Contains(_w.A, plan.VisibleCells);
         var door = plan.Steps.First(s => s.Kind == PlanStepKind.ClearDepth).Region;
@@ -134,7 +134,7 @@ public class PViewTests : IClassFixture<LineWorld>
                 foreach (var v in poly.Vertices)
                     Assert.True(Inside(door, v), "interior drawn outside the door");
         // Facing away, no interior.
-        var away = pv.BuildFrame(LineWorld.Cam(96, 90, 1.6f, 180), street);
+        var away = pv.BuildFrame(LineWorld.Cam(99, 93, 1.6f, 180), street);
         Assert.Empty(away.VisibleCells);
     }
 
@@ -145,7 +145,7 @@ public class PViewTests : IClassFixture<LineWorld>
         var rng = new Random(5);
         for (int i = 0; i < 500; i++)
         {
-            var cam = LineWorld.Cam(94.5f + rng.NextSingle() * 3, 96.5f + rng.NextSingle() * 3, 0.5f + rng.NextSingle() * 2, rng.NextSingle() * 360, rng.NextSingle() * 60 - 30);
+            var cam = LineWorld.Cam(97.5f + rng.NextSingle() * 3, 99.5f + rng.NextSingle() * 3, 0.5f + rng.NextSingle() * 2, rng.NextSingle() * 360, rng.NextSingle() * 60 - 30);
             var plan = pv.BuildFrame(cam, _w.A);
             var root = _w.Graph.GetEnvCell(_w.A)!;
             Assert.All(plan.VisibleCells, c => Assert.True(c == root.Id || root.StabListContains(c)));
@@ -158,7 +158,7 @@ public class PViewTests : IClassFixture<LineWorld>
     {
         var pv = new PView(_w.Graph);
         var root = _w.Graph.GetEnvCell(_w.A)!;
-        var cam = LineWorld.Cam(96, 97, 1.6f, 0);
+        var cam = LineWorld.Cam(99, 100, 1.6f, 0);
         for (int i = 0; i < 50; i++) pv.ConstructView(cam, root);
         long before = GC.GetAllocatedBytesForCurrentThread();
         for (int i = 0; i < 1000; i++) pv.ConstructView(cam with { YawDegrees = i % 360 }, root);

@@ -54,11 +54,11 @@ internal static class AuthoredWorlds
 
     /// <summary>
     /// A building of three 4 m rooms in a line along +Y (a, b, c), joined by doors, with a street door in a's
-    /// south wall; structure origin at landblock (96, 96, 0), yaw 0, on flat ground at z = 0.
+    /// south wall; structure origin at landblock (99, 99, 0), yaw 0, on flat ground at z = 0.
     /// </summary>
     public static BuiltStructure RoomLine(ushort landblock)
     {
-        var s = new StructureBuilder("line", landblock, placement: Placement.At(new Vector3(96, 96, 0)));
+        var s = new StructureBuilder("line", landblock, placement: Placement.At(new Vector3(99, 99, 0)));
         var a = s.AddRoom("a", new Box3(new(-2, 0, 0), new(2, 4, 3)));
         var b = s.AddRoom("b", new Box3(new(-2, 4, 0), new(2, 8, 3)));
         var c = s.AddRoom("c", new Box3(new(-2, 8, 0), new(2, 12, 3)));

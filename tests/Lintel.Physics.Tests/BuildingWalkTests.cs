@@ -1,0 +1,115 @@
+using System.Numerics;
+using Setup = Lintel.Dat.Records.Setup;
+using Lintel.Samples;
+using Lintel.World;
+using Lintel.World.Sources;
+using Xunit;
+
+namespace Lintel.Physics.Tests;
+
+/// <summary>The room-line building on flat ground: three rooms along +Y behind a street door at y = 99.</summary>
+public sealed class BuildingWorld : IDisposable
+{
+    public const ushort Block = 0xA9B4;
+
+    public BuildingWorld()
+    {
+        Directory = Path.Combine(Path.GetTempPath(), "lintel-phys-" + Guid.NewGuid().ToString("N"));
+        var line = AuthoredWorlds.RoomLine(Block);
+        AuthoredWorlds.Write(Directory, Block, (x, y) => 0, line);
+        Source = DatWorldSource.Open(Directory);
+        Graph = new CellGraph(Source);
+        A = new CellId(line.CellId("a"));
+        B = new CellId(line.CellId("b"));
+        C = new CellId(line.CellId("c"));
+        Shape = BodyShape.FromSetup(Source.Portal.ReadRecord<Setup>(0x02000001));
+    }
+
+    public string Directory { get; }
+    public DatWorldSource Source { get; }
+    public CellGraph Graph { get; }
+    public CellId A { get; }
+    public CellId B { get; }
+    public CellId C { get; }
+    public BodyShape Shape { get; }
+    public CellId Street => LandDefs.GetOutsideCellId(new CellId(0xA9B4FFFF), new Vector3(99, 97, 0)); // the land cell in front of the door (y 96..120)
+
+    public void Dispose()
+    {
+        Source.Dispose();
+        try
+        {
+            System.IO.Directory.Delete(Directory, true);
+        }
+        catch (IOException)
+        {
+        }
+    }
+}
+
+public class BuildingWalkTests : IClassFixture<BuildingWorld>
+{
+    private readonly BuildingWorld _w;
+
+    public BuildingWalkTests(BuildingWorld w) => _w = w;
+
+    private (PhysicsBody Body, List<(CellId From, CellId To)> Changes) Spawn(CellId cell, Vector3 at, MembershipMode mode = MembershipMode.Swept)
+    {
+        var body = new PhysicsBody(_w.Graph, _w.Shape, mode);
+        body.Place(new Position(cell, at));
+        var changes = new List<(CellId, CellId)>();
+        body.CellChanged += (a, b) => changes.Add((a, b));
+        return (body, changes);
+    }
+
+    private static void Walk(PhysicsBody body, Vector3 velocity, int ticks)
+    {
+        for (int i = 0; i < ticks; i++) body.Update(1 / 30.0 + 1e-6, velocity);
+    }
+
+    [Fact]
+    public void PlacementInsideARoomPicksThatRoom()
+    {
+        var (body, _) = Spawn(_w.A, new Vector3(99, 101, 0));
+        Assert.Equal(_w.A, body.Cell!.Id);
+        Assert.True(body.OnWalkable);
+        Assert.InRange(body.Position.Origin.Z, -0.01f, 0.01f);
+    }
+
+    [Fact]
+    public void WalkingInThroughTheDoorEntersEachRoomOnce()
+    {
+        var (body, changes) = Spawn(_w.Street, new Vector3(99, 97, 0));
+        Walk(body, new Vector3(0, 3, 0), 130); // 13 m north: street → a → b → c
+        Assert.Equal([(_w.Street, _w.A), (_w.A, _w.B), (_w.B, _w.C)], changes);
+        Assert.Equal(_w.C, body.Cell!.Id);
+        Assert.True(body.OnWalkable);
+    }
+
+    [Fact]
+    public void WalkingOutOfTheDoorYieldsTheRightOutdoorCell()
+    {
+        var (body, changes) = Spawn(_w.A, new Vector3(99, 101, 0));
+        Walk(body, new Vector3(0, -3, 0), 30); // 3 m south, out of the door at y = 99
+        Assert.Equal(_w.Street, body.Cell!.Id);
+        Assert.Equal([(_w.A, _w.Street)], changes);
+    }
+
+    [Fact]
+    public void AWallStopsTheBody()
+    {
+        var (body, changes) = Spawn(_w.A, new Vector3(99, 101, 0));
+        Walk(body, new Vector3(3, 0, 0), 60); // east wall at x = 101
+        Assert.Equal(_w.A, body.Cell!.Id);
+        Assert.Empty(changes);
+        Assert.InRange(body.Position.Origin.X, 100.3f, 100.6f); // foot sphere radius 0.48 from the wall
+    }
+
+    [Fact]
+    public void StandingStillOnTheThresholdNeverChangesCell()
+    {
+        var (body, changes) = Spawn(_w.A, new Vector3(99, 99.1f, 0));
+        Walk(body, Vector3.Zero, 300);
+        Assert.Empty(changes);
+    }
+}
