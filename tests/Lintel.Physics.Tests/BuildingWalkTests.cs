@@ -113,3 +113,31 @@ public class BuildingWalkTests : IClassFixture<BuildingWorld>
         Assert.Empty(changes);
     }
 }
+
+public class TransitionAllocationTests : IClassFixture<BuildingWorld>
+{
+    private readonly BuildingWorld _w;
+
+    public TransitionAllocationTests(BuildingWorld w) => _w = w;
+
+    [Fact]
+    public void TransitionsAllocateNothingOnceWarm()
+    {
+        var body = new PhysicsBody(_w.Graph, _w.Shape);
+        body.Place(new Position(_w.Street, new Vector3(99, 97, 0)));
+        void Walk(int ticks, Vector3 v)
+        {
+            for (int i = 0; i < ticks; i++) body.Update(1 / 30.0 + 1e-6, v);
+        }
+        Walk(130, new Vector3(0, 3, 0));  // in through the door to room c (warms every path)
+        Walk(130, new Vector3(0, -3, 0)); // and back out
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        long transitions = body.TransitionCount;
+        Walk(130, new Vector3(0, 3, 0));
+        Walk(130, new Vector3(0, -3, 0));
+        Walk(60, new Vector3(3, 0, 0));   // into a wall
+        long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
+        Assert.True(body.TransitionCount - transitions > 250);
+        Assert.Equal(0, bytes);
+    }
+}
