@@ -2,8 +2,8 @@ using System.CommandLine;
 using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Textures;
-using Lintel.World;
 using Lintel.Physics;
+using Lintel.World;
 
 namespace Lintel.Cli;
 

@@ -1,9 +1,9 @@
 using System.Numerics;
-using Setup = Lintel.Dat.Records.Setup;
 using Lintel.Samples;
 using Lintel.World;
 using Lintel.World.Sources;
 using Xunit;
+using Setup = Lintel.Dat.Records.Setup;
 
 namespace Lintel.Physics.Tests;
 

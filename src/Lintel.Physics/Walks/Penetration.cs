@@ -1,8 +1,8 @@
 using System.Numerics;
 using Lintel.World;
 using Lintel.World.Bsp;
-using Lintel.World.Terrain;
 using Lintel.World.Cells;
+using Lintel.World.Terrain;
 
 namespace Lintel.Physics.Walks;
 
