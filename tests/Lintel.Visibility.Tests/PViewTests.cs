@@ -184,3 +184,41 @@ public class PViewTests : IClassFixture<LineWorld>
 
     private static float Area(ScreenRegion r) => r.Polygons.Sum(p => p.Area);
 }
+
+public class PViewConservativeTests : IClassFixture<LineWorld>
+{
+    private readonly LineWorld _w;
+
+    public PViewConservativeTests(LineWorld w) => _w = w;
+
+    /// <summary>No cell a ray through the real portal polygons reaches is missing from the PView set, and an exit a ray leaves through means the landscape is drawn.</summary>
+    [Fact]
+    public void EveryCellARayCanSeeIsInThePViewSet()
+    {
+        var pv = new PView(_w.Graph);
+        var rng = new Random(1234);
+        var reached = new List<CellId>();
+        int poses = 0, rays = 0;
+        var rooms = new[] { (_w.A, 99f, 101f), (_w.B, 99f, 105f), (_w.C, 99f, 109f) };
+        for (int i = 0; i < 10_000; i++)
+        {
+            var (cell, cx, cy) = rooms[i % rooms.Length];
+            var eye = new Vector3(cx + (rng.NextSingle() * 3 - 1.5f), cy + (rng.NextSingle() * 3 - 1.5f), 0.3f + rng.NextSingle() * 2.4f);
+            var cam = LineWorld.Cam(eye.X, eye.Y, eye.Z, rng.NextSingle() * 360, rng.NextSingle() * 120 - 60);
+            var root = _w.Graph.GetEnvCell(cell)!;
+            if (!root.PointInCell(eye)) continue;
+            var plan = pv.BuildFrame(cam, cell);
+            var visible = plan.VisibleCells.ToHashSet();
+            poses++;
+            for (int r = 0; r < 12; r++)
+            {
+                reached.Clear();
+                PortalRays.Cast(_w.Graph, root, eye, PortalRays.RandomViewRay(cam, rng), reached, out bool outside);
+                rays++;
+                foreach (var c in reached) Assert.True(visible.Contains(c), $"pose {i}: a ray reaches {c} but PView from {cell} at {eye} did not list it");
+                if (outside) Assert.True(plan.LandscapeDrawn, $"pose {i}: a ray leaves through an exit but the landscape is not drawn");
+            }
+        }
+        Assert.True(poses > 9_000 && rays > 100_000, $"{poses} poses, {rays} rays");
+    }
+}
