@@ -12,39 +12,27 @@ public sealed class BuildingWorld : IDisposable
 {
     public const ushort Block = 0xA9B4;
 
+    private readonly TempWorld _world;
+
     public BuildingWorld()
     {
-        Directory = Path.Combine(Path.GetTempPath(), "lintel-phys-" + Guid.NewGuid().ToString("N"));
         var line = AuthoredWorlds.RoomLine(Block);
-        AuthoredWorlds.Write(Directory, Block, (x, y) => 0, line);
-        Source = DatWorldSource.Open(Directory);
-        Graph = new CellGraph(Source);
+        _world = new TempWorld(Block, (x, y) => 0, line);
         A = new CellId(line.CellId("a"));
         B = new CellId(line.CellId("b"));
         C = new CellId(line.CellId("c"));
         Shape = BodyShape.FromSetup(Source.Portal.ReadRecord<Setup>(0x02000001));
     }
 
-    public string Directory { get; }
-    public DatWorldSource Source { get; }
-    public CellGraph Graph { get; }
+    public DatWorldSource Source => _world.Source;
+    public CellGraph Graph => _world.Graph;
     public CellId A { get; }
     public CellId B { get; }
     public CellId C { get; }
     public BodyShape Shape { get; }
     public CellId Street => LandDefs.GetOutsideCellId(new CellId(0xA9B4FFFF), new Vector3(99, 97, 0)); // the land cell in front of the door (y 96..120)
 
-    public void Dispose()
-    {
-        Source.Dispose();
-        try
-        {
-            System.IO.Directory.Delete(Directory, true);
-        }
-        catch (IOException)
-        {
-        }
-    }
+    public void Dispose() => _world.Dispose();
 }
 
 public class BuildingWalkTests : IClassFixture<BuildingWorld>

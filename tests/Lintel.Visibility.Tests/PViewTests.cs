@@ -1,7 +1,6 @@
 using System.Numerics;
 using Lintel.Samples;
 using Lintel.World;
-using Lintel.World.Sources;
 using Xunit;
 
 namespace Lintel.Visibility.Tests;
@@ -11,34 +10,21 @@ public sealed class LineWorld : IDisposable
 {
     public const ushort Block = 0xA9B4;
 
+    private readonly TempWorld _world;
+
     public LineWorld()
     {
-        Directory = Path.Combine(Path.GetTempPath(), "lintel-pview-" + Guid.NewGuid().ToString("N"));
         var line = AuthoredWorlds.RoomLine(Block);
-        var dungeon = AuthoredWorlds.SealedDungeon(Block);
-        // The dungeon's cells follow the building's in the same landblock.
-        var dungeonShifted = new Lintel.Authoring.StructureBuilder("dungeon", Block, firstCellPart: (ushort)(0x0100 + line.Cells.Count), environmentId: 0x0D000200,
-            placement: Lintel.Authoring.Placement.At(new Vector3(1100, 40, 0)));
-        var r1 = dungeonShifted.AddRoom("r1", new Lintel.Authoring.Box3(new(-3, 0, 0), new(3, 6, 4)));
-        var cor = dungeonShifted.AddRoom("corridor", new Lintel.Authoring.Box3(new(-1, 6, 0), new(1, 14, 3)));
-        var r2 = dungeonShifted.AddRoom("r2", new Lintel.Authoring.Box3(new(-3, 14, 0), new(3, 20, 4)));
-        dungeonShifted.Connect(r1, cor, Lintel.Authoring.Opening.Full());
-        dungeonShifted.Connect(cor, r2, Lintel.Authoring.Opening.Full());
-        _ = dungeon;
-        var built = dungeonShifted.Build();
-        AuthoredWorlds.Write(Directory, Block, (x, y) => 0, line, built);
-        Source = DatWorldSource.Open(Directory);
-        Graph = new CellGraph(Source);
+        var dungeon = AuthoredWorlds.SealedDungeon(Block, firstCellPart: (ushort)(0x0100 + line.Cells.Count));
+        _world = new TempWorld(Block, (x, y) => 0, line, dungeon);
         A = new CellId(line.CellId("a"));
         B = new CellId(line.CellId("b"));
         C = new CellId(line.CellId("c"));
-        R1 = new CellId(built.CellId("r1"));
-        R2 = new CellId(built.CellId("r2"));
+        R1 = new CellId(dungeon.CellId("r1"));
+        R2 = new CellId(dungeon.CellId("r2"));
     }
 
-    public string Directory { get; }
-    public DatWorldSource Source { get; }
-    public CellGraph Graph { get; }
+    public CellGraph Graph => _world.Graph;
     public CellId A { get; }
     public CellId B { get; }
     public CellId C { get; }
@@ -47,17 +33,7 @@ public sealed class LineWorld : IDisposable
 
     public static Camera Cam(float x, float y, float z, float yaw, float pitch = 0) => new(Block, new Vector3(x, y, z), yaw, pitch, 70, 16f / 9);
 
-    public void Dispose()
-    {
-        Source.Dispose();
-        try
-        {
-            System.IO.Directory.Delete(Directory, true);
-        }
-        catch (IOException)
-        {
-        }
-    }
+    public void Dispose() => _world.Dispose();
 }
 
 public class PViewTests : IClassFixture<LineWorld>

@@ -70,14 +70,42 @@ internal static class AuthoredWorlds
     }
 
     /// <summary>A sealed dungeon: two rooms and a corridor, no exits, far outside the block's square.</summary>
-    public static BuiltStructure SealedDungeon(ushort landblock)
+    public static BuiltStructure SealedDungeon(ushort landblock, ushort firstCellPart = 0x0100)
     {
-        var s = new StructureBuilder("dungeon", landblock, environmentId: 0x0D000200, placement: Placement.At(new Vector3(1100, 40, 0)));
+        var s = new StructureBuilder("dungeon", landblock, firstCellPart, environmentId: 0x0D000200, placement: Placement.At(new Vector3(1100, 40, 0)));
         var r1 = s.AddRoom("r1", new Box3(new(-3, 0, 0), new(3, 6, 4)));
         var cor = s.AddRoom("corridor", new Box3(new(-1, 6, 0), new(1, 14, 3)));
         var r2 = s.AddRoom("r2", new Box3(new(-3, 14, 0), new(3, 20, 4)));
         s.Connect(r1, cor, Opening.Full());
         s.Connect(cor, r2, Opening.Full());
         return s.Build();
+    }
+}
+
+/// <summary>An authored world written to a temporary folder and opened; deleted on dispose.</summary>
+internal sealed class TempWorld : IDisposable
+{
+    public TempWorld(ushort landblock, Func<float, float, float> height, params BuiltStructure[] structures)
+    {
+        Directory = Path.Combine(Path.GetTempPath(), "lintel-world-" + Guid.NewGuid().ToString("N"));
+        AuthoredWorlds.Write(Directory, landblock, height, structures);
+        Source = Lintel.World.Sources.DatWorldSource.Open(Directory);
+        Graph = new Lintel.World.CellGraph(Source);
+    }
+
+    public string Directory { get; }
+    public Lintel.World.Sources.DatWorldSource Source { get; }
+    public Lintel.World.CellGraph Graph { get; }
+
+    public void Dispose()
+    {
+        Source.Dispose();
+        try
+        {
+            System.IO.Directory.Delete(Directory, true);
+        }
+        catch (IOException)
+        {
+        }
     }
 }
