@@ -24,8 +24,10 @@ public static class LintelCli
         root.Subcommands.Add(DatCommands.Create(console));
         foreach (var c in WorldCommands.Create(console)) root.Subcommands.Add(c);
         root.Subcommands.Add(WalkCommands.Walk(console));
+        root.Subcommands.Add(ViewCommands.PView(console));
         var bench = new Command("bench", "Measure Lintel's hot paths on this machine and world.");
         bench.Subcommands.Add(WalkCommands.BenchWalk(console));
+        bench.Subcommands.Add(ViewCommands.BenchPView(console));
         root.Subcommands.Add(bench);
         var parse = root.Parse(args);
         if (parse.Errors.Count > 0)

@@ -1,0 +1,156 @@
+using System.CommandLine;
+using System.Diagnostics;
+using System.Globalization;
+using System.Numerics;
+using Lintel.Visibility;
+using Lintel.World;
+using Lintel.World.Cells;
+
+namespace Lintel.Cli;
+
+/// <summary>`lintel pview` and `lintel bench pview`: portal visibility from a viewpoint.</summary>
+internal static class ViewCommands
+{
+    /// <summary>The viewpoint options shared by pview and render.</summary>
+    internal sealed class ViewpointOptions
+    {
+        public Option<string?> View { get; } = new("--view") { Description = "A named view from the world's manifest (see --list)." };
+        public Option<string?> Cell { get; } = new("--cell") { Description = "The viewer's physics cell (the PView root), e.g. 0xA9B40100." };
+        public Option<string?> Eye { get; } = new("--eye") { Description = "Eye point X,Y,Z in that cell's landblock frame (projection only)." };
+        public Option<float> Yaw { get; } = new("--yaw") { Description = "Heading in degrees: 0 = north (+Y), 90 = east (+X)." };
+        public Option<float> Pitch { get; } = new("--pitch") { Description = "Degrees up (negative looks down)." };
+        public Option<float?> Fov { get; } = new("--fov") { Description = "Vertical field of view in degrees (default 70)." };
+        public Option<bool> List { get; } = new("--list") { Description = "List the named views." };
+
+        public void AddTo(Command c)
+        {
+            c.Options.Add(View);
+            c.Options.Add(Cell);
+            c.Options.Add(Eye);
+            c.Options.Add(Yaw);
+            c.Options.Add(Pitch);
+            c.Options.Add(Fov);
+            c.Options.Add(List);
+        }
+
+        /// <summary>The camera and root cell named by the options.</summary>
+        public (Camera Camera, CellId Root, string Name) Resolve(ParseResult p, OpenedWorld world, float aspect)
+        {
+            if (p.GetValue(View) is string name)
+            {
+                var v = world.Manifest?.FindView(name) ?? throw new CliUsageException($"no view '{name}' in this world (try --list)");
+                var cell = v.CellId;
+                return (new Camera(cell.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, p.GetValue(Fov) ?? v.Fov, aspect), cell, v.Name);
+            }
+            if (p.GetValue(Cell) is not string cellText || p.GetValue(Eye) is not string eyeText)
+                throw new CliUsageException("give --view NAME, or --cell ID --eye X,Y,Z [--yaw D --pitch D]");
+            var root = world.ResolveCell(cellText);
+            var parts = eyeText.Split(',');
+            if (parts.Length != 3 || !parts.All(x => float.TryParse(x, NumberStyles.Float, CultureInfo.InvariantCulture, out var f) && float.IsFinite(f)))
+                throw new CliUsageException($"--eye '{eyeText}': use three finite numbers X,Y,Z");
+            var eye = new Vector3(parts.Select(x => float.Parse(x, CultureInfo.InvariantCulture)).ToArray());
+            float fov = p.GetValue(Fov) ?? 70;
+            if (fov is < 10 or > 170) throw new CliUsageException($"--fov {fov}: use 10..170 degrees");
+            if (world.Graph.GetVisible(root) == null) throw new CliUsageException($"cell {root} is not in this world");
+            return (new Camera(root.Landblock, eye, p.GetValue(Yaw), p.GetValue(Pitch), fov, aspect), root, "ad-hoc");
+        }
+
+        public bool ListViews(ParseResult p, OpenedWorld world, CliConsole console)
+        {
+            if (!p.GetValue(List)) return false;
+            foreach (var v in world.Manifest?.Views ?? []) console.Out.WriteLine($"{v.Name,-28} {v.Cell}  {v.Description}");
+            return true;
+        }
+    }
+
+    public static Command PView(CliConsole console)
+    {
+        var vp = new ViewpointOptions();
+        var world = WorldCommands.WorldOption();
+        var json = new Option<bool>("--json") { Description = "Machine-readable output." };
+        var cmd = new Command("pview", "Portal visibility (PView) from a viewpoint: visible cells in draw order with their exact view polygons, the outside view, whether the landscape is drawn.") { world, json };
+        vp.AddTo(cmd);
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            using var opened = OpenedWorld.Open(p.GetValue(world), console);
+            if (vp.ListViews(p, opened, console)) return 0;
+            var (camera, root, name) = vp.Resolve(p, opened, 16f / 9);
+            var plan = new Lintel.Visibility.PView(opened.Graph).BuildFrame(camera, root);
+            if (p.GetValue(json))
+            {
+                CliJson.Write(console.Out, new
+                {
+                    view = name,
+                    root = plan.Root.ToString(),
+                    rootKind = plan.Root.IsEnvCell ? "EnvCell" : "LandCell",
+                    landscapeDrawn = plan.LandscapeDrawn,
+                    outsideView = Polys(plan.OutsideView),
+                    cells = plan.Steps.Where(s => s.Kind == PlanStepKind.Cell).Select(s => new { id = s.Cell.ToString(), view = Polys(s.Region) }),
+                    steps = plan.Steps.Select(s => s.Kind.ToString()),
+                    portalsTested = plan.Stats.PortalsTested,
+                    clipsMade = plan.Stats.ClipsMade,
+                    reprocessed = plan.Stats.Reprocessed,
+                });
+                return 0;
+            }
+            var o = console.Out;
+            o.WriteLine($"view {name}: root {plan.Root} ({(plan.Root.IsEnvCell ? "EnvCell → DrawInside" : "land cell → landscape pass")}), eye ({F(camera.Eye.X)}, {F(camera.Eye.Y)}, {F(camera.Eye.Z)}) yaw {F(camera.YawDegrees)} pitch {F(camera.PitchDegrees)}");
+            o.WriteLine($"landscape drawn: {(plan.LandscapeDrawn ? "yes" : "no")}{(plan.Root.IsEnvCell && plan.LandscapeDrawn ? $", through {plan.OutsideView.Polygons.Count} exit-portal region(s) covering {Cover(plan.OutsideView):P1} of the screen" : "")}");
+            int i = 0;
+            foreach (var step in plan.Steps.Where(s => s.Kind == PlanStepKind.Cell))
+                o.WriteLine($"  {++i,3}. {step.Cell}  {step.Region.Polygons.Count} polygon(s), {Cover(step.Region):P1} of the screen");
+            o.WriteLine($"{plan.VisibleCells.Count()} cells visible; {plan.Stats.PortalsTested} portals tested, {plan.Stats.ClipsMade} clips, {plan.Stats.Reprocessed} re-entries");
+            return 0;
+        }));
+        return cmd;
+    }
+
+    public static Command BenchPView(CliConsole console)
+    {
+        var view = new Option<string?>("--view") { Description = "A named view (default: every view whose root is an EnvCell)." };
+        var world = WorldCommands.WorldOption();
+        var json = new Option<bool>("--json") { Description = "Machine-readable result." };
+        var cmd = new Command("pview", "ConstructView time and bytes allocated per traversal, on this machine and world.") { view, world, json };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            using var opened = OpenedWorld.Open(p.GetValue(world), console);
+            var views = (opened.Manifest?.Views ?? []).Where(v => p.GetValue(view) is not string n || string.Equals(v.Name, n, StringComparison.OrdinalIgnoreCase)).ToList();
+            if (views.Count == 0) throw new CliUsageException(p.GetValue(view) is string n ? $"no view '{n}'" : "this world names no views");
+            var pv = new Lintel.Visibility.PView(opened.Graph);
+            var rng = new Random(42);
+            var samples = new List<double>();
+            long bytes = 0, traversals = 0;
+            foreach (var v in views)
+            {
+                if (opened.Graph.GetEnvCell(v.CellId) is not EnvCell root) continue;
+                var cam = new Camera(v.CellId.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, v.Fov, 16f / 9);
+                for (int i = 0; i < 200; i++) pv.ConstructView(cam with { YawDegrees = v.Yaw + i }, root); // warm up
+                for (int i = 0; i < 2000; i++)
+                {
+                    var c = cam with { YawDegrees = v.Yaw + (float)(rng.NextDouble() * 90 - 45), PitchDegrees = (float)(rng.NextDouble() * 40 - 20) };
+                    long before = GC.GetAllocatedBytesForCurrentThread();
+                    long t0 = Stopwatch.GetTimestamp();
+                    pv.ConstructView(c, root);
+                    samples.Add(Stopwatch.GetElapsedTime(t0).TotalMicroseconds);
+                    bytes += GC.GetAllocatedBytesForCurrentThread() - before;
+                    traversals++;
+                }
+            }
+            if (traversals == 0) throw new CliUsageException("no view is rooted in an EnvCell");
+            samples.Sort();
+            double median = samples[samples.Count / 2], p99 = samples[(int)(samples.Count * 0.99)];
+            if (p.GetValue(json)) CliJson.Write(console.Out, new { medianMicroseconds = Math.Round(median, 2), p99Microseconds = Math.Round(p99, 2), bytesPerTraversal = (double)bytes / traversals, traversals });
+            else console.Out.WriteLine($"ConstructView over {traversals:N0} poses: median {median:F2} µs, p99 {p99:F2} µs, {(double)bytes / traversals:F1} bytes allocated per traversal");
+            return 0;
+        }));
+        return cmd;
+    }
+
+    private static IEnumerable<float[][]> Polys(ScreenRegion r) =>
+        r.Polygons.Select(p => p.Vertices.Select(v => new[] { MathF.Round(v.X, 4), MathF.Round(v.Y, 4) }).ToArray());
+
+    /// <summary>Fraction of the screen (NDC area 4) a region covers (its polygons may overlap; clamped at 1).</summary>
+    private static float Cover(ScreenRegion r) => MathF.Min(1, r.Polygons.Sum(p => p.Area) / 4);
+
+    private static string F(float v) => WorldCommands.F(v);
+}
