@@ -1,0 +1,178 @@
+using System.Numerics;
+using Lintel.Visibility;
+using Lintel.World;
+using Lintel.World.Cells;
+
+namespace Lintel.Render;
+
+/// <summary>
+/// Executes a <see cref="FramePlan"/> in order on a <see cref="SoftwareRasterizer"/>: a landscape step draws the
+/// sky, the terrain of the camera's landblock and its neighbours and the building shells; a depth-clear step
+/// clears depth only; a cell step draws that EnvCell and its GfxObj statics. Each step is clipped to its region.
+/// Keeps its buffers between frames of the same size, so use one instance per thread.
+/// </summary>
+public sealed class FrameRenderer
+{
+    private readonly IModelSource? _models;
+    private readonly MeshCache _meshes;
+    private SoftwareRasterizer? _raster;
+    private MeshRenderer? _meshRenderer;
+
+    /// <param name="models">Where cell statics' GfxObjs come from; without it statics are not drawn.</param>
+    /// <param name="meshes">A cache to share between renderers (one is made otherwise).</param>
+    public FrameRenderer(IModelSource? models = null, MeshCache? meshes = null)
+    {
+        _models = models;
+        _meshes = meshes ?? new MeshCache();
+    }
+
+    public RenderedFrame Render(FramePlan plan, CellGraph graph, IMaterialSource materials, int width, int height, RenderOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(plan);
+        ArgumentNullException.ThrowIfNull(graph);
+        ArgumentNullException.ThrowIfNull(materials);
+        options ??= RenderOptions.Default;
+        var raster = Buffers(width, height);
+        var camera = plan.Camera;
+        raster.Filter = options.Filter;
+        raster.SetCamera(camera);
+        raster.Clear(options.ClearColor);
+        var frame = new FrameContext(camera, graph, materials, options, CameraShading(camera, options), []);
+
+        foreach (var step in plan.Steps)
+        {
+            if (step.Region.IsEmpty) continue;
+            raster.SetRegion(step.Region);
+            switch (step.Kind)
+            {
+                case PlanStepKind.Landscape:
+                    DrawLandscape(frame);
+                    break;
+                case PlanStepKind.ClearDepth:
+                    raster.ClearDepth();
+                    break;
+                case PlanStepKind.Cell:
+                    DrawCell(frame, step.Cell);
+                    break;
+                default:
+                    frame.Problems.Add($"unknown plan step {step.Kind}");
+                    break;
+            }
+        }
+
+        var result = raster.ToFrame(frame.Problems);
+        if (options.Overlay) OverlayPainter.Draw(result, plan);
+        return result;
+    }
+
+    /// <summary>
+    /// Model space → camera space for geometry of <paramref name="landblock"/> placed by <paramref name="frame"/>:
+    /// rotate and place in its landblock, shift into the camera's landblock frame, then view.
+    /// </summary>
+    public static Matrix4x4 ModelToCamera(Camera camera, ushort landblock, AFrame frame)
+    {
+        var from = CellId.FromParts((byte)(camera.Landblock >> 8), (byte)camera.Landblock, CellId.LandBlockPart);
+        var to = CellId.FromParts((byte)(landblock >> 8), (byte)landblock, CellId.LandBlockPart);
+        var shift = LandDefs.GetBlockOffset(from, to); // (to − from)·192: a point of `to` in `from`'s frame is p + shift
+        var model = Matrix4x4.CreateFromQuaternion(frame.Orientation) * Matrix4x4.CreateTranslation(frame.Origin + shift);
+        return model * View(camera);
+    }
+
+    /// <summary>Camera landblock frame → camera space (x right, y up, z forward), as <see cref="Camera.ToCamera"/>.</summary>
+    public static Matrix4x4 View(Camera camera)
+    {
+        Vector3 r = camera.Right, u = camera.Up, f = camera.Forward;
+        var basis = new Matrix4x4(
+            r.X, u.X, f.X, 0,
+            r.Y, u.Y, f.Y, 0,
+            r.Z, u.Z, f.Z, 0,
+            0, 0, 0, 1);
+        return Matrix4x4.CreateTranslation(-camera.Eye) * basis;
+    }
+
+    private SoftwareRasterizer Buffers(int width, int height)
+    {
+        if (_raster == null || _raster.Width != width || _raster.Height != height)
+        {
+            _raster = new SoftwareRasterizer(width, height);
+            _meshRenderer = new MeshRenderer(_raster);
+        }
+        return _raster;
+    }
+
+    private static Shading CameraShading(Camera camera, RenderOptions options)
+    {
+        if (!options.Shading) return Shading.Unlit;
+        var l = options.LightDirection;
+        return new Shading(Vector3.Normalize(new Vector3(Vector3.Dot(l, camera.Right), Vector3.Dot(l, camera.Up), Vector3.Dot(l, camera.Forward))));
+    }
+
+    private void DrawLandscape(FrameContext f)
+    {
+        var raster = _raster!;
+        raster.SetWriter(PixelSource.Sky);
+        raster.FillSky(f.Camera, f.Options.Sky);
+        int bx = f.Camera.Landblock >> 8, by = f.Camera.Landblock & 0xFF, radius = Math.Max(0, f.Options.LandscapeRadius);
+        for (int dx = -radius; dx <= radius; dx++)
+        {
+            for (int dy = -radius; dy <= radius; dy++)
+            {
+                int x = bx + dx, y = by + dy;
+                if (x is < 0 or > 0xFE || y is < 0 or > 0xFE) continue; // 0xFF is not a landblock
+                var landblock = TryLandblock(f, (ushort)((x << 8) | y));
+                if (landblock != null) DrawLandblockExterior(f, landblock);
+            }
+        }
+    }
+
+    /// <summary>A neighbour that fails to load costs its terrain, not the frame.</summary>
+    private static Landblock? TryLandblock(FrameContext f, ushort id)
+    {
+        try
+        {
+            return f.Graph.GetLandblock(id);
+        }
+        catch (Exception e) when (e is WorldDataException or Lintel.Dat.DatFormatException)
+        {
+            f.Problems.Add($"landblock 0x{id:X4}: {e.Message}");
+            return null;
+        }
+    }
+
+    private void DrawLandblockExterior(FrameContext f, Landblock landblock)
+    {
+        var raster = _raster!;
+        raster.SetWriter(PixelSource.Terrain);
+        var terrain = _meshes.For(landblock.Terrain, f.Options.Terrain);
+        _meshRenderer!.Draw(terrain, ModelToCamera(f.Camera, landblock.Id, AFrame.Identity), null, f.Materials, f.Shading);
+        raster.SetWriter(PixelSource.BuildingExterior);
+        foreach (var building in landblock.Buildings)
+        {
+            var gfx = building.Model.Source;
+            _meshRenderer.Draw(_meshes.For(gfx), ModelToCamera(f.Camera, landblock.Id, building.Frame), gfx.Surfaces, f.Materials, f.Shading);
+        }
+    }
+
+    private void DrawCell(FrameContext f, CellId id)
+    {
+        var cell = f.Graph.GetEnvCell(id);
+        if (cell == null)
+        {
+            f.Problems.Add($"plan names EnvCell {id}, which the graph does not have");
+            return;
+        }
+        _raster!.SetWriter(PixelSource.Cell, id.Value);
+        var mesh = _meshes.For(cell.Structure.Source);
+        _meshRenderer!.Draw(mesh, ModelToCamera(f.Camera, id.Landblock, cell.Frame), cell.SurfaceIds, f.Materials, f.Shading);
+        if (!f.Options.CellStatics || _models == null) return;
+        foreach (var stat in cell.Statics)
+        {
+            var gfx = _models.GetGfxObj(stat.ModelId);
+            if (gfx == null) continue; // Setups and unknown ids: not drawn
+            // Static frames are in the landblock's frame, like the cell's own.
+            _meshRenderer.Draw(_meshes.For(gfx), ModelToCamera(f.Camera, id.Landblock, stat.Frame), gfx.Surfaces, f.Materials, f.Shading);
+        }
+    }
+
+    private sealed record FrameContext(Camera Camera, CellGraph Graph, IMaterialSource Materials, RenderOptions Options, Shading Shading, List<string> Problems);
+}
