@@ -25,6 +25,7 @@ public static class LintelCli
         foreach (var c in WorldCommands.Create(console)) root.Subcommands.Add(c);
         root.Subcommands.Add(WalkCommands.Walk(console));
         root.Subcommands.Add(ViewCommands.PView(console));
+        root.Subcommands.Add(ViewCommands.Render(console));
         var bench = new Command("bench", "Measure Lintel's hot paths on this machine and world.");
         bench.Subcommands.Add(WalkCommands.BenchWalk(console));
         bench.Subcommands.Add(ViewCommands.BenchPView(console));

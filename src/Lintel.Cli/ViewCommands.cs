@@ -105,6 +105,46 @@ internal static class ViewCommands
         return cmd;
     }
 
+    public static Command Render(CliConsole console)
+    {
+        var vp = new ViewpointOptions();
+        var world = WorldCommands.WorldOption();
+        var size = new Option<string>("--size") { Description = "Image size WxH.", DefaultValueFactory = _ => "960x540" };
+        var output = new Option<string>("--out") { Description = "PNG file to write.", Required = true };
+        var overlay = new Option<bool>("--overlay") { Description = "Outline each cell's clip region and the outside view, and label cells." };
+        var cmd = new Command("render", "Render a viewpoint with the headless renderer, executing PView's frame plan.") { world, size, output, overlay };
+        vp.AddTo(cmd);
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            using var opened = OpenedWorld.Open(p.GetValue(world), console);
+            if (vp.ListViews(p, opened, console)) return 0;
+            var (w, h) = ParseSize(p.GetValue(size)!);
+            var (camera, root, name) = vp.Resolve(p, opened, (float)w / h);
+            var frame = RenderFrame(opened, camera, root, w, h, p.GetValue(overlay), out var plan);
+            var path = p.GetValue(output)!;
+            Lintel.Render.PngFile.Write(path, frame.Color);
+            console.Out.WriteLine($"wrote {path} ({w}×{h}): view {name}, root {plan.Root}, {plan.VisibleCells.Count()} cells, landscape {(plan.LandscapeDrawn ? "drawn" : "not drawn")}");
+            return 0;
+        }));
+        return cmd;
+    }
+
+    /// <summary>PView from the root cell, then the renderer executing the plan.</summary>
+    internal static Lintel.Render.RenderedFrame RenderFrame(OpenedWorld world, Camera camera, CellId root, int width, int height, bool overlay, out FramePlan plan)
+    {
+        plan = new Lintel.Visibility.PView(world.Graph).BuildFrame(camera, root);
+        var assets = new Lintel.Render.DatAssetSource(world.Source.Portal);
+        return new Lintel.Render.FrameRenderer(assets).Render(plan, world.Graph, assets, width, height, new Lintel.Render.RenderOptions { Overlay = overlay });
+    }
+
+    internal static (int W, int H) ParseSize(string text)
+    {
+        var parts = text.ToLowerInvariant().Split('x');
+        if (parts.Length != 2 || !int.TryParse(parts[0], out int w) || !int.TryParse(parts[1], out int h) || w is < 16 or > 8192 || h is < 16 or > 8192)
+            throw new CliUsageException($"--size '{text}': use WxH, each 16..8192, e.g. 960x540");
+        return (w, h);
+    }
+
     public static Command BenchPView(CliConsole console)
     {
         var view = new Option<string?>("--view") { Description = "A named view (default: every view whose root is an EnvCell)." };
