@@ -129,3 +129,42 @@ public class TransitionAllocationTests : IClassFixture<BuildingWorld>
         Assert.Equal(0, bytes);
     }
 }
+
+public class RoutePlannerTests : IClassFixture<BuildingWorld>
+{
+    private readonly BuildingWorld _w;
+
+    public RoutePlannerTests(BuildingWorld w) => _w = w;
+
+    private static void Follow(PhysicsBody body, List<Vector3> route)
+    {
+        int next = 0;
+        for (int tick = 0; tick < 2000 && next < route.Count; tick++)
+        {
+            var d = route[next] - body.Position.Origin;
+            d.Z = 0;
+            if (d.Length() < 0.25f)
+            {
+                next++;
+                continue;
+            }
+            body.Update(1 / 30.0 + 1e-6, Vector3.Normalize(d) * MathF.Min(3, d.Length() * 30));
+        }
+        Assert.Equal(route.Count, next);
+    }
+
+    [Fact]
+    public void ARouteLeadsFromTheStreetThroughEveryDoorAndBack()
+    {
+        var body = new PhysicsBody(_w.Graph, _w.Shape);
+        body.Place(new Position(_w.Street, new Vector3(97.5f, 97, 0))); // off to one side of the door, same land cell
+        var changes = new List<CellId>();
+        body.CellChanged += (_, to) => changes.Add(to);
+        Follow(body, Lintel.Physics.Walks.RoutePlanner.Route(_w.Graph, body.Position, _w.C, new Vector3(99, 109, 0)));
+        Assert.Equal(_w.C, body.Cell!.Id);
+        Assert.Equal([_w.A, _w.B, _w.C], changes);
+        Follow(body, Lintel.Physics.Walks.RoutePlanner.Route(_w.Graph, body.Position, _w.Street, new Vector3(99, 97, 0)));
+        Assert.Equal(_w.Street, body.Cell!.Id);
+        Assert.Equal([_w.A, _w.B, _w.C, _w.B, _w.A, _w.Street], changes);
+    }
+}

@@ -57,10 +57,20 @@ public sealed class WalkRunner
         {
             foreach (var leg in scenario.Legs)
             {
+                var route = leg.ToPlace != null ? PlanRoute(body, leg.ToPlace) : null;
+                int next = 0;
+                var routeFrame = body.Position.Cell;
                 for (int i = 0; i < leg.Ticks; i++)
                 {
+                    Vector3 walk;
+                    if (route != null)
+                    {
+                        while (next < route.Count && HorizontalDistance(body, route[next], routeFrame) < 0.25f) next++;
+                        if (next >= route.Count) break; // arrived
+                        walk = Towards(body, route[next], routeFrame, leg.Speed);
+                    }
+                    else walk = WalkVelocity(leg, body, start.Cell);
                     tick++;
-                    var walk = WalkVelocity(leg, body, start.Cell);
                     var before = body.Position;
                     body.Update(scenario.TickSeconds + 1e-9, walk);
                     float pen = Penetration.Measure(_graph, body);
@@ -73,16 +83,35 @@ public sealed class WalkRunner
             body.Position.Origin, maxPenetration, body.OnWalkable, visited, body.TransitionCount);
     }
 
+    private List<Vector3> PlanRoute(PhysicsBody body, string placeName)
+    {
+        var place = _manifest?.FindPlace(placeName) ?? throw new WorldDataException($"the world has no place '{placeName}'");
+        return RoutePlanner.Route(_graph, body.Position, place.CellId, place.Point);
+    }
+
     private static Vector3 WalkVelocity(WalkLeg leg, PhysicsBody body, CellId targetFrame)
     {
         if (leg.Velocity is { } v) return new Vector3(v[0], v[1], v[2]);
         if (leg.Towards is not { } t) return Vector3.Zero;
-        var target = new Vector3(t[0], t[1], t[2]) - LandDefs.GetBlockOffset(targetFrame, body.Position.Cell);
+        return Towards(body, new Vector3(t[0], t[1], t[2]), targetFrame, leg.Speed);
+    }
+
+    /// <summary>Walking velocity towards a point given in <paramref name="frame"/>'s landblock, slowing on arrival.</summary>
+    private static Vector3 Towards(PhysicsBody body, Vector3 point, CellId frame, float speed)
+    {
+        var target = point - LandDefs.GetBlockOffset(frame.LandBlockId, body.Position.Cell.LandBlockId);
         var d = target - body.Position.Origin;
         d.Z = 0;
         float len = d.Length();
         if (len < 0.05f) return Vector3.Zero;
-        return d / len * MathF.Min(leg.Speed, len * 30);
+        return d / len * MathF.Min(speed, len * 30);
+    }
+
+    private static float HorizontalDistance(PhysicsBody body, Vector3 point, CellId frame)
+    {
+        var target = point - LandDefs.GetBlockOffset(frame.LandBlockId, body.Position.Cell.LandBlockId);
+        var d = target - body.Position.Origin;
+        return new Vector2(d.X, d.Y).Length();
     }
 
     /// <summary>

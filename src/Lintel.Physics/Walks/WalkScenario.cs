@@ -91,10 +91,14 @@ public sealed class WalkScenario
     }
 }
 
-/// <summary>One leg: <see cref="Ticks"/> ticks walking at <see cref="Velocity"/> (m/s), or towards a landblock-local point at <see cref="Speed"/>.</summary>
+/// <summary>One leg: <see cref="Ticks"/> ticks walking at <see cref="Velocity"/> (m/s), towards a landblock-local point, or to a named place, at <see cref="Speed"/>.</summary>
 public sealed class WalkLeg
 {
+    /// <summary>The most ticks this leg may take (a route leg ends earlier when it arrives).</summary>
     public int Ticks { get; set; }
+
+    /// <summary>Walk to a manifest place along a route through the doors and portals (see <see cref="RoutePlanner"/>).</summary>
+    public string? ToPlace { get; set; }
     public float[]? Velocity { get; set; }
     public float[]? Towards { get; set; }
     public float Speed { get; set; } = 4;
