@@ -1,86 +1,143 @@
 using System.CommandLine;
-using Lintel.Dat;
-using Lintel.Dat.Container;
-using Lintel.Dat.Records;
+using System.Globalization;
+using System.Numerics;
+using System.Text.Json;
+using Lintel.Physics;
+using Lintel.Physics.Walks;
+using Lintel.Visibility;
+using Lintel.World;
 
 namespace Lintel.Cli;
 
 /// <summary>
-/// `lintel demo`: the newcomer's first run. At this stage it writes a small cell dat and portal dat in the
-/// real format (a sloped landblock, a paletted texture and its surface chain), reads them back, verifies
-/// them, decodes the texture to PNG and prints what is inside.
+/// `lintel demo`: the newcomer's tour. Builds the sample world if needed, then walks a physics body from the
+/// street into the cottage, through the main room, down the cellar stairs and back out, and then through the
+/// dungeon. Every tick runs PView from the body's physics cell; each cell change and each stop is a key frame,
+/// rendered to PNG. Writes tour.jsonl and prints a table of cell changes and visible-cell counts.
 /// </summary>
 internal static class DemoCommand
 {
+    private sealed record Stop(string Place, bool Teleport = false);
+
+    private static readonly Stop[] Tour =
+    [
+        new("street.cottage-door", Teleport: true),
+        new("cottage.vestibule"),
+        new("cottage.main"),
+        new("cottage.cellar"),
+        new("cottage.main"),
+        new("street.cottage-door"),
+        new("dungeon.entrance", Teleport: true),
+        new("dungeon.ramp-top"),
+        new("dungeon.far-wing"),
+    ];
+
     public static Command Create(CliConsole console)
     {
-        var output = new Option<string>("--out") { Description = "Folder for the demo's files.", DefaultValueFactory = _ => "lintel-demo" };
-        var cmd = new Command("demo", "Write a small world as real .dat files, read it back and show what is in it.") { output };
-        cmd.SetAction(p => LintelCli.Guard(console, () => Run(console, p.GetValue(output)!)));
+        var output = new Option<string>("--out") { Description = "Folder for tour.jsonl and the key-frame PNGs.", DefaultValueFactory = _ => "lintel-demo" };
+        var world = WorldCommands.WorldOption();
+        var size = new Option<string>("--size") { Description = "Key-frame size WxH.", DefaultValueFactory = _ => "640x360" };
+        var cmd = new Command("demo", "The tour: walk the sample world with the physics body, run PView every tick from its cell, render key frames.") { output, world, size };
+        cmd.SetAction(p => LintelCli.Guard(console, () => Run(console, p.GetValue(output)!, p.GetValue(world), p.GetValue(size)!)));
         return cmd;
     }
 
-    private static int Run(CliConsole console, string dir)
+    private static int Run(CliConsole console, string dir, string? worldDir, string sizeText)
     {
+        var (width, height) = ViewCommands.ParseSize(sizeText);
         Directory.CreateDirectory(dir);
+        using var world = OpenedWorld.Open(worldDir, console);
+        var manifest = world.Manifest ?? throw new CliUsageException($"{world.Directory} has no manifest.json: the tour walks between named places");
+        var body = new PhysicsBody(world.Graph, WalkCommands.BodyShapeFor(world));
+        var pview = new PView(world.Graph);
         var o = console.Out;
-        var cellPath = Path.Combine(dir, "client_cell_1.dat");
-        var portalPath = Path.Combine(dir, "client_portal.dat");
+        o.WriteLine($"Lintel tour of {world.Directory}");
+        o.WriteLine("Membership is carried through the sweep: the cell changes only when an accepted sub-step crosses into another cell.");
+        o.WriteLine("Every tick, PView runs from the body's physics cell; the camera eye is only the projection.");
+        o.WriteLine();
+        o.WriteLine($"{"tick",6}  {"event",-34} {"physics cell",-12} {"kind",-8} {"visible",7}  {"landscape",-9}  frame");
 
-        using (var cell = DatEditor.Create(cellPath, DatKind.Cell, 256, overwrite: true))
+        using var log = new StreamWriter(Path.Combine(dir, "tour.jsonl"));
+        int tick = 0, frames = 0, changes = 0;
+        var heading = Vector3.UnitY;
+        string? pendingEvent = null;
+        body.CellChanged += (from, to) =>
         {
-            cell.FixedDate = 1_700_000_000;
-            var block = new LandBlock { Id = 0xA9B4FFFF, HasObjects = 0 };
-            for (int x = 0; x < LandBlock.VerticesPerSide; x++)
-                for (int y = 0; y < LandBlock.VerticesPerSide; y++)
+            changes++;
+            pendingEvent = $"{from} → {to}";
+        };
+
+        void Frame(string evt)
+        {
+            var eye = body.Position.Origin + new Vector3(0, 0, 1.6f);
+            float yaw = MathF.Atan2(heading.X, heading.Y) * 180 / MathF.PI;
+            var camera = new Camera(body.Position.Cell.Landblock, eye, yaw, -8, 70, (float)width / height);
+            var rendered = ViewCommands.RenderFrame(world, camera, body.Cell!.Id, width, height, overlay: true, out var plan);
+            var file = $"frame-{++frames:D2}.png";
+            Lintel.Render.PngFile.Write(Path.Combine(dir, file), rendered.Color);
+            var cell = body.Cell!.Id;
+            o.WriteLine($"{tick,6}  {Truncate(evt, 34),-34} {cell,-12} {(cell.IsEnvCell ? "EnvCell" : "LandCell"),-8} {plan.VisibleCells.Count(),7}  {(plan.LandscapeDrawn ? "drawn" : "-"),-9}  {file}");
+        }
+
+        void Log(string? evt, FramePlan plan)
+        {
+            log.WriteLine(JsonSerializer.Serialize(new
+            {
+                tick,
+                physicsCell = body.Cell!.Id.ToString(),
+                pviewRoot = plan.Root.ToString(),
+                position = WorldCommands.Vec(body.Position.Origin),
+                visibleCells = plan.VisibleCells.Select(c => c.ToString()),
+                landscapeDrawn = plan.LandscapeDrawn,
+                @event = evt,
+            }));
+        }
+
+        foreach (var stop in Tour)
+        {
+            var place = manifest.FindPlace(stop.Place) ?? throw new CliUsageException($"the world has no place '{stop.Place}'");
+            if (stop.Teleport)
+            {
+                body.Place(new Position(place.CellId, place.Point));
+                Log($"placed at {stop.Place}", pview.BuildFrame(Cam(body, heading), body.Cell!.Id));
+                Frame($"placed at {stop.Place}");
+                continue;
+            }
+            var route = RoutePlanner.Route(world.Graph, body.Position, place.CellId, place.Point);
+            var frameCell = body.Position.Cell;
+            int next = 0;
+            for (int i = 0; i < 3000 && next < route.Count; i++)
+            {
+                var target = route[next] - LandDefs.GetBlockOffset(frameCell.LandBlockId, body.Position.Cell.LandBlockId);
+                var d = target - body.Position.Origin;
+                d.Z = 0;
+                if (d.Length() < 0.25f)
                 {
-                    block.SetHeight(x, y, (byte)(20 + 3 * x + y)); // a slope rising to the east
-                    block.SetTerrain(x, y, (ushort)((x + y) % 4 << 2));
+                    next++;
+                    continue;
                 }
-            cell.Put(block);
-            cell.Put(DatIteration.Complete(1));
-            cell.Commit();
+                heading = Vector3.Normalize(d);
+                tick++;
+                body.Update(1 / 30.0 + 1e-9, heading * MathF.Min(4, d.Length() * 30));
+                var plan = pview.BuildFrame(Cam(body, heading), body.Cell!.Id);
+                Log(pendingEvent, plan);
+                if (pendingEvent != null)
+                {
+                    Frame(pendingEvent);
+                    pendingEvent = null;
+                }
+            }
+            Frame(next >= route.Count ? $"arrived at {stop.Place}" : $"stopped short of {stop.Place}");
         }
-        using (var portal = DatEditor.Create(portalPath, DatKind.Portal, 1024, overwrite: true))
-        {
-            portal.FixedDate = 1_700_000_000;
-            var palette = new Palette { Id = 0x04000001 };
-            palette.Colors.Add(new ColorArgb(0xFF000000));
-            palette.Colors.Add(new ColorArgb(0xFFC8A050));
-            var pixels = new byte[16 * 16];
-            for (int i = 0; i < pixels.Length; i++) pixels[i] = (byte)(((i % 16 / 4) + (i / 16 / 4)) & 1);
-            portal.Put(palette);
-            portal.Put(new RenderSurface { Id = 0x06000001, Width = 16, Height = 16, Format = PixelFormat.P8, SourceData = pixels, DefaultPaletteId = palette.Id });
-            portal.Put(new SurfaceTexture { Id = 0x05000001, RenderSurfaceIds = [0x06000001] });
-            portal.Put(new Surface { Id = 0x08000001, TypeFlags = (uint)SurfaceType.Base1Image, OrigTextureId = 0x05000001 });
-            portal.Put(DatIteration.Complete(1));
-            portal.Commit();
-        }
-
-        foreach (var path in new[] { cellPath, portalPath })
-        {
-            using var d = DatFile.Open(path);
-            o.WriteLine($"{path}: {d.Kind} dat, {d.BlockSize}-byte blocks, {d.Count} entries, {d.Length:N0} bytes");
-            foreach (var e in d.Entries())
-                o.WriteLine($"  {CliIds.Hex(e.Id)}  {DatRecordTypes.Classify(d.Kind, e.Id),-15} {e.Size,6} B");
-            var report = DatVerifier.Verify(d);
-            o.WriteLine($"  verify: {(report.IsClean ? "clean" : string.Join("; ", report.Problems))}");
-            if (!report.IsClean) return LintelCli.Failure;
-        }
-
-        using (var cell = DatFile.Open(cellPath))
-        {
-            var block = cell.ReadRecord<LandBlock>(0xA9B4FFFF);
-            o.WriteLine($"landblock 0xA9B4FFFF: height index at the south-west corner {block.GetHeight(0, 0)}, north-east {block.GetHeight(8, 8)}");
-        }
-        using (var portal = DatFile.Open(portalPath))
-        {
-            var image = DatCommands.DecodeTexture(portal, portal, 0x08000001);
-            var png = Path.Combine(dir, "texture-0x08000001.png");
-            DatCommands.WritePng(png, image);
-            o.WriteLine($"surface 0x08000001 → texture 0x05000001 → render surface 0x06000001 (P8 via palette 0x04000001): wrote {png}");
-        }
-        o.WriteLine("Try: lintel dat ls " + portalPath + " ; lintel dat show " + portalPath + " 0x08000001 ; lintel dat verify " + cellPath);
+        o.WriteLine();
+        o.WriteLine($"{tick} ticks, {changes} cell changes, {frames} key frames in {Path.GetFullPath(dir)}; every tick's PView root was the physics cell (tour.jsonl).");
         return 0;
     }
+
+    private static Camera Cam(PhysicsBody body, Vector3 heading) =>
+        new(body.Position.Cell.Landblock, body.Position.Origin + new Vector3(0, 0, 1.6f), MathF.Atan2(heading.X, heading.Y) * 180 / MathF.PI, -8, 70, 16f / 9);
+
+    private static string Truncate(string s, int n) => s.Length <= n ? s : s[..(n - 1)] + "…";
+
+    internal static string F(float v) => v.ToString("0.##", CultureInfo.InvariantCulture);
 }

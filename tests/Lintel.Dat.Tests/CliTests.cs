@@ -19,21 +19,8 @@ public class CliTests
 
     private static string Demo(TempDir dir)
     {
-        var (code, _, err) = Run("demo", "--out", dir.Path);
-        Assert.True(code == 0, err);
+        SmallDats.Write(dir.Path);
         return dir.Path;
-    }
-
-    [Fact]
-    public void DemoWritesVerifiedDatsAndATexture()
-    {
-        using var dir = new TempDir();
-        var (code, output, _) = Run("demo", "--out", dir.Path);
-        Assert.Equal(0, code);
-        Assert.Contains("verify: clean", output);
-        Assert.True(File.Exists(dir.File("texture-0x08000001.png")));
-        var png = File.ReadAllBytes(dir.File("texture-0x08000001.png"));
-        Assert.Equal(new byte[] { 0x89, (byte)'P', (byte)'N', (byte)'G' }, png[..4]);
     }
 
     [Fact]
