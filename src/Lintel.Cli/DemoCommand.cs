@@ -17,7 +17,7 @@ namespace Lintel.Cli;
 /// </summary>
 internal static class DemoCommand
 {
-    private sealed record Stop(string Place, bool Teleport = false);
+    private sealed record Stop(string Place, bool Teleport = false, float Speed = 4);
 
     private static readonly Stop[] Tour =
     [
@@ -29,7 +29,7 @@ internal static class DemoCommand
         new("street.cottage-door"),
         new("dungeon.entrance", Teleport: true),
         new("dungeon.ramp-top"),
-        new("dungeon.far-wing"),
+        new("dungeon.far-wing", Speed: 11.8f), // a kilometre of corridor: run (retail's run speed)
     ];
 
     public static Command Create(CliConsole console)
@@ -58,7 +58,7 @@ internal static class DemoCommand
         o.WriteLine($"{"tick",6}  {"event",-34} {"physics cell",-12} {"kind",-8} {"visible",7}  {"landscape",-9}  frame");
 
         using var log = new StreamWriter(Path.Combine(dir, "tour.jsonl"));
-        int tick = 0, frames = 0, changes = 0;
+        int tick = 0, frames = 0, changes = 0, rootMismatches = 0;
         var heading = Vector3.UnitY;
         string? pendingEvent = null;
         body.CellChanged += (from, to) =>
@@ -99,6 +99,7 @@ internal static class DemoCommand
             if (stop.Teleport)
             {
                 body.Place(new Position(place.CellId, place.Point));
+                pendingEvent = null; // the placement's own cell change is this row
                 Log($"placed at {stop.Place}", pview.BuildFrame(Cam(body, heading), body.Cell!.Id));
                 Frame($"placed at {stop.Place}");
                 continue;
@@ -106,7 +107,10 @@ internal static class DemoCommand
             var route = RoutePlanner.Route(world.Graph, body.Position, place.CellId, place.Point);
             var frameCell = body.Position.Cell;
             int next = 0;
-            for (int i = 0; i < 3000 && next < route.Count; i++)
+            float length = 0;
+            for (int k = 1; k < route.Count; k++) length += Vector3.Distance(route[k - 1], route[k]);
+            int budget = (int)(length / stop.Speed * 30 * 2) + 600;
+            for (int i = 0; i < budget && next < route.Count; i++)
             {
                 var target = route[next] - LandDefs.GetBlockOffset(frameCell.LandBlockId, body.Position.Cell.LandBlockId);
                 var d = target - body.Position.Origin;
@@ -118,8 +122,9 @@ internal static class DemoCommand
                 }
                 heading = Vector3.Normalize(d);
                 tick++;
-                body.Update(1 / 30.0 + 1e-9, heading * MathF.Min(4, d.Length() * 30));
+                body.Update(1 / 30.0 + 1e-9, heading * MathF.Min(stop.Speed, d.Length() * 30));
                 var plan = pview.BuildFrame(Cam(body, heading), body.Cell!.Id);
+                if (plan.Root != body.Cell!.Id) rootMismatches++;
                 Log(pendingEvent, plan);
                 if (pendingEvent != null)
                 {
@@ -130,8 +135,9 @@ internal static class DemoCommand
             Frame(next >= route.Count ? $"arrived at {stop.Place}" : $"stopped short of {stop.Place}");
         }
         o.WriteLine();
-        o.WriteLine($"{tick} ticks, {changes} cell changes, {frames} key frames in {Path.GetFullPath(dir)}; every tick's PView root was the physics cell (tour.jsonl).");
-        return 0;
+        o.WriteLine($"{tick} ticks, {changes} cell changes, {frames} key frames in {Path.GetFullPath(dir)}.");
+        o.WriteLine(rootMismatches == 0 ? "On every tick the PView root was the body's physics cell (see tour.jsonl)." : $"PView root differed from the physics cell on {rootMismatches} ticks.");
+        return rootMismatches == 0 ? 0 : LintelCli.Failure;
     }
 
     private static Camera Cam(PhysicsBody body, Vector3 heading) =>
