@@ -1,3 +1,5 @@
+using Lintel.Dat.Container;
+using Lintel.Dat.Records;
 using Lintel.World.Sources;
 
 namespace Lintel.Authoring.Sample;
@@ -15,13 +17,121 @@ public sealed record SampleWorldOptions
 /// <summary>
 /// The deterministic sample world Lintel proves itself on: real client_cell_1.dat (256-byte blocks) and
 /// client_portal.dat (1024-byte blocks) plus manifest.json.
+/// <list type="bullet">
+/// <item>0xA9B4, the town: the cottage on the bank north of the street (vestibule, main room, stairs down to a
+/// cellar) and the two-storey inn south of it (13 cells, 6 exits).</item>
+/// <item>0xAAB4, the estate: the mansion with a basement under the terrain.</item>
+/// <item>0xA9B5 and 0xAAB5: open rolling terrain; all four blocks share one height function, so seams match.</item>
+/// <item>0x01F0, the dungeon: 42 cells on two levels, a ramp, stacked rooms with a pit, a far wing ~1 km east.</item>
+/// <item>0x10F0, the benchmark corridor (<see cref="SampleWorldOptions.CorridorLength"/> cells), and with
+/// <see cref="SampleWorldOptions.GridSize"/> the N×N grid in 0x20F0.</item>
+/// </list>
 /// </summary>
 public static class SampleWorld
 {
     /// <summary>Bump when the world's content changes, so cached copies are rebuilt.</summary>
     public const int Version = 1;
 
+    /// <summary>The Unix time stamped on every dat entry (for reproducible files): 2020-09-13.</summary>
+    public const uint FixedDate = 1_600_000_000;
+
     /// <summary>Writes the world into <paramref name="directory"/> (created if needed) and returns its manifest.</summary>
     public static WorldManifest Build(string directory, SampleWorldOptions? options = null) =>
-        throw new NotImplementedException("the sample world is being authored");
+        BuildContent(directory, options ?? new SampleWorldOptions()).Manifest;
+
+    /// <summary>Writes the world and returns everything it holds (for tests).</summary>
+    internal static SampleWorldContent BuildContent(string directory, SampleWorldOptions options)
+    {
+        var content = Author(options);
+        Directory.CreateDirectory(directory);
+        var manifestPath = Path.Combine(directory, WorldManifest.FileName);
+        if (File.Exists(manifestPath)) File.Delete(manifestPath); // the manifest marks a complete world: it goes last
+        WriteDat(Path.Combine(directory, DatWorldSource.CellDatName), DatKind.Cell, 256, content.CellRecords());
+        WriteDat(Path.Combine(directory, DatWorldSource.PortalDatName), DatKind.Portal, 1024, content.PortalRecords);
+        content.Manifest.Save(manifestPath);
+        return content;
+    }
+
+    /// <summary>Authors every record of the world (nothing is written).</summary>
+    internal static SampleWorldContent Author(SampleWorldOptions options)
+    {
+        if (options.CorridorLength is < 2 or > CellDatIds.LastEnvCellPart - CellDatIds.FirstEnvCellPart + 1)
+            throw new ArgumentOutOfRangeException(nameof(options), $"CorridorLength {options.CorridorLength}: use 2..{CellDatIds.LastEnvCellPart - CellDatIds.FirstEnvCellPart + 1}");
+        if (options.GridSize is < 1 or > 255)
+            throw new ArgumentOutOfRangeException(nameof(options), $"GridSize {options.GridSize}: use 1..255");
+
+        var terrain = new SampleTerrain();
+        var manifest = new SampleManifest();
+        var town = SampleTown.Build(terrain, manifest);
+        var estate = SampleEstate.Build(terrain, manifest);
+        SampleOutdoors.AddPlaces(terrain, manifest);
+        var dungeon = SampleDungeon.Build(manifest);
+        var corridor = BenchmarkDungeons.Corridor(options.CorridorLength, manifest);
+        var grid = options.GridSize is int n ? BenchmarkDungeons.Grid(n, manifest) : null;
+        SampleOutdoors.AddScenarios(manifest);
+
+        var blocks = new List<SampleLandblock>
+        {
+            new(SampleIds.Town, terrain.Blocks[SampleIds.Town], town),
+            new(SampleIds.NorthWest, terrain.Blocks[SampleIds.NorthWest], []),
+            new(SampleIds.Estate, terrain.Blocks[SampleIds.Estate], [estate]),
+            new(SampleIds.NorthEast, terrain.Blocks[SampleIds.NorthEast], []),
+            new(SampleIds.Dungeon, TerrainAuthoring.FlatLandBlock(SampleIds.Dungeon), [dungeon]),
+            new(SampleIds.Corridor, TerrainAuthoring.FlatLandBlock(SampleIds.Corridor), [corridor]),
+        };
+        if (grid != null) blocks.Add(new(SampleIds.Grid, TerrainAuthoring.FlatLandBlock(SampleIds.Grid), [grid]));
+
+        var portal = new List<IDatRecord> { terrain.CreateRegion(), SampleAssets.Body() };
+        portal.AddRange(SampleAssets.MaterialRecords());
+        foreach (var s in blocks.SelectMany(b => b.Structures)) portal.AddRange(s.PortalDatRecords);
+        return new SampleWorldContent(terrain, blocks, portal, manifest.Manifest);
+    }
+
+    private static void WriteDat(string path, DatKind kind, int blockSize, IEnumerable<IDatRecord> records)
+    {
+        using var editor = DatEditor.Create(path, kind, blockSize, overwrite: true);
+        editor.FixedDate = FixedDate;
+        var ids = new HashSet<uint>();
+        editor.Put(DatIteration.Complete(1));
+        foreach (var record in records)
+        {
+            if (!ids.Add(record.Id)) throw new InvalidOperationException($"{Path.GetFileName(path)}: record 0x{record.Id:X8} is authored twice");
+            editor.Put(record);
+        }
+        editor.Commit();
+    }
+}
+
+/// <summary>One landblock of the sample world: its LandBlock record and the structures whose cells it holds.</summary>
+internal sealed record SampleLandblock(ushort Id, LandBlock Block, IReadOnlyList<BuiltStructure> Structures)
+{
+    /// <summary>The LandBlockInfo (0xXXYYFFFE), for blocks with structures.</summary>
+    public LandBlockInfo? Info
+    {
+        get
+        {
+            if (Structures.Count == 0) return null;
+            var info = new LandBlockInfoBuilder(Id);
+            foreach (var s in Structures) info.Add(s);
+            return info.Build();
+        }
+    }
+}
+
+/// <summary>Everything the sample world's dats and manifest hold.</summary>
+internal sealed record SampleWorldContent(SampleTerrain Terrain, IReadOnlyList<SampleLandblock> Landblocks, IReadOnlyList<IDatRecord> PortalRecords, WorldManifest Manifest)
+{
+    public IEnumerable<BuiltStructure> Structures => Landblocks.SelectMany(b => b.Structures);
+
+    /// <summary>Records for client_cell_1.dat: per landblock its LandBlock, LandBlockInfo and EnvCells.</summary>
+    public IEnumerable<IDatRecord> CellRecords()
+    {
+        foreach (var b in Landblocks)
+        {
+            yield return b.Block;
+            if (b.Info is { } info) yield return info;
+            foreach (var s in b.Structures)
+                foreach (var r in s.CellDatRecords) yield return r;
+        }
+    }
 }

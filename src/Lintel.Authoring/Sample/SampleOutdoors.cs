@@ -1,0 +1,38 @@
+using System.Numerics;
+using static Lintel.Authoring.Sample.SampleManifest;
+
+namespace Lintel.Authoring.Sample;
+
+/// <summary>Outdoor places that belong to no building (the landblock seam), and the scenario names.</summary>
+internal static class SampleOutdoors
+{
+    /// <summary>Landblock-local y of the seam places: on the rolling ground north of the town's bank.</summary>
+    public const float SeamY = 150;
+
+    public static void AddPlaces(SampleTerrain terrain, SampleManifest m)
+    {
+        var west = new Vector3(188, SeamY, 0);
+        var east = new Vector3(4, SeamY, 0);
+        west.Z = terrain.FootAt(SampleIds.Town, west.X, west.Y);
+        east.Z = terrain.FootAt(SampleIds.Estate, east.X, east.Y);
+        m.Place("seam.west", SampleTerrain.LandCellAt(SampleIds.Town, west.X, west.Y).Value, west,
+            $"open rolling ground in 0xA9B4, 4 m west of its seam with 0xAAB4 (x = 192); walk east (yaw 90) 8 m to seam.east, which lies at z {F(east.Z)}");
+        m.Place("seam.east", SampleTerrain.LandCellAt(SampleIds.Estate, east.X, east.Y).Value, east,
+            $"open rolling ground in 0xAAB4, 4 m east of its seam with 0xA9B4 (x = 0); its 0xA9B4-local point is ({F(east.X + 192)}, {F(east.Y)}, {F(east.Z)})");
+        var square = new Vector3(70, 84, terrain.Street);
+        m.Place("street.middle", SampleTerrain.LandCellAt(SampleIds.Town, square.X, square.Y).Value, square,
+            $"the middle of the flat street (terrace y 24..96, z {F(terrain.Street)}) between the cottage and the inn");
+    }
+
+    public static void AddScenarios(SampleManifest m)
+    {
+        m.Scenario("doorway-pushback", "walk into the cottage's street-door jamb at an angle: pushed back or slid along, never through the wall");
+        m.Scenario("stand-on-threshold", "stand on the cottage door's threshold (between its outer and inner faces) for many ticks: the cell must not flicker");
+        m.Scenario("cottage-door", "from street.cottage-door walk north into the vestibule and out again");
+        m.Scenario("cellar-stairs", "from cottage.main east down the stairs into the cellar and back up");
+        m.Scenario("dungeon-walk", "from dungeon.entrance east along the corridor, across the crossing and down the ramp to the lower room");
+        m.Scenario("landblock-seam", "from seam.west east across the 0xA9B4|0xAAB4 seam to seam.east");
+        m.Scenario("wall-slide", "walk diagonally into a wall and slide along it");
+        m.Scenario("ledge-drop", "from ledge.top east over the pit's edge: fall 3.5 m into the lower room and land");
+    }
+}

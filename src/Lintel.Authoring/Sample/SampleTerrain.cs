@@ -1,0 +1,116 @@
+using System.Numerics;
+using Lintel.Dat.Records;
+using Lintel.World;
+using Lintel.World.Terrain;
+
+namespace Lintel.Authoring.Sample;
+
+/// <summary>
+/// The outdoor terrain of the sample world: one global height function over the four blocks 0xA9B4, 0xAAB4
+/// (south) and 0xA9B5, 0xAAB5 (north), sampled at the land vertices, so neighbouring blocks agree on every seam.
+/// <list type="bullet">
+/// <item>A flat terrace at the street height <see cref="Street"/> (table index 30, 26.7 m) over town-local
+/// u ∈ [24, 360], v ∈ [24, 96] (u, v = metres east and north of 0xA9B4's south-west corner): the street, the
+/// inn and the mansion stand on it.</item>
+/// <item>North of it a uniform bank falling 2.9 m from v = 96 to v = 120 (12 %): the cottage stands on it, its
+/// door on the terrace edge.</item>
+/// <item>Everywhere else gently rolling hills (±5.5 m) blended in over 48 m.</item>
+/// </list>
+/// Queries go through <see cref="LandblockTerrain"/> built from the very LandBlock records written, so heights
+/// are the engine's (quantised vertices, the retail split).
+/// </summary>
+internal sealed class SampleTerrain
+{
+    public const int StreetIndex = 30;
+    private const float BankDrop = 3f;
+    private const float TerraceU0 = 24, TerraceU1 = 360, TerraceV0 = 24, TerraceV1 = 120, BankV0 = 96;
+    private const float Blend = 48;
+
+    private readonly Dictionary<ushort, LandBlock> _blocks = [];
+    private readonly Dictionary<ushort, LandblockTerrain> _terrain = [];
+
+    public SampleTerrain()
+    {
+        Table = LandHeightTables.RetailLike();
+        Street = Table[StreetIndex];
+        foreach (var lb in SampleIds.OutdoorBlocks)
+        {
+            bool hasObjects = lb is SampleIds.Town or SampleIds.Estate;
+            var block = TerrainAuthoring.LandBlock(lb, Table, HeightAt, TerrainAt, hasObjects);
+            _blocks[lb] = block;
+            _terrain[lb] = LandblockTerrain.FromDat(block, Table);
+        }
+    }
+
+    public float[] Table { get; }
+
+    /// <summary>Height of the street terrace (metres).</summary>
+    public float Street { get; }
+
+    public IReadOnlyDictionary<ushort, LandBlock> Blocks => _blocks;
+
+    public Region CreateRegion() => TerrainAuthoring.CreateRegion("Lintel sample world", Table);
+
+    /// <summary>The engine's terrain height at a landblock-local point of an outdoor block.</summary>
+    public float GroundAt(ushort landblock, float x, float y) => _terrain[landblock].HeightAt(x, y);
+
+    /// <summary>The terrain normal under a landblock-local point.</summary>
+    public Vector3 NormalAt(ushort landblock, float x, float y) => _terrain[landblock].NormalAt(x, y);
+
+    /// <summary>
+    /// The foot height of a body resting on the terrain at (x, y): the ground plus how far a foot sphere of
+    /// <paramref name="radius"/> is lifted by the slope (r·(1/n.z − 1); 0 on level ground).
+    /// </summary>
+    public float FootAt(ushort landblock, float x, float y, float radius = SampleAssets.BodyRadius) =>
+        GroundAt(landblock, x, y) + radius * (1 / NormalAt(landblock, x, y).Z - 1);
+
+    /// <summary>The land cell id under a landblock-local point (0..192).</summary>
+    public static CellId LandCellAt(ushort landblock, float x, float y)
+    {
+        var (cx, cy) = LandblockTerrain.CellAt(x, y);
+        return CellId.LandCell((byte)(landblock >> 8), (byte)landblock, cx, cy);
+    }
+
+    public IEnumerable<LandblockTerrain> Terrains => _terrain.Values;
+
+    /// <summary>The design height at world metres (sampled only at land vertices).</summary>
+    private float HeightAt(float wx, float wy)
+    {
+        float u = wx - (SampleIds.Town >> 8) * World.LandDefs.BlockLength, v = wy - (SampleIds.Town & 0xFF) * World.LandDefs.BlockLength;
+        float bank = Math.Clamp((v - BankV0) / (TerraceV1 - BankV0), 0, 1);
+        float baseline = Street - BankDrop * bank;
+        float du = MathF.Max(0, MathF.Max(TerraceU0 - u, u - TerraceU1)), dv = MathF.Max(0, MathF.Max(TerraceV0 - v, v - TerraceV1));
+        float t = Math.Clamp(MathF.Sqrt(du * du + dv * dv) / Blend, 0, 1);
+        float w = t * t * (3 - 2 * t);
+        return baseline + w * Rolling(u, v);
+    }
+
+    private static float Rolling(float u, float v) =>
+        3.5f * MathF.Sin(2 * MathF.PI * u / 260 + 0.6f) * MathF.Cos(2 * MathF.PI * v / 210 - 0.4f)
+        + 2.0f * MathF.Sin(2 * MathF.PI * (u + v) / 150);
+
+    /// <summary>Terrain types: packed dirt with road bits on the street, grass on the terrace, patchy grass on the bank, lush grass, forest floor and moss on the hills.</summary>
+    private static ushort TerrainAt(float wx, float wy)
+    {
+        float u = wx - (SampleIds.Town >> 8) * World.LandDefs.BlockLength, v = wy - (SampleIds.Town & 0xFF) * World.LandDefs.BlockLength;
+        bool terrace = u >= TerraceU0 && u <= TerraceU1 && v >= TerraceV0 && v <= BankV0;
+        if (terrace && v >= 72) return TerrainWord.Make(1, 7, 0); // PackedDirt, road: the street
+        if (terrace) return TerrainWord.Make(0, 1, 0); // Grassland
+        if (u >= TerraceU0 && u <= TerraceU1 && v > BankV0 && v <= TerraceV1) return TerrainWord.Make(0, 9, 0); // PatchyGrassland: the bank
+        int h = (int)((Hash((int)(u / 24), (int)(v / 24)) >> 8) % 3);
+        return TerrainWord.Make(0, h switch { 0 => 3, 1 => 21, _ => 28 }, 0); // LushGrass, ForestFloor, Moss
+    }
+
+    internal static uint Hash(int a, int b)
+    {
+        unchecked
+        {
+            uint h = (uint)a * 0x9E3779B1u ^ (uint)b * 0x85EBCA77u;
+            h ^= h >> 15;
+            h *= 0x2C1B3C6Du;
+            h ^= h >> 12;
+            h *= 0x297A2D39u;
+            return h ^ (h >> 15);
+        }
+    }
+}
