@@ -1,0 +1,52 @@
+using System.Numerics;
+using Lintel.Render;
+using Lintel.Visibility;
+using Lintel.World;
+using Lintel.World.Sources;
+
+namespace Lintel.Conformance.Tests;
+
+/// <summary>The sample world, built once, with a renderer over its dats.</summary>
+public sealed class SampleWorldFixture : IDisposable
+{
+    public SampleWorldFixture()
+    {
+        Directory = Path.Combine(Path.GetTempPath(), "lintel-conf-" + Guid.NewGuid().ToString("N"));
+        Manifest = Lintel.Authoring.Sample.SampleWorld.Build(Directory);
+        Source = DatWorldSource.Open(Directory);
+        Graph = new CellGraph(Source);
+        Assets = new DatAssetSource(Source.Portal);
+    }
+
+    public string Directory { get; }
+    public WorldManifest Manifest { get; }
+    public DatWorldSource Source { get; }
+    public CellGraph Graph { get; }
+    public DatAssetSource Assets { get; }
+
+    public (Camera Camera, CellId Root) View(string name, float aspect = 16f / 9)
+    {
+        var v = Manifest.FindView(name) ?? throw new ArgumentException($"no view {name}");
+        return (new Camera(v.CellId.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, v.Fov, aspect), v.CellId);
+    }
+
+    public (FramePlan Plan, RenderedFrame Frame) Render(string view, int width, int height)
+    {
+        var (camera, root) = View(view, (float)width / height);
+        var plan = new PView(Graph).BuildFrame(camera, root);
+        var frame = new FrameRenderer(Assets).Render(plan, Graph, Assets, width, height);
+        return (plan, frame);
+    }
+
+    public void Dispose()
+    {
+        Source.Dispose();
+        try
+        {
+            System.IO.Directory.Delete(Directory, true);
+        }
+        catch (IOException)
+        {
+        }
+    }
+}
