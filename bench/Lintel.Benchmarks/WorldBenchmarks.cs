@@ -1,0 +1,180 @@
+using System.Numerics;
+using BenchmarkDotNet.Attributes;
+using Lintel.Authoring.Sample;
+using Lintel.Physics;
+using Lintel.Physics.Walks;
+using Lintel.Visibility;
+using Lintel.World;
+using Lintel.World.Cells;
+using Lintel.World.Sources;
+using Setup = Lintel.Dat.Records.Setup;
+
+namespace Lintel.Benchmarks;
+
+/// <summary>The sample world (with the 32×32 grid), built once per benchmark process.</summary>
+internal sealed class SampleWorldHost : IDisposable
+{
+    public SampleWorldHost()
+    {
+        Directory = Path.Combine(Path.GetTempPath(), "lintel-bench-world-" + Environment.ProcessId);
+        Manifest = SampleWorld.Build(Directory, new SampleWorldOptions { GridSize = 32 });
+        Source = DatWorldSource.Open(Directory);
+        Graph = new CellGraph(Source);
+        Shape = BodyShape.FromSetup(Source.Portal.ReadRecord<Setup>(0x02000001));
+    }
+
+    public string Directory { get; }
+    public WorldManifest Manifest { get; }
+    public DatWorldSource Source { get; }
+    public CellGraph Graph { get; }
+    public BodyShape Shape { get; }
+
+    public void Dispose()
+    {
+        Source.Dispose();
+        System.IO.Directory.Delete(Directory, true);
+    }
+}
+
+/// <summary>Issue 3: loading a landblock with its EnvCells from the dats; point-in-cell and sphere-vs-cell on real cells.</summary>
+[MemoryDiagnoser]
+public class WorldBenchmarks
+{
+    private SampleWorldHost _host = null!;
+    private EnvCell _cell = null!;
+    private Vector3 _inside;
+
+    [GlobalSetup]
+    public void Setup()
+    {
+        _host = new SampleWorldHost();
+        _cell = _host.Graph.GetEnvCell(new CellId(0xA9B40101))!;
+        _inside = _cell.Frame.Origin + new Vector3(0.3f, 0.2f, 1.1f);
+    }
+
+    [GlobalCleanup]
+    public void Cleanup() => _host.Dispose();
+
+    /// <summary>The town landblock (17 EnvCells, 2 buildings) from the dats, with a fresh source (no geometry cached).</summary>
+    [Benchmark]
+    public int LoadTownLandblock()
+    {
+        using var source = DatWorldSource.Open(_host.Directory);
+        return source.LoadLandblock(0xA9B4)!.EnvCells.Count;
+    }
+
+    [Benchmark]
+    public bool PointInCell() => _cell.PointInCell(_inside);
+
+    [Benchmark]
+    public BoundingType SphereIntersectsCell() => _cell.SphereIntersectsCell(new Sphere(_inside, 0.48f));
+}
+
+/// <summary>Issue 4: transitions per second over a mixed walk (terrain, door, rooms, stairs, dungeon).</summary>
+[MemoryDiagnoser]
+public class WalkBenchmarks
+{
+    private SampleWorldHost _host = null!;
+    private PhysicsBody _body = null!;
+    private List<(Position Start, List<Vector3> Route)> _legs = null!;
+
+    [GlobalSetup]
+    public void Setup()
+    {
+        _host = new SampleWorldHost();
+        _body = new PhysicsBody(_host.Graph, _host.Shape);
+        _legs = [];
+        void Leg(string from, string to)
+        {
+            var a = _host.Manifest.FindPlace(from)!;
+            var b = _host.Manifest.FindPlace(to)!;
+            var start = new Position(a.CellId, a.Point);
+            _body.Place(start);
+            _legs.Add((_body.Position, RoutePlanner.Route(_host.Graph, _body.Position, b.CellId, b.Point)));
+        }
+        Leg("street.cottage-door", "cottage.cellar");
+        Leg("cottage.cellar", "street.cottage-door");
+        Leg("seam.west", "seam.east");
+        Leg("dungeon.entrance", "dungeon.lower-room");
+        MixedWalk(); // warm: JIT, landblocks loaded
+    }
+
+    [GlobalCleanup]
+    public void Cleanup() => _host.Dispose();
+
+    /// <summary>One pass of the mixed walk; returns the transitions it ran (BenchmarkDotNet reports time per pass).</summary>
+    [Benchmark]
+    public long MixedWalk()
+    {
+        long before = _body.TransitionCount;
+        foreach (var (start, route) in _legs)
+        {
+            _body.Place(start);
+            int next = 0;
+            for (int i = 0; i < 3000 && next < route.Count; i++)
+            {
+                var d = route[next] - _body.Position.Origin;
+                d.Z = 0;
+                if (d.LengthSquared() < 0.0625f)
+                {
+                    next++;
+                    continue;
+                }
+                _body.UpdateObjectInternal(1 / 30f, Vector3.Normalize(d) * 4);
+            }
+        }
+        return _body.TransitionCount - before;
+    }
+}
+
+/// <summary>Issue 5: ConstructView on the cottage, the inn, the 1,024-cell grid and the 500-cell corridor.</summary>
+[MemoryDiagnoser]
+public class PViewBenchmarks
+{
+    private SampleWorldHost _host = null!;
+    private PView _pview = null!;
+    private (Camera Camera, EnvCell Root)[] _cottage = [], _inn = [], _grid = [], _corridor = [];
+    private int _i;
+
+    [GlobalSetup]
+    public void Setup()
+    {
+        _host = new SampleWorldHost();
+        _pview = new PView(_host.Graph);
+        _cottage = Poses("cottage.vestibule", 1.6f);
+        _inn = Poses("inn.room-1", 1.6f);
+        _grid = Poses("grid.corner", 1.6f);
+        _corridor = [.. Enumerable.Range(0, 64).Select(i => (new Camera(0x10F0, new Vector3(2, 95.5f, 1.6f), 90 + (i % 8 - 4) * 0.5f, 0, 70, 16f / 9), _host.Graph.GetEnvCell(new CellId(0x10F00100))!))];
+    }
+
+    private (Camera, EnvCell)[] Poses(string place, float eyeHeight)
+    {
+        var p = _host.Manifest.FindPlace(place) ?? throw new InvalidOperationException($"no place {place}");
+        var root = _host.Graph.GetEnvCell(p.CellId)!;
+        var rng = new Random(7);
+        return [.. Enumerable.Range(0, 256).Select(_ => (new Camera(p.CellId.Landblock, p.Point + new Vector3(0, 0, eyeHeight), rng.NextSingle() * 360, rng.NextSingle() * 40 - 20, 70, 16f / 9), root))];
+    }
+
+    [GlobalCleanup]
+    public void Cleanup() => _host.Dispose();
+
+    private int Run((Camera Camera, EnvCell Root)[] poses)
+    {
+        var (camera, root) = poses[_i++ & (poses.Length - 1)];
+        _pview.ConstructView(camera, root);
+        return _pview.VisibleCount;
+    }
+
+    [Benchmark]
+    public int Cottage() => Run(_cottage);
+
+    [Benchmark]
+    public int Inn() => Run(_inn);
+
+    [Benchmark]
+    public int Grid1024() => Run(_grid);
+
+    /// <summary>Looking down the whole 500-cell corridor (2 km): no depth cap.</summary>
+    [Benchmark]
+    public int Corridor500() => Run(_corridor);
+}
