@@ -1,0 +1,180 @@
+using System.Text.Json;
+using Xunit;
+
+namespace Lintel.Cli.Tests;
+
+/// <summary>The sample world written once by `lintel world build` into a temporary folder.</summary>
+public sealed class BuiltWorld : IDisposable
+{
+    public BuiltWorld()
+    {
+        Directory = Path.Combine(Path.GetTempPath(), "lintel-cli-world-" + Guid.NewGuid().ToString("N"));
+        var (code, _, err) = WorldCliTests.Run("world", "build", "--out", Directory);
+        if (code != 0) throw new InvalidOperationException(err);
+    }
+
+    public string Directory { get; }
+
+    public void Dispose()
+    {
+        try
+        {
+            System.IO.Directory.Delete(Directory, true);
+        }
+        catch (IOException)
+        {
+        }
+    }
+}
+
+public class WorldCliTests : IClassFixture<BuiltWorld>
+{
+    private readonly string _world;
+
+    public WorldCliTests(BuiltWorld w) => _world = w.Directory;
+
+    internal static (int Code, string Out, string Err) Run(params string[] args)
+    {
+        var o = new StringWriter();
+        var e = new StringWriter();
+        int code = LintelCli.Run(args, o, e);
+        return (code, o.ToString(), e.ToString());
+    }
+
+    private JsonElement Json(params string[] args)
+    {
+        var (code, output, err) = Run([.. args, "--world", _world, "--json"]);
+        Assert.True(code == 0, err);
+        return JsonDocument.Parse(output).RootElement;
+    }
+
+    [Fact]
+    public void TheBuiltDatsVerifyClean()
+    {
+        foreach (var dat in new[] { "client_cell_1.dat", "client_portal.dat" })
+        {
+            var (code, output, _) = Run("dat", "verify", Path.Combine(_world, dat));
+            Assert.Equal(0, code);
+            Assert.Contains("OK", output);
+        }
+        Assert.Equal(256, JsonDocument.Parse(Run("dat", "info", Path.Combine(_world, "client_cell_1.dat"), "--json").Out).RootElement.GetProperty("blockSize").GetInt32());
+    }
+
+    [Fact]
+    public void WorldInfoNamesLandblocksCellsAndPlaces()
+    {
+        var info = Json("world", "info");
+        Assert.True(info.GetProperty("envCells").GetInt32() >= 500 + 40);
+        Assert.Contains(info.GetProperty("places").EnumerateArray(), p => p.GetProperty("name").GetString() == "cottage.vestibule");
+    }
+
+    [Fact]
+    public void CellDescribesPortalsStabListAndSeenOutside()
+    {
+        var cell = Json("cell", "cottage.vestibule");
+        Assert.Equal("0xA9B40100", cell.GetProperty("id").GetString());
+        Assert.True(cell.GetProperty("seenOutside").GetBoolean());
+        Assert.Contains(cell.GetProperty("portals").EnumerateArray(), p => p.GetProperty("to").GetString() == "outside");
+        Assert.Contains(cell.GetProperty("stabList").EnumerateArray(), s => s.GetString() == "0xA9B40101");
+        var dungeon = Json("cell", "0x01F00100");
+        Assert.False(dungeon.GetProperty("seenOutside").GetBoolean());
+    }
+
+    [Fact]
+    public void LocateAnswersWhichCellsContainAPointAndWhichOneIsPicked()
+    {
+        // Just inside the vestibule: both the door's land cell and the vestibule contain it; the interior wins.
+        var loc = Json("locate", "30", "97", "27.2", "--landblock", "0xA9B4");
+        Assert.Equal("0xA9B40100", loc.GetProperty("picked").GetString());
+        Assert.Contains(loc.GetProperty("containing").EnumerateArray(), c => c.GetString() == "0xA9B4000D");
+        var street = Json("locate", "70", "84", "27.2", "--landblock", "0xA9B4");
+        Assert.Equal("0xA9B40014", street.GetProperty("picked").GetString());
+    }
+
+    [Fact]
+    public void WalkReportsTheScenarioSummary()
+    {
+        var walk = Json("walk", "--scenario", "cellar-stairs");
+        Assert.Equal("cellar-stairs", walk.GetProperty("scenario").GetString());
+        Assert.Equal("swept", walk.GetProperty("mode").GetString());
+        Assert.Equal(0, walk.GetProperty("spuriousChanges").GetInt32());
+        Assert.Equal("0xA9B40101", walk.GetProperty("finalCell").GetString());
+        Assert.True(walk.GetProperty("maxPenetration").GetSingle() <= 0.001f);
+        var list = Run("walk", "--list");
+        Assert.Contains("doorway-pushback", list.Out);
+        var adHoc = Json("walk", "--from", "0xA9B40014:70,84,26.7", "--to", "80,84,26.7");
+        Assert.Equal("0xA9B4001C", adHoc.GetProperty("finalCell").GetString());
+    }
+
+    [Fact]
+    public void ARecordedWalkReplaysIdentically()
+    {
+        var capture = Path.Combine(_world, "walk.jsonl");
+        Assert.Equal(0, Run("walk", "--scenario", "landblock-seam", "--world", _world, "--record", capture).Code);
+        var replay = Run("walk", "--replay", capture, "--world", _world);
+        Assert.Equal(0, replay.Code);
+        Assert.Contains("identical", replay.Out);
+    }
+
+    [Fact]
+    public void PViewAndRenderWorkForEveryNamedView()
+    {
+        foreach (var view in new[] { "cottage-door-from-inside", "cottage-door-from-street", "cellar-up-stairs", "inn-two-doorways", "dungeon-hall", "mansion-basement" })
+        {
+            var pv = Json("pview", "--view", view);
+            Assert.True(pv.GetProperty("cells").GetArrayLength() >= 1 || pv.GetProperty("rootKind").GetString() == "LandCell");
+            var png = Path.Combine(_world, view + ".png");
+            var (code, _, err) = Run("render", "--view", view, "--world", _world, "--size", "160x90", "--out", png, "--overlay");
+            Assert.True(code == 0, err);
+            Assert.True(new FileInfo(png).Length > 100);
+        }
+        var dungeon = Json("pview", "--view", "dungeon-hall");
+        Assert.False(dungeon.GetProperty("landscapeDrawn").GetBoolean());
+        var inside = Json("pview", "--view", "cottage-door-from-inside");
+        Assert.True(inside.GetProperty("landscapeDrawn").GetBoolean());
+        Assert.True(inside.GetProperty("outsideView").GetArrayLength() > 0);
+        var adHoc = Json("pview", "--cell", "0xA9B40100", "--eye", "30,98.6,28.3", "--yaw", "0");
+        Assert.Equal("0xA9B40100", adHoc.GetProperty("root").GetString());
+    }
+
+    [Fact]
+    public void TheDemoTourKeepsThePViewRootOnThePhysicsCell()
+    {
+        var dir = Path.Combine(_world, "tour");
+        var (code, output, err) = Run("demo", "--world", _world, "--out", dir, "--size", "160x90");
+        Assert.True(code == 0, err + output);
+        var lines = File.ReadAllLines(Path.Combine(dir, "tour.jsonl"));
+        Assert.True(lines.Length > 1000);
+        var cells = new HashSet<string>();
+        foreach (var line in lines)
+        {
+            var e = JsonDocument.Parse(line).RootElement;
+            Assert.Equal(e.GetProperty("physicsCell").GetString(), e.GetProperty("pviewRoot").GetString());
+            cells.Add(e.GetProperty("physicsCell").GetString()!);
+        }
+        Assert.Contains("0xA9B40103", cells); // the cellar
+        Assert.Contains("0x01F00127", cells); // the dungeon's far wing
+        Assert.True(Directory.GetFiles(dir, "frame-*.png").Length >= 10);
+    }
+
+    [Fact]
+    public void BadArgumentsAreOneLineErrors()
+    {
+        foreach (var args in new[]
+        {
+            new[] { "cell", "no.such.place", "--world", _world },
+            ["locate", "1", "2", "3", "--landblock", "0x7777", "--world", _world],
+            ["walk", "--scenario", "nope", "--world", _world],
+            ["walk", "--from", "0xA9B40014:1,2", "--to", "3,4,5", "--world", _world],
+            ["pview", "--view", "nope", "--world", _world],
+            ["render", "--view", "dungeon-hall", "--size", "9x9", "--out", "x.png", "--world", _world],
+            ["world", "info", "--world", Path.Combine(_world, "missing")],
+        })
+        {
+            var (code, _, err) = Run(args);
+            Assert.NotEqual(0, code);
+            Assert.StartsWith("lintel: ", err);
+            Assert.DoesNotContain("   at ", err);
+        }
+    }
+}
