@@ -2,11 +2,11 @@ using System.Numerics;
 using BenchmarkDotNet.Attributes;
 using Lintel.Authoring.Sample;
 using Lintel.Physics;
-using Lintel.Physics.Walks;
 using Lintel.Visibility;
 using Lintel.World;
 using Lintel.World.Cells;
 using Lintel.World.Sources;
+using MixedWalkPass = Lintel.Physics.Walks.MixedWalk;
 using Setup = Lintel.Dat.Records.Setup;
 
 namespace Lintel.Benchmarks;
@@ -75,56 +75,26 @@ public class WorldBenchmarks
 public class WalkBenchmarks
 {
     private SampleWorldHost _host = null!;
-    private PhysicsBody _body = null!;
-    private List<(Position Start, List<Vector3> Route)> _legs = null!;
+    private MixedWalkPass _walk = null!;
 
     [GlobalSetup]
     public void Setup()
     {
         _host = new SampleWorldHost();
-        _body = new PhysicsBody(_host.Graph, _host.Shape);
-        _legs = [];
-        void Leg(string from, string to)
-        {
-            var a = _host.Manifest.FindPlace(from)!;
-            var b = _host.Manifest.FindPlace(to)!;
-            var start = new Position(a.CellId, a.Point);
-            _body.Place(start);
-            _legs.Add((_body.Position, RoutePlanner.Route(_host.Graph, _body.Position, b.CellId, b.Point)));
-        }
-        Leg("street.cottage-door", "cottage.cellar");
-        Leg("cottage.cellar", "street.cottage-door");
-        Leg("seam.west", "seam.east");
-        Leg("dungeon.entrance", "dungeon.lower-room");
-        MixedWalk(); // warm: JIT, landblocks loaded
+        _walk = new MixedWalkPass(_host.Graph, _host.Manifest, _host.Shape, MixedWalkPass.SampleLegs);
+        Transitions = _walk.Run(); // warm: JIT, landblocks loaded
+        Console.WriteLine($"// one pass = {Transitions} transitions");
     }
+
+    /// <summary>Transitions in one pass (to turn time per pass into transitions per second).</summary>
+    public long Transitions { get; private set; }
 
     [GlobalCleanup]
     public void Cleanup() => _host.Dispose();
 
-    /// <summary>One pass of the mixed walk; returns the transitions it ran (BenchmarkDotNet reports time per pass).</summary>
+    /// <summary>One pass of the mixed walk (placements included); returns the transitions it ran.</summary>
     [Benchmark]
-    public long MixedWalk()
-    {
-        long before = _body.TransitionCount;
-        foreach (var (start, route) in _legs)
-        {
-            _body.Place(start);
-            int next = 0;
-            for (int i = 0; i < 3000 && next < route.Count; i++)
-            {
-                var d = route[next] - _body.Position.Origin;
-                d.Z = 0;
-                if (d.LengthSquared() < 0.0625f)
-                {
-                    next++;
-                    continue;
-                }
-                _body.UpdateObjectInternal(1 / 30f, Vector3.Normalize(d) * 4);
-            }
-        }
-        return _body.TransitionCount - before;
-    }
+    public long MixedWalk() => _walk.Run();
 }
 
 /// <summary>Issue 5: ConstructView on the cottage, the inn, the 1,024-cell grid and the 500-cell corridor.</summary>

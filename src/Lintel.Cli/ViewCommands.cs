@@ -158,7 +158,7 @@ internal static class ViewCommands
             if (views.Count == 0) throw new CliUsageException(p.GetValue(view) is string n ? $"no view '{n}'" : "this world names no views");
             var pv = new Lintel.Visibility.PView(opened.Graph);
             var rng = new Random(42);
-            var samples = new List<double>();
+            var samples = new List<double>(views.Count * 2000);
             long bytes = 0, traversals = 0;
             foreach (var v in views)
             {

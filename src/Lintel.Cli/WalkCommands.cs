@@ -95,27 +95,21 @@ internal static class WalkCommands
             double s = p.GetValue(seconds);
             if (!(s > 0) || s > 3600) throw new CliUsageException("--seconds must be in (0, 3600]");
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
-            var shape = BodyShapeFor(opened);
-            var runner = new WalkRunner(opened.Graph, opened.Manifest, shape);
-            var mix = Scenarios.All().Where(x => x.Name is "cottage-door" or "cellar-stairs" or "dungeon-walk" or "landblock-seam").ToList();
-            if (mix.Count == 0) throw new CliUsageException("this world has none of the benchmark scenarios");
-            foreach (var sc in mix) runner.Run(sc, MembershipMode.Swept); // warm up: load landblocks, JIT
+            var manifest = opened.Manifest ?? throw new CliUsageException($"{opened.Directory} has no manifest.json naming the places of the benchmark walk");
+            var walk = new MixedWalk(opened.Graph, manifest, BodyShapeFor(opened), MixedWalk.SampleLegs);
+            walk.Run(); // warm up: landblocks loaded, JIT
             long transitions = 0, bytes = 0;
             var sw = Stopwatch.StartNew();
             while (sw.Elapsed.TotalSeconds < s)
             {
-                foreach (var sc in mix)
-                {
-                    long before = GC.GetAllocatedBytesForCurrentThread();
-                    var r = runner.Run(sc, MembershipMode.Swept);
-                    bytes += GC.GetAllocatedBytesForCurrentThread() - before;
-                    transitions += r.Transitions;
-                }
+                long before = GC.GetAllocatedBytesForCurrentThread();
+                transitions += walk.Run();
+                bytes += GC.GetAllocatedBytesForCurrentThread() - before;
             }
             double tps = transitions / sw.Elapsed.TotalSeconds;
             double bpt = transitions == 0 ? 0 : (double)bytes / transitions;
             if (p.GetValue(json)) CliJson.Write(console.Out, new { transitionsPerSecond = Math.Round(tps), bytesPerTransition = Math.Round(bpt, 1), transitions, seconds = sw.Elapsed.TotalSeconds });
-            else console.Out.WriteLine($"{tps:N0} transitions/s, {bpt:N1} bytes allocated per transition (whole walks: placement and result records included) over {transitions:N0} transitions");
+            else console.Out.WriteLine($"{tps:N0} transitions/s, {bpt:N1} bytes allocated per transition, over {transitions:N0} transitions of a mixed walk (terrain, a door, rooms, stairs, a dungeon)");
             return 0;
         }));
         return cmd;

@@ -39,6 +39,7 @@ public sealed class PView
     private readonly List<int> _outside = new(8);
     private int _stamp;
     private Camera _camera;
+    private ViewBasis _basis;
     private EnvCell? _stabRoot;
     private bool _drawLandscape;
     private int _portalsTested, _clips, _reprocessed;
@@ -145,6 +146,7 @@ public sealed class PView
     {
         _stamp++;
         _camera = camera;
+        _basis = new ViewBasis(camera);
         _drawLandscape = drawLandscape;
         _stabRoot = stabRoot;
         _todo.Clear();
@@ -293,7 +295,7 @@ public sealed class PView
         if (eyeInside == requireEyeOutside && MathF.Abs(d) > Geometry.Epsilon) return 0;
         Span<Vector3> world = stackalloc Vector3[poly.Vertices.Length];
         for (int i = 0; i < world.Length; i++) world[i] = cell.Frame.LocalToGlobal(poly.Vertices[i]) - toCamera;
-        int n = ScreenClip.Project(_camera, world, output);
+        int n = ScreenClip.Project(_basis, world, output);
         if (n == 0 && MathF.Abs(d) < Camera.NearPlane * 2 && InsidePolygon(poly, eyeLocal))
         {
             // The eye stands in the doorway: the portal covers the whole view.
@@ -334,6 +336,7 @@ public sealed class PView
     private void BeginFrame(Camera camera)
     {
         _camera = camera;
+        _basis = new ViewBasis(camera);
         _vertices.Clear();
         _polygons.Clear();
     }

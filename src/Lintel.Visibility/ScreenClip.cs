@@ -78,7 +78,7 @@ internal static class ScreenClip
     /// space, then perspective-divided, and oriented counter-clockwise. Returns the vertex count (0 if nothing
     /// is in front of the eye).
     /// </summary>
-    public static int Project(in Camera camera, ReadOnlySpan<Vector3> world, Span<Vector2> output)
+    public static int Project(in ViewBasis camera, ReadOnlySpan<Vector3> world, Span<Vector2> output)
     {
         Span<Vector3> cam = stackalloc Vector3[MaxVertices];
         Span<Vector3> clipped = stackalloc Vector3[MaxVertices];

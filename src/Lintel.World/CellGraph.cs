@@ -46,7 +46,8 @@ public sealed class CellGraph
         // Fast path, allocation-free: the landblock is already loaded (or known to be missing).
         if (_landblocks.TryGetValue(landblock, out var slot) && slot.Value.IsValueCreated)
         {
-            Volatile.Write(ref slot.LastUse, Interlocked.Increment(ref _clock));
+            // Recency at the granularity of loads: a plain read of the clock, no contended increment on the hot path.
+            Volatile.Write(ref slot.LastUse, Volatile.Read(ref _clock));
             return slot.Value.Value;
         }
         return LoadLandblock(landblock);

@@ -1,0 +1,64 @@
+using System.Numerics;
+using Lintel.World;
+using Lintel.World.Sources;
+
+namespace Lintel.Physics.Walks;
+
+/// <summary>
+/// The benchmark walk: legs between named places (terrain, a door, rooms, stairs, a dungeon), routes planned
+/// once, then walked by driving <see cref="PhysicsBody.UpdateObjectInternal"/> directly so that what is measured
+/// is the sweep itself. Shared by `lintel bench walk` and the BenchmarkDotNet suite.
+/// </summary>
+public sealed class MixedWalk
+{
+    private readonly PhysicsBody _body;
+    private readonly List<(Position Start, List<Vector3> Route)> _legs = [];
+
+    /// <summary>The default mix on the sample world: street → cellar → street, the landblock seam, the dungeon.</summary>
+    public static readonly (string From, string To)[] SampleLegs =
+    [
+        ("street.cottage-door", "cottage.cellar"),
+        ("cottage.cellar", "street.cottage-door"),
+        ("seam.west", "seam.east"),
+        ("dungeon.entrance", "dungeon.lower-room"),
+    ];
+
+    public MixedWalk(CellGraph graph, WorldManifest manifest, BodyShape shape, IEnumerable<(string From, string To)> legs)
+    {
+        _body = new PhysicsBody(graph, shape);
+        foreach (var (from, to) in legs)
+        {
+            var a = manifest.FindPlace(from) ?? throw new WorldDataException($"the world has no place '{from}'");
+            var b = manifest.FindPlace(to) ?? throw new WorldDataException($"the world has no place '{to}'");
+            _body.Place(new Position(a.CellId, a.Point));
+            _legs.Add((_body.Position, RoutePlanner.Route(graph, _body.Position, b.CellId, b.Point)));
+        }
+        if (_legs.Count == 0) throw new ArgumentException("a mixed walk needs at least one leg", nameof(legs));
+    }
+
+    /// <summary>Walks every leg once; returns the transitions run.</summary>
+    public long Run()
+    {
+        long before = _body.TransitionCount;
+        foreach (var (start, route) in _legs)
+        {
+            _body.Place(start);
+            int next = 0;
+            for (int i = 0; i < 3000 && next < route.Count; i++)
+            {
+                var d = route[next] - _body.Position.Origin;
+                d.Z = 0;
+                if (d.LengthSquared() < 0.0625f)
+                {
+                    next++;
+                    continue;
+                }
+                _body.UpdateObjectInternal(1 / 30f, Vector3.Normalize(d) * 4);
+            }
+        }
+        return _body.TransitionCount - before;
+    }
+
+    /// <summary>Transitions of the walks alone, excluding placements (for per-transition measures).</summary>
+    public long TransitionCount => _body.TransitionCount;
+}
