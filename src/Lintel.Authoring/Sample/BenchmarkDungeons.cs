@@ -47,6 +47,8 @@ internal static class BenchmarkDungeons
         var built = s.Build();
         m.Place("grid.corner", built.CellId(Name(0, 0)), new Vector3(2, 2, 0), $"the south-west room of the {n} × {n} benchmark grid (4 m rooms, 1 m doors, floor z 0)");
         m.Place("grid.far-corner", built.CellId(Name(n - 1, n - 1)), new Vector3(Segment * n - 2, Segment * n - 2, 0), "the north-east room of the benchmark grid");
+        int mid = n / 2;
+        m.View("grid-middle", built.CellId(Name(mid, mid)), new Vector3(Segment * mid + 2, Segment * mid + 2, 0), 45, 0, "the middle of the benchmark grid, looking diagonally across its rooms");
         return built;
     }
 
