@@ -154,7 +154,7 @@ public static class DatVerifier
             }
             try
             {
-                DatRecordTypes.Read(dat, e.Id);
+                DatRecordTypes.Read(dat, e); // the entry as the walk found it: a damaged tree may not find it by lookup
                 typed++;
             }
             catch (DatFormatException ex)

@@ -101,9 +101,12 @@ public static class DatRecordTypes
     };
 
     /// <summary>Reads and parses an entry of a dat, with file context on errors; null for untyped records.</summary>
-    public static IDatRecord? Read(DatFile dat, uint id)
+    public static IDatRecord? Read(DatFile dat, uint id) => Read(dat, dat.GetEntry(id));
+
+    /// <summary>Parses the entry's payload as its typed record (no directory lookup); null for untyped records.</summary>
+    public static IDatRecord? Read(DatFile dat, DatEntry entry)
     {
-        var entry = dat.GetEntry(id);
+        uint id = entry.Id;
         var type = Classify(dat.Kind, id);
         if (!IsTyped(type)) return null;
         var payload = dat.ReadBytes(entry);
