@@ -3,6 +3,7 @@ using BenchmarkDotNet.Attributes;
 using Lintel.Visibility;
 using Lintel.World;
 using Lintel.World.Cells;
+using Lintel.Samples;
 using Lintel.World.Sources;
 
 namespace Lintel.Benchmarks;
@@ -46,7 +47,7 @@ public class ScaleBenchmarks
     [GlobalSetup]
     public void Setup()
     {
-        _host = new SampleWorldHost();
+        _host = BenchWorld.Create();
         var corner = _host.Manifest.FindPlace("grid.corner")!;
         _graph = new CellGraph(new ClonedGrids(_host.Source, corner.CellId.Landblock), new CellGraphOptions { MemoryBudgetBytes = long.MaxValue });
         _graph.GetLandblock(corner.CellId.Landblock);

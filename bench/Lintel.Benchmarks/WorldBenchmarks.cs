@@ -5,35 +5,19 @@ using Lintel.Physics;
 using Lintel.Visibility;
 using Lintel.World;
 using Lintel.World.Cells;
+using Lintel.Samples;
 using Lintel.World.Sources;
 using MixedWalkPass = Lintel.Physics.Walks.MixedWalk;
 using Setup = Lintel.Dat.Records.Setup;
 
 namespace Lintel.Benchmarks;
 
-/// <summary>The sample world (with the 32×32 grid), built once per benchmark process.</summary>
-internal sealed class SampleWorldHost : IDisposable
+/// <summary>The sample world with the 32×32 grid, and its body shape.</summary>
+internal static class BenchWorld
 {
-    public SampleWorldHost()
-    {
-        Directory = Path.Combine(Path.GetTempPath(), "lintel-bench-world-" + Environment.ProcessId);
-        Manifest = SampleWorld.Build(Directory, new SampleWorldOptions { GridSize = 32 });
-        Source = DatWorldSource.Open(Directory);
-        Graph = new CellGraph(Source);
-        Shape = BodyShape.FromSetup(Source.Portal.ReadRecord<Setup>(0x02000001));
-    }
+    public static SampleWorldHost Create() => new(new SampleWorldOptions { GridSize = 32 });
 
-    public string Directory { get; }
-    public WorldManifest Manifest { get; }
-    public DatWorldSource Source { get; }
-    public CellGraph Graph { get; }
-    public BodyShape Shape { get; }
-
-    public void Dispose()
-    {
-        Source.Dispose();
-        System.IO.Directory.Delete(Directory, true);
-    }
+    public static BodyShape Shape(SampleWorldHost host) => BodyShape.FromSetup(host.Source.Portal.ReadRecord<Setup>(0x02000001));
 }
 
 /// <summary>Issue 3: loading a landblock with its EnvCells from the dats; point-in-cell and sphere-vs-cell on real cells.</summary>
@@ -47,7 +31,7 @@ public class WorldBenchmarks
     [GlobalSetup]
     public void Setup()
     {
-        _host = new SampleWorldHost();
+        _host = BenchWorld.Create();
         _cell = _host.Graph.GetEnvCell(new CellId(0xA9B40101))!;
         _inside = _cell.Frame.Origin + new Vector3(0.3f, 0.2f, 1.1f);
     }
@@ -80,8 +64,8 @@ public class WalkBenchmarks
     [GlobalSetup]
     public void Setup()
     {
-        _host = new SampleWorldHost();
-        _walk = new MixedWalkPass(_host.Graph, _host.Manifest, _host.Shape, MixedWalkPass.SampleLegs);
+        _host = BenchWorld.Create();
+        _walk = new MixedWalkPass(_host.Graph, _host.Manifest, BenchWorld.Shape(_host), MixedWalkPass.SampleLegs);
         Transitions = _walk.Run(); // warm: JIT, landblocks loaded
         Console.WriteLine($"// one pass = {Transitions} transitions");
     }
@@ -109,7 +93,7 @@ public class PViewBenchmarks
     [GlobalSetup]
     public void Setup()
     {
-        _host = new SampleWorldHost();
+        _host = BenchWorld.Create();
         _pview = new PView(_host.Graph);
         _cottage = Poses("cottage.vestibule", 1.6f);
         _inn = Poses("inn.room-1", 1.6f);

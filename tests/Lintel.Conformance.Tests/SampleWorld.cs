@@ -1,5 +1,6 @@
 using System.Numerics;
 using Lintel.Render;
+using Lintel.Samples;
 using Lintel.Visibility;
 using Lintel.World;
 using Lintel.World.Sources;
@@ -9,19 +10,12 @@ namespace Lintel.Conformance.Tests;
 /// <summary>The sample world, built once, with a renderer over its dats.</summary>
 public sealed class SampleWorldFixture : IDisposable
 {
-    public SampleWorldFixture()
-    {
-        Directory = Path.Combine(Path.GetTempPath(), "lintel-conf-" + Guid.NewGuid().ToString("N"));
-        Manifest = Lintel.Authoring.Sample.SampleWorld.Build(Directory);
-        Source = DatWorldSource.Open(Directory);
-        Graph = new CellGraph(Source);
-        Assets = new DatAssetSource(Source.Portal);
-    }
+    private readonly SampleWorldHost _host = new();
 
-    public string Directory { get; }
-    public WorldManifest Manifest { get; }
-    public DatWorldSource Source { get; }
-    public CellGraph Graph { get; }
+    public SampleWorldFixture() => Assets = new DatAssetSource(_host.Source.Portal);
+
+    public WorldManifest Manifest => _host.Manifest;
+    public CellGraph Graph => _host.Graph;
     public DatAssetSource Assets { get; }
 
     public (Camera Camera, CellId Root) View(string name, float aspect = 16f / 9)
@@ -38,15 +32,5 @@ public sealed class SampleWorldFixture : IDisposable
         return (plan, frame);
     }
 
-    public void Dispose()
-    {
-        Source.Dispose();
-        try
-        {
-            System.IO.Directory.Delete(Directory, true);
-        }
-        catch (IOException)
-        {
-        }
-    }
+    public void Dispose() => _host.Dispose();
 }

@@ -1,39 +1,22 @@
-using Lintel.Authoring.Sample;
+using Lintel.Samples;
 using Lintel.World;
 using Lintel.World.Sources;
 using Setup = Lintel.Dat.Records.Setup;
 
 namespace Lintel.Physics.Tests;
 
-/// <summary>The sample world, built once into a temporary folder and opened through the dats.</summary>
+/// <summary>The sample world, built once, and the body shape of its Setup 0x02000001.</summary>
 public sealed class SampleWorldFixture : IDisposable
 {
-    public SampleWorldFixture()
-    {
-        Directory = Path.Combine(Path.GetTempPath(), "lintel-sample-" + Guid.NewGuid().ToString("N"));
-        Manifest = SampleWorld.Build(Directory);
-        Source = DatWorldSource.Open(Directory);
-        Graph = new CellGraph(Source);
-        Shape = BodyShape.FromSetup(Source.Portal.ReadRecord<Setup>(0x02000001));
-    }
+    private readonly SampleWorldHost _host = new();
 
-    public string Directory { get; }
-    public WorldManifest Manifest { get; }
-    public DatWorldSource Source { get; }
-    public CellGraph Graph { get; }
+    public SampleWorldFixture() => Shape = BodyShape.FromSetup(_host.Source.Portal.ReadRecord<Setup>(0x02000001));
+
+    public WorldManifest Manifest => _host.Manifest;
+    public CellGraph Graph => _host.Graph;
     public BodyShape Shape { get; }
 
     public static string ScenarioPath(string name) => Path.Combine(AppContext.BaseDirectory, "scenarios", name + ".json");
 
-    public void Dispose()
-    {
-        Source.Dispose();
-        try
-        {
-            System.IO.Directory.Delete(Directory, true);
-        }
-        catch (IOException)
-        {
-        }
-    }
+    public void Dispose() => _host.Dispose();
 }
