@@ -1,9 +1,9 @@
 using System.Numerics;
 using BenchmarkDotNet.Attributes;
+using Lintel.Samples;
 using Lintel.Visibility;
 using Lintel.World;
 using Lintel.World.Cells;
-using Lintel.Samples;
 using Lintel.World.Sources;
 
 namespace Lintel.Benchmarks;
