@@ -164,7 +164,9 @@ internal static class ViewCommands
             {
                 if (opened.Graph.GetEnvCell(v.CellId) is not EnvCell root) continue;
                 var cam = new Camera(v.CellId.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, v.Fov, 16f / 9);
-                for (int i = 0; i < 200; i++) pv.ConstructView(cam with { YawDegrees = v.Yaw + i }, root); // warm up
+                // Warm up for half a second so tiered JIT recompilation does not land in the measured samples.
+                var warm = Stopwatch.StartNew();
+                for (int i = 0; warm.ElapsedMilliseconds < 500; i++) pv.ConstructView(cam with { YawDegrees = v.Yaw + (i % 90) - 45 }, root);
                 for (int i = 0; i < 2000; i++)
                 {
                     var c = cam with { YawDegrees = v.Yaw + (float)(rng.NextDouble() * 90 - 45), PitchDegrees = (float)(rng.NextDouble() * 40 - 20) };
