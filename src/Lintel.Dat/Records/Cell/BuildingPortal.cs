@@ -28,8 +28,8 @@ public sealed class BuildingPortal
     [JsonIgnore]
     public bool ExactMatch
     {
-        get => (Flags & PortalFlags.ExactMatch) != 0;
-        set => Flags = value ? Flags | PortalFlags.ExactMatch : Flags & ~PortalFlags.ExactMatch;
+        get => Flags.IsExactMatch();
+        set => Flags = Flags.WithExactMatch(value);
     }
 
     /// <summary>
@@ -39,8 +39,8 @@ public sealed class BuildingPortal
     [JsonIgnore]
     public bool PortalSide
     {
-        get => (Flags & PortalFlags.PortalSideBit) == 0;
-        set => Flags = value ? Flags & ~PortalFlags.PortalSideBit : Flags | PortalFlags.PortalSideBit;
+        get => Flags.ClientPortalSide();
+        set => Flags = Flags.WithClientPortalSide(value);
     }
 
     /// <summary>Full id of the interior cell, widened with the landblock part of <paramref name="referringId"/>.</summary>

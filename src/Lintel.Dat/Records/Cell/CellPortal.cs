@@ -31,8 +31,8 @@ public sealed class CellPortal
     [JsonIgnore]
     public bool ExactMatch
     {
-        get => (Flags & PortalFlags.ExactMatch) != 0;
-        set => Flags = value ? Flags | PortalFlags.ExactMatch : Flags & ~PortalFlags.ExactMatch;
+        get => Flags.IsExactMatch();
+        set => Flags = Flags.WithExactMatch(value);
     }
 
     /// <summary>
@@ -42,8 +42,8 @@ public sealed class CellPortal
     [JsonIgnore]
     public bool PortalSide
     {
-        get => (Flags & PortalFlags.PortalSideBit) == 0;
-        set => Flags = value ? Flags & ~PortalFlags.PortalSideBit : Flags | PortalFlags.PortalSideBit;
+        get => Flags.ClientPortalSide();
+        set => Flags = Flags.WithClientPortalSide(value);
     }
 
     /// <summary>

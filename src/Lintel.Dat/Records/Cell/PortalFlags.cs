@@ -34,3 +34,21 @@ public enum EnvCellFlags : uint
     /// <summary>A u32 restriction object id ends the record.</summary>
     HasRestrictionObj = 0x8,
 }
+
+/// <summary>
+/// The one place that knows how the portal flag bits read: shared by <see cref="CellPortal"/> and
+/// <see cref="BuildingPortal"/>. The client's <c>portal_side</c> is the NEGATION of raw bit 0x2.
+/// </summary>
+public static class PortalFlagBits
+{
+    public static bool IsExactMatch(this PortalFlags flags) => (flags & PortalFlags.ExactMatch) != 0;
+
+    public static PortalFlags WithExactMatch(this PortalFlags flags, bool value) =>
+        value ? flags | PortalFlags.ExactMatch : flags & ~PortalFlags.ExactMatch;
+
+    /// <summary>The client's <c>portal_side</c>: true iff raw bit 0x2 is clear.</summary>
+    public static bool ClientPortalSide(this PortalFlags flags) => (flags & PortalFlags.PortalSideBit) == 0;
+
+    public static PortalFlags WithClientPortalSide(this PortalFlags flags, bool value) =>
+        value ? flags & ~PortalFlags.PortalSideBit : flags | PortalFlags.PortalSideBit;
+}
