@@ -135,6 +135,8 @@ public sealed class PhysicsBody
     {
         if (Cell == null) throw new InvalidOperationException("the body has not been placed");
         if (!double.IsFinite(seconds) || seconds < 0) throw new ArgumentOutOfRangeException(nameof(seconds), seconds, "a finite, non-negative time");
+        if (!float.IsFinite(walkVelocity.X) || !float.IsFinite(walkVelocity.Y) || !float.IsFinite(walkVelocity.Z))
+            throw new ArgumentException($"walk velocity {walkVelocity} is not finite", nameof(walkVelocity));
         _pendingTime += seconds;
         if (_pendingTime > PhysicsGlobals.HugeQuantum)
         {

@@ -55,8 +55,16 @@ public sealed class PView
     /// </summary>
     public FramePlan BuildFrame(Camera camera, CellId root)
     {
+        Validate(camera);
         var cell = _graph.GetVisible(root) ?? throw new ArgumentException($"cell {root} is not in the world", nameof(root));
         return cell is EnvCell env ? DrawInside(camera, env) : DrawOutside(camera, (LandCell)cell);
+    }
+
+    private static void Validate(in Camera c)
+    {
+        bool finite = float.IsFinite(c.Eye.X) && float.IsFinite(c.Eye.Y) && float.IsFinite(c.Eye.Z) && float.IsFinite(c.YawDegrees) && float.IsFinite(c.PitchDegrees);
+        if (!finite || !(c.FovYDegrees is > 1 and < 179) || !(c.Aspect > 0) || !float.IsFinite(c.Aspect))
+            throw new ArgumentException($"camera eye {c.Eye}, yaw {c.YawDegrees}, pitch {c.PitchDegrees}, fov {c.FovYDegrees}, aspect {c.Aspect}: needs finite values, 1 < fov < 179 and aspect > 0", nameof(c));
     }
 
     /// <summary>Retail <c>PView::DrawInside</c>: stab-list seeded traversal from an EnvCell.</summary>

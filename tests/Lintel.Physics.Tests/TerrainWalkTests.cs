@@ -80,3 +80,22 @@ public class TerrainWalkTests
         Assert.Equal(0, changes);
     }
 }
+
+public class BadInputTests
+{
+    [Fact]
+    public void NonFiniteInputsAreRefusedWithoutMovingTheBody()
+    {
+        var graph = new CellGraph(new TerrainWorld((x, y) => 10));
+        var body = new PhysicsBody(graph, TerrainWorld.Person);
+        Assert.Throws<InvalidOperationException>(() => body.Update(0.1, Vector3.Zero)); // not placed yet
+        Assert.Throws<ArgumentException>(() => body.Place(new Position(new CellId(0xA9B40012), new Vector3(float.NaN, 1, 1))));
+        Assert.Throws<ArgumentException>(() => body.Place(new Position(new CellId(0xA9B40041), new Vector3(1, 1, 1))));
+        body.Place(new Position(new CellId(0xA9B40012), new Vector3(30, 30, 10)));
+        var before = body.Position;
+        Assert.Throws<ArgumentException>(() => body.Update(0.1, new Vector3(float.NaN, 0, 0)));
+        Assert.Throws<ArgumentOutOfRangeException>(() => body.Update(double.PositiveInfinity, Vector3.Zero));
+        Assert.Throws<ArgumentOutOfRangeException>(() => body.Update(-1, Vector3.Zero));
+        Assert.Equal(before, body.Position);
+    }
+}

@@ -198,3 +198,20 @@ public class PViewConservativeTests : IClassFixture<LineWorld>
         Assert.True(poses > 9_000 && rays > 100_000, $"{poses} poses, {rays} rays");
     }
 }
+
+public class PViewInputTests : IClassFixture<LineWorld>
+{
+    private readonly LineWorld _w;
+
+    public PViewInputTests(LineWorld w) => _w = w;
+
+    [Fact]
+    public void BadCamerasAndUnknownCellsAreRefused()
+    {
+        var pv = new PView(_w.Graph);
+        Assert.Throws<ArgumentException>(() => pv.BuildFrame(LineWorld.Cam(float.NaN, 100, 1.6f, 0), _w.A));
+        Assert.Throws<ArgumentException>(() => pv.BuildFrame(LineWorld.Cam(99, 100, 1.6f, 0) with { FovYDegrees = 0 }, _w.A));
+        Assert.Throws<ArgumentException>(() => pv.BuildFrame(LineWorld.Cam(99, 100, 1.6f, 0) with { Aspect = -1 }, _w.A));
+        Assert.Throws<ArgumentException>(() => pv.BuildFrame(LineWorld.Cam(99, 100, 1.6f, 0), new CellId(0xA9B40FFF)));
+    }
+}
