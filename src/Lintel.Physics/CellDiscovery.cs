@@ -1,4 +1,3 @@
-using System.Numerics;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -184,7 +183,4 @@ public sealed class CellDiscovery
         if (!CellId.TryFromGlobalCell(gx, gy, out var id)) return;
         if (_graph.GetLandCell(id) is { } cell) array.Add(cell);
     }
-
-    /// <summary>Retail <c>Position::get_offset</c>-style helper: the displacement from one position to another across landblocks.</summary>
-    public static Vector3 Offset(Position from, Position to) => to.Frame.Origin - from.Frame.Origin + LandDefs.GetBlockOffset(to.Cell, from.Cell) * -1;
 }

@@ -88,7 +88,7 @@ public sealed class PhysicsBody
         if (!requested.Cell.IsInRange) throw new ArgumentException($"{requested.Cell} is not a valid cell id", nameof(requested));
         var start = AdjustPosition(requested) ?? throw new PlacementException($"no cell contains {o} near {requested.Cell}");
         var t = _transition;
-        InitTransition(start.Cell);
+        InitTransition();
         t.SpherePath.InitPath(start.Cell, null, start.Position);
         if (!t.FindValidPosition() || t.SpherePath.CurCell == null)
             throw new PlacementException($"cannot place a body at {o} in {start.Cell.Id}: the spot is blocked");
@@ -189,7 +189,7 @@ public sealed class PhysicsBody
 
         bool wasGrounded = OnWalkable;
         var t = _transition;
-        InitTransition(Cell!);
+        InitTransition();
         t.SpherePath.InitPath(Cell, Position, desired);
         TransitionCount++;
         if (t.FindValidPosition() && t.SpherePath.CurCell != null)
@@ -201,7 +201,7 @@ public sealed class PhysicsBody
         else Velocity = Vector3.Zero; // the move failed: stay put
     }
 
-    private void InitTransition(ObjCell cell)
+    private void InitTransition()
     {
         var t = _transition;
         var state = ObjectInfoState.None;
@@ -218,7 +218,6 @@ public sealed class PhysicsBody
         if (SlidingNormalValid) t.InitSlidingNormal(SlidingNormal);
         t.CollisionInfo.FramesStationaryFall = FramesStationaryFall;
         t.SpherePath.InitSphere(Shape.Spheres, 1);
-        _ = cell;
     }
 
     /// <summary>

@@ -73,7 +73,7 @@ public sealed class Transition
     private void CalcNumSteps(out Vector3 offset, out Vector3 offsetPerStep, out int numSteps)
     {
         var path = SpherePath;
-        offset = CellDiscovery.Offset(path.BeginPos, path.EndPos);
+        offset = path.BeginPos.OffsetTo(path.EndPos);
         float dist = offset.Length();
         float step = dist / path.LocalSphere[0].Radius;
         if (ObjectInfo.Has(ObjectInfoState.IsViewer))

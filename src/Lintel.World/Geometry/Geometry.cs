@@ -102,6 +102,9 @@ public readonly record struct Position(CellId Cell, AFrame Frame)
     }
 
     public Vector3 Origin => Frame.Origin;
+
+    /// <summary>Retail <c>Position::get_offset</c>: the displacement to another position, across landblocks.</summary>
+    public Vector3 OffsetTo(Position other) => other.Origin - LandDefs.GetBlockOffset(other.Cell, Cell) - Origin;
 }
 
 /// <summary>A sphere in some frame.</summary>
