@@ -10,12 +10,13 @@ namespace Lintel.Dat.Tests;
 
 /// <summary>
 /// Seeded mutation fuzzing: valid payloads and whole dats are damaged at random and must only ever produce
-/// Lintel's typed exceptions — never another exception, a hang or a crash. Each test runs for
-/// LINTEL_FUZZ_SECONDS (default 3) with LINTEL_FUZZ_SEED (default 20261214); a failure names the seed and case.
+/// Lintel's typed exceptions — never another exception, a hang or a crash. By default each test runs a fixed
+/// number of seeded iterations (deterministic in CI); set LINTEL_FUZZ_SECONDS to run for that long instead, and
+/// LINTEL_FUZZ_SEED (default 20261214) for another sequence. A failure names the seed and the iteration.
 /// </summary>
 public class FuzzTests
 {
-    private static readonly TimeSpan Budget = TimeSpan.FromSeconds(double.TryParse(Environment.GetEnvironmentVariable("LINTEL_FUZZ_SECONDS"), out var s) ? s : 3);
+    private static readonly TimeSpan? Budget = double.TryParse(Environment.GetEnvironmentVariable("LINTEL_FUZZ_SECONDS"), out var s) ? TimeSpan.FromSeconds(s) : null;
     private static readonly int Seed = int.TryParse(Environment.GetEnvironmentVariable("LINTEL_FUZZ_SEED"), out var v) ? v : 20261214;
 
     private static readonly uint[] Interesting = [0, 1, 0x7F, 0x80, 0xFF, 0xFFFF, 0x7FFFFFFF, 0x80000000, 0xFFFFFFFF, 0x3FFF, 0x4000, 0xCDCDCDCD];
@@ -56,16 +57,17 @@ public class FuzzTests
         return b.ToArray();
     }
 
-    private static void RunFor(Action<Random, int> iteration)
+    /// <summary>Runs <paramref name="iterations"/> seeded iterations, or for LINTEL_FUZZ_SECONDS when set.</summary>
+    private static void RunFor(int iterations, Action<Random, int> iteration)
     {
         var rng = new Random(Seed);
         var clock = Stopwatch.StartNew();
         var worker = Task.Run(() =>
         {
-            for (int i = 0; clock.Elapsed < Budget; i++) iteration(rng, i);
+            for (int i = 0; Budget is { } b ? clock.Elapsed < b : i < iterations; i++) iteration(rng, i);
         });
         // A hang is a failure, not a stuck test run.
-        Assert.True(worker.Wait(Budget + TimeSpan.FromSeconds(60)), $"fuzz iteration hung (seed {Seed})");
+        Assert.True(worker.Wait((Budget ?? TimeSpan.FromMinutes(2)) + TimeSpan.FromSeconds(60)), $"fuzz iteration hung (seed {Seed})");
     }
 
     [Fact]
@@ -77,7 +79,7 @@ public class FuzzTests
             .ToArray();
         Assert.All(records, r => Assert.True(DatRecordTypes.IsTyped(r.Type)));
         int parsed = 0, rejected = 0;
-        RunFor((rng, i) =>
+        RunFor(20_000, (rng, i) =>
         {
             var (type, id, bytes) = records[i % records.Length];
             var damaged = Mutate(bytes, rng);
@@ -105,7 +107,7 @@ public class FuzzTests
     {
         var palette = SampleRecords.Palette(0x04000001);
         var textures = SampleRecords.PortalSamples(new Random(3)).OfType<RenderSurface>().Select(t => DatRecord.ToBytes(t)).ToArray();
-        RunFor((rng, i) =>
+        RunFor(20_000, (rng, i) =>
         {
             var damaged = Mutate(textures[i % textures.Length], rng);
             try
@@ -137,7 +139,7 @@ public class FuzzTests
         }
         var original = File.ReadAllBytes(good);
         var path = dir.File("fuzz.dat");
-        RunFor((rng, i) =>
+        RunFor(4_000, (rng, i) =>
         {
             var damaged = (byte[])original.Clone();
             // Aim most damage at structure: the header, directory nodes and block pointers.
