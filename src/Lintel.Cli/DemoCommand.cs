@@ -104,25 +104,13 @@ internal static class DemoCommand
                 Frame($"placed at {stop.Place}");
                 continue;
             }
-            var route = RoutePlanner.Route(world.Graph, body.Position, place.CellId, place.Point);
-            var frameCell = body.Position.Cell;
-            int next = 0;
-            float length = 0;
-            for (int k = 1; k < route.Count; k++) length += Vector3.Distance(route[k - 1], route[k]);
-            int budget = (int)(length / stop.Speed * 30 * 2) + 600;
-            for (int i = 0; i < budget && next < route.Count; i++)
+            var route = new RouteFollower(RoutePlanner.Route(world.Graph, body.Position, place.CellId, place.Point), body.Position.Cell);
+            int budget = (int)(route.Length / stop.Speed * 30 * 2) + 600;
+            for (int i = 0; i < budget && route.TryNextVelocity(body, stop.Speed, out var walk); i++)
             {
-                var target = route[next] - LandDefs.GetBlockOffset(frameCell.LandBlockId, body.Position.Cell.LandBlockId);
-                var d = target - body.Position.Origin;
-                d.Z = 0;
-                if (d.Length() < 0.25f)
-                {
-                    next++;
-                    continue;
-                }
-                heading = Vector3.Normalize(d);
+                heading = Vector3.Normalize(walk);
                 tick++;
-                body.Update(1 / 30.0 + 1e-9, heading * MathF.Min(stop.Speed, d.Length() * 30));
+                body.Update(1 / 30.0 + 1e-9, walk);
                 var plan = pview.BuildFrame(Cam(body, heading), body.Cell!.Id);
                 if (plan.Root != body.Cell!.Id) rootMismatches++;
                 Log(pendingEvent, plan);
@@ -132,7 +120,7 @@ internal static class DemoCommand
                     pendingEvent = null;
                 }
             }
-            Frame(next >= route.Count ? $"arrived at {stop.Place}" : $"stopped short of {stop.Place}");
+            Frame(route.Arrived ? $"arrived at {stop.Place}" : $"stopped short of {stop.Place}");
         }
         o.WriteLine();
         o.WriteLine($"{tick} ticks, {changes} cell changes, {frames} key frames in {Path.GetFullPath(dir)}.");

@@ -43,18 +43,9 @@ public sealed class MixedWalk
         foreach (var (start, route) in _legs)
         {
             _body.Place(start);
-            int next = 0;
-            for (int i = 0; i < 3000 && next < route.Count; i++)
-            {
-                var d = route[next] - _body.Position.Origin;
-                d.Z = 0;
-                if (d.LengthSquared() < 0.0625f)
-                {
-                    next++;
-                    continue;
-                }
-                _body.UpdateObjectInternal(1 / 30f, Vector3.Normalize(d) * 4);
-            }
+            var follower = new RouteFollower(route, start.Cell);
+            for (int i = 0; i < 3000 && follower.TryNextVelocity(_body, 4, out var walk); i++)
+                _body.UpdateObjectInternal(1 / 30f, walk);
         }
         return _body.TransitionCount - before;
     }

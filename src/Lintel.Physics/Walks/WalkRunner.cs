@@ -57,17 +57,14 @@ public sealed class WalkRunner
         {
             foreach (var leg in scenario.Legs)
             {
-                var route = leg.ToPlace != null ? PlanRoute(body, leg.ToPlace) : null;
-                int next = 0;
-                var routeFrame = body.Position.Cell;
+                RouteFollower? route = leg.ToPlace != null ? new RouteFollower(PlanRoute(body, leg.ToPlace), body.Position.Cell) : null;
                 for (int i = 0; i < leg.Ticks; i++)
                 {
                     Vector3 walk;
-                    if (route != null)
+                    if (route is { } follower)
                     {
-                        while (next < route.Count && HorizontalDistance(body, route[next], routeFrame) < 0.25f) next++;
-                        if (next >= route.Count) break; // arrived
-                        walk = Towards(body, route[next], routeFrame, leg.Speed);
+                        if (!follower.TryNextVelocity(body, leg.Speed, out walk)) break; // arrived
+                        route = follower;
                     }
                     else walk = WalkVelocity(leg, body, start.Cell);
                     tick++;
@@ -93,25 +90,8 @@ public sealed class WalkRunner
     {
         if (leg.Velocity is { } v) return new Vector3(v[0], v[1], v[2]);
         if (leg.Towards is not { } t) return Vector3.Zero;
-        return Towards(body, new Vector3(t[0], t[1], t[2]), targetFrame, leg.Speed);
-    }
-
-    /// <summary>Walking velocity towards a point given in <paramref name="frame"/>'s landblock, slowing on arrival.</summary>
-    private static Vector3 Towards(PhysicsBody body, Vector3 point, CellId frame, float speed)
-    {
-        var target = point - LandDefs.GetBlockOffset(frame.LandBlockId, body.Position.Cell.LandBlockId);
-        var d = target - body.Position.Origin;
-        d.Z = 0;
-        float len = d.Length();
-        if (len < 0.05f) return Vector3.Zero;
-        return d / len * MathF.Min(speed, len * 30);
-    }
-
-    private static float HorizontalDistance(PhysicsBody body, Vector3 point, CellId frame)
-    {
-        var target = point - LandDefs.GetBlockOffset(frame.LandBlockId, body.Position.Cell.LandBlockId);
-        var d = target - body.Position.Origin;
-        return new Vector2(d.X, d.Y).Length();
+        var towards = new RouteFollower([new Vector3(t[0], t[1], t[2])], targetFrame, arriveDistance: 0.05f);
+        return towards.TryNextVelocity(body, leg.Speed, out var walk) ? walk : Vector3.Zero;
     }
 
     /// <summary>
