@@ -346,9 +346,13 @@ public sealed unsafe class DatFile : IDisposable
         }
         catch (DatFormatException ex)
         {
-            throw ex.WithContext(Path, e.Id, ex.PayloadOffset is long p && !e.IsCompressed ? PayloadToFileOffset(e, p) : e.Offset);
+            throw InContext(ex, e);
         }
     }
+
+    /// <summary>A record-level error with this file, the entry and the absolute file offset of the bad byte filled in.</summary>
+    public DatFormatException InContext(DatFormatException ex, in DatEntry e) =>
+        ex.WithContext(Path, e.Id, ex.PayloadOffset is long p && !e.IsCompressed ? PayloadToFileOffset(e, p) : e.Offset);
 
     /// <summary>Maps an offset inside an uncompressed payload to its absolute file offset by walking the chain.</summary>
     public long PayloadToFileOffset(in DatEntry e, long payloadOffset)

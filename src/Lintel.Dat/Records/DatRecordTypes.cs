@@ -116,7 +116,7 @@ public static class DatRecordTypes
         }
         catch (DatFormatException ex)
         {
-            throw ex.WithContext(dat.Path, id, ex.PayloadOffset is long p && !entry.IsCompressed ? dat.PayloadToFileOffset(entry, p) : entry.Offset);
+            throw dat.InContext(ex, entry);
         }
     }
 
