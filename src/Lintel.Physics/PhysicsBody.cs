@@ -120,7 +120,7 @@ public sealed class PhysicsBody
         if (land.Building != null)
         {
             foreach (var portal in land.Building.Portals)
-                if (_graph.GetEnvCell(portal.OtherCell) is { } inside && inside.PointInCell(p.Frame.LocalToGlobal(Shape.Foot.Center) - LandDefs.GetBlockOffset(p.Cell, inside.Id)))
+                if (_graph.GetEnvCell(portal.OtherCell) is { } inside && inside.PointInCell(foot - LandDefs.GetBlockOffset(p.Cell, inside.Id)))
                     return (inside, new Position(inside.Id, new AFrame(origin + LandDefs.GetBlockOffset(inside.Id, id), p.Frame.Orientation)));
         }
         return (land, new Position(id, new AFrame(origin, p.Frame.Orientation)));
