@@ -26,6 +26,13 @@ public sealed class Transition
     /// <summary>Number of sub-steps the last <see cref="FindTransitionalPosition"/> ran (for diagnostics and benchmarks).</summary>
     public int StepsTaken { get; private set; }
 
+    /// <summary>
+    /// The candidate position as the last sub-step's collision left it, before <see cref="ValidateTransition"/>
+    /// accepted or reset it. On a blocked sub-step it is the pushed-back candidate, which membership never sees
+    /// (the reset discards it); walk captures record it as <c>probe</c> so a push-back can be inspected.
+    /// </summary>
+    public Position FinalCheckPos { get; private set; }
+
     // ---- set-up ----
 
     public void Init(ObjectInfoState state, float scale, float stepUpHeight, float stepDownHeight, bool hasGravity)
@@ -118,6 +125,7 @@ public sealed class Transition
         bool freeRotate = ObjectInfo.Has(ObjectInfoState.FreeRotate);
         if (freeRotate) path.CurPos = path.CurPos with { Frame = path.CurPos.Frame with { Orientation = path.EndPos.Frame.Orientation } };
         path.SetCheckPos(path.CurPos, path.CurCell);
+        FinalCheckPos = path.CurPos;
 
         if (numSteps <= 0)
         {
@@ -158,7 +166,9 @@ public sealed class Transition
             else
             {
                 path.AddOffsetToCheckPos(path.GlobalOffset);
-                state = ValidateTransition(TransitionalInsert(PhysicsGlobals.InsertAttempts));
+                var inserted = TransitionalInsert(PhysicsGlobals.InsertAttempts);
+                FinalCheckPos = path.CheckPos;
+                state = ValidateTransition(inserted);
                 if (CollisionInfo.FramesStationaryFall > 0) break;
             }
             if (CollisionInfo.CollisionNormalValid && ObjectInfo.Has(ObjectInfoState.PathClipped)) break;

@@ -1,3 +1,4 @@
+using System.Numerics;
 using Lintel.Physics.Walks;
 using Lintel.World;
 using Xunit;
@@ -31,6 +32,28 @@ public class ScenarioTests : IClassFixture<SampleWorldFixture>
         if (e.MinFinalZ is float lo) Assert.True(result.FinalPosition.Z >= lo, $"{name}: final z {result.FinalPosition.Z}");
         if (e.MaxFinalZ is float hi) Assert.True(result.FinalPosition.Z <= hi, $"{name}: final z {result.FinalPosition.Z}");
     }
+
+    [Fact]
+    public void PressingIntoTheDoorFramePushesTheCandidateBackEveryTickAndNeverChangesTheCell()
+    {
+        var scenario = WalkScenario.Load(SampleWorldFixture.ScenarioPath("doorway-pushback"));
+        var capture = new StringWriter();
+        using (var recorder = new WalkRecorder(capture))
+            new WalkRunner(_w.Graph, _w.Manifest, _w.Shape).Run(scenario, MembershipMode.Swept, recorder: recorder);
+        var ticks = capture.ToString().Split('\n', StringSplitOptions.RemoveEmptyEntries).Skip(1)
+            .Select(l => System.Text.Json.JsonSerializer.Deserialize<WalkRecord>(l, new System.Text.Json.JsonSerializerOptions(System.Text.Json.JsonSerializerDefaults.Web))!).ToList();
+        Assert.Equal(200, ticks.Count);
+        foreach (var t in ticks)
+        {
+            Assert.Equal("0xA9B40100", t.OutCell);
+            Assert.NotNull(t.Probe); // the body pressed, so a transition ran ...
+            var pushedBack = Vector3.Distance(ToVector(t.Probe), ToVector(t.OutPosition));
+            Assert.InRange(pushedBack, 0.05f, 0.09f); // ... and its candidate, 5–9 cm along the wall, was pushed back
+            Assert.True(Vector3.Distance(ToVector(t.InPosition), ToVector(t.OutPosition)) < 1e-4f, $"tick {t.Tick} moved");
+        }
+    }
+
+    private static Vector3 ToVector(float[]? v) => new(v![0], v[1], v[2]);
 
     [Fact]
     public void TheStaticBaselineRunsTheSameScenarios()

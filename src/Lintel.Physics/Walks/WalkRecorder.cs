@@ -7,8 +7,8 @@ namespace Lintel.Physics.Walks;
 
 /// <summary>
 /// Captures a walk as JSON lines: a header (scenario, mode, body shape, tick length, start), then one line
-/// per tick with its input (position, cell, walk velocity) and output (position, cell, grounded, collision
-/// normal). <see cref="WalkReplay"/> re-runs such a file and reports the first divergence.
+/// per tick with its input (position, cell, velocity, walk velocity, the offset swept) and output (position,
+/// cell, contact, grounded, collision normal, and the last sub-step's candidate as <c>probe</c>). <see cref="WalkReplay"/> re-runs such a file and reports the first divergence.
 /// </summary>
 public sealed class WalkRecorder : IDisposable
 {
@@ -41,20 +41,36 @@ public sealed class WalkRecorder : IDisposable
         }, WalkRecord.Json));
     }
 
-    public void WriteTick(int tick, Position before, Vector3 walk, PhysicsBody body)
+    /// <summary>
+    /// One tick: <paramref name="before"/> and <paramref name="velocityBefore"/> are the body's state going in,
+    /// <paramref name="swept"/> whether a transition ran (its requested offset is then recorded).
+    /// </summary>
+    public void WriteTick(int tick, Position before, Vector3 velocityBefore, Vector3 walk, bool swept, PhysicsBody body)
     {
+        var path = body.LastTransition.SpherePath;
         _out.WriteLine(JsonSerializer.Serialize(new WalkRecord
         {
             Kind = "tick",
             Tick = tick,
             InCell = before.Cell.ToString(),
             InPosition = V(before.Origin),
+            InVelocity = V(velocityBefore),
             Walk = V(walk),
+            Offset = V(swept ? path.BeginPos.OffsetTo(path.EndPos) : Vector3.Zero),
+
             OutCell = body.Position.Cell.ToString(),
             OutPosition = V(body.Position.Origin),
+            Contact = body.InContact,
             Grounded = body.OnWalkable,
             CollisionNormal = body.LastCollisionNormal is { } n ? V(n) : null,
+            Probe = swept ? V(ProbeIn(body)) : null,
         }, WalkRecord.Json));
+    }
+
+    /// <summary>The last sub-step's candidate (pushed back or not), expressed in the frame of the body's landblock.</summary>
+    private static Vector3 ProbeIn(PhysicsBody body)
+    {
+        return body.Position.Origin + body.Position.OffsetTo(body.LastTransition.FinalCheckPos);
     }
 
     public void Dispose()
@@ -83,11 +99,20 @@ public sealed class WalkRecord
     public int? Tick { get; set; }
     public string? InCell { get; set; }
     public float[]? InPosition { get; set; }
+    public float[]? InVelocity { get; set; }
     public float[]? Walk { get; set; }
+
+    /// <summary>The offset the tick's transition was asked to sweep (zero when the body did not move).</summary>
+    public float[]? Offset { get; set; }
+
     public string? OutCell { get; set; }
     public float[]? OutPosition { get; set; }
+    public bool? Contact { get; set; }
     public bool? Grounded { get; set; }
     public float[]? CollisionNormal { get; set; }
+
+    /// <summary>Where the last sub-step's collision left the candidate before it was accepted or reset (diagnostic; not replayed).</summary>
+    public float[]? Probe { get; set; }
 
     internal static Vector3 ToVector(float[]? v) => v is { Length: 3 } ? new Vector3(v[0], v[1], v[2]) : Vector3.Zero;
 

@@ -69,10 +69,12 @@ public sealed class WalkRunner
                     else walk = WalkVelocity(leg, body, start.Cell);
                     tick++;
                     var before = body.Position;
+                    var velocity = body.Velocity;
+                    long transitions = body.TransitionCount;
                     body.Update(scenario.TickSeconds + 1e-9, walk);
                     float pen = Penetration.Measure(_graph, body);
                     if (pen > maxPenetration) maxPenetration = pen;
-                    recorder?.WriteTick(tick, before, walk, body);
+                    recorder?.WriteTick(tick, before, velocity, walk, body.TransitionCount != transitions, body);
                 }
             }
         }
