@@ -1,5 +1,6 @@
 using System.Numerics;
 using Lintel.World;
+using Lintel.World.Bsp;
 using Lintel.World.Cells;
 
 namespace Lintel.Physics;
@@ -14,8 +15,15 @@ public static class CellCollisions
         _ => TransitionState.Invalid,
     };
 
-    /// <summary>Retail <c>CEnvCell::find_env_collisions</c>: the cell's physics BSP in cell space.</summary>
+    /// <summary>Retail <c>CEnvCell::find_collisions</c>: the cell's own geometry, then the objects in it.</summary>
     private static TransitionState FindEnvCellCollisions(Transition t, EnvCell cell)
+    {
+        var state = FindEnvCollisions(t, cell);
+        return state == TransitionState.OK ? FindStaticCollisions(t, cell) : state;
+    }
+
+    /// <summary>Retail <c>CEnvCell::find_env_collisions</c>: the cell's physics BSP in cell space.</summary>
+    private static TransitionState FindEnvCollisions(Transition t, EnvCell cell)
     {
         var path = t.SpherePath;
         path.ObstructionEthereal = false;
@@ -24,6 +32,45 @@ public static class CellCollisions
         var state = path.InsertType == InsertType.InitialPlacement ? BspCollision.PlacementInsert(t, bsp) : BspCollision.FindCollisions(t, bsp, 1);
         if (state != TransitionState.OK && !t.ObjectInfo.Has(ObjectInfoState.Contact)) t.CollisionInfo.CollidedWithEnvironment = true;
         return state;
+    }
+
+    /// <summary>
+    /// Retail <c>CObjCell::find_obj_collisions</c> for the cell's static objects: each part's physics BSP
+    /// (<c>CPhysicsPart::find_obj_collisions</c>). Objects are not collided on initial placement.
+    /// </summary>
+    private static TransitionState FindStaticCollisions(Transition t, EnvCell cell)
+    {
+        var parts = cell.StaticParts;
+        if (parts.Count == 0 || t.SpherePath.InsertType == InsertType.InitialPlacement) return TransitionState.OK;
+        for (int i = 0; i < parts.Count; i++)
+        {
+            var part = parts[i];
+            var state = FindPartCollisions(t, part.Bsp, part.Frame, cell.Id, part.Scale);
+            if (state == TransitionState.OK) continue;
+            // Retail find_obj_collisions_inner for a static object: a hit counts as the environment.
+            if (!t.SpherePath.StepDown && !t.ObjectInfo.Has(ObjectInfoState.Contact)) t.CollisionInfo.CollidedWithEnvironment = true;
+            return state;
+        }
+        return TransitionState.OK;
+    }
+
+    /// <summary>
+    /// Retail <c>CGfxObj::find_obj_collisions</c>: a part's physics BSP in the part's frame, tested only when a
+    /// sphere reaches the tree's bounding sphere.
+    /// </summary>
+    private static TransitionState FindPartCollisions(Transition t, PhysicsBsp bsp, AFrame frame, CellId frameCell, float scale)
+    {
+        var path = t.SpherePath;
+        path.CacheLocalSpaceSphere(frame, frameCell, scale);
+        var bound = bsp.BoundingSphere;
+        for (int i = 0; i < path.NumSphere; i++)
+        {
+            var s = path.LocalSpaceSphere[i];
+            float r = s.Radius + bound.Radius;
+            if (Vector3.DistanceSquared(s.Center, bound.Center) - r * r < PhysicsGlobals.Epsilon)
+                return path.InsertType == InsertType.InitialPlacement ? BspCollision.PlacementInsert(t, bsp) : BspCollision.FindCollisions(t, bsp, scale);
+        }
+        return TransitionState.OK;
     }
 
     /// <summary>Retail <c>CLandCell::find_collisions</c>: the terrain triangle under the foot, then the building shell.</summary>
@@ -98,17 +145,7 @@ public static class CellCollisions
         if (bsp == null) return TransitionState.OK;
         var path = t.SpherePath;
         path.BuildingCheck = true;
-        path.CacheLocalSpaceSphere(building.Frame, cell.Id, 1);
-        var state = TransitionState.OK;
-        var bound = bsp.BoundingSphere;
-        bool near = false;
-        for (int i = 0; i < path.NumSphere && !near; i++)
-        {
-            var s = path.LocalSpaceSphere[i];
-            float r = s.Radius + bound.Radius;
-            near = Vector3.DistanceSquared(s.Center, bound.Center) - r * r < PhysicsGlobals.Epsilon;
-        }
-        if (near) state = path.InsertType == InsertType.InitialPlacement ? BspCollision.PlacementInsert(t, bsp) : BspCollision.FindCollisions(t, bsp, 1);
+        var state = FindPartCollisions(t, bsp, building.Frame, cell.Id, 1);
         path.BuildingCheck = false;
         if (state != TransitionState.OK && !t.ObjectInfo.Has(ObjectInfoState.Contact)) t.CollisionInfo.CollidedWithEnvironment = true;
         return state;

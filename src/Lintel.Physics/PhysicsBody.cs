@@ -50,6 +50,7 @@ public sealed class PhysicsBody
 
     public Vector3 Velocity;
     public float Friction = PhysicsGlobals.DefaultFriction;
+    public float Elasticity = PhysicsGlobals.DefaultElasticity;
     public bool HasGravity = true;
 
     /// <summary>Retail <c>EdgeSlide</c> state: refuse to walk off ledges. Off by default: a person walks off and falls.</summary>
@@ -198,7 +199,8 @@ public sealed class PhysicsBody
             SetPositionInternal(t);
             if (wasGrounded && !OnWalkable && Velocity.LengthSquared() == 0) Velocity = walkVelocity; // keep running momentum off a ledge
         }
-        else Velocity = Vector3.Zero; // the move failed: stay put
+        // A failed move leaves the body where it was; its velocity is kept (only a stop during the sweep clears it).
+        else if (t.ObjectInfo.VelocityStopped) Velocity = Vector3.Zero;
     }
 
     private void InitTransition()
@@ -209,11 +211,16 @@ public sealed class PhysicsBody
         t.Init(state, 1, Shape.StepUpHeight, Shape.StepDownHeight, HasGravity);
         if (InContact)
         {
-            state |= ObjectInfoState.Contact;
-            if (OnWalkable) state |= ObjectInfoState.OnWalkable;
-            t.ObjectInfo.State = state;
+            // Retail get_object_info / check_contact: moving away from the plane, the body starts the sweep
+            // without contact and only remembers the plane.
             if (Vector3.Dot(Velocity, ContactPlane.Normal) > PhysicsGlobals.Epsilon) t.InitLastKnownContactPlane(ContactPlaneCell, ContactPlane, false);
-            else t.InitContactPlane(ContactPlaneCell, ContactPlane, false);
+            else
+            {
+                state |= ObjectInfoState.Contact;
+                if (OnWalkable) state |= ObjectInfoState.OnWalkable;
+                t.ObjectInfo.State = state;
+                t.InitContactPlane(ContactPlaneCell, ContactPlane, false);
+            }
         }
         if (SlidingNormalValid) t.InitSlidingNormal(SlidingNormal);
         t.CollisionInfo.FramesStationaryFall = FramesStationaryFall;
@@ -249,6 +256,7 @@ public sealed class PhysicsBody
         else Cell = newCell;
 
         var ci = t.CollisionInfo;
+        bool wasOnWalkable = OnWalkable;
         InContact = ci.ContactPlaneValid;
         ContactPlane = ci.ContactPlane;
         ContactPlaneCell = ci.ContactPlaneCellId;
@@ -257,8 +265,25 @@ public sealed class PhysicsBody
         SlidingNormal = ci.SlidingNormal;
         LastCollisionNormal = ci.CollisionNormalValid ? ci.CollisionNormal : null;
         FramesStationaryFall = ci.FramesStationaryFall >= 3 ? 0 : ci.FramesStationaryFall;
-        if (ci.FramesStationaryFall >= 2) Velocity = Vector3.Zero;
-        if (InContact && OnWalkable && Velocity.Z < 0) Velocity = Velocity with { Z = 0 };
+        HandleAllCollisions(ci, wasOnWalkable);
+    }
+
+    /// <summary>
+    /// Retail <c>CPhysicsObj::handle_all_collisions</c>, the velocity part: a hit that is not walking on from
+    /// ground to ground takes the speed into the surface away and gives back <see cref="Elasticity"/> of it; a
+    /// stationary fall stops the body.
+    /// </summary>
+    private void HandleAllCollisions(CollisionInfo ci, bool wasOnWalkable)
+    {
+        if (ci.FramesStationaryFall > 1)
+        {
+            Velocity = Vector3.Zero;
+            return;
+        }
+        bool bounce = !(wasOnWalkable && OnWalkable);
+        if (!bounce || !ci.CollisionNormalValid) return;
+        float into = Vector3.Dot(Velocity, ci.CollisionNormal);
+        if (into < 0) Velocity -= ci.CollisionNormal * (into * (Elasticity + 1));
     }
 
     /// <summary>The baseline's static resolution: an EnvCell of the landblock containing the foot centre, else the land cell under it.</summary>

@@ -9,6 +9,9 @@ public static class PhysicsGlobals
     public const float EpsilonSq = Epsilon * Epsilon;
     public const float Gravity = -9.8f;
     public const float DefaultFriction = 0.95f;
+
+    /// <summary>How much of the speed into a surface comes back as a bounce (retail default elasticity).</summary>
+    public const float DefaultElasticity = 0.05f;
     public const float MaxVelocity = 50f;
     public const float SmallVelocitySq = 0.0625f;
     public const double MinQuantum = 1.0 / 30.0;

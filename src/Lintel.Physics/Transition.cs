@@ -703,10 +703,7 @@ public sealed class Transition
         if (ValidatePlacement(state, adjust: true) != TransitionState.OK) return false;
 
         path.InsertType = InsertType.Placement;
-        path.SetCheckPos(path.CurPos, path.CurCell);
-        CollisionInfo.SlidingNormalValid = false;
-        CollisionInfo.ClearContactPlane();
-        if (ValidatePlacementTransition(TransitionalInsert(PhysicsGlobals.InsertAttempts)) != TransitionState.OK) return false;
+        if (!FindPlacementPos()) return false;
 
         if (!ObjectInfo.StepDown) return ValidatePlacement(TransitionState.OK, adjust: true) == TransitionState.OK;
         path.WalkableAllowance = PhysicsGlobals.LandingZ;
@@ -725,6 +722,57 @@ public sealed class Transition
         path.InsertType = path.Backup;
         path.Walkable = null;
         return ValidatePlacement(TransitionState.OK, adjust: true) == TransitionState.OK;
+    }
+
+    /// <summary>
+    /// Retail <c>CTransition::find_placement_pos</c>: the requested spot, else the nearest clear one on rings
+    /// around it out to 4 m (2 m for a tiny sphere), each ring a sphere radius (at least 0.48 m) further out and
+    /// tried clockwise from north, with about one spot per radius of arc.
+    /// </summary>
+    private bool FindPlacementPos()
+    {
+        var path = SpherePath;
+        if (TryPlacementAt(Vector3.Zero, moved: false)) return true;
+        if (!path.PlacementAllowsSliding) return false;
+
+        float reach = 4f, radius = path.LocalSphere[0].Radius;
+        bool tiny = radius < 0.125f;
+        if (tiny) reach = 2f;
+        else if (radius < 0.48f) radius = 0.48f;
+        float rings = 4f / radius;
+        if (tiny) rings *= 0.5f;
+        if (rings <= 1) return false;
+        int numRings = (int)MathF.Ceiling(rings);
+        float step = reach / numRings, arcPerRing = MathF.PI * step / radius;
+        float distance = 0, arc = 0;
+        for (int ring = 0; ring < numRings; ring++)
+        {
+            distance += step;
+            arc += arcPerRing;
+            int spots = (int)MathF.Ceiling(arc) * 2;
+            for (int j = 0; j < spots; j++)
+            {
+                float heading = 2 * MathF.PI * j / spots; // AC headings: 0 = north (+y), clockwise
+                if (TryPlacementAt(new Vector3(MathF.Sin(heading), MathF.Cos(heading), 0) * distance, moved: true)) return true;
+            }
+        }
+        return false;
+    }
+
+    /// <summary>One placement try at the requested spot plus <paramref name="offset"/>.</summary>
+    private bool TryPlacementAt(Vector3 offset, bool moved)
+    {
+        var path = SpherePath;
+        path.SetCheckPos(path.CurPos, path.CurCell);
+        if (moved)
+        {
+            path.GlobalOffset = AdjustOffset(offset);
+            if (path.GlobalOffset.Length() < PhysicsGlobals.Epsilon) return false;
+            path.AddOffsetToCheckPos(path.GlobalOffset);
+        }
+        CollisionInfo.SlidingNormalValid = false;
+        CollisionInfo.ClearContactPlane();
+        return ValidatePlacementTransition(TransitionalInsert(PhysicsGlobals.InsertAttempts)) == TransitionState.OK;
     }
 
     private TransitionState ValidatePlacement(TransitionState state, bool adjust)

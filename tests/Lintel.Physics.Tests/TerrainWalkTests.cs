@@ -46,6 +46,48 @@ public class TerrainWalkTests
     }
 
     [Fact]
+    public void AnUpwardVelocityLiftsTheBodyOffTheGroundAndItComesBackDown()
+    {
+        // Retail check_contact: moving away from the ground plane, the sweep starts without contact, so the
+        // keep-grounded step-down does not pin the body: 4 m/s up rises v²/2g ≈ 0.82 m, plus 0.13 m in the first
+        // quantum (still grounded at its start, so without gravity, as retail's calc_acceleration), and lands again.
+        var (body, _) = Spawn((x, y) => 10, CellId.LandCell(0xA9, 0xB4, 2, 2), new Vector3(60, 60, 10));
+        body.Velocity = new Vector3(0, 0, 4);
+        float top = 0;
+        bool left = false;
+        for (int i = 0; i < 60; i++)
+        {
+            body.Update(1 / 30.0 + 1e-6, Vector3.Zero);
+            top = MathF.Max(top, body.Position.Origin.Z - 10);
+            left |= !body.OnWalkable;
+        }
+        Assert.True(left, "the body never left the ground");
+        Assert.InRange(top, 0.85f, 1.0f);
+        Assert.True(body.OnWalkable);
+        Assert.InRange(body.Position.Origin.Z, 9.99f, 10.02f);
+    }
+
+    [Fact]
+    public void ALandingGivesBackOnlyTheElasticShareOfTheFall()
+    {
+        // Retail handle_all_collisions: landing from the air reflects the speed into the ground times the
+        // elasticity (0.05), so a 2 m fall (≈ 6.3 m/s) comes back as ≈ 0.31 m/s up: a hop of under a centimetre.
+        var (body, _) = Spawn((x, y) => 10, CellId.LandCell(0xA9, 0xB4, 2, 2), new Vector3(60, 60, 12.2f));
+        float? afterLanding = null;
+        for (int i = 0; i < 40 && afterLanding == null; i++)
+        {
+            body.Update(1 / 30.0 + 1e-6, Vector3.Zero);
+            if (body.OnWalkable) afterLanding = body.Velocity.Z;
+        }
+        Assert.NotNull(afterLanding);
+        Assert.InRange(afterLanding!.Value, 0.15f, 0.45f);
+        for (int i = 0; i < 30; i++) body.Update(1 / 30.0 + 1e-6, Vector3.Zero);
+        Assert.True(body.OnWalkable);
+        Assert.InRange(body.Position.Origin.Z, 9.99f, 10.02f);
+        Assert.True(body.Velocity.Length() < 0.01f, $"still moving at {body.Velocity}");
+    }
+
+    [Fact]
     public void CrossingALandblockSeamGivesTheNeighboursCellIds()
     {
         var (body, _) = Spawn((x, y) => 10, CellId.LandCell(0xA9, 0xB4, 7, 3), new Vector3(190, 80, 10));

@@ -12,7 +12,11 @@ namespace Lintel.Samples;
 /// </summary>
 internal static class AuthoredWorlds
 {
-    public static string Write(string directory, ushort landblock, Func<float, float, float> height, params BuiltStructure[] structures)
+    public static string Write(string directory, ushort landblock, Func<float, float, float> height, params BuiltStructure[] structures) =>
+        Write(directory, landblock, height, [], structures);
+
+    /// <summary>As <see cref="Write(string, ushort, Func{float, float, float}, BuiltStructure[])"/>, with extra portal-dat records (props).</summary>
+    public static string Write(string directory, ushort landblock, Func<float, float, float> height, IReadOnlyList<IDatRecord> portalRecords, params BuiltStructure[] structures)
     {
         Directory.CreateDirectory(directory);
         var region = TerrainAuthoring.CreateRegion();
@@ -46,6 +50,7 @@ internal static class AuthoredWorlds
             });
             foreach (var s in structures)
                 foreach (var r in s.PortalDatRecords) portal.Put(r);
+            foreach (var r in portalRecords) portal.Put(r);
             portal.Put(DatIteration.Complete(1));
             portal.Commit();
         }
@@ -86,9 +91,14 @@ internal static class AuthoredWorlds
 internal sealed class TempWorld : IDisposable
 {
     public TempWorld(ushort landblock, Func<float, float, float> height, params BuiltStructure[] structures)
+        : this(landblock, height, [], structures)
+    {
+    }
+
+    public TempWorld(ushort landblock, Func<float, float, float> height, IReadOnlyList<IDatRecord> portalRecords, params BuiltStructure[] structures)
     {
         Directory = Path.Combine(Path.GetTempPath(), "lintel-world-" + Guid.NewGuid().ToString("N"));
-        AuthoredWorlds.Write(Directory, landblock, height, structures);
+        AuthoredWorlds.Write(Directory, landblock, height, portalRecords, structures);
         Source = Lintel.World.Sources.DatWorldSource.Open(Directory);
         Graph = new Lintel.World.CellGraph(Source);
     }

@@ -36,6 +36,9 @@ internal sealed class Room
 
     public List<RoomPortal> Portals { get; } = [];
 
+    /// <summary>Static objects standing in the room: model id and structure-space frame.</summary>
+    public List<(uint ModelId, Vector3 Position, Quaternion Orientation)> Statics { get; } = [];
+
     public bool IsSloped => Kind != RoomKind.Box;
 
     /// <summary>The cell frame's origin in structure space: the middle of the floor's bounding rectangle.</summary>

@@ -37,6 +37,8 @@ internal static class SampleDungeon
         s.Connect(prev, crossing, Opening.Full());
         var crypt = s.AddRoom("crypt", Box(42, 2, 0, 50, 12, 3));
         s.Connect(crossing, crypt, Opening.Door(1.4f, 2.4f));
+        s.AddStatic(crypt, SampleIds.Pillar, new Vector3(44, 6, 0));
+        s.AddStatic(crypt, SampleIds.Pillar, new Vector3(48, 6, 0), yawDegrees: 30);
         var ramp = s.AddRamp("ramp", Box(50, 14, b, 58, 18, 3), Face.West, rise: -b);
         s.Connect(crossing, ramp, Opening.Full());
         var north = s.AddRoom("north-0", Box(44, 20, 0, 48, 24, 3));
@@ -82,6 +84,8 @@ internal static class SampleDungeon
         float lift = SlopeLift(rise, run);
         m.Place("dungeon.entrance", built.CellId("entrance"), new Vector3(13, 16, 0), "the dungeon's entrance hall (x 10..22, y 10..22, floor z 0); the corridor leaves east through its east wall (y 14..18), the shrine is west");
         m.Place("dungeon.crossing", built.CellId("crossing"), new Vector3(46, 16, 0), "the crossing at the end of the entrance corridor: crypt south, corridor north to the upper room, the ramp east");
+        m.Place("dungeon.crypt", built.CellId("crypt"), new Vector3(44.2f, 9.5f, 0),
+            "in the crypt (x 42..50, y 2..12, floor z 0), 3.5 m north of a 0.6 m stone pillar standing at (44, 6); a second one, turned 30°, stands at (48, 6); the door to the crossing is north");
         m.Place("dungeon.ramp-top", built.CellId("ramp"), new Vector3(50 + inset, 16, -rise * inset / run + lift),
             $"on the ramp 0.6 m below its top: it falls east from the crossing (z 0 at x 50) to the ramp foot (z {F(b)} at x 58), y 14..18, slope 3.5/8 (23.6°); foot where the foot sphere rests");
         m.Place("dungeon.ramp-bottom", built.CellId("ramp"), new Vector3(58 - inset, 16, b + rise * inset / run + lift), "on the ramp 0.6 m above its foot; walk west to climb it");

@@ -38,6 +38,9 @@ internal static class SampleIds
     public const uint InnShell = 0x01000A02;
     public const uint MansionShell = 0x01000A03;
 
+    /// <summary>A 0.6 × 0.6 × 2.9 m stone pillar (origin at the middle of its base), standing in the crypt.</summary>
+    public const uint Pillar = 0x01000B01;
+
     /// <summary>Landblocks with outdoor terrain, west to east, south to north.</summary>
     public static IReadOnlyList<ushort> OutdoorBlocks { get; } = [Town, NorthWest, Estate, NorthEast];
 }

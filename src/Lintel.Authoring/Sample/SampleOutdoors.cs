@@ -34,5 +34,6 @@ internal static class SampleOutdoors
         m.Scenario("landblock-seam", "from seam.west east across the 0xA9B4|0xAAB4 seam to seam.east");
         m.Scenario("wall-slide", "walk diagonally into a wall and slide along it");
         m.Scenario("ledge-drop", "from ledge.top east over the pit's edge: fall 3.5 m into the lower room and land");
+        m.Scenario("crypt-pillar", "from dungeon.crypt south into a stone pillar (a static object), then round it");
     }
 }

@@ -30,7 +30,7 @@ public sealed record SampleWorldOptions
 public static class SampleWorld
 {
     /// <summary>Bump when the world's content changes, so cached copies are rebuilt.</summary>
-    public const int Version = 1;
+    public const int Version = 2;
 
     /// <summary>The Unix time stamped on every dat entry (for reproducible files): 2020-09-13.</summary>
     public const uint FixedDate = 1_600_000_000;
@@ -83,6 +83,7 @@ public static class SampleWorld
 
         var portal = new List<IDatRecord> { terrain.CreateRegion(), SampleAssets.Body() };
         portal.AddRange(SampleAssets.MaterialRecords());
+        portal.AddRange(SampleAssets.Props());
         foreach (var s in blocks.SelectMany(b => b.Structures)) portal.AddRange(s.PortalDatRecords);
         return new SampleWorldContent(terrain, blocks, portal, manifest.Manifest);
     }

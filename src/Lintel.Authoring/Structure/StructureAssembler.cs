@@ -1,3 +1,4 @@
+using System.Numerics;
 using System.Security.Cryptography;
 using Lintel.Dat;
 using Lintel.Dat.IO;
@@ -102,6 +103,8 @@ internal sealed class StructureAssembler
             Position = new Frame(_s.Frame.LocalToGlobal(room.LocalOrigin), _s.Frame.Orientation),
             Portals = portals,
             VisibleCells = [.. seen.Visible.Select(CellPart)],
+            StaticObjects = [.. room.Statics.Select(st => new Stab(st.ModelId, new Frame(_s.Frame.LocalToGlobal(st.Position), Quaternion.Normalize(_s.Frame.Orientation * st.Orientation))))],
+            HasStaticObjs = room.Statics.Count > 0,
         };
     }
 

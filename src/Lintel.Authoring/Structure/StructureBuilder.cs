@@ -87,6 +87,23 @@ public sealed class StructureBuilder
         return this;
     }
 
+    /// <summary>
+    /// Stands a static object (a GfxObj 0x01…… or Setup 0x02……) in a room: its origin at
+    /// <paramref name="position"/> (structure space, inside the room's box), turned <paramref name="yawDegrees"/>
+    /// about z. It is written into the room's EnvCell; the model itself goes into the portal dat separately.
+    /// </summary>
+    public StructureBuilder AddStatic(RoomRef room, uint modelId, Vector3 position, float yawDegrees = 0)
+    {
+        var r = Get(room);
+        if (modelId >> 24 is not (0x01 or 0x02)) throw new ArgumentException($"static model 0x{modelId:X8} is neither a GfxObj (0x01……) nor a Setup (0x02……)");
+        var b = r.Box;
+        if (!float.IsFinite(position.X + position.Y + position.Z + yawDegrees) || position.X < b.Min.X || position.X > b.Max.X ||
+            position.Y < b.Min.Y || position.Y > b.Max.Y || position.Z < b.Min.Z || position.Z > b.Max.Z)
+            throw new ArgumentException($"static 0x{modelId:X8} at {position} is not inside room '{r.Name}' ({b.Min}..{b.Max})");
+        r.Statics.Add((modelId, position, Quaternion.CreateFromAxisAngle(Vector3.UnitZ, yawDegrees * MathF.PI / 180)));
+        return this;
+    }
+
     /// <summary>Wraps the structure in a shell and makes its exits building portals.</summary>
     public StructureBuilder AsBuilding(BuildingOptions options)
     {

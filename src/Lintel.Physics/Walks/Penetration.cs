@@ -8,7 +8,7 @@ namespace Lintel.Physics.Walks;
 
 /// <summary>
 /// Measures how deep a body's spheres sit inside geometry: for every physics polygon of the cells around it
-/// (its cell, that cell's stab list, the land cells under it and their buildings) whose contact disk overlaps
+/// (its cell and its static objects, that cell's stab list, the land cells under it and their buildings) whose contact disk overlaps
 /// a sphere, r − |distance to the plane|; for terrain, how far sphere 0's lowest point is below the triangle
 /// under it (retail corrects terrain vertically at that point). A test-and-tool measure, not used by the sweep.
 /// </summary>
@@ -23,18 +23,18 @@ public static class Penetration
         for (int i = 0; i < n; i++)
             spheres[i] = new Sphere(pos.Frame.LocalToGlobal(body.Shape.Spheres[i].Center), body.Shape.Spheres[i].Radius);
 
-        void Polygons(PhysicsBsp bsp, AFrame frame, CellId frameCell, Span<Sphere> s)
+        void Polygons(PhysicsBsp bsp, AFrame frame, CellId frameCell, Span<Sphere> s, float scale = 1)
         {
             var off = LandDefs.GetBlockOffset(pos.Cell, frameCell);
             for (int k = 0; k < s.Length; k++)
             {
-                var local = new Sphere(frame.GlobalToLocal(s[k].Center - off), s[k].Radius);
+                var local = new Sphere(frame.GlobalToLocal(s[k].Center - off) / scale, s[k].Radius / scale);
                 foreach (var poly in bsp.Polygons)
                 {
                     float d = MathF.Abs(poly.Plane.Distance(local.Center));
                     if (d >= local.Radius - Geometry.Epsilon) continue;
                     if (!poly.PolygonHitsSpherePrecise(local, out _)) continue;
-                    worst = MathF.Max(worst, local.Radius - d);
+                    worst = MathF.Max(worst, (local.Radius - d) * scale);
                 }
             }
         }
@@ -55,6 +55,7 @@ public static class Penetration
             {
                 case EnvCell e:
                     Polygons(e.Structure.PhysicsBsp, e.Frame, e.Id, spheres[..n]);
+                    foreach (var part in e.StaticParts) Polygons(part.Bsp, part.Frame, e.Id, spheres[..n], part.Scale);
                     break;
                 case LandCell l:
                     {

@@ -1,4 +1,5 @@
 using System.Numerics;
+using Lintel.World.Bsp;
 
 namespace Lintel.World.Cells;
 
@@ -10,12 +11,14 @@ namespace Lintel.World.Cells;
 public sealed class EnvCell : ObjCell
 {
     public EnvCell(CellId id, AFrame frame, IReadOnlyList<CellId> stabList, bool seenOutside, CellStructure structure,
-        IReadOnlyList<EnvCellPortal> portals, IReadOnlyList<StaticObject> statics, IReadOnlyList<uint> surfaceIds, uint environmentId)
+        IReadOnlyList<EnvCellPortal> portals, IReadOnlyList<StaticObject> statics, IReadOnlyList<uint> surfaceIds, uint environmentId,
+        IReadOnlyList<StaticPart>? staticParts = null)
         : base(id, frame, stabList, seenOutside)
     {
         Structure = structure;
         Portals = portals;
         Statics = statics;
+        StaticParts = staticParts ?? [];
         SurfaceIds = surfaceIds;
         EnvironmentId = environmentId;
     }
@@ -26,6 +29,9 @@ public sealed class EnvCell : ObjCell
     public IReadOnlyList<EnvCellPortal> Portals { get; }
 
     public IReadOnlyList<StaticObject> Statics { get; }
+
+    /// <summary>The parts of <see cref="Statics"/> that collide: one per GfxObj with a physics BSP.</summary>
+    public IReadOnlyList<StaticPart> StaticParts { get; }
 
     /// <summary>Full Surface ids (0x08……) that the CellStruct's polygon surface indices refer to.</summary>
     public IReadOnlyList<uint> SurfaceIds { get; }
@@ -65,3 +71,10 @@ public sealed record EnvCellPortal(CellId OtherCell, ushort OtherPortalIndex, in
 
 /// <summary>A static object placed in a cell or landblock: a GfxObj (0x01……) or Setup (0x02……) and its frame.</summary>
 public readonly record struct StaticObject(uint ModelId, AFrame Frame);
+
+/// <summary>
+/// A colliding part of a static object (retail <c>CPhysicsPart</c> of a static <c>CPhysicsObj</c>): a GfxObj's
+/// physics BSP, the part's frame in its cell's landblock (the object's frame combined with the part's resting
+/// placement) and its scale.
+/// </summary>
+public sealed record StaticPart(uint GfxObjId, PhysicsBsp Bsp, AFrame Frame, float Scale);

@@ -22,6 +22,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
 
     private readonly ConcurrentDictionary<(uint Env, uint Struct), CellStructure> _structures = new();
     private readonly ConcurrentDictionary<uint, BuildingModel> _models = new();
+    private readonly ConcurrentDictionary<uint, PhysicsBsp?> _partBsps = new();
     private readonly float[] _heightTable;
 
     private DatWorldSource(string directory, DatFile cell, DatFile portal)
@@ -149,7 +150,54 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         for (int i = 0; i < statics.Length; i++) statics[i] = new StaticObject(rec.StaticObjects[i].Id, AFrame.FromDat(rec.StaticObjects[i].Frame));
         var surfaces = new uint[rec.Surfaces.Count];
         for (int i = 0; i < surfaces.Length; i++) surfaces[i] = rec.SurfaceFullId(i);
-        return new Cells.EnvCell(id, AFrame.FromDat(rec.Position), stabs, rec.SeenOutside, structure, portals, statics, surfaces, envId);
+        return new Cells.EnvCell(id, AFrame.FromDat(rec.Position), stabs, rec.SeenOutside, structure, portals, statics, surfaces, envId,
+            StaticParts(id, statics));
+    }
+
+    /// <summary>
+    /// The colliding parts of a cell's static objects: a GfxObj is one part at the object's frame; a Setup's parts
+    /// stand at its resting placement (retail <c>SetPlacementFrame(0x65)</c>, else the default placement 0).
+    /// </summary>
+    private List<StaticPart> StaticParts(CellId cell, StaticObject[] statics)
+    {
+        var parts = new List<StaticPart>();
+        for (int i = 0; i < statics.Length; i++)
+        {
+            var (modelId, frame) = (statics[i].ModelId, statics[i].Frame);
+            if (!Portal.Contains(modelId))
+                throw new WorldDataException($"EnvCell {cell}: static object {i} names model 0x{modelId:X8}, which is not in {Portal.Path}");
+            switch (modelId >> 24)
+            {
+                case 0x01:
+                    if (PartBsp(modelId, cell) is { } bsp) parts.Add(new StaticPart(modelId, bsp, frame, 1));
+                    break;
+                case 0x02:
+                    var setup = Portal.ReadRecord<Setup>(modelId);
+                    var placement = setup.PlacementFrames.Find(p => p.Placement == 0x65) ?? setup.PlacementFrames.Find(p => p.Placement == 0);
+                    for (int k = 0; k < setup.Parts.Count; k++)
+                    {
+                        if (PartBsp(setup.Parts[k], cell) is not { } partBsp) continue;
+                        var local = placement != null && k < placement.AnimationFrame.Frames.Count ? AFrame.FromDat(placement.AnimationFrame.Frames[k]) : AFrame.Identity;
+                        float scale = setup.DefaultScales.Count == setup.Parts.Count ? setup.DefaultScales[k].Z : 1; // as retail: all or none
+                        if (!(scale > 0) || !float.IsFinite(scale))
+                            throw new WorldDataException($"EnvCell {cell}: static Setup 0x{modelId:X8} part {k} has scale {scale}");
+                        parts.Add(new StaticPart(setup.Parts[k], partBsp, frame.Combine(local), scale));
+                    }
+                    break;
+                default:
+                    throw new WorldDataException($"EnvCell {cell}: static object {i} names 0x{modelId:X8}, which is neither a GfxObj (0x01……) nor a Setup (0x02……)");
+            }
+        }
+        return parts;
+    }
+
+    private PhysicsBsp? PartBsp(uint gfxId, CellId cell)
+    {
+        if (_partBsps.TryGetValue(gfxId, out var cached)) return cached;
+        if (!Portal.Contains(gfxId)) throw new WorldDataException($"EnvCell {cell}: model part 0x{gfxId:X8} is not in {Portal.Path}");
+        var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
+        var bsp = gfx.PhysicsBsp != null ? PhysicsBsp.FromDat(gfx.PhysicsBsp, gfx.PhysicsPolygons, gfx.Vertices) : null;
+        return _partBsps.GetOrAdd(gfxId, bsp);
     }
 
     private CellStructure GetStructure(uint envId, uint structIndex, CellId forCell)
