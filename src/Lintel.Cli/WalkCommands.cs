@@ -63,6 +63,8 @@ internal static class WalkCommands
                 CliJson.Write(console.Out, new
                 {
                     scenario = result.Scenario,
+                    startCell = result.Start.Cell.ToString(),
+                    startPosition = WorldCommands.Vec(result.Start.Origin),
                     mode = m == MembershipMode.Swept ? "swept" : "static",
                     ticks = result.Ticks,
                     cellChanges = result.CellChanges.Count,
@@ -76,6 +78,8 @@ internal static class WalkCommands
             }
             else
             {
+                if (result.StartShift > 0.01f)
+                    console.Out.WriteLine($"start moved {F(result.StartShift)} m to ({string.Join(", ", WorldCommands.Vec(result.Start.Origin).Select(F))}) in {result.Start.Cell}: the requested spot is blocked");
                 console.Out.WriteLine($"{result.Scenario} ({(m == MembershipMode.Swept ? "swept" : "static")}): {result.Ticks} ticks, {result.CellChanges.Count} cell changes, {result.SpuriousChanges} spurious");
                 console.Out.WriteLine($"final cell {result.FinalCell} at ({string.Join(", ", WorldCommands.Vec(result.FinalPosition).Select(F))}), {(result.EndsGrounded ? "grounded" : "airborne")}, max penetration {result.MaxPenetration * 1000:F2} mm");
             }

@@ -39,7 +39,7 @@ public static class BspCollision
                 path.WalkInterp = interp;
                 path.AddOffsetToCheckPos(path.LocalSpaceFrame.LocalToGlobalVector(moved.Center - a.Center) * scale);
                 SetContactPlaneFrom(t, walkable, scale);
-                path.SetWalkable(moved, walkable, path.LocalSpaceZ, path.LocalSpaceFrame, scale);
+                path.SetWalkable(moved, walkable, path.LocalSpaceZ, path.LocalSpaceFrame, path.LocalSpaceCell, scale);
                 return TransitionState.Adjusted;
             }
             return TransitionState.OK;
@@ -89,7 +89,7 @@ public static class BspCollision
         path.WalkInterp = interp;
         path.AddOffsetToCheckPos(path.LocalSpaceFrame.LocalToGlobalVector(moved.Center - a.Center) * scale);
         SetContactPlaneFrom(t, walkable, scale);
-        path.SetWalkable(moved, walkable, path.LocalSpaceZ, path.LocalSpaceFrame, scale);
+        path.SetWalkable(moved, walkable, path.LocalSpaceZ, path.LocalSpaceFrame, path.LocalSpaceCell, scale);
         return TransitionState.Adjusted;
     }
 

@@ -65,6 +65,9 @@ public sealed class SpherePath
     public Sphere WalkableCheckPos;
     public Vector3 WalkableUp;
     public AFrame WalkableFrame;
+
+    /// <summary>The cell whose landblock <see cref="WalkableFrame"/> is expressed in.</summary>
+    public CellId WalkableFrameCell;
     public float WalkableScale = 1;
 
     public bool NegPolyHit;
@@ -189,12 +192,13 @@ public sealed class SpherePath
         NegCollisionNormal = -collisionNormal;
     }
 
-    public void SetWalkable(Sphere sphere, PhysicsPolygon polygon, Vector3 up, AFrame frame, float scale)
+    public void SetWalkable(Sphere sphere, PhysicsPolygon polygon, Vector3 up, AFrame frame, CellId frameCell, float scale)
     {
         WalkableCheckPos = sphere;
         Walkable = polygon;
         WalkableUp = up;
         WalkableFrame = frame;
+        WalkableFrameCell = frameCell;
         WalkableScale = scale;
     }
 

@@ -621,7 +621,7 @@ public sealed class Transition
         path.RestoreCheckPos();
         if (path.Walkable != null)
         {
-            path.CacheLocalSpaceSphere(path.WalkableFrame, path.CheckPos.Cell, path.WalkableScale);
+            path.CacheLocalSpaceSphere(path.WalkableFrame, path.WalkableFrameCell, path.WalkableScale); // the walkable's own landblock frame
             path.WalkableCheckPos = path.LocalSpaceSphere[0];
             state = PrecipiceSlide();
             return state == TransitionState.Collided;

@@ -107,6 +107,19 @@ public class WorldCliTests : IClassFixture<BuiltWorld>
     }
 
     [Fact]
+    public void AWalkStartingInsideAPillarIsPlacedBesideItAndSaysSo()
+    {
+        // (44, 5.7) is on the south face of the crypt's pillar: placement moves the body to the nearest clear spot.
+        var (code, output, _) = Run("walk", "--from", "0x01F00107:44,5.7,0", "--to", "44,3,0", "--world", _world);
+        Assert.Equal(0, code);
+        Assert.Contains("start moved", output);
+        var json = Json("walk", "--from", "0x01F00107:44,5.7,0", "--to", "44,3,0");
+        var start = json.GetProperty("startPosition").EnumerateArray().Select(e => e.GetSingle()).ToArray();
+        Assert.True(MathF.Abs(start[0] - 44) >= 0.78f - 0.01f || 5.7f - start[1] >= 0.48f - 0.01f, $"placed at {start[0]}, {start[1]}, inside the pillar");
+        Assert.Equal("0x01F00107", json.GetProperty("finalCell").GetString());
+    }
+
+    [Fact]
     public void ARecordedWalkReplaysIdentically()
     {
         var capture = Path.Combine(_world, "walk.jsonl");

@@ -19,7 +19,20 @@ public sealed record WalkResult(
     float MaxPenetration,
     bool EndsGrounded,
     IReadOnlyList<CellId> VisitedCells,
-    long Transitions);
+    long Transitions,
+    Position RequestedStart,
+    Position Start)
+{
+    /// <summary>How far placement moved the start sideways (a blocked spot is replaced by the nearest clear one).</summary>
+    public float StartShift
+    {
+        get
+        {
+            var d = RequestedStart.OffsetTo(Start);
+            return MathF.Sqrt(d.X * d.X + d.Y * d.Y);
+        }
+    }
+}
 
 /// <summary>Runs a <see cref="WalkScenario"/> with a physics body on a world, tick by tick.</summary>
 public sealed class WalkRunner
@@ -41,6 +54,7 @@ public sealed class WalkRunner
         var start = scenario.ResolveStart(_manifest);
         var body = new PhysicsBody(_graph, _shape, mode);
         body.Place(start);
+        var placed = body.Position;
         var changes = new List<CellChange>();
         var visited = new List<CellId> { body.Cell!.Id };
         int tick = 0;
@@ -79,7 +93,7 @@ public sealed class WalkRunner
             }
         }
         return new WalkResult(scenario.Name, mode, tick, changes, CountSpurious(changes, _shape.Foot.Radius), body.Cell!.Id,
-            body.Position.Origin, maxPenetration, body.OnWalkable, visited, body.TransitionCount);
+            body.Position.Origin, maxPenetration, body.OnWalkable, visited, body.TransitionCount, start, placed);
     }
 
     private List<Vector3> PlanRoute(PhysicsBody body, string placeName)
