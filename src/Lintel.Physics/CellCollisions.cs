@@ -19,7 +19,7 @@ public static class CellCollisions
     private static TransitionState FindEnvCellCollisions(Transition t, EnvCell cell)
     {
         var state = FindEnvCollisions(t, cell);
-        return state == TransitionState.OK ? FindStaticCollisions(t, cell) : state;
+        return state == TransitionState.OK ? FindStaticCollisions(t, cell.StaticParts, cell.Id) : state;
     }
 
     /// <summary>Retail <c>CEnvCell::find_env_collisions</c>: the cell's physics BSP in cell space.</summary>
@@ -35,17 +35,17 @@ public static class CellCollisions
     }
 
     /// <summary>
-    /// Retail <c>CObjCell::find_obj_collisions</c> for the cell's static objects: each part's physics BSP
-    /// (<c>CPhysicsPart::find_obj_collisions</c>). Objects are not collided on initial placement.
+    /// Retail <c>CObjCell::find_obj_collisions</c> for the static objects shadowed into a cell: each part's
+    /// physics BSP (<c>CPhysicsPart::find_obj_collisions</c>); frames are in <paramref name="cell"/>'s landblock.
+    /// Objects are not collided on initial placement.
     /// </summary>
-    private static TransitionState FindStaticCollisions(Transition t, EnvCell cell)
+    private static TransitionState FindStaticCollisions(Transition t, IReadOnlyList<StaticPart> parts, CellId cell)
     {
-        var parts = cell.StaticParts;
         if (parts.Count == 0 || t.SpherePath.InsertType == InsertType.InitialPlacement) return TransitionState.OK;
         for (int i = 0; i < parts.Count; i++)
         {
             var part = parts[i];
-            var state = FindPartCollisions(t, part.Bsp, part.Frame, cell.Id, part.Scale);
+            var state = FindPartCollisions(t, part.Bsp, part.Frame, cell, part.Scale);
             if (state == TransitionState.OK) continue;
             // Retail find_obj_collisions_inner for a static object: a hit counts as the environment.
             if (!t.SpherePath.StepDown && !t.ObjectInfo.Has(ObjectInfoState.Contact)) t.CollisionInfo.CollidedWithEnvironment = true;
@@ -73,11 +73,12 @@ public static class CellCollisions
         return TransitionState.OK;
     }
 
-    /// <summary>Retail <c>CLandCell::find_collisions</c>: the terrain triangle under the foot, then the building shell.</summary>
+    /// <summary>Retail <c>CLandCell::find_collisions</c>: the terrain triangle under the foot, the building shell, then the static objects over the cell.</summary>
     private static TransitionState FindLandCellCollisions(Transition t, LandCell cell)
     {
         var state = FindTerrainCollisions(t, cell);
         if (state == TransitionState.OK && cell.Building is { } building) state = FindBuildingCollisions(t, cell, building);
+        if (state == TransitionState.OK) state = FindStaticCollisions(t, cell.StaticParts, cell.Id);
         return state;
     }
 

@@ -151,6 +151,13 @@ public sealed class FrameRenderer
             var gfx = building.Model.Source;
             _meshRenderer.Draw(_meshes.For(gfx), ModelToCamera(f.Camera, landblock.Id, building.Frame), gfx.Surfaces, f.Materials, f.Shading);
         }
+        if (!f.Options.CellStatics || _models == null) return;
+        foreach (var stat in landblock.Statics)
+        {
+            var gfx = _models.GetGfxObj(stat.ModelId);
+            if (gfx == null) continue; // Setups and unknown ids: not drawn
+            _meshRenderer.Draw(_meshes.For(gfx), ModelToCamera(f.Camera, landblock.Id, stat.Frame), gfx.Surfaces, f.Materials, f.Shading);
+        }
     }
 
     private void DrawCell(FrameContext f, CellId id)

@@ -12,7 +12,7 @@ public enum PixelSource : byte
     /// <summary>Terrain of the landscape.</summary>
     Terrain,
 
-    /// <summary>A building shell drawn by the landscape.</summary>
+    /// <summary>A building shell or an outdoor static object, drawn by the landscape.</summary>
     BuildingExterior,
 
     /// <summary>An EnvCell's geometry or one of its static objects; the cell id is in <see cref="RenderedFrame.CellIds"/>.</summary>

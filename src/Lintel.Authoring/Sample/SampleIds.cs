@@ -41,6 +41,9 @@ internal static class SampleIds
     /// <summary>A 0.6 × 0.6 × 2.9 m stone pillar (origin at the middle of its base), standing in the crypt.</summary>
     public const uint Pillar = 0x01000B01;
 
+    /// <summary>A 1.2 × 1.2 × 1 m stone well-head (origin at the middle of its base), standing on the town's street.</summary>
+    public const uint WellHead = 0x01000B02;
+
     /// <summary>Landblocks with outdoor terrain, west to east, south to north.</summary>
     public static IReadOnlyList<ushort> OutdoorBlocks { get; } = [Town, NorthWest, Estate, NorthEast];
 }

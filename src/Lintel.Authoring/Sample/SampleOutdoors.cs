@@ -1,4 +1,6 @@
 using System.Numerics;
+using Lintel.Dat;
+using Lintel.Dat.Records;
 using static Lintel.Authoring.Sample.SampleManifest;
 
 namespace Lintel.Authoring.Sample;
@@ -19,10 +21,20 @@ internal static class SampleOutdoors
             $"open rolling ground in 0xA9B4, 4 m west of its seam with 0xAAB4 (x = 192); walk east (yaw 90) 8 m to seam.east, which lies at z {F(east.Z)}");
         m.Place("seam.east", SampleTerrain.LandCellAt(SampleIds.Estate, east.X, east.Y).Value, east,
             $"open rolling ground in 0xAAB4, 4 m east of its seam with 0xA9B4 (x = 0); its 0xA9B4-local point is ({F(east.X + 192)}, {F(east.Y)}, {F(east.Z)})");
+        var well = new Vector3(Well.X, Well.Y + 2, terrain.Street);
+        m.Place("street.well", SampleTerrain.LandCellAt(SampleIds.Town, well.X, well.Y).Value, well,
+            $"on the street 2 m north of a 1.2 m square stone well-head (an outdoor static object) standing at ({F(Well.X)}, {F(Well.Y)}) on the land-cell line y = 72");
         var square = new Vector3(70, 84, terrain.Street);
         m.Place("street.middle", SampleTerrain.LandCellAt(SampleIds.Town, square.X, square.Y).Value, square,
             $"the middle of the flat street (terrace y 24..96, z {F(terrain.Street)}) between the cottage and the inn");
     }
+
+    /// <summary>The well-head on the street, landblock-local: it straddles the land-cell line y = 72.</summary>
+    public static readonly Vector3 Well = new(60, 72, 0);
+
+    /// <summary>The town's outdoor static objects: the well-head on the street.</summary>
+    public static IReadOnlyList<Stab> TownObjects(SampleTerrain terrain) =>
+        [new Stab(SampleIds.WellHead, new Frame(Well with { Z = terrain.Street }, Quaternion.Identity))];
 
     public static void AddScenarios(SampleManifest m)
     {
@@ -34,6 +46,7 @@ internal static class SampleOutdoors
         m.Scenario("landblock-seam", "from seam.west east across the 0xA9B4|0xAAB4 seam to seam.east");
         m.Scenario("wall-slide", "walk diagonally into a wall and slide along it");
         m.Scenario("ledge-drop", "from ledge.top east over the pit's edge: fall 3.5 m into the lower room and land");
+        m.Scenario("street-well", "from street.well south into the well-head (an outdoor static object), then round it into the next land cell");
         m.Scenario("crypt-pillar", "from dungeon.crypt south into a stone pillar (a static object), then round it");
     }
 }

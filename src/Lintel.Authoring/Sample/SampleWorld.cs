@@ -30,7 +30,7 @@ public sealed record SampleWorldOptions
 public static class SampleWorld
 {
     /// <summary>Bump when the world's content changes, so cached copies are rebuilt.</summary>
-    public const int Version = 2;
+    public const int Version = 3;
 
     /// <summary>The Unix time stamped on every dat entry (for reproducible files): 2020-09-13.</summary>
     public const uint FixedDate = 1_600_000_000;
@@ -72,7 +72,7 @@ public static class SampleWorld
 
         var blocks = new List<SampleLandblock>
         {
-            new(SampleIds.Town, terrain.Blocks[SampleIds.Town], town),
+            new(SampleIds.Town, terrain.Blocks[SampleIds.Town], town, SampleOutdoors.TownObjects(terrain)),
             new(SampleIds.NorthWest, terrain.Blocks[SampleIds.NorthWest], []),
             new(SampleIds.Estate, terrain.Blocks[SampleIds.Estate], [estate]),
             new(SampleIds.NorthEast, terrain.Blocks[SampleIds.NorthEast], []),
@@ -104,16 +104,17 @@ public static class SampleWorld
 }
 
 /// <summary>One landblock of the sample world: its LandBlock record and the structures whose cells it holds.</summary>
-internal sealed record SampleLandblock(ushort Id, LandBlock Block, IReadOnlyList<BuiltStructure> Structures)
+internal sealed record SampleLandblock(ushort Id, LandBlock Block, IReadOnlyList<BuiltStructure> Structures, IReadOnlyList<Stab>? Objects = null)
 {
-    /// <summary>The LandBlockInfo (0xXXYYFFFE), for blocks with structures.</summary>
+    /// <summary>The LandBlockInfo (0xXXYYFFFE), for blocks with structures or outdoor objects.</summary>
     public LandBlockInfo? Info
     {
         get
         {
-            if (Structures.Count == 0) return null;
+            if (Structures.Count == 0 && Objects is not { Count: > 0 }) return null;
             var info = new LandBlockInfoBuilder(Id);
             foreach (var s in Structures) info.Add(s);
+            foreach (var o in Objects ?? []) info.AddObject(o.Id, o.Frame);
             return info.Build();
         }
     }

@@ -64,6 +64,7 @@ public static class Penetration
                         // Only when the body stands outdoors: indoors (a cellar) the terrain lies above and is not collided.
                         if (tri is { } t && pos.Cell.IsOutdoor) worst = MathF.Max(worst, -t.Plane.Distance(low) * t.Plane.Normal.Z);
                         if (l.Building is { Model.PhysicsBsp: { } shell } b) Polygons(shell, b.Frame, l.Id, spheres[..n]);
+                        foreach (var part in l.StaticParts) Polygons(part.Bsp, part.Frame, l.Id, spheres[..n], part.Scale);
                         break;
                     }
             }

@@ -11,13 +11,20 @@ public sealed class LandCell : ObjCell
 {
     private static readonly IReadOnlyList<CellId> NoStabs = [];
 
-    public LandCell(CellId id, TerrainTriangle first, TerrainTriangle second, Building? building)
+    public LandCell(CellId id, TerrainTriangle first, TerrainTriangle second, Building? building, IReadOnlyList<StaticPart>? staticParts = null)
         : base(id, new AFrame(new Vector3(id.LandCellX * LandDefs.CellLength + 12, id.LandCellY * LandDefs.CellLength + 12, 0), Quaternion.Identity), NoStabs, seenOutside: true)
     {
         First = first;
         Second = second;
         Building = building;
+        StaticParts = staticParts ?? [];
     }
+
+    /// <summary>
+    /// The colliding parts of the landblock's static objects that reach over this cell (the retail shadow of a
+    /// static object in every cell it overlaps): frames in the landblock's frame.
+    /// </summary>
+    public IReadOnlyList<StaticPart> StaticParts { get; }
 
     public TerrainTriangle First { get; }
     public TerrainTriangle Second { get; }

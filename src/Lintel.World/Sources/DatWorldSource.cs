@@ -23,6 +23,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     private readonly ConcurrentDictionary<(uint Env, uint Struct), CellStructure> _structures = new();
     private readonly ConcurrentDictionary<uint, BuildingModel> _models = new();
     private readonly ConcurrentDictionary<uint, PhysicsBsp?> _partBsps = new();
+    private readonly ConcurrentDictionary<uint, StaticPart[]> _partTemplates = new();
     private readonly float[] _heightTable;
 
     private DatWorldSource(string directory, DatFile cell, DatFile portal)
@@ -115,16 +116,19 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             }
         }
 
+        var statics = info?.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame))).ToArray() ?? [];
+        var shadows = ShadowsByLandCell(StaticParts($"landblock info {infoId}", statics));
+
         var landCells = new LandCell[LandDefs.CellsPerBlock * LandDefs.CellsPerBlock];
         for (int cx = 0; cx < LandDefs.CellsPerBlock; cx++)
             for (int cy = 0; cy < LandDefs.CellsPerBlock; cy++)
             {
                 var id = CellId.LandCell(blockId.LandblockX, blockId.LandblockY, cx, cy);
                 var (first, second) = terrain.CellTriangles(cx, cy);
-                landCells[cx * LandDefs.CellsPerBlock + cy] = new LandCell(id, first, second, buildingByCell.GetValueOrDefault(id.CellPart));
+                int index = cx * LandDefs.CellsPerBlock + cy;
+                landCells[index] = new LandCell(id, first, second, buildingByCell.GetValueOrDefault(id.CellPart), shadows[index]);
             }
 
-        var statics = info?.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame))).ToList() ?? [];
         return new Landblock(landblock, terrain, landCells, envCells, buildings, statics);
     }
 
@@ -151,50 +155,80 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         var surfaces = new uint[rec.Surfaces.Count];
         for (int i = 0; i < surfaces.Length; i++) surfaces[i] = rec.SurfaceFullId(i);
         return new Cells.EnvCell(id, AFrame.FromDat(rec.Position), stabs, rec.SeenOutside, structure, portals, statics, surfaces, envId,
-            StaticParts(id, statics));
+            StaticParts($"EnvCell {id}", statics));
     }
 
     /// <summary>
-    /// The colliding parts of a cell's static objects: a GfxObj is one part at the object's frame; a Setup's parts
+    /// Each land cell's share of the landblock's static parts: every part whose bounding sphere reaches over the
+    /// cell's 24 m square (parts reaching past the block's edge are not shadowed into the neighbour block).
+    /// </summary>
+    private static List<StaticPart>?[] ShadowsByLandCell(List<StaticPart> parts)
+    {
+        var byCell = new List<StaticPart>?[LandDefs.CellsPerBlock * LandDefs.CellsPerBlock];
+        foreach (var part in parts)
+        {
+            var c = part.Frame.LocalToGlobal(part.Bsp.BoundingSphere.Center * part.Scale);
+            float r = part.Bsp.BoundingSphere.Radius * part.Scale;
+            for (int cx = 0; cx < LandDefs.CellsPerBlock; cx++)
+                for (int cy = 0; cy < LandDefs.CellsPerBlock; cy++)
+                {
+                    float x0 = cx * LandDefs.CellLength, y0 = cy * LandDefs.CellLength;
+                    float dx = c.X - Math.Clamp(c.X, x0, x0 + LandDefs.CellLength), dy = c.Y - Math.Clamp(c.Y, y0, y0 + LandDefs.CellLength);
+                    if (dx * dx + dy * dy > r * r) continue;
+                    (byCell[cx * LandDefs.CellsPerBlock + cy] ??= []).Add(part);
+                }
+        }
+        return byCell;
+    }
+
+    /// <summary>
+    /// The colliding parts of static objects, placed: a GfxObj is one part at the object's frame; a Setup's parts
     /// stand at its resting placement (retail <c>SetPlacementFrame(0x65)</c>, else the default placement 0).
     /// </summary>
-    private List<StaticPart> StaticParts(CellId cell, StaticObject[] statics)
+    private List<StaticPart> StaticParts(string owner, StaticObject[] statics)
     {
         var parts = new List<StaticPart>();
         for (int i = 0; i < statics.Length; i++)
-        {
-            var (modelId, frame) = (statics[i].ModelId, statics[i].Frame);
-            if (!Portal.Contains(modelId))
-                throw new WorldDataException($"EnvCell {cell}: static object {i} names model 0x{modelId:X8}, which is not in {Portal.Path}");
-            switch (modelId >> 24)
-            {
-                case 0x01:
-                    if (PartBsp(modelId, cell) is { } bsp) parts.Add(new StaticPart(modelId, bsp, frame, 1));
-                    break;
-                case 0x02:
-                    var setup = Portal.ReadRecord<Setup>(modelId);
-                    var placement = setup.PlacementFrames.Find(p => p.Placement == 0x65) ?? setup.PlacementFrames.Find(p => p.Placement == 0);
-                    for (int k = 0; k < setup.Parts.Count; k++)
-                    {
-                        if (PartBsp(setup.Parts[k], cell) is not { } partBsp) continue;
-                        var local = placement != null && k < placement.AnimationFrame.Frames.Count ? AFrame.FromDat(placement.AnimationFrame.Frames[k]) : AFrame.Identity;
-                        float scale = setup.DefaultScales.Count == setup.Parts.Count ? setup.DefaultScales[k].Z : 1; // as retail: all or none
-                        if (!(scale > 0) || !float.IsFinite(scale))
-                            throw new WorldDataException($"EnvCell {cell}: static Setup 0x{modelId:X8} part {k} has scale {scale}");
-                        parts.Add(new StaticPart(setup.Parts[k], partBsp, frame.Combine(local), scale));
-                    }
-                    break;
-                default:
-                    throw new WorldDataException($"EnvCell {cell}: static object {i} names 0x{modelId:X8}, which is neither a GfxObj (0x01……) nor a Setup (0x02……)");
-            }
-        }
+            foreach (var t in PartTemplates(statics[i].ModelId, owner, i))
+                parts.Add(new StaticPart(t.GfxObjId, t.Bsp, statics[i].Frame.Combine(t.Frame), t.Scale));
         return parts;
     }
 
-    private PhysicsBsp? PartBsp(uint gfxId, CellId cell)
+    /// <summary>A model's colliding parts in model space, read once per model id.</summary>
+    private StaticPart[] PartTemplates(uint modelId, string owner, int index)
+    {
+        if (_partTemplates.TryGetValue(modelId, out var cached)) return cached;
+        if (!Portal.Contains(modelId))
+            throw new WorldDataException($"{owner}: static object {index} names model 0x{modelId:X8}, which is not in {Portal.Path}");
+        var parts = new List<StaticPart>();
+        switch (modelId >> 24)
+        {
+            case 0x01:
+                if (PartBsp(modelId, owner) is { } bsp) parts.Add(new StaticPart(modelId, bsp, AFrame.Identity, 1));
+                break;
+            case 0x02:
+                var setup = Portal.ReadRecord<Setup>(modelId);
+                var placement = setup.PlacementFrames.Find(p => p.Placement == 0x65) ?? setup.PlacementFrames.Find(p => p.Placement == 0);
+                for (int k = 0; k < setup.Parts.Count; k++)
+                {
+                    if (PartBsp(setup.Parts[k], owner) is not { } partBsp) continue;
+                    var local = placement != null && k < placement.AnimationFrame.Frames.Count ? AFrame.FromDat(placement.AnimationFrame.Frames[k]) : AFrame.Identity;
+                    float scale = setup.DefaultScales.Count == setup.Parts.Count ? setup.DefaultScales[k].Z : 1; // as retail: all or none
+                    if (!(scale > 0) || !float.IsFinite(scale))
+                        throw new WorldDataException($"{owner}: static Setup 0x{modelId:X8} part {k} has scale {scale}");
+                    parts.Add(new StaticPart(setup.Parts[k], partBsp, local, scale));
+                }
+                break;
+            default:
+                throw new WorldDataException($"{owner}: static object {index} names 0x{modelId:X8}, which is neither a GfxObj (0x01……) nor a Setup (0x02……)");
+        }
+        return _partTemplates.GetOrAdd(modelId, [.. parts]);
+    }
+
+    private PhysicsBsp? PartBsp(uint gfxId, string owner)
     {
         if (_partBsps.TryGetValue(gfxId, out var cached)) return cached;
-        if (!Portal.Contains(gfxId)) throw new WorldDataException($"EnvCell {cell}: model part 0x{gfxId:X8} is not in {Portal.Path}");
+        if (!Portal.Contains(gfxId)) throw new WorldDataException($"{owner}: model part 0x{gfxId:X8} is not in {Portal.Path}");
         var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
         var bsp = gfx.PhysicsBsp != null ? PhysicsBsp.FromDat(gfx.PhysicsBsp, gfx.PhysicsPolygons, gfx.Vertices) : null;
         return _partBsps.GetOrAdd(gfxId, bsp);
