@@ -146,7 +146,7 @@ public static class CellCollisions
         if (bsp == null) return TransitionState.OK;
         var path = t.SpherePath;
         path.BuildingCheck = true;
-        var state = FindPartCollisions(t, bsp, building.Frame, cell.Id, 1);
+        var state = FindPartCollisions(t, bsp, building.ShellFrame, cell.Id, building.Model.Scale);
         path.BuildingCheck = false;
         if (state != TransitionState.OK && !t.ObjectInfo.Has(ObjectInfoState.Contact)) t.CollisionInfo.CollidedWithEnvironment = true;
         return state;

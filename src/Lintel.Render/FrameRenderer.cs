@@ -149,7 +149,9 @@ public sealed class FrameRenderer
         foreach (var building in landblock.Buildings)
         {
             var gfx = building.Model.Source;
-            _meshRenderer.Draw(_meshes.For(gfx), ModelToCamera(f.Camera, landblock.Id, building.Frame), gfx.Surfaces, f.Materials, f.Shading);
+            var toCamera = ModelToCamera(f.Camera, landblock.Id, building.ShellFrame);
+            if (building.Model.Scale != 1) toCamera = Matrix4x4.CreateScale(building.Model.Scale) * toCamera;
+            _meshRenderer.Draw(_meshes.For(gfx), toCamera, gfx.Surfaces, f.Materials, f.Shading);
         }
         if (!f.Options.CellStatics || _models == null) return;
         foreach (var stat in landblock.Statics)

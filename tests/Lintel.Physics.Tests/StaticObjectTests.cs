@@ -107,3 +107,33 @@ public sealed class StaticObjectTests : IDisposable
         Assert.Contains(id.ToString(), ex.Message);
     }
 }
+
+/// <summary>A building whose model is a Setup: its shell is part 0 at the Setup's resting placement.</summary>
+public sealed class SetupBuildingTests
+{
+    [Fact]
+    public void TheShellCollidesWherePartZeroStands()
+    {
+        const ushort block = 0x3131;
+        var built = Lintel.Samples.AuthoredWorlds.RoomLine(block); // shell 0x01000A00 at (99, 99, 0); street door in room a's south wall
+        var setup = new Setup
+        {
+            Id = 0x02000C00,
+            Parts = [0x01000A00],
+            PlacementFrames = [new PlacementFrame { Placement = 0x65, AnimationFrame = new AnimationFrame { Frames = [new Frame(new Vector3(0, 1, 0), Quaternion.Identity)] } }],
+        };
+        // The same shell, now placed through the Setup: the building frame 1 m south, part 0 1 m north of it.
+        built.Building!.ModelId = setup.Id;
+        built.Building.Frame = new Frame(built.Building.Frame.Origin - new Vector3(0, 1, 0), built.Building.Frame.Orientation);
+        using var world = new TempWorld(block, (x, y) => 0, [setup], built);
+        var land = world.Graph.GetLandCell(Lintel.World.LandDefs.GetOutsideCellId(CellId.FromParts(0x31, 0x31, 0xFFFF), new Vector3(99, 99, 0)))!;
+        Assert.Equal(new Vector3(99, 99, 0), land.Building!.ShellFrame.Origin);
+
+        // Walking north along x = 100.6 (beside the door) into the shell's south wall stops in front of it, as with the GfxObj.
+        var body = new PhysicsBody(world.Graph, TerrainWorld.Person);
+        body.Place(new Position(land.Id, new Vector3(100.6f, 96, 0)));
+        for (int i = 0; i < 60; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(0, 2.5f, 0));
+        Assert.True(body.Position.Origin.Y < 99 - 0.48f + 0.01f, $"walked into the shell to y {body.Position.Origin.Y}");
+        Assert.True(body.Position.Origin.Y > 97.5f, $"stopped early at y {body.Position.Origin.Y}");
+    }
+}

@@ -63,7 +63,7 @@ public static class Penetration
                         TerrainTriangle? tri = l.First.PointInPoly2D(low.X, low.Y) ? l.First : l.Second.PointInPoly2D(low.X, low.Y) ? l.Second : null;
                         // Only when the body stands outdoors: indoors (a cellar) the terrain lies above and is not collided.
                         if (tri is { } t && pos.Cell.IsOutdoor) worst = MathF.Max(worst, -t.Plane.Distance(low) * t.Plane.Normal.Z);
-                        if (l.Building is { Model.PhysicsBsp: { } shell } b) Polygons(shell, b.Frame, l.Id, spheres[..n]);
+                        if (l.Building is { Model.PhysicsBsp: { } shell } b) Polygons(shell, b.ShellFrame, l.Id, spheres[..n], b.Model.Scale);
                         foreach (var part in l.StaticParts) Polygons(part.Bsp, part.Frame, l.Id, spheres[..n], part.Scale);
                         break;
                     }

@@ -24,8 +24,11 @@ public sealed class Building
 
     public uint ModelId { get; }
 
-    /// <summary>Shell-to-landblock frame.</summary>
+    /// <summary>The building's frame in its landblock (the BuildInfo's).</summary>
     public AFrame Frame { get; }
+
+    /// <summary>Where the shell GfxObj stands: <see cref="Frame"/> combined with the model's part placement.</summary>
+    public AFrame ShellFrame => Frame.Combine(Model.PartFrame);
 
     public BuildingModel Model { get; }
 
@@ -48,12 +51,20 @@ public sealed record BuildingPortal(CellId OtherCell, ushort OtherPortalIndex, I
 /// <summary>The runtime model of a building shell, shared by every building using the same GfxObj.</summary>
 public sealed class BuildingModel
 {
-    public BuildingModel(uint gfxObjId, PhysicsBsp? physicsBsp, Lintel.Dat.Records.GfxObj source)
+    public BuildingModel(uint gfxObjId, PhysicsBsp? physicsBsp, Lintel.Dat.Records.GfxObj source, AFrame? partFrame = null, float scale = 1)
     {
         GfxObjId = gfxObjId;
         PhysicsBsp = physicsBsp;
         Source = source;
+        PartFrame = partFrame ?? AFrame.Identity;
+        Scale = scale;
     }
+
+    /// <summary>The shell part's placement within the model: identity for a GfxObj, part 0's resting frame for a Setup.</summary>
+    public AFrame PartFrame { get; }
+
+    /// <summary>The shell part's scale (a Setup's default scale of part 0; else 1).</summary>
+    public float Scale { get; }
 
     public uint GfxObjId { get; }
 

@@ -284,17 +284,24 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     {
         if (_models.TryGetValue(modelId, out var cached)) return cached;
         uint gfxId = modelId;
+        var partFrame = AFrame.Identity;
+        float scale = 1;
         if (modelId >> 24 == 0x02)
         {
             if (!Portal.Contains(modelId)) throw new WorldDataException($"landblock {blockId}: building Setup 0x{modelId:X8} is not in {Portal.Path}");
             var setup = Portal.ReadRecord<Setup>(modelId);
             if (setup.Parts.Count == 0) throw new WorldDataException($"building Setup 0x{modelId:X8} has no parts");
             gfxId = setup.Parts[0];
+            // The shell is part 0 at its resting placement and default scale, as for any static object.
+            var placement = setup.PlacementFrames.Find(p => p.Placement == 0x65) ?? setup.PlacementFrames.Find(p => p.Placement == 0);
+            if (placement is { AnimationFrame.Frames.Count: > 0 }) partFrame = AFrame.FromDat(placement.AnimationFrame.Frames[0]);
+            if (setup.DefaultScales.Count == setup.Parts.Count) scale = setup.DefaultScales[0].Z;
+            if (!(scale > 0) || !float.IsFinite(scale)) throw new WorldDataException($"building Setup 0x{modelId:X8} has shell scale {scale}");
         }
         if (!Portal.Contains(gfxId)) throw new WorldDataException($"landblock {blockId}: building model 0x{gfxId:X8} is not in {Portal.Path}");
         var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
         var bsp = gfx.PhysicsBsp != null ? PhysicsBsp.FromDat(gfx.PhysicsBsp, gfx.PhysicsPolygons, gfx.Vertices) : null;
-        return _models.GetOrAdd(modelId, new BuildingModel(gfxId, bsp, gfx));
+        return _models.GetOrAdd(modelId, new BuildingModel(gfxId, bsp, gfx, partFrame, scale));
     }
 
     public void Dispose()
