@@ -95,6 +95,22 @@ public sealed class StaticObjectTests : IDisposable
     }
 
     [Fact]
+    public void AStaticWithANonFiniteFrameIsAClearError()
+    {
+        var s = new StructureBuilder("hall", Block, environmentId: 0x0D000300, placement: Placement.At(Origin));
+        var room = s.AddRoom("hall", new Box3(new(-5, 0, 0), new(5, 10, 3)));
+        s.AddStatic(room, Pillar, new Vector3(0, 5, 0));
+        var built = s.Build();
+        built.Cells[0].StaticObjects[0].Frame = new Frame(new Vector3(float.NaN, 0, 0), Quaternion.Identity);
+        var pillar = Props.Box(Pillar, new Box3(new(-0.3f, -0.3f, 0), new(0.3f, 0.3f, 2.5f)), 0x08000100);
+        using var world = new TempWorld(Block, (x, y) => 0, [pillar], built);
+        var id = new CellId(built.CellId("hall"));
+        var ex = Assert.Throws<WorldDataException>(() => world.Graph.GetEnvCell(id));
+        Assert.Contains("non-finite", ex.Message);
+        Assert.Contains(id.ToString(), ex.Message);
+    }
+
+    [Fact]
     public void AStaticNamingAMissingModelIsAClearError()
     {
         var s = new StructureBuilder("hall", Block, environmentId: 0x0D000300, placement: Placement.At(Origin));

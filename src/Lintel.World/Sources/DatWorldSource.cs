@@ -189,10 +189,18 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     {
         var parts = new List<StaticPart>();
         for (int i = 0; i < statics.Length; i++)
+        {
+            var f = statics[i].Frame;
+            if (!IsFinite(f))
+                throw new WorldDataException($"{owner}: static object {i} (0x{statics[i].ModelId:X8}) has a non-finite frame {f.Origin} {f.Orientation}");
             foreach (var t in PartTemplates(statics[i].ModelId, owner, i))
                 parts.Add(new StaticPart(t.GfxObjId, t.Bsp, statics[i].Frame.Combine(t.Frame), t.Scale));
+        }
         return parts;
     }
+
+    private static bool IsFinite(AFrame f) =>
+        float.IsFinite(f.Origin.X + f.Origin.Y + f.Origin.Z) && float.IsFinite(f.Orientation.X + f.Orientation.Y + f.Orientation.Z + f.Orientation.W);
 
     /// <summary>A model's colliding parts in model space, read once per model id.</summary>
     private StaticPart[] PartTemplates(uint modelId, string owner, int index)
@@ -208,14 +216,10 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                 break;
             case 0x02:
                 var setup = Portal.ReadRecord<Setup>(modelId);
-                var placement = setup.PlacementFrames.Find(p => p.Placement == 0x65) ?? setup.PlacementFrames.Find(p => p.Placement == 0);
                 for (int k = 0; k < setup.Parts.Count; k++)
                 {
                     if (PartBsp(setup.Parts[k], owner) is not { } partBsp) continue;
-                    var local = placement != null && k < placement.AnimationFrame.Frames.Count ? AFrame.FromDat(placement.AnimationFrame.Frames[k]) : AFrame.Identity;
-                    float scale = setup.DefaultScales.Count == setup.Parts.Count ? setup.DefaultScales[k].Z : 1; // as retail: all or none
-                    if (!(scale > 0) || !float.IsFinite(scale))
-                        throw new WorldDataException($"{owner}: static Setup 0x{modelId:X8} part {k} has scale {scale}");
+                    var (local, scale) = RestingPart(setup, k, owner);
                     parts.Add(new StaticPart(setup.Parts[k], partBsp, local, scale));
                 }
                 break;
@@ -223,6 +227,21 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                 throw new WorldDataException($"{owner}: static object {index} names 0x{modelId:X8}, which is neither a GfxObj (0x01……) nor a Setup (0x02……)");
         }
         return _partTemplates.GetOrAdd(modelId, [.. parts]);
+    }
+
+    /// <summary>
+    /// Part <paramref name="k"/> of a Setup at rest: its frame in the resting placement (retail
+    /// <c>SetPlacementFrame(0x65)</c>, else the default placement 0) and its default scale (applied, as retail,
+    /// only when every part has one).
+    /// </summary>
+    private static (AFrame Frame, float Scale) RestingPart(Setup setup, int k, string owner)
+    {
+        var placement = setup.PlacementFrames.Find(p => p.Placement == 0x65) ?? setup.PlacementFrames.Find(p => p.Placement == 0);
+        var frame = placement != null && k < placement.AnimationFrame.Frames.Count ? AFrame.FromDat(placement.AnimationFrame.Frames[k]) : AFrame.Identity;
+        if (!IsFinite(frame)) throw new WorldDataException($"{owner} Setup 0x{setup.Id:X8} part {k} has a non-finite placement frame");
+        float scale = setup.DefaultScales.Count == setup.Parts.Count ? setup.DefaultScales[k].Z : 1;
+        if (!(scale > 0) || !float.IsFinite(scale)) throw new WorldDataException($"{owner} Setup 0x{setup.Id:X8} part {k} has scale {scale}");
+        return (frame, scale);
     }
 
     private PhysicsBsp? PartBsp(uint gfxId, string owner)
@@ -292,11 +311,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             var setup = Portal.ReadRecord<Setup>(modelId);
             if (setup.Parts.Count == 0) throw new WorldDataException($"building Setup 0x{modelId:X8} has no parts");
             gfxId = setup.Parts[0];
-            // The shell is part 0 at its resting placement and default scale, as for any static object.
-            var placement = setup.PlacementFrames.Find(p => p.Placement == 0x65) ?? setup.PlacementFrames.Find(p => p.Placement == 0);
-            if (placement is { AnimationFrame.Frames.Count: > 0 }) partFrame = AFrame.FromDat(placement.AnimationFrame.Frames[0]);
-            if (setup.DefaultScales.Count == setup.Parts.Count) scale = setup.DefaultScales[0].Z;
-            if (!(scale > 0) || !float.IsFinite(scale)) throw new WorldDataException($"building Setup 0x{modelId:X8} has shell scale {scale}");
+            (partFrame, scale) = RestingPart(setup, 0, $"landblock {blockId}: building"); // the shell, as any static part
         }
         if (!Portal.Contains(gfxId)) throw new WorldDataException($"landblock {blockId}: building model 0x{gfxId:X8} is not in {Portal.Path}");
         var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
