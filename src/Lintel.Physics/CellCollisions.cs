@@ -19,7 +19,7 @@ public static class CellCollisions
     private static TransitionState FindEnvCellCollisions(Transition t, EnvCell cell)
     {
         var state = FindEnvCollisions(t, cell);
-        return state == TransitionState.OK ? FindStaticCollisions(t, cell.StaticParts, cell.Id) : state;
+        return state == TransitionState.OK ? FindStaticCollisions(t, cell.StaticParts, cell.StaticShapes, cell.Id) : state;
     }
 
     /// <summary>Retail <c>CEnvCell::find_env_collisions</c>: the cell's physics BSP in cell space.</summary>
@@ -36,22 +36,37 @@ public static class CellCollisions
 
     /// <summary>
     /// Retail <c>CObjCell::find_obj_collisions</c> for the static objects shadowed into a cell: each part's
-    /// physics BSP (<c>CPhysicsPart::find_obj_collisions</c>); frames are in <paramref name="cell"/>'s landblock.
-    /// Objects are not collided on initial placement.
+    /// physics BSP (<c>CPhysicsPart::find_obj_collisions</c>), then the shapes of the objects without one
+    /// (<c>CCylSphere::intersects_sphere</c> / <c>CSphere::intersects_sphere</c>); frames are in
+    /// <paramref name="cell"/>'s landblock. Objects are not collided on initial placement.
     /// </summary>
-    private static TransitionState FindStaticCollisions(Transition t, IReadOnlyList<StaticPart> parts, CellId cell)
+    private static TransitionState FindStaticCollisions(Transition t, IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes, CellId cell)
     {
-        if (parts.Count == 0 || t.SpherePath.InsertType == InsertType.InitialPlacement) return TransitionState.OK;
+        if ((parts.Count == 0 && shapes.Count == 0) || t.SpherePath.InsertType == InsertType.InitialPlacement) return TransitionState.OK;
         for (int i = 0; i < parts.Count; i++)
         {
             var part = parts[i];
             var state = FindPartCollisions(t, part.Bsp, part.Frame, cell, part.Scale);
-            if (state == TransitionState.OK) continue;
-            // Retail find_obj_collisions_inner for a static object: a hit counts as the environment.
-            if (!t.SpherePath.StepDown && !t.ObjectInfo.Has(ObjectInfoState.Contact)) t.CollisionInfo.CollidedWithEnvironment = true;
-            return state;
+            if (state != TransitionState.OK) return StaticHit(t, state);
+        }
+        for (int i = 0; i < shapes.Count; i++)
+        {
+            var shape = shapes[i];
+            // Into the candidate's landblock, where the sweep's spheres are (a step up may have moved the candidate on).
+            var center = shape.PlacedCenter + LandDefs.GetBlockOffset(t.SpherePath.CheckPos.Cell, cell);
+            var state = shape.Kind == StaticShapeKind.CylSphere
+                ? ShapeCollision.CylSphereIntersectsSphere(t, center, shape.PlacedRadius, shape.PlacedHeight)
+                : ShapeCollision.SphereIntersectsSphere(t, center, shape.PlacedRadius);
+            if (state != TransitionState.OK) return StaticHit(t, state);
         }
         return TransitionState.OK;
+    }
+
+    /// <summary>Retail <c>CPhysicsObj::FindObjCollisions_Inner</c> for a static object: a hit counts as the environment.</summary>
+    private static TransitionState StaticHit(Transition t, TransitionState state)
+    {
+        if (!t.SpherePath.StepDown && !t.ObjectInfo.Has(ObjectInfoState.Contact)) t.CollisionInfo.CollidedWithEnvironment = true;
+        return state;
     }
 
     /// <summary>
@@ -78,7 +93,7 @@ public static class CellCollisions
     {
         var state = FindTerrainCollisions(t, cell);
         if (state == TransitionState.OK && cell.Building is { } building) state = FindBuildingCollisions(t, cell, building);
-        if (state == TransitionState.OK) state = FindStaticCollisions(t, cell.StaticParts, cell.Id);
+        if (state == TransitionState.OK) state = FindStaticCollisions(t, cell.StaticParts, cell.StaticShapes, cell.Id);
         return state;
     }
 

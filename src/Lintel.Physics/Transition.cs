@@ -557,11 +557,17 @@ public sealed class Transition
     /// Retail <c>CSphere::slide_sphere</c> on global sphere 0: move along the crease of the hit surface and the
     /// ground, or along the surface itself.
     /// </summary>
-    public TransitionState SlideSphere(Vector3 collisionNormal, Vector3 currCenter)
+    public TransitionState SlideSphere(Vector3 collisionNormal, Vector3 currCenter) =>
+        SlideSphere(collisionNormal, currCenter, SpherePath.GlobalSphere[0].Center);
+
+    /// <summary>
+    /// Retail <c>CSphere::slide_sphere</c> on the global sphere whose candidate centre is <paramref name="center"/>
+    /// (candidate's landblock) and current centre <paramref name="currCenter"/> (current position's landblock).
+    /// </summary>
+    public TransitionState SlideSphere(Vector3 collisionNormal, Vector3 currCenter, Vector3 center)
     {
         var path = SpherePath;
         var ci = CollisionInfo;
-        var center = path.GlobalSphere[0].Center;
         if (collisionNormal == Vector3.Zero)
         {
             path.AddOffsetToCheckPos((currCenter - center) * 0.5f);

@@ -16,7 +16,14 @@ internal static class AuthoredWorlds
         Write(directory, landblock, height, [], structures);
 
     /// <summary>As <see cref="Write(string, ushort, Func{float, float, float}, BuiltStructure[])"/>, with extra portal-dat records (props).</summary>
-    public static string Write(string directory, ushort landblock, Func<float, float, float> height, IReadOnlyList<IDatRecord> portalRecords, params BuiltStructure[] structures)
+    public static string Write(string directory, ushort landblock, Func<float, float, float> height, IReadOnlyList<IDatRecord> portalRecords, params BuiltStructure[] structures) =>
+        Write(directory, landblock, height, portalRecords, Array.Empty<Stab>(), structures);
+
+    /// <summary>
+    /// As <see cref="Write(string, ushort, Func{float, float, float}, IReadOnlyList{IDatRecord}, BuiltStructure[])"/>,
+    /// with the landblock's own static objects (its LandBlockInfo objects, frames landblock-local).
+    /// </summary>
+    public static string Write(string directory, ushort landblock, Func<float, float, float> height, IReadOnlyList<IDatRecord> portalRecords, IReadOnlyList<Stab> objects, params BuiltStructure[] structures)
     {
         Directory.CreateDirectory(directory);
         var region = TerrainAuthoring.CreateRegion();
@@ -31,6 +38,7 @@ internal static class AuthoredWorlds
                 info.Add(s);
                 foreach (var r in s.CellDatRecords) cell.Put(r);
             }
+            foreach (var o in objects) info.AddObject(o.Id, o.Frame);
             cell.Put(info.Build());
             cell.Put(DatIteration.Complete(1));
             cell.Commit();
@@ -96,9 +104,15 @@ internal sealed class TempWorld : IDisposable
     }
 
     public TempWorld(ushort landblock, Func<float, float, float> height, IReadOnlyList<IDatRecord> portalRecords, params BuiltStructure[] structures)
+        : this(landblock, height, portalRecords, Array.Empty<Stab>(), structures)
+    {
+    }
+
+    /// <summary>With the landblock's own static objects (LandBlockInfo objects) as well.</summary>
+    public TempWorld(ushort landblock, Func<float, float, float> height, IReadOnlyList<IDatRecord> portalRecords, IReadOnlyList<Stab> objects, params BuiltStructure[] structures)
     {
         Directory = Path.Combine(Path.GetTempPath(), "lintel-world-" + Guid.NewGuid().ToString("N"));
-        AuthoredWorlds.Write(Directory, landblock, height, portalRecords, structures);
+        AuthoredWorlds.Write(Directory, landblock, height, portalRecords, objects, structures);
         Source = Lintel.World.Sources.DatWorldSource.Open(Directory);
         Graph = new Lintel.World.CellGraph(Source);
     }

@@ -10,7 +10,9 @@ namespace Lintel.Physics.Walks;
 /// Measures how deep a body's spheres sit inside geometry: for every physics polygon of the cells around it
 /// (its cell and its static objects, that cell's stab list, the land cells under it and their buildings) whose contact disk overlaps
 /// a sphere, r − |distance to the plane|; for terrain, how far sphere 0's lowest point is below the triangle
-/// under it (retail corrects terrain vertically at that point). A test-and-tool measure, not used by the sweep.
+/// under it (retail corrects terrain vertically at that point); for the sphere and cylinder shapes of static
+/// objects without a physics BSP, how far a sphere reaches into the solid shape. A test-and-tool measure, not used
+/// by the sweep.
 /// </summary>
 public static class Penetration
 {
@@ -39,6 +41,14 @@ public static class Penetration
             }
         }
 
+        void Shapes(IReadOnlyList<StaticShape> shapes, CellId frameCell, Span<Sphere> s)
+        {
+            var off = LandDefs.GetBlockOffset(pos.Cell, frameCell);
+            foreach (var shape in shapes)
+                for (int k = 0; k < s.Length; k++)
+                    worst = MathF.Max(worst, ShapeDepth(shape, new Sphere(s[k].Center - off, s[k].Radius)));
+        }
+
         var cells = new List<ObjCell>();
         var here = graph.GetVisible(pos.Cell);
         if (here != null) cells.Add(here);
@@ -56,6 +66,7 @@ public static class Penetration
                 case EnvCell e:
                     Polygons(e.Structure.PhysicsBsp, e.Frame, e.Id, spheres[..n]);
                     foreach (var part in e.StaticParts) Polygons(part.Bsp, part.Frame, e.Id, spheres[..n], part.Scale);
+                    Shapes(e.StaticShapes, e.Id, spheres[..n]);
                     break;
                 case LandCell l:
                     {
@@ -65,10 +76,29 @@ public static class Penetration
                         if (tri is { } t && pos.Cell.IsOutdoor) worst = MathF.Max(worst, -t.Plane.Distance(low) * t.Plane.Normal.Z);
                         if (l.Building is { Model.PhysicsBsp: { } shell } b) Polygons(shell, b.ShellFrame, l.Id, spheres[..n], b.Model.Scale);
                         foreach (var part in l.StaticParts) Polygons(part.Bsp, part.Frame, l.Id, spheres[..n], part.Scale);
+                        Shapes(l.StaticShapes, l.Id, spheres[..n]);
                         break;
                     }
             }
         }
         return worst;
+    }
+
+    /// <summary>
+    /// How far <paramref name="s"/> (in the shape's landblock frame) reaches into a placed shape: sphere–sphere, or
+    /// sphere–solid vertical cylinder (from outside, the radius less the distance to the nearest point of the
+    /// cylinder; from inside, the radius plus the distance to the nearest face). Zero or less when apart.
+    /// </summary>
+    public static float ShapeDepth(StaticShape shape, Sphere s)
+    {
+        var c = shape.PlacedCenter;
+        float r = shape.PlacedRadius;
+        if (shape.Kind == StaticShapeKind.Sphere) return s.Radius + r - Vector3.Distance(s.Center, c);
+        float h = shape.PlacedHeight;
+        var d = s.Center - c;
+        float across = MathF.Sqrt(d.X * d.X + d.Y * d.Y);
+        if (across <= r && d.Z >= 0 && d.Z <= h) return s.Radius + MathF.Min(r - across, MathF.Min(d.Z, h - d.Z));
+        float outR = MathF.Max(0, across - r), outZ = d.Z < 0 ? -d.Z : MathF.Max(0, d.Z - h);
+        return s.Radius - MathF.Sqrt(outR * outR + outZ * outZ);
     }
 }

@@ -12,13 +12,14 @@ public sealed class EnvCell : ObjCell
 {
     public EnvCell(CellId id, AFrame frame, IReadOnlyList<CellId> stabList, bool seenOutside, CellStructure structure,
         IReadOnlyList<EnvCellPortal> portals, IReadOnlyList<StaticObject> statics, IReadOnlyList<uint> surfaceIds, uint environmentId,
-        IReadOnlyList<StaticPart>? staticParts = null)
+        IReadOnlyList<StaticPart>? staticParts = null, IReadOnlyList<StaticShape>? staticShapes = null)
         : base(id, frame, stabList, seenOutside)
     {
         Structure = structure;
         Portals = portals;
         Statics = statics;
         StaticParts = staticParts ?? [];
+        StaticShapes = staticShapes ?? [];
         SurfaceIds = surfaceIds;
         EnvironmentId = environmentId;
     }
@@ -32,6 +33,12 @@ public sealed class EnvCell : ObjCell
 
     /// <summary>The parts of <see cref="Statics"/> that collide: one per GfxObj with a physics BSP.</summary>
     public IReadOnlyList<StaticPart> StaticParts { get; }
+
+    /// <summary>
+    /// The collision shapes of <see cref="Statics"/> whose Setup has no part with a physics BSP (their CylSpheres,
+    /// else their Spheres), framed in the cell's landblock.
+    /// </summary>
+    public IReadOnlyList<StaticShape> StaticShapes { get; }
 
     /// <summary>Full Surface ids (0x08……) that the CellStruct's polygon surface indices refer to.</summary>
     public IReadOnlyList<uint> SurfaceIds { get; }

@@ -11,13 +11,15 @@ public sealed class LandCell : ObjCell
 {
     private static readonly IReadOnlyList<CellId> NoStabs = [];
 
-    public LandCell(CellId id, TerrainTriangle first, TerrainTriangle second, Building? building, IReadOnlyList<StaticPart>? staticParts = null)
+    public LandCell(CellId id, TerrainTriangle first, TerrainTriangle second, Building? building, IReadOnlyList<StaticPart>? staticParts = null,
+        IReadOnlyList<StaticShape>? staticShapes = null)
         : base(id, new AFrame(new Vector3(id.LandCellX * LandDefs.CellLength + 12, id.LandCellY * LandDefs.CellLength + 12, 0), Quaternion.Identity), NoStabs, seenOutside: true)
     {
         First = first;
         Second = second;
         Building = building;
         StaticParts = staticParts ?? [];
+        StaticShapes = staticShapes ?? [];
     }
 
     /// <summary>
@@ -25,6 +27,12 @@ public sealed class LandCell : ObjCell
     /// static object in every cell it overlaps): frames in the landblock's frame.
     /// </summary>
     public IReadOnlyList<StaticPart> StaticParts { get; }
+
+    /// <summary>
+    /// The collision shapes (CylSpheres, else Spheres) of the landblock's static objects without a physics BSP
+    /// whose bounding sphere reaches over this cell: frames in the landblock's frame.
+    /// </summary>
+    public IReadOnlyList<StaticShape> StaticShapes { get; }
 
     public TerrainTriangle First { get; }
     public TerrainTriangle Second { get; }

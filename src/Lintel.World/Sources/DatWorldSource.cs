@@ -23,7 +23,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     private readonly ConcurrentDictionary<(uint Env, uint Struct), CellStructure> _structures = new();
     private readonly ConcurrentDictionary<uint, BuildingModel> _models = new();
     private readonly ConcurrentDictionary<uint, PhysicsBsp?> _partBsps = new();
-    private readonly ConcurrentDictionary<uint, StaticPart[]> _partTemplates = new();
+    private readonly ConcurrentDictionary<uint, ModelColliders> _colliderTemplates = new();
     private readonly float[] _heightTable;
 
     private DatWorldSource(string directory, DatFile cell, DatFile portal)
@@ -117,7 +117,9 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         }
 
         var statics = info?.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame))).ToArray() ?? [];
-        var shadows = ShadowsByLandCell(StaticParts($"landblock info {infoId}", statics));
+        var (parts, shapes) = Colliders($"landblock info {infoId}", statics);
+        var partShadows = ShadowsByLandCell(parts, p => new Sphere(p.Frame.LocalToGlobal(p.Bsp.BoundingSphere.Center * p.Scale), p.Bsp.BoundingSphere.Radius * p.Scale));
+        var shapeShadows = ShadowsByLandCell(shapes, s => s.BoundingSphere);
 
         var landCells = new LandCell[LandDefs.CellsPerBlock * LandDefs.CellsPerBlock];
         for (int cx = 0; cx < LandDefs.CellsPerBlock; cx++)
@@ -126,7 +128,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                 var id = CellId.LandCell(blockId.LandblockX, blockId.LandblockY, cx, cy);
                 var (first, second) = terrain.CellTriangles(cx, cy);
                 int index = cx * LandDefs.CellsPerBlock + cy;
-                landCells[index] = new LandCell(id, first, second, buildingByCell.GetValueOrDefault(id.CellPart), shadows[index]);
+                landCells[index] = new LandCell(id, first, second, buildingByCell.GetValueOrDefault(id.CellPart), partShadows[index], shapeShadows[index]);
             }
 
         return new Landblock(landblock, terrain, landCells, envCells, buildings, statics);
@@ -154,61 +156,69 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         for (int i = 0; i < statics.Length; i++) statics[i] = new StaticObject(rec.StaticObjects[i].Id, AFrame.FromDat(rec.StaticObjects[i].Frame));
         var surfaces = new uint[rec.Surfaces.Count];
         for (int i = 0; i < surfaces.Length; i++) surfaces[i] = rec.SurfaceFullId(i);
-        return new Cells.EnvCell(id, AFrame.FromDat(rec.Position), stabs, rec.SeenOutside, structure, portals, statics, surfaces, envId,
-            StaticParts($"EnvCell {id}", statics));
+        var (parts, shapes) = Colliders($"EnvCell {id}", statics);
+        return new Cells.EnvCell(id, AFrame.FromDat(rec.Position), stabs, rec.SeenOutside, structure, portals, statics, surfaces, envId, parts, shapes);
     }
 
     /// <summary>
-    /// Each land cell's share of the landblock's static parts: every part whose bounding sphere reaches over the
-    /// cell's 24 m square (parts reaching past the block's edge are not shadowed into the neighbour block).
+    /// Each land cell's share of the landblock's static colliders (parts or shapes): every one whose bounding
+    /// sphere (<paramref name="bound"/>, in the landblock's frame) reaches over the cell's 24 m square (colliders
+    /// reaching past the block's edge are not shadowed into the neighbour block).
     /// </summary>
-    private static List<StaticPart>?[] ShadowsByLandCell(List<StaticPart> parts)
+    private static List<T>?[] ShadowsByLandCell<T>(List<T> colliders, Func<T, Sphere> bound)
     {
-        var byCell = new List<StaticPart>?[LandDefs.CellsPerBlock * LandDefs.CellsPerBlock];
-        foreach (var part in parts)
+        var byCell = new List<T>?[LandDefs.CellsPerBlock * LandDefs.CellsPerBlock];
+        foreach (var collider in colliders)
         {
-            var c = part.Frame.LocalToGlobal(part.Bsp.BoundingSphere.Center * part.Scale);
-            float r = part.Bsp.BoundingSphere.Radius * part.Scale;
+            var (c, r) = bound(collider);
             for (int cx = 0; cx < LandDefs.CellsPerBlock; cx++)
                 for (int cy = 0; cy < LandDefs.CellsPerBlock; cy++)
                 {
                     float x0 = cx * LandDefs.CellLength, y0 = cy * LandDefs.CellLength;
                     float dx = c.X - Math.Clamp(c.X, x0, x0 + LandDefs.CellLength), dy = c.Y - Math.Clamp(c.Y, y0, y0 + LandDefs.CellLength);
                     if (dx * dx + dy * dy > r * r) continue;
-                    (byCell[cx * LandDefs.CellsPerBlock + cy] ??= []).Add(part);
+                    (byCell[cx * LandDefs.CellsPerBlock + cy] ??= []).Add(collider);
                 }
         }
         return byCell;
     }
 
     /// <summary>
-    /// The colliding parts of static objects, placed: a GfxObj is one part at the object's frame; a Setup's parts
-    /// stand at its resting placement (retail <c>SetPlacementFrame(0x65)</c>, else the default placement 0).
+    /// The colliders of static objects, placed (retail <c>CPhysicsObj::FindObjCollisions</c>'s choice). An object
+    /// with a physics BSP collides by its parts: a GfxObj is one part at the object's frame; a Setup's parts stand
+    /// at its resting placement (retail <c>SetPlacementFrame(0x65)</c>, else the default placement 0). A Setup with
+    /// no part that has a physics BSP collides by its CylSpheres, else its Spheres, at the object's frame and scale
+    /// (a dat's static objects carry no scale, so 1).
     /// </summary>
-    private List<StaticPart> StaticParts(string owner, StaticObject[] statics)
+    private (List<StaticPart> Parts, List<StaticShape> Shapes) Colliders(string owner, StaticObject[] statics)
     {
         var parts = new List<StaticPart>();
+        var shapes = new List<StaticShape>();
         for (int i = 0; i < statics.Length; i++)
         {
             var f = statics[i].Frame;
             if (!IsFinite(f))
                 throw new WorldDataException($"{owner}: static object {i} (0x{statics[i].ModelId:X8}) has a non-finite frame {f.Origin} {f.Orientation}");
-            foreach (var t in PartTemplates(statics[i].ModelId, owner, i))
-                parts.Add(new StaticPart(t.GfxObjId, t.Bsp, statics[i].Frame.Combine(t.Frame), t.Scale));
+            var model = ColliderTemplates(statics[i].ModelId, owner, i);
+            foreach (var t in model.Parts)
+                parts.Add(new StaticPart(t.GfxObjId, t.Bsp, f.Combine(t.Frame), t.Scale));
+            foreach (var t in model.Shapes)
+                shapes.Add(t with { Frame = f, Scale = 1 });
         }
-        return parts;
+        return (parts, shapes);
     }
 
     private static bool IsFinite(AFrame f) =>
         float.IsFinite(f.Origin.X + f.Origin.Y + f.Origin.Z) && float.IsFinite(f.Orientation.X + f.Orientation.Y + f.Orientation.Z + f.Orientation.W);
 
-    /// <summary>A model's colliding parts in model space, read once per model id.</summary>
-    private StaticPart[] PartTemplates(uint modelId, string owner, int index)
+    /// <summary>A model's colliding parts, or else its collision shapes, in model space; read once per model id.</summary>
+    private ModelColliders ColliderTemplates(uint modelId, string owner, int index)
     {
-        if (_partTemplates.TryGetValue(modelId, out var cached)) return cached;
+        if (_colliderTemplates.TryGetValue(modelId, out var cached)) return cached;
         if (!Portal.Contains(modelId))
             throw new WorldDataException($"{owner}: static object {index} names model 0x{modelId:X8}, which is not in {Portal.Path}");
         var parts = new List<StaticPart>();
+        var shapes = new List<StaticShape>();
         switch (modelId >> 24)
         {
             case 0x01:
@@ -222,12 +232,43 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                     var (local, scale) = RestingPart(setup, k, owner);
                     parts.Add(new StaticPart(setup.Parts[k], partBsp, local, scale));
                 }
+                if (parts.Count == 0) SetupShapes(setup, owner, shapes); // no physics BSP: the Setup's own shapes
                 break;
             default:
                 throw new WorldDataException($"{owner}: static object {index} names 0x{modelId:X8}, which is neither a GfxObj (0x01……) nor a Setup (0x02……)");
         }
-        return _partTemplates.GetOrAdd(modelId, [.. parts]);
+        return _colliderTemplates.GetOrAdd(modelId, new ModelColliders([.. parts], [.. shapes]));
     }
+
+    /// <summary>A Setup's CylSpheres if it has any, else its Spheres (retail <c>CPartArray::GetCylSphere</c> / <c>GetSphere</c>), unplaced.</summary>
+    private static void SetupShapes(Setup setup, string owner, List<StaticShape> shapes)
+    {
+        if (setup.CylSpheres.Count > 0)
+        {
+            for (int k = 0; k < setup.CylSpheres.Count; k++)
+            {
+                var c = setup.CylSpheres[k];
+                CheckShape(setup, owner, "cylsphere", k, c.Origin, c.Radius, c.Height);
+                shapes.Add(new StaticShape(setup.Id, StaticShapeKind.CylSphere, c.Origin, c.Radius, c.Height, AFrame.Identity, 1));
+            }
+            return;
+        }
+        for (int k = 0; k < setup.Spheres.Count; k++)
+        {
+            var s = setup.Spheres[k];
+            CheckShape(setup, owner, "sphere", k, s.Center, s.Radius, 0);
+            shapes.Add(new StaticShape(setup.Id, StaticShapeKind.Sphere, s.Center, s.Radius, 0, AFrame.Identity, 1));
+        }
+    }
+
+    private static void CheckShape(Setup setup, string owner, string what, int k, Vector3 center, float radius, float height)
+    {
+        if (!float.IsFinite(center.X + center.Y + center.Z) || !(radius >= 0) || !float.IsFinite(radius) || !(height >= 0) || !float.IsFinite(height))
+            throw new WorldDataException($"{owner} Setup 0x{setup.Id:X8} {what} {k} has centre {center}, radius {radius} and height {height}; they must be finite, radius and height not negative");
+    }
+
+    /// <summary>What a model collides with: its parts' physics BSPs, or else (a Setup without any) its shapes.</summary>
+    private sealed record ModelColliders(StaticPart[] Parts, StaticShape[] Shapes);
 
     /// <summary>
     /// Part <paramref name="k"/> of a Setup at rest: its frame in the resting placement (retail
