@@ -136,6 +136,7 @@ internal static class WorldCommands
                 stabList = e.StabList.Select(s => s.ToString()),
                 geometry = new { vertices = src.Vertices.Vertices.Count, drawingPolygons = src.Polygons.Count, physicsPolygons = src.PhysicsPolygons.Count, portalPolygons = src.PortalPolygonIds.Count },
                 statics = e.Statics.Count,
+                colliders = Colliders(e.StaticParts, e.StaticShapes),
             };
         }
         var l = (LandCell)cell;
@@ -147,7 +148,23 @@ internal static class WorldCommands
             centre = Vec(l.Frame.Origin),
             triangles = new[] { l.First, l.Second }.Select(t => new[] { Vec(t.A), Vec(t.B), Vec(t.C) }),
             building = l.Building is { } b ? new { index = b.Index, model = $"0x{b.ModelId:X8}", portals = b.Portals.Select(x => new { to = x.OtherCell.ToString(), otherPortal = x.OtherPortalIndex, stabList = x.StabList.Select(s => s.ToString()) }) } : null,
+            colliders = Colliders(l.StaticParts, l.StaticShapes),
         };
+    }
+
+    /// <summary>The static-object colliders a cell holds (an outdoor one in every land cell it reaches over).</summary>
+    private static object[] Colliders(IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes) =>
+    [
+        .. parts.Select(p => (object)new { kind = "bsp", model = $"0x{p.GfxObjId:X8}", origin = Vec(p.Frame.Origin), scale = p.Scale }),
+        .. shapes.Select(s => (object)new { kind = s.Kind == StaticShapeKind.CylSphere ? "cylsphere" : "sphere", model = $"0x{s.SetupId:X8}", origin = Vec(s.PlacedCenter), radius = s.PlacedRadius, height = s.PlacedHeight }),
+    ];
+
+    private static void WriteColliders(TextWriter o, IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes)
+    {
+        o.WriteLine($"colliders    {parts.Count + shapes.Count} static-object part(s)");
+        foreach (var p in parts) o.WriteLine($"  BSP of 0x{p.GfxObjId:X8} at ({string.Join(", ", Vec(p.Frame.Origin).Select(F))}){(p.Scale != 1 ? $" ×{F(p.Scale)}" : "")}");
+        foreach (var s in shapes)
+            o.WriteLine($"  {(s.Kind == StaticShapeKind.CylSphere ? "cylinder" : "sphere")} of 0x{s.SetupId:X8} at ({string.Join(", ", Vec(s.PlacedCenter).Select(F))}), radius {F(s.PlacedRadius)}{(s.Kind == StaticShapeKind.CylSphere ? $", height {F(s.PlacedHeight)}" : "")}");
     }
 
     private static void WriteCell(TextWriter o, ObjCell cell)
@@ -165,6 +182,7 @@ internal static class WorldCommands
                 o.WriteLine($"  [{i}] → {(x.ExitsToOutside ? "outside (exit portal)" : $"{x.OtherCell} (its portal {x.OtherPortalIndex})")}  polygon {e.Structure.PortalPolygons[x.PolygonIndex].PolygonId}  portal_side {x.PortalSide}");
             }
             o.WriteLine($"stab list    {e.StabList.Count}: {string.Join(" ", e.StabList)}");
+            WriteColliders(o, e.StaticParts, e.StaticShapes);
             return;
         }
         var l = (LandCell)cell;
@@ -176,6 +194,7 @@ internal static class WorldCommands
             foreach (var x in b.Portals) o.WriteLine($"  door → {x.OtherCell} (its portal {x.OtherPortalIndex}), stab list {string.Join(" ", x.StabList)}");
         }
         else o.WriteLine("building     none");
+        WriteColliders(o, l.StaticParts, l.StaticShapes);
     }
 
     private static string Tri(Lintel.World.Terrain.TerrainTriangle t) => $"[{string.Join(" ", new[] { t.A, t.B, t.C }.Select(v => $"({F(v.X)},{F(v.Y)},{F(v.Z)})"))}]";

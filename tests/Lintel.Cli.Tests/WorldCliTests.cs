@@ -78,6 +78,10 @@ public class WorldCliTests : IClassFixture<BuiltWorld>
         Assert.Contains(cell.GetProperty("stabList").EnumerateArray(), s => s.GetString() == "0xA9B40101");
         var dungeon = Json("cell", "0x01F00100");
         Assert.False(dungeon.GetProperty("seenOutside").GetBoolean());
+        // What collides in a cell: the crypt's two pillars; the street's well-head from both land cells it straddles.
+        Assert.Equal(2, Json("cell", "0x01F00107").GetProperty("colliders").GetArrayLength());
+        foreach (var land in new[] { "0xA9B40013", "0xA9B40014" })
+            Assert.Equal("0x01000B02", Json("cell", land).GetProperty("colliders")[0].GetProperty("model").GetString());
     }
 
     [Fact]
