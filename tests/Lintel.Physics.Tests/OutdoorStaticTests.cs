@@ -25,6 +25,21 @@ public class OutdoorStaticTests : IClassFixture<SampleWorldFixture>
         Assert.Empty(_w.Graph.GetLandCell(new CellId(0xA9B4000C))!.StaticParts); // the cell west of them
     }
 
+    [Fact]
+    public void AStoneReachingOverALandblockSeamCollidesFromTheNeighbourBlock()
+    {
+        // The boundary stone stands in 0xA9B4 (x 190.5..192.5) and reaches 0.5 m over the seam into 0xAAB4.
+        var east = _w.Graph.GetLandCell(new CellId(0xAAB40006))!;
+        var stone = Assert.Single(east.StaticParts);
+        Assert.InRange(stone.Frame.Origin.X, -0.51f, -0.49f); // re-expressed in 0xAAB4's frame
+        var start = _w.Manifest.FindPlace("seam.stone")!;
+        var body = new PhysicsBody(_w.Graph, _w.Shape);
+        body.Place(new Position(start.CellId, start.Point));
+        for (int i = 0; i < 60; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(-2.5f, 0, 0));
+        Assert.Equal(0xAAB4, body.Position.Cell.Landblock);
+        Assert.InRange(body.Position.Origin.X, 0.5f + 0.48f - 0.001f, 0.5f + 0.48f + 0.09f); // stopped at the stone's east face
+    }
+
     [Theory]
     [InlineData(74f, -2.5f, 72.6f + 0.48f)] // from the north, in 0x…14: stops at the well's north face
     [InlineData(70f, 2.5f, 71.4f - 0.48f)]  // from the south, in 0x…13, whose array never holds 0x…14 here

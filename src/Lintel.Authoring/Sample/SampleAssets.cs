@@ -77,11 +77,12 @@ internal static class SampleAssets
     /// Setup 0x02000001, a person: no parts, two spheres of radius 0.48 (foot at (0, 0, 0.48), head at
     /// (0, 0, 1.2)), height 1.8, step-up 0.6, step-down 1.5. The physics reads its shape from here.
     /// </summary>
-    /// <summary>The free-standing props: the crypt's pillar and the street's well-head (GfxObjs with drawing and physics BSPs).</summary>
+    /// <summary>The free-standing props: the crypt's pillar, the street's well-head and the boundary stone on the east seam (GfxObjs with drawing and physics BSPs).</summary>
     public static IEnumerable<IDatRecord> Props()
     {
         yield return Lintel.Authoring.Props.Box(SampleIds.Pillar, new Box3(new Vector3(-0.3f, -0.3f, 0), new Vector3(0.3f, 0.3f, 2.9f)), Dungeon.Wall);
         yield return Lintel.Authoring.Props.Box(SampleIds.WellHead, new Box3(new Vector3(-0.6f, -0.6f, 0), new Vector3(0.6f, 0.6f, 1f)), Cellar.Wall);
+        yield return Lintel.Authoring.Props.Box(SampleIds.BoundaryStone, new Box3(new Vector3(-1f, -0.3f, -0.5f), new Vector3(1f, 0.3f, 1.2f)), Cellar.Wall);
     }
 
     public static Setup Body() => new()

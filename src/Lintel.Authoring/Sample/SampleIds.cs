@@ -44,6 +44,9 @@ internal static class SampleIds
     /// <summary>A 1.2 × 1.2 × 1 m stone well-head (origin at the middle of its base), standing on the town's street.</summary>
     public const uint WellHead = 0x01000B02;
 
+    /// <summary>A 2 × 0.6 × 1.2 m boundary stone (origin at the middle of its base), reaching over the town's east seam.</summary>
+    public const uint BoundaryStone = 0x01000B03;
+
     /// <summary>Landblocks with outdoor terrain, west to east, south to north.</summary>
     public static IReadOnlyList<ushort> OutdoorBlocks { get; } = [Town, NorthWest, Estate, NorthEast];
 }

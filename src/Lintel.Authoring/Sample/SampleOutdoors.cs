@@ -24,6 +24,10 @@ internal static class SampleOutdoors
         var well = new Vector3(Well.X, Well.Y + 2, terrain.Street);
         m.Place("street.well", SampleTerrain.LandCellAt(SampleIds.Town, well.X, well.Y).Value, well,
             $"on the street 2 m north of a 1.2 m square stone well-head (an outdoor static object) standing at ({F(Well.X)}, {F(Well.Y)}) on the land-cell line y = 72");
+        var stone = new Vector3(3, Stone.Y, 0);
+        stone.Z = terrain.FootAt(SampleIds.Estate, stone.X, stone.Y);
+        m.Place("seam.stone", SampleTerrain.LandCellAt(SampleIds.Estate, stone.X, stone.Y).Value, stone,
+            $"in 0xAAB4, 3 m east of its seam with 0xA9B4, facing a 2 m boundary stone that stands in 0xA9B4 (x {F(Stone.X - 1)}..{F(Stone.X + 1)}, y {F(Stone.Y - 0.3f)}..{F(Stone.Y + 0.3f)} town-local) and reaches 0.5 m over the seam; walk west (yaw 270) into it");
         var square = new Vector3(70, 84, terrain.Street);
         m.Place("street.middle", SampleTerrain.LandCellAt(SampleIds.Town, square.X, square.Y).Value, square,
             $"the middle of the flat street (terrace y 24..96, z {F(terrain.Street)}) between the cottage and the inn");
@@ -32,9 +36,15 @@ internal static class SampleOutdoors
     /// <summary>The well-head on the street, landblock-local: it straddles the land-cell line y = 72.</summary>
     public static readonly Vector3 Well = new(60, 72, 0);
 
-    /// <summary>The town's outdoor static objects: the well-head on the street.</summary>
+    /// <summary>The boundary stone, landblock-local to the town: it reaches 0.5 m over the seam x = 192 into 0xAAB4.</summary>
+    public static readonly Vector3 Stone = new(191.5f, 140, 0);
+
+    /// <summary>The town's outdoor static objects: the well-head on the street and the boundary stone on the seam.</summary>
     public static IReadOnlyList<Stab> TownObjects(SampleTerrain terrain) =>
-        [new Stab(SampleIds.WellHead, new Frame(Well with { Z = terrain.Street }, Quaternion.Identity))];
+    [
+        new Stab(SampleIds.WellHead, new Frame(Well with { Z = terrain.Street }, Quaternion.Identity)),
+        new Stab(SampleIds.BoundaryStone, new Frame(Stone with { Z = terrain.FootAt(SampleIds.Town, Stone.X, Stone.Y) }, Quaternion.Identity)),
+    ];
 
     public static void AddScenarios(SampleManifest m)
     {

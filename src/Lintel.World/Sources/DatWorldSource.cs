@@ -118,6 +118,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
 
         var statics = info?.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame))).ToArray() ?? [];
         var (parts, shapes) = Colliders($"landblock info {infoId}", statics);
+        AddNeighbourColliders(blockId, parts, shapes);
         var partShadows = ShadowsByLandCell(parts, p => new Sphere(p.Frame.LocalToGlobal(p.Bsp.BoundingSphere.Center * p.Scale), p.Bsp.BoundingSphere.Radius * p.Scale));
         var shapeShadows = ShadowsByLandCell(shapes, s => s.BoundingSphere);
 
@@ -161,9 +162,33 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     }
 
     /// <summary>
+    /// Retail shadows a static object into every cell it overlaps, across a landblock's edge too: the colliders of
+    /// the eight neighbours' outdoor objects, re-expressed in this block's frame (those that reach no cell of this
+    /// block are dropped by <see cref="ShadowsByLandCell"/>).
+    /// </summary>
+    private void AddNeighbourColliders(CellId blockId, List<StaticPart> parts, List<StaticShape> shapes)
+    {
+        for (int dx = -1; dx <= 1; dx++)
+            for (int dy = -1; dy <= 1; dy++)
+            {
+                int nx = blockId.LandblockX + dx, ny = blockId.LandblockY + dy;
+                if ((dx == 0 && dy == 0) || nx is < 0 or > 0xFE || ny is < 0 or > 0xFE) continue;
+                var neighbour = CellId.FromParts((byte)nx, (byte)ny, CellId.LandBlockPart);
+                var infoId = neighbour.LandBlockInfoId;
+                if (!Cell.Contains(infoId)) continue;
+                var objects = Cell.ReadRecord<LandBlockInfo>(infoId).Objects;
+                if (objects.Count == 0) continue;
+                var shift = LandDefs.GetBlockOffset(blockId, neighbour); // a point of the neighbour in this block's frame is p + shift
+                var statics = objects.Select(o => { var f = AFrame.FromDat(o.Frame); return new StaticObject(o.Id, f with { Origin = f.Origin + shift }); }).ToArray();
+                var (np, ns) = Colliders($"landblock info {infoId}", statics);
+                parts.AddRange(np);
+                shapes.AddRange(ns);
+            }
+    }
+
+    /// <summary>
     /// Each land cell's share of the landblock's static colliders (parts or shapes): every one whose bounding
-    /// sphere (<paramref name="bound"/>, in the landblock's frame) reaches over the cell's 24 m square (colliders
-    /// reaching past the block's edge are not shadowed into the neighbour block).
+    /// sphere (<paramref name="bound"/>, in the landblock's frame) reaches over the cell's 24 m square.
     /// </summary>
     private static List<T>?[] ShadowsByLandCell<T>(List<T> colliders, Func<T, Sphere> bound)
     {
