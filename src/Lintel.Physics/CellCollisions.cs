@@ -19,7 +19,32 @@ public static class CellCollisions
     private static TransitionState FindEnvCellCollisions(Transition t, EnvCell cell)
     {
         var state = FindEnvCollisions(t, cell);
-        return state == TransitionState.OK ? FindStaticCollisions(t, cell.StaticParts, cell.StaticShapes, cell.Id) : state;
+        if (state == TransitionState.OK) state = FindStaticCollisions(t, cell.StaticParts, cell.StaticShapes, cell.Id);
+        return state == TransitionState.OK ? FindBodyCollisions(t, cell.Id) : state;
+    }
+
+    /// <summary>
+    /// Retail <c>CObjCell::find_obj_collisions</c> for the moving objects shadowed into a cell: each other body's
+    /// spheres (retail <c>CSphere::intersects_sphere</c>), skipping the mover itself. Not on initial placement.
+    /// </summary>
+    private static TransitionState FindBodyCollisions(Transition t, CellId cell)
+    {
+        if (t.Shadows is not { } shadows || t.SpherePath.InsertType == InsertType.InitialPlacement) return TransitionState.OK;
+        var bodies = shadows.In(cell);
+        for (int i = bodies.Count - 1; i >= 0; i--) // retail walks the shadow list from its end
+        {
+            var other = bodies[i];
+            if (ReferenceEquals(other, t.Mover) || other.Cell == null) continue;
+            var toCandidate = LandDefs.GetBlockOffset(t.SpherePath.CheckPos.Cell, other.Position.Cell);
+            var spheres = other.Shape.Spheres;
+            for (int k = 0; k < spheres.Length; k++)
+            {
+                var center = other.Position.Frame.LocalToGlobal(spheres[k].Center) + toCandidate;
+                var state = ShapeCollision.SphereIntersectsSphere(t, center, spheres[k].Radius);
+                if (state != TransitionState.OK) return state;
+            }
+        }
+        return TransitionState.OK;
     }
 
     /// <summary>Retail <c>CEnvCell::find_env_collisions</c>: the cell's physics BSP in cell space.</summary>
@@ -94,6 +119,7 @@ public static class CellCollisions
         var state = FindTerrainCollisions(t, cell);
         if (state == TransitionState.OK && cell.Building is { } building) state = FindBuildingCollisions(t, cell, building);
         if (state == TransitionState.OK) state = FindStaticCollisions(t, cell.StaticParts, cell.StaticShapes, cell.Id);
+        if (state == TransitionState.OK) state = FindBodyCollisions(t, cell.Id);
         return state;
     }
 

@@ -31,12 +31,49 @@ public sealed class PhysicsBody
     private readonly CellGraph _graph;
     private double _pendingTime;
 
-    public PhysicsBody(CellGraph graph, BodyShape shape, MembershipMode mode = MembershipMode.Swept)
+    public PhysicsBody(CellGraph graph, BodyShape shape, MembershipMode mode = MembershipMode.Swept, ObjectShadows? shadows = null)
     {
         _graph = graph;
         _transition = new Transition(graph);
         Shape = shape;
         Mode = mode;
+        Shadows = shadows;
+    }
+
+    /// <summary>The registry through which this body and others collide with each other (null: it meets only the world).</summary>
+    public ObjectShadows? Shadows { get; }
+
+    private readonly List<CellId> _shadowCells = [];
+
+    /// <summary>The cells this body is shadowed into (its transition's cell array at its last commit).</summary>
+    public IReadOnlyList<CellId> ShadowCells => _shadowCells;
+
+    /// <summary>Takes the body out of every cell's shadow list (despawn); placing it again puts it back.</summary>
+    public void RemoveShadows()
+    {
+        if (Shadows != null)
+            foreach (var id in _shadowCells) Shadows.Remove(id, this);
+        _shadowCells.Clear();
+    }
+
+    /// <summary>Retail <c>remove_shadows_from_cells</c> + <c>add_shadows_to_cell</c>: shadow into the transition's cell array.</summary>
+    private void UpdateShadows(Transition t)
+    {
+        if (Shadows == null) return;
+        RemoveShadows();
+        var cells = t.CellArray;
+        for (int i = 0; i < cells.Count; i++)
+        {
+            var id = cells[i].Id;
+            if (_shadowCells.Contains(id)) continue;
+            _shadowCells.Add(id);
+            Shadows.Add(id, this);
+        }
+        if (Cell != null && !_shadowCells.Contains(Cell.Id))
+        {
+            _shadowCells.Add(Cell.Id);
+            Shadows.Add(Cell.Id, this);
+        }
     }
 
     public BodyShape Shape { get; }
@@ -209,6 +246,8 @@ public sealed class PhysicsBody
         var state = ObjectInfoState.None;
         if (EdgeSlide) state |= ObjectInfoState.EdgeSlide;
         t.Init(state, 1, Shape.StepUpHeight, Shape.StepDownHeight, HasGravity);
+        t.Shadows = Shadows;
+        t.Mover = this;
         if (InContact)
         {
             // Retail get_object_info / check_contact: moving away from the plane, the body starts the sweep
@@ -266,6 +305,7 @@ public sealed class PhysicsBody
         LastCollisionNormal = ci.CollisionNormalValid ? ci.CollisionNormal : null;
         FramesStationaryFall = ci.FramesStationaryFall >= 3 ? 0 : ci.FramesStationaryFall;
         HandleAllCollisions(ci, wasOnWalkable);
+        UpdateShadows(t);
     }
 
     /// <summary>

@@ -23,6 +23,12 @@ public sealed class Transition
     public CellArray CellArray { get; } = new();
     public CellDiscovery Discovery { get; }
 
+    /// <summary>The moving objects to collide with (retail shadow lists), or null for the world alone.</summary>
+    public ObjectShadows? Shadows { get; set; }
+
+    /// <summary>The body being moved, skipped among the shadows (retail: the object itself).</summary>
+    public PhysicsBody? Mover { get; set; }
+
     /// <summary>Number of sub-steps the last <see cref="FindTransitionalPosition"/> ran (for diagnostics and benchmarks).</summary>
     public int StepsTaken { get; private set; }
 
