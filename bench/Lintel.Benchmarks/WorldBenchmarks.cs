@@ -81,6 +81,60 @@ public class WalkBenchmarks
     public long MixedWalk() => _walk.Run();
 }
 
+/// <summary>
+/// Sixteen bodies sharing one <see cref="ObjectShadows"/> registry on the town's flat street, each walking at
+/// the middle of the group and back, so they press into and slide round one another: the cost of body–body
+/// collisions (each tick collides every mover with the others shadowed into its cells).
+/// </summary>
+[MemoryDiagnoser]
+public class CrowdBenchmarks
+{
+    private SampleWorldHost _host = null!;
+    private PhysicsBody[] _bodies = [];
+    private Vector3[] _homes = [];
+    private int _tick;
+
+    [GlobalSetup]
+    public void Setup()
+    {
+        _host = BenchWorld.Create();
+        var shadows = new ObjectShadows();
+        var street = _host.Manifest.FindPlace("street.middle")!;
+        _bodies = new PhysicsBody[16];
+        _homes = new Vector3[16];
+        for (int i = 0; i < 16; i++)
+        {
+            _homes[i] = street.Point + new Vector3(i % 4 * 2.5f - 3.75f, i / 4 * 2.5f - 3.75f, 0);
+            _bodies[i] = new PhysicsBody(_host.Graph, BenchWorld.Shape(_host), shadows: shadows);
+            _bodies[i].Place(new Position(street.CellId, _homes[i]));
+        }
+        for (int i = 0; i < 300; i++) CrowdTick(); // warm: JIT, shadow lists grown
+    }
+
+    [GlobalCleanup]
+    public void Cleanup() => _host.Dispose();
+
+    /// <summary>One 1/30 s tick of all sixteen bodies (16 transitions when all move).</summary>
+    [Benchmark]
+    public long CrowdTick()
+    {
+        _tick++;
+        var centre = (_homes[5] + _homes[10]) * 0.5f;
+        long transitions = 0;
+        for (int i = 0; i < _bodies.Length; i++)
+        {
+            var b = _bodies[i];
+            var target = _tick / 60 % 2 == 0 ? centre : _homes[i];
+            var d = target - b.Position.Origin;
+            d.Z = 0;
+            long before = b.TransitionCount;
+            b.UpdateObjectInternal(1 / 30f, d.LengthSquared() > 0.04f ? Vector3.Normalize(d) * 3 : Vector3.Zero);
+            transitions += b.TransitionCount - before;
+        }
+        return transitions;
+    }
+}
+
 /// <summary>Issue 5: ConstructView on the cottage, the inn, the 1,024-cell grid and the 500-cell corridor.</summary>
 [MemoryDiagnoser]
 public class PViewBenchmarks
