@@ -40,7 +40,7 @@ public static class CellCollisions
             for (int k = 0; k < spheres.Length; k++)
             {
                 var center = other.Position.Frame.LocalToGlobal(spheres[k].Center) + toCandidate;
-                var state = ShapeCollision.SphereIntersectsSphere(t, center, spheres[k].Radius);
+                var state = ShapeCollision.SphereIntersectsSphere(t, center, spheres[k].Radius, isCreature: true);
                 if (state != TransitionState.OK) return state;
             }
         }

@@ -10,31 +10,30 @@ namespace Lintel.Physics;
 /// </summary>
 public sealed class ObjectShadows
 {
+    private static readonly PhysicsBody[] None = [];
     private readonly Dictionary<CellId, List<PhysicsBody>> _byCell = [];
+    private readonly Stack<List<PhysicsBody>> _spare = new(); // emptied lists, reused so moving allocates nothing
 
     /// <summary>The bodies shadowed into a cell (empty if none); valid until the next move.</summary>
-    public IReadOnlyList<PhysicsBody> In(CellId cell) => _byCell.TryGetValue(cell, out var list) ? list : [];
+    public IReadOnlyList<PhysicsBody> In(CellId cell) => _byCell.TryGetValue(cell, out var list) ? list : None;
 
     /// <summary>Number of cells holding at least one body.</summary>
-    public int OccupiedCells
-    {
-        get
-        {
-            int n = 0;
-            foreach (var list in _byCell.Values)
-                if (list.Count > 0) n++;
-            return n;
-        }
-    }
+    public int OccupiedCells => _byCell.Count;
 
     internal void Add(CellId cell, PhysicsBody body)
     {
-        if (!_byCell.TryGetValue(cell, out var list)) _byCell[cell] = list = [];
+        if (!_byCell.TryGetValue(cell, out var list))
+        {
+            list = _spare.Count > 0 ? _spare.Pop() : [];
+            _byCell[cell] = list;
+        }
         list.Add(body);
     }
 
     internal void Remove(CellId cell, PhysicsBody body)
     {
-        if (_byCell.TryGetValue(cell, out var list)) list.Remove(body);
+        if (!_byCell.TryGetValue(cell, out var list) || !list.Remove(body) || list.Count > 0) return;
+        _byCell.Remove(cell); // a cell keeps no entry once empty: memory follows the bodies, not the cells ever visited
+        _spare.Push(list);
     }
 }

@@ -287,12 +287,7 @@ public sealed class PhysicsBody
         }
         var old = Cell?.Id ?? CellId.None;
         Position = newPos with { Cell = newCell.Id };
-        if (old != newCell.Id)
-        {
-            Cell = newCell;
-            CellChanged?.Invoke(old, newCell.Id);
-        }
-        else Cell = newCell;
+        Cell = newCell;
 
         var ci = t.CollisionInfo;
         bool wasOnWalkable = OnWalkable;
@@ -306,6 +301,8 @@ public sealed class PhysicsBody
         FramesStationaryFall = ci.FramesStationaryFall >= 3 ? 0 : ci.FramesStationaryFall;
         HandleAllCollisions(ci, wasOnWalkable);
         UpdateShadows(t);
+        // Last, once the body's state and shadows are whole: a handler may move other bodies or despawn this one.
+        if (old != newCell.Id) CellChanged?.Invoke(old, newCell.Id);
     }
 
     /// <summary>

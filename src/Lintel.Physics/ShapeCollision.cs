@@ -172,8 +172,11 @@ internal static class ShapeCollision
 
     // ---- CSphere ----
 
-    /// <summary>Retail <c>CSphere::intersects_sphere</c>: a sphere at <paramref name="center"/>.</summary>
-    public static TransitionState SphereIntersectsSphere(Transition t, Vector3 center, float radius)
+    /// <summary>
+    /// Retail <c>CSphere::intersects_sphere</c>: a sphere at <paramref name="center"/>. A creature's sphere (another
+    /// body) cannot be stood on: its step-down and landing branches let the mover through.
+    /// </summary>
+    public static TransitionState SphereIntersectsSphere(Transition t, Vector3 center, float radius, bool isCreature = false)
     {
         var path = t.SpherePath;
         var info = t.ObjectInfo;
@@ -187,7 +190,7 @@ internal static class ShapeCollision
 
         if (path.InsertType == InsertType.Placement || path.ObstructionEthereal)
             return hitA || hitB ? TransitionState.Collided : TransitionState.OK;
-        if (path.StepDown) return hitA || hitB ? SphereStepSphereDown(t, center, radius, dA, radsum) : TransitionState.OK;
+        if (path.StepDown) return (hitA || hitB) && !isCreature ? SphereStepSphereDown(t, center, radius, dA, radsum) : TransitionState.OK;
         if (path.CheckWalkable) return hitA || hitB ? TransitionState.Collided : TransitionState.OK;
         if (!path.Collide)
         {
@@ -203,7 +206,7 @@ internal static class ShapeCollision
             if (hitB) return SphereCollideWithPoint(t, center, 1);
             return TransitionState.OK;
         }
-        return hitA || hitB ? SphereLand(t, center, radius, a, dA, radsum) : TransitionState.OK;
+        return (hitA || hitB) && !isCreature ? SphereLand(t, center, radius, a, dA, radsum) : TransitionState.OK;
     }
 
     /// <summary>

@@ -79,8 +79,11 @@ public sealed class Transition
     // ---- the sweep ----
 
     /// <summary>Retail <c>find_valid_position</c>.</summary>
-    public bool FindValidPosition() =>
-        SpherePath.InsertType == InsertType.Transition ? FindTransitionalPosition() : FindPlacementPosition();
+    public bool FindValidPosition()
+    {
+        FinalCheckPos = SpherePath.CurPos; // no stale probe from an earlier sweep, whatever path this one takes
+        return SpherePath.InsertType == InsertType.Transition ? FindTransitionalPosition() : FindPlacementPosition();
+    }
 
     /// <summary>Retail <c>calc_num_steps</c>: every sub-step moves at most one foot-sphere radius.</summary>
     private void CalcNumSteps(out Vector3 offset, out Vector3 offsetPerStep, out int numSteps)
@@ -574,13 +577,13 @@ public sealed class Transition
     {
         var path = SpherePath;
         var ci = CollisionInfo;
+        var delta = path.CurToCheckBlockOffset + (center - currCenter); // the step, in the candidate's landblock
         if (collisionNormal == Vector3.Zero)
         {
-            path.AddOffsetToCheckPos((currCenter - center) * 0.5f);
+            path.AddOffsetToCheckPos(delta * -0.5f); // back half-way
             return TransitionState.Adjusted;
         }
         ci.SetCollisionNormal(collisionNormal);
-        var delta = path.CurToCheckBlockOffset + (center - currCenter);
         var groundNormal = ci.ContactPlaneValid ? ci.ContactPlane.Normal : ci.LastKnownContactPlane.Normal;
         var direction = Vector3.Cross(collisionNormal, groundNormal);
         float dirLenSq = direction.LengthSquared();

@@ -97,14 +97,26 @@ public class BodyCollisionTests
     [Fact]
     public void BodyCollisionsAllocateNothingOnceWarm()
     {
+        // Both bodies cross the land-cell line x = 72 and back, so shadow lists empty, go and come back.
         var graph = new CellGraph(new TerrainWorld((x, y) => Ground));
         var shadows = new ObjectShadows();
-        var standing = Body(graph, shadows, 60, 60);
-        var walker = Body(graph, shadows, 60.3f, 57);
-        for (int i = 0; i < 30; i++) walker.Update(1 / 30.0 + 1e-6, new Vector3(0, 2.5f, 0));
+        var other = Body(graph, shadows, 70, 60.5f);
+        var walker = Body(graph, shadows, 70, 59.5f);
+        void RoundTrip()
+        {
+            for (int i = 0; i < 60; i++)
+            {
+                var v = new Vector3(i < 30 ? 4 : -4, 0, 0);
+                walker.Update(1 / 30.0 + 1e-6, v);
+                other.Update(1 / 30.0 + 1e-6, v);
+            }
+        }
+        RoundTrip(); // warm: JIT, the dictionary and the spare lists grown
+        Assert.True(walker.Position.Origin.X < 72 && other.Position.Origin.X < 72);
         long before = GC.GetAllocatedBytesForCurrentThread();
-        for (int i = 0; i < 60; i++) walker.Update(1 / 30.0 + 1e-6, new Vector3(0, i < 30 ? -2.5f : 2.5f, 0));
+        RoundTrip();
         Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
-        Assert.NotNull(standing.Cell);
+        Assert.True(Horizontal(walker, other) >= 2 * Radius - 0.002f);
+        Assert.Equal(2, shadows.In(walker.Cell!.Id).Count);
     }
 }

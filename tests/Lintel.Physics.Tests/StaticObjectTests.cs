@@ -95,6 +95,28 @@ public sealed class StaticObjectTests : IDisposable
     }
 
     [Fact]
+    public void AStaticReachingThroughAnOpeningCollidesFromTheNextRoomToo()
+    {
+        // Room a x −5..0, room b x 0..5, one wide opening; a's pillar spans x −0.5..0.1, 0.1 m into b.
+        var s = new StructureBuilder("pair", Block, environmentId: 0x0D000300, placement: Placement.At(Origin));
+        var a = s.AddRoom("a", new Box3(new(-5, 0, 0), new(0, 10, 3)));
+        var b = s.AddRoom("b", new Box3(new(0, 0, 0), new(5, 10, 3)));
+        s.Connect(a, b, Opening.Full());
+        s.AddStatic(a, Pillar, new Vector3(-0.2f, 5, 0));
+        var built = s.Build();
+        var pillar = Props.Box(Pillar, new Box3(new(-0.3f, -0.3f, 0), new(0.3f, 0.3f, 2.5f)), 0x08000100);
+        using var world = new TempWorld(Block, (x, y) => 0, [pillar], built);
+        var roomB = new CellId(built.CellId("b"));
+        Assert.Single(world.Graph.GetEnvCell(roomB)!.StaticParts);
+        var body = new PhysicsBody(world.Graph, TerrainWorld.Person);
+        body.Place(new Position(roomB, Origin + new Vector3(2, 5, 0)));
+        for (int i = 0; i < 60; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(-2.5f, 0, 0));
+        // Stopped by the 0.1 m that reaches into b, before the body's sphere even touches room a.
+        Assert.InRange(body.Position.Origin.X - Origin.X, 0.1f + 0.48f - 0.001f, 0.1f + 0.48f + 0.09f);
+        Assert.Equal(roomB, body.Cell!.Id);
+    }
+
+    [Fact]
     public void AStaticWithANonFiniteFrameIsAClearError()
     {
         var s = new StructureBuilder("hall", Block, environmentId: 0x0D000300, placement: Placement.At(Origin));

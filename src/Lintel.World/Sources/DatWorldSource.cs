@@ -91,6 +91,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         var info = Cell.Contains(infoId) ? Cell.ReadRecord<LandBlockInfo>(infoId) : null;
 
         var envCells = new List<Cells.EnvCell>((int)Math.Min(info?.NumCells ?? 0, 0xFEFE));
+        var colliders = new Dictionary<CellId, (List<StaticPart> Parts, List<StaticShape> Shapes)>();
         if (info != null)
         {
             if (info.NumCells > CellId.LastEnvCell - CellId.FirstEnvCell + 1)
@@ -100,9 +101,11 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                 var id = blockId.WithCellPart((ushort)(CellId.FirstEnvCell + n));
                 if (!Cell.Contains(id))
                     throw new WorldDataException($"{Cell.Path}: landblock info {infoId} lists {info.NumCells} EnvCells but {id} is missing");
-                envCells.Add(BuildEnvCell(id, Cell.ReadRecord<DatEnvCell>(id)));
+                envCells.Add(BuildEnvCell(id, Cell.ReadRecord<DatEnvCell>(id), colliders));
             }
         }
+
+        ShadowEnvCellStatics(envCells, colliders);
 
         var buildings = new List<Building>();
         var buildingByCell = new Dictionary<int, Building>();
@@ -119,7 +122,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         var statics = info?.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame))).ToArray() ?? [];
         var (parts, shapes) = Colliders($"landblock info {infoId}", statics);
         AddNeighbourColliders(blockId, parts, shapes);
-        var partShadows = ShadowsByLandCell(parts, p => new Sphere(p.Frame.LocalToGlobal(p.Bsp.BoundingSphere.Center * p.Scale), p.Bsp.BoundingSphere.Radius * p.Scale));
+        var partShadows = ShadowsByLandCell(parts, PartBound);
         var shapeShadows = ShadowsByLandCell(shapes, s => s.BoundingSphere);
 
         var landCells = new LandCell[LandDefs.CellsPerBlock * LandDefs.CellsPerBlock];
@@ -135,7 +138,35 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         return new Landblock(landblock, terrain, landCells, envCells, buildings, statics);
     }
 
-    private Cells.EnvCell BuildEnvCell(CellId id, DatEnvCell rec)
+    /// <summary>
+    /// Retail shadows a static object into every cell it overlaps: each EnvCell's static colliders also go to
+    /// the cells of its stab list that their bounding spheres reach into (a pillar by a doorway collides from the
+    /// next room too). The cells share the loader's lists until the landblock is published.
+    /// </summary>
+    private static void ShadowEnvCellStatics(List<Cells.EnvCell> cells, Dictionary<CellId, (List<StaticPart> Parts, List<StaticShape> Shapes)> colliders)
+    {
+        var byId = new Dictionary<CellId, Cells.EnvCell>(cells.Count);
+        foreach (var c in cells) byId[c.Id] = c;
+        foreach (var owner in cells)
+        {
+            var (parts, shapes) = colliders[owner.Id];
+            int ownParts = parts.Count, ownShapes = shapes.Count; // only the owner's own, not what others shadowed in
+            if (ownParts == 0 && ownShapes == 0) continue;
+            foreach (var id in owner.StabList)
+            {
+                if (!byId.TryGetValue(id, out var other)) continue;
+                var target = colliders[id];
+                for (int i = 0; i < ownParts; i++)
+                    if (other.SphereIntersectsCell(PartBound(parts[i])) != BoundingType.Outside) target.Parts.Add(parts[i]);
+                for (int i = 0; i < ownShapes; i++)
+                    if (other.SphereIntersectsCell(shapes[i].BoundingSphere) != BoundingType.Outside) target.Shapes.Add(shapes[i]);
+            }
+        }
+    }
+
+    private static Sphere PartBound(StaticPart p) => new(p.Frame.LocalToGlobal(p.Bsp.BoundingSphere.Center * p.Scale), p.Bsp.BoundingSphere.Radius * p.Scale);
+
+    private Cells.EnvCell BuildEnvCell(CellId id, DatEnvCell rec, Dictionary<CellId, (List<StaticPart> Parts, List<StaticShape> Shapes)> colliders)
     {
         uint envId = rec.EnvironmentFullId;
         var structure = GetStructure(envId, rec.CellStructure, id);
@@ -158,6 +189,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         var surfaces = new uint[rec.Surfaces.Count];
         for (int i = 0; i < surfaces.Length; i++) surfaces[i] = rec.SurfaceFullId(i);
         var (parts, shapes) = Colliders($"EnvCell {id}", statics);
+        colliders[id] = (parts, shapes);
         return new Cells.EnvCell(id, AFrame.FromDat(rec.Position), stabs, rec.SeenOutside, structure, portals, statics, surfaces, envId, parts, shapes);
     }
 
@@ -223,7 +255,8 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         {
             var f = statics[i].Frame;
             if (!IsFinite(f))
-                throw new WorldDataException($"{owner}: static object {i} (0x{statics[i].ModelId:X8}) has a non-finite frame {f.Origin} {f.Orientation}");
+                throw new WorldDataException($"{owner}: static object {i} (0x{statics[i].ModelId:X8}) has a non-finite or zero-length frame {f.Origin} {f.Orientation}");
+            f = f with { Orientation = Quaternion.Normalize(f.Orientation) };
             var model = ColliderTemplates(statics[i].ModelId, owner, i);
             foreach (var t in model.Parts)
                 parts.Add(new StaticPart(t.GfxObjId, t.Bsp, f.Combine(t.Frame), t.Scale));
@@ -233,8 +266,10 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         return (parts, shapes);
     }
 
+    /// <summary>A usable frame: finite, with a rotation that can be normalised (not the zero quaternion).</summary>
     private static bool IsFinite(AFrame f) =>
-        float.IsFinite(f.Origin.X + f.Origin.Y + f.Origin.Z) && float.IsFinite(f.Orientation.X + f.Orientation.Y + f.Orientation.Z + f.Orientation.W);
+        float.IsFinite(f.Origin.X + f.Origin.Y + f.Origin.Z) && float.IsFinite(f.Orientation.X + f.Orientation.Y + f.Orientation.Z + f.Orientation.W)
+        && f.Orientation.LengthSquared() > 1e-6f;
 
     /// <summary>A model's colliding parts, or else its collision shapes, in model space; read once per model id.</summary>
     private ModelColliders ColliderTemplates(uint modelId, string owner, int index)
@@ -313,6 +348,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     private PhysicsBsp? PartBsp(uint gfxId, string owner)
     {
         if (_partBsps.TryGetValue(gfxId, out var cached)) return cached;
+        if (gfxId >> 24 != 0x01) throw new WorldDataException($"{owner}: model part 0x{gfxId:X8} is not a GfxObj id (0x01……)");
         if (!Portal.Contains(gfxId)) throw new WorldDataException($"{owner}: model part 0x{gfxId:X8} is not in {Portal.Path}");
         var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
         var bsp = gfx.PhysicsBsp != null ? PhysicsBsp.FromDat(gfx.PhysicsBsp, gfx.PhysicsPolygons, gfx.Vertices) : null;
