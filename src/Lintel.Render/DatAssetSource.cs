@@ -2,6 +2,8 @@ using System.Collections.Concurrent;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
 using Lintel.Dat.Textures;
+using Lintel.World;
+using Lintel.World.Cells;
 
 namespace Lintel.Render;
 
@@ -15,6 +17,7 @@ public sealed class DatAssetSource : IMaterialSource, IModelSource
     private readonly DatFile _portal;
     private readonly ConcurrentDictionary<uint, Material> _materials = new();
     private readonly ConcurrentDictionary<uint, GfxObj?> _models = new();
+    private readonly ConcurrentDictionary<uint, ModelPart[]> _parts = new();
     private readonly ConcurrentDictionary<uint, string> _problems = new();
 
     public DatAssetSource(DatFile portal)
@@ -29,6 +32,30 @@ public sealed class DatAssetSource : IMaterialSource, IModelSource
     public Material GetMaterial(uint surfaceId) => _materials.GetOrAdd(surfaceId, Load);
 
     public GfxObj? GetGfxObj(uint id) => _models.GetOrAdd(id, LoadModel);
+
+    public IReadOnlyList<ModelPart> GetParts(uint modelId) => _parts.GetOrAdd(modelId, LoadParts);
+
+    private ModelPart[] LoadParts(uint modelId)
+    {
+        if (modelId >> 24 != 0x02) return GetGfxObj(modelId) is { } g ? [new ModelPart(g, AFrame.Identity, 1)] : [];
+        try
+        {
+            var setup = _portal.ReadRecord<Setup>(modelId);
+            var parts = new List<ModelPart>(setup.Parts.Count);
+            for (int k = 0; k < setup.Parts.Count; k++)
+            {
+                if (GetGfxObj(setup.Parts[k]) is not { } gfx) continue;
+                var (frame, scale) = SetupRest.Part(setup, k, $"model 0x{modelId:X8}:");
+                parts.Add(new ModelPart(gfx, frame, scale));
+            }
+            return [.. parts];
+        }
+        catch (Exception e) when (e is not OutOfMemoryException)
+        {
+            _problems[modelId] = $"model 0x{modelId:X8}: {e.Message}";
+            return [];
+        }
+    }
 
     private Material Load(uint surfaceId)
     {
@@ -68,7 +95,7 @@ public sealed class DatAssetSource : IMaterialSource, IModelSource
 
     private GfxObj? LoadModel(uint id)
     {
-        if (id >> 24 != GfxObj.IdPrefix >> 24) return null; // Setups (0x02……) are not drawn yet
+        if (id >> 24 != GfxObj.IdPrefix >> 24) return null; // Setups are drawn by their parts (GetParts)
         try
         {
             return _portal.ReadRecord<GfxObj>(id);

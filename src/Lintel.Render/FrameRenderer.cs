@@ -154,12 +154,7 @@ public sealed class FrameRenderer
             _meshRenderer.Draw(_meshes.For(gfx), toCamera, gfx.Surfaces, f.Materials, f.Shading);
         }
         if (!f.Options.CellStatics || _models == null) return;
-        foreach (var stat in landblock.Statics)
-        {
-            var gfx = _models.GetGfxObj(stat.ModelId);
-            if (gfx == null) continue; // Setups and unknown ids: not drawn
-            _meshRenderer.Draw(_meshes.For(gfx), ModelToCamera(f.Camera, landblock.Id, stat.Frame), gfx.Surfaces, f.Materials, f.Shading);
-        }
+        foreach (var stat in landblock.Statics) DrawStatic(f, landblock.Id, stat);
     }
 
     private void DrawCell(FrameContext f, CellId id)
@@ -174,12 +169,17 @@ public sealed class FrameRenderer
         var mesh = _meshes.For(cell.Structure.Source);
         _meshRenderer!.Draw(mesh, ModelToCamera(f.Camera, id.Landblock, cell.Frame), cell.SurfaceIds, f.Materials, f.Shading);
         if (!f.Options.CellStatics || _models == null) return;
-        foreach (var stat in cell.Statics)
+        foreach (var stat in cell.Statics) DrawStatic(f, id.Landblock, stat); // static frames are in the landblock's frame, like the cell's own
+    }
+
+    /// <summary>A static object: a GfxObj at its frame, or a Setup's parts at rest (unknown ids draw nothing).</summary>
+    private void DrawStatic(FrameContext f, ushort landblock, StaticObject stat)
+    {
+        foreach (var part in _models!.GetParts(stat.ModelId))
         {
-            var gfx = _models.GetGfxObj(stat.ModelId);
-            if (gfx == null) continue; // Setups and unknown ids: not drawn
-            // Static frames are in the landblock's frame, like the cell's own.
-            _meshRenderer.Draw(_meshes.For(gfx), ModelToCamera(f.Camera, id.Landblock, stat.Frame), gfx.Surfaces, f.Materials, f.Shading);
+            var toCamera = ModelToCamera(f.Camera, landblock, stat.Frame.Combine(part.Frame));
+            if (part.Scale != 1) toCamera = Matrix4x4.CreateScale(part.Scale) * toCamera;
+            _meshRenderer!.Draw(_meshes.For(part.GfxObj), toCamera, part.GfxObj.Surfaces, f.Materials, f.Shading);
         }
     }
 

@@ -1,5 +1,6 @@
 using System.Collections.Concurrent;
 using Lintel.Dat.Records;
+using Lintel.World;
 
 namespace Lintel.Render;
 
@@ -13,7 +14,16 @@ public interface IMaterialSource
 public interface IModelSource
 {
     GfxObj? GetGfxObj(uint id);
+
+    /// <summary>
+    /// What to draw for a static object's model: a GfxObj as one part at the object's frame; a Setup as its parts
+    /// at rest. The default knows GfxObjs only.
+    /// </summary>
+    IReadOnlyList<ModelPart> GetParts(uint modelId) => GetGfxObj(modelId) is { } g ? [new ModelPart(g, AFrame.Identity, 1)] : [];
 }
+
+/// <summary>One drawable part of a model: a GfxObj, its frame within the model and its scale.</summary>
+public sealed record ModelPart(GfxObj GfxObj, AFrame Frame, float Scale);
 
 /// <summary>
 /// Materials without a dat: explicit colours or materials per surface id, and otherwise a deterministic colour

@@ -74,3 +74,41 @@ public class MaterialTests
         Assert.Null(source.GetGfxObj(0x02000001)); // Setups are not models here
     }
 }
+
+/// <summary>Models of static objects through a real portal dat: a Setup is drawn by its parts at rest.</summary>
+public class ModelPartTests
+{
+    [Fact]
+    public void ASetupResolvesToItsPartsAtTheirRestingPlacementAndScale()
+    {
+        using var dir = new TempDir();
+        var path = dir.File("client_portal.dat");
+        var crate = Scenes.Box(0x01000050, new System.Numerics.Vector3(1, 1, 1), 0x08000050);
+        using (var ed = DatEditor.Create(path, DatKind.Portal, 1024))
+        {
+            ed.Put(crate);
+            ed.Put(new Setup
+            {
+                Id = 0x02000050,
+                Flags = SetupFlags.HasDefaultScale,
+                Parts = [crate.Id, crate.Id],
+                DefaultScales = [System.Numerics.Vector3.One, new System.Numerics.Vector3(2, 2, 2)],
+                PlacementFrames =
+                [
+                    new PlacementFrame { Placement = 0, AnimationFrame = new AnimationFrame { Frames = [Frame.Identity, Frame.Identity] } },
+                    new PlacementFrame { Placement = 0x65, AnimationFrame = new AnimationFrame { Frames = [Frame.Identity, new Frame(new System.Numerics.Vector3(3, 0, 0), System.Numerics.Quaternion.Identity)] } },
+                ],
+            });
+            ed.Commit();
+        }
+        using var dat = DatFile.Open(path);
+        var source = new DatAssetSource(dat);
+        var parts = source.GetParts(0x02000050);
+        Assert.Equal(2, parts.Count);
+        Assert.Equal(new System.Numerics.Vector3(3, 0, 0), parts[1].Frame.Origin); // the resting placement (0x65) wins over the default
+        Assert.Equal(2, parts[1].Scale);
+        Assert.Single(source.GetParts(crate.Id));
+        Assert.Empty(source.GetParts(0x02000099)); // missing: nothing drawn, reported
+        Assert.Single(source.Problems);
+    }
+}

@@ -254,7 +254,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         for (int i = 0; i < statics.Length; i++)
         {
             var f = statics[i].Frame;
-            if (!IsFinite(f))
+            if (!SetupRest.IsUsable(f))
                 throw new WorldDataException($"{owner}: static object {i} (0x{statics[i].ModelId:X8}) has a non-finite or zero-length frame {f.Origin} {f.Orientation}");
             f = f with { Orientation = Quaternion.Normalize(f.Orientation) };
             var model = ColliderTemplates(statics[i].ModelId, owner, i);
@@ -265,11 +265,6 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         }
         return (parts, shapes);
     }
-
-    /// <summary>A usable frame: finite, with a rotation that can be normalised (not the zero quaternion).</summary>
-    private static bool IsFinite(AFrame f) =>
-        float.IsFinite(f.Origin.X + f.Origin.Y + f.Origin.Z) && float.IsFinite(f.Orientation.X + f.Orientation.Y + f.Orientation.Z + f.Orientation.W)
-        && f.Orientation.LengthSquared() > 1e-6f;
 
     /// <summary>A model's colliding parts, or else its collision shapes, in model space; read once per model id.</summary>
     private ModelColliders ColliderTemplates(uint modelId, string owner, int index)
@@ -289,7 +284,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                 for (int k = 0; k < setup.Parts.Count; k++)
                 {
                     if (PartBsp(setup.Parts[k], owner) is not { } partBsp) continue;
-                    var (local, scale) = RestingPart(setup, k, owner);
+                    var (local, scale) = SetupRest.Part(setup, k, owner);
                     parts.Add(new StaticPart(setup.Parts[k], partBsp, local, scale));
                 }
                 if (parts.Count == 0) SetupShapes(setup, owner, shapes); // no physics BSP: the Setup's own shapes
@@ -329,21 +324,6 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
 
     /// <summary>What a model collides with: its parts' physics BSPs, or else (a Setup without any) its shapes.</summary>
     private sealed record ModelColliders(StaticPart[] Parts, StaticShape[] Shapes);
-
-    /// <summary>
-    /// Part <paramref name="k"/> of a Setup at rest: its frame in the resting placement (retail
-    /// <c>SetPlacementFrame(0x65)</c>, else the default placement 0) and its default scale (applied, as retail,
-    /// only when every part has one).
-    /// </summary>
-    private static (AFrame Frame, float Scale) RestingPart(Setup setup, int k, string owner)
-    {
-        var placement = setup.PlacementFrames.Find(p => p.Placement == 0x65) ?? setup.PlacementFrames.Find(p => p.Placement == 0);
-        var frame = placement != null && k < placement.AnimationFrame.Frames.Count ? AFrame.FromDat(placement.AnimationFrame.Frames[k]) : AFrame.Identity;
-        if (!IsFinite(frame)) throw new WorldDataException($"{owner} Setup 0x{setup.Id:X8} part {k} has a non-finite placement frame");
-        float scale = setup.DefaultScales.Count == setup.Parts.Count ? setup.DefaultScales[k].Z : 1;
-        if (!(scale > 0) || !float.IsFinite(scale)) throw new WorldDataException($"{owner} Setup 0x{setup.Id:X8} part {k} has scale {scale}");
-        return (frame, scale);
-    }
 
     private PhysicsBsp? PartBsp(uint gfxId, string owner)
     {
@@ -413,7 +393,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             var setup = Portal.ReadRecord<Setup>(modelId);
             if (setup.Parts.Count == 0) throw new WorldDataException($"building Setup 0x{modelId:X8} has no parts");
             gfxId = setup.Parts[0];
-            (partFrame, scale) = RestingPart(setup, 0, $"landblock {blockId}: building"); // the shell, as any static part
+            (partFrame, scale) = SetupRest.Part(setup, 0, $"landblock {blockId}: building"); // the shell, as any static part
         }
         if (!Portal.Contains(gfxId)) throw new WorldDataException($"landblock {blockId}: building model 0x{gfxId:X8} is not in {Portal.Path}");
         var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
