@@ -123,7 +123,7 @@ public static class CellCollisions
         return state;
     }
 
-    /// <summary>Retail <c>CLandCell::find_env_collisions</c>: only the triangle directly under sphere 0's low point counts.</summary>
+    /// <summary>Retail <c>CLandCell::find_env_collisions</c>: only the triangle directly under sphere 0's low point counts, less the water depth there.</summary>
     private static TransitionState FindTerrainCollisions(Transition t, LandCell cell)
     {
         var path = t.SpherePath;
@@ -133,8 +133,12 @@ public static class CellCollisions
         if (cell.First.PointInPoly2D(low.X, low.Y)) plane = cell.First.Plane;
         else if (cell.Second.PointInPoly2D(low.X, low.Y)) plane = cell.Second.Plane;
         else return TransitionState.OK;
+        // Retail: a flooded landblock cannot be entered (except by the camera or a missile); water lets a body sink.
+        var water = cell.Water;
+        if (water.BlockFlooded && !t.ObjectInfo.Has(ObjectInfoState.IsViewer) && !t.ObjectInfo.Has(ObjectInfoState.PathClipped))
+            return TransitionState.Collided;
         var sphere = new Sphere(path.GlobalSphere[0].Center - toCell, path.GlobalSphere[0].Radius);
-        return ValidateWalkable(t, sphere, plane, isWater: false, waterDepth: 0, cell.Id);
+        return ValidateWalkable(t, sphere, plane, isWater: water.Type != Lintel.World.Terrain.WaterType.NotWater, waterDepth: water.DepthAt(low.X, low.Y), cell.Id);
     }
 
     /// <summary>

@@ -97,6 +97,9 @@ public sealed class PhysicsBody
     public bool OnWalkable { get; private set; }
     public Plane ContactPlane { get; private set; }
     public CellId ContactPlaneCell { get; private set; }
+
+    /// <summary>The contact plane is a water surface's bed (retail <c>WaterContact</c>).</summary>
+    public bool ContactPlaneIsWater { get; private set; }
     public bool SlidingNormalValid { get; private set; }
     public Vector3 SlidingNormal { get; private set; }
     public int FramesStationaryFall { get; private set; }
@@ -252,13 +255,13 @@ public sealed class PhysicsBody
         {
             // Retail get_object_info / check_contact: moving away from the plane, the body starts the sweep
             // without contact and only remembers the plane.
-            if (Vector3.Dot(Velocity, ContactPlane.Normal) > PhysicsGlobals.Epsilon) t.InitLastKnownContactPlane(ContactPlaneCell, ContactPlane, false);
+            if (Vector3.Dot(Velocity, ContactPlane.Normal) > PhysicsGlobals.Epsilon) t.InitLastKnownContactPlane(ContactPlaneCell, ContactPlane, ContactPlaneIsWater);
             else
             {
                 state |= ObjectInfoState.Contact;
                 if (OnWalkable) state |= ObjectInfoState.OnWalkable;
                 t.ObjectInfo.State = state;
-                t.InitContactPlane(ContactPlaneCell, ContactPlane, false);
+                t.InitContactPlane(ContactPlaneCell, ContactPlane, ContactPlaneIsWater);
             }
         }
         if (SlidingNormalValid) t.InitSlidingNormal(SlidingNormal);
@@ -294,6 +297,7 @@ public sealed class PhysicsBody
         InContact = ci.ContactPlaneValid;
         ContactPlane = ci.ContactPlane;
         ContactPlaneCell = ci.ContactPlaneCellId;
+        ContactPlaneIsWater = ci.ContactPlaneIsWater;
         OnWalkable = InContact && ObjectInfo.IsValidWalkable(ci.ContactPlane.Normal);
         SlidingNormalValid = ci.SlidingNormalValid;
         SlidingNormal = ci.SlidingNormal;

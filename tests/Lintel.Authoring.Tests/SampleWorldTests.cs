@@ -209,7 +209,7 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
         }
         foreach (var name in new[] { "cottage-door-from-inside", "cottage-door-from-street", "cellar-up-stairs", "inn-two-doorways", "dungeon-hall", "mansion-basement" })
             Assert.NotNull(_w.Manifest.FindView(name));
-        Assert.Equal(["doorway-pushback", "stand-on-threshold", "cottage-door", "cellar-stairs", "dungeon-walk", "landblock-seam", "wall-slide", "ledge-drop", "street-well", "crypt-pillar"], _w.Manifest.Scenarios.Select(s => s.Name));
+        Assert.Equal(["doorway-pushback", "stand-on-threshold", "cottage-door", "cellar-stairs", "dungeon-walk", "landblock-seam", "wall-slide", "ledge-drop", "street-well", "pond-wade", "crypt-pillar"], _w.Manifest.Scenarios.Select(s => s.Name));
         Assert.All(_w.Manifest.Scenarios, s => Assert.Equal("", s.File));
         Assert.Equal("Lintel sample world", _w.Manifest.Name);
         Assert.Equal("0x02000001", _w.Manifest.BodySetup);

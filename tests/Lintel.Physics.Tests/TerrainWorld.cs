@@ -10,24 +10,34 @@ namespace Lintel.Physics.Tests;
 internal sealed class TerrainWorld : IWorldSource
 {
     private readonly Func<float, float, float> _height;
+    private readonly Func<float, float, ushort>? _terrainType;
 
-    public TerrainWorld(Func<float, float, float> height) => _height = height;
+    /// <param name="terrainType">Terrain type (0..31) of the vertex at global metres; all 0 when null.</param>
+    public TerrainWorld(Func<float, float, float> height, Func<float, float, ushort>? terrainType = null)
+    {
+        _height = height;
+        _terrainType = terrainType;
+    }
 
     public Landblock? LoadLandblock(ushort landblock)
     {
         byte bx = (byte)(landblock >> 8), by = (byte)landblock;
         var heights = new float[81];
+        var words = new ushort[81];
         for (int vx = 0; vx < 9; vx++)
             for (int vy = 0; vy < 9; vy++)
+            {
                 heights[9 * vx + vy] = _height(bx * 192f + vx * 24f, by * 192f + vy * 24f);
+                words[9 * vx + vy] = (ushort)((_terrainType?.Invoke(bx * 192f + vx * 24f, by * 192f + vy * 24f) ?? 0) << 2);
+            }
         var id = CellId.FromParts(bx, by, CellId.LandBlockPart);
-        var terrain = LandblockTerrain.FromHeights(id, heights);
+        var terrain = LandblockTerrain.FromHeights(id, heights, words);
         var cells = new LandCell[64];
         for (int cx = 0; cx < 8; cx++)
             for (int cy = 0; cy < 8; cy++)
             {
                 var (a, b) = terrain.CellTriangles(cx, cy);
-                cells[cx * 8 + cy] = new LandCell(CellId.LandCell(bx, by, cx, cy), a, b, null);
+                cells[cx * 8 + cy] = new LandCell(CellId.LandCell(bx, by, cx, cy), a, b, null, water: terrain.CellWater(cx, cy));
             }
         return new Landblock(landblock, terrain, cells, [], [], []);
     }

@@ -28,6 +28,11 @@ internal static class SampleOutdoors
         stone.Z = terrain.FootAt(SampleIds.Estate, stone.X, stone.Y);
         m.Place("seam.stone", SampleTerrain.LandCellAt(SampleIds.Estate, stone.X, stone.Y).Value, stone,
             $"in 0xAAB4, 3 m east of its seam with 0xA9B4, facing a 2 m boundary stone that stands in 0xA9B4 (x {F(Stone.X - 1)}..{F(Stone.X + 1)}, y {F(Stone.Y - 0.3f)}..{F(Stone.Y + 0.3f)} town-local) and reaches 0.5 m over the seam; walk west (yaw 270) into it");
+        // 0xAAB5-local: the pond's water vertices are x 96..144, y 48..96; its middle cells (x 96..144, y 48..96 less the rim) are flooded.
+        var shore = new Vector3(SampleTerrain.PondU0 - 192 - 8, (SampleTerrain.PondV0 + SampleTerrain.PondV1) / 2 - 192, 0);
+        shore.Z = terrain.FootAt(SampleIds.NorthEast, shore.X, shore.Y);
+        m.Place("pond.shore", SampleTerrain.LandCellAt(SampleIds.NorthEast, shore.X, shore.Y).Value, shore,
+            $"on dry ground in 0xAAB5, 8 m west of a pond (terrain type 17 on the vertices x {F(SampleTerrain.PondU0 - 192)}..{F(SampleTerrain.PondU1 - 192)}, y {F(SampleTerrain.PondV0 - 192)}..{F(SampleTerrain.PondV1 - 192)}); walk east (yaw 90) to wade in: a body sinks 0.1 or 0.45 m at the edge, 0.9 m where a cell is all water");
         var square = new Vector3(70, 84, terrain.Street);
         m.Place("street.middle", SampleTerrain.LandCellAt(SampleIds.Town, square.X, square.Y).Value, square,
             $"the middle of the flat street (terrace y 24..96, z {F(terrain.Street)}) between the cottage and the inn");
@@ -57,6 +62,7 @@ internal static class SampleOutdoors
         m.Scenario("wall-slide", "walk diagonally into a wall and slide along it");
         m.Scenario("ledge-drop", "from ledge.top east over the pit's edge: fall 3.5 m into the lower room and land");
         m.Scenario("street-well", "from street.well south into the well-head (an outdoor static object), then round it into the next land cell");
+        m.Scenario("pond-wade", "from pond.shore east into the pond: sink into the water by the retail depths, wade through and stay grounded");
         m.Scenario("crypt-pillar", "from dungeon.crypt south into a stone pillar (a static object), then round it");
     }
 }

@@ -89,10 +89,14 @@ internal sealed class SampleTerrain
         3.5f * MathF.Sin(2 * MathF.PI * u / 260 + 0.6f) * MathF.Cos(2 * MathF.PI * v / 210 - 0.4f)
         + 2.0f * MathF.Sin(2 * MathF.PI * (u + v) / 150);
 
-    /// <summary>Terrain types: packed dirt with road bits on the street, grass on the terrace, patchy grass on the bank, lush grass, forest floor and moss on the hills.</summary>
+    /// <summary>The pond in 0xAAB5, town-local: its water vertices (terrain type 17, WaterStandingFresh) span u 288..336, v 240..288.</summary>
+    public const float PondU0 = 288, PondU1 = 336, PondV0 = 240, PondV1 = 288;
+
+    /// <summary>Terrain types: packed dirt with road bits on the street, grass on the terrace, patchy grass on the bank, a pond in the north-east block, lush grass, forest floor and moss on the hills.</summary>
     private static ushort TerrainAt(float wx, float wy)
     {
         float u = wx - (SampleIds.Town >> 8) * World.LandDefs.BlockLength, v = wy - (SampleIds.Town & 0xFF) * World.LandDefs.BlockLength;
+        if (u >= PondU0 && u <= PondU1 && v >= PondV0 && v <= PondV1) return TerrainWord.Make(0, 17, 0); // WaterStandingFresh
         bool terrace = u >= TerraceU0 && u <= TerraceU1 && v >= TerraceV0 && v <= BankV0;
         if (terrace && v >= 72) return TerrainWord.Make(1, 7, 0); // PackedDirt, road: the street
         if (terrace) return TerrainWord.Make(0, 1, 0); // Grassland

@@ -30,7 +30,7 @@ public sealed record SampleWorldOptions
 public static class SampleWorld
 {
     /// <summary>Bump when the world's content changes, so cached copies are rebuilt.</summary>
-    public const int Version = 4;
+    public const int Version = 5;
 
     /// <summary>The Unix time stamped on every dat entry (for reproducible files): 2020-09-13.</summary>
     public const uint FixedDate = 1_600_000_000;

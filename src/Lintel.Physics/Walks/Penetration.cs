@@ -73,7 +73,8 @@ public static class Penetration
                         var low = spheres[0].Center - new Vector3(0, 0, spheres[0].Radius) - LandDefs.GetBlockOffset(pos.Cell, l.Id);
                         TerrainTriangle? tri = l.First.PointInPoly2D(low.X, low.Y) ? l.First : l.Second.PointInPoly2D(low.X, low.Y) ? l.Second : null;
                         // Only when the body stands outdoors: indoors (a cellar) the terrain lies above and is not collided.
-                        if (tri is { } t && pos.Cell.IsOutdoor) worst = MathF.Max(worst, -t.Plane.Distance(low) * t.Plane.Normal.Z);
+                        // Water lets the foot sink by its depth: only what lies deeper than that is penetration.
+                        if (tri is { } t && pos.Cell.IsOutdoor) worst = MathF.Max(worst, -t.Plane.Distance(low) * t.Plane.Normal.Z - l.Water.DepthAt(low.X, low.Y));
                         if (l.Building is { Model.PhysicsBsp: { } shell } b) Polygons(shell, b.ShellFrame, l.Id, spheres[..n], b.Model.Scale);
                         foreach (var part in l.StaticParts) Polygons(part.Bsp, part.Frame, l.Id, spheres[..n], part.Scale);
                         Shapes(l.StaticShapes, l.Id, spheres[..n]);

@@ -12,12 +12,13 @@ public sealed class LandCell : ObjCell
     private static readonly IReadOnlyList<CellId> NoStabs = [];
 
     public LandCell(CellId id, TerrainTriangle first, TerrainTriangle second, Building? building, IReadOnlyList<StaticPart>? staticParts = null,
-        IReadOnlyList<StaticShape>? staticShapes = null)
+        IReadOnlyList<StaticShape>? staticShapes = null, LandCellWater water = default)
         : base(id, new AFrame(new Vector3(id.LandCellX * LandDefs.CellLength + 12, id.LandCellY * LandDefs.CellLength + 12, 0), Quaternion.Identity), NoStabs, seenOutside: true)
     {
         First = first;
         Second = second;
         Building = building;
+        Water = water;
         StaticParts = staticParts ?? [];
         StaticShapes = staticShapes ?? [];
     }
@@ -35,6 +36,9 @@ public sealed class LandCell : ObjCell
     public IReadOnlyList<StaticShape> StaticShapes { get; }
 
     public TerrainTriangle First { get; }
+
+    /// <summary>The cell's water (from its corners' terrain types): how deep a body sinks, and whether the block is flooded.</summary>
+    public LandCellWater Water { get; }
     public TerrainTriangle Second { get; }
 
     /// <summary>The building on this cell (its shell and its portals into the interior), if any.</summary>

@@ -132,7 +132,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                 var id = CellId.LandCell(blockId.LandblockX, blockId.LandblockY, cx, cy);
                 var (first, second) = terrain.CellTriangles(cx, cy);
                 int index = cx * LandDefs.CellsPerBlock + cy;
-                landCells[index] = new LandCell(id, first, second, buildingByCell.GetValueOrDefault(id.CellPart), partShadows[index], shapeShadows[index]);
+                landCells[index] = new LandCell(id, first, second, buildingByCell.GetValueOrDefault(id.CellPart), partShadows[index], shapeShadows[index], terrain.CellWater(cx, cy));
             }
 
         return new Landblock(landblock, terrain, landCells, envCells, buildings, statics);

@@ -202,6 +202,28 @@ public sealed class LandblockTerrain
     /// <summary>Terrain word of vertex (vx, vy), each 0..8.</summary>
     public ushort TerrainWord(int vx, int vy) => _terrain[VertexIndex(vx, vy)];
 
+    /// <summary>Retail <c>calc_water_type</c>: the water of cell (cx, cy), given whether the whole block is flooded.</summary>
+    public LandCellWater CellWater(int cx, int cy)
+    {
+        byte corners = 0;
+        if (LandCellWater.IsWaterTerrain(TerrainWord(cx, cy))) corners |= 1;
+        if (LandCellWater.IsWaterTerrain(TerrainWord(cx, cy + 1))) corners |= 2;
+        if (LandCellWater.IsWaterTerrain(TerrainWord(cx + 1, cy))) corners |= 4;
+        if (LandCellWater.IsWaterTerrain(TerrainWord(cx + 1, cy + 1))) corners |= 8;
+        return LandCellWater.FromCorners(corners, IsFlooded);
+    }
+
+    /// <summary>Every vertex is water (retail: the block's water type is EntirelyWater), so nothing walks here.</summary>
+    public bool IsFlooded
+    {
+        get
+        {
+            foreach (var w in _terrain)
+                if (!LandCellWater.IsWaterTerrain(w)) return false;
+            return true;
+        }
+    }
+
     /// <summary>
     /// Retail split direction for the cell whose SW corner is global vertex (gx, gy): true = diagonal SW–NE.
     /// t = X·Y·214614067 + Y·1813693831 − X·1109124029 − 1369149221 in unsigned 32-bit wraparound arithmetic;
