@@ -123,22 +123,26 @@ internal static class ShapeCollision
     }
 
     /// <summary>Retail <c>CCylSphere::land_on_cylinder</c>: an airborne foot hit arms the landing test of the next attempt.</summary>
-    private static TransitionState CylLandOn(Transition t, Cylinder cyl, Vector3 dA, float radsum)
+    private static TransitionState CylLandOn(Transition t, Cylinder cyl, Vector3 dA, float radsum) =>
+        ArmLanding(t, cyl.CollisionNormal(t.SpherePath, dA, radsum, 0));
+
+    /// <summary>Retail <c>CCylSphere::collide_with_point</c> without <c>PerfectClip</c>: record the normal and stop.</summary>
+    private static TransitionState CylCollideWithPoint(Transition t, Cylinder cyl, Vector3 disp, float radsum, int sphere) =>
+        CollideAlong(t, cyl.CollisionNormal(t.SpherePath, disp, radsum, sphere));
+
+    /// <summary>The landing half of <c>land_on_cylinder</c> / <c>land_on_sphere</c>: remember the normal, expect ground.</summary>
+    private static TransitionState ArmLanding(Transition t, Vector3 normal)
     {
-        var path = t.SpherePath;
-        var normal = cyl.CollisionNormal(path, dA, radsum, 0);
         if (normal == Vector3.Zero) return TransitionState.Collided;
-        path.SetCollide(normal);
-        path.WalkableAllowance = PhysicsGlobals.LandingZ;
+        t.SpherePath.SetCollide(normal);
+        t.SpherePath.WalkableAllowance = PhysicsGlobals.LandingZ;
         return TransitionState.Adjusted;
     }
 
-    /// <summary>Retail <c>CCylSphere::collide_with_point</c> without <c>PerfectClip</c>: record the normal and stop.</summary>
-    private static TransitionState CylCollideWithPoint(Transition t, Cylinder cyl, Vector3 disp, float radsum, int sphere)
+    /// <summary>The plain <c>collide_with_point</c> of both shapes: record the normal (if any) and stop.</summary>
+    private static TransitionState CollideAlong(Transition t, Vector3 normal)
     {
-        var normal = cyl.CollisionNormal(t.SpherePath, disp, radsum, sphere);
-        if (normal == Vector3.Zero) return TransitionState.Collided;
-        t.CollisionInfo.SetCollisionNormal(normal);
+        if (normal != Vector3.Zero) t.CollisionInfo.SetCollisionNormal(normal);
         return TransitionState.Collided;
     }
 
@@ -283,23 +287,12 @@ internal static class ShapeCollision
     }
 
     /// <summary>Retail <c>CSphere::land_on_sphere</c>: an airborne foot hit arms the landing test of the next attempt.</summary>
-    private static TransitionState SphereLandOn(Transition t, Vector3 center)
-    {
-        var path = t.SpherePath;
-        var normal = CollisionInfo.NormalizeOrZero(CurrentCenter(path, 0) - center);
-        if (normal == Vector3.Zero) return TransitionState.Collided;
-        path.SetCollide(normal);
-        path.WalkableAllowance = PhysicsGlobals.LandingZ;
-        return TransitionState.Adjusted;
-    }
+    private static TransitionState SphereLandOn(Transition t, Vector3 center) =>
+        ArmLanding(t, CollisionInfo.NormalizeOrZero(CurrentCenter(t.SpherePath, 0) - center));
 
     /// <summary>Retail <c>CSphere::collide_with_point</c> without <c>PerfectClip</c>: record the normal and stop.</summary>
-    private static TransitionState SphereCollideWithPoint(Transition t, Vector3 center, int sphere)
-    {
-        var normal = CollisionInfo.NormalizeOrZero(CurrentCenter(t.SpherePath, sphere) - center);
-        if (normal != Vector3.Zero) t.CollisionInfo.SetCollisionNormal(normal);
-        return TransitionState.Collided;
-    }
+    private static TransitionState SphereCollideWithPoint(Transition t, Vector3 center, int sphere) =>
+        CollideAlong(t, CollisionInfo.NormalizeOrZero(CurrentCenter(t.SpherePath, sphere) - center));
 
     /// <summary>Sphere <paramref name="sphere"/>'s current centre, carried into the candidate's landblock frame.</summary>
     private static Vector3 CurrentCenter(SpherePath path, int sphere) => path.GlobalCurrCenter[sphere] - path.CurToCheckBlockOffset;

@@ -34,7 +34,7 @@ public sealed class Transition
 
     /// <summary>
     /// The candidate position as the last sub-step's collision left it, before <see cref="ValidateTransition"/>
-    /// accepted or reset it. On a blocked sub-step it is the pushed-back candidate, which membership never sees
+    /// accepted or reset it (of the last <see cref="FindTransitionalPosition"/>; placement does not set it). On a blocked sub-step it is the pushed-back candidate, which membership never sees
     /// (the reset discards it); walk captures record it as <c>probe</c> so a push-back can be inspected.
     /// </summary>
     public Position FinalCheckPos { get; private set; }
@@ -79,11 +79,8 @@ public sealed class Transition
     // ---- the sweep ----
 
     /// <summary>Retail <c>find_valid_position</c>.</summary>
-    public bool FindValidPosition()
-    {
-        FinalCheckPos = SpherePath.CurPos; // no stale probe from an earlier sweep, whatever path this one takes
-        return SpherePath.InsertType == InsertType.Transition ? FindTransitionalPosition() : FindPlacementPosition();
-    }
+    public bool FindValidPosition() =>
+        SpherePath.InsertType == InsertType.Transition ? FindTransitionalPosition() : FindPlacementPosition();
 
     /// <summary>Retail <c>calc_num_steps</c>: every sub-step moves at most one foot-sphere radius.</summary>
     private void CalcNumSteps(out Vector3 offset, out Vector3 offsetPerStep, out int numSteps)
@@ -128,13 +125,13 @@ public sealed class Transition
     {
         var path = SpherePath;
         StepsTaken = 0;
+        FinalCheckPos = path.CurPos; // no stale probe from an earlier sweep, whichever way this one ends
         if (path.BeginCell == null) return false;
         CalcNumSteps(out var offset, out var offsetPerStep, out int numSteps);
         if (numSteps > PhysicsGlobals.MaxSubSteps) return false;
         bool freeRotate = ObjectInfo.Has(ObjectInfoState.FreeRotate);
         if (freeRotate) path.CurPos = path.CurPos with { Frame = path.CurPos.Frame with { Orientation = path.EndPos.Frame.Orientation } };
         path.SetCheckPos(path.CurPos, path.CurCell);
-        FinalCheckPos = path.CurPos;
 
         if (numSteps <= 0)
         {

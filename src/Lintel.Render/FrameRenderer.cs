@@ -149,9 +149,7 @@ public sealed class FrameRenderer
         foreach (var building in landblock.Buildings)
         {
             var gfx = building.Model.Source;
-            var toCamera = ModelToCamera(f.Camera, landblock.Id, building.ShellFrame);
-            if (building.Model.Scale != 1) toCamera = Matrix4x4.CreateScale(building.Model.Scale) * toCamera;
-            _meshRenderer.Draw(_meshes.For(gfx), toCamera, gfx.Surfaces, f.Materials, f.Shading);
+            DrawModel(f, landblock.Id, gfx, building.ShellFrame, building.Model.Scale);
         }
         if (!f.Options.CellStatics || _models == null) return;
         foreach (var stat in landblock.Statics) DrawStatic(f, landblock.Id, stat);
@@ -176,11 +174,15 @@ public sealed class FrameRenderer
     private void DrawStatic(FrameContext f, ushort landblock, StaticObject stat)
     {
         foreach (var part in _models!.GetParts(stat.ModelId))
-        {
-            var toCamera = ModelToCamera(f.Camera, landblock, stat.Frame.Combine(part.Frame));
-            if (part.Scale != 1) toCamera = Matrix4x4.CreateScale(part.Scale) * toCamera;
-            _meshRenderer!.Draw(_meshes.For(part.GfxObj), toCamera, part.GfxObj.Surfaces, f.Materials, f.Shading);
-        }
+            DrawModel(f, landblock, part.GfxObj, stat.Frame.Combine(part.Frame), part.Scale);
+    }
+
+    /// <summary>A GfxObj placed by <paramref name="frame"/> in <paramref name="landblock"/>'s frame, uniformly scaled.</summary>
+    private void DrawModel(FrameContext f, ushort landblock, Lintel.Dat.Records.GfxObj gfx, AFrame frame, float scale)
+    {
+        var toCamera = ModelToCamera(f.Camera, landblock, frame);
+        if (scale != 1) toCamera = Matrix4x4.CreateScale(scale) * toCamera;
+        _meshRenderer!.Draw(_meshes.For(gfx), toCamera, gfx.Surfaces, f.Materials, f.Shading);
     }
 
     private sealed record FrameContext(Camera Camera, CellGraph Graph, IMaterialSource Materials, RenderOptions Options, Shading Shading, List<string> Problems);

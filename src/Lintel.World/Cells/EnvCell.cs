@@ -84,4 +84,8 @@ public readonly record struct StaticObject(uint ModelId, AFrame Frame);
 /// physics BSP, the part's frame in its cell's landblock (the object's frame combined with the part's resting
 /// placement) and its scale.
 /// </summary>
-public sealed record StaticPart(uint GfxObjId, PhysicsBsp Bsp, AFrame Frame, float Scale);
+public sealed record StaticPart(uint GfxObjId, PhysicsBsp Bsp, AFrame Frame, float Scale)
+{
+    /// <summary>A sphere holding the placed part (its tree's bounding sphere, scaled and carried by the frame).</summary>
+    public Sphere BoundingSphere => new(Frame.LocalToGlobal(Bsp.BoundingSphere.Center * Scale), Bsp.BoundingSphere.Radius * Scale);
+}

@@ -122,7 +122,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         var statics = info?.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame))).ToArray() ?? [];
         var (parts, shapes) = Colliders($"landblock info {infoId}", statics);
         AddNeighbourColliders(blockId, parts, shapes);
-        var partShadows = ShadowsByLandCell(parts, PartBound);
+        var partShadows = ShadowsByLandCell(parts, p => p.BoundingSphere);
         var shapeShadows = ShadowsByLandCell(shapes, s => s.BoundingSphere);
 
         var landCells = new LandCell[LandDefs.CellsPerBlock * LandDefs.CellsPerBlock];
@@ -157,14 +157,12 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                 if (!byId.TryGetValue(id, out var other)) continue;
                 var target = colliders[id];
                 for (int i = 0; i < ownParts; i++)
-                    if (other.SphereIntersectsCell(PartBound(parts[i])) != BoundingType.Outside) target.Parts.Add(parts[i]);
+                    if (other.SphereIntersectsCell(parts[i].BoundingSphere) != BoundingType.Outside) target.Parts.Add(parts[i]);
                 for (int i = 0; i < ownShapes; i++)
                     if (other.SphereIntersectsCell(shapes[i].BoundingSphere) != BoundingType.Outside) target.Shapes.Add(shapes[i]);
             }
         }
     }
-
-    private static Sphere PartBound(StaticPart p) => new(p.Frame.LocalToGlobal(p.Bsp.BoundingSphere.Center * p.Scale), p.Bsp.BoundingSphere.Radius * p.Scale);
 
     private Cells.EnvCell BuildEnvCell(CellId id, DatEnvCell rec, Dictionary<CellId, (List<StaticPart> Parts, List<StaticShape> Shapes)> colliders)
     {
@@ -331,9 +329,11 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         if (gfxId >> 24 != 0x01) throw new WorldDataException($"{owner}: model part 0x{gfxId:X8} is not a GfxObj id (0x01……)");
         if (!Portal.Contains(gfxId)) throw new WorldDataException($"{owner}: model part 0x{gfxId:X8} is not in {Portal.Path}");
         var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
-        var bsp = gfx.PhysicsBsp != null ? PhysicsBsp.FromDat(gfx.PhysicsBsp, gfx.PhysicsPolygons, gfx.Vertices) : null;
-        return _partBsps.GetOrAdd(gfxId, bsp);
+        return _partBsps.GetOrAdd(gfxId, BspOf(gfx));
     }
+
+    /// <summary>A GfxObj's runtime collision tree, or null when it has none.</summary>
+    private static PhysicsBsp? BspOf(DatGfxObj gfx) => gfx.PhysicsBsp != null ? PhysicsBsp.FromDat(gfx.PhysicsBsp, gfx.PhysicsPolygons, gfx.Vertices) : null;
 
     private CellStructure GetStructure(uint envId, uint structIndex, CellId forCell)
     {
@@ -397,7 +397,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         }
         if (!Portal.Contains(gfxId)) throw new WorldDataException($"landblock {blockId}: building model 0x{gfxId:X8} is not in {Portal.Path}");
         var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
-        var bsp = gfx.PhysicsBsp != null ? PhysicsBsp.FromDat(gfx.PhysicsBsp, gfx.PhysicsPolygons, gfx.Vertices) : null;
+        var bsp = _partBsps.GetOrAdd(gfxId, _ => BspOf(gfx)); // one tree per GfxObj, shared with static parts
         return _models.GetOrAdd(modelId, new BuildingModel(gfxId, bsp, gfx, partFrame, scale));
     }
 
