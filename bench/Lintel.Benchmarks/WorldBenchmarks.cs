@@ -7,7 +7,7 @@ using Lintel.Visibility;
 using Lintel.World;
 using Lintel.World.Cells;
 using Lintel.World.Sources;
-using MixedWalkPass = Lintel.Physics.Walks.MixedWalk;
+using MixedWalkPass = Lintel.Scenarios.MixedWalk;
 using Setup = Lintel.Dat.Records.Setup;
 
 namespace Lintel.Benchmarks;

@@ -3,7 +3,7 @@ using System.Globalization;
 using System.Numerics;
 using System.Text.Json;
 using Lintel.Physics;
-using Lintel.Physics.Walks;
+using Lintel.Scenarios;
 using Lintel.Visibility;
 using Lintel.World;
 

@@ -4,7 +4,7 @@ using System.Globalization;
 using System.Numerics;
 using Lintel.Dat.Records;
 using Lintel.Physics;
-using Lintel.Physics.Walks;
+using Lintel.Scenarios;
 using Lintel.World;
 
 namespace Lintel.Cli;

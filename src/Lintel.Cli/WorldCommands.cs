@@ -1,6 +1,7 @@
 using System.CommandLine;
 using System.Globalization;
 using System.Numerics;
+using Lintel.Authoring;
 using Lintel.World;
 using Lintel.World.Cells;
 using Lintel.World.Sources;

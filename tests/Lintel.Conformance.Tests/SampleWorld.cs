@@ -1,9 +1,9 @@
 using System.Numerics;
+using Lintel.Authoring;
 using Lintel.Render;
 using Lintel.Samples;
 using Lintel.Visibility;
 using Lintel.World;
-using Lintel.World.Sources;
 
 namespace Lintel.Conformance.Tests;
 

@@ -625,10 +625,13 @@ public class CellRecordTests
             (f, poly, other, op) => new CellPortal { Flags = (PortalFlags)f, PolygonId = poly, OtherCellId = other, OtherPortalId = op });
 
     private static readonly Gen<EnvCell> GenEnvCell =
-        Gen.Select(Gen.UInt, Gen.UInt, Gen.Bool, Gen.UInt, Gen.UShort.List[0, 20], Gen.UShort, Gen.UShort, GenFrame,
-            GenCellPortal.List[0, 12], Gen.UShort.List[0, 30], GenStab.List[0, 6], Gen.UInt,
-            (id, flags, sameId, second, surfaces, env, cs, frame, portals, visible, statics, restriction) =>
+        Gen.Select(
+            Gen.Select(Gen.UInt, Gen.UInt, Gen.Bool, Gen.UInt, Gen.UShort.List[0, 20], Gen.UShort, (a, b, c, d, e, f) => (a, b, c, d, e, f)),
+            Gen.Select(Gen.UShort, GenFrame, GenCellPortal.List[0, 12], Gen.UShort.List[0, 30], GenStab.List[0, 6], Gen.UInt, (a, b, c, d, e, f) => (a, b, c, d, e, f)),
+            (head, tail) =>
             {
+                var (id, flags, sameId, second, surfaces, env) = head;
+                var (cs, frame, portals, visible, statics, restriction) = tail;
                 var f = (EnvCellFlags)flags;
                 return new EnvCell
                 {

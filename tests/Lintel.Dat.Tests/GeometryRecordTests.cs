@@ -2,6 +2,7 @@ using System.Buffers.Binary;
 using System.Numerics;
 using System.Text.Json;
 using CsCheck;
+using Lintel.Testing;
 using Lintel.Dat.IO;
 using Lintel.Dat.Records;
 using Xunit;
@@ -168,9 +169,9 @@ public class GeometryRecordTests
     }
 
     private static readonly Gen<Polygon> GenPolygon =
-        from n in Gen.Frequency<int>((6, Gen.Int[0, 8]), (1, Gen.Int[0, 255]))
-        from stippling in Gen.Frequency<byte>((3, Gen.OneOf<byte>(0x00, 0x04, 0x08, 0x0C, 0x14, 0x01, 0x02, 0x03)), (1, Gen.Byte))
-        from sides in Gen.Frequency<int>((6, Gen.Int[0, 3]), (1, Gen.Int))
+        from n in Gens.Weighted<int>((6, Gen.Int[0, 8]), (1, Gen.Int[0, 255]))
+        from stippling in Gens.Weighted<byte>((3, Gens.Values<byte>(0x00, 0x04, 0x08, 0x0C, 0x14, 0x01, 0x02, 0x03)), (1, Gen.Byte))
+        from sides in Gens.Weighted<int>((6, Gen.Int[0, 3]), (1, Gen.Int))
         from id in Gen.UShort
         from posSurface in Gen.Short
         from negSurface in Gen.Short
@@ -541,7 +542,7 @@ public class GeometryRecordTests
             };
         if (depth >= 5) return leaf;
         var inner =
-            from tag in Gen.OneOf(InternalTags)
+            from tag in Gens.Values(InternalTags)
             from plane in GenPlane
             from pos in BspTag.HasPositiveChild(tag) ? GenNode(kind, depth + 1).Select(n => (BspNode?)n) : Gen.Const<BspNode?>(() => null)
             from neg in BspTag.HasNegativeChild(tag) ? GenNode(kind, depth + 1).Select(n => (BspNode?)n) : Gen.Const<BspNode?>(() => null)
@@ -559,7 +560,7 @@ public class GeometryRecordTests
                 PolygonIds = drawing ? polys : [],
                 Portals = drawing && port ? portals : [],
             };
-        return Gen.Frequency<BspNode>((2, leaf), (3, inner));
+        return Gens.Weighted<BspNode>((2, leaf), (3, inner));
     }
 
     [Theory]

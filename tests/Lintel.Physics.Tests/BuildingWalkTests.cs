@@ -160,10 +160,10 @@ public class RoutePlannerTests : IClassFixture<BuildingWorld>
         body.Place(new Position(_w.Street, new Vector3(97.5f, 97, 0))); // off to one side of the door, same land cell
         var changes = new List<CellId>();
         body.CellChanged += (_, to) => changes.Add(to);
-        Follow(body, Lintel.Physics.Walks.RoutePlanner.Route(_w.Graph, body.Position, _w.C, new Vector3(99, 109, 0)));
+        Follow(body, Lintel.Scenarios.RoutePlanner.Route(_w.Graph, body.Position, _w.C, new Vector3(99, 109, 0)));
         Assert.Equal(_w.C, body.Cell!.Id);
         Assert.Equal([_w.A, _w.B, _w.C], changes);
-        Follow(body, Lintel.Physics.Walks.RoutePlanner.Route(_w.Graph, body.Position, _w.Street, new Vector3(99, 97, 0)));
+        Follow(body, Lintel.Scenarios.RoutePlanner.Route(_w.Graph, body.Position, _w.Street, new Vector3(99, 97, 0)));
         Assert.Equal(_w.Street, body.Cell!.Id);
         Assert.Equal([_w.A, _w.B, _w.C, _w.B, _w.A, _w.Street], changes);
     }

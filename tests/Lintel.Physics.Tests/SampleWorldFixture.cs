@@ -1,6 +1,6 @@
+using Lintel.Authoring;
 using Lintel.Samples;
 using Lintel.World;
-using Lintel.World.Sources;
 using Setup = Lintel.Dat.Records.Setup;
 
 namespace Lintel.Physics.Tests;

@@ -1,5 +1,5 @@
 using System.Numerics;
-using Lintel.Physics.Walks;
+using Lintel.Scenarios;
 using Lintel.World;
 using Xunit;
 

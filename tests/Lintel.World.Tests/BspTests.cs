@@ -1,5 +1,6 @@
 using System.Numerics;
 using CsCheck;
+using Lintel.Testing;
 using Lintel.Dat;
 using Lintel.Dat.Records;
 using Lintel.World.Bsp;
@@ -323,11 +324,11 @@ public class BspTests
             junk == 0 ? 0 : junk * 7919 + count);
 
     /// <summary>Offsets that probe the ε band: exactly ±ε, just inside/outside it, and a uniform spread.</summary>
-    private static readonly Gen<float> GenBandOffset = Gen.OneOf(
-        Gen.OneOf<float>(0f, Eps, -Eps, Eps * 0.999f, -Eps * 0.999f, Eps * 1.001f, -Eps * 1.001f, -2 * Eps, 2 * Eps),
+    private static readonly Gen<float> GenBandOffset = Gens.Either(
+        Gens.Values<float>(0f, Eps, -Eps, Eps * 0.999f, -Eps * 0.999f, Eps * 1.001f, -Eps * 1.001f, -2 * Eps, 2 * Eps),
         BspProp.Uniform(-3 * Eps, 3 * Eps));
 
-    private static Gen<Vector3> GenPointNear(ConvexCell cell) => Gen.Frequency(
+    private static Gen<Vector3> GenPointNear(ConvexCell cell) => Gens.Weighted(
         (1, BspProp.Vec(-6, 6).Select(v => cell.Center + v)),
         (3, from i in Gen.Int[0, cell.Planes.Length - 1]
             from p in BspProp.Vec(-3, 3).Select(v => cell.Center + v)
@@ -358,13 +359,13 @@ public class BspTests
     [Fact]
     public void SphereIntersectsCell_AgreesWithHalfSpaces()
     {
-        var genSphere = (ConvexCell c) => Gen.Frequency(
+        var genSphere = (ConvexCell c) => Gens.Weighted(
             (1, from p in BspProp.Vec(-6, 6) from r in BspProp.Uniform(0, 4) select (c.Center + p, r)),
             (3, from i in Gen.Int[0, c.Planes.Length - 1]
                 from p in BspProp.Vec(-3, 3).Select(v => c.Center + v)
                 from r in BspProp.Uniform(0, 3)
-                from sign in Gen.OneOf<float>(-1f, 0f, 1f)
-                from jitter in Gen.OneOf(Gen.Const(0f), BspProp.Uniform(-2e-3f, 2e-3f))
+                from sign in Gens.Values<float>(-1f, 0f, 1f)
+                from jitter in Gens.Either(Gen.Const(0f), BspProp.Uniform(-2e-3f, 2e-3f))
                 select (Project(c.Planes[i], p) + c.Planes[i].Normal * (sign * (r + Geometry.CellSphereMargin) + jitter), r)));
         var gen = GenCell.SelectMany(c => genSphere(c).Array[100].Select(spheres => (c, spheres)));
         var counts = new int[3];
@@ -528,7 +529,7 @@ public class BspTests
     /// <summary>Spheres anywhere around the scene, and spheres placed near a random polygon at a random signed distance.</summary>
     private static Gen<Probe> GenProbe(IReadOnlyList<PhysicsPolygon> polygons, Vector3 lo, Vector3 hi)
     {
-        var genMovement = Gen.Frequency(
+        var genMovement = Gens.Weighted(
             (4, from d in BspProp.UnitVector from len in BspProp.Uniform(0, 1) select d * len),
             (1, Gen.Const(Vector3.Zero)));
         var anywhere =
@@ -550,7 +551,7 @@ public class BspTests
             let onPoly = Blend(poly.Vertices, weights) + (jitter - poly.Plane.Normal * Vector3.Dot(jitter, poly.Plane.Normal))
             let move = parallel ? mv - poly.Plane.Normal * Vector3.Dot(mv, poly.Plane.Normal) : mv
             select new Probe(onPoly + poly.Plane.Normal * (off * r), r, move);
-        return Gen.Frequency((1, anywhere), (3, nearPolygon));
+        return Gens.Weighted((1, anywhere), (3, nearPolygon));
     }
 
     private static Vector3 Blend(Vector3[] vertices, float[] weights)

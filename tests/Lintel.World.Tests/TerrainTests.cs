@@ -1,5 +1,6 @@
 using System.Numerics;
 using CsCheck;
+using Lintel.Testing;
 using Lintel.Dat.Records;
 using Lintel.World.Terrain;
 using Xunit;
@@ -62,7 +63,7 @@ public class TerrainTests
     private static readonly Gen<float> GenCoord = Gen.Float[0f, 192f];
 
     private static readonly Gen<float> GenCoordWithEdges =
-        Gen.Frequency((6, GenCoord), (1, Gen.Int[0, 8].Select(i => i * 24f)));
+        Gens.Weighted((6, GenCoord), (1, Gen.Int[0, 8].Select(i => i * 24f)));
 
     // ---------- split direction ----------
 

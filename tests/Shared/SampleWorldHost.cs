@@ -1,3 +1,4 @@
+using Lintel.Authoring;
 using Lintel.Authoring.Sample;
 using Lintel.World;
 using Lintel.World.Sources;

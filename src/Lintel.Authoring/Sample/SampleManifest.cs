@@ -1,7 +1,6 @@
 using System.Globalization;
 using System.Numerics;
 using Lintel.World;
-using Lintel.World.Sources;
 
 namespace Lintel.Authoring.Sample;
 

@@ -1,8 +1,8 @@
 using System.Numerics;
+using Lintel.Authoring;
 using Lintel.World;
-using Lintel.World.Sources;
 
-namespace Lintel.Physics.Walks;
+namespace Lintel.Scenarios;
 
 /// <summary>
 /// The benchmark walk: legs between named places (terrain, a door, rooms, stairs, a dungeon), routes planned

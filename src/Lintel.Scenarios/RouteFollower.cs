@@ -1,7 +1,7 @@
 using System.Numerics;
 using Lintel.World;
 
-namespace Lintel.Physics.Walks;
+namespace Lintel.Scenarios;
 
 /// <summary>
 /// Walks a body along a route of waypoints given in one landblock's frame (the frame of the position the route

@@ -1,8 +1,8 @@
 using System.Numerics;
+using Lintel.Authoring;
 using Lintel.World;
-using Lintel.World.Sources;
 
-namespace Lintel.Physics.Walks;
+namespace Lintel.Scenarios;
 
 /// <summary>A committed cell change during a walk.</summary>
 public sealed record CellChange(int Tick, CellId From, CellId To, Vector3 Position);

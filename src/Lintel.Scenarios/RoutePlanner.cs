@@ -2,7 +2,7 @@ using System.Numerics;
 using Lintel.World;
 using Lintel.World.Cells;
 
-namespace Lintel.Physics.Walks;
+namespace Lintel.Scenarios;
 
 /// <summary>
 /// Plans a walk between two places through the cell graph: breadth-first over portals (a building's doors

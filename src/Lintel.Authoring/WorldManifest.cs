@@ -1,8 +1,9 @@
 using System.Numerics;
 using System.Text.Json;
 using System.Text.Json.Serialization;
+using Lintel.World;
 
-namespace Lintel.World.Sources;
+namespace Lintel.Authoring;
 
 /// <summary>
 /// manifest.json beside a world's dats: named places (a cell and a point), named camera views and named

@@ -1,10 +1,10 @@
 using System.Numerics;
 using System.Text.Json;
 using System.Text.Json.Serialization;
+using Lintel.Authoring;
 using Lintel.World;
-using Lintel.World.Sources;
 
-namespace Lintel.Physics.Walks;
+namespace Lintel.Scenarios;
 
 /// <summary>
 /// A scripted walk, stored as JSON in the repository's scenarios/ folder: where the body starts (a named

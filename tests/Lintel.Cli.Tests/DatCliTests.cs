@@ -1,13 +1,13 @@
 using System.Buffers.Binary;
 using System.Diagnostics;
 using System.Text.Json;
-using Lintel.Cli;
 using Lintel.Dat.Container;
+using Lintel.Dat.Tests;
 using Xunit;
 
-namespace Lintel.Dat.Tests;
+namespace Lintel.Cli.Tests;
 
-public class CliTests
+public class DatCliTests
 {
     internal static (int Code, string Out, string Err) Run(params string[] args)
     {
@@ -150,16 +150,10 @@ public class CliTests
         }
         var payload = dir.File("new.bin");
         File.WriteAllBytes(payload, new byte[] { 42, 42, 42 });
-        var lintel = Path.Combine(AppContext.BaseDirectory, "lintel.dll");
-        var dotnet = Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") ?? "dotnet";
         int killedMidWay = 0;
         foreach (int delayMs in new[] { 150, 300, 450, 600, 900 })
         {
-            var psi = new ProcessStartInfo(dotnet, [lintel, "dat", "put", path, "0x00001000", "--from", payload])
-            {
-                RedirectStandardOutput = true,
-                RedirectStandardError = true,
-            };
+            var psi = LintelProcess.StartInfo("dat", "put", path, "0x00001000", "--from", payload);
             using var proc = Process.Start(psi)!;
             Thread.Sleep(delayMs);
             if (!proc.HasExited)

@@ -4,7 +4,7 @@ using Lintel.World.Bsp;
 using Lintel.World.Cells;
 using Lintel.World.Terrain;
 
-namespace Lintel.Physics.Walks;
+namespace Lintel.Scenarios;
 
 /// <summary>
 /// Measures how deep a body's spheres sit inside geometry: for every physics polygon of the cells around it

@@ -3,7 +3,7 @@ using System.Numerics;
 using System.Text.Json;
 using Lintel.World;
 
-namespace Lintel.Physics.Walks;
+namespace Lintel.Scenarios;
 
 /// <summary>
 /// Captures a walk as JSON lines: a header (scenario, mode, body shape, tick length, start), then one line

@@ -1,0 +1,2 @@
+global using Lintel.Physics;
+global using Sphere = Lintel.World.Sphere;
