@@ -2,9 +2,9 @@ using System.Buffers.Binary;
 using System.Numerics;
 using System.Text.Json;
 using CsCheck;
-using Lintel.Testing;
 using Lintel.Dat.IO;
 using Lintel.Dat.Records;
+using Lintel.Testing;
 using Xunit;
 
 namespace Lintel.Dat.Tests;

@@ -1,8 +1,8 @@
 using System.Numerics;
 using CsCheck;
-using Lintel.Testing;
 using Lintel.Dat;
 using Lintel.Dat.Records;
+using Lintel.Testing;
 using Lintel.World.Bsp;
 using Xunit;
 

@@ -1,7 +1,7 @@
 using System.Numerics;
 using CsCheck;
-using Lintel.Testing;
 using Lintel.Dat.Records;
+using Lintel.Testing;
 using Lintel.World.Terrain;
 using Xunit;
 
