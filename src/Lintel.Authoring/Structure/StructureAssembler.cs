@@ -27,7 +27,7 @@ internal sealed class StructureAssembler
         var environment = new EnvironmentRecord { Id = _s.EnvironmentId };
         var structKeys = CellStructs(environment);
 
-        var solver = new StabListSolver(VisibilityGraph.From(_rooms), _s.Options.VisibilityBudget, _s.Options.VisibilityMaxDepth);
+        var solver = new PvsSolver(VisibilityGraph.From(_rooms), new PvsOptions(_s.Options.VisibilityBudget, _s.Options.VisibilityMaxDepth));
         var seen = _rooms.Select(r => solver.FromCell(r.Index)).ToList();
         var exits = _rooms.SelectMany(r => r.Portals.Where(p => p.IsExit).Select(p => (Room: r, Portal: p))).ToList();
 
@@ -82,7 +82,7 @@ internal sealed class StructureAssembler
 
     private PortalFlags Flags => PortalFlags.ExactMatch | (PortalSide ? 0 : PortalFlags.PortalSideBit);
 
-    private EnvCell EnvCell(Room room, CellStruct cs, VisibilityResult seen, List<(Room Room, RoomPortal Portal)> exits)
+    private EnvCell EnvCell(Room room, CellStruct cs, PvsResult seen, List<(Room Room, RoomPortal Portal)> exits)
     {
         var portalIds = cs.PortalPolygonIds;
         var portals = room.Portals.Select((p, i) => new CellPortal
@@ -108,7 +108,7 @@ internal sealed class StructureAssembler
         };
     }
 
-    private BuildingPortal BuildingPortal(StabListSolver solver, Room room, RoomPortal exit)
+    private BuildingPortal BuildingPortal(PvsSolver solver, Room room, RoomPortal exit)
     {
         var seen = solver.ThroughExit(room.Index, room.Portals.IndexOf(exit));
         return new BuildingPortal

@@ -37,6 +37,52 @@ internal readonly record struct DPlane(D3 Normal, double D)
 internal static class Winding
 {
     /// <summary>
+    /// A portal polygon as the flow uses it: its convex hull in its own plane (a non-convex portal is bounded by its
+    /// hull, which only adds lines of sight), wound counter-clockwise around the polygon's retail normal, and that
+    /// plane. Throws <see cref="ArgumentException"/> for fewer than 3 vertices, non-finite ones or no area.
+    /// </summary>
+    public static (D3[] Polygon, DPlane Forward) ConvexPortal(IReadOnlyList<System.Numerics.Vector3> vertices, string what)
+    {
+        if (vertices == null || vertices.Count < 3) throw new ArgumentException($"{what}: a portal polygon needs at least 3 vertices");
+        var pts = new D3[vertices.Count];
+        for (int i = 0; i < pts.Length; i++)
+        {
+            var v = vertices[i];
+            if (!float.IsFinite(v.X) || !float.IsFinite(v.Y) || !float.IsFinite(v.Z)) throw new ArgumentException($"{what}: vertex {v} is not finite");
+            pts[i] = D3.From(v);
+        }
+        var n = new D3(0, 0, 0);
+        for (int i = 1; i + 1 < pts.Length; i++) n += D3.Cross(pts[i] - pts[0], pts[i + 1] - pts[0]);
+        double len = n.Length;
+        if (len < 1e-9) throw new ArgumentException($"{what}: the portal polygon has no area");
+        n *= 1 / len;
+        // A basis of the plane: u along the largest edge-free axis, v = n × u.
+        var axis = Math.Abs(n.X) < 0.9 ? new D3(1, 0, 0) : new D3(0, 1, 0);
+        var u = D3.Cross(axis, n);
+        u *= 1 / u.Length;
+        var w = D3.Cross(n, u);
+        var flat = pts.Select((p, i) => (X: D3.Dot(p, u), Y: D3.Dot(p, w), I: i)).OrderBy(q => q.X).ThenBy(q => q.Y).ToList();
+        static double Turn((double X, double Y, int I) o, (double X, double Y, int I) a, (double X, double Y, int I) b) => (a.X - o.X) * (b.Y - o.Y) - (a.Y - o.Y) * (b.X - o.X);
+        var hull = new List<(double X, double Y, int I)>();
+        for (int pass = 0; pass < 2; pass++)
+        {
+            int start = hull.Count;
+            foreach (var q in pass == 0 ? flat : Enumerable.Reverse(flat))
+            {
+                while (hull.Count >= start + 2 && Turn(hull[^2], hull[^1], q) <= 1e-12) hull.RemoveAt(hull.Count - 1);
+                hull.Add(q);
+            }
+            hull.RemoveAt(hull.Count - 1);
+        }
+        if (hull.Count < 3) throw new ArgumentException($"{what}: the portal polygon has no area");
+        // Monotone chain gives the hull counter-clockwise in (u, w), i.e. around n = u × w.
+        var polygon = hull.Select(q => pts[q.I]).ToArray();
+        double d = 0;
+        foreach (var p in pts) d += D3.Dot(n, p);
+        return (polygon, new DPlane(n, -d / pts.Length));
+    }
+
+    /// <summary>
     /// The part of a convex polygon on the front of a plane, keeping points up to <paramref name="slack"/> behind it
     /// (conservative). Empty when nothing lies more than <paramref name="slack"/> in front: a polygon lying in the
     /// plane can only be reached by lines in the plane, which the zero-thickness walls around it block anyway.

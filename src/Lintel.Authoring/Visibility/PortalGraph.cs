@@ -1,21 +1,73 @@
+using System.Numerics;
+
 namespace Lintel.Authoring;
 
 /// <summary>
-/// The cells of one structure and their portals, in one shared (structure) space, for the visibility flow.
+/// A portal of a <see cref="PvsCell"/>, in the space all the solver's cells share (a landblock, a structure).
 /// </summary>
+/// <param name="Polygon">The portal polygon, any number of vertices, wound counter-clockwise around a normal that points away
+/// from the owning cell (towards the neighbour). A non-convex polygon is treated as its convex hull (conservative).</param>
+/// <param name="Neighbour">Index of the cell on the other side, or −1 for an exit to the outside.</param>
+/// <param name="NeighbourPortal">Index of the reciprocal portal in the neighbour, or −1 when unknown (an exit has none).</param>
+public sealed record PvsPortal(IReadOnlyList<Vector3> Polygon, int Neighbour, int NeighbourPortal = -1)
+{
+    public bool IsExit => Neighbour < 0;
+}
+
+/// <summary>
+/// A cell for the PVS solver: its portals in portal-index order. <paramref name="Convex"/> lets the solver assume a line
+/// of sight meets the cell in one segment (never leaves and re-enters it); give false for a concave cell.
+/// </summary>
+public sealed record PvsCell(IReadOnlyList<PvsPortal> Portals, bool Convex = true);
+
+/// <summary>The solver's working form of the cells: portal windings in doubles, convex, with their forward planes.</summary>
 internal sealed class PortalGraph
 {
-    public PortalGraph(IReadOnlyList<IReadOnlyList<GraphPortal>> cells) => Cells = cells;
+    public PortalGraph(IReadOnlyList<IReadOnlyList<GraphPortal>> cells, bool[] convex)
+    {
+        Cells = cells;
+        Convex = convex;
+    }
 
     /// <summary>Per cell, its portals in portal-index order.</summary>
     public IReadOnlyList<IReadOnlyList<GraphPortal>> Cells { get; }
 
+    /// <summary>Per cell: a line meets it in one segment.</summary>
+    public bool[] Convex { get; }
+
     public int Count => Cells.Count;
+
+    /// <summary>Validates the cells and converts them (portal polygons to their convex hulls, planes from the windings).</summary>
+    public static PortalGraph From(IReadOnlyList<PvsCell> cells)
+    {
+        ArgumentNullException.ThrowIfNull(cells);
+        var result = new List<IReadOnlyList<GraphPortal>>(cells.Count);
+        var convex = new bool[cells.Count];
+        for (int c = 0; c < cells.Count; c++)
+        {
+            var cell = cells[c] ?? throw new ArgumentException($"cell {c} is null");
+            convex[c] = cell.Convex;
+            var portals = new List<GraphPortal>(cell.Portals.Count);
+            for (int i = 0; i < cell.Portals.Count; i++)
+            {
+                var p = cell.Portals[i];
+                string what = $"cell {c} portal {i}";
+                if (p.Neighbour < -1 || p.Neighbour >= cells.Count) throw new ArgumentException($"{what} leads to cell {p.Neighbour}; there are {cells.Count} cells (−1 = outside)");
+                if (p.Neighbour == c) throw new ArgumentException($"{what} leads back into its own cell");
+                if (!p.IsExit && (p.NeighbourPortal < -1 || p.NeighbourPortal >= cells[p.Neighbour].Portals.Count))
+                    throw new ArgumentException($"{what}: the neighbour has no portal {p.NeighbourPortal}");
+                var (polygon, forward) = Winding.ConvexPortal(p.Polygon, what);
+                portals.Add(new GraphPortal(polygon, forward, p.Neighbour, p.IsExit ? -1 : p.NeighbourPortal));
+            }
+            result.Add(portals);
+        }
+        return new PortalGraph(result, convex);
+    }
 }
 
 /// <summary>
-/// One portal of a cell: its polygon, its plane with the normal pointing away from the owning cell (towards the
-/// neighbour), the neighbour (−1 = the outside) and the index of the reciprocal portal there.
+/// One portal of a cell: its (convex) polygon, its plane with the normal pointing away from the owning cell (towards
+/// the neighbour), the neighbour (−1 = the outside) and the index of the reciprocal portal there (−1 unknown).
 /// </summary>
 internal sealed record GraphPortal(D3[] Polygon, DPlane Forward, int Neighbour, int NeighbourPortal)
 {

@@ -1,23 +1,22 @@
 namespace Lintel.Authoring;
 
-/// <summary>Builds the portal graph of a structure's rooms in structure space.</summary>
+/// <summary>Builds the PVS cells of a structure's rooms in structure space.</summary>
 internal static class VisibilityGraph
 {
-    public static PortalGraph From(IReadOnlyList<Room> rooms)
+    public static List<PvsCell> From(IReadOnlyList<Room> rooms)
     {
-        var cells = new List<IReadOnlyList<GraphPortal>>(rooms.Count);
+        var cells = new List<PvsCell>(rooms.Count);
         foreach (var room in rooms)
         {
-            var portals = new List<GraphPortal>(room.Portals.Count);
+            var portals = new List<PvsPortal>(room.Portals.Count);
             foreach (var p in room.Portals)
             {
                 float plane = room.PlaneOf(p.Face);
-                var polygon = p.Rect.Corners().Select(c => D3.From(p.Face.Point(plane, c.X, c.Y))).ToArray();
-                var forward = DPlane.FromPointNormal(polygon[0], D3.From(p.Face.Outward()));
-                portals.Add(new GraphPortal(polygon, forward, p.OtherRoom, p.IsExit ? -1 : p.OtherPortal));
+                var polygon = Mesh.Facing([.. p.Rect.Corners().Select(c => p.Face.Point(plane, c.X, c.Y))], p.Face.Outward());
+                portals.Add(new PvsPortal(polygon, p.IsExit ? -1 : p.OtherRoom, p.IsExit ? -1 : p.OtherPortal));
             }
-            cells.Add(portals);
+            cells.Add(new PvsCell(portals));
         }
-        return new PortalGraph(cells);
+        return cells;
     }
 }

@@ -1,19 +1,33 @@
 namespace Lintel.Authoring;
 
+/// <summary>Tuning of <see cref="PvsSolver"/>; both limits only ever widen an answer (it stays a superset).</summary>
+/// <param name="Budget">Chain steps one source cell may take before its answer falls back to every cell reachable from it.</param>
+/// <param name="MaxDepth">Portals a chain may cross before everything reachable beyond it is taken.</param>
+public sealed record PvsOptions(int Budget = 200_000, int MaxDepth = 128);
+
 /// <summary>What one cell (or one building door, seen from outside) can see.</summary>
-internal sealed record VisibilityResult(SortedSet<int> Visible, bool SeesOutside, bool Exhausted);
+/// <param name="Visible">Indices of the visible cells, ascending (a source cell is not listed; a door's cell is).</param>
+/// <param name="SeesOutside">Some line of sight leaves through an exit (the cell's <c>seen_outside</c>).</param>
+/// <param name="Exhausted">The flow ran over <see cref="PvsOptions.Budget"/> and fell back to everything reachable.</param>
+public sealed record PvsResult(IReadOnlyList<int> Visible, bool SeesOutside, bool Exhausted);
 
 /// <summary>
-/// Conservative portal visibility (a superset of the truth). A line of sight from a cell leaves through one of its
-/// portals P₁ and then crosses portals P₂ … Pₖ in order, so Pₖ₊₁ must (a) lie in front of the planes of the
-/// portals already crossed (a line crosses a plane once), (b) not lead back into a cell of the chain (a line
-/// meets a convex cell in one segment), and (c) lie inside the anti-penumbra of the source portal and the current
-/// (clipped) portal: the separating planes through a vertex of one and an edge of the other bound every line
-/// through both. The source portal is narrowed the same way backwards. Anything that survives is kept. A chain is
-/// not followed when its <see cref="MightSee"/> bound holds nothing unseen; a flow over the step budget falls back
-/// to everything reachable, a chain deeper than the depth limit to everything reachable beyond it (supersets).
+/// The stab-list (potentially visible set) solver for any cells joined by portals — convex or concave cells, portals
+/// of any vertex count. Conservative: every cell some eye inside a cell can see through some chain of portals is
+/// listed. A line of sight from a cell leaves through one of its portals P₁ and then crosses portals P₂ … Pₖ in
+/// order, so Pₖ₊₁ must (a) lie in front of the planes of the portals already crossed (a line crosses a plane once,
+/// so no portal — nor any portal in the plane of one — is crossed twice), (b) not lead back into a convex cell of
+/// the chain (a line meets a convex cell in one segment; a concave cell may be re-entered, but never the source,
+/// whose other portals the source's own chains already cover), and (c) lie inside the anti-penumbra of the source
+/// portal and the current (clipped) portal: the separating planes through a vertex of one and an edge of the other
+/// bound every line through both. The source portal is narrowed the same way backwards. Walls are not occluders
+/// (only portals bound sight), which is what keeps the answer a superset. Tight: a cell is listed only if a chain of
+/// clipped portals reaches it. A chain is not followed when Quake's "might see" bound (cells reachable through
+/// portals in front of the portal's plane) holds nothing unseen; a flow over <see cref="PvsOptions.Budget"/> falls
+/// back to everything reachable, a chain deeper than <see cref="PvsOptions.MaxDepth"/> to everything reachable
+/// beyond it. Deterministic: the same cells give the same answers, on any thread and in any order.
 /// </summary>
-internal sealed class StabListSolver
+public sealed class PvsSolver
 {
     /// <summary>Slack in metres: clipping keeps points this far behind a plane.</summary>
     private const double Slack = 1e-6;
@@ -26,49 +40,66 @@ internal sealed class StabListSolver
     private readonly int _maxDepth;
     private readonly MightSee _might;
 
-    public StabListSolver(PortalGraph graph, int budget, int maxDepth)
+    /// <summary>Prepares the cells (throws <see cref="ArgumentException"/> for a bad portal or neighbour index).</summary>
+    public PvsSolver(IReadOnlyList<PvsCell> cells, PvsOptions? options = null)
     {
-        _graph = graph;
-        _budget = budget;
-        _maxDepth = maxDepth;
-        _might = new MightSee(graph, Slack);
+        options ??= new PvsOptions();
+        if (options.Budget < 1 || options.MaxDepth < 1) throw new ArgumentOutOfRangeException(nameof(options), "Budget and MaxDepth must be at least 1");
+        _graph = PortalGraph.From(cells);
+        _budget = options.Budget;
+        _maxDepth = options.MaxDepth;
+        _might = new MightSee(_graph, Slack);
+    }
+
+    public int CellCount => _graph.Count;
+
+    /// <summary>Every cell's answer, index by index (computed in parallel; the answers do not depend on it).</summary>
+    public PvsResult[] FromEveryCell()
+    {
+        var results = new PvsResult[_graph.Count];
+        Parallel.For(0, results.Length, c => results[c] = FromCell(c));
+        return results;
     }
 
     /// <summary>The cells another cell can see through chains of portals (itself excluded) and whether it sees an exit.</summary>
-    public VisibilityResult FromCell(int source)
+    public PvsResult FromCell(int source)
     {
+        if ((uint)source >= (uint)_graph.Count) throw new ArgumentOutOfRangeException(nameof(source), $"cell {source}: there are {_graph.Count} cells");
         var flow = new Flow(this, source);
         var portals = _graph.Cells[source];
         for (int i = 0; i < portals.Count; i++)
         {
             var p = portals[i];
             if (p.IsExit) flow.SeesOutside = true;
-            else flow.Enter(p.Neighbour, p.NeighbourPortal, p.Polygon, p.Polygon, p.Forward, _might.Cells(source, i), _might.Exit(source, i));
+            else flow.Enter(p.Neighbour, p.NeighbourPortal, (source, i), p.Polygon, p.Polygon, p.Forward, _might.Cells(source, i), _might.Exit(source, i));
         }
         return flow.Finish();
     }
 
     /// <summary>The cells seen from outside through exit <paramref name="exitIndex"/> of <paramref name="cell"/> (the cell included).</summary>
-    public VisibilityResult ThroughExit(int cell, int exitIndex)
+    public PvsResult ThroughExit(int cell, int exitIndex)
     {
+        if ((uint)cell >= (uint)_graph.Count) throw new ArgumentOutOfRangeException(nameof(cell), $"cell {cell}: there are {_graph.Count} cells");
+        if ((uint)exitIndex >= (uint)_graph.Cells[cell].Count) throw new ArgumentOutOfRangeException(nameof(exitIndex), $"cell {cell} has no portal {exitIndex}");
         var exit = _graph.Cells[cell][exitIndex];
-        if (!exit.IsExit) throw new ArgumentException("not an exit portal", nameof(exitIndex));
+        if (!exit.IsExit) throw new ArgumentException($"cell {cell} portal {exitIndex} is not an exit", nameof(exitIndex));
         var flow = new Flow(this, -1);
-        flow.Enter(cell, exitIndex, exit.Polygon, exit.Polygon, exit.Forward.Flip(), CellBits.All(_graph.Count), true);
+        flow.Enter(cell, exitIndex, (cell, exitIndex), exit.Polygon, exit.Polygon, exit.Forward.Flip(), CellBits.All(_graph.Count), true);
         return flow.Finish();
     }
 
     /// <summary>One flow from a source cell (or from outside): the chain being followed and what it has found.</summary>
     private sealed class Flow
     {
-        private readonly StabListSolver _solver;
+        private readonly PvsSolver _solver;
         private readonly int _source;
         private readonly bool[] _onPath;
         private readonly CellBits _seen;
         private readonly List<DPlane> _planes = [];
+        private readonly List<(int Cell, int Portal)> _crossed = [];
         private int _steps;
 
-        public Flow(StabListSolver solver, int source)
+        public Flow(PvsSolver solver, int source)
         {
             _solver = solver;
             _source = source;
@@ -96,7 +127,7 @@ internal sealed class StabListSolver
         /// Marks <paramref name="cell"/> visible and follows the chain on through its other portals.
         /// <paramref name="might"/> / <paramref name="mightExit"/>: what the chain so far can still reveal.
         /// </summary>
-        public void Enter(int cell, int enteredBy, D3[] source, D3[] pass, DPlane crossed, CellBits might, bool mightExit)
+        public void Enter(int cell, int enteredBy, (int Cell, int Portal) through, D3[] source, D3[] pass, DPlane crossed, CellBits might, bool mightExit)
         {
             if (Exhausted) return;
             See(cell);
@@ -111,14 +142,19 @@ internal sealed class StabListSolver
                 Reachable([cell], _onPath);
                 return;
             }
-            _onPath[cell] = true;
+            // Only convex cells (and the source) close behind a chain: a concave cell may be re-entered.
+            bool closes = _solver._graph.Convex[cell];
+            if (closes) _onPath[cell] = true;
             _planes.Add(crossed);
+            _crossed.Add(through);
+            if (enteredBy >= 0) _crossed.Add((cell, enteredBy));
             var portals = _solver._graph.Cells[cell];
             var separators = ReferenceEquals(source, pass) ? [] : Winding.Separators(source, pass, Slack);
             for (int i = 0; i < portals.Count && !Exhausted; i++)
             {
                 var q = portals[i];
                 if (i == enteredBy || (!q.IsExit && _onPath[q.Neighbour])) continue;
+                if (!closes && _crossed.Contains((cell, i))) continue; // a line crosses a portal's plane once
                 if (q.IsExit ? SeesOutside || !mightExit : !might.Contains(q.Neighbour)) continue;
                 CellBits? next = null;
                 if (!q.IsExit && _seen.Contains(q.Neighbour))
@@ -142,10 +178,12 @@ internal sealed class StabListSolver
                     narrowed = n;
                 }
                 var m = _solver._might;
-                Enter(q.Neighbour, q.NeighbourPortal, narrowed, target, q.Forward, next ?? might.And(m.Cells(cell, i)), mightExit && m.Exit(cell, i));
+                Enter(q.Neighbour, q.NeighbourPortal, (cell, i), narrowed, target, q.Forward, next ?? might.And(m.Cells(cell, i)), mightExit && m.Exit(cell, i));
             }
             _planes.RemoveAt(_planes.Count - 1);
-            _onPath[cell] = false;
+            _crossed.RemoveAt(_crossed.Count - 1);
+            if (enteredBy >= 0) _crossed.RemoveAt(_crossed.Count - 1);
+            if (closes) _onPath[cell] = false;
         }
 
         private D3[] ClipToChain(D3[] polygon, List<DPlane> separators)
@@ -161,10 +199,10 @@ internal sealed class StabListSolver
             return t;
         }
 
-        public VisibilityResult Finish()
+        public PvsResult Finish()
         {
             if (Exhausted) Reachable(Visible.Append(_source).Where(c => c >= 0), new bool[_onPath.Length]);
-            return new VisibilityResult(Visible, SeesOutside, Exhausted);
+            return new PvsResult([.. Visible], SeesOutside, Exhausted);
         }
 
         // The conservative fallback: every cell connected to the starts without passing a blocked cell, and any exit among them.
