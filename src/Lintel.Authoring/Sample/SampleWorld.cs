@@ -1,6 +1,4 @@
-using Lintel.Dat.Container;
 using Lintel.Dat.Records;
-using Lintel.World.Sources;
 
 namespace Lintel.Authoring.Sample;
 
@@ -33,7 +31,7 @@ public static class SampleWorld
     public const int Version = 5;
 
     /// <summary>The Unix time stamped on every dat entry (for reproducible files): 2020-09-13.</summary>
-    public const uint FixedDate = 1_600_000_000;
+    public const uint FixedDate = WorldFolder.FixedDate;
 
     /// <summary>Writes the world into <paramref name="directory"/> (created if needed) and returns its manifest.</summary>
     public static WorldManifest Build(string directory, SampleWorldOptions? options = null) =>
@@ -43,12 +41,7 @@ public static class SampleWorld
     internal static SampleWorldContent BuildContent(string directory, SampleWorldOptions options)
     {
         var content = Author(options);
-        Directory.CreateDirectory(directory);
-        var manifestPath = Path.Combine(directory, WorldManifest.FileName);
-        if (File.Exists(manifestPath)) File.Delete(manifestPath); // the manifest marks a complete world: it goes last
-        WriteDat(Path.Combine(directory, DatWorldSource.CellDatName), DatKind.Cell, 256, content.CellRecords());
-        WriteDat(Path.Combine(directory, DatWorldSource.PortalDatName), DatKind.Portal, 1024, content.PortalRecords);
-        content.Manifest.Save(manifestPath);
+        WorldFolder.Write(directory, content.CellRecords(), content.PortalRecords, content.Manifest);
         return content;
     }
 
@@ -86,20 +79,6 @@ public static class SampleWorld
         portal.AddRange(SampleAssets.Props());
         foreach (var s in blocks.SelectMany(b => b.Structures)) portal.AddRange(s.PortalDatRecords);
         return new SampleWorldContent(terrain, blocks, portal, manifest.Manifest);
-    }
-
-    private static void WriteDat(string path, DatKind kind, int blockSize, IEnumerable<IDatRecord> records)
-    {
-        using var editor = DatEditor.Create(path, kind, blockSize, overwrite: true);
-        editor.FixedDate = FixedDate;
-        var ids = new HashSet<uint>();
-        editor.Put(DatIteration.Complete(1));
-        foreach (var record in records)
-        {
-            if (!ids.Add(record.Id)) throw new InvalidOperationException($"{Path.GetFileName(path)}: record 0x{record.Id:X8} is authored twice");
-            editor.Put(record);
-        }
-        editor.Commit();
     }
 }
 

@@ -99,8 +99,9 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             for (uint n = 0; n < info.NumCells; n++)
             {
                 var id = blockId.WithCellPart((ushort)(CellId.FirstEnvCell + n));
-                if (!Cell.Contains(id))
-                    throw new WorldDataException($"{Cell.Path}: landblock info {infoId} lists {info.NumCells} EnvCells but {id} is missing");
+                // Retail fetches EnvCells by id when something names them; a number the count covers but no record
+                // holds (a world cut out of a bigger one) is a cell nobody can reach, not a reason to lose the block.
+                if (!Cell.Contains(id)) continue;
                 envCells.Add(BuildEnvCell(id, Cell.ReadRecord<DatEnvCell>(id), colliders));
             }
         }
