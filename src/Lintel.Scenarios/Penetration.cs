@@ -8,7 +8,7 @@ namespace Lintel.Scenarios;
 
 /// <summary>
 /// Measures how deep a body's spheres sit inside geometry: for every physics polygon of the cells around it
-/// (its cell and its static objects, that cell's stab list, the land cells under it and their buildings) whose contact disk overlaps
+/// (its cell and its static objects, that cell's stab list, the land cells under it and, outdoors, their buildings) whose contact disk overlaps
 /// a sphere, r − |distance to the plane|; for terrain, how far sphere 0's lowest point is below the triangle
 /// under it (retail corrects terrain vertically at that point); for the sphere and cylinder shapes of static
 /// objects without a physics BSP, how far a sphere reaches into the solid shape. A test-and-tool measure, not used
@@ -75,7 +75,9 @@ public static class Penetration
                         // Only when the body stands outdoors: indoors (a cellar) the terrain lies above and is not collided.
                         // Water lets the foot sink by its depth: only what lies deeper than that is penetration.
                         if (tri is { } t && pos.Cell.IsOutdoor) worst = MathF.Max(worst, -t.Plane.Distance(low) * t.Plane.Normal.Z - l.Water.DepthAt(low.X, low.Y));
-                        if (l.Building is { Model.PhysicsBsp: { } shell } b) Polygons(shell, b.ShellFrame, l.Id, spheres[..n], b.Model.Scale);
+                        // The shell likewise: an interior mover's cell array never holds land cells (the stab-list prune), so
+                        // indoors the shell is not collided — a real shell's underside spans the floor a cellar hatch cuts through.
+                        if (l.Building is { Model.PhysicsBsp: { } shell } b && pos.Cell.IsOutdoor) Polygons(shell, b.ShellFrame, l.Id, spheres[..n], b.Model.Scale);
                         foreach (var part in l.StaticParts) Polygons(part.Bsp, part.Frame, l.Id, spheres[..n], part.Scale);
                         Shapes(l.StaticShapes, l.Id, spheres[..n]);
                         break;

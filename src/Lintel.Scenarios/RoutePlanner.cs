@@ -7,7 +7,8 @@ namespace Lintel.Scenarios;
 /// <summary>
 /// Plans a walk between two places through the cell graph: breadth-first over portals (a building's doors
 /// from the street, cell portals inside), then waypoints just before and after each portal's centre. Because
-/// EnvCells are convex, a straight walk between consecutive waypoints stays in one cell. Points are
+/// EnvCells are convex, a straight walk between consecutive waypoints stays in one cell (through a doorway cell
+/// thinner than the approaches, one straight walk crosses both of its portals). Points are
 /// landblock-local to the start position's landblock; heights are ignored (the body walks on the floor).
 /// </summary>
 public static class RoutePlanner
@@ -67,6 +68,14 @@ public static class RoutePlanner
         var toBlock = LandDefs.GetBlockOffset(cell.Id.LandBlockId, block);
         var before = cell.Frame.LocalToGlobal(centre + inside * (inward ? -Approach : Approach)) - toBlock;
         var after = cell.Frame.LocalToGlobal(centre + inside * (inward ? Approach : -Approach)) - toBlock;
+        // A cell thinner than two approaches (a doorway cell inside a wall): the last crossing's "after" point lies
+        // beyond this crossing's "before" point, so walking to both would turn back through the portal. Go straight on.
+        if (route.Count > 0 && Vector3.Dot(before - route[^1], after - before) < 0)
+        {
+            route.RemoveAt(route.Count - 1);
+            route.Add(after);
+            return;
+        }
         route.Add(before);
         route.Add(after);
     }

@@ -25,6 +25,9 @@ public sealed class WalkScenario
     public string Name { get; set; } = "";
     public string? Description { get; set; }
 
+    /// <summary>The world the scenario is written for: null = the sample world; "openac-holtburg" = the world <c>lintel import openac</c> makes of the real Holtburg cells.</summary>
+    public string? World { get; set; }
+
     /// <summary>A manifest place to start at (its cell and point).</summary>
     public string? StartPlace { get; set; }
 

@@ -12,7 +12,9 @@ public class ScenarioTests : IClassFixture<SampleWorldFixture>
 
     public ScenarioTests(SampleWorldFixture w) => _w = w;
 
-    public static TheoryData<string> Names => new(Directory.GetFiles(Path.Combine(AppContext.BaseDirectory, "scenarios"), "*.json").Select(Path.GetFileNameWithoutExtension).Order()!);
+    /// <summary>The scenarios written for the sample world (those naming another world run with it).</summary>
+    public static TheoryData<string> Names => new(Directory.GetFiles(Path.Combine(AppContext.BaseDirectory, "scenarios"), "*.json")
+        .Where(f => WalkScenario.Load(f).World == null).Select(Path.GetFileNameWithoutExtension).Order()!);
 
     [Theory]
     [MemberData(nameof(Names))]
