@@ -164,7 +164,7 @@ public static class OpenAcImport
             for (int c = 0; c < cells.Count; c++)
             {
                 var portals = _links[c].Select(l => new PvsPortal(l.PortalSide ? l.Global : [.. l.Global.Reverse()], l.Neighbour, l.NeighbourPortal)).ToList();
-                pvs.Add(new PvsCell(portals, CellBspBuilder.IsConvex(_boundary[c])));
+                pvs.Add(new PvsCell(portals));
             }
             _solver = new PvsSolver(pvs);
             _seen = _solver.FromEveryCell();

@@ -1,4 +1,3 @@
-using System.Numerics;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -15,8 +14,7 @@ public sealed record LandblockVisibility(ushort Landblock, IReadOnlyList<CellVis
 
 /// <summary>
 /// Runs <see cref="PvsSolver"/> over a loaded landblock's EnvCells: every cell's portal polygons in landblock space,
-/// oriented by the client's <c>portal_side</c> (true: the neighbour lies on the polygon's front), each cell marked
-/// convex or not from its drawing polygons. A portal naming a cell the landblock does not hold cannot be seen
+/// oriented by the client's <c>portal_side</c> (true: the neighbour lies on the polygon's front). A portal naming a cell the landblock does not hold cannot be seen
 /// through (nothing is known beyond it); each such portal is reported in <see cref="LandblockVisibility.Warnings"/>.
 /// </summary>
 public static class LandblockPvs
@@ -50,7 +48,7 @@ public static class LandblockPvs
                 }
                 portals.Add(new PvsPortal(polygon, neighbour, back));
             }
-            pvsCells.Add(new PvsCell(portals, IsConvex(cell)));
+            pvsCells.Add(new PvsCell(portals));
         }
         // Indices into the solver's portal lists skip the closed portals: remap the reciprocal indices.
         pvsCells = Remap(cells, pvsCells, index);
@@ -82,21 +80,6 @@ public static class LandblockPvs
             }
         }
         return new LandblockVisibility(block.Id, computed, doors, warnings);
-    }
-
-    /// <summary>True when every vertex of the cell's drawing polygons lies on or in front of every one of their planes (inward).</summary>
-    public static bool IsConvex(EnvCell cell)
-    {
-        var cs = cell.Structure.Source;
-        var polygons = new List<IReadOnlyList<Vector3>>(cs.Polygons.Count);
-        foreach (var p in cs.Polygons)
-        {
-            var vs = new Vector3[p.VertexIds.Count];
-            for (int i = 0; i < vs.Length; i++)
-                vs[i] = (cs.Vertices.Find(p.VertexIds[i]) ?? throw new WorldDataException($"EnvCell {cell.Id}: polygon {p.Id} names vertex {p.VertexIds[i]}, which does not exist")).Position;
-            if (vs.Length >= 3) polygons.Add(vs);
-        }
-        return polygons.Count == 0 || CellBspBuilder.IsConvex(polygons);
     }
 
     // The solver's portal index of cell portal `portal` (closed portals are left out), or −1 if it was left out.

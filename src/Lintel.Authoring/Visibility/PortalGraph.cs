@@ -14,26 +14,16 @@ public sealed record PvsPortal(IReadOnlyList<Vector3> Polygon, int Neighbour, in
     public bool IsExit => Neighbour < 0;
 }
 
-/// <summary>
-/// A cell for the PVS solver: its portals in portal-index order. <paramref name="Convex"/> lets the solver assume a line
-/// of sight meets the cell in one segment (never leaves and re-enters it); give false for a concave cell.
-/// </summary>
-public sealed record PvsCell(IReadOnlyList<PvsPortal> Portals, bool Convex = true);
+/// <summary>A cell for the PVS solver, convex or concave: its portals in portal-index order.</summary>
+public sealed record PvsCell(IReadOnlyList<PvsPortal> Portals);
 
 /// <summary>The solver's working form of the cells: portal windings in doubles, convex, with their forward planes.</summary>
 internal sealed class PortalGraph
 {
-    public PortalGraph(IReadOnlyList<IReadOnlyList<GraphPortal>> cells, bool[] convex)
-    {
-        Cells = cells;
-        Convex = convex;
-    }
+    public PortalGraph(IReadOnlyList<IReadOnlyList<GraphPortal>> cells) => Cells = cells;
 
     /// <summary>Per cell, its portals in portal-index order.</summary>
     public IReadOnlyList<IReadOnlyList<GraphPortal>> Cells { get; }
-
-    /// <summary>Per cell: a line meets it in one segment.</summary>
-    public bool[] Convex { get; }
 
     public int Count => Cells.Count;
 
@@ -42,11 +32,9 @@ internal sealed class PortalGraph
     {
         ArgumentNullException.ThrowIfNull(cells);
         var result = new List<IReadOnlyList<GraphPortal>>(cells.Count);
-        var convex = new bool[cells.Count];
         for (int c = 0; c < cells.Count; c++)
         {
             var cell = cells[c] ?? throw new ArgumentException($"cell {c} is null");
-            convex[c] = cell.Convex;
             var portals = new List<GraphPortal>(cell.Portals.Count);
             for (int i = 0; i < cell.Portals.Count; i++)
             {
@@ -61,7 +49,7 @@ internal sealed class PortalGraph
             }
             result.Add(portals);
         }
-        return new PortalGraph(result, convex);
+        return new PortalGraph(result);
     }
 }
 

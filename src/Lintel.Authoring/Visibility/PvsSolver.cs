@@ -15,13 +15,13 @@ public sealed record PvsResult(IReadOnlyList<int> Visible, bool SeesOutside, boo
 /// The stab-list (potentially visible set) solver for any cells joined by portals — convex or concave cells, portals
 /// of any vertex count. Conservative: every cell some eye inside a cell can see through some chain of portals is
 /// listed. A line of sight from a cell leaves through one of its portals P₁ and then crosses portals P₂ … Pₖ in
-/// order, so Pₖ₊₁ must (a) lie in front of the planes of the portals already crossed (a line crosses a plane once,
-/// so no portal — nor any portal in the plane of one — is crossed twice), (b) not lead back into a convex cell of
-/// the chain (a line meets a convex cell in one segment; a concave cell may be re-entered, but never the source,
-/// whose other portals the source's own chains already cover), and (c) lie inside the anti-penumbra of the source
+/// order, so Pₖ₊₁ must (a) lie in front of the planes of the portals already crossed (a line crosses a plane once),
+/// (b) not lead back into a cell of the chain, and (c) lie inside the anti-penumbra of the source
 /// portal and the current (clipped) portal: the separating planes through a vertex of one and an edge of the other
 /// bound every line through both. The source portal is narrowed the same way backwards. Walls are not occluders
-/// (only portals bound sight), which is what keeps the answer a superset. Tight: a cell is listed only if a chain of
+/// (only portals bound sight), which is what keeps the answer a superset — and what makes (b) safe for concave cells
+/// too: a line that leaves a cell X and re-enters it later also stabs the shorter sequence that goes from X's first
+/// entry straight to its last exit, which is a chain the flow does follow, so skipping re-entries loses no cell. Tight: a cell is listed only if a chain of
 /// clipped portals reaches it. A chain is not followed when Quake's "might see" bound (cells reachable through
 /// portals in front of the portal's plane) holds nothing unseen; a flow over <see cref="PvsOptions.Budget"/> falls
 /// back to everything reachable, a chain deeper than <see cref="PvsOptions.MaxDepth"/> to everything reachable
@@ -71,7 +71,7 @@ public sealed class PvsSolver
         {
             var p = portals[i];
             if (p.IsExit) flow.SeesOutside = true;
-            else flow.Enter(p.Neighbour, p.NeighbourPortal, (source, i), p.Polygon, p.Polygon, p.Forward, _might.Cells(source, i), _might.Exit(source, i));
+            else flow.Enter(p.Neighbour, p.NeighbourPortal, p.Polygon, p.Polygon, p.Forward, _might.Cells(source, i), _might.Exit(source, i));
         }
         return flow.Finish();
     }
@@ -84,7 +84,7 @@ public sealed class PvsSolver
         var exit = _graph.Cells[cell][exitIndex];
         if (!exit.IsExit) throw new ArgumentException($"cell {cell} portal {exitIndex} is not an exit", nameof(exitIndex));
         var flow = new Flow(this, -1);
-        flow.Enter(cell, exitIndex, (cell, exitIndex), exit.Polygon, exit.Polygon, exit.Forward.Flip(), CellBits.All(_graph.Count), true);
+        flow.Enter(cell, exitIndex, exit.Polygon, exit.Polygon, exit.Forward.Flip(), CellBits.All(_graph.Count), true);
         return flow.Finish();
     }
 
@@ -96,7 +96,6 @@ public sealed class PvsSolver
         private readonly bool[] _onPath;
         private readonly CellBits _seen;
         private readonly List<DPlane> _planes = [];
-        private readonly List<(int Cell, int Portal)> _crossed = [];
         private int _steps;
 
         public Flow(PvsSolver solver, int source)
@@ -127,7 +126,7 @@ public sealed class PvsSolver
         /// Marks <paramref name="cell"/> visible and follows the chain on through its other portals.
         /// <paramref name="might"/> / <paramref name="mightExit"/>: what the chain so far can still reveal.
         /// </summary>
-        public void Enter(int cell, int enteredBy, (int Cell, int Portal) through, D3[] source, D3[] pass, DPlane crossed, CellBits might, bool mightExit)
+        public void Enter(int cell, int enteredBy, D3[] source, D3[] pass, DPlane crossed, CellBits might, bool mightExit)
         {
             if (Exhausted) return;
             See(cell);
@@ -142,19 +141,14 @@ public sealed class PvsSolver
                 Reachable([cell], _onPath);
                 return;
             }
-            // Only convex cells (and the source) close behind a chain: a concave cell may be re-entered.
-            bool closes = _solver._graph.Convex[cell];
-            if (closes) _onPath[cell] = true;
+            _onPath[cell] = true;
             _planes.Add(crossed);
-            _crossed.Add(through);
-            if (enteredBy >= 0) _crossed.Add((cell, enteredBy));
             var portals = _solver._graph.Cells[cell];
             var separators = ReferenceEquals(source, pass) ? [] : Winding.Separators(source, pass, Slack);
             for (int i = 0; i < portals.Count && !Exhausted; i++)
             {
                 var q = portals[i];
                 if (i == enteredBy || (!q.IsExit && _onPath[q.Neighbour])) continue;
-                if (!closes && _crossed.Contains((cell, i))) continue; // a line crosses a portal's plane once
                 if (q.IsExit ? SeesOutside || !mightExit : !might.Contains(q.Neighbour)) continue;
                 CellBits? next = null;
                 if (!q.IsExit && _seen.Contains(q.Neighbour))
@@ -178,12 +172,10 @@ public sealed class PvsSolver
                     narrowed = n;
                 }
                 var m = _solver._might;
-                Enter(q.Neighbour, q.NeighbourPortal, (cell, i), narrowed, target, q.Forward, next ?? might.And(m.Cells(cell, i)), mightExit && m.Exit(cell, i));
+                Enter(q.Neighbour, q.NeighbourPortal, narrowed, target, q.Forward, next ?? might.And(m.Cells(cell, i)), mightExit && m.Exit(cell, i));
             }
             _planes.RemoveAt(_planes.Count - 1);
-            _crossed.RemoveAt(_crossed.Count - 1);
-            if (enteredBy >= 0) _crossed.RemoveAt(_crossed.Count - 1);
-            if (closes) _onPath[cell] = false;
+            _onPath[cell] = false;
         }
 
         private D3[] ClipToChain(D3[] polygon, List<DPlane> separators)
