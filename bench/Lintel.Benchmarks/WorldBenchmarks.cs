@@ -128,7 +128,7 @@ public class CrowdBenchmarks
             var d = target - b.Position.Origin;
             d.Z = 0;
             long before = b.TransitionCount;
-            b.UpdateObjectInternal(1 / 30f, d.LengthSquared() > 0.04f ? Vector3.Normalize(d) * 3 : Vector3.Zero);
+            b.Tick(1.0 / 30, d.LengthSquared() > 0.04f ? Vector3.Normalize(d) * 3 : Vector3.Zero);
             transitions += b.TransitionCount - before;
         }
         return transitions;

@@ -61,10 +61,10 @@ internal static class DemoCommand
         int tick = 0, frames = 0, changes = 0, rootMismatches = 0;
         var heading = Vector3.UnitY;
         string? pendingEvent = null;
-        body.CellChanged += (from, to) =>
+        body.CellChanged += (_, e) =>
         {
             changes++;
-            pendingEvent = $"{from} → {to}";
+            pendingEvent = $"{e.OldCell} → {e.NewCell}";
         };
 
         void Frame(string evt)
@@ -110,7 +110,7 @@ internal static class DemoCommand
             {
                 heading = Vector3.Normalize(walk);
                 tick++;
-                body.Update(1 / 30.0 + 1e-9, walk);
+                body.Tick(1 / 30.0, walk);
                 var plan = pview.BuildFrame(Cam(body, heading), body.Cell!.Id);
                 if (plan.Root != body.Cell!.Id) rootMismatches++;
                 Log(pendingEvent, plan);

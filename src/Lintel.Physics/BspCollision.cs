@@ -8,7 +8,7 @@ namespace Lintel.Physics;
 /// Retail <c>BSPTREE::find_collisions</c> and its responses, run in the local space cached by
 /// <see cref="SpherePath.CacheLocalSpaceSphere"/> (a cell's or a building part's frame).
 /// </summary>
-public static class BspCollision
+internal static class BspCollision
 {
     /// <summary>Retail <c>BSPTREE::find_collisions</c>: the first matching mode wins (placement, walkable probe, step-down, landing, grounded, airborne).</summary>
     public static TransitionState FindCollisions(Transition t, PhysicsBsp bsp, float scale)

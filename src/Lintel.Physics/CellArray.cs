@@ -7,7 +7,7 @@ namespace Lintel.Physics;
 /// Retail <c>CELLARRAY</c>: the cells a sweep collides against, rebuilt by every <c>find_cell_list</c> (retail
 /// resets it each time; ACE's never-emptied map is a known deviation). Reuses its storage: no allocation once warm.
 /// </summary>
-public sealed class CellArray
+internal sealed class CellArray
 {
     private readonly List<ObjCell> _cells = new(16);
 

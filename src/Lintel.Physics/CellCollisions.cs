@@ -6,7 +6,7 @@ using Lintel.World.Cells;
 namespace Lintel.Physics;
 
 /// <summary>Per-cell collision dispatch (retail <c>find_collisions</c> of each cell type).</summary>
-public static class CellCollisions
+internal static class CellCollisions
 {
     public static TransitionState FindCollisions(Transition t, ObjCell cell) => cell switch
     {

@@ -7,7 +7,7 @@ namespace Lintel.Physics;
 /// Retail cell discovery: <c>CObjCell::find_cell_list</c> and the <c>find_transit_cells</c> /
 /// <c>add_all_outside_cells</c> / <c>check_building_transit</c> it drives, over the shared <see cref="CellGraph"/>.
 /// </summary>
-public sealed class CellDiscovery
+internal sealed class CellDiscovery
 {
     private readonly CellGraph _graph;
 

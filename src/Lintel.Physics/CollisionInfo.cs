@@ -4,17 +4,24 @@ using Lintel.World;
 namespace Lintel.Physics;
 
 /// <summary>Retail <c>COLLISIONINFO</c>: contact plane, last-known plane, sliding and collision normals.</summary>
-public sealed class CollisionInfo
+internal sealed class CollisionInfo
 {
     public bool ContactPlaneValid;
     public Plane ContactPlane;
     public CellId ContactPlaneCellId;
     public bool ContactPlaneIsWater;
 
+    /// <summary>
+    /// The plane is the top of a sphere or cylinder shape. Retail raises <see cref="ContactPlaneIsWater"/> for those
+    /// too (so the sweep never pre-lifts against them); this says which it was, so a body on a barrel is not reported as standing in water.
+    /// </summary>
+    public bool ContactPlaneOnShape;
+
     public bool LastKnownContactPlaneValid;
     public Plane LastKnownContactPlane;
     public CellId LastKnownContactPlaneCellId;
     public bool LastKnownContactPlaneIsWater;
+    public bool LastKnownContactPlaneOnShape;
 
     public bool SlidingNormalValid;
     public Vector3 SlidingNormal;
@@ -29,24 +36,30 @@ public sealed class CollisionInfo
     {
         ContactPlaneValid = LastKnownContactPlaneValid = SlidingNormalValid = CollisionNormalValid = false;
         ContactPlaneIsWater = LastKnownContactPlaneIsWater = CollidedWithEnvironment = false;
+        ContactPlaneOnShape = LastKnownContactPlaneOnShape = false;
         ContactPlane = LastKnownContactPlane = default;
         ContactPlaneCellId = LastKnownContactPlaneCellId = CellId.None;
         SlidingNormal = CollisionNormal = Vector3.Zero;
         FramesStationaryFall = 0;
     }
 
-    public void SetContactPlane(Plane plane, CellId cell, bool isWater)
+    public void SetContactPlane(Plane plane, CellId cell, bool isWater, bool onShape = false)
     {
         ContactPlaneValid = true;
         ContactPlane = plane;
         ContactPlaneCellId = cell;
         ContactPlaneIsWater = isWater;
+        ContactPlaneOnShape = onShape;
     }
+
+    /// <summary>Whether the contact plane is the bed under water (terrain water), as a body reports it.</summary>
+    public bool ContactPlaneIsWaterBed => ContactPlaneIsWater && !ContactPlaneOnShape;
 
     public void ClearContactPlane()
     {
         ContactPlaneValid = false;
         ContactPlaneIsWater = false;
+        ContactPlaneOnShape = false;
     }
 
     /// <summary>Retail <c>set_collision_normal</c> (normalised; a degenerate normal becomes zero).</summary>

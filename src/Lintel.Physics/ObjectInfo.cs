@@ -2,7 +2,7 @@ namespace Lintel.Physics;
 
 /// <summary>Retail <c>OBJECTINFO</c> state flags.</summary>
 [Flags]
-public enum ObjectInfoState : uint
+internal enum ObjectInfoState : uint
 {
     None = 0,
     Contact = 0x1,
@@ -15,7 +15,7 @@ public enum ObjectInfoState : uint
 }
 
 /// <summary>Retail <c>OBJECTINFO</c>: what the sweep knows about the moving object.</summary>
-public sealed class ObjectInfo
+internal sealed class ObjectInfo
 {
     public ObjectInfoState State;
     public float Scale = 1;

@@ -4,17 +4,17 @@ using Lintel.World.Cells;
 
 namespace Lintel.Physics;
 
-/// <summary>How a body decides which cell it is in after a move.</summary>
-public enum MembershipMode
+/// <summary>A body's committed cell changed: the cell it left, the cell it entered and where it now is.</summary>
+public sealed class CellChangedEventArgs(CellId oldCell, CellId newCell, Position position) : EventArgs
 {
-    /// <summary>Retail: the cell is carried through the sweep and committed once (the latch).</summary>
-    Swept,
+    /// <summary>The cell the body was in (<see cref="CellId.None"/> when it was first placed).</summary>
+    public CellId OldCell { get; } = oldCell;
 
-    /// <summary>
-    /// The bug retail does not have, kept only so tests and benchmarks can show the difference: after every
-    /// tick the cell is re-derived from the final resting position by a static point-in-cell search.
-    /// </summary>
-    StaticRederive,
+    /// <summary>The cell the body is in now.</summary>
+    public CellId NewCell { get; } = newCell;
+
+    /// <summary>The body's committed position, in the new cell's landblock frame.</summary>
+    public Position Position { get; } = position;
 }
 
 /// <summary>Why a placement failed.</summary>
@@ -22,31 +22,158 @@ public sealed class PlacementException(string message) : Exception(message);
 
 /// <summary>
 /// A physics body (retail <c>CPhysicsObj</c>, movement part): a position, the cell it is in, velocity and
-/// ground contact. <see cref="SetPositionInternal"/> is the one writer of the body's cell: it commits the
-/// transition's swept cell at the end of a tick and changes cell only when the id differs.
+/// ground contact. Create it with a shape, <see cref="Place"/> it, <see cref="Tick"/> it and listen to
+/// <see cref="CellChanged"/>. Its cell is written in one place only, retail's <c>SetPositionInternal</c>: the
+/// transition's swept cell is committed at the end of each tick and changes only when the id differs.
+/// Not thread-safe: tick each body (and all bodies sharing an <see cref="ObjectShadows"/>) from one thread.
 /// </summary>
 public sealed class PhysicsBody
 {
     private readonly Transition _transition;
     private readonly CellGraph _graph;
+    private readonly List<CellId> _shadowCells = [];
     private double _pendingTime;
 
-    public PhysicsBody(CellGraph graph, BodyShape shape, MembershipMode mode = MembershipMode.Swept, ObjectShadows? shadows = null)
+    /// <param name="graph">The world the body moves in.</param>
+    /// <param name="shape">Its collision shape, usually <see cref="BodyShape.FromSetup"/>.</param>
+    /// <param name="shadows">A registry shared with the bodies it should collide with; null to meet only the world.</param>
+    public PhysicsBody(CellGraph graph, BodyShape shape, ObjectShadows? shadows = null)
     {
+        ArgumentNullException.ThrowIfNull(graph);
+        ArgumentNullException.ThrowIfNull(shape);
         _graph = graph;
         _transition = new Transition(graph);
         Shape = shape;
-        Mode = mode;
         Shadows = shadows;
+        LastSweep = new SweepDiagnostics(_transition);
     }
 
     /// <summary>The registry through which this body and others collide with each other (null: it meets only the world).</summary>
     public ObjectShadows? Shadows { get; }
 
-    private readonly List<CellId> _shadowCells = [];
-
     /// <summary>The cells this body is shadowed into (its transition's cell array at its last commit).</summary>
     public IReadOnlyList<CellId> ShadowCells => _shadowCells;
+
+    public BodyShape Shape { get; }
+
+    /// <summary>The committed position (landblock-local to <see cref="Position.Cell"/>).</summary>
+    public Position Position { get; private set; }
+
+    /// <summary>The committed cell: the answer to "which cell is this object in" (null until placed).</summary>
+    public ObjCell? Cell { get; private set; }
+
+    /// <summary>The committed cell's id (<see cref="CellId.None"/> until placed).</summary>
+    public CellId CellId => Cell?.Id ?? CellId.None;
+
+    /// <summary>Velocity in metres per second (gravity, jumps, pushes; walking is the tick's walk velocity).</summary>
+    public Vector3 Velocity { get; set; }
+
+    public float Friction { get; set; } = PhysicsGlobals.DefaultFriction;
+
+    /// <summary>How much of the speed into a surface comes back as a bounce.</summary>
+    public float Elasticity { get; set; } = PhysicsGlobals.DefaultElasticity;
+
+    public bool HasGravity { get; set; } = true;
+
+    /// <summary>Retail <c>EdgeSlide</c> state: refuse to walk off ledges. Off by default: a person walks off and falls.</summary>
+    public bool EdgeSlide { get; set; }
+
+    /// <summary>Whether the body touches something it rests on, and what (the contact plane).</summary>
+    public BodyContact Contact { get; private set; }
+
+    /// <summary>Touching a contact plane.</summary>
+    public bool InContact => Contact.InContact;
+
+    /// <summary>Standing on walkable ground (a contact plane no steeper than retail's floor slope).</summary>
+    public bool OnWalkable => Contact.OnWalkable;
+
+    /// <summary>The collision normal of the last tick, if it hit something.</summary>
+    public Vector3? LastCollisionNormal { get; private set; }
+
+    /// <summary>Raised when the committed cell changes (and on the first placement, from <see cref="CellId.None"/>).</summary>
+    public event EventHandler<CellChangedEventArgs>? CellChanged;
+
+    /// <summary>Transitions run since creation (one per quantum that moved, plus placements).</summary>
+    public long TransitionCount { get; private set; }
+
+    /// <summary>What the last sweep did (its sub-steps, candidate, cell array): read-only, for captures and tools.</summary>
+    public SweepDiagnostics LastSweep { get; }
+
+    /// <summary>The contact plane is a sphere's or cylinder's top (retail treats it like water for lifting; see <see cref="CollisionInfo.ContactPlaneOnShape"/>).</summary>
+    private bool _contactOnShape;
+
+    private bool SlidingNormalValid { get; set; }
+    private Vector3 SlidingNormal { get; set; }
+    private int FramesStationaryFall { get; set; }
+
+    /// <summary>
+    /// Spawn or teleport: retail placement, the only place a cell is resolved from scratch. Finds a starting cell
+    /// for the point (an EnvCell containing the foot centre, else the land cell under it), then resolves overlaps
+    /// (the nearest clear spot within 4 m when the requested one is blocked) and settles onto the ground.
+    /// </summary>
+    /// <param name="requested">Where to put the body: a cell id (an EnvCell, or any land cell of the landblock) and a landblock-local point.</param>
+    /// <param name="keepVelocity">Keep the body's velocity (a teleport mid-flight); by default placement stops it.</param>
+    /// <exception cref="ArgumentException">The position is not finite or the cell id is out of range.</exception>
+    /// <exception cref="PlacementException">No cell holds the point, or every spot near it is blocked.</exception>
+    public void Place(Position requested, bool keepVelocity = false)
+    {
+        var o = requested.Frame.Origin;
+        if (!float.IsFinite(o.X) || !float.IsFinite(o.Y) || !float.IsFinite(o.Z))
+            throw new ArgumentException($"position {o} in {requested.Cell} is not finite", nameof(requested));
+        if (!requested.Cell.IsInRange) throw new ArgumentException($"{requested.Cell} is not a valid cell id", nameof(requested));
+        var start = PlacementStart.Find(_graph, Shape, requested) ?? throw new PlacementException($"no cell contains {o} near {requested.Cell}");
+        var t = _transition;
+        InitTransition();
+        t.SpherePath.InitPath(start.Cell, null, start.Position);
+        TransitionCount++;
+        if (!t.FindValidPosition() || t.SpherePath.CurCell == null)
+            throw new PlacementException($"cannot place a body at {o} in {start.Cell.Id}: the spot is blocked");
+        if (!keepVelocity) Velocity = Vector3.Zero;
+        SetPositionInternal(t);
+    }
+
+    /// <summary>
+    /// Advances the body by <paramref name="seconds"/> of game time, walking with <paramref name="walkVelocity"/>
+    /// (the animation's root motion, horizontal, metres per second; applied only on walkable ground). Like
+    /// <see cref="UpdateObject"/> but a remainder of exactly one minimum quantum (1/30 s) is stepped now rather than
+    /// carried over, so a caller at 30 Hz moves every tick (retail's strict test would step every other tick,
+    /// with double steps, because 1/30 is not greater than 1/30).
+    /// </summary>
+    public void Tick(double seconds, Vector3 walkVelocity) => Advance(seconds, walkVelocity, PhysicsGlobals.MinQuantum - QuantumTolerance);
+
+    /// <summary>
+    /// Retail <c>CPhysicsObj::update_object</c>'s quantum rule, exactly: time accumulates; more than 2 s at once is
+    /// dropped; it is stepped in quanta of at most 0.1 s, and a remainder is stepped only when it is strictly greater
+    /// than 1/30 s (else it waits for the next call). Use <see cref="Tick"/> unless you need that rule bit for bit.
+    /// </summary>
+    public void UpdateObject(double seconds, Vector3 walkVelocity) => Advance(seconds, walkVelocity, PhysicsGlobals.MinQuantum);
+
+    /// <summary>Slack under which <see cref="Tick"/> treats a remainder as a whole minimum quantum (float time steps rarely sum exactly).</summary>
+    private const double QuantumTolerance = 1e-6;
+
+    private void Advance(double seconds, Vector3 walkVelocity, double minQuantum)
+    {
+        if (Cell == null) throw new InvalidOperationException("the body has not been placed");
+        if (!double.IsFinite(seconds) || seconds < 0) throw new ArgumentOutOfRangeException(nameof(seconds), seconds, "a finite, non-negative time");
+        if (!float.IsFinite(walkVelocity.X) || !float.IsFinite(walkVelocity.Y) || !float.IsFinite(walkVelocity.Z))
+            throw new ArgumentException($"walk velocity {walkVelocity} is not finite", nameof(walkVelocity));
+        _pendingTime += seconds;
+        if (_pendingTime > PhysicsGlobals.HugeQuantum)
+        {
+            _pendingTime = 0;
+            return;
+        }
+        while (_pendingTime > PhysicsGlobals.MaxQuantum)
+        {
+            UpdateObjectInternal((float)PhysicsGlobals.MaxQuantum, walkVelocity);
+            _pendingTime -= PhysicsGlobals.MaxQuantum;
+        }
+        if (_pendingTime > minQuantum)
+        {
+            UpdateObjectInternal((float)_pendingTime, walkVelocity);
+            _pendingTime = 0;
+        }
+    }
 
     /// <summary>Takes the body out of every cell's shadow list (despawn); placing it again puts it back.</summary>
     public void RemoveShadows()
@@ -76,152 +203,35 @@ public sealed class PhysicsBody
         }
     }
 
-    public BodyShape Shape { get; }
-    public MembershipMode Mode { get; }
-
-    /// <summary>The committed position (landblock-local to <see cref="Position.Cell"/>).</summary>
-    public Position Position { get; private set; }
-
-    /// <summary>The committed cell: the answer to "which cell is this object in".</summary>
-    public ObjCell? Cell { get; private set; }
-
-    public Vector3 Velocity;
-    public float Friction = PhysicsGlobals.DefaultFriction;
-    public float Elasticity = PhysicsGlobals.DefaultElasticity;
-    public bool HasGravity = true;
-
-    /// <summary>Retail <c>EdgeSlide</c> state: refuse to walk off ledges. Off by default: a person walks off and falls.</summary>
-    public bool EdgeSlide;
-
-    public bool InContact { get; private set; }
-    public bool OnWalkable { get; private set; }
-    public Plane ContactPlane { get; private set; }
-    public CellId ContactPlaneCell { get; private set; }
-
-    /// <summary>The contact plane is a water surface's bed (retail <c>WaterContact</c>).</summary>
-    public bool ContactPlaneIsWater { get; private set; }
-    public bool SlidingNormalValid { get; private set; }
-    public Vector3 SlidingNormal { get; private set; }
-    public int FramesStationaryFall { get; private set; }
-
-    /// <summary>The collision normal of the last tick, if any.</summary>
-    public Vector3? LastCollisionNormal { get; private set; }
-
-    /// <summary>Raised by <see cref="SetPositionInternal"/> when the committed cell changes: (old, new).</summary>
-    public event Action<CellId, CellId>? CellChanged;
-
-    /// <summary>Transitions run since creation (one per quantum that moved).</summary>
-    public long TransitionCount { get; private set; }
-
-    /// <summary>The transition object reused every tick (read-only inspection for tests and tools).</summary>
-    public Transition LastTransition => _transition;
-
-    /// <summary>
-    /// Spawn or teleport: retail placement, the only place a cell is resolved from scratch. Finds a starting cell
-    /// for the point (an EnvCell containing the foot centre, else the land cell under it), then resolves overlaps
-    /// and settles onto the ground.
-    /// </summary>
-    public void Place(Position requested)
-    {
-        var o = requested.Frame.Origin;
-        if (!float.IsFinite(o.X) || !float.IsFinite(o.Y) || !float.IsFinite(o.Z))
-            throw new ArgumentException($"position {o} in {requested.Cell} is not finite", nameof(requested));
-        if (!requested.Cell.IsInRange) throw new ArgumentException($"{requested.Cell} is not a valid cell id", nameof(requested));
-        var start = AdjustPosition(requested) ?? throw new PlacementException($"no cell contains {o} near {requested.Cell}");
-        var t = _transition;
-        InitTransition();
-        t.SpherePath.InitPath(start.Cell, null, start.Position);
-        if (!t.FindValidPosition() || t.SpherePath.CurCell == null)
-            throw new PlacementException($"cannot place a body at {o} in {start.Cell.Id}: the spot is blocked");
-        Velocity = Vector3.Zero;
-        SetPositionInternal(t);
-    }
-
-    /// <summary>Retail <c>AdjustPosition</c>: pick the starting cell for a placement.</summary>
-    private (ObjCell Cell, Position Position)? AdjustPosition(Position p)
-    {
-        var id = p.Cell;
-        var origin = p.Frame.Origin;
-        var foot = p.Frame.LocalToGlobal(Shape.Foot.Center);
-        if (id.IsEnvCell)
-        {
-            if (_graph.GetEnvCell(id) is { } env)
-            {
-                if (env.PointInCell(foot)) return (env, p);
-                foreach (var sid in env.StabList)
-                    if (_graph.GetEnvCell(sid) is { } other && other.PointInCell(foot)) return (other, p with { Cell = sid });
-                if (!env.SeenOutside) return null;
-            }
-            else return null;
-        }
-        if (!LandDefs.AdjustToOutside(ref id, ref origin)) return null;
-        var land = _graph.GetLandCell(id);
-        if (land == null) return null;
-        // A building's interior may contain the point even when placed by an outdoor id.
-        if (land.Building != null)
-        {
-            foreach (var portal in land.Building.Portals)
-                if (_graph.GetEnvCell(portal.OtherCell) is { } inside && inside.PointInCell(foot - LandDefs.GetBlockOffset(p.Cell, inside.Id)))
-                    return (inside, new Position(inside.Id, new AFrame(origin + LandDefs.GetBlockOffset(inside.Id, id), p.Frame.Orientation)));
-        }
-        return (land, new Position(id, new AFrame(origin, p.Frame.Orientation)));
-    }
-
-    /// <summary>
-    /// Retail <c>update_object</c>: advance by <paramref name="seconds"/> of game time in quanta of at most
-    /// 0.1 s (a remainder of 1/30 s or less waits for the next call), moving with <paramref name="walkVelocity"/>
-    /// (the animation's root motion, horizontal, metres per second; applied only on walkable ground).
-    /// </summary>
-    public void Update(double seconds, Vector3 walkVelocity)
-    {
-        if (Cell == null) throw new InvalidOperationException("the body has not been placed");
-        if (!double.IsFinite(seconds) || seconds < 0) throw new ArgumentOutOfRangeException(nameof(seconds), seconds, "a finite, non-negative time");
-        if (!float.IsFinite(walkVelocity.X) || !float.IsFinite(walkVelocity.Y) || !float.IsFinite(walkVelocity.Z))
-            throw new ArgumentException($"walk velocity {walkVelocity} is not finite", nameof(walkVelocity));
-        _pendingTime += seconds;
-        if (_pendingTime > PhysicsGlobals.HugeQuantum)
-        {
-            _pendingTime = 0;
-            return;
-        }
-        while (_pendingTime > PhysicsGlobals.MaxQuantum)
-        {
-            UpdateObjectInternal((float)PhysicsGlobals.MaxQuantum, walkVelocity);
-            _pendingTime -= PhysicsGlobals.MaxQuantum;
-        }
-        if (_pendingTime > PhysicsGlobals.MinQuantum)
-        {
-            UpdateObjectInternal((float)_pendingTime, walkVelocity);
-            _pendingTime = 0;
-        }
-    }
-
     /// <summary>Retail <c>UpdateObjectInternal</c>: one quantum.</summary>
-    public void UpdateObjectInternal(float q, Vector3 walkVelocity)
+    internal void UpdateObjectInternal(float q, Vector3 walkVelocity)
     {
+        LastSweep.Ran = false;
         var frame = Position.Frame;
         var origin = frame.Origin;
         // Root motion only on walkable ground: no steering in the air.
         if (OnWalkable) origin += walkVelocity * q;
 
         var a = InContact && OnWalkable || !HasGravity ? Vector3.Zero : new Vector3(0, 0, PhysicsGlobals.Gravity);
-        float v2 = Velocity.LengthSquared();
+        var velocity = Velocity;
+        float v2 = velocity.LengthSquared();
         if (v2 > 0)
         {
-            if (v2 > PhysicsGlobals.MaxVelocity * PhysicsGlobals.MaxVelocity) Velocity = Vector3.Normalize(Velocity) * PhysicsGlobals.MaxVelocity;
+            if (v2 > PhysicsGlobals.MaxVelocity * PhysicsGlobals.MaxVelocity) velocity = Vector3.Normalize(velocity) * PhysicsGlobals.MaxVelocity;
             if (OnWalkable)
             {
-                float along = Vector3.Dot(Velocity, ContactPlane.Normal);
+                var normal = Contact.Plane.Normal;
+                float along = Vector3.Dot(velocity, normal);
                 if (along < 0.25f)
                 {
-                    Velocity -= ContactPlane.Normal * along;
-                    Velocity *= MathF.Pow(1 - Friction, q);
+                    velocity -= normal * along;
+                    velocity *= MathF.Pow(1 - Friction, q);
                 }
             }
-            if (v2 - PhysicsGlobals.SmallVelocitySq < PhysicsGlobals.Epsilon) Velocity = Vector3.Zero;
-            origin += 0.5f * a * q * q + Velocity * q;
+            if (v2 - PhysicsGlobals.SmallVelocitySq < PhysicsGlobals.Epsilon) velocity = Vector3.Zero;
+            origin += 0.5f * a * q * q + velocity * q;
         }
-        Velocity += a * q;
+        Velocity = velocity + a * q;
 
         var desired = new Position(Position.Cell, new AFrame(origin, frame.Orientation));
         var delta = origin - frame.Origin;
@@ -233,6 +243,7 @@ public sealed class PhysicsBody
         InitTransition();
         t.SpherePath.InitPath(Cell, Position, desired);
         TransitionCount++;
+        LastSweep.Ran = true;
         if (t.FindValidPosition() && t.SpherePath.CurCell != null)
         {
             if (t.ObjectInfo.VelocityStopped) Velocity = Vector3.Zero;
@@ -251,17 +262,18 @@ public sealed class PhysicsBody
         t.Init(state, 1, Shape.StepUpHeight, Shape.StepDownHeight, HasGravity);
         t.Shadows = Shadows;
         t.Mover = this;
-        if (InContact)
+        var contact = Contact;
+        if (contact.InContact)
         {
             // Retail get_object_info / check_contact: moving away from the plane, the body starts the sweep
             // without contact and only remembers the plane.
-            if (Vector3.Dot(Velocity, ContactPlane.Normal) > PhysicsGlobals.Epsilon) t.InitLastKnownContactPlane(ContactPlaneCell, ContactPlane, ContactPlaneIsWater);
+            if (Vector3.Dot(Velocity, contact.Plane.Normal) > PhysicsGlobals.Epsilon) t.InitLastKnownContactPlane(contact.PlaneCell, contact.Plane, contact.IsWater || _contactOnShape, _contactOnShape);
             else
             {
                 state |= ObjectInfoState.Contact;
-                if (OnWalkable) state |= ObjectInfoState.OnWalkable;
+                if (contact.OnWalkable) state |= ObjectInfoState.OnWalkable;
                 t.ObjectInfo.State = state;
-                t.InitContactPlane(ContactPlaneCell, ContactPlane, ContactPlaneIsWater);
+                t.InitContactPlane(contact.PlaneCell, contact.Plane, contact.IsWater || _contactOnShape, _contactOnShape);
             }
         }
         if (SlidingNormalValid) t.InitSlidingNormal(SlidingNormal);
@@ -271,34 +283,23 @@ public sealed class PhysicsBody
 
     /// <summary>
     /// Retail <c>CPhysicsObj::SetPositionInternal(CTransition*)</c>: commit the transition. The cell comes from
-    /// the sweep (<c>sphere_path.curr_cell</c>) and is changed only when it differs from the held one.
+    /// the sweep (<c>sphere_path.curr_cell</c>) and is changed only when it differs from the held one. The one
+    /// writer of <see cref="Cell"/>.
     /// </summary>
-    public void SetPositionInternal(Transition t)
+    internal void SetPositionInternal(Transition t)
     {
         var path = t.SpherePath;
         var newCell = path.CurCell!;
-        var newPos = path.CurPos;
-        if (Mode == MembershipMode.StaticRederive)
-        {
-            // The baseline bug: ignore the swept cell and re-derive it from where the body came to rest.
-            var rederived = StaticCellAt(newPos);
-            if (rederived != null)
-            {
-                newPos = new Position(rederived.Id, new AFrame(newPos.Frame.Origin - LandDefs.GetBlockOffset(newPos.Cell, rederived.Id), newPos.Frame.Orientation));
-                newCell = rederived;
-            }
-        }
         var old = Cell?.Id ?? CellId.None;
-        Position = newPos with { Cell = newCell.Id };
+        Position = path.CurPos with { Cell = newCell.Id };
         Cell = newCell;
 
         var ci = t.CollisionInfo;
         bool wasOnWalkable = OnWalkable;
-        InContact = ci.ContactPlaneValid;
-        ContactPlane = ci.ContactPlane;
-        ContactPlaneCell = ci.ContactPlaneCellId;
-        ContactPlaneIsWater = ci.ContactPlaneIsWater;
-        OnWalkable = InContact && ObjectInfo.IsValidWalkable(ci.ContactPlane.Normal);
+        Contact = ci.ContactPlaneValid
+            ? new BodyContact(true, ObjectInfo.IsValidWalkable(ci.ContactPlane.Normal), ci.ContactPlane, ci.ContactPlaneCellId, ci.ContactPlaneIsWaterBed)
+            : new BodyContact(false, false, ci.ContactPlane, ci.ContactPlaneCellId, false);
+        _contactOnShape = ci.ContactPlaneValid && ci.ContactPlaneOnShape;
         SlidingNormalValid = ci.SlidingNormalValid;
         SlidingNormal = ci.SlidingNormal;
         LastCollisionNormal = ci.CollisionNormalValid ? ci.CollisionNormal : null;
@@ -306,7 +307,7 @@ public sealed class PhysicsBody
         HandleAllCollisions(ci, wasOnWalkable);
         UpdateShadows(t);
         // Last, once the body's state and shadows are whole: a handler may move other bodies or despawn this one.
-        if (old != newCell.Id) CellChanged?.Invoke(old, newCell.Id);
+        if (old != newCell.Id) CellChanged?.Invoke(this, new CellChangedEventArgs(old, newCell.Id, Position));
     }
 
     /// <summary>
@@ -326,17 +327,12 @@ public sealed class PhysicsBody
         float into = Vector3.Dot(Velocity, ci.CollisionNormal);
         if (into < 0) Velocity -= ci.CollisionNormal * (into * (Elasticity + 1));
     }
-
-    /// <summary>The baseline's static resolution: an EnvCell of the landblock containing the foot centre, else the land cell under it.</summary>
-    private ObjCell? StaticCellAt(Position p)
-    {
-        var foot = p.Frame.LocalToGlobal(Shape.Foot.Center);
-        var block = _graph.GetLandblock(p.Cell.Landblock);
-        if (block == null) return null;
-        foreach (var env in block.EnvCells)
-            if (env.PointInCell(foot)) return env;
-        var id = p.Cell;
-        var origin = p.Frame.Origin;
-        return LandDefs.AdjustToOutside(ref id, ref origin) ? _graph.GetLandCell(id) : null;
-    }
 }
+
+/// <summary>What a body rests on: its contact plane, whether that is walkable ground, and whether it is a water bed.</summary>
+/// <param name="InContact">Touching the plane.</param>
+/// <param name="OnWalkable">The plane is walkable ground (n.z at least retail's floor slope).</param>
+/// <param name="Plane">The contact plane, in the frame of <paramref name="PlaneCell"/>'s landblock.</param>
+/// <param name="PlaneCell">The cell whose frame the plane is expressed in.</param>
+/// <param name="IsWater">The plane is the bed under water (retail <c>WaterContact</c>): the body stands in water.</param>
+public readonly record struct BodyContact(bool InContact, bool OnWalkable, Plane Plane, CellId PlaneCell, bool IsWater);

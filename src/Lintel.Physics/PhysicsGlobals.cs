@@ -3,7 +3,7 @@ using System.Numerics;
 namespace Lintel.Physics;
 
 /// <summary>Retail <c>PhysicsGlobals</c> and the literals of the sweep.</summary>
-public static class PhysicsGlobals
+internal static class PhysicsGlobals
 {
     public const float Epsilon = 0.0002f;
     public const float EpsilonSq = Epsilon * Epsilon;
@@ -35,7 +35,7 @@ public static class PhysicsGlobals
 }
 
 /// <summary>Retail <c>TransitionState</c>.</summary>
-public enum TransitionState : byte
+internal enum TransitionState : byte
 {
     Invalid = 0,
     OK = 1,

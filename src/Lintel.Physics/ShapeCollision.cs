@@ -92,13 +92,13 @@ internal static class ShapeCollision
     }
 
     /// <summary>
-    /// The top as the contact plane, in the candidate's landblock. It is set with the water flag up, as in ACE's
-    /// port (so <see cref="Transition.AdjustOffset"/> does not pre-lift a foot resting on a shape).
+    /// The top as the contact plane, in the candidate's landblock. It is set with the water flag up, as retail
+    /// does (so <see cref="Transition.AdjustOffset"/> does not pre-lift a foot resting on a shape), and marked as a shape's.
     /// </summary>
     private static void RestOnTop(Transition t, Cylinder cyl, float interp)
     {
         var path = t.SpherePath;
-        t.CollisionInfo.SetContactPlane(new Plane(Vector3.UnitZ, -(cyl.Low.Z + cyl.Height)), path.CheckPos.Cell, isWater: true);
+        t.CollisionInfo.SetContactPlane(new Plane(Vector3.UnitZ, -(cyl.Low.Z + cyl.Height)), path.CheckPos.Cell, isWater: true, onShape: true);
         path.WalkInterp = interp;
     }
 
@@ -264,7 +264,7 @@ internal static class ShapeCollision
     {
         var path = t.SpherePath;
         var touch = center + normal * radius;
-        t.CollisionInfo.SetContactPlane(new Plane(normal, -Vector3.Dot(normal, touch)), path.CheckPos.Cell, isWater: true);
+        t.CollisionInfo.SetContactPlane(new Plane(normal, -Vector3.Dot(normal, touch)), path.CheckPos.Cell, isWater: true, onShape: true);
         path.WalkInterp = interp;
     }
 

@@ -6,7 +6,7 @@ using Lintel.World.Cells;
 namespace Lintel.Physics;
 
 /// <summary>Retail <c>SPHEREPATH::InsertType</c>.</summary>
-public enum InsertType : byte
+internal enum InsertType : byte
 {
     Transition = 0,
     Placement = 1,
@@ -19,7 +19,7 @@ public enum InsertType : byte
 /// Positions are landblock-local to their own cell id; sphere centres are cached in the candidate's
 /// (GlobalSphere) or current position's (GlobalCurrCenter) landblock frame.
 /// </summary>
-public sealed class SpherePath
+internal sealed class SpherePath
 {
     public int NumSphere;
     public readonly Sphere[] LocalSphere = new Sphere[2];

@@ -10,7 +10,7 @@ namespace Lintel.Physics;
 /// membership latch (<see cref="SpherePath.CurCell"/>) through the sweep. Reused between ticks: no allocation
 /// per transition once warm.
 /// </summary>
-public sealed class Transition
+internal sealed class Transition
 {
     public Transition(CellGraph graph)
     {
@@ -56,18 +56,19 @@ public sealed class Transition
     }
 
     /// <summary>Retail <c>init_contact_plane</c>: both the current and last-known planes.</summary>
-    public void InitContactPlane(CellId cell, Plane plane, bool isWater)
+    public void InitContactPlane(CellId cell, Plane plane, bool isWater, bool onShape)
     {
-        InitLastKnownContactPlane(cell, plane, isWater);
-        CollisionInfo.SetContactPlane(plane, cell, isWater);
+        InitLastKnownContactPlane(cell, plane, isWater, onShape);
+        CollisionInfo.SetContactPlane(plane, cell, isWater, onShape);
     }
 
-    public void InitLastKnownContactPlane(CellId cell, Plane plane, bool isWater)
+    public void InitLastKnownContactPlane(CellId cell, Plane plane, bool isWater, bool onShape)
     {
         CollisionInfo.LastKnownContactPlaneValid = true;
         CollisionInfo.LastKnownContactPlane = plane;
         CollisionInfo.LastKnownContactPlaneCellId = cell;
         CollisionInfo.LastKnownContactPlaneIsWater = isWater;
+        CollisionInfo.LastKnownContactPlaneOnShape = onShape;
     }
 
     public void InitSlidingNormal(Vector3 normal)
@@ -411,7 +412,7 @@ public sealed class Transition
                         float d = ci.LastKnownContactPlane.Distance(path.GlobalCurrCenter[0]);
                         if (path.GlobalSphere[0].Radius + PhysicsGlobals.Epsilon > MathF.Abs(d))
                         {
-                            ci.SetContactPlane(ci.LastKnownContactPlane, ci.LastKnownContactPlaneCellId, ci.LastKnownContactPlaneIsWater);
+                            ci.SetContactPlane(ci.LastKnownContactPlane, ci.LastKnownContactPlaneCellId, ci.LastKnownContactPlaneIsWater, ci.LastKnownContactPlaneOnShape);
                             if (ObjectInfo.Has(ObjectInfoState.OnWalkable)) redo = true;
                         }
                     }
@@ -453,6 +454,7 @@ public sealed class Transition
             ci.LastKnownContactPlane = ci.ContactPlane;
             ci.LastKnownContactPlaneCellId = ci.ContactPlaneCellId;
             ci.LastKnownContactPlaneIsWater = ci.ContactPlaneIsWater;
+            ci.LastKnownContactPlaneOnShape = ci.ContactPlaneOnShape;
             ObjectInfo.State |= ObjectInfoState.Contact;
             if (ObjectInfo.IsValidWalkable(ci.ContactPlane.Normal)) ObjectInfo.State |= ObjectInfoState.OnWalkable;
             else ObjectInfo.State &= ~ObjectInfoState.OnWalkable;

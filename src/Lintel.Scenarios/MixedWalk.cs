@@ -6,7 +6,7 @@ namespace Lintel.Scenarios;
 
 /// <summary>
 /// The benchmark walk: legs between named places (terrain, a door, rooms, stairs, a dungeon), routes planned
-/// once, then walked by driving <see cref="PhysicsBody.UpdateObjectInternal"/> directly so that what is measured
+/// once, then walked one 1/30 s quantum per tick so that what is measured
 /// is the sweep itself. Shared by `lintel bench walk` and the BenchmarkDotNet suite.
 /// </summary>
 public sealed class MixedWalk
@@ -45,7 +45,7 @@ public sealed class MixedWalk
             _body.Place(start);
             var follower = new RouteFollower(route, start.Cell);
             for (int i = 0; i < 3000 && follower.TryNextVelocity(_body, 4, out var walk); i++)
-                _body.UpdateObjectInternal(1 / 30f, walk);
+                _body.Tick(1.0 / 30, walk);
         }
         return _body.TransitionCount - before;
     }

@@ -47,7 +47,7 @@ public sealed class WalkRecorder : IDisposable
     /// </summary>
     public void WriteTick(int tick, Position before, Vector3 velocityBefore, Vector3 walk, bool swept, PhysicsBody body)
     {
-        var path = body.LastTransition.SpherePath;
+        var sweep = body.LastSweep;
         _out.WriteLine(JsonSerializer.Serialize(new WalkRecord
         {
             Kind = "tick",
@@ -56,7 +56,7 @@ public sealed class WalkRecorder : IDisposable
             InPosition = V(before.Origin),
             InVelocity = V(velocityBefore),
             Walk = V(walk),
-            Offset = V(swept ? path.BeginPos.OffsetTo(path.EndPos) : Vector3.Zero),
+            Offset = V(swept ? sweep.RequestedOffset : Vector3.Zero),
 
             OutCell = body.Position.Cell.ToString(),
             OutPosition = V(body.Position.Origin),
@@ -70,7 +70,7 @@ public sealed class WalkRecorder : IDisposable
     /// <summary>The last sub-step's candidate (pushed back or not), expressed in the frame of the body's landblock.</summary>
     private static Vector3 ProbeIn(PhysicsBody body)
     {
-        return body.Position.Origin + body.Position.OffsetTo(body.LastTransition.FinalCheckPos);
+        return body.Position.Origin + body.Position.OffsetTo(body.LastSweep.Probe);
     }
 
     public void Dispose()
@@ -133,7 +133,8 @@ public static class WalkReplay
             throw new WorldDataException($"{capturePath}: line 1 is not a walk capture header");
         var shape = new BodyShape(header.Spheres.Select(s => new Sphere(new Vector3(s[0], s[1], s[2]), s[3])).ToArray(), header.StepUp ?? 0, header.StepDown ?? 0, 0, header.Spheres[0][3]);
         var mode = Enum.TryParse<MembershipMode>(header.Mode, out var m) ? m : MembershipMode.Swept;
-        var body = new PhysicsBody(graph, shape, mode);
+        var body = new PhysicsBody(graph, shape);
+        var baseline = mode == MembershipMode.StaticRederive ? new StaticRederiveBaseline(graph, body) : null;
         if (!CellId.TryParse(header.OutCell, out var startCell)) throw new WorldDataException($"{capturePath}: bad start cell '{header.OutCell}'");
         body.Place(new Position(startCell, WalkRecord.ToVector(header.OutPosition)));
         int compared = 0;
@@ -141,7 +142,8 @@ public static class WalkReplay
         {
             if (text.Length == 0) continue;
             var rec = Parse(text, capturePath, line);
-            body.Update(header.TickSeconds.Value + 1e-9, WalkRecord.ToVector(rec.Walk));
+            body.Tick(header.TickSeconds.Value, WalkRecord.ToVector(rec.Walk));
+            baseline?.AfterTick();
             compared++;
             var pos = body.Position.Origin;
             var want = WalkRecord.ToVector(rec.OutPosition);

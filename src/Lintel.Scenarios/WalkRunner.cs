@@ -52,17 +52,18 @@ public sealed class WalkRunner
     public WalkResult Run(WalkScenario scenario, MembershipMode mode, Action<CellChange>? onChange = null, WalkRecorder? recorder = null)
     {
         var start = scenario.ResolveStart(_manifest);
-        var body = new PhysicsBody(_graph, _shape, mode);
+        var body = new PhysicsBody(_graph, _shape);
+        var baseline = mode == MembershipMode.StaticRederive ? new StaticRederiveBaseline(_graph, body) : null;
         body.Place(start);
         var placed = body.Position;
         var changes = new List<CellChange>();
         var visited = new List<CellId> { body.Cell!.Id };
         int tick = 0;
-        body.CellChanged += (from, to) =>
+        body.CellChanged += (_, e) =>
         {
-            var c = new CellChange(tick, from, to, body.Position.Origin);
+            var c = new CellChange(tick, e.OldCell, e.NewCell, e.Position.Origin);
             changes.Add(c);
-            if (!visited.Contains(to)) visited.Add(to);
+            if (!visited.Contains(e.NewCell)) visited.Add(e.NewCell);
             onChange?.Invoke(c);
         };
         recorder?.WriteHeader(scenario.Name, mode, _shape, scenario.TickSeconds, body.Position);
@@ -85,7 +86,8 @@ public sealed class WalkRunner
                     var before = body.Position;
                     var velocity = body.Velocity;
                     long transitions = body.TransitionCount;
-                    body.Update(scenario.TickSeconds + 1e-9, walk);
+                    body.Tick(scenario.TickSeconds, walk);
+                    baseline?.AfterTick();
                     float pen = Penetration.Measure(_graph, body);
                     if (pen > maxPenetration) maxPenetration = pen;
                     recorder?.WriteTick(tick, before, velocity, walk, body.TransitionCount != transitions, body);

@@ -32,7 +32,7 @@ public class BodyCollisionTests
         var walker = Body(graph, shadows, 60, 57);
         for (int i = 0; i < 60; i++)
         {
-            walker.Update(1 / 30.0 + 1e-6, new Vector3(0, 2.5f, 0));
+            walker.Tick(1 / 30.0, new Vector3(0, 2.5f, 0));
             Assert.True(Horizontal(walker, standing) >= 2 * Radius - 0.002f, $"tick {i}: walked into the other body");
         }
         Assert.InRange(Horizontal(walker, standing), 2 * Radius - 0.002f, 2 * Radius + SubStep);
@@ -49,7 +49,7 @@ public class BodyCollisionTests
         var walker = Body(graph, shadows, 60.3f, 57);
         for (int i = 0; i < 90; i++)
         {
-            walker.Update(1 / 30.0 + 1e-6, new Vector3(0, 2.5f, 0));
+            walker.Tick(1 / 30.0, new Vector3(0, 2.5f, 0));
             Assert.True(Horizontal(walker, standing) >= 2 * Radius - 0.002f, $"tick {i}: walked into the other body");
         }
         Assert.True(walker.Position.Origin.Y > 61.5f, $"did not get past: {walker.Position.Origin}");
@@ -61,7 +61,7 @@ public class BodyCollisionTests
         var graph = new CellGraph(new TerrainWorld((x, y) => Ground));
         var standing = Body(graph, new ObjectShadows(), 60, 60);
         var walker = Body(graph, new ObjectShadows(), 60, 57);
-        for (int i = 0; i < 60; i++) walker.Update(1 / 30.0 + 1e-6, new Vector3(0, 2.5f, 0));
+        for (int i = 0; i < 60; i++) walker.Tick(1 / 30.0, new Vector3(0, 2.5f, 0));
         Assert.True(walker.Position.Origin.Y > 61, "separate registries must not see each other");
     }
 
@@ -73,14 +73,14 @@ public class BodyCollisionTests
         var mover = Body(graph, shadows, 70, 60); // cell (2, 2) spans x 48..72; 2 m from its east edge
         Assert.Contains(mover, shadows.In(Cell));
         Assert.Equal([Cell], mover.ShadowCells);
-        for (int i = 0; i < 60; i++) mover.Update(1 / 30.0 + 1e-6, new Vector3(4, 0, 0)); // 8 m east, well inside (3, 2)
+        for (int i = 0; i < 60; i++) mover.Tick(1 / 30.0, new Vector3(4, 0, 0)); // 8 m east, well inside (3, 2)
         Assert.DoesNotContain(mover, shadows.In(Cell));
         Assert.Contains(mover, shadows.In(CellId.LandCell(0xA9, 0xB4, 3, 2)));
 
         var walker = Body(graph, shadows, mover.Position.Origin.X, mover.Position.Origin.Y - 3);
         mover.RemoveShadows();
         Assert.Equal(0, shadows.In(mover.Cell!.Id).Count(b => b == mover));
-        for (int i = 0; i < 60; i++) walker.Update(1 / 30.0 + 1e-6, new Vector3(0, 2.5f, 0));
+        for (int i = 0; i < 60; i++) walker.Tick(1 / 30.0, new Vector3(0, 2.5f, 0));
         Assert.True(walker.Position.Origin.Y > mover.Position.Origin.Y + 1, "a removed body still blocked");
     }
 
@@ -107,8 +107,8 @@ public class BodyCollisionTests
             for (int i = 0; i < 60; i++)
             {
                 var v = new Vector3(i < 30 ? 4 : -4, 0, 0);
-                walker.Update(1 / 30.0 + 1e-6, v);
-                other.Update(1 / 30.0 + 1e-6, v);
+                walker.Tick(1 / 30.0, v);
+                other.Tick(1 / 30.0, v);
             }
         }
         RoundTrip(); // warm: JIT, the dictionary and the spare lists grown

@@ -41,18 +41,18 @@ public class BuildingWalkTests : IClassFixture<BuildingWorld>
 
     public BuildingWalkTests(BuildingWorld w) => _w = w;
 
-    private (PhysicsBody Body, List<(CellId From, CellId To)> Changes) Spawn(CellId cell, Vector3 at, MembershipMode mode = MembershipMode.Swept)
+    private (PhysicsBody Body, List<(CellId From, CellId To)> Changes) Spawn(CellId cell, Vector3 at)
     {
-        var body = new PhysicsBody(_w.Graph, _w.Shape, mode);
+        var body = new PhysicsBody(_w.Graph, _w.Shape);
         body.Place(new Position(cell, at));
         var changes = new List<(CellId, CellId)>();
-        body.CellChanged += (a, b) => changes.Add((a, b));
+        body.CellChanged += (_, e) => changes.Add((e.OldCell, e.NewCell));
         return (body, changes);
     }
 
     private static void Walk(PhysicsBody body, Vector3 velocity, int ticks)
     {
-        for (int i = 0; i < ticks; i++) body.Update(1 / 30.0 + 1e-6, velocity);
+        for (int i = 0; i < ticks; i++) body.Tick(1 / 30.0, velocity);
     }
 
     [Fact]
@@ -115,7 +115,7 @@ public class TransitionAllocationTests : IClassFixture<BuildingWorld>
         body.Place(new Position(_w.Street, new Vector3(99, 97, 0)));
         void Walk(int ticks, Vector3 v)
         {
-            for (int i = 0; i < ticks; i++) body.Update(1 / 30.0 + 1e-6, v);
+            for (int i = 0; i < ticks; i++) body.Tick(1 / 30.0, v);
         }
         Walk(130, new Vector3(0, 3, 0));  // in through the door to room c (warms every path)
         Walk(130, new Vector3(0, -3, 0)); // and back out
@@ -148,7 +148,7 @@ public class RoutePlannerTests : IClassFixture<BuildingWorld>
                 next++;
                 continue;
             }
-            body.Update(1 / 30.0 + 1e-6, Vector3.Normalize(d) * MathF.Min(3, d.Length() * 30));
+            body.Tick(1 / 30.0, Vector3.Normalize(d) * MathF.Min(3, d.Length() * 30));
         }
         Assert.Equal(route.Count, next);
     }
@@ -159,7 +159,7 @@ public class RoutePlannerTests : IClassFixture<BuildingWorld>
         var body = new PhysicsBody(_w.Graph, _w.Shape);
         body.Place(new Position(_w.Street, new Vector3(97.5f, 97, 0))); // off to one side of the door, same land cell
         var changes = new List<CellId>();
-        body.CellChanged += (_, to) => changes.Add(to);
+        body.CellChanged += (_, e) => changes.Add(e.NewCell);
         Follow(body, Lintel.Scenarios.RoutePlanner.Route(_w.Graph, body.Position, _w.C, new Vector3(99, 109, 0)));
         Assert.Equal(_w.C, body.Cell!.Id);
         Assert.Equal([_w.A, _w.B, _w.C], changes);

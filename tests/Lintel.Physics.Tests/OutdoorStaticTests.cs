@@ -35,7 +35,7 @@ public class OutdoorStaticTests : IClassFixture<SampleWorldFixture>
         var start = _w.Manifest.FindPlace("seam.stone")!;
         var body = new PhysicsBody(_w.Graph, _w.Shape);
         body.Place(new Position(start.CellId, start.Point));
-        for (int i = 0; i < 60; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(-2.5f, 0, 0));
+        for (int i = 0; i < 60; i++) body.Tick(1 / 30.0, new Vector3(-2.5f, 0, 0));
         Assert.Equal(0xAAB4, body.Position.Cell.Landblock);
         Assert.InRange(body.Position.Origin.X, 0.5f + 0.48f - 0.001f, 0.5f + 0.48f + 0.09f); // stopped at the stone's east face
     }
@@ -48,7 +48,7 @@ public class OutdoorStaticTests : IClassFixture<SampleWorldFixture>
         var body = new PhysicsBody(_w.Graph, _w.Shape);
         var start = startY > 72 ? North : South;
         body.Place(new Position(start, new Vector3(60, startY, Street)));
-        for (int i = 0; i < 60; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(0, vy, 0));
+        for (int i = 0; i < 60; i++) body.Tick(1 / 30.0, new Vector3(0, vy, 0));
         float y = body.Position.Origin.Y;
         Assert.InRange(MathF.Abs(y - stopY), 0, 0.09f);
         Assert.True((y - stopY) * vy <= 0.001f, $"went past the face: y {y}");

@@ -92,9 +92,9 @@ public class ScenarioTests : IClassFixture<SampleWorldFixture>
                 continue;
             }
             long before = body.TransitionCount;
-            body.Update(1 / 30.0 + 1e-9, System.Numerics.Vector3.Normalize(d) * 4);
+            body.Tick(1 / 30.0, System.Numerics.Vector3.Normalize(d) * 4);
             if (body.TransitionCount == before) continue;
-            Assert.Equal(body.LastTransition.SpherePath.CurCell!.Id, body.Cell!.Id);
+            Assert.Equal(body.LastSweep.SweptCell, body.Cell!.Id);
             checkedTicks++;
         }
         Assert.Equal(route.Count, next);

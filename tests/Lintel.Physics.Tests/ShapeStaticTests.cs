@@ -78,7 +78,7 @@ public sealed class ShapeStaticTests
         deepest = Penetration.Measure(graph, body);
         for (int i = 0; i < ticks; i++)
         {
-            body.Update(1 / 30.0 + 1e-6, velocity);
+            body.Tick(1 / 30.0, velocity);
             track.Add(body.Position.Origin);
             deepest = MathF.Max(deepest, Penetration.Measure(graph, body));
         }
@@ -250,10 +250,11 @@ public sealed class ShapeStaticTests
         var body = new PhysicsBody(world.Graph, TerrainWorld.Person);
         body.Place(new Position(CellId.LandCell(0x34, 0x34, 4, 4), at + new Vector3(0, 0, 4)));
         Assert.True(body.Position.Origin.Z > 3.9f, "placement settled the body already");
-        for (int i = 0; i < 60; i++) body.Update(1 / 30.0 + 1e-6, Vector3.Zero);
+        for (int i = 0; i < 60; i++) body.Tick(1 / 30.0, Vector3.Zero);
         Assert.InRange(body.Position.Origin.Z, top - 0.001f, top + 0.01f);
         Assert.True(body.InContact);
         Assert.True(body.OnWalkable);
+        Assert.False(body.Contact.IsWater, "standing on a barrel is not standing in water");
         Assert.InRange(Penetration.Measure(world.Graph, body), 0, 0.001f);
     }
 
@@ -268,7 +269,7 @@ public sealed class ShapeStaticTests
             foreach (float x in xs)
             {
                 body.Place(new Position(hall, Origin + new Vector3(x, 8, 0)));
-                for (int i = 0; i < 60; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(0, -2.5f, 0));
+                for (int i = 0; i < 60; i++) body.Tick(1 / 30.0, new Vector3(0, -2.5f, 0));
             }
         }
         Lap(lanes);

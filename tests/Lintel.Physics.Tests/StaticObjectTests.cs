@@ -51,7 +51,7 @@ public sealed class StaticObjectTests : IDisposable
     {
         var body = new PhysicsBody(_world.Graph, TerrainWorld.Person);
         body.Place(new Position(_hall, Origin + structureStart));
-        for (int i = 0; i < ticks; i++) body.Update(1 / 30.0 + 1e-6, velocity);
+        for (int i = 0; i < ticks; i++) body.Tick(1 / 30.0, velocity);
         return body;
     }
 
@@ -110,7 +110,7 @@ public sealed class StaticObjectTests : IDisposable
         Assert.Single(world.Graph.GetEnvCell(roomB)!.StaticParts);
         var body = new PhysicsBody(world.Graph, TerrainWorld.Person);
         body.Place(new Position(roomB, Origin + new Vector3(2, 5, 0)));
-        for (int i = 0; i < 60; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(-2.5f, 0, 0));
+        for (int i = 0; i < 60; i++) body.Tick(1 / 30.0, new Vector3(-2.5f, 0, 0));
         // Stopped by the 0.1 m that reaches into b, before the body's sphere even touches room a.
         Assert.InRange(body.Position.Origin.X - Origin.X, 0.1f + 0.48f - 0.001f, 0.1f + 0.48f + 0.09f);
         Assert.Equal(roomB, body.Cell!.Id);
@@ -170,7 +170,7 @@ public sealed class SetupBuildingTests
         // Walking north along x = 100.6 (beside the door) into the shell's south wall stops in front of it, as with the GfxObj.
         var body = new PhysicsBody(world.Graph, TerrainWorld.Person);
         body.Place(new Position(land.Id, new Vector3(100.6f, 96, 0)));
-        for (int i = 0; i < 60; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(0, 2.5f, 0));
+        for (int i = 0; i < 60; i++) body.Tick(1 / 30.0, new Vector3(0, 2.5f, 0));
         Assert.True(body.Position.Origin.Y < 99 - 0.48f + 0.01f, $"walked into the shell to y {body.Position.Origin.Y}");
         Assert.True(body.Position.Origin.Y > 97.5f, $"stopped early at y {body.Position.Origin.Y}");
     }

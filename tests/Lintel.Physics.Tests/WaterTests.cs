@@ -42,7 +42,7 @@ public class WaterTests
         float? edgeNear = null, edgeFar = null;
         for (int i = 0; i < 600; i++) // 50 m at 2.5 m/s
         {
-            body.Update(1 / 30.0 + 1e-6, new Vector3(2.5f, 0, 0));
+            body.Tick(1 / 30.0, new Vector3(2.5f, 0, 0));
             float x = body.Position.Origin.X;
             if (x is > 78 and < 82) edgeNear = body.Position.Origin.Z;  // cell 3's west half: dry corners, 0.1 m
             if (x is > 90 and < 94) edgeFar = body.Position.Origin.Z;   // cell 3's east half: water corners, 0.45 m
@@ -52,7 +52,7 @@ public class WaterTests
         Assert.InRange(edgeNear!.Value, Ground - 0.1f - 0.01f, Ground - 0.1f + 0.01f);
         Assert.InRange(edgeFar!.Value, Ground - 0.45f - 0.01f, Ground - 0.45f + 0.01f);
         Assert.True(body.OnWalkable);
-        Assert.True(body.ContactPlaneIsWater);
+        Assert.True(body.Contact.IsWater);
     }
 
     [Fact]
@@ -60,7 +60,7 @@ public class WaterTests
     {
         // Block 0xAAB4 is all water; walking east across the seam x = 0xAA·192 stops at it.
         var (body, _) = Spawn((gx, gy) => gx >= 0xAA * 192 ? WaterStandingFresh : (ushort)1, new Vector3(188, 60, Ground));
-        for (int i = 0; i < 90; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(2.5f, 0, 0));
+        for (int i = 0; i < 90; i++) body.Tick(1 / 30.0, new Vector3(2.5f, 0, 0));
         Assert.Equal(0xA9B4, body.Position.Cell.Landblock);
         Assert.InRange(body.Position.Origin.X, 190, 192);
         Assert.True(body.OnWalkable);

@@ -1,0 +1,46 @@
+using System.Numerics;
+using Lintel.World;
+
+namespace Lintel.Physics;
+
+/// <summary>
+/// A read-only look at a body's last sweep, for captures and tools: what was asked, how many sub-steps ran, where
+/// the last sub-step's collision left the candidate, and the cell array it collided against. Valid until the next
+/// tick or placement; reading it allocates nothing.
+/// </summary>
+public sealed class SweepDiagnostics
+{
+    private readonly Transition _t;
+
+    internal SweepDiagnostics(Transition transition) => _t = transition;
+
+    /// <summary>Whether the last quantum ran a transition (false when the body did not move).</summary>
+    public bool Ran { get; internal set; }
+
+    /// <summary>Where the sweep started.</summary>
+    public Position Begin => _t.SpherePath.BeginPos;
+
+    /// <summary>Where the sweep was asked to go.</summary>
+    public Position Requested => _t.SpherePath.EndPos;
+
+    /// <summary>The requested offset, in the start's landblock frame.</summary>
+    public Vector3 RequestedOffset => _t.SpherePath.BeginPos.OffsetTo(_t.SpherePath.EndPos);
+
+    /// <summary>Sub-steps the sweep ran.</summary>
+    public int SubSteps => _t.StepsTaken;
+
+    /// <summary>
+    /// The candidate as the last sub-step's collision left it, before it was accepted or pushed back (a pushed-back
+    /// candidate is what membership never sees).
+    /// </summary>
+    public Position Probe => _t.FinalCheckPos;
+
+    /// <summary>The cell the sweep carried to its end (retail <c>sphere_path.curr_cell</c>).</summary>
+    public CellId SweptCell => _t.SpherePath.CurCell?.Id ?? CellId.None;
+
+    /// <summary>Cells in the sweep's final cell array (what the body is shadowed into).</summary>
+    public int CellArrayCount => _t.CellArray.Count;
+
+    /// <summary>One cell of the final cell array.</summary>
+    public CellId CellArrayAt(int index) => _t.CellArray[index].Id;
+}
