@@ -134,7 +134,7 @@ internal static class ViewCommands
     {
         plan = new Lintel.Visibility.PView(world.Graph).BuildFrame(camera, root);
         var assets = new Lintel.Render.DatAssetSource(world.Source.Portal);
-        return new Lintel.Render.FrameRenderer(assets).Render(plan, world.Graph, assets, width, height, new Lintel.Render.RenderOptions { Overlay = overlay });
+        return new Lintel.Render.FrameRenderer(world.Graph, assets).Render(plan, width, height, new Lintel.Render.RenderOptions { Overlay = overlay });
     }
 
     internal static (int W, int H) ParseSize(string text)

@@ -12,7 +12,7 @@ namespace Lintel.Render;
 /// decoded once and cached. Whatever goes wrong (missing record, bad bytes, unsupported format) yields the
 /// fallback checker and a line in <see cref="Problems"/>, never an exception in a frame. Thread-safe.
 /// </summary>
-public sealed class DatAssetSource : IMaterialSource, IModelSource
+public sealed class DatAssetSource : IAssetSource
 {
     private readonly DatFile _portal;
     private readonly ConcurrentDictionary<uint, Material> _materials = new();

@@ -13,24 +13,39 @@ namespace Lintel.Render;
 /// </summary>
 public sealed class FrameRenderer
 {
+    private readonly CellGraph _graph;
+    private readonly IMaterialSource _materials;
     private readonly IModelSource? _models;
     private readonly MeshCache _meshes;
     private SoftwareRasterizer? _raster;
     private MeshRenderer? _meshRenderer;
 
-    /// <param name="models">Where cell statics' GfxObjs come from; without it statics are not drawn.</param>
-    /// <param name="meshes">A cache to share between renderers (one is made otherwise).</param>
-    public FrameRenderer(IModelSource? models = null, MeshCache? meshes = null)
+    /// <summary>A renderer for a world whose materials and models come from one source (a portal dat's <see cref="DatAssetSource"/>).</summary>
+    public FrameRenderer(CellGraph graph, IAssetSource assets, MeshCache? meshes = null)
+        : this(graph, assets, (IModelSource)assets, meshes)
     {
+    }
+
+    /// <param name="graph">The world the plans are made on (the one PView ran on).</param>
+    /// <param name="materials">Where surfaces' materials come from.</param>
+    /// <param name="models">Where statics' models come from; without it statics are not drawn.</param>
+    /// <param name="meshes">A cache to share between renderers (one is made otherwise).</param>
+    public FrameRenderer(CellGraph graph, IMaterialSource materials, IModelSource? models = null, MeshCache? meshes = null)
+    {
+        ArgumentNullException.ThrowIfNull(graph);
+        ArgumentNullException.ThrowIfNull(materials);
+        _graph = graph;
+        _materials = materials;
         _models = models;
         _meshes = meshes ?? new MeshCache();
     }
 
-    public RenderedFrame Render(FramePlan plan, CellGraph graph, IMaterialSource materials, int width, int height, RenderOptions? options = null)
+    /// <summary>Executes <paramref name="plan"/> into a frame of <paramref name="width"/> × <paramref name="height"/> pixels.</summary>
+    public RenderedFrame Render(FramePlan plan, int width, int height, RenderOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(plan);
-        ArgumentNullException.ThrowIfNull(graph);
-        ArgumentNullException.ThrowIfNull(materials);
+        var graph = _graph;
+        var materials = _materials;
         options ??= RenderOptions.Default;
         var raster = Buffers(width, height);
         var camera = plan.Camera;

@@ -22,6 +22,9 @@ public interface IModelSource
     IReadOnlyList<ModelPart> GetParts(uint modelId) => GetGfxObj(modelId) is { } g ? [new ModelPart(g, AFrame.Identity, 1)] : [];
 }
 
+/// <summary>Materials and models from one place (a portal dat): what a <see cref="FrameRenderer"/> draws a world with.</summary>
+public interface IAssetSource : IMaterialSource, IModelSource;
+
 /// <summary>One drawable part of a model: a GfxObj, its frame within the model and its scale.</summary>
 public sealed record ModelPart(GfxObj GfxObj, AFrame Frame, float Scale);
 

@@ -68,13 +68,13 @@ public class RenderConformanceTests : IClassFixture<SampleWorldFixture>
     {
         var (camera, root) = _w.View("dungeon-hall", (float)W / H);
         var pv = new PView(_w.Graph);
-        var renderer = new FrameRenderer(_w.Assets);
+        var renderer = new FrameRenderer(_w.Graph, _w.Assets);
         for (int yaw = 0; yaw < 360; yaw += 45)
         {
             var plan = pv.BuildFrame(camera with { YawDegrees = yaw }, root);
             Assert.False(plan.LandscapeDrawn);
             Assert.DoesNotContain(plan.Steps, s => s.Kind == PlanStepKind.Landscape);
-            var frame = renderer.Render(plan, _w.Graph, _w.Assets, W, H);
+            var frame = renderer.Render(plan, W, H);
             Assert.Equal(0, frame.Count(PixelSource.Sky));
             Assert.Equal(0, frame.Count(PixelSource.Terrain));
         }

@@ -77,7 +77,7 @@ public class FrameRendererTests
         var (graph, room) = RoomWorld();
         var camera = Scenes.Camera(RoomOrigin + new Vector3(4, 2, 1.7f), yaw: 5, pitch: 5, aspect: (float)W / H);
         var plan = IndoorPlan(camera, room);
-        var frame = new FrameRenderer().Render(plan, graph, Scenes.RoomMaterials(), W, H, Flat);
+        var frame = new FrameRenderer(graph, Scenes.RoomMaterials()).Render(plan, W, H, Flat);
 
         Assert.Empty(frame.Problems);
         int outsidePixels = 0;
@@ -117,7 +117,7 @@ public class FrameRendererTests
     {
         var (graph, room) = RoomWorld();
         var camera = Scenes.Camera(RoomOrigin + new Vector3(4, 2, 1.7f), aspect: (float)W / H);
-        var frame = new FrameRenderer().Render(IndoorPlan(camera, room, seenOutside: false), graph, Scenes.RoomMaterials(), W, H, Flat);
+        var frame = new FrameRenderer(graph, Scenes.RoomMaterials()).Render(IndoorPlan(camera, room, seenOutside: false), W, H, Flat);
         Assert.Equal(0, frame.Count(PixelSource.Sky));
         Assert.Equal(0, frame.Count(PixelSource.Terrain));
         // Nothing is drawn in the door: the renderer adds nothing the plan does not ask for.
@@ -135,7 +135,7 @@ public class FrameRendererTests
         var camera = Scenes.Camera(RoomOrigin + new Vector3(4, 2, 1.7f), aspect: (float)W / H);
         var strip = new ScreenRegion([new ScreenPolygon([new(-0.2f, -1), new(0.3f, -1), new(0.3f, 1), new(-0.2f, 1)])]);
         var plan = new FramePlan(camera, room.Id, false, ScreenRegion.Empty, [new PlanStep(PlanStepKind.Cell, room.Id, strip)], default);
-        var frame = new FrameRenderer().Render(plan, graph, Scenes.RoomMaterials(), W, H, Flat);
+        var frame = new FrameRenderer(graph, Scenes.RoomMaterials()).Render(plan, W, H, Flat);
         var door = DoorView(camera, room);
         int drawn = 0;
         for (int y = 0; y < H; y++)
@@ -163,7 +163,7 @@ public class FrameRendererTests
         var plan = new FramePlan(camera, CellId.LandCell(0x10, 0x10, 4, 3), true, ScreenRegion.FullScreen,
             [new PlanStep(PlanStepKind.Landscape, CellId.None, ScreenRegion.FullScreen)], default);
         var materials = new SolidMaterialSource().Add(0x08000010, new Rgba(120, 60, 30));
-        var frame = new FrameRenderer().Render(plan, graph, materials, W, H, Flat);
+        var frame = new FrameRenderer(graph, materials).Render(plan, W, H, Flat);
 
         Assert.Equal(0, frame.Count(PixelSource.Clear));
         Assert.Equal(PixelSource.BuildingExterior, frame.SourceAt(W / 2, H / 2 - 5));
@@ -182,7 +182,7 @@ public class FrameRendererTests
             [new PlanStep(PlanStepKind.Landscape, CellId.None, ScreenRegion.FullScreen)], default);
         var near = Scenes.FlatLandblock(0x1010, type: 1);
         var north = Scenes.FlatLandblock(0x1011, type: 15);
-        var frame = new FrameRenderer().Render(plan, new TestWorld().Add(near).Add(north).Graph(), new SolidMaterialSource(), W, H, Flat);
+        var frame = new FrameRenderer(new TestWorld().Add(near).Add(north).Graph(), new SolidMaterialSource()).Render(plan, W, H, Flat);
 
         // A pixel whose ray meets the ground 30 m ahead (y = 216, inside 0x1011).
         int y = Enumerable.Range(0, H).First(py =>
@@ -195,7 +195,7 @@ public class FrameRendererTests
         Assert.Equal(TerrainPalette.Default.For(Lintel.Dat.Records.TerrainWord.Make(0, 1, 0)), frame.ColorAt(W / 2, H - 1));
 
         // Without the neighbour there is only sky there.
-        var alone = new FrameRenderer().Render(plan, new TestWorld().Add(near).Graph(), new SolidMaterialSource(), W, H, Flat);
+        var alone = new FrameRenderer(new TestWorld().Add(near).Graph(), new SolidMaterialSource()).Render(plan, W, H, Flat);
         Assert.Equal(PixelSource.Sky, alone.SourceAt(W / 2, y));
     }
 
@@ -206,9 +206,9 @@ public class FrameRendererTests
         var (graph, room) = RoomWorld();
         var inside = Scenes.Camera(RoomOrigin + new Vector3(4, 2, 1.7f), aspect: (float)W / H);
         var east = inside.InLandblock(0x1110);
-        var renderer = new FrameRenderer();
-        var a = renderer.Render(IndoorPlan(inside, room, seenOutside: false), graph, Scenes.RoomMaterials(), W, H, Flat);
-        var b = renderer.Render(IndoorPlan(east, room, seenOutside: false), graph, Scenes.RoomMaterials(), W, H, Flat);
+        var renderer = new FrameRenderer(graph, Scenes.RoomMaterials());
+        var a = renderer.Render(IndoorPlan(inside, room, seenOutside: false), W, H, Flat);
+        var b = renderer.Render(IndoorPlan(east, room, seenOutside: false), W, H, Flat);
         Assert.True(ImageComparison.Compare(a.Color, b.Color, new ImageComparisonOptions { ChannelTolerance = 0, MaxDifferingFraction = 0.001 }).Passed);
         Assert.Equal(a.Count(PixelSource.Cell), b.Count(PixelSource.Cell), (double)W * H / 1000);
     }
@@ -224,13 +224,13 @@ public class FrameRendererTests
         var plan = IndoorPlan(camera, room, seenOutside: false);
         var materials = Scenes.RoomMaterials().Add(0x08000050, new Rgba(20, 20, 200));
 
-        var withStatics = new FrameRenderer(new TestModels(crate)).Render(plan, graph, materials, W, H, Flat);
+        var withStatics = new FrameRenderer(graph, materials, new TestModels(crate)).Render(plan, W, H, Flat);
         Assert.Equal(new Rgba(20, 20, 200), withStatics.ColorAt(W / 2, H / 2));
         Assert.Equal(PixelSource.Cell, withStatics.SourceAt(W / 2, H / 2));
         Assert.Equal(room.Id.Value, withStatics.CellAt(W / 2, H / 2));
         Assert.Equal(3.5f, withStatics.Depth[H / 2 * W + W / 2], 2);
 
-        var without = new FrameRenderer().Render(plan, graph, materials, W, H, Flat);
+        var without = new FrameRenderer(graph, materials).Render(plan, W, H, Flat);
         // Without a model source the ray runs on through the door, where this plan draws nothing.
         Assert.Equal(PixelSource.Clear, without.SourceAt(W / 2, H / 2));
     }
@@ -242,7 +242,7 @@ public class FrameRendererTests
         var camera = Scenes.Camera(RoomOrigin, aspect: (float)W / H);
         var ghost = CellId.FromParts(0x10, 0x10, 0x0177);
         var plan = new FramePlan(camera, ghost, false, ScreenRegion.Empty, [new PlanStep(PlanStepKind.Cell, ghost, ScreenRegion.FullScreen)], default);
-        var frame = new FrameRenderer().Render(plan, graph, Scenes.RoomMaterials(), W, H, Flat);
+        var frame = new FrameRenderer(graph, Scenes.RoomMaterials()).Render(plan, W, H, Flat);
         Assert.Single(frame.Problems);
         Assert.Equal(W * H, frame.Count(PixelSource.Clear));
     }
@@ -253,8 +253,8 @@ public class FrameRendererTests
         var (graph, room) = RoomWorld();
         var camera = Scenes.Camera(RoomOrigin + new Vector3(4, 2, 1.7f), aspect: (float)W / H);
         var plan = IndoorPlan(camera, room);
-        var plain = new FrameRenderer().Render(plan, graph, Scenes.RoomMaterials(), W, H, Flat);
-        var overlaid = new FrameRenderer().Render(plan, graph, Scenes.RoomMaterials(), W, H, Flat with { Overlay = true });
+        var plain = new FrameRenderer(graph, Scenes.RoomMaterials()).Render(plan, W, H, Flat);
+        var overlaid = new FrameRenderer(graph, Scenes.RoomMaterials()).Render(plan, W, H, Flat with { Overlay = true });
         Assert.Equal(plain.Source, overlaid.Source);
         Assert.Equal(plain.CellIds, overlaid.CellIds);
         var cmp = ImageComparison.Compare(plain.Color, overlaid.Color, new ImageComparisonOptions { ChannelTolerance = 0, MaxDifferingFraction = 0 });
@@ -275,7 +275,7 @@ public class FrameRendererTests
         {
             var (graph, room) = RoomWorld(sides);
             var plan = new FramePlan(camera, room.Id, false, ScreenRegion.Empty, [new PlanStep(PlanStepKind.Cell, room.Id, ScreenRegion.FullScreen)], default);
-            var frame = new FrameRenderer().Render(plan, graph, Scenes.RoomMaterials(), W, H, Flat);
+            var frame = new FrameRenderer(graph, Scenes.RoomMaterials()).Render(plan, W, H, Flat);
             // The centre ray meets the back of the south wall 6 m ahead, then the north wall's lintel 16 m ahead.
             Assert.Equal(PixelSource.Cell, frame.SourceAt(W / 2, H / 2));
             Assert.Equal(Scenes.Wall, frame.ColorAt(W / 2, H / 2));

@@ -91,12 +91,12 @@ public class PerformanceTests(ITestOutputHelper output)
         var (graph, room, materials) = Scene();
         var outdoor = Outdoor(Scenes.Camera(new Vector3(94, 40, 12), yaw: 10, pitch: -8, aspect: (float)W / H));
         var indoor = Indoor(Scenes.Camera(new Vector3(93.5f, 91.5f, 1.6f), yaw: 8, pitch: 4, fov: 70, aspect: (float)W / H), room);
-        var renderer = new FrameRenderer();
+        var renderer = new FrameRenderer(graph, materials);
         var options = new RenderOptions { Overlay = false };
 
         foreach (var (name, plan) in new[] { ("outdoor", outdoor), ("indoor", indoor) })
         {
-            var frame = renderer.Render(plan, graph, materials, W, H, options); // warm-up: meshes, JIT
+            var frame = renderer.Render(plan, W, H, options); // warm-up: meshes, JIT
             Assert.Empty(frame.Problems);
             Assert.Equal(0, frame.Count(PixelSource.Clear));
             // The best of several runs: the machine may be shared, and the minimum is the renderer's own cost.
@@ -105,7 +105,7 @@ public class PerformanceTests(ITestOutputHelper output)
             for (int i = 0; i < runs; i++)
             {
                 var watch = Stopwatch.StartNew();
-                renderer.Render(plan, graph, materials, W, H, options);
+                renderer.Render(plan, W, H, options);
                 ms = Math.Min(ms, watch.Elapsed.TotalMilliseconds);
                 total += watch.Elapsed.TotalMilliseconds;
             }
@@ -113,7 +113,7 @@ public class PerformanceTests(ITestOutputHelper output)
             Assert.True(ms < 1000, $"{name} frame took {ms:F0} ms");
 
             PngFile.Write(Path.Combine(PreviewDirectory, $"{name}.png"), frame.Color);
-            var overlaid = renderer.Render(plan, graph, materials, W, H, options with { Overlay = true });
+            var overlaid = renderer.Render(plan, W, H, options with { Overlay = true });
             PngFile.Write(Path.Combine(PreviewDirectory, $"{name}-overlay.png"), overlaid.Color);
         }
 
@@ -122,7 +122,7 @@ public class PerformanceTests(ITestOutputHelper output)
             .Add(Scenes.FloorSurface, Material.Textured(Checker(new Rgba(180, 60, 50), new Rgba(90, 30, 25))))
             .Add(Scenes.WallSurface, Material.Textured(Checker(new Rgba(70, 170, 70), new Rgba(30, 90, 30))))
             .Add(Scenes.CeilingSurface, Material.Textured(Checker(new Rgba(200, 200, 80), new Rgba(120, 120, 40))));
-        var texturedFrame = renderer.Render(indoor, graph, textured, W, H, options with { Filter = TextureFilter.Bilinear });
+        var texturedFrame = new FrameRenderer(graph, textured).Render(indoor, W, H, options with { Filter = TextureFilter.Bilinear });
         PngFile.Write(Path.Combine(PreviewDirectory, "indoor-textured.png"), texturedFrame.Color);
     }
 
