@@ -79,7 +79,7 @@ public sealed class HoltburgWorld : IDisposable
     {
         var (camera, root) = View(view, (float)width / height);
         var plan = new PView(Graph).BuildFrame(camera, root);
-        var frame = new FrameRenderer(Assets).Render(plan, Graph, Assets, width, height);
+        var frame = new FrameRenderer(Graph, Assets).Render(plan, width, height);
         return (plan, frame);
     }
 
