@@ -15,14 +15,14 @@ internal sealed class MightSee
     {
         _cells = new CellBits[graph.Count][];
         _exit = new bool[graph.Count][];
-        for (int c = 0; c < graph.Count; c++)
+        Parallel.For(0, graph.Count, c =>
         {
             var portals = graph.Cells[c];
             _cells[c] = new CellBits[portals.Count];
             _exit[c] = new bool[portals.Count];
             for (int i = 0; i < portals.Count; i++)
                 if (!portals[i].IsExit) (_cells[c][i], _exit[c][i]) = Flood(graph, portals[i], slack);
-        }
+        });
     }
 
     /// <summary>What may be seen through portal <paramref name="portal"/> of <paramref name="cell"/> (not an exit).</summary>
