@@ -60,4 +60,16 @@ internal sealed class PortalGraph
 internal sealed record GraphPortal(D3[] Polygon, DPlane Forward, int Neighbour, int NeighbourPortal)
 {
     public bool IsExit => Neighbour < 0;
+
+    /// <summary>A sphere holding the polygon (centre of its vertices, the farthest vertex), for quick rejections.</summary>
+    public D3 Center { get; } = Average(Polygon);
+
+    public double Radius { get; } = Polygon.Max(v => (v - Average(Polygon)).Length) + 1e-9;
+
+    private static D3 Average(D3[] p)
+    {
+        var c = new D3(0, 0, 0);
+        foreach (var v in p) c += v;
+        return c * (1.0 / p.Length);
+    }
 }

@@ -157,7 +157,7 @@ public sealed class PvsSolver
                     next = might.And(_solver._might.Cells(cell, i));
                     if (!next.HasAnyNotIn(_seen) && !(mightExit && _solver._might.Exit(cell, i) && !SeesOutside)) continue;
                 }
-                var target = ClipToChain(q.Polygon, separators);
+                var target = ClipToChain(q, separators);
                 if (target.Length == 0) continue;
                 if (q.IsExit)
                 {
@@ -178,8 +178,15 @@ public sealed class PvsSolver
             _onPath[cell] = false;
         }
 
-        private D3[] ClipToChain(D3[] polygon, List<DPlane> separators)
+        private D3[] ClipToChain(GraphPortal portal, List<DPlane> separators)
         {
+            // Most candidates lie wholly behind some plane: the portal's bounding sphere says so without clipping.
+            if (Behind(portal, _planes[0])) return [];
+            for (int k = Math.Max(1, _planes.Count - RecentPlanes); k < _planes.Count; k++)
+                if (Behind(portal, _planes[k])) return [];
+            foreach (var s in separators)
+                if (Behind(portal, s)) return [];
+            var polygon = portal.Polygon;
             var t = Winding.ClipFront(polygon, _planes[0], Slack);
             for (int k = Math.Max(1, _planes.Count - RecentPlanes); k < _planes.Count && t.Length > 0; k++)
                 t = Winding.ClipFront(t, _planes[k], Slack);
@@ -190,6 +197,9 @@ public sealed class PvsSolver
             }
             return t;
         }
+
+        // Nothing of the portal lies more than the slack in front of the plane (ClipFront would return nothing).
+        private static bool Behind(GraphPortal portal, DPlane plane) => plane.Distance(portal.Center) + portal.Radius <= Slack;
 
         public PvsResult Finish()
         {
