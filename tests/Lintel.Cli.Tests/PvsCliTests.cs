@@ -43,7 +43,7 @@ public class PvsCliTests
         Assert.Equal(0, WorldCliTests.Run("import", "openac", Fixture, "--out", world).Code);
         var (code, output, err) = WorldCliTests.Run("pvs", "--world", world, "--write");
         Assert.True(code == 0, err);
-X
+        Assert.Contains("wrote 16 records", output); // every EnvCell (the import already wrote the computed door lists)
         (code, output, err) = WorldCliTests.Run("pvs", "--world", world, "--check", "--json");
         Assert.True(code == 0, err);
         using var check = JsonDocument.Parse(output);
