@@ -152,27 +152,31 @@ internal static class Winding
                 ny /= len;
                 nz /= len;
                 var plane = new DPlane(new D3(nx, ny, nz), -(nx * b0.X + ny * b0.Y + nz * b0.Z));
-                var (fromMin, fromMax) = Range(from, plane);
-                if (fromMin < -tolerance && fromMax > tolerance) continue; // cuts the first polygon: no separator
-                var (toMin, toMax) = Range(to, plane);
-                bool flat = Math.Max(-fromMin, fromMax) <= tolerance && Math.Max(-toMin, toMax) <= tolerance;
+                // Most candidates cut the first polygon: stop reading it as soon as both sides show.
+                var f = Sides(from, plane, tolerance);
+                if (f == (true, true)) continue;
+                var t = Sides(to, plane, tolerance);
+                if (t == (true, true)) continue;
+                bool flat = f == (false, false) && t == (false, false);
                 if (flat) continue;
-                if (fromMax <= tolerance && toMin >= -tolerance) planes.Add(plane);
-                else if (fromMin >= -tolerance && toMax <= tolerance) planes.Add(plane.Flip());
+                if (!f.Front && !t.Back) planes.Add(plane);
+                else if (!f.Back && !t.Front) planes.Add(plane.Flip());
             }
         }
     }
 
-    private static (double Min, double Max) Range(D3[] poly, DPlane plane)
+    // Whether some vertex lies more than the tolerance in front of the plane, and whether some lies more than it behind.
+    private static (bool Front, bool Back) Sides(D3[] poly, DPlane plane, double tolerance)
     {
-        double min = double.PositiveInfinity, max = double.NegativeInfinity;
+        bool front = false, back = false;
         double nx = plane.Normal.X, ny = plane.Normal.Y, nz = plane.Normal.Z, d = plane.D;
         for (int i = 0; i < poly.Length; i++)
         {
             double v = nx * poly[i].X + ny * poly[i].Y + nz * poly[i].Z + d;
-            if (v < min) min = v;
-            if (v > max) max = v;
+            if (v > tolerance) front = true;
+            else if (v < -tolerance) back = true;
+            if (front && back) break;
         }
-        return (min, max);
+        return (front, back);
     }
 }
