@@ -1,0 +1,150 @@
+using System.Text.RegularExpressions;
+using Lintel.Readme.Tests.Samples;
+using Lintel.Samples;
+using Lintel.World;
+using Xunit;
+
+namespace Lintel.Readme.Tests;
+
+/// <summary>The sample world, built once for the README examples.</summary>
+public sealed class ReadmeWorld : IDisposable
+{
+    internal SampleWorldHost Host { get; } = new();
+
+    public void Dispose() => Host.Dispose();
+}
+
+/// <summary>
+/// Every package's README carries a C# example; each is a region of a file in Samples/ (so it compiles), the README's
+/// block must be that region word for word, and each example runs here against the sample world.
+/// </summary>
+[Collection("console")]
+public sealed partial class ReadmeTests : IClassFixture<ReadmeWorld>
+{
+    private readonly ReadmeWorld _w;
+
+    public ReadmeTests(ReadmeWorld w) => _w = w;
+
+    public static TheoryData<string, string> Packages => new()
+    {
+        { "Lintel.Dat", "DatSample.cs" },
+        { "Lintel.World", "WorldSample.cs" },
+        { "Lintel.Physics", "PhysicsSample.cs" },
+        { "Lintel.Visibility", "VisibilitySample.cs" },
+        { "Lintel.Render", "RenderSample.cs" },
+        { "Lintel.Authoring", "AuthoringSample.cs" },
+        { "Lintel.Scenarios", "ScenariosSample.cs" },
+    };
+
+    [Theory]
+    [MemberData(nameof(Packages))]
+    public void TheReadmesExampleIsTheCompiledSample(string package, string sample)
+    {
+        var readme = File.ReadAllText(Path.Combine(AppContext.BaseDirectory, "readmes", package, "README.md"));
+        var source = File.ReadAllText(Path.Combine(AppContext.BaseDirectory, "Samples", sample));
+        var region = Region().Match(source);
+        Assert.True(region.Success, $"{sample} has no README:begin/README:end region");
+        var expected = Dedent(region.Groups[1].Value);
+        var blocks = CodeBlock().Matches(readme).Select(m => m.Groups[1].Value.TrimEnd()).ToList();
+        Assert.True(blocks.Any(b => b.EndsWith(expected, StringComparison.Ordinal)), $"{package}/README.md does not show the example of Samples/{sample}:\n{expected}");
+        Assert.Contains("dotnet add package " + package, readme);
+    }
+
+    private static string Run(Action example)
+    {
+        var old = Console.Out;
+        var o = new StringWriter();
+        Console.SetOut(o);
+        try
+        {
+            example();
+        }
+        finally
+        {
+            Console.SetOut(old);
+        }
+        return o.ToString();
+    }
+
+    [Fact]
+    public void DatExampleListsTheVestibulesPortalsAndStabList()
+    {
+        var text = Run(() => DatSample.Run(_w.Host.Directory));
+        Assert.Contains("0xA9B40100: environment 0x0D", text);
+        Assert.Contains("portal to the outside", text);
+        Assert.Contains("portal to 0xA9B40101", text);
+        Assert.Contains("seen outside: True", text);
+    }
+
+    [Fact]
+    public void WorldExampleReadsTheCellGraph()
+    {
+        var text = Run(() => WorldSample.Run(_w.Host.Directory));
+        Assert.Contains("exit to the outside", text);
+        Assert.Contains("portal to 0xA9B40101", text);
+        Assert.Contains("is in the vestibule: True", text);
+    }
+
+    [Fact]
+    public void PhysicsExampleWalksIntoTheCottage()
+    {
+        CellId end = default;
+        var text = Run(() => end = PhysicsSample.Run(_w.Host.Directory));
+        Assert.Equal(new CellId(0xA9B40101), end); // street → vestibule → main room
+        Assert.Contains("0xA9B40100 → 0xA9B40101", text);
+        Assert.Contains("on the ground: True", text);
+    }
+
+    [Fact]
+    public void VisibilityExampleSeesTheLandscapeThroughTheDoor()
+    {
+        var plan = VisibilitySample.Run(_w.Host.Directory);
+        Assert.True(plan.LandscapeDrawn);
+        Assert.Equal(new CellId(0xA9B40100), plan.Root);
+        Assert.Contains(new CellId(0xA9B40100), plan.VisibleCells);
+    }
+
+    [Fact]
+    public void RenderExampleWritesAPng()
+    {
+        var png = Path.Combine(_w.Host.Directory, "view.png");
+        var frame = RenderSample.Run(_w.Host.Directory, png);
+        Assert.Equal((640, 480), (frame.Color.Width, frame.Color.Height));
+        Assert.Empty(frame.Problems);
+        Assert.Equal(new byte[] { 0x89, (byte)'P', (byte)'N', (byte)'G' }, File.ReadAllBytes(png)[..4]);
+    }
+
+    [Fact]
+    public void AuthoringExampleWritesADat()
+    {
+        var path = Path.Combine(_w.Host.Directory, "shed-cells.dat");
+        var text = Run(() => AuthoringSample.Run(path));
+        Assert.Contains("porch 0xA9B40100, store 0xA9B40101", text);
+        using var dat = Lintel.Dat.Container.DatFile.Open(path);
+        Assert.True(dat.Contains(0xA9B40100) && dat.Contains(0xA9B40101));
+    }
+
+    [Fact]
+    public void ScenariosExampleRunsAWalk()
+    {
+        const string json = """{ "startPlace": "street.cottage-door", "legs": [ { "ticks": 60, "velocity": [0, 2.5, 0] } ] }""";
+        var text = Run(() => ScenariosSample.Run(_w.Host.Directory, json));
+        Assert.Contains("→ 0xA9B40100", text);
+        Assert.Contains("0 spurious changes", text);
+    }
+
+    private static string Dedent(string block)
+    {
+        var lines = block.Replace("\r\n", "\n").Split('\n').Where((l, i) => i > 0 || l.Trim().Length > 0).ToList();
+        while (lines.Count > 0 && lines[^1].Trim().Length == 0) lines.RemoveAt(lines.Count - 1);
+        int indent = lines.Where(l => l.Trim().Length > 0).Min(l => l.Length - l.TrimStart().Length);
+        return string.Join("\n", lines.Select(l => l.Length >= indent ? l[indent..] : l.TrimStart())).TrimEnd();
+    }
+
+
+    [GeneratedRegex(@"// README:begin[^\n]*\n(.*?)\n[ \t]*// README:end", RegexOptions.Singleline)]
+    private static partial Regex Region();
+
+    [GeneratedRegex(@"```csharp\n(.*?)```", RegexOptions.Singleline)]
+    private static partial Regex CodeBlock();
+}
