@@ -57,8 +57,11 @@ internal static class BspCollision
             return TransitionState.OK;
         }
 
-        // Airborne: a hit (a negative one counts too) arms the landing test of the next attempt.
+        // Airborne: a hit (a negative one counts too) arms the landing test of the next attempt — or, for a
+        // path-clipped mover (the camera, a missile), stops it at the point of contact; only its foot sphere is tested.
         bool footHit = bsp.SphereIntersectsPoly(a, movement, out var hit, out _, out var negFoot);
+        if (t.ObjectInfo.Has(ObjectInfoState.PathClipped))
+            return footHit || negFoot != null ? CollideWithPoint(t, bsp, a, path.LocalSpaceCurrCenter[0], (hit ?? negFoot)!, scale) : TransitionState.OK;
         if (footHit || negFoot != null)
         {
             path.WalkableAllowance = PhysicsGlobals.LandingZ;
@@ -93,16 +96,100 @@ internal static class BspCollision
         return TransitionState.Adjusted;
     }
 
-    /// <summary>The polygon's plane, from local space into the candidate's landblock frame, as the contact plane.</summary>
-    private static void SetContactPlaneFrom(Transition t, PhysicsPolygon polygon, float scale)
+    /// <summary>
+    /// The polygon's plane, from local space into the candidate's landblock frame, as the contact plane — as retail
+    /// computes it (<c>Plane::localtoglobal</c>, then the whole distance times the part's scale): d = s·(d_l − n·o),
+    /// with o the part's origin in the candidate's landblock. The plane of the scaled surface is s·d_l − n·o; the two
+    /// agree only at scale 1 or with o along the plane. Retail's value is what its sweep lifts a foot against
+    /// (<see cref="Transition.AdjustOffset"/>) and restores as the last-known plane, so it is kept, not corrected.
+    /// </summary>
+    internal static Plane ContactPlaneOf(SpherePath path, Plane local, float scale)
     {
-        var path = t.SpherePath;
-        var local = polygon.Plane;
         var n = path.LocalSpaceFrame.LocalToGlobalVector(local.Normal);
         // The frame is landblock-local to the cell that was tested; re-express the plane in the candidate's landblock.
         var origin = path.LocalSpaceFrame.Origin - LandDefs.GetBlockOffset(path.LocalSpaceCell, path.CheckPos.Cell);
-        float d = local.D * scale - Vector3.Dot(n, origin);
-        t.CollisionInfo.SetContactPlane(new Plane(n, d), path.CheckPos.Cell, isWater: false);
+        return new Plane(n, (local.D - Vector3.Dot(n, origin)) * scale);
+    }
+
+    private static void SetContactPlaneFrom(Transition t, PhysicsPolygon polygon, float scale) =>
+        t.CollisionInfo.SetContactPlane(ContactPlaneOf(t.SpherePath, polygon.Plane, scale), t.SpherePath.CheckPos.Cell, isWater: false);
+
+    /// <summary>
+    /// Retail <c>BSPTREE::collide_with_pt</c>: a path-clipped mover's foot struck <paramref name="hitPoly"/>. Without
+    /// PerfectClip it stops (the normal, Collided: the sub-step is rejected). With it, the candidate is moved back to
+    /// where it first touches (<see cref="AdjustToPlane"/>) and the sub-step is accepted there (Adjusted); when no
+    /// touching point is found it stops short, without a normal.
+    /// </summary>
+    private static TransitionState CollideWithPoint(Transition t, PhysicsBsp bsp, Sphere check, Vector3 curr, PhysicsPolygon hitPoly, float scale)
+    {
+        var path = t.SpherePath;
+        if (!t.ObjectInfo.Has(ObjectInfoState.PerfectClip))
+        {
+            t.CollisionInfo.SetCollisionNormal(path.LocalSpaceFrame.LocalToGlobalVector(hitPoly.Plane.Normal));
+            return TransitionState.Collided;
+        }
+        var valid = check;
+        if (!AdjustToPlane(bsp, ref valid, curr, ref hitPoly)) return TransitionState.Collided;
+        t.CollisionInfo.SetCollisionNormal(path.LocalSpaceFrame.LocalToGlobalVector(hitPoly.Plane.Normal));
+        path.AddOffsetToCheckPos(path.LocalSpaceFrame.LocalToGlobalVector(valid.Center - check.Center) * scale);
+        return TransitionState.Adjusted;
+    }
+
+    private const int AdjustToPlaneRounds = 15;
+    private const float AdjustToPlaneTolerance = 0.02f;
+
+    /// <summary>
+    /// Retail <c>BSPTREE::adjust_to_plane</c>: the latest time along the step (from <paramref name="curr"/> to the
+    /// candidate) at which the sphere touches nothing. First the plane of the struck polygon gives a time directly
+    /// (re-aimed at whatever polygon is struck there), then bisection to 2 % of the step; 15 rounds in all.
+    /// ACE inverts the first test and reports the converged search as a failure; this follows retail.
+    /// </summary>
+    internal static bool AdjustToPlane(PhysicsBsp bsp, ref Sphere check, Vector3 curr, ref PhysicsPolygon hitPoly)
+    {
+        var movement = check.Center - curr;
+        float lo = 0, hi = 1;
+        int round = 0;
+        while (true)
+        {
+            float time = AdjustSphereToPoly(hitPoly.Plane, check.Radius, curr, movement);
+            if (time == 1) break; // the step starts on the plane: search the whole step
+            var at = new Sphere(curr + movement * time, check.Radius);
+            if (!bsp.SphereIntersectsPoly(at, movement, out var struck, out _))
+            {
+                lo = time;
+                break;
+            }
+            hi = time;
+            hitPoly = struck!;
+            if (++round >= AdjustToPlaneRounds) return false;
+        }
+        for (; round < AdjustToPlaneRounds; round++)
+        {
+            float mid = (lo + hi) * 0.5f;
+            if (bsp.SphereIntersectsPoly(new Sphere(curr + movement * mid, check.Radius), movement, out _, out _)) hi = mid;
+            else lo = mid;
+            if (hi - lo < AdjustToPlaneTolerance)
+            {
+                check = new Sphere(curr + movement * lo, check.Radius);
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /// <summary>
+    /// Retail <c>CPolygon::adjust_sphere_to_poly</c>: the time along <paramref name="movement"/> from
+    /// <paramref name="curr"/> at which the sphere's centre is one radius in front of the plane (behind it, when the
+    /// start is behind); 1 when the start already touches the plane, 0 when the step runs along it.
+    /// </summary>
+    internal static float AdjustSphereToPoly(Plane plane, float radius, Vector3 curr, Vector3 movement)
+    {
+        float p = plane.Distance(curr);
+        if (MathF.Abs(p) < radius) return 1;
+        float m = Vector3.Dot(plane.Normal, movement);
+        if (MathF.Abs(m) < PhysicsGlobals.Epsilon) return 0;
+        float target = p < 0 ? -radius : radius;
+        return (target - p) / m;
     }
 
     /// <summary>Retail <c>BSPTREE::step_sphere_up</c>.</summary>

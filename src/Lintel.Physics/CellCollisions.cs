@@ -24,8 +24,8 @@ internal static class CellCollisions
     }
 
     /// <summary>
-    /// Retail <c>CObjCell::find_obj_collisions</c> for the moving objects shadowed into a cell: each other body's
-    /// spheres (retail <c>CSphere::intersects_sphere</c>), skipping the mover itself. Not on initial placement.
+    /// Retail <c>CObjCell::find_obj_collisions</c> for the moving objects shadowed into a cell: each other body, by
+    /// retail <c>CPhysicsObj::FindObjCollisions</c>, skipping the mover itself. Not on initial placement.
     /// </summary>
     private static TransitionState FindBodyCollisions(Transition t, CellId cell)
     {
@@ -35,16 +35,67 @@ internal static class CellCollisions
         {
             var other = bodies[i];
             if (ReferenceEquals(other, t.Mover) || other.Cell == null) continue;
-            var toCandidate = LandDefs.GetBlockOffset(t.SpherePath.CheckPos.Cell, other.Position.Cell);
-            var spheres = other.Shape.Spheres;
-            for (int k = 0; k < spheres.Length; k++)
-            {
-                var center = other.Position.Frame.LocalToGlobal(spheres[k].Center) + toCandidate;
-                var state = ShapeCollision.SphereIntersectsSphere(t, center, spheres[k].Radius, isCreature: true);
-                if (state != TransitionState.OK) return state;
-            }
+            var state = FindObjCollisions(t, other);
+            if (state != TransitionState.OK) return state;
         }
         return TransitionState.OK;
+    }
+
+    /// <summary>
+    /// Retail <c>CPhysicsObj::FindObjCollisions</c>: one other body against the mover, in retail's order — an
+    /// ethereal target that ignores collisions is skipped; the camera passes through creatures; an ethereal pair
+    /// (either side, unless the target is static) only overlaps and never blocks; players pass through players
+    /// (unless both are PK, both PK-lite, or one is impenetrable); missiles are ignored by everyone, and a targeted
+    /// missile flies through every creature but its target; a creature's spheres cannot be stood on.
+    /// </summary>
+    private static TransitionState FindObjCollisions(Transition t, PhysicsBody other)
+    {
+        var path = t.SpherePath;
+        var info = t.ObjectInfo;
+        var ts = other.State;
+        if ((ts & (PhysicsState.Ethereal | PhysicsState.IgnoreCollisions)) == (PhysicsState.Ethereal | PhysicsState.IgnoreCollisions)) return TransitionState.OK;
+        bool creature = (other.Kind & ObjectKind.Creature) != 0;
+        if (creature && info.Has(ObjectInfoState.IsViewer)) return TransitionState.OK;
+        bool isStatic = (ts & PhysicsState.Static) != 0;
+        bool ethereal = (ts & PhysicsState.Ethereal) != 0 || (info.Ethereal && !isStatic);
+        if (ethereal && path.StepDown) return TransitionState.OK;
+        if (PlayersPassThrough(info, other.Kind) || info.MissileIgnore(other)) return TransitionState.OK;
+        bool isCreature = creature || (ts & PhysicsState.Missile) != 0;
+
+        path.ObstructionEthereal = ethereal;
+        t.CollisionInfo.SetSource(ImpactKind.Body, other);
+        var toCandidate = LandDefs.GetBlockOffset(path.CheckPos.Cell, other.Position.Cell);
+        var spheres = other.Shape.Spheres;
+        var state = TransitionState.OK;
+        for (int k = 0; k < spheres.Length && state == TransitionState.OK; k++)
+        {
+            var center = other.Position.Frame.LocalToGlobal(spheres[k].Center) + toCandidate;
+            state = ShapeCollision.SphereIntersectsSphere(t, center, spheres[k].Radius, isCreature);
+        }
+        if (state != TransitionState.OK && !path.StepDown)
+        {
+            if (isStatic)
+            {
+                if (!info.Has(ObjectInfoState.Contact)) t.CollisionInfo.CollidedWithEnvironment = true;
+            }
+            else if (ethereal || (isCreature && info.Has(ObjectInfoState.IgnoreCreatures)))
+            {
+                // Retail records the overlap (for collision reports) but does not let it block.
+                state = TransitionState.OK;
+                t.CollisionInfo.CollisionNormalValid = false;
+            }
+        }
+        path.ObstructionEthereal = false;
+        return state;
+    }
+
+    /// <summary>The PK exemption of retail <c>FindObjCollisions</c>: two players pass through each other unless both are PK, both PK-lite, or either is impenetrable.</summary>
+    private static bool PlayersPassThrough(ObjectInfo mover, ObjectKind target)
+    {
+        if ((target & ObjectKind.Player) == 0 || !mover.Has(ObjectInfoState.IsPlayer)) return false;
+        if (mover.Has(ObjectInfoState.IsImpenetrable) || (target & ObjectKind.Impenetrable) != 0) return false;
+        if (mover.Has(ObjectInfoState.IsPK) && (target & ObjectKind.PK) != 0) return false;
+        return !(mover.Has(ObjectInfoState.IsPKLite) && (target & ObjectKind.PKLite) != 0);
     }
 
     /// <summary>Retail <c>CEnvCell::find_env_collisions</c>: the cell's physics BSP in cell space.</summary>
@@ -52,6 +103,7 @@ internal static class CellCollisions
     {
         var path = t.SpherePath;
         path.ObstructionEthereal = false;
+        t.CollisionInfo.SetSource(ImpactKind.CellGeometry);
         path.CacheLocalSpaceSphere(cell.Frame, cell.Id, 1);
         var bsp = cell.Structure.PhysicsBsp;
         var state = path.InsertType == InsertType.InitialPlacement ? BspCollision.PlacementInsert(t, bsp) : BspCollision.FindCollisions(t, bsp, 1);
@@ -68,6 +120,7 @@ internal static class CellCollisions
     private static TransitionState FindStaticCollisions(Transition t, IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes, CellId cell)
     {
         if ((parts.Count == 0 && shapes.Count == 0) || t.SpherePath.InsertType == InsertType.InitialPlacement) return TransitionState.OK;
+        t.CollisionInfo.SetSource(ImpactKind.StaticObject);
         for (int i = 0; i < parts.Count; i++)
         {
             var part = parts[i];
@@ -138,6 +191,10 @@ internal static class CellCollisions
         if (water.BlockFlooded && !t.ObjectInfo.Has(ObjectInfoState.IsViewer) && !t.ObjectInfo.Has(ObjectInfoState.PathClipped))
             return TransitionState.Collided;
         var sphere = new Sphere(path.GlobalSphere[0].Center - toCell, path.GlobalSphere[0].Radius);
+        t.CollisionInfo.SetSource(ImpactKind.Terrain);
+        // The camera, and any perfect-clip query (retail sets PerfectClip only for the camera), backs out along its step.
+        if (t.ObjectInfo.Has(ObjectInfoState.IsViewer) || t.ObjectInfo.Has(ObjectInfoState.PerfectClip))
+            return ValidateWalkableViewer(t, sphere, path.GlobalCurrCenter[0] - LandDefs.GetBlockOffset(path.CurPos.Cell, cell.Id), plane);
         return ValidateWalkable(t, sphere, plane, isWater: water.Type != Lintel.World.Terrain.WaterType.NotWater, waterDepth: water.DepthAt(low.X, low.Y), cell.Id);
     }
 
@@ -184,12 +241,39 @@ internal static class CellCollisions
         return TransitionState.Adjusted;
     }
 
+    /// <summary>
+    /// Retail <c>OBJECTINFO::validate_walkable</c>, the viewer's branch: a camera sphere sunk into the terrain is
+    /// moved back along its sub-step to where it touches (Adjusted) — unless the sweep began indoors and the
+    /// contact lies outside this sub-step (a triangle under a floor or basement that the camera never really crosses).
+    /// No contact plane is ever set: the camera never stands on anything.
+    /// </summary>
+    private static TransitionState ValidateWalkableViewer(Transition t, Sphere sphere, Vector3 currCenter, Plane plane)
+    {
+        var path = t.SpherePath;
+        float dist = plane.Distance(sphere.Center) - sphere.Radius;
+        if (dist > -PhysicsGlobals.Epsilon) return TransitionState.OK;
+        var move = sphere.Center - currCenter;
+        float into = Vector3.Dot(move, plane.Normal);
+        float time = dist / into;
+        bool outdoorStart = !path.HasBeginPos || path.BeginCell == null || path.BeginCell.Id.IsOutdoor;
+        if (!(time > 0 && time <= 1) && !outdoorStart) return TransitionState.OK;
+        var ci = t.CollisionInfo;
+        ci.SetCollisionNormal(plane.Normal);
+        ci.CollidedWithEnvironment = true;
+        // A step that does not run into the plane cannot be backed out of it (retail would move by an infinite
+        // time here): refuse the step instead, so the camera stays at the last clear point.
+        if (!(into < -PhysicsGlobals.Epsilon) || !float.IsFinite(time)) return TransitionState.Collided;
+        path.AddOffsetToCheckPos(move * -time);
+        return TransitionState.Adjusted;
+    }
+
     /// <summary>Retail <c>CBuildingObj::find_building_collisions</c>: the shell's physics BSP in the building's frame.</summary>
     private static TransitionState FindBuildingCollisions(Transition t, LandCell cell, Building building)
     {
         var bsp = building.Model.PhysicsBsp;
         if (bsp == null) return TransitionState.OK;
         var path = t.SpherePath;
+        t.CollisionInfo.SetSource(ImpactKind.BuildingShell);
         path.BuildingCheck = true;
         var state = FindPartCollisions(t, bsp, building.ShellFrame, cell.Id, building.Model.Scale);
         path.BuildingCheck = false;

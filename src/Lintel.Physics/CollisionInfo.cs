@@ -32,6 +32,14 @@ internal sealed class CollisionInfo
     public bool CollidedWithEnvironment;
     public int FramesStationaryFall;
 
+    /// <summary>What the sweep is testing now (set by the per-cell dispatch), so a collision normal can say what it came from.</summary>
+    public ImpactKind SourceKind;
+    public PhysicsBody? SourceBody;
+
+    /// <summary>What the last collision normal came from (retail keeps only the collided object list; a missile query wants the one hit).</summary>
+    public ImpactKind HitKind;
+    public PhysicsBody? HitBody;
+
     public void Reset()
     {
         ContactPlaneValid = LastKnownContactPlaneValid = SlidingNormalValid = CollisionNormalValid = false;
@@ -41,6 +49,15 @@ internal sealed class CollisionInfo
         ContactPlaneCellId = LastKnownContactPlaneCellId = CellId.None;
         SlidingNormal = CollisionNormal = Vector3.Zero;
         FramesStationaryFall = 0;
+        SourceKind = HitKind = ImpactKind.None;
+        SourceBody = HitBody = null;
+    }
+
+    /// <summary>Names what the following collision tests are against.</summary>
+    public void SetSource(ImpactKind kind, PhysicsBody? body = null)
+    {
+        SourceKind = kind;
+        SourceBody = body;
     }
 
     public void SetContactPlane(Plane plane, CellId cell, bool isWater, bool onShape = false)
@@ -67,6 +84,8 @@ internal sealed class CollisionInfo
     {
         CollisionNormalValid = true;
         CollisionNormal = NormalizeOrZero(normal);
+        HitKind = SourceKind;
+        HitBody = SourceBody;
     }
 
     /// <summary>Retail <c>set_sliding_normal</c>: the horizontal part of the normal, normalised.</summary>

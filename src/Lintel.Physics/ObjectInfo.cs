@@ -11,7 +11,12 @@ internal enum ObjectInfoState : uint
     PathClipped = 0x8,
     FreeRotate = 0x10,
     PerfectClip = 0x40,
+    IsImpenetrable = 0x80,
+    IsPlayer = 0x100,
     EdgeSlide = 0x200,
+    IgnoreCreatures = 0x400,
+    IsPK = 0x800,
+    IsPKLite = 0x1000,
 }
 
 /// <summary>Retail <c>OBJECTINFO</c>: what the sweep knows about the moving object.</summary>
@@ -28,6 +33,15 @@ internal sealed class ObjectInfo
     /// <summary>The object has gravity (drives the stationary-fall counter).</summary>
     public bool HasGravity = true;
 
+    /// <summary>Retail <c>OBJECTINFO::ethereal</c>: the mover passes through every object that is not static.</summary>
+    public bool Ethereal;
+
+    /// <summary>The mover is a missile (retail reads the object's Missile state in <c>missile_ignore</c>).</summary>
+    public bool IsMissile;
+
+    /// <summary>Retail <c>targetID</c>: the body a missile is aimed at (it flies through other creatures), or null.</summary>
+    public PhysicsBody? Target;
+
     /// <summary>Set when the sweep stopped the object's velocity (retail calls set_velocity(0) immediately; the body applies it at commit).</summary>
     public bool VelocityStopped;
 
@@ -40,4 +54,16 @@ internal sealed class ObjectInfo
     public static bool IsValidWalkable(System.Numerics.Vector3 normal) => normal.Z >= PhysicsGlobals.FloorZ;
 
     public void StopVelocity() => VelocityStopped = true;
+
+    /// <summary>
+    /// Retail <c>OBJECTINFO::missile_ignore</c>: every mover ignores missiles; a missile ignores ethereal game
+    /// objects and, when it has a target, every creature but its target. (ACE's "two-way" rule is not retail.)
+    /// </summary>
+    public bool MissileIgnore(PhysicsBody other)
+    {
+        if ((other.State & PhysicsState.Missile) != 0) return true;
+        if (!IsMissile || ReferenceEquals(other, Target)) return false;
+        if ((other.State & PhysicsState.Ethereal) != 0 && other.Kind != ObjectKind.None) return true;
+        return Target != null && (other.Kind & ObjectKind.Creature) != 0;
+    }
 }

@@ -29,10 +29,15 @@ public sealed class PlacementException(string message) : Exception(message);
 /// </summary>
 public sealed class PhysicsBody
 {
-    private readonly Transition _transition;
+    private Transition? _transition; // made on first use: a body ticked by a crowd borrows its worker's
     private readonly CellGraph _graph;
     private readonly List<CellId> _shadowCells = [];
+    private readonly List<CellId> _pendingShadowCells = [];
+    private bool _shadowsPending;
     private double _pendingTime;
+
+    /// <summary>The state a new body has: it falls and reports collisions (no edge slide: a person walks off a ledge and falls).</summary>
+    public const PhysicsState DefaultState = PhysicsState.Gravity | PhysicsState.ReportCollisions;
 
     /// <param name="graph">The world the body moves in.</param>
     /// <param name="shape">Its collision shape, usually <see cref="BodyShape.FromSetup"/>.</param>
@@ -42,11 +47,28 @@ public sealed class PhysicsBody
         ArgumentNullException.ThrowIfNull(graph);
         ArgumentNullException.ThrowIfNull(shape);
         _graph = graph;
-        _transition = new Transition(graph);
         Shape = shape;
         Shadows = shadows;
-        LastSweep = new SweepDiagnostics(_transition);
+        LastSweep = new SweepDiagnostics(this);
     }
+
+    /// <summary>The body's own transition, for ticks and placements it runs itself (and for <see cref="LastSweep"/>).</summary>
+    internal Transition OwnTransition => _transition ??= new Transition(_graph);
+
+    /// <summary>The world the body moves in.</summary>
+    internal CellGraph Graph => _graph;
+
+    /// <summary>
+    /// Retail <c>PhysicsState</c>: what the sweep reads of this body as a mover (ethereal, missile, gravity, edge
+    /// slide) and as something others meet (ethereal, ignore-collisions, static, missile). <see cref="DefaultState"/> to begin with.
+    /// </summary>
+    public PhysicsState State { get; set; } = DefaultState;
+
+    /// <summary>What kind of game object the body is, for the body-to-body rules (a creature, to begin with).</summary>
+    public ObjectKind Kind { get; set; } = ObjectKind.Creature;
+
+    /// <summary>The body a missile is aimed at: a targeted missile flies through every other creature (retail <c>targetID</c>).</summary>
+    public PhysicsBody? MissileTarget { get; set; }
 
     /// <summary>The registry through which this body and others collide with each other (null: it meets only the world).</summary>
     public ObjectShadows? Shadows { get; }
@@ -73,10 +95,19 @@ public sealed class PhysicsBody
     /// <summary>How much of the speed into a surface comes back as a bounce.</summary>
     public float Elasticity { get; set; } = PhysicsGlobals.DefaultElasticity;
 
-    public bool HasGravity { get; set; } = true;
+    /// <summary>The <see cref="PhysicsState.Gravity"/> bit of <see cref="State"/>.</summary>
+    public bool HasGravity
+    {
+        get => (State & PhysicsState.Gravity) != 0;
+        set => State = value ? State | PhysicsState.Gravity : State & ~PhysicsState.Gravity;
+    }
 
-    /// <summary>Retail <c>EdgeSlide</c> state: refuse to walk off ledges. Off by default: a person walks off and falls.</summary>
-    public bool EdgeSlide { get; set; }
+    /// <summary>The <see cref="PhysicsState.EdgeSlide"/> bit of <see cref="State"/>: refuse to walk off ledges. Off by default: a person walks off and falls.</summary>
+    public bool EdgeSlide
+    {
+        get => (State & PhysicsState.EdgeSlide) != 0;
+        set => State = value ? State | PhysicsState.EdgeSlide : State & ~PhysicsState.EdgeSlide;
+    }
 
     /// <summary>Whether the body touches something it rests on, and what (the contact plane).</summary>
     public BodyContact Contact { get; private set; }
@@ -121,9 +152,15 @@ public sealed class PhysicsBody
         if (!float.IsFinite(o.X) || !float.IsFinite(o.Y) || !float.IsFinite(o.Z))
             throw new ArgumentException($"position {o} in {requested.Cell} is not finite", nameof(requested));
         if (!requested.Cell.IsInRange) throw new ArgumentException($"{requested.Cell} is not a valid cell id", nameof(requested));
+        PlaceWith(OwnTransition, requested, keepVelocity);
+    }
+
+    /// <summary><see cref="Place"/> with a borrowed transition (a crowd's).</summary>
+    internal void PlaceWith(Transition t, Position requested, bool keepVelocity)
+    {
+        var o = requested.Frame.Origin;
         var start = PlacementStart.Find(_graph, Shape, requested) ?? throw new PlacementException($"no cell contains {o} near {requested.Cell}");
-        var t = _transition;
-        InitTransition();
+        InitTransition(t);
         t.SpherePath.InitPath(start.Cell, null, start.Position);
         TransitionCount++;
         if (!t.FindValidPosition() || t.SpherePath.CurCell == null)
@@ -139,24 +176,28 @@ public sealed class PhysicsBody
     /// carried over, so a caller at 30 Hz moves every tick (retail's strict test would step every other tick,
     /// with double steps, because 1/30 is not greater than 1/30).
     /// </summary>
-    public void Tick(double seconds, Vector3 walkVelocity) => Advance(seconds, walkVelocity, PhysicsGlobals.MinQuantum - QuantumTolerance);
+    public void Tick(double seconds, Vector3 walkVelocity) => Advance(OwnTransition, seconds, walkVelocity, PhysicsGlobals.MinQuantum - QuantumTolerance);
+
+    /// <summary><see cref="Tick"/> with a borrowed transition (a crowd worker's).</summary>
+    internal void TickWith(Transition t, double seconds, Vector3 walkVelocity) => Advance(t, seconds, walkVelocity, PhysicsGlobals.MinQuantum - QuantumTolerance);
 
     /// <summary>
     /// Retail <c>CPhysicsObj::update_object</c>'s quantum rule, exactly: time accumulates; more than 2 s at once is
     /// dropped; it is stepped in quanta of at most 0.1 s, and a remainder is stepped only when it is strictly greater
     /// than 1/30 s (else it waits for the next call). Use <see cref="Tick"/> unless you need that rule bit for bit.
     /// </summary>
-    public void UpdateObject(double seconds, Vector3 walkVelocity) => Advance(seconds, walkVelocity, PhysicsGlobals.MinQuantum);
+    public void UpdateObject(double seconds, Vector3 walkVelocity) => Advance(OwnTransition, seconds, walkVelocity, PhysicsGlobals.MinQuantum);
 
     /// <summary>Slack under which <see cref="Tick"/> treats a remainder as a whole minimum quantum (float time steps rarely sum exactly).</summary>
     private const double QuantumTolerance = 1e-6;
 
-    private void Advance(double seconds, Vector3 walkVelocity, double minQuantum)
+    private void Advance(Transition t, double seconds, Vector3 walkVelocity, double minQuantum)
     {
         if (Cell == null) throw new InvalidOperationException("the body has not been placed");
         if (!double.IsFinite(seconds) || seconds < 0) throw new ArgumentOutOfRangeException(nameof(seconds), seconds, "a finite, non-negative time");
         if (!float.IsFinite(walkVelocity.X) || !float.IsFinite(walkVelocity.Y) || !float.IsFinite(walkVelocity.Z))
             throw new ArgumentException($"walk velocity {walkVelocity} is not finite", nameof(walkVelocity));
+        if ((State & PhysicsState.Static) != 0) return; // static objects never move (retail does not update them)
         _pendingTime += seconds;
         if (_pendingTime > PhysicsGlobals.HugeQuantum)
         {
@@ -165,12 +206,12 @@ public sealed class PhysicsBody
         }
         while (_pendingTime > PhysicsGlobals.MaxQuantum)
         {
-            UpdateObjectInternal((float)PhysicsGlobals.MaxQuantum, walkVelocity);
+            UpdateObjectInternal(t, (float)PhysicsGlobals.MaxQuantum, walkVelocity);
             _pendingTime -= PhysicsGlobals.MaxQuantum;
         }
         if (_pendingTime > minQuantum)
         {
-            UpdateObjectInternal((float)_pendingTime, walkVelocity);
+            UpdateObjectInternal(t, (float)_pendingTime, walkVelocity);
             _pendingTime = 0;
         }
     }
@@ -187,24 +228,69 @@ public sealed class PhysicsBody
     private void UpdateShadows(Transition t)
     {
         if (Shadows == null) return;
-        RemoveShadows();
+        CollectShadowCells(t, _pendingShadowCells);
+        ApplyShadowCells(_pendingShadowCells);
+    }
+
+    /// <summary>The cells of the transition's cell array and the body's own cell, each once.</summary>
+    private void CollectShadowCells(Transition t, List<CellId> into)
+    {
+        into.Clear();
         var cells = t.CellArray;
         for (int i = 0; i < cells.Count; i++)
+            if (!into.Contains(cells[i].Id)) into.Add(cells[i].Id);
+        if (Cell != null && !into.Contains(Cell.Id)) into.Add(Cell.Id);
+    }
+
+    private void ApplyShadowCells(List<CellId> cells)
+    {
+        RemoveShadows();
+        for (int i = 0; i < cells.Count; i++)
         {
-            var id = cells[i].Id;
-            if (_shadowCells.Contains(id)) continue;
-            _shadowCells.Add(id);
-            Shadows.Add(id, this);
-        }
-        if (Cell != null && !_shadowCells.Contains(Cell.Id))
-        {
-            _shadowCells.Add(Cell.Id);
-            Shadows.Add(Cell.Id, this);
+            _shadowCells.Add(cells[i]);
+            Shadows!.Add(cells[i], this);
         }
     }
 
+    /// <summary>
+    /// Set by a crowd for the bodies it ticks in parallel: a commit records the cells to shadow into instead of
+    /// writing the shared registry, which the crowd then applies between phases (<see cref="ApplyPendingShadows"/>).
+    /// </summary>
+    internal bool ShadowsDeferred
+    {
+        get => _shadowsDeferred;
+        set => _shadowsDeferred = value;
+    }
+
+    private bool _shadowsDeferred;
+
+    private void CapturePendingShadows(Transition t)
+    {
+        if (Shadows == null) return;
+        CollectShadowCells(t, _pendingShadowCells);
+        _shadowsPending = true;
+    }
+
+    /// <summary>Writes the shadows a deferred commit recorded (single-threaded, between a crowd's phases).</summary>
+    internal void ApplyPendingShadows()
+    {
+        if (!_shadowsPending) return;
+        _shadowsPending = false;
+        ApplyShadowCells(_pendingShadowCells);
+    }
+
+    private static ObjectInfoState KindState(ObjectKind kind)
+    {
+        var s = ObjectInfoState.None;
+        if ((kind & ObjectKind.Player) != 0) s |= ObjectInfoState.IsPlayer;
+        if ((kind & ObjectKind.PK) != 0) s |= ObjectInfoState.IsPK;
+        if ((kind & ObjectKind.PKLite) != 0) s |= ObjectInfoState.IsPKLite;
+        if ((kind & ObjectKind.Impenetrable) != 0) s |= ObjectInfoState.IsImpenetrable;
+        return s;
+    }
+
     /// <summary>Retail <c>UpdateObjectInternal</c>: one quantum.</summary>
-    internal void UpdateObjectInternal(float q, Vector3 walkVelocity)
+    internal void UpdateObjectInternal(Transition t, float q, Vector3 walkVelocity)
     {
         LastSweep.Ran = false;
         var frame = Position.Frame;
@@ -239,11 +325,10 @@ public sealed class PhysicsBody
             return; // no motion this quantum: nothing to sweep, the cell cannot change
 
         bool wasGrounded = OnWalkable;
-        var t = _transition;
-        InitTransition();
+        InitTransition(t);
         t.SpherePath.InitPath(Cell, Position, desired);
         TransitionCount++;
-        LastSweep.Ran = true;
+        LastSweep.Ran = ReferenceEquals(t, _transition);
         if (t.FindValidPosition() && t.SpherePath.CurCell != null)
         {
             if (t.ObjectInfo.VelocityStopped) Velocity = Vector3.Zero;
@@ -254,12 +339,19 @@ public sealed class PhysicsBody
         else if (t.ObjectInfo.VelocityStopped) Velocity = Vector3.Zero;
     }
 
-    private void InitTransition()
+    /// <summary>Retail <c>get_object_info</c> and <c>OBJECTINFO::init</c>: the body's state as the sweep sees it.</summary>
+    private void InitTransition(Transition t)
     {
-        var t = _transition;
         var state = ObjectInfoState.None;
         if (EdgeSlide) state |= ObjectInfoState.EdgeSlide;
+        bool missile = (State & PhysicsState.Missile) != 0;
+        if (missile) state |= ObjectInfoState.PathClipped; // retail takes path clipping from Missile, not from PathClipped
+        state |= KindState(Kind);
         t.Init(state, 1, Shape.StepUpHeight, Shape.StepDownHeight, HasGravity);
+        t.ObjectInfo.StepDown = !missile;
+        t.ObjectInfo.IsMissile = missile;
+        t.ObjectInfo.Target = missile ? MissileTarget : null;
+        t.ObjectInfo.Ethereal = (State & PhysicsState.Ethereal) != 0;
         t.Shadows = Shadows;
         t.Mover = this;
         var contact = Contact;
@@ -305,7 +397,8 @@ public sealed class PhysicsBody
         LastCollisionNormal = ci.CollisionNormalValid ? ci.CollisionNormal : null;
         FramesStationaryFall = ci.FramesStationaryFall >= 3 ? 0 : ci.FramesStationaryFall;
         HandleAllCollisions(ci, wasOnWalkable);
-        UpdateShadows(t);
+        if (_shadowsDeferred) CapturePendingShadows(t);
+        else UpdateShadows(t);
         // Last, once the body's state and shadows are whole: a handler may move other bodies or despawn this one.
         if (old != newCell.Id) CellChanged?.Invoke(this, new CellChangedEventArgs(old, newCell.Id, Position));
     }
@@ -317,6 +410,9 @@ public sealed class PhysicsBody
     /// </summary>
     private void HandleAllCollisions(CollisionInfo ci, bool wasOnWalkable)
     {
+        // A missile that hit something is a missile no more (retail, unless what it hit ignores collisions).
+        if ((State & PhysicsState.Missile) != 0 && ci.CollisionNormalValid && (ci.HitBody == null || (ci.HitBody.State & PhysicsState.IgnoreCollisions) == 0))
+            State &= ~(PhysicsState.Missile | PhysicsState.AlignPath | PhysicsState.PathClipped);
         if (ci.FramesStationaryFall > 1)
         {
             Velocity = Vector3.Zero;
@@ -324,6 +420,11 @@ public sealed class PhysicsBody
         }
         bool bounce = !(wasOnWalkable && OnWalkable);
         if (!bounce || !ci.CollisionNormalValid) return;
+        if ((State & PhysicsState.Inelastic) != 0)
+        {
+            Velocity = Vector3.Zero;
+            return;
+        }
         float into = Vector3.Dot(Velocity, ci.CollisionNormal);
         if (into < 0) Velocity -= ci.CollisionNormal * (into * (Elasticity + 1));
     }

@@ -9,9 +9,10 @@ namespace Lintel.Physics;
 /// given in the candidate's landblock frame (<see cref="SpherePath.GlobalSphere"/>'s); the current centres are
 /// carried into that frame by the block offset.
 /// <para>
-/// Not ported: the <c>PerfectClip</c> time-of-impact adjustment of <c>collide_with_point</c> (a PathClipped missile
-/// that asks for a perfect clip gets the plain collide — the normal and Collided — instead), and the
-/// creature-target exemptions (a static object is never a creature).
+/// A path-clipped mover (the camera, a missile) takes <c>collide_with_point</c>: without <c>PerfectClip</c> it
+/// stops (the normal, Collided); with it, the candidate is moved back to the time of impact, by retail's formulas
+/// (<c>CSphere::find_time_of_collision</c>, <c>CCylSphere::collide_with_point</c>; ACE negates the sphere's time and
+/// moves the cylinder's candidate the wrong way, which no server object notices because none has PerfectClip).
 /// </para>
 /// </summary>
 internal static class ShapeCollision
@@ -52,9 +53,9 @@ internal static class ShapeCollision
                 return TransitionState.OK;
             }
             if (info.Has(ObjectInfoState.PathClipped))
-                return hitA ? CylCollideWithPoint(t, cyl, dA, radsum, 0) : TransitionState.OK;
+                return hitA ? CylCollideWithPoint(t, cyl, a, dA, radsum, 0) : TransitionState.OK;
             if (hitA) return CylLandOn(t, cyl, dA, radsum);
-            if (hitB) return CylCollideWithPoint(t, cyl, dB, radsum, 1);
+            if (hitB) return CylCollideWithPoint(t, cyl, b, dB, radsum, 1);
             return TransitionState.OK;
         }
         return hitA || hitB ? CylLand(t, cyl, a, dA, radsum) : TransitionState.OK;
@@ -126,9 +127,75 @@ internal static class ShapeCollision
     private static TransitionState CylLandOn(Transition t, Cylinder cyl, Vector3 dA, float radsum) =>
         ArmLanding(t, cyl.CollisionNormal(t.SpherePath, dA, radsum, 0));
 
-    /// <summary>Retail <c>CCylSphere::collide_with_point</c> without <c>PerfectClip</c>: record the normal and stop.</summary>
-    private static TransitionState CylCollideWithPoint(Transition t, Cylinder cyl, Vector3 disp, float radsum, int sphere) =>
-        CollideAlong(t, cyl.CollisionNormal(t.SpherePath, disp, radsum, sphere));
+    /// <summary>
+    /// Retail <c>CCylSphere::collide_with_point</c>: without <c>PerfectClip</c>, record the normal and stop; with it,
+    /// move the candidate back to where it first touches the side or a cap (retail measures the step from sphere 0's
+    /// current centre).
+    /// </summary>
+    private static TransitionState CylCollideWithPoint(Transition t, Cylinder cyl, Sphere s, Vector3 disp, float radsum, int sphere)
+    {
+        var path = t.SpherePath;
+        var normal = cyl.NormalOfCollision(path, s.Radius, disp, radsum, sphere, out bool definite);
+        if (normal == Vector3.Zero) return TransitionState.Collided;
+        if (!t.ObjectInfo.Has(ObjectInfoState.PerfectClip)) return CollideAlong(t, normal);
+
+        var curr = CurrentCenter(path, 0);
+        var m = s.Center - curr;
+        var e = CurrentCenter(path, sphere) - cyl.Low;
+        float r = s.Radius, rs = radsum + Eps, time;
+        if (!definite || normal.Z != 0)
+        {
+            if (MathF.Abs(m.Z) < Eps) return TransitionState.Collided;
+            if (m.Z > 0)
+            {
+                time = -(e.Z + r) / m.Z; // rising into the base
+                normal = new Vector3(0, 0, -1);
+            }
+            else
+            {
+                time = (r + cyl.Height - e.Z) / m.Z; // falling onto the top
+                normal = Vector3.UnitZ;
+            }
+            if (!definite)
+            {
+                float x = e.X + m.X * time, y = e.Y + m.Y * time;
+                if (x * x + y * y >= rs * rs)
+                {
+                    // Clear of the cap at that height: it is the side that is struck.
+                    if (!SideTime(e, m, rs, out time)) return TransitionState.Collided;
+                    normal = SideNormal(e, m, time, rs);
+                }
+            }
+        }
+        else
+        {
+            if (!SideTime(e, m, rs, out time) || time < 0 || time > 1) return TransitionState.Collided;
+            normal = SideNormal(e, m, time, rs);
+        }
+        if (!(time >= 0 && time <= 1)) return TransitionState.Collided;
+        t.CollisionInfo.SetCollisionNormal(normal);
+        path.AddOffsetToCheckPos(curr + m * time - s.Center);
+        return TransitionState.Adjusted;
+    }
+
+    /// <summary>When the centre, moving by <paramref name="m"/> from <paramref name="e"/> (relative to the axis), is <paramref name="rs"/> from the axis: the entry root, else the exit root.</summary>
+    private static bool SideTime(Vector3 e, Vector3 m, float rs, out float time)
+    {
+        time = 0;
+        float a = m.X * m.X + m.Y * m.Y;
+        if (a < Eps) return false;
+        float b = e.X * m.X + e.Y * m.Y;
+        float c = e.X * e.X + e.Y * e.Y - rs * rs;
+        float disc = b * b - a * c;
+        if (disc < 0) return false;
+        float root = MathF.Sqrt(disc);
+        time = (-b - root) / a;
+        if (time < 0) time = (-b + root) / a;
+        return true;
+    }
+
+    private static Vector3 SideNormal(Vector3 e, Vector3 m, float time, float rs) =>
+        new((e.X + m.X * time) / rs, (e.Y + m.Y * time) / rs, 0);
 
     /// <summary>The landing half of <c>land_on_cylinder</c> / <c>land_on_sphere</c>: remember the normal, expect ground.</summary>
     private static TransitionState ArmLanding(Transition t, Vector3 normal)
@@ -165,6 +232,24 @@ internal static class ShapeCollision
         /// <paramref name="sphere"/>'s current centre if that was clear of the side, else up or down the axis —
         /// up when the candidate (<paramref name="checkDisp"/>) is not above the current centre.
         /// </summary>
+        /// <summary>
+        /// Retail <c>CCylSphere::normal_of_collision</c>: <see cref="CollisionNormal"/>, and whether it is definite —
+        /// from the side when the sphere already overlapped the cylinder's height at the start or does not move
+        /// vertically; always for a cap.
+        /// </summary>
+        public Vector3 NormalOfCollision(SpherePath path, float sphereRadius, Vector3 checkDisp, float radsum, int sphere, out bool definite)
+        {
+            var current = CurrentCenter(path, sphere) - Low;
+            if (current.X * current.X + current.Y * current.Y > radsum * radsum)
+            {
+                float half = Height * 0.5f;
+                definite = sphereRadius - Eps + half >= MathF.Abs(half - current.Z) || MathF.Abs(current.Z - checkDisp.Z) <= Eps;
+                return CollisionInfo.NormalizeOrZero(new Vector3(current.X, current.Y, 0));
+            }
+            definite = true;
+            return new Vector3(0, 0, checkDisp.Z - current.Z <= 0 ? 1 : -1);
+        }
+
         public Vector3 CollisionNormal(SpherePath path, Vector3 checkDisp, float radsum, int sphere)
         {
             var current = CurrentCenter(path, sphere) - Low;
@@ -205,9 +290,9 @@ internal static class ShapeCollision
                 return TransitionState.OK;
             }
             if (info.Has(ObjectInfoState.PathClipped))
-                return hitA ? SphereCollideWithPoint(t, center, 0) : TransitionState.OK;
+                return hitA ? SphereCollideWithPoint(t, center, radius, 0) : TransitionState.OK;
             if (hitA) return SphereLandOn(t, center);
-            if (hitB) return SphereCollideWithPoint(t, center, 1);
+            if (hitB) return SphereCollideWithPoint(t, center, radius, 1);
             return TransitionState.OK;
         }
         return (hitA || hitB) && !isCreature ? SphereLand(t, center, radius, a, dA, radsum) : TransitionState.OK;
@@ -290,9 +375,41 @@ internal static class ShapeCollision
     private static TransitionState SphereLandOn(Transition t, Vector3 center) =>
         ArmLanding(t, CollisionInfo.NormalizeOrZero(CurrentCenter(t.SpherePath, 0) - center));
 
-    /// <summary>Retail <c>CSphere::collide_with_point</c> without <c>PerfectClip</c>: record the normal and stop.</summary>
-    private static TransitionState SphereCollideWithPoint(Transition t, Vector3 center, int sphere) =>
-        CollideAlong(t, CollisionInfo.NormalizeOrZero(CurrentCenter(t.SpherePath, sphere) - center));
+    /// <summary>
+    /// Retail <c>CSphere::collide_with_point</c>: without <c>PerfectClip</c>, record the normal and stop; with it, move
+    /// the candidate back along the step to the time the two spheres touch (<see cref="FindTimeOfCollision"/>).
+    /// </summary>
+    private static TransitionState SphereCollideWithPoint(Transition t, Vector3 center, float radius, int sphere)
+    {
+        var path = t.SpherePath;
+        var curr = CurrentCenter(path, sphere);
+        if (!t.ObjectInfo.Has(ObjectInfoState.PerfectClip)) return CollideAlong(t, CollisionInfo.NormalizeOrZero(curr - center));
+        var s = path.GlobalSphere[sphere];
+        float rs = s.Radius + radius; // retail's radsum + ε
+        var m = s.Center - curr;
+        float time = FindTimeOfCollision(m, curr - center, rs);
+        if (time < Eps || time > 1) return TransitionState.Collided;
+        var offset = m * time - m;
+        t.CollisionInfo.SetCollisionNormal((s.Center + offset - center) / rs);
+        path.AddOffsetToCheckPos(offset);
+        return TransitionState.Adjusted;
+    }
+
+    /// <summary>
+    /// Retail <c>CSphere::find_time_of_collision</c>: when a centre starting <paramref name="start"/> from the other's
+    /// and moving by <paramref name="m"/> comes within <paramref name="reach"/> — the entry root, or the exit root when
+    /// the entry lies behind; −1 when it starts within reach, does not move, or never comes close enough.
+    /// </summary>
+    internal static float FindTimeOfCollision(Vector3 m, Vector3 start, float reach)
+    {
+        float a = m.LengthSquared();
+        float b = -Vector3.Dot(start, m);
+        float c = start.LengthSquared() - reach * reach;
+        float disc = b * b - a * c;
+        if (c < Eps || a < Eps || disc < 0) return -1;
+        float root = MathF.Sqrt(disc);
+        return (b - root < 0 ? b + root : b - root) / a;
+    }
 
     /// <summary>Sphere <paramref name="sphere"/>'s current centre, carried into the candidate's landblock frame.</summary>
     private static Vector3 CurrentCenter(SpherePath path, int sphere) => path.GlobalCurrCenter[sphere] - path.CurToCheckBlockOffset;

@@ -10,11 +10,13 @@ namespace Lintel.Physics;
 /// </summary>
 public sealed class SweepDiagnostics
 {
-    private readonly Transition _t;
+    private readonly PhysicsBody _body;
 
-    internal SweepDiagnostics(Transition transition) => _t = transition;
+    internal SweepDiagnostics(PhysicsBody body) => _body = body;
 
-    /// <summary>Whether the last quantum ran a transition (false when the body did not move).</summary>
+    private Transition _t => _body.OwnTransition;
+
+    /// <summary>Whether the last quantum ran the body's own transition (false when the body did not move, or a crowd ticked it).</summary>
     public bool Ran { get; internal set; }
 
     /// <summary>Where the sweep started.</summary>

@@ -50,6 +50,8 @@ internal sealed class Transition
         ObjectInfo.HasGravity = hasGravity;
         ObjectInfo.StepDown = true;
         ObjectInfo.VelocityStopped = false;
+        ObjectInfo.Ethereal = ObjectInfo.IsMissile = false;
+        ObjectInfo.Target = null;
         CollisionInfo.Reset();
         CellArray.Clear();
         CellArray.DoNotLoadCells = true;
@@ -129,7 +131,8 @@ internal sealed class Transition
         FinalCheckPos = path.CurPos; // no stale probe from an earlier sweep, whichever way this one ends
         if (path.BeginCell == null) return false;
         CalcNumSteps(out var offset, out var offsetPerStep, out int numSteps);
-        if (numSteps > PhysicsGlobals.MaxSubSteps) return false;
+        // Lintel's bound on a runaway request (retail has none); the camera's boom is never refused (retail too).
+        if (numSteps > PhysicsGlobals.MaxSubSteps && !ObjectInfo.Has(ObjectInfoState.IsViewer)) return false;
         bool freeRotate = ObjectInfo.Has(ObjectInfoState.FreeRotate);
         if (freeRotate) path.CurPos = path.CurPos with { Frame = path.CurPos.Frame with { Orientation = path.EndPos.Frame.Orientation } };
         path.SetCheckPos(path.CurPos, path.CurCell);
