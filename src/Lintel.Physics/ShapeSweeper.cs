@@ -96,7 +96,8 @@ public sealed class ShapeSweeper
     /// <summary>Radius of <see cref="Shoot"/>'s projectile sphere unless another is given.</summary>
     public const float DefaultProjectileRadius = 0.1f;
 
-    private readonly Sphere[] _projectile = new Sphere[1];
+    private Sphere[] _projectile = [];
+    private BodyShape? _projectileShape; // kept while the radius is the same, so a shot allocates nothing
 
     /// <summary>
     /// Fires a projectile sphere (centred on <paramref name="from"/>) with <paramref name="velocity"/>: retail's
@@ -116,8 +117,12 @@ public sealed class ShapeSweeper
             throw new ArgumentException($"velocity {velocity} is not finite", nameof(velocity));
         if (!(radius > 0) || !float.IsFinite(radius)) throw new ArgumentException($"radius {radius} must be positive and finite", nameof(radius));
         if (!(seconds > 0) || !double.IsFinite(seconds)) throw new ArgumentException($"flight time {seconds} must be positive and finite", nameof(seconds));
-        _projectile[0] = new Sphere(Vector3.Zero, radius);
-        var shape = new BodyShape(_projectile, 0, 0, 0, radius);
+        if (_projectileShape == null || _projectileShape.Radius != radius)
+        {
+            _projectile = [new Sphere(Vector3.Zero, radius)];
+            _projectileShape = new BodyShape(_projectile, 0, 0, 0, radius);
+        }
+        var shape = _projectileShape;
         Validate(shape, from, nameof(from));
         if (PlacementStart.Find(_graph, shape, from) is not { } start) return Missed(from, CellId.None, 0, succeeded: false);
         ObjCell cell = start.Cell;
