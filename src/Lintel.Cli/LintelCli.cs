@@ -30,6 +30,7 @@ public static class LintelCli
         root.Subcommands.Add(ViewCommands.Render(console));
         var bench = new Command("bench", "Measure Lintel's hot paths on this machine and world.");
         bench.Subcommands.Add(WalkCommands.BenchWalk(console));
+        bench.Subcommands.Add(WalkCommands.BenchCrowd(console));
         bench.Subcommands.Add(ViewCommands.BenchPView(console));
         root.Subcommands.Add(bench);
         var parse = root.Parse(args);

@@ -119,6 +119,39 @@ internal static class WalkCommands
         return cmd;
     }
 
+    public static Command BenchCrowd(CliConsole console)
+    {
+        var bodies = new Option<int>("--bodies") { Description = "How many bodies.", DefaultValueFactory = _ => 10_000 };
+        var landblocks = new Option<int>("--landblocks") { Description = "How many landblocks they are spread over (cloned from --landblock).", DefaultValueFactory = _ => 100 };
+        var source = new Option<string>("--landblock") { Description = "The landblock whose terrain is cloned.", DefaultValueFactory = _ => "0xA9B4" };
+        var workers = new Option<int>("--workers") { Description = "Threads (0: one per processor).", DefaultValueFactory = _ => 0 };
+        var ticks = new Option<int>("--ticks") { Description = "Ticks measured (after 30 of warm-up).", DefaultValueFactory = _ => 300 };
+        var seed = new Option<int>("--seed") { Description = "Seeds the bodies' starts and headings.", DefaultValueFactory = _ => 1 };
+        var json = new Option<bool>("--json") { Description = "Machine-readable result." };
+        var world = WorldCommands.WorldOption();
+        var cmd = new Command("crowd", "A server's worth of bodies stepped every 1/30 s tick on every core: tick time and bytes allocated per tick.") { bodies, landblocks, source, workers, ticks, seed, world, json };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            int n = p.GetValue(bodies), m = p.GetValue(landblocks), w = p.GetValue(workers), t = p.GetValue(ticks);
+            if (n < 1 || n > 1_000_000) throw new CliUsageException("--bodies must be in [1, 1000000]");
+            if (m < 1 || m > 4096) throw new CliUsageException("--landblocks must be in [1, 4096]");
+            if (w < 0 || w > 256) throw new CliUsageException("--workers must be in [0, 256]");
+            if (t < 1 || t > 100_000) throw new CliUsageException("--ticks must be in [1, 100000]");
+            uint lbId = CliIds.Parse(p.GetValue(source)!, "--landblock");
+            if (lbId > 0xFFFF) lbId >>= 16;
+            using var opened = OpenedWorld.Open(p.GetValue(world), console);
+            var lb = opened.Graph.GetLandblock((ushort)lbId) ?? throw new CliUsageException($"--landblock 0x{lbId:X4}: the world has no such landblock");
+            using var run = new CrowdRun(lb, BodyShapeFor(opened), n, m, w, p.GetValue(seed));
+            var r = run.Measure(30, t);
+            if (p.GetValue(json))
+                CliJson.Write(console.Out, new { bodies = r.Bodies, landblocks = r.Landblocks, workers = r.Workers, ticks = r.Ticks, tickMedianMs = Math.Round(r.TickMedianMs, 3), tickP99Ms = Math.Round(r.TickP99Ms, 3), bytesPerTick = Math.Round(r.BytesPerTick, 1), cellChanges = r.CellChanges, checksum = $"{r.Checksum:X16}" });
+            else
+                console.Out.WriteLine($"{r.Bodies:N0} bodies over {r.Landblocks} landblocks on {r.Workers} threads: tick median {r.TickMedianMs:F2} ms, p99 {r.TickP99Ms:F2} ms, {r.BytesPerTick:N1} bytes allocated per tick, {r.CellChanges:N0} cell changes in {r.Ticks} ticks (checksum {r.Checksum:X16})");
+            return 0;
+        }));
+        return cmd;
+    }
+
     internal static BodyShape BodyShapeFor(OpenedWorld world)
     {
         var setupText = world.Manifest?.BodySetup ?? "0x02000001";

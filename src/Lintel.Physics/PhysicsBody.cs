@@ -264,6 +264,10 @@ public sealed class PhysicsBody
 
     private bool _shadowsDeferred;
 
+    /// <summary>The crowd phase this body steps in, and the landblock it was bucketed by (see <see cref="BodyCrowd"/>).</summary>
+    internal int CrowdPhase;
+    internal ushort CrowdBucket;
+
     private void CapturePendingShadows(Transition t)
     {
         if (Shadows == null) return;

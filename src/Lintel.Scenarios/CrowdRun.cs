@@ -1,0 +1,185 @@
+using System.Diagnostics;
+using System.Numerics;
+using Lintel.World;
+using Lintel.World.Cells;
+using Lintel.World.Sources;
+using Lintel.World.Terrain;
+
+namespace Lintel.Scenarios;
+
+/// <summary>
+/// A world of many landblocks cloned from one: its terrain (heights and types) mirrored on every other column and
+/// row, so neighbouring clones meet edge to edge with no step at the seams. Terrain only: the source's buildings,
+/// rooms and static objects are not cloned. Landblocks outside the grid are absent.
+/// </summary>
+public sealed class ClonedTerrainWorld : IWorldSource
+{
+    private readonly LandblockTerrain _source;
+
+    /// <param name="source">The landblock whose terrain is cloned.</param>
+    /// <param name="firstX">Landblock x of the grid's west column.</param>
+    /// <param name="firstY">Landblock y of the grid's south row.</param>
+    /// <param name="columns">Columns (and rows) of the grid.</param>
+    public ClonedTerrainWorld(Landblock source, byte firstX, byte firstY, int columns)
+    {
+        ArgumentNullException.ThrowIfNull(source);
+        if (columns < 1 || firstX + columns > 256 || firstY + columns > 256) throw new ArgumentOutOfRangeException(nameof(columns), columns, "the grid must fit in the landblock ids");
+        _source = source.Terrain;
+        FirstX = firstX;
+        FirstY = firstY;
+        Columns = columns;
+    }
+
+    public byte FirstX { get; }
+    public byte FirstY { get; }
+    public int Columns { get; }
+
+    public Landblock? LoadLandblock(ushort landblock)
+    {
+        int bx = landblock >> 8, by = landblock & 0xFF, i = bx - FirstX, j = by - FirstY;
+        if (i < 0 || j < 0 || i >= Columns || j >= Columns) return null;
+        var heights = new float[81];
+        var words = new ushort[81];
+        for (int vx = 0; vx < 9; vx++)
+            for (int vy = 0; vy < 9; vy++)
+            {
+                int sx = i % 2 == 1 ? 8 - vx : vx, sy = j % 2 == 1 ? 8 - vy : vy; // mirrored: the seams match
+                heights[9 * vx + vy] = _source.VertexHeight(sx, sy);
+                words[9 * vx + vy] = _source.TerrainWord(sx, sy);
+            }
+        var terrain = LandblockTerrain.FromHeights(CellId.FromParts((byte)bx, (byte)by, CellId.LandBlockPart), heights, words);
+        var cells = new LandCell[64];
+        for (int cx = 0; cx < 8; cx++)
+            for (int cy = 0; cy < 8; cy++)
+            {
+                var (a, b) = terrain.CellTriangles(cx, cy);
+                cells[cx * 8 + cy] = new LandCell(CellId.LandCell((byte)bx, (byte)by, cx, cy), a, b, null, water: terrain.CellWater(cx, cy));
+            }
+        return new Landblock(landblock, terrain, cells, [], [], []);
+    }
+}
+
+/// <summary>The measures of a <see cref="CrowdRun"/>.</summary>
+/// <param name="Checksum">A hash of every body's final cell and position bits: equal runs give equal sums.</param>
+public sealed record CrowdResult(int Bodies, int Landblocks, int Workers, int Ticks, double TickMedianMs, double TickP99Ms, double BytesPerTick, int CellChanges, ulong Checksum);
+
+/// <summary>
+/// A server's worth of bodies: <c>bodies</c> walkers spread over a square of cloned landblocks, each wandering
+/// with its own seeded heading (turning off what it hits and back from the world's edge), all stepped every
+/// 1/30 s tick by a <see cref="BodyCrowd"/>. Shared by `lintel bench crowd` and the tests.
+/// </summary>
+public sealed class CrowdRun : IDisposable
+{
+    private const float Speed = 2.5f, Tick = 1 / 30f;
+    private readonly BodyCrowd _crowd;
+    private readonly float[] _heading;
+    private readonly Vector3[] _walk;
+    private readonly uint _seed;
+    private readonly float _extent;
+    private readonly ClonedTerrainWorld _world;
+    private readonly CellId[] _cells;
+    private int _tick, _cellChanges;
+
+    public CrowdRun(Landblock source, BodyShape shape, int bodies, int landblocks, int workers, int seed)
+    {
+        if (bodies < 1) throw new ArgumentOutOfRangeException(nameof(bodies), bodies, "at least one body");
+        if (landblocks < 1 || landblocks > 4096) throw new ArgumentOutOfRangeException(nameof(landblocks), landblocks, "1 to 4,096 landblocks");
+        int columns = (int)Math.Ceiling(Math.Sqrt(landblocks));
+        _world = new ClonedTerrainWorld(source, 0x40, 0x40, columns);
+        Graph = new CellGraph(_world, new CellGraphOptions { MemoryBudgetBytes = long.MaxValue });
+        _crowd = new BodyCrowd(Graph, workers);
+        _seed = (uint)seed;
+        _extent = columns * LandDefs.BlockLength;
+        Landblocks = landblocks;
+        _heading = new float[bodies];
+        _cells = new CellId[bodies];
+        _walk = new Vector3[bodies];
+        var rng = new Random(seed);
+        int perBlock = (bodies + landblocks - 1) / landblocks, side = (int)Math.Ceiling(Math.Sqrt(perBlock));
+        float spacing = LandDefs.BlockLength / side;
+        for (int n = 0; n < bodies; n++)
+        {
+            int block = n / perBlock, slot = n % perBlock;
+            byte bx = (byte)(0x40 + block % columns), by = (byte)(0x40 + block / columns);
+            // A jittered grid over the block, reaching its edges, so bodies meet across the seams.
+            float x = (slot % side + 0.5f) * spacing + (rng.NextSingle() - 0.5f) * spacing * 0.6f;
+            float y = (slot / side + 0.5f) * spacing + (rng.NextSingle() - 0.5f) * spacing * 0.6f;
+            var cell = CellId.LandCell(bx, by, (int)(x / LandDefs.CellLength), (int)(y / LandDefs.CellLength));
+            var land = Graph.GetLandCell(cell)!;
+            float ground = land.First.PointInPoly2D(x, y) ? land.First.PlaneHeightAt(x, y) : land.Second.PlaneHeightAt(x, y);
+            _crowd.Add(shape, new Position(cell, new Vector3(x, y, ground + 0.05f)));
+            _heading[n] = rng.NextSingle() * MathF.Tau;
+        }
+    }
+
+    public CellGraph Graph { get; }
+    public int Landblocks { get; }
+    public BodyCrowd Crowd => _crowd;
+
+    /// <summary>One 1/30 s tick: every body's walk is chosen (deterministically, on this thread), then the crowd steps.</summary>
+    public void Step()
+    {
+        var bodies = _crowd.Bodies;
+        for (int i = 0; i < bodies.Count; i++)
+        {
+            var body = bodies[i];
+            float h = _heading[i];
+            if (body.LastCollisionNormal is { } n && (n.X != 0 || n.Y != 0)) h = MathF.Atan2(n.Y, n.X) + (Hash(i) - 0.5f); // off what it hit
+            else h += (Hash(i) - 0.5f) * 0.2f;
+            // Back from the world's edge: aim at the centre when within 10 m of it.
+            var g = body.Position.Origin + new Vector3((body.Position.Cell.LandblockX - 0x40) * LandDefs.BlockLength, (body.Position.Cell.LandblockY - 0x40) * LandDefs.BlockLength, 0);
+            if (g.X < 10 || g.Y < 10 || g.X > _extent - 10 || g.Y > _extent - 10) h = MathF.Atan2(_extent / 2 - g.Y, _extent / 2 - g.X);
+            _heading[i] = h;
+            _walk[i] = new Vector3(MathF.Cos(h) * Speed, MathF.Sin(h) * Speed, 0);
+        }
+        for (int i = 0; i < bodies.Count; i++) _cells[i] = bodies[i].CellId;
+        _crowd.Tick(Tick, _walk);
+        for (int i = 0; i < bodies.Count; i++)
+            if (bodies[i].CellId != _cells[i]) _cellChanges++;
+        _tick++;
+    }
+
+    /// <summary>A repeatable number in [0, 1) for body <paramref name="i"/> at this tick (the run's seed mixed in).</summary>
+    private float Hash(int i)
+    {
+        uint x = (uint)i * 0x9E3779B1u ^ (uint)_tick * 0x85EBCA77u ^ _seed * 0xC2B2AE3Du;
+        x ^= x >> 15;
+        x *= 0x2C1B3C6Du;
+        x ^= x >> 12;
+        return (x >> 8) / 16777216f;
+    }
+
+    /// <summary>Steps <paramref name="warmup"/> ticks, then measures <paramref name="ticks"/> more.</summary>
+    public CrowdResult Measure(int warmup, int ticks)
+    {
+        for (int i = 0; i < warmup; i++) Step();
+        var times = new double[ticks];
+        int changesBefore = _cellChanges;
+        long bytes = GC.GetTotalAllocatedBytes(precise: true);
+        for (int i = 0; i < ticks; i++)
+        {
+            long start = Stopwatch.GetTimestamp();
+            Step();
+            times[i] = Stopwatch.GetElapsedTime(start).TotalMilliseconds;
+        }
+        bytes = GC.GetTotalAllocatedBytes(precise: true) - bytes;
+        Array.Sort(times);
+        return new CrowdResult(_crowd.Bodies.Count, Landblocks, _crowd.Workers, ticks, times[ticks / 2], times[Math.Min(ticks - 1, (int)Math.Ceiling(ticks * 0.99) - 1)],
+            (double)bytes / ticks, _cellChanges - changesBefore, Checksum());
+    }
+
+    /// <summary>A hash of every body's cell and position bits.</summary>
+    public ulong Checksum()
+    {
+        ulong h = 1469598103934665603UL;
+        foreach (var b in _crowd.Bodies)
+        {
+            var o = b.Position.Origin;
+            foreach (uint v in (ReadOnlySpan<uint>)[b.CellId.Value, BitConverter.SingleToUInt32Bits(o.X), BitConverter.SingleToUInt32Bits(o.Y), BitConverter.SingleToUInt32Bits(o.Z)])
+                h = (h ^ v) * 1099511628211UL;
+        }
+        return h;
+    }
+
+    public void Dispose() => _crowd.Dispose();
+}

@@ -1,0 +1,71 @@
+using System.Numerics;
+using Lintel.Scenarios;
+using Lintel.World;
+using Xunit;
+
+namespace Lintel.Physics.Tests;
+
+/// <summary>A crowd stepped landblock-parallel gives exactly what one thread gives, and its bodies meet across landblock seams.</summary>
+public class CrowdTests
+{
+    private static Lintel.World.Cells.Landblock Rolling() =>
+        new TerrainWorld((x, y) => 10 + 2 * MathF.Sin(x / 30) + MathF.Cos(y / 20)).LoadLandblock(0x4040)!;
+
+    [Fact]
+    public void TwoWorkersGiveExactlyWhatOneGives()
+    {
+        ulong Run(int workers, int seed = 7)
+        {
+            using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 600, landblocks: 9, workers, seed);
+            for (int i = 0; i < 90; i++) run.Step();
+            return run.Checksum();
+        }
+        ulong one = Run(1);
+        Assert.Equal(one, Run(2));
+        Assert.Equal(one, Run(2));
+        Assert.NotEqual(one, Run(2, seed: 8)); // the checksum is of the run, not a constant
+    }
+
+    [Fact]
+    public void BodiesEitherSideOfALandblockSeamCollide()
+    {
+        var graph = new CellGraph(new TerrainWorld((x, y) => 10));
+        using var crowd = new BodyCrowd(graph, workers: 2);
+        // Landblocks 0x4040 and 0x4140 meet at x = 192 (0x4140-local x = 0): one body 1.5 m west of it, one 1.5 m east.
+        var west = crowd.Add(TerrainWorld.Person, new Position(CellId.LandCell(0x40, 0x40, 7, 4), new Vector3(190.5f, 100, 10)));
+        var east = crowd.Add(TerrainWorld.Person, new Position(CellId.LandCell(0x41, 0x40, 0, 4), new Vector3(1.5f, 100, 10)));
+        var walk = new[] { new Vector3(2.5f, 0, 0), new Vector3(-2.5f, 0, 0) };
+        for (int i = 0; i < 60; i++) crowd.Tick(1 / 30.0, walk);
+        float gap = east.Position.Origin.X + 192 - west.Position.Origin.X;
+        Assert.InRange(gap, 2 * 0.48f - 0.002f, 2 * 0.48f + 0.2f);
+        Assert.Equal(0x4040, west.CellId.Landblock);
+        Assert.Equal(0x4140, east.CellId.Landblock);
+    }
+
+    [Fact]
+    public void ACrowdTickAllocatesNothingOnceWarm()
+    {
+        var graph = new CellGraph(new TerrainWorld((x, y) => 10));
+        using var crowd = new BodyCrowd(graph, workers: 2);
+        var walk = new Vector3[16];
+        for (int i = 0; i < 16; i++)
+        {
+            crowd.Add(TerrainWorld.Person, new Position(CellId.LandCell(0x40, 0x40, 7, 4), new Vector3(186 + (i % 4) * 1.5f, 96 + (i / 4) * 1.5f, 10)));
+            walk[i] = new Vector3(i % 2 == 0 ? 1 : -1, 0, 0);
+        }
+        for (int i = 0; i < 60; i++) crowd.Tick(1 / 30.0, walk);
+        long before = GC.GetTotalAllocatedBytes(precise: true);
+        for (int i = 0; i < 60; i++) crowd.Tick(1 / 30.0, walk);
+        // The process-wide counter (the workers allocate on their own threads) also sees the test host's threads:
+        // less than a byte a tick is nothing of the crowd's.
+        Assert.InRange(GC.GetTotalAllocatedBytes(precise: true) - before, 0, 59);
+    }
+
+    [Fact]
+    public void OneWalkVelocityPerBodyIsRequired()
+    {
+        using var crowd = new BodyCrowd(new CellGraph(new TerrainWorld((x, y) => 10)), workers: 1);
+        crowd.Add(TerrainWorld.Person, new Position(CellId.LandCell(0x40, 0x40, 4, 4), new Vector3(100, 100, 10)));
+        Assert.Throws<ArgumentException>(() => crowd.Tick(1 / 30.0, new Vector3[2]));
+    }
+}
