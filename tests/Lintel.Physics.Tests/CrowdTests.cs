@@ -46,7 +46,9 @@ public class CrowdTests
     public void ACrowdTickAllocatesNothingOnceWarm()
     {
         var graph = new CellGraph(new TerrainWorld((x, y) => 10));
-        using var crowd = new BodyCrowd(graph, workers: 2);
+        // One worker, so every allocation is on this thread (xunit runs other test classes in this process at once,
+        // which a process-wide counter would see); the per-body path is the same on every worker.
+        using var crowd = new BodyCrowd(graph, workers: 1);
         var walk = new Vector3[16];
         for (int i = 0; i < 16; i++)
         {
@@ -54,11 +56,9 @@ public class CrowdTests
             walk[i] = new Vector3(i % 2 == 0 ? 1 : -1, 0, 0);
         }
         for (int i = 0; i < 60; i++) crowd.Tick(1 / 30.0, walk);
-        long before = GC.GetTotalAllocatedBytes(precise: true);
+        long before = GC.GetAllocatedBytesForCurrentThread();
         for (int i = 0; i < 60; i++) crowd.Tick(1 / 30.0, walk);
-        // The process-wide counter (the workers allocate on their own threads) also sees the test host's threads:
-        // less than a byte a tick is nothing of the crowd's.
-        Assert.InRange(GC.GetTotalAllocatedBytes(precise: true) - before, 0, 59);
+        Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
     }
 
     [Fact]
