@@ -98,7 +98,7 @@ public class CellSoupTests
         var polys = new List<SoupPolygon>
         {
             new([.. outline.Select(v => new Vector3(v, 0))]),
-            new([.. outline.Reverse().Select(v => new Vector3(v, 3))]),
+            new([.. Enumerable.Reverse(outline).Select(v => new Vector3(v, 3))]),
         };
         for (int i = 0; i < outline.Length; i++)
         {

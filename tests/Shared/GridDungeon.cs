@@ -116,7 +116,7 @@ internal sealed class GridDungeon
     private static Vector3[] Polygon(int x, int y, int side, Vector2[] shape)
     {
         if (side == 0) return [.. shape.Select(p => new Vector3((x + 1) * Tile, y * Tile + p.X, p.Y))]; // (Y, Z) counter-clockwise: +X
-        return [.. shape.Reverse().Select(p => new Vector3(x * Tile + p.X, (y + 1) * Tile, p.Y))]; // (X, Z) clockwise: +Y
+        return [.. Enumerable.Reverse(shape).Select(p => new Vector3(x * Tile + p.X, (y + 1) * Tile, p.Y))]; // (X, Z) clockwise: +Y
     }
 
     /// <summary>The solver's view: every cell's portals, normals towards the neighbour.</summary>
@@ -128,7 +128,7 @@ internal sealed class GridDungeon
             int a = Owner(x, y), b = Owner(x + (side == 0 ? 1 : 0), y + (side == 1 ? 1 : 0));
             var forward = Polygon(x, y, side, shape);
             if (a >= 0) portals[a].Add((new PvsPortal(forward, b), (x, y, side)));
-            if (b >= 0) portals[b].Add((new PvsPortal([.. forward.Reverse()], a), (x, y, side)));
+            if (b >= 0) portals[b].Add((new PvsPortal([.. Enumerable.Reverse(forward)], a), (x, y, side)));
         }
         var cells = new List<PvsCell>();
         for (int c = 0; c < CellCount; c++)

@@ -163,7 +163,7 @@ public static class OpenAcImport
             var pvs = new List<PvsCell>();
             for (int c = 0; c < cells.Count; c++)
             {
-                var portals = _links[c].Select(l => new PvsPortal(l.PortalSide ? l.Global : [.. l.Global.Reverse()], l.Neighbour, l.NeighbourPortal)).ToList();
+                var portals = _links[c].Select(l => new PvsPortal(l.PortalSide ? l.Global : [.. Enumerable.Reverse(l.Global)], l.Neighbour, l.NeighbourPortal)).ToList();
                 pvs.Add(new PvsCell(portals));
             }
             _solver = new PvsSolver(pvs);
