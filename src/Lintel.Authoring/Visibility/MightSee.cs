@@ -15,7 +15,9 @@ internal sealed class MightSee
     {
         _cells = new CellBits[graph.Count][];
         _exit = new bool[graph.Count][];
-        Parallel.For(0, graph.Count, c =>
+        // Each cell's floods are independent; small structures are not worth the threads.
+        var parallel = new ParallelOptions { MaxDegreeOfParallelism = graph.Count >= 64 ? -1 : 1 };
+        Parallel.For(0, graph.Count, parallel, c =>
         {
             var portals = graph.Cells[c];
             _cells[c] = new CellBits[portals.Count];
