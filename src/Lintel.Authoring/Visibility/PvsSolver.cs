@@ -1,19 +1,33 @@
 namespace Lintel.Authoring;
 
+/// <summary>Tuning of <see cref="PvsSolver"/>; both limits only ever widen an answer (it stays a superset).</summary>
+/// <param name="Budget">Chain steps one source cell may take before its answer falls back to every cell reachable from it.</param>
+/// <param name="MaxDepth">Portals a chain may cross before everything reachable beyond it is taken.</param>
+public sealed record PvsOptions(int Budget = 200_000, int MaxDepth = 128);
+
 /// <summary>What one cell (or one building door, seen from outside) can see.</summary>
-internal sealed record VisibilityResult(SortedSet<int> Visible, bool SeesOutside, bool Exhausted);
+/// <param name="Visible">Indices of the visible cells, ascending (a source cell is not listed; a door's cell is).</param>
+/// <param name="SeesOutside">Some line of sight leaves through an exit (the cell's <c>seen_outside</c>).</param>
+/// <param name="Exhausted">The flow ran over <see cref="PvsOptions.Budget"/> and fell back to everything reachable.</param>
+public sealed record PvsResult(IReadOnlyList<int> Visible, bool SeesOutside, bool Exhausted);
 
 /// <summary>
-/// Conservative portal visibility (a superset of the truth). A line of sight from a cell leaves through one of its
-/// portals P₁ and then crosses portals P₂ … Pₖ in order, so Pₖ₊₁ must (a) lie in front of the planes of the
-/// portals already crossed (a line crosses a plane once), (b) not lead back into a cell of the chain (a line
-/// meets a convex cell in one segment), and (c) lie inside the anti-penumbra of the source portal and the current
-/// (clipped) portal: the separating planes through a vertex of one and an edge of the other bound every line
-/// through both. The source portal is narrowed the same way backwards. Anything that survives is kept. A chain is
-/// not followed when its <see cref="MightSee"/> bound holds nothing unseen; a flow over the step budget falls back
-/// to everything reachable, a chain deeper than the depth limit to everything reachable beyond it (supersets).
+/// The stab-list (potentially visible set) solver for any cells joined by portals — convex or concave cells, portals
+/// of any vertex count. Conservative: every cell some eye inside a cell can see through some chain of portals is
+/// listed. A line of sight from a cell leaves through one of its portals P₁ and then crosses portals P₂ … Pₖ in
+/// order, so Pₖ₊₁ must (a) lie in front of the planes of the portals already crossed (a line crosses a plane once),
+/// (b) not lead back into a cell of the chain, and (c) lie inside the anti-penumbra of the source
+/// portal and the current (clipped) portal: the separating planes through a vertex of one and an edge of the other
+/// bound every line through both. The source portal is narrowed the same way backwards. Walls are not occluders
+/// (only portals bound sight), which is what keeps the answer a superset — and what makes (b) safe for concave cells
+/// too: a line that leaves a cell X and re-enters it later also stabs the shorter sequence that goes from X's first
+/// entry straight to its last exit, which is a chain the flow does follow, so skipping re-entries loses no cell. Tight: a cell is listed only if a chain of
+/// clipped portals reaches it. A chain is not followed when Quake's "might see" bound (cells reachable through
+/// portals in front of the portal's plane) holds nothing unseen; a flow over <see cref="PvsOptions.Budget"/> falls
+/// back to everything reachable, a chain deeper than <see cref="PvsOptions.MaxDepth"/> to everything reachable
+/// beyond it. Deterministic: the same cells give the same answers, on any thread and in any order.
 /// </summary>
-internal sealed class StabListSolver
+public sealed class PvsSolver
 {
     /// <summary>Slack in metres: clipping keeps points this far behind a plane.</summary>
     private const double Slack = 1e-6;
@@ -26,17 +40,31 @@ internal sealed class StabListSolver
     private readonly int _maxDepth;
     private readonly MightSee _might;
 
-    public StabListSolver(PortalGraph graph, int budget, int maxDepth)
+    /// <summary>Prepares the cells (throws <see cref="ArgumentException"/> for a bad portal or neighbour index).</summary>
+    public PvsSolver(IReadOnlyList<PvsCell> cells, PvsOptions? options = null)
     {
-        _graph = graph;
-        _budget = budget;
-        _maxDepth = maxDepth;
-        _might = new MightSee(graph, Slack);
+        options ??= new PvsOptions();
+        if (options.Budget < 1 || options.MaxDepth < 1) throw new ArgumentOutOfRangeException(nameof(options), "Budget and MaxDepth must be at least 1");
+        _graph = PortalGraph.From(cells);
+        _budget = options.Budget;
+        _maxDepth = options.MaxDepth;
+        _might = new MightSee(_graph, Slack);
+    }
+
+    public int CellCount => _graph.Count;
+
+    /// <summary>Every cell's answer, index by index (computed in parallel; the answers do not depend on it).</summary>
+    public PvsResult[] FromEveryCell()
+    {
+        var results = new PvsResult[_graph.Count];
+        Parallel.For(0, results.Length, c => results[c] = FromCell(c));
+        return results;
     }
 
     /// <summary>The cells another cell can see through chains of portals (itself excluded) and whether it sees an exit.</summary>
-    public VisibilityResult FromCell(int source)
+    public PvsResult FromCell(int source)
     {
+        if ((uint)source >= (uint)_graph.Count) throw new ArgumentOutOfRangeException(nameof(source), $"cell {source}: there are {_graph.Count} cells");
         var flow = new Flow(this, source);
         var portals = _graph.Cells[source];
         for (int i = 0; i < portals.Count; i++)
@@ -49,10 +77,12 @@ internal sealed class StabListSolver
     }
 
     /// <summary>The cells seen from outside through exit <paramref name="exitIndex"/> of <paramref name="cell"/> (the cell included).</summary>
-    public VisibilityResult ThroughExit(int cell, int exitIndex)
+    public PvsResult ThroughExit(int cell, int exitIndex)
     {
+        if ((uint)cell >= (uint)_graph.Count) throw new ArgumentOutOfRangeException(nameof(cell), $"cell {cell}: there are {_graph.Count} cells");
+        if ((uint)exitIndex >= (uint)_graph.Cells[cell].Count) throw new ArgumentOutOfRangeException(nameof(exitIndex), $"cell {cell} has no portal {exitIndex}");
         var exit = _graph.Cells[cell][exitIndex];
-        if (!exit.IsExit) throw new ArgumentException("not an exit portal", nameof(exitIndex));
+        if (!exit.IsExit) throw new ArgumentException($"cell {cell} portal {exitIndex} is not an exit", nameof(exitIndex));
         var flow = new Flow(this, -1);
         flow.Enter(cell, exitIndex, exit.Polygon, exit.Polygon, exit.Forward.Flip(), CellBits.All(_graph.Count), true);
         return flow.Finish();
@@ -61,14 +91,14 @@ internal sealed class StabListSolver
     /// <summary>One flow from a source cell (or from outside): the chain being followed and what it has found.</summary>
     private sealed class Flow
     {
-        private readonly StabListSolver _solver;
+        private readonly PvsSolver _solver;
         private readonly int _source;
         private readonly bool[] _onPath;
         private readonly CellBits _seen;
         private readonly List<DPlane> _planes = [];
         private int _steps;
 
-        public Flow(StabListSolver solver, int source)
+        public Flow(PvsSolver solver, int source)
         {
             _solver = solver;
             _source = source;
@@ -127,7 +157,7 @@ internal sealed class StabListSolver
                     next = might.And(_solver._might.Cells(cell, i));
                     if (!next.HasAnyNotIn(_seen) && !(mightExit && _solver._might.Exit(cell, i) && !SeesOutside)) continue;
                 }
-                var target = ClipToChain(q.Polygon, separators);
+                var target = ClipToChain(q, separators);
                 if (target.Length == 0) continue;
                 if (q.IsExit)
                 {
@@ -148,8 +178,15 @@ internal sealed class StabListSolver
             _onPath[cell] = false;
         }
 
-        private D3[] ClipToChain(D3[] polygon, List<DPlane> separators)
+        private D3[] ClipToChain(GraphPortal portal, List<DPlane> separators)
         {
+            // Most candidates lie wholly behind some plane: the portal's bounding sphere says so without clipping.
+            if (Behind(portal, _planes[0])) return [];
+            for (int k = Math.Max(1, _planes.Count - RecentPlanes); k < _planes.Count; k++)
+                if (Behind(portal, _planes[k])) return [];
+            foreach (var s in separators)
+                if (Behind(portal, s)) return [];
+            var polygon = portal.Polygon;
             var t = Winding.ClipFront(polygon, _planes[0], Slack);
             for (int k = Math.Max(1, _planes.Count - RecentPlanes); k < _planes.Count && t.Length > 0; k++)
                 t = Winding.ClipFront(t, _planes[k], Slack);
@@ -161,10 +198,13 @@ internal sealed class StabListSolver
             return t;
         }
 
-        public VisibilityResult Finish()
+        // Nothing of the portal lies more than the slack in front of the plane (ClipFront would return nothing).
+        private static bool Behind(GraphPortal portal, DPlane plane) => plane.Distance(portal.Center) + portal.Radius <= Slack;
+
+        public PvsResult Finish()
         {
             if (Exhausted) Reachable(Visible.Append(_source).Where(c => c >= 0), new bool[_onPath.Length]);
-            return new VisibilityResult(Visible, SeesOutside, Exhausted);
+            return new PvsResult([.. Visible], SeesOutside, Exhausted);
         }
 
         // The conservative fallback: every cell connected to the starts without passing a blocked cell, and any exit among them.
