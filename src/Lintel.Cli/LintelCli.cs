@@ -24,6 +24,7 @@ public static class LintelCli
         root.Subcommands.Add(DatCommands.Create(console));
         foreach (var c in WorldCommands.Create(console)) root.Subcommands.Add(c);
         root.Subcommands.Add(WalkCommands.Walk(console));
+        root.Subcommands.Add(SoakCommand.Create(console));
         root.Subcommands.Add(ViewCommands.PView(console));
         root.Subcommands.Add(ViewCommands.Render(console));
         var bench = new Command("bench", "Measure Lintel's hot paths on this machine and world.");

@@ -42,8 +42,12 @@ internal static class WalkCommands
             if (p.GetValue(replay) is string capture)
             {
                 var r = WalkReplay.Replay(opened.Graph, capture);
-                if (p.GetValue(json)) CliJson.Write(console.Out, new { ticks = r.TicksCompared, divergence = r.Divergence });
-                else console.Out.WriteLine(r.Divergence == null ? $"replayed {r.TicksCompared} ticks: identical" : $"diverged after {r.TicksCompared} ticks: {r.Divergence}");
+                if (p.GetValue(json)) CliJson.Write(console.Out, new { ticks = r.TicksCompared, divergence = r.Divergence, note = r.Note });
+                else
+                {
+                    console.Out.WriteLine(r.Divergence == null ? $"replayed {r.TicksCompared} ticks: identical" : $"diverged after {r.TicksCompared} ticks: {r.Divergence}");
+                    if (r.Note != null) console.Out.WriteLine($"the capture was written for: {r.Note}");
+                }
                 return r.Divergence == null ? 0 : LintelCli.Failure;
             }
             WalkScenario sc;

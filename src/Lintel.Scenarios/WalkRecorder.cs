@@ -25,11 +25,20 @@ public sealed class WalkRecorder : IDisposable
 
     internal static float[] V(Vector3 v) => [v.X, v.Y, v.Z];
 
-    public void WriteHeader(string scenario, MembershipMode mode, BodyShape shape, double tickSeconds, Position start)
+    /// <summary>
+    /// The header of a body: its shape, the tick length and where it was placed. A capture of several bodies sharing
+    /// one <see cref="ObjectShadows"/> (a soak's group) has one header per body, numbered by <paramref name="body"/>,
+    /// placed in that order; <paramref name="startVelocity"/> is kept through the placement; <paramref name="note"/>
+    /// says why the capture was written (a soak violation and its seed).
+    /// </summary>
+    public void WriteHeader(string scenario, MembershipMode mode, BodyShape shape, double tickSeconds, Position start, int? body = null, Vector3? startVelocity = null, string? note = null)
     {
         _out.WriteLine(JsonSerializer.Serialize(new WalkRecord
         {
             Kind = "header",
+            Body = body,
+            Note = note,
+            InVelocity = startVelocity is { } v ? V(v) : null,
             Scenario = scenario,
             Mode = mode.ToString(),
             TickSeconds = tickSeconds,
@@ -45,13 +54,17 @@ public sealed class WalkRecorder : IDisposable
     /// One tick: <paramref name="before"/> and <paramref name="velocityBefore"/> are the body's state going in,
     /// <paramref name="swept"/> whether a transition ran (its requested offset is then recorded).
     /// </summary>
-    public void WriteTick(int tick, Position before, Vector3 velocityBefore, Vector3 walk, bool swept, PhysicsBody body)
+    /// <param name="bodyIndex">Which body of a several-body capture ticked.</param>
+    /// <param name="setVelocity">A velocity the driver gave the body just before the tick (a jump, a shove): replayed.</param>
+    public void WriteTick(int tick, Position before, Vector3 velocityBefore, Vector3 walk, bool swept, PhysicsBody body, int? bodyIndex = null, Vector3? setVelocity = null)
     {
         var sweep = body.LastSweep;
         _out.WriteLine(JsonSerializer.Serialize(new WalkRecord
         {
             Kind = "tick",
             Tick = tick,
+            Body = bodyIndex,
+            SetVelocity = setVelocity is { } sv ? V(sv) : null,
             InCell = before.Cell.ToString(),
             InPosition = V(before.Origin),
             InVelocity = V(velocityBefore),
@@ -66,6 +79,9 @@ public sealed class WalkRecorder : IDisposable
             Probe = swept ? V(ProbeIn(body)) : null,
         }, WalkRecord.Json));
     }
+
+    /// <summary>Copies already-written capture lines (a soak keeps a group's ticks in memory until a violation needs them).</summary>
+    public void WriteRaw(string lines) => _out.Write(lines);
 
     /// <summary>The last sub-step's candidate (pushed back or not), expressed in the frame of the body's landblock.</summary>
     private static Vector3 ProbeIn(PhysicsBody body)
@@ -90,6 +106,16 @@ public sealed class WalkRecord
     };
 
     public string Kind { get; set; } = "tick";
+
+    /// <summary>Which body of a several-body capture (absent: the only one).</summary>
+    public int? Body { get; set; }
+
+    /// <summary>Why the capture was written (header only): a soak violation, its seed and tick.</summary>
+    public string? Note { get; set; }
+
+    /// <summary>A velocity the driver set just before this tick (a jump, a shove), applied again on replay.</summary>
+    public float[]? SetVelocity { get; set; }
+
     public string? Scenario { get; set; }
     public string? Mode { get; set; }
     public double? TickSeconds { get; set; }
@@ -120,41 +146,88 @@ public sealed class WalkRecord
 }
 
 /// <summary>The result of replaying a capture: null <see cref="Divergence"/> when every tick matched.</summary>
-public sealed record ReplayResult(int TicksCompared, string? Divergence);
+public sealed record ReplayResult(int TicksCompared, string? Divergence)
+{
+    /// <summary>The capture's note (why it was written: a soak violation), if it has one.</summary>
+    public string? Note { get; init; }
+}
 
 /// <summary>Re-runs a walk capture with the same body and inputs and compares every tick's output.</summary>
 public static class WalkReplay
 {
+    /// <summary>
+    /// Re-runs a capture: places each body as its header says (several bodies share one <see cref="ObjectShadows"/>,
+    /// placed in header order), then ticks them in the recorded order with the recorded walks and set velocities, and
+    /// compares every tick's cell, position and grounding.
+    /// </summary>
     public static ReplayResult Replay(CellGraph graph, string capturePath, float tolerance = 1e-4f)
     {
         using var reader = new StreamReader(capturePath);
-        var header = Parse(reader.ReadLine(), capturePath, 1);
-        if (header.Kind != "header" || header.Spheres == null || header.TickSeconds == null)
-            throw new WorldDataException($"{capturePath}: line 1 is not a walk capture header");
-        var shape = new BodyShape(header.Spheres.Select(s => new Sphere(new Vector3(s[0], s[1], s[2]), s[3])).ToArray(), header.StepUp ?? 0, header.StepDown ?? 0, 0, header.Spheres[0][3]);
-        var mode = Enum.TryParse<MembershipMode>(header.Mode, out var m) ? m : MembershipMode.Swept;
-        var body = new PhysicsBody(graph, shape);
-        var baseline = mode == MembershipMode.StaticRederive ? new StaticRederiveBaseline(graph, body) : null;
-        if (!CellId.TryParse(header.OutCell, out var startCell)) throw new WorldDataException($"{capturePath}: bad start cell '{header.OutCell}'");
-        body.Place(new Position(startCell, WalkRecord.ToVector(header.OutPosition)));
-        int compared = 0;
-        for (int line = 2; reader.ReadLine() is { } text; line++)
+        var headers = new List<WalkRecord>();
+        string? text;
+        int line = 0;
+        WalkRecord? first = null;
+        while ((text = reader.ReadLine()) != null)
         {
+            line++;
             if (text.Length == 0) continue;
             var rec = Parse(text, capturePath, line);
-            body.Tick(header.TickSeconds.Value, WalkRecord.ToVector(rec.Walk));
+            if (rec.Kind != "header")
+            {
+                first = rec;
+                break;
+            }
+            if (rec.Spheres is not { Length: > 0 } || rec.Spheres.Any(s => s is not { Length: 4 }) || rec.TickSeconds is not > 0)
+                throw new WorldDataException($"{capturePath}:{line}: a header needs spheres of 4 numbers and a positive tickSeconds");
+            if ((rec.Body ?? 0) != headers.Count) throw new WorldDataException($"{capturePath}:{line}: header of body {rec.Body}, expected body {headers.Count}");
+            headers.Add(rec);
+        }
+        if (headers.Count == 0) throw new WorldDataException($"{capturePath}: line 1 is not a walk capture header");
+        var shadows = headers.Count > 1 ? new ObjectShadows() : null;
+        var bodies = new List<(PhysicsBody Body, StaticRederiveBaseline? Baseline, double TickSeconds)>();
+        foreach (var header in headers)
+        {
+            var shape = new BodyShape(header.Spheres!.Select(s => new Sphere(new Vector3(s[0], s[1], s[2]), s[3])).ToArray(), header.StepUp ?? 0, header.StepDown ?? 0, 0, header.Spheres![0][3]);
+            var mode = Enum.TryParse<MembershipMode>(header.Mode, out var m) ? m : MembershipMode.Swept;
+            var body = new PhysicsBody(graph, shape, shadows);
+            var baseline = mode == MembershipMode.StaticRederive ? new StaticRederiveBaseline(graph, body) : null;
+            if (!CellId.TryParse(header.OutCell, out var startCell)) throw new WorldDataException($"{capturePath}: bad start cell '{header.OutCell}'");
+            body.Velocity = WalkRecord.ToVector(header.InVelocity);
+            body.Place(new Position(startCell, WalkRecord.ToVector(header.OutPosition)), keepVelocity: header.InVelocity != null);
+            bodies.Add((body, baseline, header.TickSeconds!.Value));
+        }
+        int compared = 0;
+        for (var rec = first; rec != null; rec = NextRecord(reader, capturePath, ref line))
+        {
+            int index = rec.Body ?? 0;
+            if (index < 0 || index >= bodies.Count) throw new WorldDataException($"{capturePath}:{line}: tick of body {index}, the capture has {bodies.Count}");
+            var (body, baseline, seconds) = bodies[index];
+            if (rec.SetVelocity != null) body.Velocity = WalkRecord.ToVector(rec.SetVelocity);
+            body.Tick(seconds, WalkRecord.ToVector(rec.Walk));
             baseline?.AfterTick();
             compared++;
             var pos = body.Position.Origin;
             var want = WalkRecord.ToVector(rec.OutPosition);
+            string who = bodies.Count > 1 ? $"body {index} " : "";
             if (body.Position.Cell.ToString() != rec.OutCell)
-                return new ReplayResult(compared, $"tick {rec.Tick}: cell {body.Position.Cell}, recorded {rec.OutCell}");
+                return new ReplayResult(compared, $"{who}tick {rec.Tick}: cell {body.Position.Cell}, recorded {rec.OutCell}");
             if (Vector3.Distance(pos, want) > tolerance)
-                return new ReplayResult(compared, $"tick {rec.Tick}: position {WalkRecord.Fmt(pos)}, recorded {WalkRecord.Fmt(want)}");
+                return new ReplayResult(compared, $"{who}tick {rec.Tick}: position {WalkRecord.Fmt(pos)}, recorded {WalkRecord.Fmt(want)}");
             if (rec.Grounded is bool g && g != body.OnWalkable)
-                return new ReplayResult(compared, $"tick {rec.Tick}: grounded {body.OnWalkable}, recorded {g}");
+                return new ReplayResult(compared, $"{who}tick {rec.Tick}: grounded {body.OnWalkable}, recorded {g}");
         }
-        return new ReplayResult(compared, null);
+        return new ReplayResult(compared, null) { Note = headers[0].Note };
+    }
+
+    private static WalkRecord? NextRecord(StreamReader reader, string path, ref int line)
+    {
+        string? text;
+        while ((text = reader.ReadLine()) != null)
+        {
+            line++;
+            if (text.Length > 0) return Parse(text, path, line);
+        }
+        return null;
     }
 
     private static WalkRecord Parse(string? line, string path, int number)
