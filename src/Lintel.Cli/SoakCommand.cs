@@ -53,6 +53,7 @@ internal static class SoakCommand
                     cellChanges = report.CellChanges,
                     placements = report.Placements,
                     seconds = Math.Round(report.Seconds, 2),
+                    fingerprint = report.Fingerprint.ToString("X16"),
                     details = report.Details.Select(d => new { kind = JsonName(d.Kind), d.Group, d.Body, d.Round, cell = d.Cell.ToString(), position = WorldCommands.Vec(d.Position), d.Detail, d.Capture }),
                 });
             }

@@ -373,7 +373,7 @@ internal sealed class Transition
         if (containing != null)
         {
             path.AdjustCheckPos(containing.Id);
-            return TransitionState.OK;
+            return LeftTheInterior(current, containing);
         }
         if (path.StepDown) return TransitionState.Collided;
 
@@ -386,8 +386,18 @@ internal sealed class Transition
         if (outside == null) return TransitionState.Collided;
         path.SetCheckPos(path.CheckPos, outside);
         path.CellArrayValid = true;
-        return TransitionState.OK;
+        return LeftTheInterior(current, outside);
     }
+
+    /// <summary>
+    /// Lintel (issue 14, found by the soak): a sweep's candidate that has just left an interior for the outdoors is
+    /// collided once more, in the outdoor cell, before it can be accepted (another insert attempt). The interior's cell
+    /// array is pruned to its stab list, so the outdoor cell's own geometry — the building shell's door frame — was
+    /// never collided, and a body leaving a door fast and at an angle ended the tick 50 mm inside a jamb. Retail leaves
+    /// this to the next sub-step; placement keeps retail's order.
+    /// </summary>
+    private TransitionState LeftTheInterior(ObjCell? from, ObjCell to) =>
+        from is EnvCell && to is LandCell && SpherePath.InsertType == InsertType.Transition ? TransitionState.Adjusted : TransitionState.OK;
 
     /// <summary>
     /// Retail <c>CTransition::validate_transition</c>: the anti-flicker latch. An accepted move advances

@@ -9,7 +9,7 @@ namespace Lintel.Scenarios;
 /// <summary>
 /// Measures how deep a body's spheres sit inside geometry: for every physics polygon of the cells around it
 /// (its cell and its static objects, that cell's stab list, the land cells under it and their buildings) whose contact disk overlaps
-/// a sphere, r − |distance to the plane|; for terrain, how far sphere 0's lowest point is below the triangle
+/// a sphere, r − the distance from the centre to the polygon (to its plane over the face, to its nearest edge past it); for terrain, how far sphere 0's lowest point is below the triangle
 /// under it (retail corrects terrain vertically at that point); for the sphere and cylinder shapes of static
 /// objects without a physics BSP, how far a sphere reaches into the solid shape. A test-and-tool measure, not used
 /// by the sweep.
@@ -36,7 +36,9 @@ public static class Penetration
                     float d = MathF.Abs(poly.Plane.Distance(local.Center));
                     if (d >= local.Radius - Geometry.Epsilon) continue;
                     if (!poly.PolygonHitsSpherePrecise(local, out _)) continue;
-                    worst = MathF.Max(worst, (local.Radius - d) * scale);
+                    // How far the sphere overlaps the polygon itself: past an edge, the distance is to that edge, not the plane.
+                    float reach = Soak.CellCrossing.PointPolygonDistance(local.Center, poly.Vertices, poly.Plane);
+                    worst = MathF.Max(worst, (local.Radius - reach) * scale);
                 }
             }
         }

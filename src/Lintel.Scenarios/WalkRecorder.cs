@@ -160,7 +160,8 @@ public static class WalkReplay
     /// placed in header order), then ticks them in the recorded order with the recorded walks and set velocities, and
     /// compares every tick's cell, position and grounding.
     /// </summary>
-    public static ReplayResult Replay(CellGraph graph, string capturePath, float tolerance = 1e-4f)
+    /// <param name="afterTick">Sees each replayed tick: the body's index and the body (for checks of one's own).</param>
+    public static ReplayResult Replay(CellGraph graph, string capturePath, float tolerance = 1e-4f, Action<int, PhysicsBody>? afterTick = null)
     {
         using var reader = new StreamReader(capturePath);
         var headers = new List<WalkRecord>();
@@ -197,6 +198,7 @@ public static class WalkReplay
             bodies.Add((body, baseline, header.TickSeconds!.Value));
         }
         int compared = 0;
+        var note = headers[0].Note;
         for (var rec = first; rec != null; rec = NextRecord(reader, capturePath, ref line))
         {
             int index = rec.Body ?? 0;
@@ -206,17 +208,18 @@ public static class WalkReplay
             body.Tick(seconds, WalkRecord.ToVector(rec.Walk));
             baseline?.AfterTick();
             compared++;
+            afterTick?.Invoke(index, body);
             var pos = body.Position.Origin;
             var want = WalkRecord.ToVector(rec.OutPosition);
             string who = bodies.Count > 1 ? $"body {index} " : "";
             if (body.Position.Cell.ToString() != rec.OutCell)
-                return new ReplayResult(compared, $"{who}tick {rec.Tick}: cell {body.Position.Cell}, recorded {rec.OutCell}");
+                return new ReplayResult(compared, $"{who}tick {rec.Tick}: cell {body.Position.Cell}, recorded {rec.OutCell}") { Note = note };
             if (Vector3.Distance(pos, want) > tolerance)
-                return new ReplayResult(compared, $"{who}tick {rec.Tick}: position {WalkRecord.Fmt(pos)}, recorded {WalkRecord.Fmt(want)}");
+                return new ReplayResult(compared, $"{who}tick {rec.Tick}: position {WalkRecord.Fmt(pos)}, recorded {WalkRecord.Fmt(want)}") { Note = note };
             if (rec.Grounded is bool g && g != body.OnWalkable)
-                return new ReplayResult(compared, $"{who}tick {rec.Tick}: grounded {body.OnWalkable}, recorded {g}");
+                return new ReplayResult(compared, $"{who}tick {rec.Tick}: grounded {body.OnWalkable}, recorded {g}") { Note = note };
         }
-        return new ReplayResult(compared, null) { Note = headers[0].Note };
+        return new ReplayResult(compared, null) { Note = note };
     }
 
     private static WalkRecord? NextRecord(StreamReader reader, string path, ref int line)

@@ -16,6 +16,9 @@ public sealed class SampleWorldFixture : IDisposable
     public CellGraph Graph => _host.Graph;
     public BodyShape Shape { get; }
 
+    /// <summary>The landblocks the world's cell dat holds.</summary>
+    public IReadOnlyList<ushort> Landblocks => [.. _host.Source.LandblockIds()];
+
     public static string ScenarioPath(string name) => Path.Combine(AppContext.BaseDirectory, "scenarios", name + ".json");
 
     public void Dispose() => _host.Dispose();

@@ -28,6 +28,9 @@ public enum SoakViolationKind
 
     /// <summary>A body standing still on the ground (no velocity, no walk) changed cell.</summary>
     StandingChangedCell,
+
+    /// <summary>The caller's own invariant (<see cref="SoakOptions.CustomInvariant"/>).</summary>
+    Custom,
 }
 
 /// <summary>One broken invariant.</summary>

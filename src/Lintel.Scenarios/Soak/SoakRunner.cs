@@ -34,6 +34,12 @@ public sealed record SoakOptions
     /// <summary>Most captures one soak writes.</summary>
     public int MaxCaptures { get; init; } = 20;
 
+    /// <summary>
+    /// An invariant of the caller's own, checked after the built-in ones on every tick (the body and the soak's round):
+    /// a message when it is broken, counted as <see cref="SoakViolationKind.Custom"/> and captured like the others.
+    /// </summary>
+    public Func<PhysicsBody, long, string?>? CustomInvariant { get; init; }
+
     /// <summary>Most violations kept with their details (all are counted).</summary>
     public int MaxDetails { get; init; } = 100;
 
@@ -51,8 +57,9 @@ public sealed record SoakOptions
 public sealed record SoakViolation(SoakViolationKind Kind, int Group, int Body, long Round, CellId Cell, Vector3 Position, string Detail, string? Capture);
 
 /// <summary>The outcome of a soak.</summary>
+/// <param name="Fingerprint">A hash of every body-tick's committed cell and position: equal for equal soaks.</param>
 public sealed record SoakReport(int Seed, long BodyTicks, IReadOnlyDictionary<SoakViolationKind, int> Violations, IReadOnlyList<SoakViolation> Details,
-    long CellChanges, long Placements, double Seconds)
+    long CellChanges, long Placements, double Seconds, ulong Fingerprint)
 {
     public int TotalViolations => Violations.Values.Sum();
 }
@@ -105,7 +112,7 @@ public sealed class SoakRunner
             for (int i = 0; i < Math.Min(perLandblock, cells.Count); i++)
             {
                 var c = cells[i * cells.Count / Math.Min(perLandblock, cells.Count)];
-                candidates.Add(new Position(c.Id, c.Frame.Origin + new Vector3(0, 0, 0.05f)));
+                if (FloorPoint(c) is { } floor) candidates.Add(new Position(c.Id, floor));
             }
             if (block.Terrain.AllHeightsZero && cells.Count > 0) continue; // a dungeon block: its land is no place to walk
             for (int i = 0; i < perLandblock; i++)
@@ -122,6 +129,26 @@ public sealed class SoakRunner
         foreach (var c in candidates)
             if (sweeper.Place(shape, c).Succeeded && !spawns.Contains(c)) spawns.Add(c);
         return spawns;
+    }
+
+    /// <summary>A point just above the middle of an EnvCell's largest walkable floor polygon (landblock frame), if it has one.</summary>
+    private static Vector3? FloorPoint(Lintel.World.Cells.EnvCell cell)
+    {
+        Vector3? best = null;
+        float bestArea = 0;
+        foreach (var poly in cell.Structure.PhysicsBsp.Polygons)
+        {
+            if (poly.Plane.Normal.Z < 0.9f || poly.Vertices.Length < 3) continue;
+            var v = poly.Vertices;
+            var sum = Vector3.Zero;
+            float area = 0;
+            for (int k = 1; k + 1 < v.Length; k++) area += Vector3.Cross(v[k] - v[0], v[k + 1] - v[0]).Length() / 2;
+            foreach (var x in v) sum += x;
+            if (area <= bestArea) continue;
+            bestArea = area;
+            best = cell.Frame.LocalToGlobal(sum / v.Length + poly.Plane.Normal * 0.05f);
+        }
+        return best;
     }
 
     private sealed class Walker
@@ -170,6 +197,7 @@ public sealed class SoakRunner
         var findings = new List<SoakFinding>();
         int captures = 0;
         long done = 0, changes = 0, placements = 0, round = 0;
+        ulong fingerprint = 14695981039346656037UL;
         var groups = new List<Group>();
         for (int g = 0, left = _options.Bodies; left > 0; g++, left -= _options.GroupSize)
         {
@@ -197,7 +225,9 @@ public sealed class SoakRunner
                     group.Recorder.WriteTick((int)round, before, start.Velocity, walk, body.TransitionCount != transitions, body, group.Size > 1 ? w.Index : null, setVelocity);
                     findings.Clear();
                     _invariants.Check(body, start, w.ViewerCell, findings);
+                    if (_options.CustomInvariant?.Invoke(body, round) is { } custom) findings.Add(new SoakFinding(SoakViolationKind.Custom, custom));
                     if (body.CellId != before.Cell) changes++;
+                    fingerprint = Fnv(Fnv(Fnv(Fnv(fingerprint, body.CellId.Value), body.Position.Origin.X), body.Position.Origin.Y), body.Position.Origin.Z);
                     if (findings.Count == 0) continue;
                     string? capture = null;
                     if (_options.CaptureDirectory != null && captures < _options.MaxCaptures)
@@ -217,7 +247,7 @@ public sealed class SoakRunner
             if ((round & 255) == 0) progress?.Invoke(done);
         }
         progress?.Invoke(done);
-        return new SoakReport(_options.Seed, done, counts, details, changes, placements, clock.Elapsed.TotalSeconds);
+        return new SoakReport(_options.Seed, done, counts, details, changes, placements, clock.Elapsed.TotalSeconds, fingerprint);
     }
 
     /// <summary>Places a group afresh: new bodies (no state but the velocity they carry), where the old ones stood or at a new spawn.</summary>
@@ -261,6 +291,11 @@ public sealed class SoakRunner
                 try
                 {
                     body.Place(requested, keepVelocity: true);
+                    if (teleport && !InTheOpen(body, requested))
+                    {
+                        body.RemoveShadows(); // a spawn inside a wall: try another
+                        continue;
+                    }
                     placed = true;
                     placements++;
                     group.Starts.Add((requested, velocity));
@@ -273,6 +308,24 @@ public sealed class SoakRunner
             group.Walkers[i] = w;
         }
         return placements;
+    }
+
+    /// <summary>
+    /// Whether a teleport's spot is one a body can walk from: it stays the kind of cell asked for, and a body placed
+    /// outdoors does not overlap any interior. A spot inside a building's walls (in no cell) is resolved by placement
+    /// to the land cell under it (retail <c>AdjustPosition</c>), from where the interior walls are never collided; the
+    /// soak tests walking, not teleports into walls, so it picks another spot (see docs/reliability.md).
+    /// </summary>
+    private bool InTheOpen(PhysicsBody body, Position requested)
+    {
+        if (requested.Cell.IsEnvCell != body.CellId.IsEnvCell) return false;
+        if (body.CellId.IsEnvCell) return true;
+        var foot = body.Position.Frame.LocalToGlobal(body.Shape.Foot.Center);
+        var block = _graph.GetLandblock(body.CellId.Landblock);
+        if (block == null) return false;
+        foreach (var env in block.EnvCells)
+            if (env.SphereIntersectsCell(new Sphere(foot, body.Shape.Foot.Radius)) != Lintel.World.BoundingType.Outside) return false;
+        return true;
     }
 
     /// <summary>The walk for this tick: the body's current intent, a new one when it runs out; sometimes a jump or a shove.</summary>
@@ -383,6 +436,14 @@ public sealed class SoakRunner
         }
         file.WriteRaw(group.Ticks.ToString());
         return path;
+    }
+
+    private static ulong Fnv(ulong h, float v) => Fnv(h, BitConverter.SingleToUInt32Bits(v));
+
+    private static ulong Fnv(ulong h, uint v)
+    {
+        for (int i = 0; i < 4; i++, v >>= 8) h = (h ^ (v & 0xFF)) * 1099511628211UL;
+        return h;
     }
 
     /// <summary>A group's seed from the soak's (splitmix-style, so neighbouring seeds give unrelated groups).</summary>
