@@ -129,6 +129,15 @@ internal static class CellCollisions
         var path = t.SpherePath;
         var toCell = LandDefs.GetBlockOffset(path.CheckPos.Cell, cell.Id);
         var low = path.GlobalLowPoint - toCell;
+        // Lintel (issue 14, found by the soak): LandDefs.AdjustToOutside keeps a point less than ε outside a land cell
+        // in that cell, so such a point must meet this cell's terrain. Retail's world has no edge there — the next
+        // landblock's triangle takes it — but where that landblock is missing a body hovering ε past the edge had no
+        // ground at all and fell through the world. Clamp within ε into the square.
+        float x0 = cell.Id.LandCellX * LandDefs.CellLength, y0 = cell.Id.LandCellY * LandDefs.CellLength;
+        if (low.X < x0 && low.X > x0 - Geometry.Epsilon) low.X = x0;
+        else if (low.X > x0 + LandDefs.CellLength && low.X < x0 + LandDefs.CellLength + Geometry.Epsilon) low.X = x0 + LandDefs.CellLength;
+        if (low.Y < y0 && low.Y > y0 - Geometry.Epsilon) low.Y = y0;
+        else if (low.Y > y0 + LandDefs.CellLength && low.Y < y0 + LandDefs.CellLength + Geometry.Epsilon) low.Y = y0 + LandDefs.CellLength;
         Plane plane;
         if (cell.First.PointInPoly2D(low.X, low.Y)) plane = cell.First.Plane;
         else if (cell.Second.PointInPoly2D(low.X, low.Y)) plane = cell.Second.Plane;

@@ -210,3 +210,22 @@ public class SoakRegressionTests(SampleWorldFixture w) : IClassFixture<SampleWor
         Assert.Equal(0.2f, CellCrossing.SegmentPolygonDistance(new Vector3(1.2f, 0.5f, 1), new Vector3(1.2f, 0.5f, -1), square, plane), 4);
     }
 }
+
+/// <summary>The world-edge fall the 10⁶ soak found (seed 1000000, round 6536).</summary>
+public class WorldEdgeTests(SampleWorldFixture w) : IClassFixture<SampleWorldFixture>
+{
+    [Fact]
+    public void ABodyAtTheEdgeOfTheLoadedWorldNeverFallsThroughIt()
+    {
+        // Landblock 0xAAB4 has no southern neighbour. A body sliding along its edge was accepted 0.12 mm past it — inside
+        // the cell by AdjustToOutside's ε, outside both its terrain triangles — and fell with no ground under it.
+        var capture = Path.Combine(AppContext.BaseDirectory, "captures", "world-edge-fall.jsonl");
+        var invariants = new SoakInvariants(w.Graph);
+        float worst = 0;
+        int lastTick = File.ReadAllLines(capture).Count(l => l.Contains("\"kind\":\"tick\""));
+        var r = WalkReplay.Replay(w.Graph, capture, afterTick: (_, body) => worst = MathF.Max(worst, invariants.DepthBelowTerrain(body)));
+        // It now keeps its ground from the tick it first hovered past the edge (round 6524): only body 3's last rounds differ.
+        Assert.True(r.Divergence == null || (r.TicksCompared > lastTick - 80 && r.Divergence.StartsWith("body 3 ", StringComparison.Ordinal)), $"diverged early, after {r.TicksCompared} of {lastTick} ticks: {r.Divergence}");
+        Assert.True(worst <= SoakInvariants.Tolerance, $"{worst * 1000:F1} mm under the terrain");
+    }
+}

@@ -86,17 +86,24 @@ public sealed class SoakInvariants
                 findings.Add(new SoakFinding(SoakViolationKind.StandingChangedCell, $"{start.Position.Cell} → {cell} while standing still"));
         }
 
-        if (cell.IsLandCell && _graph.GetLandCell(cell) is { } land)
-        {
-            var t = land.First.PointInPoly2D(foot.X, foot.Y) ? land.First : land.Second;
-            float ground = t.PlaneHeightAt(foot.X, foot.Y) - land.Water.DepthAt(foot.X, foot.Y);
-            if (foot.Z < ground - Tolerance) findings.Add(new SoakFinding(SoakViolationKind.BelowTerrain, $"foot centre z {foot.Z:F3} under the ground at {ground:F3} in {cell}"));
-        }
+        float below = DepthBelowTerrain(body);
+        if (below > Tolerance) findings.Add(new SoakFinding(SoakViolationKind.BelowTerrain, $"foot centre {below * 1000:F1} mm under the ground (less any water) in {cell} at {WalkRecord.Fmt(foot)}"));
 
         var eye = pos.Origin + new Vector3(0, 0, MathF.Max(body.Shape.Height, 1) * 0.9f);
         var yaw = MathF.Atan2(start.Walk.X, start.Walk.Y) * 180 / MathF.PI;
         var plan = _pview.BuildFrame(new Camera(pos.Cell.Landblock, eye, float.IsFinite(yaw) ? yaw : 0, -8, 70, 16f / 9), viewerCell);
         if (plan.Root != cell) findings.Add(new SoakFinding(SoakViolationKind.PViewRootMismatch, $"PView rooted at {plan.Root}, the body is in {cell}"));
+    }
+
+    /// <summary>Outdoors, how far (metres) the foot centre lies under the terrain surface less the water it may sink into; 0 when above it or indoors.</summary>
+    public float DepthBelowTerrain(PhysicsBody body)
+    {
+        var cell = body.CellId;
+        if (!cell.IsLandCell || _graph.GetLandCell(cell) is not { } land) return 0;
+        var foot = body.Position.Frame.LocalToGlobal(body.Shape.Foot.Center);
+        var t = land.First.PointInPoly2D(foot.X, foot.Y) ? land.First : land.Second;
+        float ground = t.PlaneHeightAt(foot.X, foot.Y) - land.Water.DepthAt(foot.X, foot.Y);
+        return MathF.Max(0, ground - foot.Z);
     }
 
     /// <summary>How far (metres) a landblock-local point lies outside a cell: 0 inside or on its boundary.</summary>

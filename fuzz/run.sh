@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Coverage-guided fuzzing of one Lintel reader with SharpFuzz + AFL++ (see README.md).
+#   fuzz/run.sh TARGET [SECONDS] [OUT]      e.g. fuzz/run.sh record 3600
+# Needs afl-fuzz (Debian: apt-get install afl++) and the SharpFuzz.CommandLine tool (installed here on first use).
+set -euo pipefail
+target=${1:?usage: fuzz/run.sh TARGET [SECONDS] [OUT]}
+seconds=${2:-600}
+here=$(cd "$(dirname "$0")" && pwd)
+out=${3:-/tmp/lintel-fuzz/$target}
+build=${LINTEL_FUZZ_BUILD:-/tmp/lintel-fuzz/build}
+tool=${SHARPFUZZ_TOOL:-/tmp/lintel-fuzz/sharpfuzz-tool}
+
+command -v afl-fuzz >/dev/null || { echo "fuzz/run.sh: afl-fuzz not found (apt-get install afl++)"; exit 1; }
+[ -x "$tool/sharpfuzz" ] || dotnet tool install --tool-path "$tool" SharpFuzz.CommandLine --version 2.3.0
+if [ ! -f "$build/.instrumented" ]; then
+  dotnet publish "$here/Lintel.Fuzz" -c Release -o "$build" --nologo -v q
+  # Instrument the assemblies whose branches the fuzzer should see (not the harness, not the BCL).
+  for dll in Lintel.Dat Lintel.World Lintel.Physics Lintel.Scenarios Lintel.Authoring; do
+    "$tool/sharpfuzz" "$build/$dll.dll"
+  done
+  touch "$build/.instrumented"
+fi
+mkdir -p "$out"
+# Resume if the output folder has a queue, else start from the committed corpus.
+input="$here/corpus/$target"
+[ -d "$out/default/queue" ] && input=-
+export AFL_SKIP_BIN_CHECK=1 AFL_NO_UI=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AFL_SKIP_CPUFREQ=1
+dict=()
+[ -f "$here/dict/$target.dict" ] && dict=(-x "$here/dict/$target.dict")
+exec afl-fuzz -i "$input" -o "$out" -m none -t 5000+ -V "$seconds" "${dict[@]}" -- dotnet "$build/lintel-fuzz.dll" "$target"
