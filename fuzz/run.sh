@@ -27,4 +27,4 @@ input="$here/corpus/$target"
 export AFL_SKIP_BIN_CHECK=1 AFL_NO_UI=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AFL_SKIP_CPUFREQ=1
 dict=()
 [ -f "$here/dict/$target.dict" ] && dict=(-x "$here/dict/$target.dict")
-exec afl-fuzz -i "$input" -o "$out" -m none -t 5000+ -V "$seconds" "${dict[@]}" -- dotnet "$build/lintel-fuzz.dll" "$target"
+exec afl-fuzz -i "$input" -o "$out" -m none -t 2000 -V "$seconds" "${dict[@]}" -- dotnet "$build/lintel-fuzz.dll" "$target"

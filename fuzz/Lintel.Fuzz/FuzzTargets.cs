@@ -31,7 +31,8 @@ public static class FuzzTargets
     };
 
     /// <summary>The exceptions a reader may throw at bad input: Lintel's typed ones.</summary>
-    public static bool IsTyped(Exception ex) => ex is DatFormatException or DatEntryNotFoundException or TextureDecodeException or WorldDataException;
+    public static bool IsTyped(Exception ex) => ex is DatFormatException or DatEntryNotFoundException or TextureDecodeException or WorldDataException
+        or Lintel.Physics.PlacementException;
 
     /// <summary>Runs one input through a target, turning a typed exception into "rejected" (false).</summary>
     public static bool Accepts(string target, byte[] input)
@@ -106,14 +107,15 @@ public static class FuzzTargets
 
     // ------------------------------------------------------------------ textures
 
-    private static readonly Palette Grey = new() { Id = 0x04000001, Colors = Enumerable.Range(0, 256).Select(c => new ColorArgb(0xFF000000u | (uint)(c * 0x010101))).ToList() };
+    // Lazy, like every static here: instrumented code must not run before SharpFuzz has set up its coverage map.
+    private static readonly Lazy<Palette> Grey = new(() => new Palette { Id = 0x04000001, Colors = Enumerable.Range(0, 256).Select(c => new ColorArgb(0xFF000000u | (uint)(c * 0x010101))).ToList() });
 
     /// <summary>A RenderSurface payload, decoded with a palette; byte 0's low bit picks the clip-map rule.</summary>
     public static void Texture(byte[] input)
     {
         if (input.Length == 0) return;
         var rs = DatRecord.Parse<RenderSurface>(input.AsSpan(1), 0x06000001);
-        TextureDecoder.Decode(rs, Grey, new TextureDecodeOptions { ClipMap = (input[0] & 1) != 0 });
+        TextureDecoder.Decode(rs, Grey.Value, new TextureDecodeOptions { ClipMap = (input[0] & 1) != 0 });
     }
 
     // ------------------------------------------------------------------ scenario and capture files
@@ -134,7 +136,7 @@ public static class FuzzTargets
         foreach (var b in input)
             if (b == '\n' && ++ticks > 2000) return; // long captures are slow, not wrong: the limit keeps executions fast
         File.WriteAllBytes(path, input);
-        WalkReplay.Replay(FlatWorld.Graph, path);
+        WalkReplay.Replay(FlatWorld.Graph.Value, path);
     }
 
     /// <summary>A scratch file per process and kind, reused by every execution.</summary>
@@ -144,7 +146,7 @@ public static class FuzzTargets
     /// <summary>An in-memory world of flat land at z 10, for replaying captures.</summary>
     private sealed class FlatWorld : IWorldSource
     {
-        public static readonly CellGraph Graph = new(new FlatWorld());
+        public static readonly Lazy<CellGraph> Graph = new(() => new CellGraph(new FlatWorld()));
 
         public Landblock? LoadLandblock(ushort landblock)
         {
@@ -187,7 +189,7 @@ public static class FuzzTargets
         var scenario = new WalkScenario { Name = "flat", StartCell = "0xA9B40012", StartPosition = [30, 30, 10], Legs = [new WalkLeg { Ticks = 12, Velocity = [3, 1, 0] }] };
         using var text = new StringWriter();
         using (var rec = new WalkRecorder(text))
-            new WalkRunner(FlatWorld.Graph, null, shape).Run(scenario, MembershipMode.Swept, recorder: rec);
+            new WalkRunner(FlatWorld.Graph.Value, null, shape).Run(scenario, MembershipMode.Swept, recorder: rec);
         return text.ToString();
     }
 }

@@ -3,7 +3,8 @@ using Lintel.Fuzz;
 using Lintel.Samples;
 using SharpFuzz;
 
-// lintel-fuzz TARGET                 run under afl-fuzz (SharpFuzz's in-process persistent loop)
+// lintel-fuzz TARGET                 run under afl-fuzz (SharpFuzz's out-of-process fork server: a hang or a hard crash of one
+//                                    input is reported as such instead of taking the fuzzer's server down)
 // lintel-fuzz TARGET --replay PATH…  run files or folders through the target; exit 1 on any untyped exception
 // lintel-fuzz --seeds DIR            write a seed corpus for every target into DIR/<target>/
 if (args.Length >= 2 && args[0] == "--seeds") return WriteSeeds(args[1]);
@@ -14,7 +15,7 @@ if (args.Length == 0 || !FuzzTargets.All.TryGetValue(args[0], out var target))
 }
 if (args.Length >= 2 && args[1] == "--replay") return Replay(args[0], args.Skip(2));
 
-Fuzzer.Run(stream =>
+Fuzzer.OutOfProcess.Run(stream =>
 {
     using var buffer = new MemoryStream();
     stream.CopyTo(buffer);

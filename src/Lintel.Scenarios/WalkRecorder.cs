@@ -178,8 +178,13 @@ public static class WalkReplay
                 first = rec;
                 break;
             }
-            if (rec.Spheres is not { Length: > 0 } || rec.Spheres.Any(s => s is not { Length: 4 }) || rec.TickSeconds is not > 0)
-                throw new WorldDataException($"{capturePath}:{line}: a header needs spheres of 4 numbers and a positive tickSeconds");
+            if (rec.Spheres is not { Length: > 0 and <= 2 } || rec.Spheres.Any(s => s is not { Length: 4 } || !s.All(float.IsFinite) || !(s[3] > 0 && s[3] <= 100)))
+                throw new WorldDataException($"{capturePath}:{line}: a header needs one or two spheres of 4 finite numbers with a radius in (0, 100]");
+            if (rec.TickSeconds is not (> 0 and <= 1)) throw new WorldDataException($"{capturePath}:{line}: tickSeconds must be in (0, 1]");
+            if (rec.StepUp is { } up && !(up >= 0 && up <= 100) || rec.StepDown is { } down && !(down >= 0 && down <= 100))
+                throw new WorldDataException($"{capturePath}:{line}: stepUp and stepDown must be in [0, 100]");
+            Finite(rec.OutPosition, "outPosition", capturePath, line);
+            Finite(rec.InVelocity, "inVelocity", capturePath, line);
             if ((rec.Body ?? 0) != headers.Count) throw new WorldDataException($"{capturePath}:{line}: header of body {rec.Body}, expected body {headers.Count}");
             headers.Add(rec);
         }
@@ -192,7 +197,7 @@ public static class WalkReplay
             var mode = Enum.TryParse<MembershipMode>(header.Mode, out var m) ? m : MembershipMode.Swept;
             var body = new PhysicsBody(graph, shape, shadows);
             var baseline = mode == MembershipMode.StaticRederive ? new StaticRederiveBaseline(graph, body) : null;
-            if (!CellId.TryParse(header.OutCell, out var startCell)) throw new WorldDataException($"{capturePath}: bad start cell '{header.OutCell}'");
+            if (!CellId.TryParse(header.OutCell, out var startCell) || !startCell.IsInRange) throw new WorldDataException($"{capturePath}: bad start cell '{header.OutCell}'");
             body.Velocity = WalkRecord.ToVector(header.InVelocity);
             body.Place(new Position(startCell, WalkRecord.ToVector(header.OutPosition)), keepVelocity: header.InVelocity != null);
             bodies.Add((body, baseline, header.TickSeconds!.Value));
@@ -203,6 +208,8 @@ public static class WalkReplay
         {
             int index = rec.Body ?? 0;
             if (index < 0 || index >= bodies.Count) throw new WorldDataException($"{capturePath}:{line}: tick of body {index}, the capture has {bodies.Count}");
+            Finite(rec.Walk, "walk", capturePath, line);
+            Finite(rec.SetVelocity, "setVelocity", capturePath, line);
             var (body, baseline, seconds) = bodies[index];
             if (rec.SetVelocity != null) body.Velocity = WalkRecord.ToVector(rec.SetVelocity);
             body.Tick(seconds, WalkRecord.ToVector(rec.Walk));
@@ -220,6 +227,12 @@ public static class WalkReplay
                 return new ReplayResult(compared, $"{who}tick {rec.Tick}: grounded {body.OnWalkable}, recorded {g}") { Note = note };
         }
         return new ReplayResult(compared, null) { Note = note };
+    }
+
+    /// <summary>A vector field, when present, must be three finite numbers.</summary>
+    private static void Finite(float[]? v, string name, string path, int line)
+    {
+        if (v != null && (v.Length != 3 || !v.All(float.IsFinite))) throw new WorldDataException($"{path}:{line}: {name} must be three finite numbers");
     }
 
     private static WalkRecord? NextRecord(StreamReader reader, string path, ref int line)

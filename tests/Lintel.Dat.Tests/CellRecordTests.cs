@@ -637,7 +637,7 @@ public class CellRecordTests
                 {
                     Id = id,
                     Flags = f,
-                    RepeatedId = sameId ? null : second,
+                    RepeatedId = sameId || second == id ? null : second, // null is how a record repeating its own id reads back
                     Surfaces = surfaces,
                     EnvironmentId = env,
                     CellStructure = cs,
@@ -730,7 +730,8 @@ public class CellRecordTests
                 var lb = new LandBlock { Id = id, HasObjects = has, Terrain = terrain, Height = height };
                 var bytes = DatRecord.ToBytes(lb);
                 Assert.Equal(252, bytes.Length);
-                var parsed = RoundTrip.AssertByteExact<LandBlock>(bytes, id);
+                RoundTrip.AssertByteExact<LandBlock>(bytes, id);
+                var parsed = RoundTrip.AssertStable(lb);
                 Assert.Equal(terrain, parsed.Terrain);
                 Assert.Equal(height, parsed.Height);
             }, iter: 200);

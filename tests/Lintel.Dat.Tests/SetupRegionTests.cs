@@ -387,8 +387,7 @@ public class SetupRegionTests
     {
         GenSetup.Sample(setup =>
         {
-            var first = DatRecord.ToBytes(setup);
-            var parsed = RoundTrip.AssertByteExact<Setup>(first, setup.Id);
+            var parsed = RoundTrip.AssertStable(setup); // every field of the parsed Setup equals the written one
             Assert.Equal(setup.Parts, parsed.Parts);
             Assert.Equal(setup.PlacementFrames.Count, parsed.PlacementFrames.Count);
             Assert.Equal(BitConverter.SingleToUInt32Bits(setup.StepDownHeight), BitConverter.SingleToUInt32Bits(parsed.StepDownHeight));

@@ -42,7 +42,7 @@ internal static class SampleRecords
                 Tag = BspTag.LEAF,
                 LeafIndex = rng.Next(100),
                 Solid = kind == BspTreeKind.Physics ? 1 : 0,
-                BoundingSphere = new DatSphere(Vector3.Zero, 1),
+                BoundingSphere = kind == BspTreeKind.Physics ? new DatSphere(Vector3.Zero, 1) : default, // only physics leaves carry one
                 PolygonIds = kind == BspTreeKind.Physics ? [(ushort)rng.Next(polygons), (ushort)rng.Next(polygons)] : [],
             };
         bool port = portals && kind == BspTreeKind.Drawing && depth == 1;
@@ -52,7 +52,7 @@ internal static class SampleRecords
             SplittingPlane = new DatPlane(Vector3.UnitX, rng.NextSingle()),
             PositiveChild = Tree(rng, kind, depth - 1, polygons),
             NegativeChild = Tree(rng, kind, depth - 1, polygons),
-            BoundingSphere = new DatSphere(Vector3.Zero, 2),
+            BoundingSphere = kind == BspTreeKind.Cell ? default : new DatSphere(Vector3.Zero, 2), // cell trees carry no spheres
             PolygonIds = kind == BspTreeKind.Drawing ? [(ushort)rng.Next(polygons)] : [],
             Portals = port ? [new BspPortalRef(0, 0)] : [],
         };

@@ -311,14 +311,15 @@ public sealed class SoakRunner
     }
 
     /// <summary>
-    /// Whether a teleport's spot is one a body can walk from: it stays the kind of cell asked for, and a body placed
-    /// outdoors does not overlap any interior. A spot inside a building's walls (in no cell) is resolved by placement
+    /// Whether a teleport's spot is one a body can walk from: it stands on walkable ground, stays the kind of cell asked
+    /// for, and a body placed outdoors does not overlap any interior. A spot inside a building's walls (in no cell) is resolved by placement
     /// to the land cell under it (retail <c>AdjustPosition</c>), from where the interior walls are never collided; the
     /// soak tests walking, not teleports into walls, so it picks another spot (see docs/reliability.md).
     /// </summary>
     private bool InTheOpen(PhysicsBody body, Position requested)
     {
-        if (requested.Cell.IsEnvCell != body.CellId.IsEnvCell) return false;
+        // Standing on ground: a spot under a ramp or stairs (inside the cell's volume, below its floor) is not one.
+        if (!body.OnWalkable || requested.Cell.IsEnvCell != body.CellId.IsEnvCell) return false;
         if (body.CellId.IsEnvCell) return true;
         var foot = body.Position.Frame.LocalToGlobal(body.Shape.Foot.Center);
         var block = _graph.GetLandblock(body.CellId.Landblock);
