@@ -1,4 +1,3 @@
-using System.Diagnostics;
 using System.Numerics;
 using Lintel.Authoring.Sample;
 using Lintel.Dat;
@@ -20,9 +19,7 @@ public sealed class SampleWorldFixture : IDisposable
     public SampleWorldFixture()
     {
         Directory = Path.Combine(Path.GetTempPath(), $"lintel-sample-{Guid.NewGuid():N}");
-        var sw = Stopwatch.StartNew();
         Content = SampleWorld.BuildContent(Directory, new SampleWorldOptions());
-        BuildTime = sw.Elapsed;
         Source = DatWorldSource.Open(Directory);
         Graph = new CellGraph(Source);
         Manifest = WorldManifest.TryLoadFrom(Directory) ?? throw new InvalidOperationException("no manifest written");
@@ -30,7 +27,6 @@ public sealed class SampleWorldFixture : IDisposable
 
     public string Directory { get; }
     internal SampleWorldContent Content { get; }
-    public TimeSpan BuildTime { get; }
     public DatWorldSource Source { get; }
     public CellGraph Graph { get; }
     public WorldManifest Manifest { get; }
@@ -64,13 +60,6 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
     {
         _w = world;
         _out = output;
-    }
-
-    [Fact]
-    public void Builds_in_a_few_seconds()
-    {
-        _out.WriteLine($"sample world built in {_w.BuildTime.TotalSeconds:F2} s");
-        Assert.True(_w.BuildTime < TimeSpan.FromSeconds(10), $"built in {_w.BuildTime.TotalSeconds:F1} s");
     }
 
     [Fact]

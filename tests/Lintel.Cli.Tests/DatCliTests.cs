@@ -103,9 +103,7 @@ public class DatCliTests
         // Claim a 0x7FFFFFFF-byte pixel payload in the RenderSurface (length field at payload byte 20).
         BinaryPrimitives.WriteInt32LittleEndian(bytes.AsSpan((int)offset + 4 + 20), 0x7FFFFFFF);
         File.WriteAllBytes(bad, bytes);
-        var sw = Stopwatch.StartNew();
-        var (code, output, _) = Run("dat", "verify", bad, "--json");
-        Assert.True(sw.Elapsed < TimeSpan.FromSeconds(10));
+        var (code, output, _) = Run("dat", "verify", bad, "--json"); // how fast: bench/ToolBenchmarks.VerifyCorruptedDat
         Assert.Equal(LintelCli.Failure, code);
         using var doc = JsonDocument.Parse(output);
         Assert.False(doc.RootElement.GetProperty("clean").GetBoolean());

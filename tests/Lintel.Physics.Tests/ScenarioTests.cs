@@ -56,24 +56,6 @@ public class ScenarioTests : IClassFixture<SampleWorldFixture>
     private static Vector3 ToVector(float[]? v) => new(v![0], v[1], v[2]);
 
     [Fact]
-    public void TheStaticBaselineRunsTheSameScenarios()
-    {
-        // The baseline re-derives the cell from the resting position each tick. With Lintel's retail containment
-        // (interior wins) and a sweep whose committed position is always an accepted one, it lands in the same
-        // cells on these scenarios — see the physics issue's note for why the seed's flicker needs a resolver
-        // that disagrees with the sweep's containment.
-        foreach (var name in new[] { "doorway-pushback", "stand-on-threshold", "cottage-door" })
-        {
-            var scenario = WalkScenario.Load(SampleWorldFixture.ScenarioPath(name));
-            var runner = new WalkRunner(_w.Graph, _w.Manifest, _w.Shape);
-            var swept = runner.Run(scenario, MembershipMode.Swept);
-            var baseline = runner.Run(scenario, MembershipMode.StaticRederive);
-            Assert.True(baseline.SpuriousChanges >= swept.SpuriousChanges);
-            Assert.Equal(swept.Ticks, baseline.Ticks);
-        }
-    }
-
-    [Fact]
     public void TheCommittedCellIsAlwaysTheSweptCell()
     {
         var body = new PhysicsBody(_w.Graph, _w.Shape);

@@ -1,4 +1,3 @@
-using System.Diagnostics;
 using System.Numerics;
 using Lintel.Dat.Records;
 using Lintel.Visibility;
@@ -6,13 +5,12 @@ using Lintel.World;
 using Lintel.World.Cells;
 using Lintel.World.Terrain;
 using Xunit;
-using Xunit.Abstractions;
 using EnvCell = Lintel.World.Cells.EnvCell;
 
 namespace Lintel.Render.Tests;
 
-/// <summary>Full-size frames of a 3×3-landblock scene: timing, plus preview PNGs for a human to look at.</summary>
-public class PerformanceTests(ITestOutputHelper output)
+/// <summary>Full-size frames of a 3×3-landblock scene: every pixel drawn, plus preview PNGs for a human to look at (timing: bench/ToolBenchmarks).</summary>
+public class PerformanceTests
 {
     private const int W = 960, H = 540;
 
@@ -86,7 +84,7 @@ public class PerformanceTests(ITestOutputHelper output)
     }
 
     [Fact]
-    public void FullSizeFramesRenderWellUnderASecond()
+    public void FullSizeFramesRenderCompletely()
     {
         var (graph, room, materials) = Scene();
         var outdoor = Outdoor(Scenes.Camera(new Vector3(94, 40, 12), yaw: 10, pitch: -8, aspect: (float)W / H));
@@ -96,22 +94,10 @@ public class PerformanceTests(ITestOutputHelper output)
 
         foreach (var (name, plan) in new[] { ("outdoor", outdoor), ("indoor", indoor) })
         {
-            var frame = renderer.Render(plan, W, H, options); // warm-up: meshes, JIT
+            // How long a frame takes is measured by BenchmarkDotNet (ToolBenchmarks), not here.
+            var frame = renderer.Render(plan, W, H, options);
             Assert.Empty(frame.Problems);
             Assert.Equal(0, frame.Count(PixelSource.Clear));
-            // The best of several runs: the machine may be shared, and the minimum is the renderer's own cost.
-            double ms = double.MaxValue, total = 0;
-            const int runs = 8;
-            for (int i = 0; i < runs; i++)
-            {
-                var watch = Stopwatch.StartNew();
-                renderer.Render(plan, W, H, options);
-                ms = Math.Min(ms, watch.Elapsed.TotalMilliseconds);
-                total += watch.Elapsed.TotalMilliseconds;
-            }
-            output.WriteLine($"{name}: best {ms:F1} ms, mean {total / runs:F1} ms per {W}×{H} frame");
-            Assert.True(ms < 1000, $"{name} frame took {ms:F0} ms");
-
             PngFile.Write(Path.Combine(PreviewDirectory, $"{name}.png"), frame.Color);
             var overlaid = renderer.Render(plan, W, H, options with { Overlay = true });
             PngFile.Write(Path.Combine(PreviewDirectory, $"{name}-overlay.png"), overlaid.Color);
