@@ -239,6 +239,7 @@ internal static class DatCommands
             uint key = CliIds.Parse(p.GetValue(id)!);
             var payload = File.ReadAllBytes(p.GetValue(from)!);
             using var editor = DatEditor.Open(p.GetValue(file)!);
+            editor.FixedDate = SourceDateEpoch();
             bool existed = editor.Contains(key);
             editor.Put(key, payload, p.GetValue(compress));
             editor.Commit();
@@ -264,6 +265,13 @@ internal static class DatCommands
         }));
         return cmd;
     }
+
+    /// <summary>
+    /// The entry date to stamp: $SOURCE_DATE_EPOCH (the reproducible-builds convention: seconds since 1970) when set,
+    /// so the same edit gives the same bytes; else null (now).
+    /// </summary>
+    private static uint? SourceDateEpoch() =>
+        uint.TryParse(Environment.GetEnvironmentVariable("SOURCE_DATE_EPOCH"), out var seconds) ? seconds : null;
 
     /// <summary>Follows Surface → SurfaceTexture → RenderSurface (+ palette) and decodes, applying the clip-map rule for clip-map surfaces.</summary>
     internal static RgbaImage DecodeTexture(DatFile dat, DatFile paletteDat, uint id)

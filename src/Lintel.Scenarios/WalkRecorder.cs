@@ -14,6 +14,7 @@ public sealed class WalkRecorder : IDisposable
 {
     private readonly TextWriter _out;
     private readonly bool _own;
+    private readonly (FileStream Stream, string Temp, string Target)? _file;
 
     public WalkRecorder(TextWriter output, bool ownsWriter = false)
     {
@@ -21,7 +22,19 @@ public sealed class WalkRecorder : IDisposable
         _own = ownsWriter;
     }
 
-    public static WalkRecorder ToFile(string path) => new(new StreamWriter(path), ownsWriter: true);
+    private WalkRecorder(FileStream stream, string temp, string target)
+        : this(new StreamWriter(stream), ownsWriter: true) => _file = (stream, temp, target);
+
+    /// <summary>
+    /// A capture file. It is written beside the target and renamed over it when the recorder is disposed (flushed to
+    /// disk first), so a killed or failing walk never leaves a half-written capture where an old one was.
+    /// </summary>
+    public static WalkRecorder ToFile(string path)
+    {
+        var full = Path.GetFullPath(path);
+        var temp = Path.Combine(Path.GetDirectoryName(full)!, $".{Path.GetFileName(full)}.{Guid.NewGuid():N}.tmp");
+        return new WalkRecorder(new FileStream(temp, FileMode.CreateNew, FileAccess.Write, FileShare.None, 1 << 16), temp, full);
+    }
 
     internal static float[] V(Vector3 v) => [v.X, v.Y, v.Z];
 
@@ -92,6 +105,22 @@ public sealed class WalkRecorder : IDisposable
     public void Dispose()
     {
         _out.Flush();
+        if (_file is { } f)
+        {
+            try
+            {
+                f.Stream.Flush(flushToDisk: true);
+                _out.Dispose();
+                File.Move(f.Temp, f.Target, overwrite: true);
+            }
+            catch
+            {
+                _out.Dispose();
+                File.Delete(f.Temp);
+                throw;
+            }
+            return;
+        }
         if (_own) _out.Dispose();
     }
 }
