@@ -16,6 +16,9 @@ public sealed class SampleWorldFixture : IDisposable
     public CellGraph Graph => _host.Graph;
     public BodyShape Shape { get; }
 
+    /// <summary>The world's dats, for a second graph over the same files.</summary>
+    public Lintel.World.Sources.DatWorldSource Source => _host.Source;
+
     /// <summary>The landblocks the world's cell dat holds.</summary>
     public IReadOnlyList<ushort> Landblocks => [.. _host.Source.LandblockIds()];
 
