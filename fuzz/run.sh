@@ -24,7 +24,7 @@ mkdir -p "$out"
 # Resume if the output folder has a queue, else start from the committed corpus.
 input="$here/corpus/$target"
 [ -d "$out/default/queue" ] && input=-
-export AFL_SKIP_BIN_CHECK=1 AFL_NO_UI=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AFL_SKIP_CPUFREQ=1
+export AFL_NO_AFFINITY=1 AFL_SKIP_BIN_CHECK=1 AFL_NO_UI=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AFL_SKIP_CPUFREQ=1
 dict=()
 [ -f "$here/dict/$target.dict" ] && dict=(-x "$here/dict/$target.dict")
 exec afl-fuzz -i "$input" -o "$out" -m none -t 2000 -V "$seconds" "${dict[@]}" -- dotnet "$build/lintel-fuzz.dll" "$target"
