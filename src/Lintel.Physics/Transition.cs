@@ -29,6 +29,14 @@ internal sealed class Transition
     /// <summary>The body being moved, skipped among the shadows (retail: the object itself).</summary>
     public PhysicsBody? Mover { get; set; }
 
+    /// <summary>A crowd worker's transition: check that the bodies met are not moving at the same time elsewhere (<see cref="BodyCrowd"/>).</summary>
+    public bool CrowdCheck;
+
+    /// <summary>The crowd phase and landblock bucket the mover steps in; set when a body met another stepping in the same phase from another landblock.</summary>
+    public int CrowdPhase;
+    public ushort CrowdBucket;
+    public bool CrowdConflict;
+
     /// <summary>Number of sub-steps the last <see cref="FindTransitionalPosition"/> ran (for diagnostics and benchmarks).</summary>
     public int StepsTaken { get; private set; }
 
@@ -50,6 +58,8 @@ internal sealed class Transition
         ObjectInfo.HasGravity = hasGravity;
         ObjectInfo.StepDown = true;
         ObjectInfo.VelocityStopped = false;
+        ObjectInfo.Ethereal = ObjectInfo.IsMissile = false;
+        ObjectInfo.Target = null;
         CollisionInfo.Reset();
         CellArray.Clear();
         CellArray.DoNotLoadCells = true;
@@ -129,7 +139,8 @@ internal sealed class Transition
         FinalCheckPos = path.CurPos; // no stale probe from an earlier sweep, whichever way this one ends
         if (path.BeginCell == null) return false;
         CalcNumSteps(out var offset, out var offsetPerStep, out int numSteps);
-        if (numSteps > PhysicsGlobals.MaxSubSteps) return false;
+        // Lintel's bound on a runaway request (retail has none); the camera's boom is never refused (retail too).
+        if (numSteps > PhysicsGlobals.MaxSubSteps && !ObjectInfo.Has(ObjectInfoState.IsViewer)) return false;
         bool freeRotate = ObjectInfo.Has(ObjectInfoState.FreeRotate);
         if (freeRotate) path.CurPos = path.CurPos with { Frame = path.CurPos.Frame with { Orientation = path.EndPos.Frame.Orientation } };
         path.SetCheckPos(path.CurPos, path.CurCell);

@@ -38,13 +38,16 @@ public sealed class WalkRecorder : IDisposable
 
     internal static float[] V(Vector3 v) => [v.X, v.Y, v.Z];
 
+    /// <summary>The header of the body: its shape, the tick length and where it was placed.</summary>
+    public void WriteHeader(string scenario, MembershipMode mode, BodyShape shape, double tickSeconds, Position start) =>
+        WriteHeader(scenario, mode, shape, tickSeconds, start, null, null, null);
+
     /// <summary>
-    /// The header of a body: its shape, the tick length and where it was placed. A capture of several bodies sharing
-    /// one <see cref="ObjectShadows"/> (a soak's group) has one header per body, numbered by <paramref name="body"/>,
-    /// placed in that order; <paramref name="startVelocity"/> is kept through the placement; <paramref name="note"/>
-    /// says why the capture was written (a soak violation and its seed).
+    /// The header of one body. A capture of several bodies sharing one <see cref="ObjectShadows"/> (a soak's group) has
+    /// one header per body, numbered by <paramref name="body"/>, placed in that order; <paramref name="startVelocity"/>
+    /// is kept through the placement; <paramref name="note"/> says why the capture was written (a soak violation and its seed).
     /// </summary>
-    public void WriteHeader(string scenario, MembershipMode mode, BodyShape shape, double tickSeconds, Position start, int? body = null, Vector3? startVelocity = null, string? note = null)
+    public void WriteHeader(string scenario, MembershipMode mode, BodyShape shape, double tickSeconds, Position start, int? body, Vector3? startVelocity, string? note)
     {
         _out.WriteLine(JsonSerializer.Serialize(new WalkRecord
         {
@@ -67,9 +70,13 @@ public sealed class WalkRecorder : IDisposable
     /// One tick: <paramref name="before"/> and <paramref name="velocityBefore"/> are the body's state going in,
     /// <paramref name="swept"/> whether a transition ran (its requested offset is then recorded).
     /// </summary>
+    public void WriteTick(int tick, Position before, Vector3 velocityBefore, Vector3 walk, bool swept, PhysicsBody body) =>
+        WriteTick(tick, before, velocityBefore, walk, swept, body, null, null);
+
+    /// <summary>As <see cref="WriteTick(int, Position, Vector3, Vector3, bool, PhysicsBody)"/>, for one body of several, with a velocity the driver set.</summary>
     /// <param name="bodyIndex">Which body of a several-body capture ticked.</param>
     /// <param name="setVelocity">A velocity the driver gave the body just before the tick (a jump, a shove): replayed.</param>
-    public void WriteTick(int tick, Position before, Vector3 velocityBefore, Vector3 walk, bool swept, PhysicsBody body, int? bodyIndex = null, Vector3? setVelocity = null)
+    public void WriteTick(int tick, Position before, Vector3 velocityBefore, Vector3 walk, bool swept, PhysicsBody body, int? bodyIndex, Vector3? setVelocity)
     {
         var sweep = body.LastSweep;
         _out.WriteLine(JsonSerializer.Serialize(new WalkRecord
@@ -189,8 +196,10 @@ public static class WalkReplay
     /// placed in header order), then ticks them in the recorded order with the recorded walks and set velocities, and
     /// compares every tick's cell, position and grounding.
     /// </summary>
-    /// <param name="afterTick">Sees each replayed tick: the body's index and the body (for checks of one's own).</param>
-    public static ReplayResult Replay(CellGraph graph, string capturePath, float tolerance = 1e-4f, Action<int, PhysicsBody>? afterTick = null)
+    public static ReplayResult Replay(CellGraph graph, string capturePath, float tolerance = 1e-4f) => Replay(graph, capturePath, tolerance, null);
+
+    /// <summary>As <see cref="Replay(CellGraph, string, float)"/>; <paramref name="afterTick"/> sees each replayed tick: the body's index and the body (for checks of one's own).</summary>
+    public static ReplayResult Replay(CellGraph graph, string capturePath, float tolerance, Action<int, PhysicsBody>? afterTick)
     {
         using var reader = new StreamReader(capturePath);
         var headers = new List<WalkRecord>();

@@ -186,7 +186,7 @@ public class SoakRegressionTests(SampleWorldFixture w) : IClassFixture<SampleWor
         float worst = 0;
         int lastTick = File.ReadAllLines(capture).Length - 4; // four headers
         int ticks = 0;
-        var r = WalkReplay.Replay(w.Graph, capture, afterTick: (_, body) =>
+        var r = WalkReplay.Replay(w.Graph, capture, 1e-4f, (_, body) =>
         {
             ticks++;
             worst = MathF.Max(worst, Penetration.Measure(w.Graph, body));
@@ -223,7 +223,7 @@ public class WorldEdgeTests(SampleWorldFixture w) : IClassFixture<SampleWorldFix
         var invariants = new SoakInvariants(w.Graph);
         float worst = 0;
         int lastTick = File.ReadAllLines(capture).Count(l => l.Contains("\"kind\":\"tick\""));
-        var r = WalkReplay.Replay(w.Graph, capture, afterTick: (_, body) => worst = MathF.Max(worst, invariants.DepthBelowTerrain(body)));
+        var r = WalkReplay.Replay(w.Graph, capture, 1e-4f, (_, body) => worst = MathF.Max(worst, invariants.DepthBelowTerrain(body)));
         // It now keeps its ground from the tick it first hovered past the edge (round 6524): only body 3's last rounds differ.
         Assert.True(r.Divergence == null || (r.TicksCompared > lastTick - 80 && r.Divergence.StartsWith("body 3 ", StringComparison.Ordinal)), $"diverged early, after {r.TicksCompared} of {lastTick} ticks: {r.Divergence}");
         Assert.True(worst <= SoakInvariants.Tolerance, $"{worst * 1000:F1} mm under the terrain");
