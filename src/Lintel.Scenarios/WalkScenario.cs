@@ -69,13 +69,20 @@ public sealed class WalkScenario
             throw new WorldDataException($"{path}: a scenario needs startPlace, or startCell with a 3-number startPosition");
         if (!(TickSeconds > 0) || TickSeconds > 1) throw new WorldDataException($"{path}: tickSeconds must be in (0, 1]");
         if (Repeat is < 1 or > 100_000) throw new WorldDataException($"{path}: repeat must be 1..100000");
+        // JSON reads 1e39 into a float as infinity: every number must be finite (found by fuzzing the scenario reader).
+        if (StartPosition is { } start && !start.All(float.IsFinite)) throw new WorldDataException($"{path}: startPosition must be finite numbers");
         for (int i = 0; i < Legs.Count; i++)
         {
             var leg = Legs[i];
             if (leg.Ticks is < 1 or > 1_000_000) throw new WorldDataException($"{path}: leg {i} needs 1..1000000 ticks");
             if (leg.Velocity is { Length: not 3 } || leg.Towards is { Length: not 3 })
                 throw new WorldDataException($"{path}: leg {i}: velocity and towards take 3 numbers");
+            if (leg.Velocity is { } v && !v.All(float.IsFinite) || leg.Towards is { } t && !t.All(float.IsFinite))
+                throw new WorldDataException($"{path}: leg {i}: velocity and towards must be finite numbers");
+            if (!(leg.Speed >= 0 && leg.Speed <= 1000)) throw new WorldDataException($"{path}: leg {i}: speed must be in [0, 1000] m/s");
         }
+        if (Expect is { } e && (e.MinFinalZ is { } lo && !float.IsFinite(lo) || e.MaxFinalZ is { } hi && !float.IsFinite(hi)))
+            throw new WorldDataException($"{path}: expect.minFinalZ and maxFinalZ must be finite numbers");
     }
 
     /// <summary>The start position, from the manifest place or the explicit cell and point.</summary>

@@ -63,3 +63,19 @@ public class WalkToolsTests
         Assert.True(result.EndsGrounded);
     }
 }
+
+/// <summary>What fuzzing the scenario reader found (fuzz/corpus/scenario/crash-*): numbers JSON reads as infinity.</summary>
+public class ScenarioFileTests
+{
+    [Theory]
+    [InlineData("""{ "startCell": "0xA9B40012", "startPosition": [61e39, 6.9, 7], "legs": [] }""", "startPosition")]
+    [InlineData("""{ "startPlace": "p", "legs": [ { "ticks": 9, "speed": 11e391 } ] }""", "speed")]
+    [InlineData("""{ "startPlace": "p", "legs": [ { "ticks": 9, "velocity": [1, -1e40, 0] } ] }""", "velocity")]
+    [InlineData("""{ "startPlace": "p", "legs": [], "expect": { "minFinalZ": 1e39 } }""", "minFinalZ")]
+    public void AnInfiniteNumberIsABadScenarioNotACrash(string json, string field)
+    {
+        var ex = Assert.Throws<WorldDataException>(() => WalkScenario.Parse(json, "bad.json"));
+        Assert.Contains(field, ex.Message);
+        Assert.StartsWith("bad.json: ", ex.Message);
+    }
+}
