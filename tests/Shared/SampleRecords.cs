@@ -103,6 +103,17 @@ internal static class SampleRecords
         StepDownHeight = 1.5f,
     };
 
+    public static Scene Scene(uint id) => new()
+    {
+        Id = id,
+        Objects =
+        [
+            new ObjectDesc { ObjectId = 0x02000001, BaseLoc = Frame.Identity, Frequency = 0.35f, DisplaceX = 7.4f, DisplaceY = 7f, MinScale = 0.7f, MaxScale = 1.5f, MaxRotation = 360, MinSlope = 0.9f, MaxSlope = 1 },
+            new ObjectDesc { ObjectId = 0x01000001, BaseLoc = new Frame(new Vector3(1, -2, 0), Quaternion.Identity), Frequency = 1, DisplaceX = -1, DisplaceY = 2, MinScale = 1, MaxScale = 1, Align = 1, MinSlope = 0, MaxSlope = 1 },
+            new ObjectDesc { Frequency = 1, MinScale = 1, MaxScale = 1, WeenieObj = 1 },
+        ],
+    };
+
     public static Palette Palette(uint id) => new() { Id = id, Colors = Enumerable.Range(0, 256).Select(c => new ColorArgb(0xFF000000u | (uint)(c * 0x010101))).ToList() };
 
     public static LandBlock LandBlock(uint id, Random rng)
@@ -170,6 +181,7 @@ internal static class SampleRecords
         new Surface { Id = 0x08000001, TypeFlags = 2, OrigTextureId = 0x05000001 },
         new Surface { Id = 0x08000002, TypeFlags = 1, Color = new ColorArgb(0xFF336699) },
         Environment(0x0D000001, rng),
+        Scene(0x12000001),
         Region(),
         DatIteration.Complete(3),
     ];

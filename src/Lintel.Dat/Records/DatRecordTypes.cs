@@ -80,7 +80,7 @@ public static class DatRecordTypes
     public static bool IsTyped(DatRecordType type) => type is DatRecordType.Iteration or DatRecordType.LandBlock
         or DatRecordType.LandBlockInfo or DatRecordType.EnvCell or DatRecordType.GfxObj or DatRecordType.Setup
         or DatRecordType.Palette or DatRecordType.SurfaceTexture or DatRecordType.RenderSurface or DatRecordType.Surface
-        or DatRecordType.Environment or DatRecordType.Region or DatRecordType.RenderTexture;
+        or DatRecordType.Environment or DatRecordType.Scene or DatRecordType.Region or DatRecordType.RenderTexture;
 
     /// <summary>Parses a payload as its typed record, or returns null for types Lintel keeps as raw bytes.</summary>
     public static IDatRecord? Parse(DatRecordType type, ReadOnlySpan<byte> payload, uint id) => type switch
@@ -96,6 +96,7 @@ public static class DatRecordTypes
         DatRecordType.RenderSurface => DatRecord.Parse<RenderSurface>(payload, id),
         DatRecordType.Surface => DatRecord.Parse<Surface>(payload, id),
         DatRecordType.Environment => DatRecord.Parse<EnvironmentRecord>(payload, id),
+        DatRecordType.Scene => DatRecord.Parse<Scene>(payload, id),
         DatRecordType.Region => DatRecord.Parse<Region>(payload, id),
         _ => null,
     };
