@@ -152,4 +152,103 @@ public class BspTests
             CheckDrawingTree(cs.DrawingBsp!, cs.Polygons, cs.PortalPolygonIds, cs.Vertices, "random room");
         }, iter: 40);
     }
+
+    /// <summary>Retail never writes a leaf root, and physics roots always have both children (readers recurse into both unchecked).</summary>
+    private static void AssertRetailRoot(BspNode root, BspTreeKind kind, string name)
+    {
+        Assert.False(root.IsLeaf, $"{name}: {kind} BSP has a leaf root");
+        if (kind == BspTreeKind.Physics)
+        {
+            Assert.Equal(BspTag.BPnN, root.Tag);
+            Assert.NotNull(root.PositiveChild);
+            Assert.NotNull(root.NegativeChild);
+        }
+    }
+
+    [Fact]
+    public void Every_tree_the_authoring_writes_has_an_internal_root()
+    {
+        foreach (var (name, cs) in AllStructs())
+        {
+            AssertRetailRoot(cs.CellBsp, BspTreeKind.Cell, name);
+            AssertRetailRoot(cs.PhysicsBsp, BspTreeKind.Physics, name);
+            AssertRetailRoot(cs.DrawingBsp!, BspTreeKind.Drawing, name);
+        }
+        var shell = Samples.Cottage().Shell!;
+        AssertRetailRoot(shell.PhysicsBsp!, BspTreeKind.Physics, "shell");
+        AssertRetailRoot(shell.DrawingBsp!, BspTreeKind.Drawing, "shell");
+        RandomRooms.Room.Sample(s =>
+        {
+            var cs = s.CellStructOf(s.Cells[0]);
+            AssertRetailRoot(cs.PhysicsBsp, BspTreeKind.Physics, "random room");
+            AssertRetailRoot(cs.DrawingBsp!, BspTreeKind.Drawing, "random room");
+        }, iter: 40);
+    }
+
+    [Fact]
+    public void A_small_room_is_retails_convex_chain_with_the_polygons_in_a_non_solid_leaf_behind_every_plane()
+    {
+        // A plain six-face room: few enough polygons for one leaf, which retail never leaves at the root.
+        var b = new StructureBuilder("box", 0xA9B4, 0x0100, 0x0D000200, Placement.At(new Vector3(50, 50, 10)));
+        b.AddRoom("room", Samples.Box(0, 0, 0, 4, 4, 3));
+        var built = b.Build();
+        var cs = built.Environment.CellStructs[0];
+        Assert.True(cs.PhysicsPolygons.Count <= new PhysicsBspOptions().MaxLeafPolygons);
+        var node = cs.PhysicsBsp;
+        int planes = 0;
+        while (!node.IsLeaf)
+        {
+            Assert.Equal(BspTag.BPnN, node.Tag);
+            Assert.True(node.PositiveChild!.IsLeaf);
+            Assert.Empty(node.PositiveChild.PolygonIds); // the outside
+            Assert.Equal(planes, node.PositiveChild.LeafIndex); // pre-order numbering: the root's outside leaf is 0
+            // The room's middle lies behind every plane (planes point out of the room).
+            var mid = new Vector3(0, 0, 1.5f); // cell frame: the middle of the floor rectangle
+            Assert.True(Evaluators.Distance(node.SplittingPlane, mid) < 0);
+            planes++;
+            node = node.NegativeChild!;
+        }
+        Assert.Equal(6, planes);
+        Assert.Equal(0, node.Solid);
+        Assert.Equal(cs.PhysicsPolygons.Select(p => p.Id).Order(), node.PolygonIds);
+        CheckPhysicsTree(cs.PhysicsBsp, cs.PhysicsPolygons, cs.Vertices, new Random(3), "box room");
+    }
+
+    [Fact]
+    public void A_prop_is_a_convex_chain_ending_in_a_solid_leaf_with_its_faces()
+    {
+        var prop = Props.Box(0x01000B10, new Box3(new Vector3(-0.5f, -0.5f, 0), new Vector3(0.5f, 0.5f, 2)), 0x08000100);
+        var node = prop.PhysicsBsp!;
+        AssertRetailRoot(node, BspTreeKind.Physics, "prop");
+        AssertRetailRoot(prop.DrawingBsp!, BspTreeKind.Drawing, "prop");
+        int planes = 0;
+        while (!node.IsLeaf)
+        {
+            Assert.Empty(node.PositiveChild!.PolygonIds);
+            Assert.Equal(0, node.PositiveChild.Solid);
+            Assert.True(Evaluators.Distance(node.SplittingPlane, new Vector3(0, 0, 1)) < 0); // the inside is behind
+            planes++;
+            node = node.NegativeChild!;
+        }
+        Assert.Equal(6, planes);
+        Assert.Equal(1, node.Solid); // retail: a solid object's polygons live in solid leaves
+        Assert.Equal(6, node.PolygonIds.Count);
+        var leaves = Evaluators.Nodes(prop.PhysicsBsp!).Where(n => n.IsLeaf).ToList();
+        Assert.Equal(Enumerable.Range(0, leaves.Count), leaves.Select(l => l.LeafIndex));
+        foreach (var p in prop.PhysicsPolygons)
+        {
+            var v = Evaluators.Vertices(prop.Vertices, p);
+            var centre = (v[0] + v[2]) * 0.5f + Evaluators.Normal(v) * 0.2f;
+            var found = new HashSet<ushort>();
+            Evaluators.SphereLeaves(prop.PhysicsBsp!, centre, 0.4f, found);
+            Assert.Contains(p.Id, found);
+        }
+    }
+
+    [Fact]
+    public void An_empty_polygon_set_is_an_argument_error_not_a_leaf_root()
+    {
+        Assert.Throws<ArgumentException>(() => PhysicsBspBuilder.Build([]));
+        Assert.Throws<ArgumentException>(() => DrawingBspBuilder.Build([], []));
+    }
 }

@@ -16,8 +16,10 @@ public sealed record BspPortal(BspPolygon Polygon, ushort PortalIndex);
 /// </summary>
 public static class DrawingBspBuilder
 {
+    /// <exception cref="ArgumentException">No polygons and no portals: retail never writes a drawing tree without a node.</exception>
     public static BspNode Build(IReadOnlyList<BspPolygon> polygons, IReadOnlyList<BspPortal> portals)
     {
+        if (polygons.Count + portals.Count == 0) throw new ArgumentException("a drawing BSP needs at least one polygon", nameof(polygons));
         var items = polygons.Select(p => new Item(p, null)).Concat(portals.Select(p => new Item(p.Polygon, p.PortalIndex))).ToList();
         int leafIndex = 0;
         return Node(items, 1, ref leafIndex);
