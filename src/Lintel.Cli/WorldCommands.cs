@@ -156,16 +156,17 @@ internal static class WorldCommands
     /// <summary>The static-object colliders a cell holds (an outdoor one in every land cell it reaches over).</summary>
     private static object[] Colliders(IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes) =>
     [
-        .. parts.Select(p => (object)new { kind = "bsp", model = $"0x{p.GfxObjId:X8}", origin = Vec(p.Frame.Origin), scale = p.Scale }),
-        .. shapes.Select(s => (object)new { kind = s.Kind == StaticShapeKind.CylSphere ? "cylsphere" : "sphere", model = $"0x{s.SetupId:X8}", origin = Vec(s.PlacedCenter), radius = s.PlacedRadius, height = s.PlacedHeight }),
+        .. parts.Select(p => (object)new { kind = "bsp", model = $"0x{p.GfxObjId:X8}", origin = Vec(p.Frame.Origin), scale = p.Scale, scenery = p.IsScenery }),
+        .. shapes.Select(s => (object)new { kind = s.Kind == StaticShapeKind.CylSphere ? "cylsphere" : "sphere", model = $"0x{s.SetupId:X8}", origin = Vec(s.PlacedCenter), radius = s.PlacedRadius, height = s.PlacedHeight, scenery = s.IsScenery }),
     ];
 
     private static void WriteColliders(TextWriter o, IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes)
     {
-        o.WriteLine($"colliders    {parts.Count + shapes.Count} static-object part(s)");
-        foreach (var p in parts) o.WriteLine($"  BSP of 0x{p.GfxObjId:X8} at ({string.Join(", ", Vec(p.Frame.Origin).Select(F))}){(p.Scale != 1 ? $" ×{F(p.Scale)}" : "")}");
+        int scenery = parts.Count(p => p.IsScenery) + shapes.Count(s => s.IsScenery);
+        o.WriteLine($"colliders    {parts.Count + shapes.Count} static-object part(s){(scenery > 0 ? $", {scenery} of them scenery" : "")}");
+        foreach (var p in parts) o.WriteLine($"  BSP of 0x{p.GfxObjId:X8} at ({string.Join(", ", Vec(p.Frame.Origin).Select(F))}){(p.Scale != 1 ? $" ×{F(p.Scale)}" : "")}{(p.IsScenery ? "  (scenery)" : "")}");
         foreach (var s in shapes)
-            o.WriteLine($"  {(s.Kind == StaticShapeKind.CylSphere ? "cylinder" : "sphere")} of 0x{s.SetupId:X8} at ({string.Join(", ", Vec(s.PlacedCenter).Select(F))}), radius {F(s.PlacedRadius)}{(s.Kind == StaticShapeKind.CylSphere ? $", height {F(s.PlacedHeight)}" : "")}");
+            o.WriteLine($"  {(s.Kind == StaticShapeKind.CylSphere ? "cylinder" : "sphere")} of 0x{s.SetupId:X8} at ({string.Join(", ", Vec(s.PlacedCenter).Select(F))}), radius {F(s.PlacedRadius)}{(s.Kind == StaticShapeKind.CylSphere ? $", height {F(s.PlacedHeight)}" : "")}{(s.IsScenery ? "  (scenery)" : "")}");
     }
 
     private static void WriteCell(TextWriter o, ObjCell cell)

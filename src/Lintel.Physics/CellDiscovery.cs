@@ -101,7 +101,13 @@ public sealed class CellDiscovery
                 continue;
             }
             var other = _graph.GetEnvCell(portal.OtherCell);
-            if (other == null) continue;
+            if (other == null)
+            {
+                // Real data has gaps: a portal to a missing cell is an error only when a sphere actually reaches it.
+                for (int s = 0; s < numSphere; s++)
+                    if (cell.SphereReachesPortal(p, new Sphere(spheres[s].Center - toCell, spheres[s].Radius))) throw cell.MissingNeighbour(p);
+                continue;
+            }
             var toOther = LandDefs.GetBlockOffset(pos.Cell, other.Id);
             for (int s = 0; s < numSphere; s++)
             {

@@ -7,7 +7,7 @@ namespace Lintel.Render;
 
 /// <summary>
 /// Executes a <see cref="FramePlan"/> in order on a <see cref="SoftwareRasterizer"/>: a landscape step draws the
-/// sky, the terrain of the camera's landblock and its neighbours and the building shells; a depth-clear step
+/// sky, the terrain of the camera's landblock and its neighbours, the building shells, outdoor statics and scenery; a depth-clear step
 /// clears depth only; a cell step draws that EnvCell and its GfxObj statics. Each step is clipped to its region.
 /// Keeps its buffers between frames of the same size, so use one instance per thread.
 /// </summary>
@@ -153,6 +153,7 @@ public sealed class FrameRenderer
         }
         if (!f.Options.CellStatics || _models == null) return;
         foreach (var stat in landblock.Statics) DrawStatic(f, landblock.Id, stat);
+        foreach (var stat in landblock.Scenery) DrawStatic(f, landblock.Id, stat);
     }
 
     private void DrawCell(FrameContext f, CellId id)
@@ -170,11 +171,12 @@ public sealed class FrameRenderer
         foreach (var stat in cell.Statics) DrawStatic(f, id.Landblock, stat); // static frames are in the landblock's frame, like the cell's own
     }
 
-    /// <summary>A static object: a GfxObj at its frame, or a Setup's parts at rest (unknown ids draw nothing).</summary>
+    /// <summary>A static object: a GfxObj at its frame, or a Setup's parts at rest (unknown ids draw nothing), scaled by the object's scale.</summary>
     private void DrawStatic(FrameContext f, ushort landblock, StaticObject stat)
     {
+        float s = stat.Scale;
         foreach (var part in _models!.GetParts(stat.ModelId))
-            DrawModel(f, landblock, part.GfxObj, stat.Frame.Combine(part.Frame), part.Scale);
+            DrawModel(f, landblock, part.GfxObj, stat.Frame.Combine(part.Frame with { Origin = part.Frame.Origin * s }), part.Scale * s);
     }
 
     /// <summary>A GfxObj placed by <paramref name="frame"/> in <paramref name="landblock"/>'s frame, uniformly scaled.</summary>

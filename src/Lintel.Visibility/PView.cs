@@ -229,7 +229,12 @@ public sealed class PView
             CellState? target = null;
             if (!cp.ExitsToOutside)
             {
-                if (_graph.GetEnvCell(cp.OtherCell) is not { } other) continue;
+                if (_graph.GetEnvCell(cp.OtherCell) is not { } other)
+                {
+                    // Real data has gaps: a portal to a missing cell is an error only when it is in view.
+                    if (ProjectPortalInto(cell, cp, portal, requireEyeOutside: false) > 0) throw cell.MissingNeighbour(p);
+                    continue;
+                }
                 if (_stabRoot != null && other.Id != _stabRoot.Id && !_stabRoot.StabListContains(other.Id)) continue; // DrawInside seeds from the stab list
                 target = InitCellIfNew(other);
                 if (target == null) continue; // re-entered too often

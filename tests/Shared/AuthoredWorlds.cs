@@ -82,6 +82,38 @@ internal static class AuthoredWorlds
         return s.Build();
     }
 
+    /// <summary>
+    /// The room line (0x0100–0x0102) and the sealed dungeon (r1, corridor, r2) numbered from 0x0103, written to
+    /// <paramref name="directory"/>, then edited in the cell dat: <paramref name="edit"/> gets the dungeon's EnvCells
+    /// (as records it may change and put back) and the open editor. For worlds with gaps real data has.
+    /// </summary>
+    public static string WriteEditedDungeon(string directory, ushort landblock, Action<List<EnvCell>, DatEditor> edit)
+    {
+        var dungeon = SealedDungeon(landblock, firstCellPart: 0x0103);
+        Write(directory, landblock, (_, _) => 0, RoomLine(landblock), dungeon);
+        using var editor = DatEditor.Open(Path.Combine(directory, "client_cell_1.dat"));
+        var cells = dungeon.Cells.Select(c => DatRecord.Parse<EnvCell>(DatRecord.ToBytes(c), c.Id)).ToList();
+        edit(cells, editor);
+        editor.Commit();
+        return directory;
+    }
+
+    /// <summary>For <see cref="WriteEditedDungeon"/>: renumbers the dungeon 0x0104–0x0106, leaving 0x0103 unused.</summary>
+    public static void ShiftDungeonUp(List<EnvCell> cells, DatEditor editor)
+    {
+        foreach (var c in cells) editor.Delete(c.Id);
+        foreach (var c in cells)
+        {
+            c.Id += 1;
+            foreach (var p in c.Portals) if (p.OtherCellId != 0xFFFF) p.OtherCellId += 1;
+            c.VisibleCells = [.. c.VisibleCells.Select(v => (ushort)(v + 1))];
+            editor.Put(c);
+        }
+    }
+
+    /// <summary>For <see cref="WriteEditedDungeon"/>: deletes the corridor (0x0104), which r1 (0x0103) and r2 still name.</summary>
+    public static void DeleteCorridor(List<EnvCell> cells, DatEditor editor) => editor.Delete(cells[1].Id);
+
     /// <summary>A sealed dungeon: two rooms and a corridor, no exits, far outside the block's square.</summary>
     public static BuiltStructure SealedDungeon(ushort landblock, ushort firstCellPart = 0x0100)
     {

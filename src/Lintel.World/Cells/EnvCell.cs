@@ -59,6 +59,28 @@ public sealed class EnvCell : ObjCell
 
     public override bool PointInCell(Vector3 landblockPoint) => Structure.CellBsp.PointInCell(Frame.GlobalToLocal(landblockPoint));
 
+    /// <summary>
+    /// Whether a sphere (landblock-local) reaches portal <paramref name="portalIndex"/>'s polygon: within its radius
+    /// of the portal's plane and of the polygon's bounding circle there. Used to tell when a portal is really in use.
+    /// </summary>
+    public bool SphereReachesPortal(int portalIndex, Sphere landblockSphere)
+    {
+        var polygon = Structure.PortalPolygons[Portals[portalIndex].PolygonIndex];
+        var c = Frame.GlobalToLocal(landblockSphere.Center);
+        float r = landblockSphere.Radius + Geometry.Epsilon;
+        if (MathF.Abs(polygon.Plane.Distance(c)) >= r) return false;
+        var mid = Vector3.Zero;
+        foreach (var v in polygon.Vertices) mid += v;
+        mid /= Math.Max(1, polygon.Vertices.Length);
+        float reach = 0;
+        foreach (var v in polygon.Vertices) reach = MathF.Max(reach, Vector3.Distance(v, mid));
+        return Vector3.Distance(c, mid) < reach + r;
+    }
+
+    /// <summary>The error for a portal whose neighbour is not in the world, naming both cells.</summary>
+    public WorldDataException MissingNeighbour(int portalIndex) =>
+        new($"EnvCell {Id} portal {portalIndex} leads to {Portals[portalIndex].OtherCell}, which is not in the world");
+
     public override BoundingType SphereIntersectsCell(Sphere landblockSphere) =>
         Structure.CellBsp.SphereIntersectsCell(Frame.GlobalToLocal(landblockSphere.Center), landblockSphere.Radius);
 }
@@ -76,15 +98,20 @@ public sealed record EnvCellPortal(CellId OtherCell, ushort OtherPortalIndex, in
     public bool ExitsToOutside => OtherCell == CellId.None;
 }
 
-/// <summary>A static object placed in a cell or landblock: a GfxObj (0x01……) or Setup (0x02……) and its frame.</summary>
-public readonly record struct StaticObject(uint ModelId, AFrame Frame);
+/// <summary>
+/// A static object placed in a cell or landblock: a GfxObj (0x01……) or Setup (0x02……), its frame and its uniform
+/// scale (1 for the dats' own static objects; generated scenery draws one).
+/// </summary>
+/// <param name="IsScenery">Generated landscape scenery (retail <c>get_land_scenes</c>), not a dat-placed object.</param>
+public readonly record struct StaticObject(uint ModelId, AFrame Frame, float Scale = 1, bool IsScenery = false);
 
 /// <summary>
 /// A colliding part of a static object (retail <c>CPhysicsPart</c> of a static <c>CPhysicsObj</c>): a GfxObj's
 /// physics BSP, the part's frame in its cell's landblock (the object's frame combined with the part's resting
-/// placement) and its scale.
+/// placement) and its scale (the part's default scale times the object's).
 /// </summary>
-public sealed record StaticPart(uint GfxObjId, PhysicsBsp Bsp, AFrame Frame, float Scale)
+/// <param name="IsScenery">The part belongs to generated landscape scenery.</param>
+public sealed record StaticPart(uint GfxObjId, PhysicsBsp Bsp, AFrame Frame, float Scale, bool IsScenery = false)
 {
     /// <summary>A sphere holding the placed part (its tree's bounding sphere, scaled and carried by the frame).</summary>
     public Sphere BoundingSphere => new(Frame.LocalToGlobal(Bsp.BoundingSphere.Center * Scale), Bsp.BoundingSphere.Radius * Scale);

@@ -4,7 +4,7 @@ namespace Lintel.World.Cells;
 
 /// <summary>
 /// One loaded landblock: its terrain, its 64 land cells, its EnvCells (looked up by id, never by position —
-/// a dungeon's rooms may lie a kilometre outside the block's square), its buildings and static objects.
+/// a dungeon's rooms may lie a kilometre outside the block's square), its buildings, static objects and scenery.
 /// Immutable once built, so it can be shared between threads.
 /// </summary>
 public sealed class Landblock
@@ -12,7 +12,8 @@ public sealed class Landblock
     private readonly LandCell[] _landCells;
     private readonly Dictionary<CellId, EnvCell> _envCells;
 
-    public Landblock(ushort id, LandblockTerrain terrain, LandCell[] landCells, IEnumerable<EnvCell> envCells, IReadOnlyList<Building> buildings, IReadOnlyList<StaticObject> statics)
+    public Landblock(ushort id, LandblockTerrain terrain, LandCell[] landCells, IEnumerable<EnvCell> envCells, IReadOnlyList<Building> buildings, IReadOnlyList<StaticObject> statics,
+        IReadOnlyList<StaticObject>? scenery = null)
     {
         if (landCells.Length != LandDefs.CellsPerBlock * LandDefs.CellsPerBlock)
             throw new ArgumentException($"a landblock has 64 land cells, got {landCells.Length}", nameof(landCells));
@@ -22,7 +23,8 @@ public sealed class Landblock
         _envCells = envCells.ToDictionary(c => c.Id);
         Buildings = buildings;
         Statics = statics;
-        EstimatedBytes = 16_384 + _envCells.Count * 1_024L + buildings.Count * 512L;
+        Scenery = scenery ?? [];
+        EstimatedBytes = 16_384 + _envCells.Count * 1_024L + buildings.Count * 512L + Scenery.Count * 64L;
     }
 
     /// <summary>The landblock part 0xXXYY.</summary>
@@ -36,7 +38,11 @@ public sealed class Landblock
 
     public IReadOnlyList<Building> Buildings { get; }
 
+    /// <summary>The static objects its LandBlockInfo places outdoors (frames landblock-local).</summary>
     public IReadOnlyList<StaticObject> Statics { get; }
+
+    /// <summary>The landscape scenery generated from its terrain words (retail <c>get_land_scenes</c>): trees, rocks, bushes.</summary>
+    public IReadOnlyList<StaticObject> Scenery { get; }
 
     /// <summary>Rough memory held by this landblock's own objects (shared geometry excluded), for the graph's budget.</summary>
     public long EstimatedBytes { get; }

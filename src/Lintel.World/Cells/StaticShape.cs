@@ -23,7 +23,8 @@ public enum StaticShapeKind : byte
 /// <param name="SetupId">The Setup (0x02……) the shape belongs to.</param>
 /// <param name="Center">A sphere's centre or a cylinder's low point, in model space.</param>
 /// <param name="Height">A cylinder's height; 0 for a sphere.</param>
-public sealed record StaticShape(uint SetupId, StaticShapeKind Kind, Vector3 Center, float Radius, float Height, AFrame Frame, float Scale)
+/// <param name="IsScenery">The shape belongs to generated landscape scenery.</param>
+public sealed record StaticShape(uint SetupId, StaticShapeKind Kind, Vector3 Center, float Radius, float Height, AFrame Frame, float Scale, bool IsScenery = false)
 {
     /// <summary>The centre (a cylinder's low point) in the cell's landblock frame.</summary>
     public Vector3 PlacedCenter => Frame.LocalToGlobal(Center * Scale);

@@ -4,6 +4,7 @@ using Lintel.Dat.Container;
 using Lintel.Dat.Records;
 using Lintel.World.Bsp;
 using Lintel.World.Cells;
+using Lintel.World.Scenery;
 using Lintel.World.Terrain;
 using DatEnvCell = Lintel.Dat.Records.EnvCell;
 using DatGfxObj = Lintel.Dat.Records.GfxObj;
@@ -12,10 +13,11 @@ namespace Lintel.World.Sources;
 
 /// <summary>
 /// Builds landblocks from a folder holding client_cell_1.dat and client_portal.dat (retail or Lintel-written).
-/// Geometry shared between cells (Environments' CellStructs, building shells) is built once and cached.
+/// Geometry shared between cells (Environments' CellStructs, building shells) is built once and cached, and so are
+/// the Scenes and model footprints the landscape scenery is generated from.
 /// Thread-safe: the dats are memory-mapped read-only and the caches are concurrent.
 /// </summary>
-public sealed class DatWorldSource : IWorldSource, IDisposable
+public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
 {
     public const string CellDatName = "client_cell_1.dat";
     public const string PortalDatName = "client_portal.dat";
@@ -24,6 +26,8 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     private readonly ConcurrentDictionary<uint, BuildingModel> _models = new();
     private readonly ConcurrentDictionary<uint, PhysicsBsp?> _partBsps = new();
     private readonly ConcurrentDictionary<uint, ModelColliders> _colliderTemplates = new();
+    private readonly ConcurrentDictionary<uint, Scene?> _scenes = new();
+    private readonly ConcurrentDictionary<uint, Sphere[]?> _withinBlock = new();
     private readonly float[] _heightTable;
 
     private DatWorldSource(string directory, DatFile cell, DatFile portal)
@@ -35,6 +39,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             throw new WorldDataException($"{portal.Path}: no Region 0x{Region.DefaultId:X8}; the terrain height table lives there");
         Region = portal.ReadRecord<Region>(Region.DefaultId);
         _heightTable = Region.LandDefs.LandHeightTable;
+        SceneTables = new SceneTables(Region);
     }
 
     /// <summary>Opens the two dats in <paramref name="directory"/> (file names matched case-insensitively).</summary>
@@ -75,6 +80,9 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     public DatFile Portal { get; }
     public Region Region { get; }
 
+    /// <summary>The Region's scenery tables (terrain type → scene types → Scenes).</summary>
+    public SceneTables SceneTables { get; }
+
     /// <summary>Landblock parts (0xXXYY) that have a LandBlock record, ascending.</summary>
     public IEnumerable<ushort> LandblockIds()
     {
@@ -90,19 +98,13 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         var infoId = blockId.LandBlockInfoId;
         var info = Cell.Contains(infoId) ? Cell.ReadRecord<LandBlockInfo>(infoId) : null;
 
+        // Every EnvCell the dat holds for this block, by id: real data has gaps in the numbering.
         var envCells = new List<Cells.EnvCell>((int)Math.Min(info?.NumCells ?? 0, 0xFEFE));
         var colliders = new Dictionary<CellId, (List<StaticPart> Parts, List<StaticShape> Shapes)>();
-        if (info != null)
+        foreach (var entry in Cell.Entries(blockId.WithCellPart(CellId.FirstEnvCell), blockId.WithCellPart(CellId.LastEnvCell)))
         {
-            if (info.NumCells > CellId.LastEnvCell - CellId.FirstEnvCell + 1)
-                throw new WorldDataException($"{Cell.Path}: landblock info {infoId} claims {info.NumCells} EnvCells; at most {CellId.LastEnvCell - CellId.FirstEnvCell + 1} ids exist");
-            for (uint n = 0; n < info.NumCells; n++)
-            {
-                var id = blockId.WithCellPart((ushort)(CellId.FirstEnvCell + n));
-                if (!Cell.Contains(id))
-                    throw new WorldDataException($"{Cell.Path}: landblock info {infoId} lists {info.NumCells} EnvCells but {id} is missing");
-                envCells.Add(BuildEnvCell(id, Cell.ReadRecord<DatEnvCell>(id), colliders));
-            }
+            var id = new CellId(entry.Id);
+            envCells.Add(BuildEnvCell(id, Cell.ParseRecord<DatEnvCell>(entry), colliders));
         }
 
         ShadowEnvCellStatics(envCells, colliders);
@@ -119,8 +121,8 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             }
         }
 
-        var statics = info?.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame))).ToArray() ?? [];
-        var (parts, shapes) = Colliders($"landblock info {infoId}", statics);
+        var outdoor = OutdoorObjects(blockId, terrain, info);
+        var (parts, shapes) = Colliders($"landblock {blockId}", outdoor);
         AddNeighbourColliders(blockId, parts, shapes);
         var partShadows = ShadowsByLandCell(parts, p => p.BoundingSphere);
         var shapeShadows = ShadowsByLandCell(shapes, s => s.BoundingSphere);
@@ -135,7 +137,70 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                 landCells[index] = new LandCell(id, first, second, buildingByCell.GetValueOrDefault(id.CellPart), partShadows[index], shapeShadows[index], terrain.CellWater(cx, cy));
             }
 
-        return new Landblock(landblock, terrain, landCells, envCells, buildings, statics);
+        return new Landblock(landblock, terrain, landCells, envCells, buildings, [.. outdoor.Where(o => !o.IsScenery)], [.. outdoor.Where(o => o.IsScenery)]);
+    }
+
+    /// <summary>
+    /// A landblock's outdoor objects: the static objects its LandBlockInfo places, then the scenery generated from its
+    /// terrain words (retail <c>init_static_objs</c> then <c>get_land_scenes</c>, after <c>init_buildings</c> has
+    /// claimed the land cells under buildings). Frames are landblock-local.
+    /// </summary>
+    public StaticObject[] OutdoorObjects(CellId blockId, LandblockTerrain terrain, LandBlockInfo? info)
+    {
+        ArgumentNullException.ThrowIfNull(terrain);
+        var objects = new List<StaticObject>(info?.Objects.Count ?? 0);
+        if (info != null)
+            foreach (var o in info.Objects) objects.Add(new StaticObject(o.Id, AFrame.FromDat(o.Frame)));
+        var scenery = new List<SceneryObject>();
+        ulong buildingCells = info == null ? 0 : LandScenes.BuildingCells(info.Buildings.Select(b => b.Frame.Origin));
+        LandScenes.GetLandScenes(terrain, SceneTables, buildingCells, this, scenery);
+        foreach (var s in scenery) objects.Add(new StaticObject(s.ModelId, s.Frame, s.Scale, IsScenery: true));
+        return [.. objects];
+    }
+
+    /// <summary>The outdoor objects of a landblock read from the dat (none when it has no LandBlock or LandBlockInfo).</summary>
+    private StaticObject[] OutdoorObjects(CellId blockId)
+    {
+        var infoId = blockId.LandBlockInfoId;
+        var info = Cell.Contains(infoId) ? Cell.ReadRecord<LandBlockInfo>(infoId) : null;
+        if (!Cell.Contains(blockId))
+            return info == null ? [] : [.. info.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame)))];
+        return OutdoorObjects(blockId, LandblockTerrain.FromDat(Cell.ReadRecord<LandBlock>(blockId), _heightTable), info);
+    }
+
+    Scene? IScenerySource.GetScene(uint sceneId)
+    {
+        if (_scenes.TryGetValue(sceneId, out var cached)) return cached;
+        var scene = sceneId >> 24 == Scene.IdPrefix >> 24 && Portal.Contains(sceneId) ? Portal.ReadRecord<Scene>(sceneId) : null;
+        return _scenes.GetOrAdd(sceneId, scene);
+    }
+
+    Sphere[]? IScenerySource.GetWithinBlockSpheres(uint modelId)
+    {
+        if (_withinBlock.TryGetValue(modelId, out var cached)) return cached;
+        return _withinBlock.GetOrAdd(modelId, WithinBlockSpheres(modelId));
+    }
+
+    /// <summary>What <c>obj_within_block</c> tests for a model; null when it (or a part of it) is not in the portal dat.</summary>
+    private Sphere[]? WithinBlockSpheres(uint modelId)
+    {
+        if (!Portal.Contains(modelId)) return null;
+        switch (modelId >> 24)
+        {
+            case 0x01:
+                return LandScenes.WithinBlockSpheres(Portal.ReadRecord<DatGfxObj>(modelId));
+            case 0x02:
+                var setup = Portal.ReadRecord<Setup>(modelId);
+                bool hasBsp = false;
+                foreach (uint part in setup.Parts)
+                {
+                    if (part >> 24 != 0x01 || !Portal.Contains(part)) return null;
+                    hasBsp |= PartBsp(part, $"Setup 0x{modelId:X8}") != null;
+                }
+                return LandScenes.WithinBlockSpheres(setup, hasBsp);
+            default:
+                return null;
+        }
     }
 
     /// <summary>
@@ -204,13 +269,11 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                 int nx = blockId.LandblockX + dx, ny = blockId.LandblockY + dy;
                 if ((dx == 0 && dy == 0) || nx is < 0 or > 0xFE || ny is < 0 or > 0xFE) continue;
                 var neighbour = CellId.FromParts((byte)nx, (byte)ny, CellId.LandBlockPart);
-                var infoId = neighbour.LandBlockInfoId;
-                if (!Cell.Contains(infoId)) continue;
-                var objects = Cell.ReadRecord<LandBlockInfo>(infoId).Objects;
-                if (objects.Count == 0) continue;
+                var objects = OutdoorObjects(neighbour);
+                if (objects.Length == 0) continue;
                 var shift = LandDefs.GetBlockOffset(blockId, neighbour); // a point of the neighbour in this block's frame is p + shift
-                var statics = objects.Select(o => { var f = AFrame.FromDat(o.Frame); return new StaticObject(o.Id, f with { Origin = f.Origin + shift }); }).ToArray();
-                var (np, ns) = Colliders($"landblock info {infoId}", statics);
+                for (int i = 0; i < objects.Length; i++) objects[i] = objects[i] with { Frame = objects[i].Frame with { Origin = objects[i].Frame.Origin + shift } };
+                var (np, ns) = Colliders($"landblock {neighbour}", objects);
                 parts.AddRange(np);
                 shapes.AddRange(ns);
             }
@@ -243,7 +306,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     /// with a physics BSP collides by its parts: a GfxObj is one part at the object's frame; a Setup's parts stand
     /// at its resting placement (retail <c>SetPlacementFrame(0x65)</c>, else the default placement 0). A Setup with
     /// no part that has a physics BSP collides by its CylSpheres, else its Spheres, at the object's frame and scale
-    /// (a dat's static objects carry no scale, so 1).
+    /// (a dat's static objects carry no scale, so 1; generated scenery draws its own, which scales parts and their offsets).
     /// </summary>
     private (List<StaticPart> Parts, List<StaticShape> Shapes) Colliders(string owner, StaticObject[] statics)
     {
@@ -251,15 +314,19 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         var shapes = new List<StaticShape>();
         for (int i = 0; i < statics.Length; i++)
         {
-            var f = statics[i].Frame;
+            var o = statics[i];
+            string who = o.IsScenery ? $"{owner} scenery" : owner;
+            var f = o.Frame;
             if (!SetupRest.IsUsable(f))
-                throw new WorldDataException($"{owner}: static object {i} (0x{statics[i].ModelId:X8}) has a non-finite or zero-length frame {f.Origin} {f.Orientation}");
+                throw new WorldDataException($"{who}: static object {i} (0x{o.ModelId:X8}) has a non-finite or zero-length frame {f.Origin} {f.Orientation}");
+            if (!(o.Scale > 0) || !float.IsFinite(o.Scale))
+                throw new WorldDataException($"{who}: static object {i} (0x{o.ModelId:X8}) has scale {o.Scale}; it must be positive and finite");
             f = f with { Orientation = Quaternion.Normalize(f.Orientation) };
-            var model = ColliderTemplates(statics[i].ModelId, owner, i);
+            var model = ColliderTemplates(o.ModelId, who, i);
             foreach (var t in model.Parts)
-                parts.Add(new StaticPart(t.GfxObjId, t.Bsp, f.Combine(t.Frame), t.Scale));
+                parts.Add(new StaticPart(t.GfxObjId, t.Bsp, f.Combine(t.Frame with { Origin = t.Frame.Origin * o.Scale }), t.Scale * o.Scale, o.IsScenery));
             foreach (var t in model.Shapes)
-                shapes.Add(t with { Frame = f, Scale = 1 });
+                shapes.Add(t with { Frame = f, Scale = o.Scale, IsScenery = o.IsScenery });
         }
         return (parts, shapes);
     }
