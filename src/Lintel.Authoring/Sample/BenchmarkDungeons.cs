@@ -25,8 +25,8 @@ internal static class BenchmarkDungeons
             prev = r;
         }
         var built = s.Build();
-        m.Place("corridor.start", built.CellId("c0"), new Vector3(2, 95.5f, 0), $"the west end of the {length}-cell benchmark corridor (segments of 4 m along +x, y 94..97, floor z 0)");
-        m.Place("corridor.end", built.CellId($"c{length - 1}"), new Vector3(Segment * length - 2, 95.5f, 0), "the east end of the benchmark corridor");
+        m.PlaceOnFloor("corridor.start", built.CellId("c0"), new Vector3(2, 95.5f, 0), $"the west end of the {length}-cell benchmark corridor (segments of 4 m along +x, y 94..97, floor z 0)");
+        m.PlaceOnFloor("corridor.end", built.CellId($"c{length - 1}"), new Vector3(Segment * length - 2, 95.5f, 0), "the east end of the benchmark corridor");
         return built;
     }
 
@@ -45,8 +45,8 @@ internal static class BenchmarkDungeons
                 if (y + 1 < n) s.Connect(rooms[x, y], rooms[x, y + 1], Opening.Door(1.0f, 2.2f));
             }
         var built = s.Build();
-        m.Place("grid.corner", built.CellId(Name(0, 0)), new Vector3(2, 2, 0), $"the south-west room of the {n} × {n} benchmark grid (4 m rooms, 1 m doors, floor z 0)");
-        m.Place("grid.far-corner", built.CellId(Name(n - 1, n - 1)), new Vector3(Segment * n - 2, Segment * n - 2, 0), "the north-east room of the benchmark grid");
+        m.PlaceOnFloor("grid.corner", built.CellId(Name(0, 0)), new Vector3(2, 2, 0), $"the south-west room of the {n} × {n} benchmark grid (4 m rooms, 1 m doors, floor z 0)");
+        m.PlaceOnFloor("grid.far-corner", built.CellId(Name(n - 1, n - 1)), new Vector3(Segment * n - 2, Segment * n - 2, 0), "the north-east room of the benchmark grid");
         int mid = n / 2;
         m.View("grid-middle", built.CellId(Name(mid, mid)), new Vector3(Segment * mid + 2, Segment * mid + 2, 0), 45, 0, "the middle of the benchmark grid, looking diagonally across its rooms");
         return built;

@@ -5,17 +5,12 @@ using Lintel.Dat.Records;
 namespace Lintel.Authoring.Sample;
 
 /// <summary>
-/// The sample world's portal-dat assets: the body Setup and every Surface the structures use, each with its
+/// The sample world's portal-dat assets: every Surface the structures, props, scenery and the body use, each with its
 /// SurfaceTexture (0x05……) → RenderSurface (0x06……, 64 × 64; A8R8G8B8, or P8 with a Palette 0x04……).
 /// Surface, texture, render surface and palette of one material share their low 16 bits.
 /// </summary>
 internal static class SampleAssets
 {
-    public const float BodyRadius = 0.48f;
-    public const float BodyHeight = 1.8f;
-    public const float StepUpHeight = 0.6f;
-    public const float StepDownHeight = 1.5f;
-
     /// <summary>Cottage and inn rooms (the authoring defaults 0x08000100–0x08000103).</summary>
     public static RoomSurfaces Rooms => RoomSurfaces.Default;
 
@@ -68,15 +63,17 @@ internal static class SampleAssets
         new(0x08000151, SampleTextures.Cobbles, false),
         new(0x08000152, SampleTextures.DarkStone, false),
         new(0x08000153, SampleTextures.Chevrons, false),
+        new(SampleScenery.Bark, SampleTextures.Bark, false),
+        new(SampleScenery.Leaves, SampleTextures.Leaves, true),
+        new(SampleScenery.Stone, SampleTextures.Rock, false),
+        new(SampleBody.Skin, SampleTextures.Skin, false),
+        new(SampleBody.Tunic, SampleTextures.Tunic, false),
+        new(SampleBody.Breeches, SampleTextures.Breeches, false),
     ];
 
-    /// <summary>Every Surface id the sample world's structures use.</summary>
+    /// <summary>Every Surface id the sample world uses.</summary>
     public static IEnumerable<uint> SurfaceIds => Materials.Select(m => m.SurfaceId);
 
-    /// <summary>
-    /// Setup 0x02000001, a person: no parts, two spheres of radius 0.48 (foot at (0, 0, 0.48), head at
-    /// (0, 0, 1.2)), height 1.8, step-up 0.6, step-down 1.5. The physics reads its shape from here.
-    /// </summary>
     /// <summary>The free-standing props: the crypt's pillar, the street's well-head and the boundary stone on the east seam (GfxObjs with drawing and physics BSPs).</summary>
     public static IEnumerable<IDatRecord> Props()
     {
@@ -84,19 +81,6 @@ internal static class SampleAssets
         yield return Lintel.Authoring.Props.Box(SampleIds.WellHead, new Box3(new Vector3(-0.6f, -0.6f, 0), new Vector3(0.6f, 0.6f, 1f)), Cellar.Wall);
         yield return Lintel.Authoring.Props.Box(SampleIds.BoundaryStone, new Box3(new Vector3(-1f, -0.3f, -0.5f), new Vector3(1f, 0.3f, 1.2f)), Cellar.Wall);
     }
-
-    public static Setup Body() => new()
-    {
-        Id = SampleIds.BodySetup,
-        Flags = SetupFlags.None,
-        Spheres = [new DatSphere(new Vector3(0, 0, BodyRadius), BodyRadius), new DatSphere(new Vector3(0, 0, 1.2f), BodyRadius)],
-        Height = BodyHeight,
-        Radius = BodyRadius,
-        StepUpHeight = StepUpHeight,
-        StepDownHeight = StepDownHeight,
-        SortingSphere = new DatSphere(new Vector3(0, 0, 0.9f), 0.95f),
-        SelectionSphere = new DatSphere(new Vector3(0, 0, 0.9f), 0.95f),
-    };
 
     /// <summary>The Surfaces, SurfaceTextures, RenderSurfaces and Palettes, in id order per kind.</summary>
     public static IEnumerable<IDatRecord> MaterialRecords()

@@ -82,18 +82,18 @@ internal static class SampleDungeon
         // The ramp: x 50..58, y 14..18, from z 0 at x = 50 down to z −3.5 at x = 58 (23.6°).
         const float run = 8, rise = 3.5f, inset = 0.6f;
         float lift = SlopeLift(rise, run);
-        m.Place("dungeon.entrance", built.CellId("entrance"), new Vector3(13, 16, 0), "the dungeon's entrance hall (x 10..22, y 10..22, floor z 0); the corridor leaves east through its east wall (y 14..18), the shrine is west");
-        m.Place("dungeon.crossing", built.CellId("crossing"), new Vector3(46, 16, 0), "the crossing at the end of the entrance corridor: crypt south, corridor north to the upper room, the ramp east");
-        m.Place("dungeon.crypt", built.CellId("crypt"), new Vector3(44.2f, 9.5f, 0),
+        m.PlaceOnFloor("dungeon.entrance", built.CellId("entrance"), new Vector3(13, 16, 0), "the dungeon's entrance hall (x 10..22, y 10..22, floor z 0); the corridor leaves east through its east wall (y 14..18), the shrine is west");
+        m.PlaceOnFloor("dungeon.crossing", built.CellId("crossing"), new Vector3(46, 16, 0), "the crossing at the end of the entrance corridor: crypt south, corridor north to the upper room, the ramp east");
+        m.PlaceOnFloor("dungeon.crypt", built.CellId("crypt"), new Vector3(44.2f, 9.5f, 0),
             "in the crypt (x 42..50, y 2..12, floor z 0), 3.5 m north of a 0.6 m stone pillar standing at (44, 6); a second one, turned 30°, stands at (48, 6); the door to the crossing is north");
         m.Place("dungeon.ramp-top", built.CellId("ramp"), new Vector3(50 + inset, 16, -rise * inset / run + lift),
             $"on the ramp 0.6 m below its top: it falls east from the crossing (z 0 at x 50) to the ramp foot (z {F(b)} at x 58), y 14..18, slope 3.5/8 (23.6°); foot where the foot sphere rests");
         m.Place("dungeon.ramp-bottom", built.CellId("ramp"), new Vector3(58 - inset, 16, b + rise * inset / run + lift), "on the ramp 0.6 m above its foot; walk west to climb it");
-        m.Place("dungeon.upper-room", built.CellId("upper"), new Vector3(60, 22, 0), "the upper room (x 58..70, y 20..32, floor z 0), directly above the lower room; a 3 × 3 m pit in its floor (x 62.5..65.5, y 24.5..27.5) drops into it");
-        m.Place("dungeon.lower-room", built.CellId("lower"), new Vector3(60, 22, b), $"the lower room (x 58..70, y 20..32, floor z {F(b)}), directly under the upper room at the same x, y; the far corridor leaves east (y 24..28)");
-        m.Place("ledge.top", built.CellId("upper"), new Vector3(61.8f, 26, 0), "in the upper room 0.7 m west of the pit's west edge (x 62.5); walk east (yaw 90) to drop 3.5 m through it into the lower room");
-        m.Place("ledge.bottom", built.CellId("lower"), new Vector3(64, 26, b), $"the lower room's floor (z {F(b)}) under the middle of the pit");
-        m.Place("dungeon.far-wing", built.CellId("far-hall"), new Vector3(fx + 10, 26, b), $"the far wing's hall (x {F(fx)}..{F(fx + 20)}, floor z {F(b)}), {F(fx - 192)} m east of the block's square, reached from the lower room through {FarSegments} corridor segments of {F(FarSegmentLength)} m");
+        m.PlaceOnFloor("dungeon.upper-room", built.CellId("upper"), new Vector3(60, 22, 0), "the upper room (x 58..70, y 20..32, floor z 0), directly above the lower room; a 3 × 3 m pit in its floor (x 62.5..65.5, y 24.5..27.5) drops into it");
+        m.PlaceOnFloor("dungeon.lower-room", built.CellId("lower"), new Vector3(60, 22, b), $"the lower room (x 58..70, y 20..32, floor z {F(b)}), directly under the upper room at the same x, y; the far corridor leaves east (y 24..28)");
+        m.PlaceOnFloor("ledge.top", built.CellId("upper"), new Vector3(61.8f, 26, 0), "in the upper room 0.7 m west of the pit's west edge (x 62.5); walk east (yaw 90) to drop 3.5 m through it into the lower room");
+        m.PlaceOnFloor("ledge.bottom", built.CellId("lower"), new Vector3(64, 26, b), $"the lower room's floor (z {F(b)}) under the middle of the pit");
+        m.PlaceOnFloor("dungeon.far-wing", built.CellId("far-hall"), new Vector3(fx + 10, 26, b), $"the far wing's hall (x {F(fx)}..{F(fx + 20)}, floor z {F(b)}), {F(fx - 192)} m east of the block's square, reached from the lower room through {FarSegments} corridor segments of {F(FarSegmentLength)} m");
         m.View("dungeon-hall", built.CellId("entrance"), new Vector3(11.5f, 16, 0), 90, 0, "in the entrance hall looking east down the corridor to the crossing and the ramp");
         return built;
     }

@@ -59,9 +59,9 @@ internal static class SampleEstate
         float facing = site.Heading(0, -1);
         m.Place("street.mansion-door", SampleTerrain.LandCellAt(SampleIds.Estate, street.X, street.Y).Value, street with { Z = terrain.FootAt(SampleIds.Estate, street.X, street.Y) },
             $"outdoors 2.5 m in front of the mansion's front door (a 1.6 m × 2.6 m door whose outer face runs from {P(d0)} to {P(d1)} and faces yaw {F(facing)}); walk towards yaw {F(facing - 180 < 0 ? facing + 180 : facing - 180)} to enter");
-        m.Place("mansion.hall", built.CellId("hall"), site.At(0, 4, 0), $"the mansion's hall (floor z {F(z)}); library and parlour either side, the basement stairs behind it reached from the back hall");
-        m.Place("mansion.back-hall", built.CellId("back-hall"), site.At(0, 14.5f, 0), $"the back hall at the top of the basement stairs (their door is in its south wall, centred on {P(site.At(0, 13, 0))}); the stairs fall 3.2 m towards yaw {F(site.Heading(0, -1))}");
-        m.Place("mansion.basement", built.CellId("basement"), site.At(-4, 4, b0), $"the basement under the hall (floor z {F(z + b0)}, ceiling z {F(z + b1)}, the terrain above at z {F(z)}); the stairs door is in its north wall, centred on {P(site.At(0, 8, b0))}");
+        m.PlaceOnFloor("mansion.hall", built.CellId("hall"), site.At(0, 4, 0), $"the mansion's hall (floor z {F(z)}); library and parlour either side, the basement stairs behind it reached from the back hall");
+        m.PlaceOnFloor("mansion.back-hall", built.CellId("back-hall"), site.At(0, 14.5f, 0), $"the back hall at the top of the basement stairs (their door is in its south wall, centred on {P(site.At(0, 13, 0))}); the stairs fall 3.2 m towards yaw {F(site.Heading(0, -1))}");
+        m.PlaceOnFloor("mansion.basement", built.CellId("basement"), site.At(-4, 4, b0), $"the basement under the hall (floor z {F(z + b0)}, ceiling z {F(z + b1)}, the terrain above at z {F(z)}); the stairs door is in its north wall, centred on {P(site.At(0, 8, b0))}");
         m.View("mansion-basement", built.CellId("basement"), site.At(0, 1.2f, b0), site.Heading(0, 1), 5, "in the basement looking at the door to the stairs up to the back hall");
         return built;
     }

@@ -21,6 +21,10 @@ internal sealed class SampleManifest
         _manifest.Places.Add(new ManifestPlace { Name = name, Cell = Hex(cell), Position = Round(foot), Description = description });
     }
 
+    /// <summary>A named place on a level floor or level ground: the foot where the human rests on it (0.005 m above it).</summary>
+    public void PlaceOnFloor(string name, uint cell, Vector3 floorPoint, string description) =>
+        Place(name, cell, floorPoint + new Vector3(0, 0, SampleBody.RestLift(1)), description);
+
     /// <summary>A named view: the cell holding the foot point, the eye <see cref="EyeHeight"/> above it.</summary>
     public void View(string name, uint cell, Vector3 foot, float yaw, float pitch, string description, float fov = 70)
     {

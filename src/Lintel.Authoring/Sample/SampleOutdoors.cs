@@ -22,7 +22,7 @@ internal static class SampleOutdoors
         m.Place("seam.east", SampleTerrain.LandCellAt(SampleIds.Estate, east.X, east.Y).Value, east,
             $"open rolling ground in 0xAAB4, 4 m east of its seam with 0xA9B4 (x = 0); its 0xA9B4-local point is ({F(east.X + 192)}, {F(east.Y)}, {F(east.Z)})");
         var well = new Vector3(Well.X, Well.Y + 2, terrain.Street);
-        m.Place("street.well", SampleTerrain.LandCellAt(SampleIds.Town, well.X, well.Y).Value, well,
+        m.PlaceOnFloor("street.well", SampleTerrain.LandCellAt(SampleIds.Town, well.X, well.Y).Value, well,
             $"on the street 2 m north of a 1.2 m square stone well-head (an outdoor static object) standing at ({F(Well.X)}, {F(Well.Y)}) on the land-cell line y = 72");
         var stone = new Vector3(3, Stone.Y, 0);
         stone.Z = terrain.FootAt(SampleIds.Estate, stone.X, stone.Y);
@@ -34,8 +34,27 @@ internal static class SampleOutdoors
         m.Place("pond.shore", SampleTerrain.LandCellAt(SampleIds.NorthEast, shore.X, shore.Y).Value, shore,
             $"on dry ground in 0xAAB5, 8 m west of a pond (terrain type 17 on the vertices x {F(SampleTerrain.PondU0 - 192)}..{F(SampleTerrain.PondU1 - 192)}, y {F(SampleTerrain.PondV0 - 192)}..{F(SampleTerrain.PondV1 - 192)}); walk east (yaw 90) to wade in: a body sinks 0.1 or 0.45 m at the edge, 0.9 m where a cell is all water");
         var square = new Vector3(70, 84, terrain.Street);
-        m.Place("street.middle", SampleTerrain.LandCellAt(SampleIds.Town, square.X, square.Y).Value, square,
+        m.PlaceOnFloor("street.middle", SampleTerrain.LandCellAt(SampleIds.Town, square.X, square.Y).Value, square,
             $"the middle of the flat street (terrace y 24..96, z {F(terrain.Street)}) between the cottage and the inn");
+    }
+
+    /// <summary>
+    /// Places by the town's scenery, which the engine generates at load (<see cref="SampleScenery"/>): found here by the
+    /// same generator over the authored records, so they follow the trees wherever the retail formulas put them.
+    /// </summary>
+    public static void AddSceneryPlaces(SampleTerrain terrain, SampleManifest m, IReadOnlyList<BuiltStructure> town)
+    {
+        var info = new LandBlockInfoBuilder(SampleIds.Town);
+        foreach (var s in town) info.Add(s);
+        var scenery = SampleScenery.Generate(terrain.Blocks[SampleIds.Town], info.Build(), terrain.Table, terrain.CreateRegion());
+        // The tree standing farthest from any other scenery: room to walk into it and round it.
+        var tree = scenery.Where(o => o.ModelId == SampleScenery.TreeSetup)
+            .MaxBy(t => scenery.Where(o => o != t).Select(o => Vector3.Distance(o.Frame.Origin, t.Frame.Origin)).DefaultIfEmpty(float.MaxValue).Min());
+        var at = tree.Frame.Origin;
+        var start = new Vector3(at.X + 0.2f, at.Y + 3, 0);
+        start.Z = terrain.FootAt(SampleIds.Town, start.X, start.Y);
+        m.Place("grove.tree-north", SampleTerrain.LandCellAt(SampleIds.Town, start.X, start.Y).Value, start,
+            $"on the grass south-west of the town's street, 3 m north of a generated tree (Setup 0x{SampleScenery.TreeSetup:X8} at ({F(at.X)}, {F(at.Y)}, {F(at.Z)}), scale {F(tree.Scale)}; its trunk collides, {F(SampleScenery.TrunkRadius * tree.Scale)} m to its corners) and 0.2 m east of its axis; walk south (yaw 180) into it");
     }
 
     /// <summary>The well-head on the street, landblock-local: it straddles the land-cell line y = 72.</summary>
@@ -64,5 +83,6 @@ internal static class SampleOutdoors
         m.Scenario("street-well", "from street.well south into the well-head (an outdoor static object), then round it into the next land cell");
         m.Scenario("pond-wade", "from pond.shore east into the pond: sink into the water by the retail depths, wade through and stay grounded");
         m.Scenario("crypt-pillar", "from dungeon.crypt south into a stone pillar (a static object), then round it");
+        m.Scenario("grove-tree", "from grove.tree-north south into a generated tree's trunk (landscape scenery), then round it and on past");
     }
 }

@@ -49,7 +49,19 @@ internal sealed class SampleTerrain
 
     public IReadOnlyDictionary<ushort, LandBlock> Blocks => _blocks;
 
-    public Region CreateRegion() => TerrainAuthoring.CreateRegion("Lintel sample world", Table);
+    /// <summary>
+    /// The Region, shaped as retail's: the 32 terrain types each listing the scene types (none, woodland, rocky), the
+    /// scene table, and the terrain texturing (a TerrainTex per type, corner, side and road blend masks).
+    /// </summary>
+    public Region CreateRegion()
+    {
+        var region = TerrainAuthoring.CreateRegion("Lintel sample world", Table);
+        region.PartsMask |= RegionParts.HasSceneInfo;
+        region.Scene = SampleScenery.SceneDesc();
+        foreach (var t in region.Terrain.TerrainTypes) t.SceneTypes = SampleScenery.TerrainSceneTypes();
+        region.Terrain.LandSurfaces = SampleLandscape.LandSurf();
+        return region;
+    }
 
     /// <summary>The engine's terrain height at a landblock-local point of an outdoor block.</summary>
     public float GroundAt(ushort landblock, float x, float y) => _terrain[landblock].HeightAt(x, y);
@@ -58,11 +70,11 @@ internal sealed class SampleTerrain
     public Vector3 NormalAt(ushort landblock, float x, float y) => _terrain[landblock].NormalAt(x, y);
 
     /// <summary>
-    /// The foot height of a body resting on the terrain at (x, y): the ground plus how far a foot sphere of
-    /// <paramref name="radius"/> is lifted by the slope (r·(1/n.z − 1); 0 on level ground).
+    /// The foot (origin) height of the human resting on the terrain at (x, y): the ground plus where its foot sphere
+    /// rests on the slope (r / n.z above the ground at its centre) less the sphere centre's height (0.005 m on level
+    /// ground: the retail human's foot sphere dips 5 mm below its origin).
     /// </summary>
-    public float FootAt(ushort landblock, float x, float y, float radius = SampleAssets.BodyRadius) =>
-        GroundAt(landblock, x, y) + radius * (1 / NormalAt(landblock, x, y).Z - 1);
+    public float FootAt(ushort landblock, float x, float y) => GroundAt(landblock, x, y) + SampleBody.RestLift(NormalAt(landblock, x, y).Z);
 
     /// <summary>The land cell id under a landblock-local point (0..192).</summary>
     public static CellId LandCellAt(ushort landblock, float x, float y)
@@ -92,17 +104,27 @@ internal sealed class SampleTerrain
     /// <summary>The pond in 0xAAB5, town-local: its water vertices (terrain type 17, WaterStandingFresh) span u 288..336, v 240..288.</summary>
     public const float PondU0 = 288, PondU1 = 336, PondV0 = 240, PondV1 = 288;
 
-    /// <summary>Terrain types: packed dirt with road bits on the street, grass on the terrace, patchy grass on the bank, a pond in the north-east block, lush grass, forest floor and moss on the hills.</summary>
+    /// <summary>
+    /// Terrain types: packed dirt with road bits on the street, grass on the terrace, patchy grass on the bank, a pond in
+    /// the north-east block, lush grass, forest floor and moss on the hills; scenery bits where
+    /// <see cref="SampleScenery.SlotAt"/> puts trees and rocks.
+    /// </summary>
     private static ushort TerrainAt(float wx, float wy)
     {
         float u = wx - (SampleIds.Town >> 8) * World.LandDefs.BlockLength, v = wy - (SampleIds.Town & 0xFF) * World.LandDefs.BlockLength;
-        if (u >= PondU0 && u <= PondU1 && v >= PondV0 && v <= PondV1) return TerrainWord.Make(0, 17, 0); // WaterStandingFresh
+        var (road, type) = TypeAt(u, v);
+        return TerrainWord.Make(road, type, road != 0 ? SampleScenery.NoScenery : SampleScenery.SlotAt(u, v, type));
+    }
+
+    private static (int Road, int Type) TypeAt(float u, float v)
+    {
+        if (u >= PondU0 && u <= PondU1 && v >= PondV0 && v <= PondV1) return (0, 17); // WaterStandingFresh
         bool terrace = u >= TerraceU0 && u <= TerraceU1 && v >= TerraceV0 && v <= BankV0;
-        if (terrace && v >= 72) return TerrainWord.Make(1, 7, 0); // PackedDirt, road: the street
-        if (terrace) return TerrainWord.Make(0, 1, 0); // Grassland
-        if (u >= TerraceU0 && u <= TerraceU1 && v > BankV0 && v <= TerraceV1) return TerrainWord.Make(0, 9, 0); // PatchyGrassland: the bank
+        if (terrace && v >= 72) return (1, 7); // PackedDirt, road: the street
+        if (terrace) return (0, 1); // Grassland
+        if (u >= TerraceU0 && u <= TerraceU1 && v > BankV0 && v <= TerraceV1) return (0, 9); // PatchyGrassland: the bank
         int h = (int)((Hash((int)(u / 24), (int)(v / 24)) >> 8) % 3);
-        return TerrainWord.Make(0, h switch { 0 => 3, 1 => 21, _ => 28 }, 0); // LushGrass, ForestFloor, Moss
+        return (0, h switch { 0 => 3, 1 => 21, _ => 28 }); // LushGrass, ForestFloor, Moss
     }
 
     internal static uint Hash(int a, int b)

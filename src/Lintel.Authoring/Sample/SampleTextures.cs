@@ -100,6 +100,46 @@ internal static class SampleTextures
 
     public static uint[] Chevrons() => Make((x, y) => ((y + Math.Abs(x - 32)) / 8) % 2 == 0 ? Mottle(0x8C8070u, x, y, 28, 0.08f) : Mottle(0x5E5446u, x, y, 29, 0.08f));
 
+    public static uint[] Bark() => Make((x, y) => Shade(0x5A4028u, 0.75f + 0.2f * (float)Math.Sin(x * 1.3 + 2 * Noise(x / 4, y / 8, 40)) + 0.1f * Noise(x, y / 2, 41)));
+
+    public static uint[] Leaves() => Make((x, y) => Shade(Noise(x / 3, y / 3, 42) < 0.35f ? 0x2E5A22u : 0x3F7A2Cu, 0.8f + 0.3f * Noise(x, y, 43)));
+
+    public static uint[] Rock() => Make((x, y) => Noise(x / 8, y / 8, 44) < 0.1f ? 0x5A5650u : Mottle(0x8E8880u, x, y, 45, 0.15f));
+
+    public static uint[] Skin() => Make((x, y) => Mottle(0xD8A888u, x, y, 46, 0.03f));
+
+    public static uint[] Tunic() => Make((x, y) => (x + y) % 16 == 0 ? 0x5A2018u : Mottle(0x8A3424u, x, y, 47, 0.06f));
+
+    public static uint[] Breeches() => Make((x, y) => Mottle(0x4A4A5Au, x, y, 48, 0.08f));
+
+    // ---- landscape (terrain types' TerrainTex, and the TexMerge blend masks)
+
+    public static uint[] TerrainRock() => Make((x, y) => Mottle(0x77706Au, x, y, 60, 0.18f));
+
+    public static uint[] TerrainGrass() => Make((x, y) => Shade(0x5E8C3Cu, 0.82f + 0.3f * Noise(x / 2, y, 61)));
+
+    public static uint[] TerrainDirt() => Make((x, y) => Mottle(0x8C7350u, x, y, 62, 0.14f));
+
+    public static uint[] TerrainSand() => Make((x, y) => Mottle(0xC8B46Eu, x, y, 63, 0.08f));
+
+    public static uint[] TerrainSnow() => Make((x, y) => Mottle(0xEAEEF2u, x, y, 64, 0.03f));
+
+    public static uint[] TerrainWater() => Make((x, y) => Shade(0x2D5F78u, 0.9f + 0.15f * (float)Math.Sin((x + 2 * y) * 0.4)));
+
+    public static uint[] TerrainForest() => Make((x, y) => Noise(x / 3, y / 3, 66) < 0.2f ? 0x4A3A24u : Mottle(0x4E6E34u, x, y, 67, 0.16f));
+
+    public static uint[] TerrainRoad() => Make((x, y) => Noise(x / 2, y / 2, 68) < 0.08f ? 0x6E645Au : Mottle(0x9C8868u, x, y, 69, 0.08f));
+
+    /// <summary>A blend mask, one alpha byte per pixel, from a coverage in [0, 1] over (u, v) ∈ [0, 1)²: 0 keeps the base terrain, 1 shows the other.</summary>
+    public static byte[] Alpha(Func<float, float, float> coverage)
+    {
+        var a = new byte[Size * Size];
+        for (int y = 0; y < Size; y++)
+            for (int x = 0; x < Size; x++)
+                a[y * Size + x] = (byte)Math.Clamp((int)MathF.Round(255 * coverage((x + 0.5f) / Size, (y + 0.5f) / Size)), 0, 255);
+        return a;
+    }
+
     /// <summary>Rows of blocks <paramref name="w"/> × <paramref name="h"/> px, every other row offset by half a block, in mortar.</summary>
     private static uint[] Blocks(uint rgb, int w, int h, uint mortar, int seed) => Make((x, y) =>
     {

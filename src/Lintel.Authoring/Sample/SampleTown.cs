@@ -53,16 +53,16 @@ internal static class SampleTown
         var street = site.At(0, -2.8f, 0);
         m.Place("street.cottage-door", SampleTerrain.LandCellAt(SampleIds.Town, street.X, street.Y).Value, street with { Z = terrain.FootAt(SampleIds.Town, street.X, street.Y) },
             $"outdoors on the street, 2.5 m south of the cottage's street door; walk north (yaw 0) to enter; the street is flat at z {F(z)}; {frame}");
-        m.Place("cottage.door-inside", built.CellId("vestibule"), site.At(0, 0.7f, 0),
+        m.PlaceOnFloor("cottage.door-inside", built.CellId("vestibule"), site.At(0, 0.7f, 0),
             $"just inside the cottage's street door, 0.7 m from the vestibule wall, facing out (south, yaw 180); {frame}");
-        m.Place("cottage.vestibule", built.CellId("vestibule"), site.At(0, 1.25f, 0), $"middle of the vestibule (x {F(site.At(-1.5f, 0, 0).X)}..{F(site.At(1.5f, 0, 0).X)}, y {F(site.At(0, 0, 0).Y)}..{F(site.At(0, 2.5f, 0).Y)}, floor z {F(z)}); the main room is north through a 1.2 m door");
-        m.Place("cottage.main", built.CellId("main"), site.At(0, 5.5f, 0), $"middle of the main room (floor z {F(z)}); the stairs door is in its east wall at x {F(site.At(4.5f, 0, 0).X)}, y {F(site.At(0, 3.9f, 0).Y)}..{F(site.At(0, 5.1f, 0).Y)}; a window in its west wall");
+        m.PlaceOnFloor("cottage.vestibule", built.CellId("vestibule"), site.At(0, 1.25f, 0), $"middle of the vestibule (x {F(site.At(-1.5f, 0, 0).X)}..{F(site.At(1.5f, 0, 0).X)}, y {F(site.At(0, 0, 0).Y)}..{F(site.At(0, 2.5f, 0).Y)}, floor z {F(z)}); the main room is north through a 1.2 m door");
+        m.PlaceOnFloor("cottage.main", built.CellId("main"), site.At(0, 5.5f, 0), $"middle of the main room (floor z {F(z)}); the stairs door is in its east wall at x {F(site.At(4.5f, 0, 0).X)}, y {F(site.At(0, 3.9f, 0).Y)}..{F(site.At(0, 5.1f, 0).Y)}; a window in its west wall");
         // The stair ramp falls from z 0 at x = 4.5 to z −4 at x = 10 (structure); 0.6 m down from the top.
         const float run = 5.5f, rise = 4f, topInset = 0.6f;
         float rampZ = -rise * topInset / run;
         m.Place("cottage.stairs-top", built.CellId("stairs"), site.At(4.5f + topInset, 4.5f, rampZ + SlopeLift(rise, run)),
             $"on the cellar stairs 0.6 m below their top; the stairs fall east from the main floor (z {F(z)}) at x {F(site.At(4.5f, 0, 0).X)} to the cellar floor (z {F(z - 4)}) at x {F(site.At(10, 0, 0).X)}, y {F(site.At(0, 3.5f, 0).Y)}..{F(site.At(0, 5.5f, 0).Y)}: 20 drawn steps, one walkable 36° ramp for physics; foot where the foot sphere rests on the ramp");
-        m.Place("cottage.cellar", built.CellId("cellar"), site.At(12.5f, 4.5f, -4), $"middle of the cellar (floor z {F(z - 4)}, ceiling z {F(z - 1.6f)}, under open ground east of the house); the stairs door is in its west wall at x {F(site.At(10, 0, 0).X)}");
+        m.PlaceOnFloor("cottage.cellar", built.CellId("cellar"), site.At(12.5f, 4.5f, -4), $"middle of the cellar (floor z {F(z - 4)}, ceiling z {F(z - 1.6f)}, under open ground east of the house); the stairs door is in its west wall at x {F(site.At(10, 0, 0).X)}");
 
         m.View("cottage-door-from-inside", built.CellId("vestibule"), site.At(0, 2.1f, 0), 180, -5, "in the vestibule looking out of the street door onto the street");
         var outside = site.At(0, -5.3f, 0);
@@ -124,18 +124,18 @@ internal static class SampleTown
         var street = site.At(0, -2.8f, 0);
         m.Place("street.inn-door", SampleTerrain.LandCellAt(SampleIds.Town, street.X, street.Y).Value, street with { Z = terrain.FootAt(SampleIds.Town, street.X, street.Y) },
             $"outdoors on the street 2.5 m north of the inn's front door; walk south (yaw 180) to enter; front door frame x {F(front0.X)}..{F(front1.X)}, z {F(z)}..{F(z + 2.3f)}, outer face y = {F(front0.Y)}, inner y = {F(front1.Y)}, facing north");
-        m.Place("inn.hall", built.CellId("hall"), site.At(0, 2.5f, 0), $"the inn's entrance hall behind the front door (floor z {F(z)}); room-2 is south through a 1.4 m door");
-        m.Place("inn.room-1", built.CellId("room-1"), site.At(-6, 8, 0), $"first of the three rooms in a line (east end); doors to room-2 and room-3 lie west of it on y = {F(site.At(0, 8, 0).Y)}");
-        m.Place("inn.room-2", built.CellId("room-2"), site.At(0, 8, 0), "middle room of the line (ochre walls), south of the hall");
-        m.Place("inn.room-3", built.CellId("room-3"), site.At(6, 8, 0), $"third room of the line (west end, pale blue walls); a side door in its west wall at x {F(site.At(9.3f, 0, 0).X)} leads outside");
-        m.Place("inn.stairs-bottom", built.CellId("pantry"), site.At(-7, 12.5f, 0), $"in the pantry at the foot of the stairs, which rise 3.4 m westwards from x {F(site.At(-5, 0, 0).X)} to the landing at x {F(site.At(1, 0, 0).X)} (y {F(site.At(0, 14, 0).Y)}..{F(site.At(0, 11, 0).Y)})");
-        m.Place("inn.upstairs", built.CellId("landing"), site.At(5, 12.5f, up), $"the upstairs landing (floor z {F(z + up)}) at the top of the stairs; bedroom-1 is north of it");
+        m.PlaceOnFloor("inn.hall", built.CellId("hall"), site.At(0, 2.5f, 0), $"the inn's entrance hall behind the front door (floor z {F(z)}); room-2 is south through a 1.4 m door");
+        m.PlaceOnFloor("inn.room-1", built.CellId("room-1"), site.At(-6, 8, 0), $"first of the three rooms in a line (east end); doors to room-2 and room-3 lie west of it on y = {F(site.At(0, 8, 0).Y)}");
+        m.PlaceOnFloor("inn.room-2", built.CellId("room-2"), site.At(0, 8, 0), "middle room of the line (ochre walls), south of the hall");
+        m.PlaceOnFloor("inn.room-3", built.CellId("room-3"), site.At(6, 8, 0), $"third room of the line (west end, pale blue walls); a side door in its west wall at x {F(site.At(9.3f, 0, 0).X)} leads outside");
+        m.PlaceOnFloor("inn.stairs-bottom", built.CellId("pantry"), site.At(-7, 12.5f, 0), $"in the pantry at the foot of the stairs, which rise 3.4 m westwards from x {F(site.At(-5, 0, 0).X)} to the landing at x {F(site.At(1, 0, 0).X)} (y {F(site.At(0, 14, 0).Y)}..{F(site.At(0, 11, 0).Y)})");
+        m.PlaceOnFloor("inn.upstairs", built.CellId("landing"), site.At(5, 12.5f, up), $"the upstairs landing (floor z {F(z + up)}) at the top of the stairs; bedroom-1 is north of it");
         m.View("inn-two-doorways", built.CellId("room-1"), site.At(-8.4f, 8, 0), site.Heading(1, 0), 0, "in room-1 by its window, looking west through the doors into room-2 and on into room-3");
         return built;
     }
 
     /// <summary>How far a foot sphere resting on a slope of <paramref name="rise"/> over <paramref name="run"/> sits above the slope at its foot point.</summary>
-    public static float SlopeLift(float rise, float run) => SampleAssets.BodyRadius * (MathF.Sqrt(run * run + rise * rise) / run - 1);
+    public static float SlopeLift(float rise, float run) => SampleBody.RestLift(run / MathF.Sqrt(run * run + rise * rise));
 
     public static Box3 Box(float x0, float y0, float z0, float x1, float y1, float z1) => new(new Vector3(x0, y0, z0), new Vector3(x1, y1, z1));
 }

@@ -30,7 +30,7 @@ public sealed record SampleWorldOptions
 public static class SampleWorld
 {
     /// <summary>Bump when the world's content changes, so cached copies are rebuilt.</summary>
-    public const int Version = 5;
+    public const int Version = 6;
 
     /// <summary>The Unix time stamped on every dat entry (for reproducible files): 2020-09-13.</summary>
     public const uint FixedDate = 1_600_000_000;
@@ -65,6 +65,7 @@ public static class SampleWorld
         var town = SampleTown.Build(terrain, manifest);
         var estate = SampleEstate.Build(terrain, manifest);
         SampleOutdoors.AddPlaces(terrain, manifest);
+        SampleOutdoors.AddSceneryPlaces(terrain, manifest, town);
         var dungeon = SampleDungeon.Build(manifest);
         var corridor = BenchmarkDungeons.Corridor(options.CorridorLength, manifest);
         var grid = options.GridSize is int n ? BenchmarkDungeons.Grid(n, manifest) : null;
@@ -81,9 +82,12 @@ public static class SampleWorld
         };
         if (grid != null) blocks.Add(new(SampleIds.Grid, TerrainAuthoring.FlatLandBlock(SampleIds.Grid), [grid]));
 
-        var portal = new List<IDatRecord> { terrain.CreateRegion(), SampleAssets.Body() };
+        var portal = new List<IDatRecord> { terrain.CreateRegion(), SampleBody.Setup() };
+        portal.AddRange(SampleBody.Parts());
         portal.AddRange(SampleAssets.MaterialRecords());
+        portal.AddRange(SampleLandscape.Records());
         portal.AddRange(SampleAssets.Props());
+        portal.AddRange(SampleScenery.Records());
         foreach (var s in blocks.SelectMany(b => b.Structures)) portal.AddRange(s.PortalDatRecords);
         return new SampleWorldContent(terrain, blocks, portal, manifest.Manifest);
     }
