@@ -25,7 +25,7 @@ public sealed record RenderOptions
     /// <summary>Landblocks drawn around the camera's by a landscape step: 1 = the 3×3 block.</summary>
     public int LandscapeRadius { get; init; } = 1;
 
-    /// <summary>Draw the GfxObj statics of each visible EnvCell and of each landblock the landscape draws.</summary>
+    /// <summary>Draw the statics of each visible EnvCell and the outdoor statics and scenery of each landblock the landscape draws.</summary>
     public bool CellStatics { get; init; } = true;
 
     /// <summary>Outline each cell step's region, the outside view and a cell-id label (colour only; sources untouched).</summary>

@@ -16,7 +16,7 @@ public class GoldenImageTests : IClassFixture<SampleWorldFixture>
 
     public GoldenImageTests(SampleWorldFixture w) => _w = w;
 
-    public static TheoryData<string> Views => new("cottage-door-from-inside", "cottage-door-from-street", "cellar-up-stairs", "inn-two-doorways", "dungeon-hall", "mansion-basement");
+    public static TheoryData<string> Views => new("cottage-door-from-inside", "cottage-door-from-street", "cellar-up-stairs", "inn-two-doorways", "dungeon-hall", "mansion-basement", "grove-from-street");
 
     [Theory]
     [MemberData(nameof(Views))]

@@ -124,4 +124,25 @@ public class RenderConformanceTests : IClassFixture<SampleWorldFixture>
         }
         return true;
     }
+
+    [Fact]
+    public void TheLandscapeDrawsTheGeneratedSceneryAtItsPlaceAndScale()
+    {
+        var (camera, root) = _w.View("grove-from-street", (float)W / H);
+        var plan = new PView(_w.Graph).BuildFrame(camera, root);
+        var with = new FrameRenderer(_w.Assets).Render(plan, _w.Graph, _w.Assets, W, H);
+        var without = new FrameRenderer(_w.Assets).Render(plan, _w.Graph, _w.Assets, W, H, RenderOptions.Default with { CellStatics = false });
+        Assert.Empty(with.Problems);
+        int Objects(RenderedFrame f) => f.Source.Count(s => s == PixelSource.BuildingExterior);
+        Assert.Equal(0, Objects(without)); // no building in view: every object pixel is scenery
+        Assert.True(Objects(with) > 300, $"{Objects(with)} scenery pixels");
+        // The nearest tree in view: its trunk, a third of the way up, is drawn as an object where it projects.
+        var block = _w.Graph.GetLandblock(camera.Landblock)!;
+        var tree = block.Scenery.Where(o => o.ModelId == 0x02000101 && Vector3.Dot(o.Frame.Origin - camera.Eye, camera.Forward) > 1)
+            .MinBy(o => Vector3.Distance(o.Frame.Origin, camera.Eye));
+        var onScreen = camera.ToScreen(camera.ToCamera(tree.Frame.Origin + new Vector3(0, 0, 0.8f * tree.Scale)));
+        int px = (int)((onScreen.X + 1) / 2 * W), py = (int)((1 - onScreen.Y) / 2 * H);
+        Assert.Equal(PixelSource.BuildingExterior, with.SourceAt(px, py));
+        Assert.Equal(PixelSource.Terrain, without.SourceAt(px, py));
+    }
 }

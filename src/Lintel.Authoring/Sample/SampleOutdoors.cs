@@ -55,6 +55,10 @@ internal static class SampleOutdoors
         start.Z = terrain.FootAt(SampleIds.Town, start.X, start.Y);
         m.Place("grove.tree-north", SampleTerrain.LandCellAt(SampleIds.Town, start.X, start.Y).Value, start,
             $"on the grass south-west of the town's street, 3 m north of a generated tree (Setup 0x{SampleScenery.TreeSetup:X8} at ({F(at.X)}, {F(at.Y)}, {F(at.Z)}), scale {F(tree.Scale)}; its trunk collides, {F(SampleScenery.TrunkRadius * tree.Scale)} m to its corners) and 0.2 m east of its axis; walk south (yaw 180) into it");
+        var eye = new Vector3(38, 60, 0);
+        eye.Z = terrain.FootAt(SampleIds.Town, eye.X, eye.Y);
+        m.View("grove-from-street", SampleTerrain.LandCellAt(SampleIds.Town, eye.X, eye.Y).Value, eye, 205, -2,
+            "on the grass south of the street, looking south-west into the grove: generated trees and rocks on open ground");
     }
 
     /// <summary>The well-head on the street, landblock-local: it straddles the land-cell line y = 72.</summary>
