@@ -14,6 +14,7 @@ public sealed class SampleWorldFixture : IDisposable
 
     public WorldManifest Manifest => _host.Manifest;
     public CellGraph Graph => _host.Graph;
+    public Lintel.World.Sources.DatWorldSource Source => _host.Source;
     public BodyShape Shape { get; }
 
     public static string ScenarioPath(string name) => Path.Combine(AppContext.BaseDirectory, "scenarios", name + ".json");
