@@ -7,13 +7,18 @@ internal static class CliIds
 {
     public static uint Parse(string text, string what = "id")
     {
-        var s = text.Trim();
-        bool ok = s.StartsWith("0x", StringComparison.OrdinalIgnoreCase)
-            ? uint.TryParse(s.AsSpan(2), NumberStyles.AllowHexSpecifier, CultureInfo.InvariantCulture, out var v)
-            : uint.TryParse(s, NumberStyles.None, CultureInfo.InvariantCulture, out v);
-        if (!ok || s.Length == 0)
+        if (!TryParse(text, out uint v))
             throw new CliUsageException($"'{text}' is not a valid {what}: use hex (0x0D00012A) or decimal (218104106)");
         return v;
+    }
+
+    public static bool TryParse(string text, out uint value)
+    {
+        var s = text.Trim();
+        bool ok = s.StartsWith("0x", StringComparison.OrdinalIgnoreCase)
+            ? uint.TryParse(s.AsSpan(2), NumberStyles.AllowHexSpecifier, CultureInfo.InvariantCulture, out value)
+            : uint.TryParse(s, NumberStyles.None, CultureInfo.InvariantCulture, out value);
+        return ok && s.Length > 0;
     }
 
     /// <summary>"A-B" inclusive, each end hex or decimal.</summary>

@@ -4,6 +4,7 @@ using System.Numerics;
 using Lintel.Authoring;
 using Lintel.World;
 using Lintel.World.Cells;
+using Lintel.World.Checks;
 using Lintel.World.Sources;
 
 namespace Lintel.Cli;
@@ -16,6 +17,7 @@ internal static class WorldCommands
         var world = new Command("world", "Build the sample world or describe a world (a folder with client_cell_1.dat and client_portal.dat).");
         world.Subcommands.Add(Build(console));
         world.Subcommands.Add(Info(console));
+        world.Subcommands.Add(Check(console));
         yield return world;
         yield return Cell(console);
         yield return Locate(console);
@@ -89,6 +91,39 @@ internal static class WorldCommands
                 o.WriteLine($"{m.Views.Count} views: {string.Join(", ", m.Views.Select(v => v.Name))}");
             }
             return 0;
+        }));
+        return cmd;
+    }
+
+    private static Command Check(CliConsole console)
+    {
+        var world = WorldOption();
+        var json = JsonOption();
+        var cmd = new Command("check", "Lint a world for what readers of retail data trip on: leaf BSP roots, dangling ids, portals that disagree, missing cells, bad frames, creatures without parts. Exit 0 only when clean.") { world, json };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
+            var creatures = new List<uint> { 0x02000001 };
+            if (WorldManifest.TryLoadFrom(dir)?.BodySetup is { } body && CliIds.TryParse(body, out uint bodyId) && !creatures.Contains(bodyId)) creatures.Add(bodyId);
+            var findings = WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures });
+            if (p.GetValue(json))
+            {
+                CliJson.Write(console.Out, new
+                {
+                    world = dir,
+                    clean = findings.Count == 0,
+                    count = findings.Count,
+                    findings = findings.Select(f => new { record = $"0x{f.RecordId:X8}", kind = f.Kind.ToString(), message = f.Message }),
+                });
+            }
+            else
+            {
+                foreach (var f in findings) console.Out.WriteLine(f.ToString());
+                console.Out.WriteLine(findings.Count == 0
+                    ? $"{dir}: clean"
+                    : $"{dir}: {findings.Count} finding(s) in {findings.Select(f => f.RecordId).Distinct().Count()} record(s)");
+            }
+            return findings.Count == 0 ? 0 : LintelCli.Failure;
         }));
         return cmd;
     }

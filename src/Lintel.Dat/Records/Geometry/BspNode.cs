@@ -51,6 +51,9 @@ public sealed class BspNode
     /// <summary>Portal references (drawing-tree portal nodes).</summary>
     public List<BspPortalRef> Portals { get; set; } = [];
 
+    /// <summary>The tag as its four letters ("BPnN", "LEAF"), for people reading a dump.</summary>
+    public string TagName => BspTag.ToAscii(Tag);
+
     [JsonIgnore]
     public bool IsLeaf => Tag == BspTag.LEAF;
 

@@ -1,0 +1,275 @@
+using System.Numerics;
+using Lintel.Authoring.Sample;
+using Lintel.Dat.Container;
+using Lintel.Dat.Records;
+using Lintel.World.Checks;
+using Xunit;
+
+namespace Lintel.Authoring.Tests;
+
+/// <summary>The sample world (with a grid dungeon), written once; each test plants defects in a copy of its dats.</summary>
+public sealed class CheckedWorld : IDisposable
+{
+    public CheckedWorld()
+    {
+        Directory = Path.Combine(Path.GetTempPath(), "lintel-check-" + Guid.NewGuid().ToString("N"));
+        SampleWorld.Build(Directory, new SampleWorldOptions { GridSize = 12, CorridorLength = 40 });
+    }
+
+    public string Directory { get; }
+
+    public void Dispose()
+    {
+        try
+        {
+            System.IO.Directory.Delete(Directory, true);
+        }
+        catch (IOException)
+        {
+        }
+    }
+}
+
+/// <summary>`world check`'s library: clean on what Lintel writes, and each planted defect is reported as exactly that.</summary>
+public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
+{
+    private readonly CheckedWorld _world;
+    private readonly List<string> _copies = [];
+
+    public WorldCheckTests(CheckedWorld world) => _world = world;
+
+    public void Dispose()
+    {
+        foreach (var dir in _copies)
+        {
+            try
+            {
+                Directory.Delete(dir, true);
+            }
+            catch (IOException)
+            {
+            }
+        }
+    }
+
+    /// <summary>A copy of the world with <paramref name="edit"/> applied to the named dat, then checked.</summary>
+    private IReadOnlyList<WorldFinding> Planted(string dat, Action<DatEditor> edit)
+    {
+        var dir = Path.Combine(Path.GetTempPath(), "lintel-check-copy-" + Guid.NewGuid().ToString("N"));
+        _copies.Add(dir);
+        Directory.CreateDirectory(dir);
+        foreach (var f in Directory.GetFiles(_world.Directory)) File.Copy(f, Path.Combine(dir, Path.GetFileName(f)));
+        using (var editor = DatEditor.Open(Path.Combine(dir, dat)))
+        {
+            edit(editor);
+            editor.Commit();
+        }
+        return WorldChecker.Check(dir);
+    }
+
+    private static T Get<T>(DatEditor e, uint id)
+        where T : IDatRecord<T> => DatRecord.Parse<T>(e.ReadBytes(id), id);
+
+    private const string Cell = "client_cell_1.dat", Portal = "client_portal.dat";
+    private const uint WellHead = 0x01000B02, Vestibule = 0xA9B40100, Main = 0xA9B40101, Stairs = 0xA9B40102, Cellar = 0xA9B40103, Crypt = 0x01F00107;
+
+    [Fact]
+    public void TheSampleWorldWithItsGridIsClean() => Assert.Empty(WorldChecker.Check(_world.Directory));
+
+    [Fact]
+    public void ALeafPhysicsRootIsReportedOnItsGfxObj()
+    {
+        var findings = Planted(Portal, e =>
+        {
+            var g = Get<GfxObj>(e, WellHead);
+            g.PhysicsBsp = new BspNode { Tag = BspTag.LEAF, BoundingSphere = g.PhysicsBsp!.BoundingSphere, PolygonIds = [.. g.PhysicsPolygons.Select(p => p.Id)] };
+            e.Put(g);
+        });
+        var f = Assert.Single(findings);
+        Assert.Equal((WellHead, FindingKind.LeafBspRoot), (f.RecordId, f.Kind));
+        Assert.Contains("Physics", f.Message);
+    }
+
+    [Fact]
+    public void AOneChildPhysicsNodeIsReported()
+    {
+        var findings = Planted(Portal, e =>
+        {
+            var g = Get<GfxObj>(e, WellHead);
+            var root = g.PhysicsBsp!;
+            root.Tag = BspTag.BpnN; // drop the positive (outside) leaf
+            root.PositiveChild = null;
+            e.Put(g);
+        });
+        var f = Assert.Single(findings);
+        Assert.Equal((WellHead, FindingKind.PhysicsBspOneChild), (f.RecordId, f.Kind));
+    }
+
+    [Fact]
+    public void ADanglingSurfaceIsReportedOnItsGfxObj()
+    {
+        var findings = Planted(Portal, e =>
+        {
+            var g = Get<GfxObj>(e, WellHead);
+            g.Surfaces = [0x0800BEEF];
+            e.Put(g);
+        });
+        var f = Assert.Single(findings);
+        Assert.Equal((WellHead, FindingKind.DanglingId), (f.RecordId, f.Kind));
+        Assert.Contains("0x0800BEEF", f.Message);
+    }
+
+    [Fact]
+    public void APortalWhoseNeighbourDoesNotPointBackIsReportedFromBothSides()
+    {
+        var findings = Planted(Cell, e =>
+        {
+            var c = Get<Lintel.Dat.Records.EnvCell>(e, Main);
+            var toStairs = c.Portals.Single(p => p.OtherCellId == 0x0102);
+            toStairs.OtherPortalId = 7; // the stairs have two portals
+            e.Put(c);
+        });
+        Assert.Equal([(Main, FindingKind.PortalMismatch), (Stairs, FindingKind.PortalMismatch)], findings.Select(f => (f.RecordId, f.Kind)));
+    }
+
+    [Fact]
+    public void PortalSideFlagsThatDisagreeAreReported()
+    {
+        var findings = Planted(Cell, e =>
+        {
+            var c = Get<Lintel.Dat.Records.EnvCell>(e, Main);
+            var toStairs = c.Portals.Single(p => p.OtherCellId == 0x0102);
+            toStairs.Flags ^= (PortalFlags)0x2; // flips portal_side on one side only
+            e.Put(c);
+        });
+        Assert.Equal([(Main, FindingKind.PortalMismatch), (Stairs, FindingKind.PortalMismatch)], findings.Select(f => (f.RecordId, f.Kind)));
+        Assert.All(findings, f => Assert.Contains("portal_side", f.Message));
+    }
+
+    [Fact]
+    public void AStabListNamingAMissingCellIsReported()
+    {
+        var findings = Planted(Cell, e =>
+        {
+            var c = Get<Lintel.Dat.Records.EnvCell>(e, Vestibule);
+            c.VisibleCells = [.. c.VisibleCells, 0x0177];
+            e.Put(c);
+        });
+        var f = Assert.Single(findings);
+        Assert.Equal((Vestibule, FindingKind.StabMissing), (f.RecordId, f.Kind));
+        Assert.Contains("0xA9B40177", f.Message);
+    }
+
+    [Fact]
+    public void AMissingCellStructureAndAMissingSurfaceAreReportedOnTheEnvCell()
+    {
+        var noStruct = Planted(Cell, e =>
+        {
+            var c = Get<Lintel.Dat.Records.EnvCell>(e, Cellar);
+            c.CellStructure = 99;
+            e.Put(c);
+        });
+        var f = Assert.Single(noStruct);
+        Assert.Equal((Cellar, FindingKind.CellStructure), (f.RecordId, f.Kind));
+        Assert.Contains("no cell structure 99", f.Message);
+        var noSurface = Planted(Cell, e =>
+        {
+            var c = Get<Lintel.Dat.Records.EnvCell>(e, Cellar);
+            c.Surfaces[0] = 0xBEEF;
+            e.Put(c);
+        });
+        f = Assert.Single(noSurface);
+        Assert.Equal((Cellar, FindingKind.CellStructure), (f.RecordId, f.Kind));
+        Assert.Contains("0x0800BEEF", f.Message);
+    }
+
+    [Fact]
+    public void APortalToAMissingCellIsReportedNamingBothIds()
+    {
+        var findings = Planted(Cell, e => e.Delete(Cellar));
+        var missing = Assert.Single(findings, f => f.Kind == FindingKind.MissingCell);
+        Assert.Equal(Stairs, missing.RecordId);
+        Assert.Contains("0xA9B40103", missing.Message);
+        // The cottage's other rooms still list the cellar in their stab lists: that is reported too, and nothing else.
+        Assert.All(findings, f => Assert.True(f.Kind is FindingKind.MissingCell or FindingKind.StabMissing && f.Message.Contains("0xA9B40103"), f.ToString()));
+    }
+
+    [Fact]
+    public void TheHumanWithoutPartsIsReported()
+    {
+        var findings = Planted(Portal, e =>
+        {
+            var s = Get<Setup>(e, 0x02000001);
+            s.Parts = [];
+            s.Flags = SetupFlags.None;
+            s.DefaultScales = [];
+            s.PlacementFrames = [];
+            e.Put(s);
+        });
+        var f = Assert.Single(findings);
+        Assert.Equal((0x02000001u, FindingKind.CreatureWithoutParts), (f.RecordId, f.Kind));
+    }
+
+    [Fact]
+    public void NonFiniteAndZeroLengthFramesAreReported()
+    {
+        var nan = Planted(Cell, e =>
+        {
+            var info = Get<LandBlockInfo>(e, 0xA9B4FFFE);
+            info.Objects[0].Frame = info.Objects[0].Frame with { Origin = new Vector3(float.NaN, 1, 2) };
+            e.Put(info);
+        });
+        var f = Assert.Single(nan);
+        Assert.Equal((0xA9B4FFFEu, FindingKind.BadFrame), (f.RecordId, f.Kind));
+        var zero = Planted(Cell, e =>
+        {
+            var c = Get<Lintel.Dat.Records.EnvCell>(e, Crypt);
+            c.StaticObjects[0].Frame = c.StaticObjects[0].Frame with { Orientation = default };
+            e.Put(c);
+        });
+        f = Assert.Single(zero);
+        Assert.Equal((Crypt, FindingKind.BadFrame), (f.RecordId, f.Kind));
+        Assert.Contains("zero-length", f.Message);
+    }
+
+    [Fact]
+    public void RegionTablesIndexingPastTheirEndsAndMissingScenesAreReported()
+    {
+        var findings = Planted(Portal, e =>
+        {
+            var r = Get<Region>(e, Region.DefaultId);
+            r.Terrain.TerrainTypes[3].SceneTypes.Add(77);
+            r.Scene!.SceneTypes[2].Scenes.Add(0x12000099);
+            e.Put(r);
+        });
+        Assert.Equal(2, findings.Count);
+        Assert.All(findings, f => Assert.Equal(Region.DefaultId, f.RecordId));
+        Assert.Contains(findings, f => f.Kind == FindingKind.Region && f.Message.Contains("scene type 77"));
+        Assert.Contains(findings, f => f.Kind == FindingKind.DanglingId && f.Message.Contains("0x12000099"));
+    }
+
+    [Fact]
+    public void ASceneNamingAMissingModelIsReported()
+    {
+        var findings = Planted(Portal, e =>
+        {
+            var s = Get<Scene>(e, 0x12000003);
+            s.Objects[0].ObjectId = 0x0100BEEF;
+            e.Put(s);
+        });
+        var f = Assert.Single(findings);
+        Assert.Equal((0x12000003u, FindingKind.DanglingId), (f.RecordId, f.Kind));
+    }
+
+    [Fact]
+    public void AnUnreadableRecordIsAFindingNotAnException()
+    {
+        var findings = Planted(Portal, e =>
+        {
+            var bytes = e.ReadBytes(WellHead);
+            e.Put(WellHead, bytes.AsSpan(0, bytes.Length / 2));
+        });
+        var f = Assert.Single(findings);
+        Assert.Equal((WellHead, FindingKind.Unreadable), (f.RecordId, f.Kind));
+    }
+}
