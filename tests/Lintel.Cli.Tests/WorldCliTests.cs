@@ -85,6 +85,93 @@ public class WorldCliTests : IClassFixture<BuiltWorld>
     }
 
     [Fact]
+    public void AnOpenGroundLandCellOfTheTownListsItsSceneryColliders()
+    {
+        var cell = Json("cell", "grove.tree-north");
+        var scenery = cell.GetProperty("colliders").EnumerateArray().Where(c => c.GetProperty("scenery").GetBoolean()).ToList();
+        Assert.Contains(scenery, c => c.GetProperty("model").GetString() == "0x01000D01"); // the generated tree's trunk
+        Assert.Equal(JsonValueKind.Null, cell.GetProperty("building").ValueKind); // open ground
+        var (code, text, _) = Run("cell", "grove.tree-north", "--world", _world);
+        Assert.Equal(0, code);
+        Assert.Contains("(scenery)", text);
+    }
+
+    [Fact]
+    public void WorldCheckIsCleanOnTheSampleWorld()
+    {
+        var (code, output, err) = Run("world", "check", "--world", _world);
+        Assert.True(code == 0, output + err);
+        Assert.Contains("clean", output);
+        var json = Json("world", "check");
+        Assert.True(json.GetProperty("clean").GetBoolean());
+        Assert.Equal(0, json.GetProperty("count").GetInt32());
+    }
+
+    [Fact]
+    public void WorldCheckReportsAPlantedDefectAndExitsOne()
+    {
+        var dir = Path.Combine(Path.GetTempPath(), "lintel-cli-check-" + Guid.NewGuid().ToString("N"));
+        Directory.CreateDirectory(dir);
+        try
+        {
+            foreach (var f in Directory.GetFiles(_world)) File.Copy(f, Path.Combine(dir, Path.GetFileName(f)));
+            // Delete the cottage's cellar: the stairs' portal now leads nowhere.
+            Assert.Equal(0, Run("dat", "rm", Path.Combine(dir, "client_cell_1.dat"), "0xA9B40103").Code);
+            var (code, output, _) = Run("world", "check", "--world", dir);
+            Assert.Equal(1, code);
+            Assert.Contains("0xA9B40102: MissingCell: portal", output);
+            Assert.Contains("0xA9B40103", output);
+            var (jsonCode, json, _) = Run("world", "check", "--world", dir, "--json");
+            Assert.Equal(1, jsonCode);
+            var findings = JsonDocument.Parse(json).RootElement.GetProperty("findings").EnumerateArray().ToList();
+            Assert.Contains(findings, f => f.GetProperty("record").GetString() == "0xA9B40102" && f.GetProperty("kind").GetString() == "MissingCell");
+            Assert.Equal(1, Run("world", "check", "--world", Path.Combine(dir, "nowhere")).Code); // a missing folder: one line, exit 1
+        }
+        finally
+        {
+            Directory.Delete(dir, true);
+        }
+    }
+
+    [Fact]
+    public void DatShowOfEveryEnvironmentAndGfxObjShowsNoLeafRoot()
+    {
+        var portal = Path.Combine(_world, "client_portal.dat");
+        var ids = new List<string>();
+        foreach (var type in new[] { "Environment", "GfxObj" })
+            ids.AddRange(JsonDocument.Parse(Run("dat", "ls", portal, "--type", type, "--json").Out).RootElement.EnumerateArray().Select(e => e.GetProperty("id").GetString()!));
+        Assert.True(ids.Count > 20, $"{ids.Count} records");
+        foreach (var id in ids)
+        {
+            var (code, output, err) = Run("dat", "show", portal, id);
+            Assert.True(code == 0, err);
+            var record = JsonDocument.Parse(output).RootElement.GetProperty("record");
+            var roots = new List<JsonElement>();
+            if (record.TryGetProperty("cellStructs", out var structs))
+                foreach (var cs in structs.EnumerateArray())
+                    roots.AddRange(new[] { "cellBsp", "physicsBsp", "drawingBsp" }.Select(k => cs.GetProperty(k)));
+            else roots.AddRange(new[] { "physicsBsp", "drawingBsp" }.Select(k => record.GetProperty(k)));
+            foreach (var root in roots.Where(r => r.ValueKind != JsonValueKind.Null))
+                Assert.NotEqual("LEAF", root.GetProperty("tagName").GetString());
+        }
+    }
+
+    [Fact]
+    public void TheHumanSetupHasPartsAndTheRetailHumansShape()
+    {
+        var (code, output, _) = Run("dat", "show", Path.Combine(_world, "client_portal.dat"), "0x02000001");
+        Assert.Equal(0, code);
+        var setup = JsonDocument.Parse(output).RootElement.GetProperty("record");
+        Assert.Equal(15, setup.GetProperty("parts").GetArrayLength());
+        Assert.Equal(2, setup.GetProperty("spheres").GetArrayLength());
+        Assert.Equal(0, setup.GetProperty("cylSpheres").GetArrayLength());
+        Assert.Equal(1.835f, setup.GetProperty("height").GetSingle());
+        Assert.Equal(0.6788225f, setup.GetProperty("radius").GetSingle());
+        Assert.Equal(0.475f, setup.GetProperty("spheres")[0].GetProperty("center").GetProperty("z").GetSingle());
+        Assert.Equal(1.35f, setup.GetProperty("spheres")[1].GetProperty("center").GetProperty("z").GetSingle());
+    }
+
+    [Fact]
     public void LocateAnswersWhichCellsContainAPointAndWhichOneIsPicked()
     {
         // Just inside the vestibule: both the door's land cell and the vestibule contain it; the interior wins.
@@ -113,11 +200,12 @@ public class WorldCliTests : IClassFixture<BuiltWorld>
     [Fact]
     public void AWalkStartingInsideAPillarIsPlacedBesideItAndSaysSo()
     {
-        // (44, 5.7) is on the south face of the crypt's pillar: placement moves the body to the nearest clear spot.
-        var (code, output, _) = Run("walk", "--from", "0x01F00107:44,5.7,0", "--to", "44,3,0", "--world", _world);
+        // (44, 5.7) is on the south face of the crypt's pillar: placement moves the body to the nearest clear spot. At rest the
+        // human's foot sphere dips 5 mm below its origin, so a foot on the floor is at z 0.005 (retail's positions are too).
+        var (code, output, _) = Run("walk", "--from", "0x01F00107:44,5.7,0.005", "--to", "44,3,0.005", "--world", _world);
         Assert.Equal(0, code);
         Assert.Contains("start moved", output);
-        var json = Json("walk", "--from", "0x01F00107:44,5.7,0", "--to", "44,3,0");
+        var json = Json("walk", "--from", "0x01F00107:44,5.7,0.005", "--to", "44,3,0.005");
         var start = json.GetProperty("startPosition").EnumerateArray().Select(e => e.GetSingle()).ToArray();
         Assert.True(MathF.Abs(start[0] - 44) >= 0.78f - 0.01f || 5.7f - start[1] >= 0.48f - 0.01f, $"placed at {start[0]}, {start[1]}, inside the pillar");
         Assert.Equal("0x01F00107", json.GetProperty("finalCell").GetString());
