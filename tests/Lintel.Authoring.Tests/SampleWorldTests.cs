@@ -207,9 +207,10 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
             Assert.True(p != null, $"no place {name}");
             Assert.False(string.IsNullOrWhiteSpace(p!.Description));
         }
-        foreach (var name in new[] { "cottage-door-from-inside", "cottage-door-from-street", "cellar-up-stairs", "inn-two-doorways", "dungeon-hall", "mansion-basement" })
+        foreach (var name in new[] { "cottage-door-from-inside", "cottage-door-from-street", "cellar-up-stairs", "inn-two-doorways", "dungeon-hall", "mansion-basement", "grove-from-street" })
             Assert.NotNull(_w.Manifest.FindView(name));
-        Assert.Equal(["doorway-pushback", "stand-on-threshold", "cottage-door", "cellar-stairs", "dungeon-walk", "landblock-seam", "wall-slide", "ledge-drop", "street-well", "pond-wade", "crypt-pillar"], _w.Manifest.Scenarios.Select(s => s.Name));
+        Assert.NotNull(_w.Manifest.FindPlace("grove.tree-north"));
+        Assert.Equal(["doorway-pushback", "stand-on-threshold", "cottage-door", "cellar-stairs", "dungeon-walk", "landblock-seam", "wall-slide", "ledge-drop", "street-well", "pond-wade", "crypt-pillar", "grove-tree"], _w.Manifest.Scenarios.Select(s => s.Name));
         Assert.All(_w.Manifest.Scenarios, s => Assert.Equal("", s.File));
         Assert.Equal("Lintel sample world", _w.Manifest.Name);
         Assert.Equal("0x02000001", _w.Manifest.BodySetup);
@@ -436,13 +437,32 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
     {
         var portal = _w.Source.Portal;
         var setup = portal.ReadRecord<Setup>(0x02000001);
+        // The retail human's collision numbers.
         Assert.Equal(2, setup.Spheres.Count);
-        Assert.Equal(new DatSphere(new Vector3(0, 0, 0.48f), 0.48f), setup.Spheres[0]);
-        Assert.Equal(new DatSphere(new Vector3(0, 0, 1.2f), 0.48f), setup.Spheres[1]);
+        Assert.Equal(new DatSphere(new Vector3(0, 0, 0.475f), 0.48f), setup.Spheres[0]);
+        Assert.Equal(new DatSphere(new Vector3(0, 0, 1.35f), 0.48f), setup.Spheres[1]);
+        Assert.Empty(setup.CylSpheres);
         Assert.Equal(0.6f, setup.StepUpHeight);
         Assert.Equal(1.5f, setup.StepDownHeight);
-        Assert.Equal(1.8f, setup.Height);
-        Assert.Equal(0.48f, setup.Radius);
+        Assert.Equal(1.835f, setup.Height);
+        Assert.Equal(0.6788225f, setup.Radius);
+        // A body of parts: drawing-only GfxObjs, default scales, a rest pose equal to the default placement.
+        Assert.Equal(15, setup.Parts.Count);
+        Assert.Equal(setup.Parts.Count, setup.DefaultScales.Count);
+        var rest = setup.PlacementFrames.Single(p => p.Placement == 0x65).AnimationFrame;
+        var standing = setup.PlacementFrames.Single(p => p.Placement == 0).AnimationFrame;
+        Assert.Equal(standing.Frames, rest.Frames);
+        Assert.Empty(rest.Hooks);
+        foreach (var part in setup.Parts.Distinct())
+        {
+            var gfx = portal.ReadRecord<GfxObj>(part);
+            Assert.Null(gfx.PhysicsBsp); // creatures collide by their spheres
+            Assert.False(gfx.DrawingBsp!.IsLeaf);
+        }
+        var lowest = rest.Frames.Select((f, i) => f.Origin.Z + portal.ReadRecord<GfxObj>(setup.Parts[i]).Vertices.Vertices.Min(v => v.Position.Z)).Min();
+        var highest = rest.Frames.Select((f, i) => f.Origin.Z + portal.ReadRecord<GfxObj>(setup.Parts[i]).Vertices.Vertices.Max(v => v.Position.Z)).Max();
+        Assert.InRange(lowest, -0.01f, 0.01f); // feet on the ground
+        Assert.InRange(highest, 1.75f, setup.Height); // the head within the height
 
         var used = new SortedSet<uint>();
         foreach (var b in _w.Content.Landblocks)
