@@ -10,7 +10,7 @@ namespace Lintel.Physics;
 /// membership latch (<see cref="SpherePath.CurCell"/>) through the sweep. Reused between ticks: no allocation
 /// per transition once warm.
 /// </summary>
-public sealed class Transition
+internal sealed class Transition
 {
     public Transition(CellGraph graph)
     {
@@ -28,6 +28,14 @@ public sealed class Transition
 
     /// <summary>The body being moved, skipped among the shadows (retail: the object itself).</summary>
     public PhysicsBody? Mover { get; set; }
+
+    /// <summary>A crowd worker's transition: check that the bodies met are not moving at the same time elsewhere (<see cref="BodyCrowd"/>).</summary>
+    public bool CrowdCheck;
+
+    /// <summary>The crowd phase and landblock bucket the mover steps in; set when a body met another stepping in the same phase from another landblock.</summary>
+    public int CrowdPhase;
+    public ushort CrowdBucket;
+    public bool CrowdConflict;
 
     /// <summary>Number of sub-steps the last <see cref="FindTransitionalPosition"/> ran (for diagnostics and benchmarks).</summary>
     public int StepsTaken { get; private set; }
@@ -50,24 +58,27 @@ public sealed class Transition
         ObjectInfo.HasGravity = hasGravity;
         ObjectInfo.StepDown = true;
         ObjectInfo.VelocityStopped = false;
+        ObjectInfo.Ethereal = ObjectInfo.IsMissile = false;
+        ObjectInfo.Target = null;
         CollisionInfo.Reset();
         CellArray.Clear();
         CellArray.DoNotLoadCells = true;
     }
 
     /// <summary>Retail <c>init_contact_plane</c>: both the current and last-known planes.</summary>
-    public void InitContactPlane(CellId cell, Plane plane, bool isWater)
+    public void InitContactPlane(CellId cell, Plane plane, bool isWater, bool onShape)
     {
-        InitLastKnownContactPlane(cell, plane, isWater);
-        CollisionInfo.SetContactPlane(plane, cell, isWater);
+        InitLastKnownContactPlane(cell, plane, isWater, onShape);
+        CollisionInfo.SetContactPlane(plane, cell, isWater, onShape);
     }
 
-    public void InitLastKnownContactPlane(CellId cell, Plane plane, bool isWater)
+    public void InitLastKnownContactPlane(CellId cell, Plane plane, bool isWater, bool onShape)
     {
         CollisionInfo.LastKnownContactPlaneValid = true;
         CollisionInfo.LastKnownContactPlane = plane;
         CollisionInfo.LastKnownContactPlaneCellId = cell;
         CollisionInfo.LastKnownContactPlaneIsWater = isWater;
+        CollisionInfo.LastKnownContactPlaneOnShape = onShape;
     }
 
     public void InitSlidingNormal(Vector3 normal)
@@ -128,7 +139,8 @@ public sealed class Transition
         FinalCheckPos = path.CurPos; // no stale probe from an earlier sweep, whichever way this one ends
         if (path.BeginCell == null) return false;
         CalcNumSteps(out var offset, out var offsetPerStep, out int numSteps);
-        if (numSteps > PhysicsGlobals.MaxSubSteps) return false;
+        // Lintel's bound on a runaway request (retail has none); the camera's boom is never refused (retail too).
+        if (numSteps > PhysicsGlobals.MaxSubSteps && !ObjectInfo.Has(ObjectInfoState.IsViewer)) return false;
         bool freeRotate = ObjectInfo.Has(ObjectInfoState.FreeRotate);
         if (freeRotate) path.CurPos = path.CurPos with { Frame = path.CurPos.Frame with { Orientation = path.EndPos.Frame.Orientation } };
         path.SetCheckPos(path.CurPos, path.CurCell);
@@ -411,7 +423,7 @@ public sealed class Transition
                         float d = ci.LastKnownContactPlane.Distance(path.GlobalCurrCenter[0]);
                         if (path.GlobalSphere[0].Radius + PhysicsGlobals.Epsilon > MathF.Abs(d))
                         {
-                            ci.SetContactPlane(ci.LastKnownContactPlane, ci.LastKnownContactPlaneCellId, ci.LastKnownContactPlaneIsWater);
+                            ci.SetContactPlane(ci.LastKnownContactPlane, ci.LastKnownContactPlaneCellId, ci.LastKnownContactPlaneIsWater, ci.LastKnownContactPlaneOnShape);
                             if (ObjectInfo.Has(ObjectInfoState.OnWalkable)) redo = true;
                         }
                     }
@@ -453,6 +465,7 @@ public sealed class Transition
             ci.LastKnownContactPlane = ci.ContactPlane;
             ci.LastKnownContactPlaneCellId = ci.ContactPlaneCellId;
             ci.LastKnownContactPlaneIsWater = ci.ContactPlaneIsWater;
+            ci.LastKnownContactPlaneOnShape = ci.ContactPlaneOnShape;
             ObjectInfo.State |= ObjectInfoState.Contact;
             if (ObjectInfo.IsValidWalkable(ci.ContactPlane.Normal)) ObjectInfo.State |= ObjectInfoState.OnWalkable;
             else ObjectInfo.State &= ~ObjectInfoState.OnWalkable;
