@@ -130,8 +130,8 @@ public class RenderConformanceTests : IClassFixture<SampleWorldFixture>
     {
         var (camera, root) = _w.View("grove-from-street", (float)W / H);
         var plan = new PView(_w.Graph).BuildFrame(camera, root);
-        var with = new FrameRenderer(_w.Assets).Render(plan, _w.Graph, _w.Assets, W, H);
-        var without = new FrameRenderer(_w.Assets).Render(plan, _w.Graph, _w.Assets, W, H, RenderOptions.Default with { CellStatics = false });
+        var with = new FrameRenderer(_w.Graph, _w.Assets).Render(plan, W, H);
+        var without = new FrameRenderer(_w.Graph, _w.Assets).Render(plan, W, H, RenderOptions.Default with { CellStatics = false });
         Assert.Empty(with.Problems);
         int Objects(RenderedFrame f) => f.Source.Count(s => s == PixelSource.BuildingExterior);
         Assert.Equal(0, Objects(without)); // no building in view: every object pixel is scenery

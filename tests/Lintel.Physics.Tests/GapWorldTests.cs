@@ -50,9 +50,9 @@ public sealed class GapWorldTests : IDisposable
         var graph = new CellGraph(source);
         var body = new PhysicsBody(graph, TerrainWorld.Person);
         var visited = new List<CellId>();
-        body.CellChanged += (_, to) => visited.Add(to);
+        body.CellChanged += (_, e) => visited.Add(e.NewCell);
         body.Place(new Position(Id(0x0104), new Vector3(1100, 43, 0)));
-        for (int i = 0; i < 200; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(0, 2.5f, 0));
+        for (int i = 0; i < 200; i++) body.Tick(1 / 30.0, new Vector3(0, 2.5f, 0));
         Assert.Equal([Id(0x0104), Id(0x0105), Id(0x0106)], visited); // placed, then two crossings
         Assert.Equal(Id(0x0106), body.Cell!.Id);
     }
@@ -66,11 +66,11 @@ public sealed class GapWorldTests : IDisposable
         Assert.Equal(5, graph.GetLandblock(Block)!.EnvCells.Count);
         var body = new PhysicsBody(graph, TerrainWorld.Person);
         body.Place(new Position(Id(0x0103), new Vector3(1100, 42, 0)));
-        for (int i = 0; i < 20; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(1, 0, 0)); // in the room, away from the portal
+        for (int i = 0; i < 20; i++) body.Tick(1 / 30.0, new Vector3(1, 0, 0)); // in the room, away from the portal
         Assert.Equal(Id(0x0103), body.Cell!.Id);
         var ex = Assert.Throws<WorldDataException>(() =>
         {
-            for (int i = 0; i < 200; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(0, 2.5f, 0));
+            for (int i = 0; i < 200; i++) body.Tick(1 / 30.0, new Vector3(0, 2.5f, 0));
         });
         Assert.Contains("0xA9B40103", ex.Message);
         Assert.Contains("0xA9B40104", ex.Message);

@@ -116,7 +116,7 @@ public class SceneryCollisionTests : IClassFixture<SampleWorldFixture>
         var body = new PhysicsBody(graph, TerrainWorld.Person);
         var startCell = CellId.LandCell(SeamWorld.East >> 8, SeamWorld.East & 0xFF, 0, (int)(target.Y / 24));
         body.Place(new Position(startCell, new Vector3(6, target.Y, 0)));
-        for (int i = 0; i < 90; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(-2.5f, 0, 0));
+        for (int i = 0; i < 90; i++) body.Tick(1 / 30.0, new Vector3(-2.5f, 0, 0));
         Assert.Equal(SeamWorld.East, body.Position.Cell.Landblock);
         // It met the trunk (its corner points east) and slid along a face: in contact, never inside the hexagon.
         var axis = new Vector2(target.X - 192, target.Y);
