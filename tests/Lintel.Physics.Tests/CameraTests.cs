@@ -118,7 +118,7 @@ public class CameraTests : IClassFixture<SampleWorldFixture>
     {
         // In the entrance corridor just east of the hall (x 10..22, y 10..22; the corridor leaves it at y 14..18).
         var hall = _w.Manifest.FindPlace("dungeon.entrance")!;
-        var body = BodyAt(hall.CellId, new Vector3(24, 16, 0));
+        var body = BodyAt(hall.CellId, new Vector3(24, 16, 0.005f)); // the foot at rest: the human's foot sphere dips 5 mm below it
         Assert.NotEqual(hall.CellId, body.CellId);
         var corridor = body.CellId;
         var direction = Vector3.Normalize(new Vector3(-1, 0.8f, 0)); // back and to the left, round the corner into the hall
