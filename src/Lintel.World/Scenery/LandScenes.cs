@@ -38,7 +38,7 @@ public interface IScenerySource
 public static class LandScenes
 {
     /// <summary>2⁻³²: a hash as a fraction in [0, 1).</summary>
-    public const double NoiseScale = 1.0 / 4294967296.0;
+    internal const double NoiseScale = 1.0 / 4294967296.0;
 
     private const float CellLength = LandDefs.CellLength;
     private const int VertexSide = LandDefs.VerticesPerBlock;
@@ -76,7 +76,7 @@ public static class LandScenes
     }
 
     /// <summary>The scene-list index a vertex picks (retail's first hash; 0 when the draw lands past the end).</summary>
-    public static int PickScene(uint gx, uint gy, int count)
+    internal static int PickScene(uint gx, uint gy, int count)
     {
         uint h = unchecked(gy * (712977289u * gx + 1813693831u) - 1109124029u * gx + 2139937281u);
         int index = (int)(h * NoiseScale * count);
@@ -87,18 +87,18 @@ public static class LandScenes
     private static uint Multiplier(uint gx, uint gy) => unchecked(1360117743u * gx * gy + 1888038839u);
 
     /// <summary>Retail's per-object hash: <c>1813693831·gy − (k + salt)·m − 1109124029·gx</c>, mod 2³², as a fraction.</summary>
-    public static double ObjectNoise(uint gx, uint gy, uint k, uint salt) =>
+    internal static double ObjectNoise(uint gx, uint gy, uint k, uint salt) =>
         unchecked(1813693831u * gy - (k + salt) * Multiplier(gx, gy) - 1109124029u * gx) * NoiseScale;
 
     /// <summary>Salts of the per-object draws (the frequency draw adds the object index to 23399).</summary>
-    public const uint FrequencySalt = 23399, DisplaceXSalt = 45773, DisplaceYSalt = 72719, HeadingSalt = 63127, ScaleSalt = 32593;
+    internal const uint FrequencySalt = 23399, DisplaceXSalt = 45773, DisplaceYSalt = 72719, HeadingSalt = 63127, ScaleSalt = 32593;
 
     /// <summary>The quadrant draw of a vertex (one per vertex, shared by its objects).</summary>
-    public static double QuadrantNoise(uint gx, uint gy) =>
+    internal static double QuadrantNoise(uint gx, uint gy) =>
         unchecked(1813693831u * gy - gx * (1870387557u * gy + 1109124029u) - 402451965u) * NoiseScale;
 
     /// <summary>Retail <c>ObjectDesc::Place</c>: the object's offset from its vertex, displaced and turned into one of four quadrants.</summary>
-    public static Vector2 Place(ObjectDesc desc, uint gx, uint gy, uint k)
+    internal static Vector2 Place(ObjectDesc desc, uint gx, uint gy, uint k)
     {
         var b = desc.BaseLoc.Origin;
         float x = desc.DisplaceX > 0 ? (float)(ObjectNoise(gx, gy, k, DisplaceXSalt) * desc.DisplaceX + b.X) : b.X;
@@ -111,14 +111,14 @@ public static class LandScenes
     }
 
     /// <summary>Retail <c>ObjectDesc::ScaleObj</c>: max when the range is empty, else min·(max/min)^draw.</summary>
-    public static float ScaleObj(ObjectDesc desc, uint gx, uint gy, uint k)
+    internal static float ScaleObj(ObjectDesc desc, uint gx, uint gy, uint k)
     {
         if (desc.MinScale == desc.MaxScale) return desc.MaxScale;
         return (float)(Math.Pow((double)desc.MaxScale / desc.MinScale, ObjectNoise(gx, gy, k, ScaleSalt)) * desc.MinScale);
     }
 
     /// <summary>The random heading (degrees) of an object whose ObjectDesc allows rotation.</summary>
-    public static float RotationDegrees(ObjectDesc desc, uint gx, uint gy, uint k) =>
+    internal static float RotationDegrees(ObjectDesc desc, uint gx, uint gy, uint k) =>
         (float)(ObjectNoise(gx, gy, k, HeadingSalt) * desc.MaxRotation);
 
     /// <summary>
@@ -196,7 +196,7 @@ public static class LandScenes
     }
 
     /// <summary>Retail <c>obj_within_block</c>: every tested centre, carried by the frame, lies at least its radius inside the block in x and y.</summary>
-    public static bool ObjWithinBlock(AFrame frame, ReadOnlySpan<Sphere> spheres)
+    internal static bool ObjWithinBlock(AFrame frame, ReadOnlySpan<Sphere> spheres)
     {
         foreach (var s in spheres)
             if (!LandDefs.InBlock(frame.LocalToGlobal(s.Center), s.Radius)) return false;
@@ -209,7 +209,7 @@ public static class LandScenes
     /// roll: R = Rz(−heading)·Rx(asin of the aim's z). The base's heading is replaced; a level orientation becomes
     /// (w, x, y, z) = (cos(d/2), 0, 0, −sin(d/2)).
     /// </summary>
-    public static Quaternion SetHeading(Quaternion orientation, float degrees)
+    internal static Quaternion SetHeading(Quaternion orientation, float degrees)
     {
         double rad = degrees * (Math.PI / 180);
         var q = orientation;
@@ -238,7 +238,7 @@ public static class LandScenes
     }
 
     /// <summary>Retail <c>ObjAlign</c>'s heading: the compass heading of (−N.x, −N.y), which points up the slope; 0 on level ground.</summary>
-    public static float AlignHeading(Vector3 terrainNormal)
+    internal static float AlignHeading(Vector3 terrainNormal)
     {
         double x = -terrainNormal.X, y = -terrainNormal.Y, len = Math.Sqrt(x * x + y * y);
         if (len < Geometry.Epsilon) return 0;

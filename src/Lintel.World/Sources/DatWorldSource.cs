@@ -145,7 +145,7 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
     /// terrain words (retail <c>init_static_objs</c> then <c>get_land_scenes</c>, after <c>init_buildings</c> has
     /// claimed the land cells under buildings). Frames are landblock-local.
     /// </summary>
-    public StaticObject[] OutdoorObjects(CellId blockId, LandblockTerrain terrain, LandBlockInfo? info)
+    private StaticObject[] OutdoorObjects(CellId blockId, LandblockTerrain terrain, LandBlockInfo? info)
     {
         ArgumentNullException.ThrowIfNull(terrain);
         var objects = new List<StaticObject>(info?.Objects.Count ?? 0);
