@@ -41,7 +41,7 @@ public static class Props
             faces.Add([new(a, bottom), new(b, bottom), new(b, top), new(a, top)]);
         }
         faces.Add([.. ring.Select(p => new Vector3(p, top))]);
-        faces.Add([.. ring.Reverse().Select(p => new Vector3(p, bottom))]);
+        faces.Add([.. Enumerable.Reverse(ring).Select(p => new Vector3(p, bottom))]);
         return Convex(id, faces, surfaceId, new Vector3(0, 0, (top + bottom) / 2), options, collides);
     }
 
@@ -58,7 +58,7 @@ public static class Props
         var faces = new List<Vector3[]>();
         for (int i = 0; i < sides; i++)
             faces.Add([new(ring[i], bottom), new(ring[(i + 1) % sides], bottom), apex]);
-        faces.Add([.. ring.Reverse().Select(p => new Vector3(p, bottom))]);
+        faces.Add([.. Enumerable.Reverse(ring).Select(p => new Vector3(p, bottom))]);
         return Convex(id, faces, surfaceId, new Vector3(0, 0, (top + bottom) / 2), options, collides);
     }
 
