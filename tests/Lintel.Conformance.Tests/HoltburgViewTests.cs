@@ -41,7 +41,8 @@ public class HoltburgViewTests : IClassFixture<HoltburgWorld>
         foreach (var (cell, index, foot) in StandablePortals(_w))
         {
             var body = new PhysicsBody(_w.Graph, shape);
-            body.Place(new Position(cell.Id, foot));
+            // At rest on the threshold: the human's foot sphere dips (radius − centre height, 5 mm) below its origin.
+            body.Place(new Position(cell.Id, foot + new Vector3(0, 0, shape.Foot.Radius - shape.Foot.Center.Z)));
             for (int t = 0; t < 10; t++) body.Tick(1 / 30.0, Vector3.Zero); // settle onto the floor
             var settled = body.Position;
             var changes = new List<CellChangedEventArgs>();
