@@ -4,6 +4,7 @@ using System.Numerics;
 using Lintel.Authoring;
 using Lintel.World;
 using Lintel.World.Cells;
+using Lintel.World.Checks;
 using Lintel.World.Sources;
 
 namespace Lintel.Cli;
@@ -16,6 +17,7 @@ internal static class WorldCommands
         var world = new Command("world", "Build the sample world or describe a world (a folder with client_cell_1.dat and client_portal.dat).");
         world.Subcommands.Add(Build(console));
         world.Subcommands.Add(Info(console));
+        world.Subcommands.Add(Check(console));
         yield return world;
         yield return Cell(console);
         yield return Locate(console);
@@ -93,6 +95,39 @@ internal static class WorldCommands
         return cmd;
     }
 
+    private static Command Check(CliConsole console)
+    {
+        var world = WorldOption();
+        var json = JsonOption();
+        var cmd = new Command("check", "Lint a world for what readers of retail data trip on: leaf BSP roots, dangling ids, portals that disagree, missing cells, bad frames, creatures without parts. Exit 0 only when clean.") { world, json };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
+            var creatures = new List<uint> { 0x02000001 };
+            if (WorldManifest.TryLoadFrom(dir)?.BodySetup is { } body && CliIds.TryParse(body, out uint bodyId) && !creatures.Contains(bodyId)) creatures.Add(bodyId);
+            var findings = WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures });
+            if (p.GetValue(json))
+            {
+                CliJson.Write(console.Out, new
+                {
+                    world = dir,
+                    clean = findings.Count == 0,
+                    count = findings.Count,
+                    findings = findings.Select(f => new { record = $"0x{f.RecordId:X8}", kind = f.Kind.ToString(), message = f.Message }),
+                });
+            }
+            else
+            {
+                foreach (var f in findings) console.Out.WriteLine(f.ToString());
+                console.Out.WriteLine(findings.Count == 0
+                    ? $"{dir}: clean"
+                    : $"{dir}: {findings.Count} finding(s) in {findings.Select(f => f.RecordId).Distinct().Count()} record(s)");
+            }
+            return findings.Count == 0 ? 0 : LintelCli.Failure;
+        }));
+        return cmd;
+    }
+
     private static Command Cell(CliConsole console)
     {
         var id = new Argument<string>("id") { Description = "Cell id (0xA9B40100) or a place name from the manifest." };
@@ -156,16 +191,17 @@ internal static class WorldCommands
     /// <summary>The static-object colliders a cell holds (an outdoor one in every land cell it reaches over).</summary>
     private static object[] Colliders(IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes) =>
     [
-        .. parts.Select(p => (object)new { kind = "bsp", model = $"0x{p.GfxObjId:X8}", origin = Vec(p.Frame.Origin), scale = p.Scale }),
-        .. shapes.Select(s => (object)new { kind = s.Kind == StaticShapeKind.CylSphere ? "cylsphere" : "sphere", model = $"0x{s.SetupId:X8}", origin = Vec(s.PlacedCenter), radius = s.PlacedRadius, height = s.PlacedHeight }),
+        .. parts.Select(p => (object)new { kind = "bsp", model = $"0x{p.GfxObjId:X8}", origin = Vec(p.Frame.Origin), scale = p.Scale, scenery = p.IsScenery }),
+        .. shapes.Select(s => (object)new { kind = s.Kind == StaticShapeKind.CylSphere ? "cylsphere" : "sphere", model = $"0x{s.SetupId:X8}", origin = Vec(s.PlacedCenter), radius = s.PlacedRadius, height = s.PlacedHeight, scenery = s.IsScenery }),
     ];
 
     private static void WriteColliders(TextWriter o, IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes)
     {
-        o.WriteLine($"colliders    {parts.Count + shapes.Count} static-object part(s)");
-        foreach (var p in parts) o.WriteLine($"  BSP of 0x{p.GfxObjId:X8} at ({string.Join(", ", Vec(p.Frame.Origin).Select(F))}){(p.Scale != 1 ? $" ×{F(p.Scale)}" : "")}");
+        int scenery = parts.Count(p => p.IsScenery) + shapes.Count(s => s.IsScenery);
+        o.WriteLine($"colliders    {parts.Count + shapes.Count} static-object part(s){(scenery > 0 ? $", {scenery} of them scenery" : "")}");
+        foreach (var p in parts) o.WriteLine($"  BSP of 0x{p.GfxObjId:X8} at ({string.Join(", ", Vec(p.Frame.Origin).Select(F))}){(p.Scale != 1 ? $" ×{F(p.Scale)}" : "")}{(p.IsScenery ? "  (scenery)" : "")}");
         foreach (var s in shapes)
-            o.WriteLine($"  {(s.Kind == StaticShapeKind.CylSphere ? "cylinder" : "sphere")} of 0x{s.SetupId:X8} at ({string.Join(", ", Vec(s.PlacedCenter).Select(F))}), radius {F(s.PlacedRadius)}{(s.Kind == StaticShapeKind.CylSphere ? $", height {F(s.PlacedHeight)}" : "")}");
+            o.WriteLine($"  {(s.Kind == StaticShapeKind.CylSphere ? "cylinder" : "sphere")} of 0x{s.SetupId:X8} at ({string.Join(", ", Vec(s.PlacedCenter).Select(F))}), radius {F(s.PlacedRadius)}{(s.Kind == StaticShapeKind.CylSphere ? $", height {F(s.PlacedHeight)}" : "")}{(s.IsScenery ? "  (scenery)" : "")}");
     }
 
     private static void WriteCell(TextWriter o, ObjCell cell)

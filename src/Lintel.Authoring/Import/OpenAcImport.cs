@@ -74,7 +74,8 @@ public static class OpenAcImport
         float[] table = groundZ is float z ? Enumerable.Range(0, Lintel.Dat.Records.LandDefs.HeightTableLength).Select(i => z + (i - DoorTableIndex) * TableStep).ToArray() : LandHeightTables.RetailLike();
 
         var cellRecords = new List<IDatRecord>();
-        var portalRecords = new List<IDatRecord> { TerrainAuthoring.CreateRegion(name, table), Sample.SampleAssets.Body() };
+        var portalRecords = new List<IDatRecord> { TerrainAuthoring.CreateRegion(name, table), Sample.SampleBody.Setup() };
+        portalRecords.AddRange(Sample.SampleBody.Parts());
         portalRecords.AddRange(Sample.SampleAssets.MaterialRecords());
         var manifest = new WorldManifest { Name = name };
         var terrainBlocks = new SortedSet<ushort>();

@@ -4,14 +4,15 @@ namespace Lintel.Authoring.Import;
 
 /// <summary>
 /// Finds where a body can stand in a cell: on one of its walkable physics polygons (n.z ≥ retail's FloorZ), at a point
-/// where the body's two spheres (r 0.48 at 0.48 m and 1.2 m, the human Setup's) clear every physics polygon around
+/// where the body's two spheres (r 0.48 at 0.475 m and 1.35 m, the retail human Setup's) clear every physics polygon around
 /// and whose foot-sphere centre the cell claims alone. Candidates: each walkable polygon's centroid, then a 0.25 m
 /// grid over it nearest the centroid first (largest polygon first), so the answer is deterministic.
 /// </summary>
 internal static class StandingSpots
 {
-    private const float Radius = Sample.SampleAssets.BodyRadius;
-    private const float UpperSphere = 1.2f;
+    private const float Radius = Sample.SampleBody.SphereRadius;
+    private const float FootSphere = Sample.SampleBody.FootCenter;
+    private const float UpperSphere = Sample.SampleBody.HeadCenter;
     private const float FloorZ = 0.66417414f;
     private const float Grid = 0.25f;
 
@@ -29,8 +30,8 @@ internal static class StandingSpots
             foreach (var (x, y) in Candidates(poly, centre))
             {
                 float surface = -(n.X * x + n.Y * y + d) / n.Z;
-                var foot = new Vector3(x, y, surface + Radius * (1 / n.Z - 1));
-                var low = foot + new Vector3(0, 0, Radius);
+                var foot = new Vector3(x, y, surface + Sample.SampleBody.RestLift(n.Z));
+                var low = foot + new Vector3(0, 0, FootSphere);
                 var high = foot + new Vector3(0, 0, UpperSphere);
                 if (!claimed(low)) continue;
                 if (solids.All(s => Distance(low, s) >= Radius - 2e-3f && Distance(high, s) >= Radius - 2e-3f)) return foot;
