@@ -14,7 +14,6 @@ public sealed class SampleWorldFixture : IDisposable
 
     public WorldManifest Manifest => _host.Manifest;
     public CellGraph Graph => _host.Graph;
-    public Lintel.World.Sources.DatWorldSource Source => _host.Source;
     public BodyShape Shape { get; }
 
     /// <summary>The world's dats, for a second graph over the same files.</summary>
