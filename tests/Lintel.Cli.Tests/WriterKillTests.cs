@@ -223,7 +223,8 @@ public class WriterKillTests(ITestOutputHelper output)
             }
             var walk = RunToEnd(["walk", "--scenario", "cottage-door", "--record", capture]);
             Assert.Equal(1, walk.Code);
-            Assert.StartsWith("lintel: ", walk.Err);
+            // The first use of a fresh cache prints "building the sample world…" before the error.
+            Assert.StartsWith("lintel: ", walk.Err.Split('\n', StringSplitOptions.RemoveEmptyEntries)[^1]);
             Assert.Equal("old\n", File.ReadAllText(capture));
         }
         finally
