@@ -100,8 +100,14 @@ public sealed class CellDiscovery
                 }
                 continue;
             }
-            var other = _graph.GetEnvCell(portal.OtherCell);
-            if (other == null) continue;
+            if (!_graph.TryGetEnvCell(portal.OtherCell, out var other))
+            {
+                // A neighbour the world lacks or could not build is an error only when a sphere reaches its doorway.
+                for (int s = 0; s < numSphere; s++)
+                    if (cell.Structure.PortalPolygons[portal.PolygonIndex].SphereTouches(cell.Frame.GlobalToLocal(spheres[s].Center - toCell), spheres[s].Radius + Geometry.Epsilon))
+                        throw _graph.PortalError(cell.Id, p, portal.OtherCell);
+                continue;
+            }
             var toOther = LandDefs.GetBlockOffset(pos.Cell, other.Id);
             for (int s = 0; s < numSphere; s++)
             {
@@ -122,8 +128,7 @@ public sealed class CellDiscovery
         {
             var portal = building.Portals[i];
             if (portal.OtherPortalIndex == 0xFFFF) continue;
-            var interior = _graph.GetEnvCell(portal.OtherCell);
-            if (interior == null) continue;
+            if (!_graph.TryGetEnvCell(portal.OtherCell, out var interior)) continue;
             var toInterior = LandDefs.GetBlockOffset(pos.Cell, interior.Id);
             for (int s = 0; s < numSphere; s++)
             {

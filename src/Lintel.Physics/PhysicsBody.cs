@@ -149,7 +149,7 @@ public sealed class PhysicsBody
             {
                 if (env.PointInCell(foot)) return (env, p);
                 foreach (var sid in env.StabList)
-                    if (_graph.GetEnvCell(sid) is { } other && other.PointInCell(foot)) return (other, p with { Cell = sid });
+                    if (_graph.TryGetEnvCell(sid, out var other) && other.PointInCell(foot)) return (other, p with { Cell = sid });
                 if (!env.SeenOutside) return null;
             }
             else return null;
@@ -161,7 +161,7 @@ public sealed class PhysicsBody
         if (land.Building != null)
         {
             foreach (var portal in land.Building.Portals)
-                if (_graph.GetEnvCell(portal.OtherCell) is { } inside && inside.PointInCell(foot - LandDefs.GetBlockOffset(p.Cell, inside.Id)))
+                if (_graph.TryGetEnvCell(portal.OtherCell, out var inside) && inside.PointInCell(foot - LandDefs.GetBlockOffset(p.Cell, inside.Id)))
                     return (inside, new Position(inside.Id, new AFrame(origin + LandDefs.GetBlockOffset(inside.Id, id), p.Frame.Orientation)));
         }
         return (land, new Position(id, new AFrame(origin, p.Frame.Orientation)));

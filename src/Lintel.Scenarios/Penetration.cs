@@ -54,7 +54,7 @@ public static class Penetration
         if (here != null) cells.Add(here);
         if (here is EnvCell env)
             foreach (var id in env.StabList)
-                if (graph.GetEnvCell(id) is { } other) cells.Add(other);
+                if (graph.TryGetEnvCell(id, out var other)) cells.Add(other);
         var outsideId = pos.Cell;
         var origin = pos.Frame.Origin;
         if (LandDefs.AdjustToOutside(ref outsideId, ref origin) && graph.GetLandCell(outsideId) is { } land && !cells.Contains(land)) cells.Add(land);

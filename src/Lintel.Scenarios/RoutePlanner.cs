@@ -98,7 +98,7 @@ public static class RoutePlanner
             foreach (var p in cell.Portals)
             {
                 if (p.ExitsToOutside || previous.ContainsKey(p.OtherCell)) continue;
-                if (graph.GetEnvCell(p.OtherCell) is not { } next) continue;
+                if (!graph.TryGetEnvCell(p.OtherCell, out var next)) continue;
                 previous[next.Id] = (cell, p);
                 queue.Enqueue(next);
             }
@@ -116,7 +116,7 @@ public static class RoutePlanner
             foreach (var p in cell.Portals)
             {
                 if (p.ExitsToOutside && IsDoor(cell, p)) return (cell, p);
-                if (!p.ExitsToOutside && seen.Add(p.OtherCell) && graph.GetEnvCell(p.OtherCell) is { } next) queue.Enqueue(next);
+                if (!p.ExitsToOutside && seen.Add(p.OtherCell) && graph.TryGetEnvCell(p.OtherCell, out var next)) queue.Enqueue(next);
             }
         }
         return null;
@@ -130,7 +130,7 @@ public static class RoutePlanner
         {
             foreach (var door in b.Portals)
             {
-                if (graph.GetEnvCell(door.OtherCell) is not { } entry || door.OtherPortalIndex >= entry.Portals.Count) continue;
+                if (!graph.TryGetEnvCell(door.OtherCell, out var entry) || door.OtherPortalIndex >= entry.Portals.Count) continue;
                 var exit = entry.Portals[door.OtherPortalIndex];
                 if (IsDoor(entry, exit) && PortalPath(graph, entry, target) != null) return (entry, exit);
             }

@@ -105,7 +105,7 @@ public sealed class PView
                     foreach (var door in building.Portals)
                     {
                         portals++;
-                        if (_graph.GetEnvCell(door.OtherCell) is not { } interior || door.OtherPortalIndex >= interior.Portals.Count) continue;
+                        if (!_graph.TryGetEnvCell(door.OtherCell, out var interior) || door.OtherPortalIndex >= interior.Portals.Count) continue;
                         var exit = interior.Portals[door.OtherPortalIndex];
                         int doorHandle = ProjectDoor(interior, exit);
                         if (doorHandle < 0) continue;
@@ -229,7 +229,11 @@ public sealed class PView
             CellState? target = null;
             if (!cp.ExitsToOutside)
             {
-                if (_graph.GetEnvCell(cp.OtherCell) is not { } other) continue;
+                if (!_graph.TryGetEnvCell(cp.OtherCell, out var other))
+                {
+                    if (PortalInView(state, cp, from, to)) throw _graph.PortalError(cell.Id, p, cp.OtherCell); // used: seen through
+                    continue;
+                }
                 if (_stabRoot != null && other.Id != _stabRoot.Id && !_stabRoot.StabListContains(other.Id)) continue; // DrawInside seeds from the stab list
                 target = InitCellIfNew(other);
                 if (target == null) continue; // re-entered too often
@@ -248,6 +252,20 @@ public sealed class PView
                 else AddView(target, handle);
             }
         }
+    }
+
+    /// <summary>Does portal <paramref name="cp"/> of the cell show through any of its view pieces <paramref name="from"/>..<paramref name="to"/>?</summary>
+    private bool PortalInView(CellState state, EnvCellPortal cp, int from, int to)
+    {
+        Span<Vector2> portal = stackalloc Vector2[ScreenClip.MaxVertices];
+        Span<Vector2> clipped = stackalloc Vector2[ScreenClip.MaxVertices];
+        int n = ProjectPortalInto(state.Cell, cp, portal, requireEyeOutside: false);
+        for (int k = from; k < to && n > 0; k++)
+        {
+            var (start, count) = _polygons[state.Polygons[k]];
+            if (ScreenClip.ClipConvex(portal[..n], System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count), clipped) > 0) return true;
+        }
+        return false;
     }
 
     private CellState? InitCellIfNew(EnvCell other)

@@ -1,4 +1,6 @@
 using System.Collections.Concurrent;
+using System.Diagnostics.CodeAnalysis;
+using Lintel.World.Caching;
 using Lintel.World.Cells;
 using Lintel.World.Sources;
 
@@ -7,35 +9,55 @@ namespace Lintel.World;
 /// <summary>Options of a <see cref="CellGraph"/>.</summary>
 public sealed record CellGraphOptions
 {
-    /// <summary>When the landblocks' estimated memory exceeds this, the least recently used ones are unloaded.</summary>
+    /// <summary>
+    /// When the estimated memory of the loaded landblocks and the geometry they share (cell structures, models,
+    /// physics trees, colliders) exceeds this, the least recently used are unloaded.
+    /// </summary>
     public long MemoryBudgetBytes { get; init; } = 512L << 20;
 }
+
+/// <summary>What a <see cref="CellGraph"/> holds against its budget, and what keeping to it has cost.</summary>
+/// <param name="ResidentBytes">Estimated bytes of the loaded landblocks and of the shared geometry held or cached.</param>
+/// <param name="Residents">Landblocks and shared geometry entries charged now.</param>
+/// <param name="Loads">Landblocks loaded (and charged) since the graph was made.</param>
+/// <param name="Evictions">Landblocks and shared geometry entries unloaded to keep to the budget (or explicitly).</param>
+/// <param name="TrimSteps">Entries examined while trimming (evictions plus second chances): O(1) amortised per load.</param>
+public readonly record struct CellGraphMemory(long ResidentBytes, long BudgetBytes, int Residents, long Loads, long Evictions, long TrimSteps);
 
 /// <summary>
 /// The one cell graph shared by physics and rendering (retail <c>CObjCell::GetVisible</c> and the landblock
 /// cache behind it). Resolves land cells and EnvCells by id across landblocks, loading landblocks on demand
-/// from an <see cref="IWorldSource"/> and unloading the least recently used ones beyond a memory budget.
+/// from an <see cref="IWorldSource"/> and unloading the least recently used ones beyond a memory budget, which
+/// also covers the geometry a <see cref="DatWorldSource"/> shares between landblocks. Keeping to the budget costs
+/// O(1) amortised per load however much is loaded (a running total and an intrusive recency list).
 /// Thread-safe: any number of threads may call any member at once; a landblock is loaded once even when
 /// several threads ask for it together. Loaded landblocks are immutable. After an unload, a later lookup
 /// loads fresh objects with the same ids, so callers compare cells by id.
 /// </summary>
 public sealed class CellGraph
 {
-    private sealed class Slot
+    private sealed class Slot(CellGraph graph, ushort id, Func<ushort, Landblock?> load) : Resident
     {
-        public required Lazy<Landblock?> Value { get; init; }
-        public long LastUse;
+        public readonly Lazy<Landblock?> Value = new(() => load(id), LazyThreadSafetyMode.ExecutionAndPublication);
+
+        internal override long Bytes => Value.Value?.EstimatedBytes ?? 0;
+
+        internal override IReadOnlyList<Resident> Dependencies => Value.Value?.Held ?? [];
+
+        internal override void OnEvicted() => graph._landblocks.TryRemove(new KeyValuePair<ushort, Slot>(id, this));
     }
 
     private readonly IWorldSource _source;
     private readonly ConcurrentDictionary<ushort, Slot> _landblocks = new();
-    private readonly object _trimLock = new();
-    private long _clock;
+    private readonly ResidentSet _residents;
+    private readonly Func<ushort, Landblock?> _load;
 
     public CellGraph(IWorldSource source, CellGraphOptions? options = null)
     {
         _source = source;
         Options = options ?? new CellGraphOptions();
+        _residents = new ResidentSet(Options.MemoryBudgetBytes);
+        _load = _source.LoadLandblock;
     }
 
     public CellGraphOptions Options { get; }
@@ -43,11 +65,10 @@ public sealed class CellGraph
     /// <summary>The landblock 0xXXYY, loading it if needed; null if the world has none.</summary>
     public Landblock? GetLandblock(ushort landblock)
     {
-        // Fast path, allocation-free: the landblock is already loaded (or known to be missing).
+        // Fast path, allocation-free and lock-free: the landblock is already loaded (or known to be missing).
         if (_landblocks.TryGetValue(landblock, out var slot) && slot.Value.IsValueCreated)
         {
-            // Recency at the granularity of loads: a plain read of the clock, no contended increment on the hot path.
-            Volatile.Write(ref slot.LastUse, Volatile.Read(ref _clock));
+            slot.Touch(_residents.Clock);
             return slot.Value.Value;
         }
         return LoadLandblock(landblock);
@@ -59,9 +80,8 @@ public sealed class CellGraph
         var slot = _landblocks.GetOrAdd(landblock, lb =>
         {
             added = true;
-            return new Slot { Value = new Lazy<Landblock?>(() => _source.LoadLandblock(lb), LazyThreadSafetyMode.ExecutionAndPublication) };
+            return new Slot(this, lb, _load);
         });
-        Volatile.Write(ref slot.LastUse, Interlocked.Increment(ref _clock));
         Landblock? value;
         try
         {
@@ -72,18 +92,53 @@ public sealed class CellGraph
             _landblocks.TryRemove(new KeyValuePair<ushort, Slot>(landblock, slot)); // let a later call retry
             throw;
         }
-        if (added && value != null) TrimToBudget(keep: landblock);
+        if (added && value != null)
+            _residents.Admit(slot, value.Consulted, () => _landblocks.TryGetValue(landblock, out var now) && now == slot);
+        else slot.Touch(_residents.Clock);
         return value;
     }
 
     /// <summary>Retail <c>GetVisible</c>: the cell with this id (land cell or EnvCell), loading its landblock; null if none.</summary>
+    /// <exception cref="WorldDataException">The cell is in the world but could not be built (see <see cref="Landblock.Faults"/>).</exception>
     public ObjCell? GetVisible(CellId id)
     {
         if (!id.IsLandCell && !id.IsEnvCell) return null;
         return GetLandblock(id.Landblock)?.GetCell(id);
     }
 
+    /// <exception cref="WorldDataException">The cell is in the world but could not be built (see <see cref="Landblock.Faults"/>).</exception>
     public EnvCell? GetEnvCell(CellId id) => id.IsEnvCell ? GetLandblock(id.Landblock)?.GetEnvCell(id) : null;
+
+    /// <summary>
+    /// The EnvCell with this id when the world has it and it could be built; never throws for a missing or unusable
+    /// cell (for walking a cell's portals and stab list: such a neighbour is an error only where it is used, see
+    /// <see cref="PortalError"/>). Allocation-free once the landblock is loaded.
+    /// </summary>
+    public bool TryGetEnvCell(CellId id, [NotNullWhen(true)] out EnvCell? cell)
+    {
+        cell = id.IsEnvCell ? GetLandblock(id.Landblock)?.FindEnvCell(id) : null;
+        return cell != null;
+    }
+
+    /// <summary>
+    /// The error for using (walking or looking through) portal <paramref name="portal"/> of <paramref name="from"/>,
+    /// whose neighbour <paramref name="to"/> the world lacks or could not build: it names both cells and why.
+    /// </summary>
+    public WorldDataException PortalError(CellId from, int portal, CellId to)
+    {
+        string why;
+        try
+        {
+            var block = GetLandblock(to.Landblock);
+            why = block == null ? $"landblock 0x{to.Landblock:X4} is not in the world"
+                : block.FaultOf(to)?.Message ?? $"landblock 0x{to.Landblock:X4} has no EnvCell {to}";
+        }
+        catch (Exception ex) when (ex is WorldDataException or Lintel.Dat.DatFormatException)
+        {
+            why = ex.Message;
+        }
+        return new WorldDataException($"EnvCell {from}: portal {portal} leads to {to}, which cannot be used: {why}");
+    }
 
     public LandCell? GetLandCell(CellId id) => id.IsLandCell ? GetLandblock(id.Landblock)?.GetLandCell(id) : null;
 
@@ -94,25 +149,20 @@ public sealed class CellGraph
     public IReadOnlyList<Landblock> LoadedLandblocks =>
         _landblocks.Values.Where(s => s.Value.IsValueCreated).Select(s => s.Value.Value).OfType<Landblock>().ToList();
 
-    /// <summary>Estimated memory of the loaded landblocks.</summary>
-    public long LoadedBytes => LoadedLandblocks.Sum(l => l.EstimatedBytes);
+    /// <summary>Estimated memory held against the budget: the loaded landblocks and the geometry they share or that is cached.</summary>
+    public long LoadedBytes => _residents.TotalBytes;
 
-    public bool Unload(ushort landblock) => _landblocks.TryRemove(landblock, out _);
+    /// <summary>The budget's counters (what is held, loads, evictions and the cost of trimming).</summary>
+    public CellGraphMemory Memory => _residents.Counters;
 
-    /// <summary>Unloads least-recently-used landblocks until the budget holds (never <paramref name="keep"/>).</summary>
-    public void TrimToBudget(ushort? keep = null)
+    /// <summary>Unloads a landblock now; false if it was not loaded.</summary>
+    public bool Unload(ushort landblock)
     {
-        lock (_trimLock)
-        {
-            var loaded = _landblocks.Where(kv => kv.Value.Value.IsValueCreated && kv.Value.Value.Value != null).ToList();
-            long total = loaded.Sum(kv => kv.Value.Value.Value!.EstimatedBytes);
-            if (total <= Options.MemoryBudgetBytes) return;
-            foreach (var kv in loaded.OrderBy(kv => Volatile.Read(ref kv.Value.LastUse)))
-            {
-                if (total <= Options.MemoryBudgetBytes) break;
-                if (kv.Key == keep) continue;
-                if (_landblocks.TryRemove(kv)) total -= kv.Value.Value.Value!.EstimatedBytes;
-            }
-        }
+        if (!_landblocks.TryGetValue(landblock, out var slot)) return false;
+        _residents.Drop(slot, () => _landblocks.TryRemove(new KeyValuePair<ushort, Slot>(landblock, slot)));
+        return true;
     }
+
+    /// <summary>Unloads least-recently-used landblocks and cached geometry until the budget holds.</summary>
+    public void TrimToBudget() => _residents.Trim();
 }

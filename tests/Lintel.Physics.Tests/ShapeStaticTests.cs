@@ -281,7 +281,7 @@ public sealed class ShapeStaticTests
     }
 
     [Fact]
-    public void ASetupShapeWithANegativeRadiusIsAClearError()
+    public void ASetupShapeWithANegativeRadiusLeavesTheObjectOutAndIsReported()
     {
         var bad = new Setup { Id = 0x02000D90, CylSpheres = [new CylSphere(Vector3.Zero, -0.3f, 2.5f)] };
         var s = new StructureBuilder("hall", Block, environmentId: 0x0D000300, placement: Placement.At(Origin));
@@ -289,9 +289,11 @@ public sealed class ShapeStaticTests
         var built = s.Build();
         using var world = new TempWorld(Block, (_, _) => 0, [bad], built);
         var id = new CellId(built.CellId("hall"));
-        var ex = Assert.Throws<WorldDataException>(() => world.Graph.GetEnvCell(id));
-        Assert.Contains("0x02000D90 cylsphere 0", ex.Message);
-        Assert.Contains(id.ToString(), ex.Message);
+        Assert.Empty(world.Graph.GetEnvCell(id)!.StaticShapes);
+        var fault = Assert.Single(world.Graph.GetLandblock(Block)!.Faults);
+        Assert.Equal(LandblockFaultKind.DroppedObject, fault.Kind);
+        Assert.Contains("0x02000D90 cylsphere 0", fault.Message);
+        Assert.Contains(id.ToString(), fault.Message);
     }
 
     /// <summary>Flat open terrain at z = 0 whose every land cell carries the given shapes.</summary>

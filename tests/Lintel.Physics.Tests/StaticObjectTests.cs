@@ -4,6 +4,7 @@ using Lintel.Dat;
 using Lintel.Dat.Records;
 using Lintel.Samples;
 using Lintel.World;
+using Lintel.World.Cells;
 using Xunit;
 
 namespace Lintel.Physics.Tests;
@@ -117,7 +118,7 @@ public sealed class StaticObjectTests : IDisposable
     }
 
     [Fact]
-    public void AStaticWithANonFiniteFrameIsAClearError()
+    public void AStaticWithANonFiniteFrameIsLeftOutAndReported()
     {
         var s = new StructureBuilder("hall", Block, environmentId: 0x0D000300, placement: Placement.At(Origin));
         var room = s.AddRoom("hall", new Box3(new(-5, 0, 0), new(5, 10, 3)));
@@ -127,22 +128,30 @@ public sealed class StaticObjectTests : IDisposable
         var pillar = Props.Box(Pillar, new Box3(new(-0.3f, -0.3f, 0), new(0.3f, 0.3f, 2.5f)), 0x08000100);
         using var world = new TempWorld(Block, (x, y) => 0, [pillar], built);
         var id = new CellId(built.CellId("hall"));
-        var ex = Assert.Throws<WorldDataException>(() => world.Graph.GetEnvCell(id));
-        Assert.Contains("non-finite", ex.Message);
-        Assert.Contains(id.ToString(), ex.Message);
+        // Only the object is unusable: the cell loads without it, and the landblock says why.
+        var hall = world.Graph.GetEnvCell(id)!;
+        Assert.Empty(hall.StaticParts);
+        Assert.Empty(hall.Statics);
+        var fault = Assert.Single(world.Graph.GetLandblock(Block)!.Faults);
+        Assert.Equal(LandblockFaultKind.DroppedObject, fault.Kind);
+        Assert.Equal(id, fault.Cell);
+        Assert.Contains("non-finite", fault.Message);
+        Assert.Contains(id.ToString(), fault.Message);
     }
 
     [Fact]
-    public void AStaticNamingAMissingModelIsAClearError()
+    public void AStaticNamingAMissingModelIsLeftOutAndReported()
     {
         var s = new StructureBuilder("hall", Block, environmentId: 0x0D000300, placement: Placement.At(Origin));
         s.AddStatic(s.AddRoom("hall", new Box3(new(-5, 0, 0), new(5, 10, 3))), 0x01000BFF, new Vector3(0, 5, 0));
         var built = s.Build();
         using var world = new TempWorld(Block, (x, y) => 0, built);
         var id = new CellId(built.CellId("hall"));
-        var ex = Assert.Throws<WorldDataException>(() => world.Graph.GetEnvCell(id));
-        Assert.Contains("0x01000BFF", ex.Message);
-        Assert.Contains(id.ToString(), ex.Message);
+        Assert.Empty(world.Graph.GetEnvCell(id)!.StaticParts);
+        var fault = Assert.Single(world.Graph.GetLandblock(Block)!.Faults);
+        Assert.Equal(LandblockFaultKind.DroppedObject, fault.Kind);
+        Assert.Contains("0x01000BFF", fault.Message);
+        Assert.Contains(id.ToString(), fault.Message);
     }
 }
 

@@ -12,11 +12,13 @@ public class CellGraphTests
     {
         public int Loads;
 
+        public bool Delay { get; init; } = true;
+
         public Landblock? LoadLandblock(ushort landblock)
         {
             Interlocked.Increment(ref Loads);
             if ((landblock >> 8) > 0xF0) return null; // "the world has no such landblock"
-            Thread.Sleep(2); // make concurrent first loads overlap
+            if (Delay) Thread.Sleep(2); // make concurrent first loads overlap
             var id = CellId.FromParts((byte)(landblock >> 8), (byte)landblock, CellId.LandBlockPart);
             var terrain = LandblockTerrain.FromHeights(id, new float[81]);
             var cells = new LandCell[64];
@@ -83,6 +85,62 @@ public class CellGraphTests
         int before = source.Loads;
         Assert.Equal(new CellId(0x10110001), graph.GetVisible(new CellId(0x10110001))!.Id);
         Assert.Equal(before + 1, source.Loads);
+    }
+
+    [Fact]
+    public void TrimmingCostsTheSameNumberOfStepsPerLoadHoweverManyAreLoaded()
+    {
+        var source = new CountingSource { Delay = false };
+        long one = new CellGraph(source).GetLandblock(0x1010)!.EstimatedBytes;
+        // Small budget: every load past the tenth evicts one. Counters, not timings: steps per load stay bounded.
+        var small = new CellGraph(source, new CellGraphOptions { MemoryBudgetBytes = one * 10 });
+        for (int i = 0; i < 3000; i++)
+        {
+            small.GetLandblock(Id(i));
+            Assert.True(small.LoadedBytes <= one * 10);
+        }
+        var m = small.Memory;
+        Assert.Equal(3000, m.Loads);
+        Assert.Equal(3000 - 10, m.Evictions);
+        Assert.True(m.TrimSteps <= 2 * m.Loads, $"{m.TrimSteps} trim steps for {m.Loads} loads");
+        Assert.Equal(10, small.LoadedLandblocks.Count);
+
+        // Large budget, thousands resident: a load examines nothing, and the running total is exact.
+        var large = new CellGraph(source, new CellGraphOptions { MemoryBudgetBytes = one * 100_000 });
+        for (int i = 0; i < 3000; i++) large.GetLandblock(Id(i));
+        Assert.Equal(0, large.Memory.TrimSteps);
+        Assert.Equal(large.LoadedLandblocks.Sum(l => l.EstimatedBytes), large.LoadedBytes);
+
+        static ushort Id(int i) => (ushort)(0x0100 + (i / 200 << 8) + i % 200);
+    }
+
+    [Fact]
+    public void ALandblockInUseSurvivesAStreamOfOthers()
+    {
+        var source = new CountingSource { Delay = false };
+        long one = new CellGraph(source).GetLandblock(0x1010)!.EstimatedBytes;
+        var graph = new CellGraph(source, new CellGraphOptions { MemoryBudgetBytes = one * 8 });
+        var home = graph.GetLandblock(0x5050);
+        for (int i = 0; i < 500; i++)
+        {
+            graph.GetLandblock((ushort)(0x0100 + (i / 100 << 8) + i % 100));
+            Assert.Same(home, graph.GetLandblock(0x5050)); // used between every load: never the least recently used
+        }
+        Assert.Equal(500 + 1, graph.Memory.Loads);
+    }
+
+    [Fact]
+    public void UnloadFreesItsShareOfTheBudget()
+    {
+        var graph = new CellGraph(new CountingSource { Delay = false });
+        graph.GetLandblock(0x1010);
+        long one = graph.LoadedBytes;
+        graph.GetLandblock(0x1011);
+        Assert.Equal(2 * one, graph.LoadedBytes);
+        Assert.True(graph.Unload(0x1010));
+        Assert.False(graph.IsLoaded(0x1010));
+        Assert.Equal(one, graph.LoadedBytes);
+        Assert.False(graph.Unload(0x1010));
     }
 
     [Fact]

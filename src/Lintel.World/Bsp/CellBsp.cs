@@ -25,6 +25,9 @@ public sealed class CellBsp
 
     private CellBsp(Node[] nodes) => _nodes = nodes;
 
+    /// <summary>Estimated managed bytes (for the graph's memory budget).</summary>
+    internal long EstimatedBytes => 24 + Caching.MemoryEstimate.Array(_nodes.Length, 24);
+
     /// <summary>One internal node: its splitting plane and child indices (≥ 0 internal node, else <see cref="NoChild"/> / <see cref="LeafChild"/>).</summary>
     public readonly record struct Node(Vector3 Normal, float D, int Positive, int Negative);
 

@@ -34,7 +34,13 @@ public sealed class PhysicsBsp
         _nodes = nodes;
         _leafPolygons = leafPolygons;
         _polygons = polygons;
+        long bytes = 40 + Caching.MemoryEstimate.Array(nodes.Length, 52) + Caching.MemoryEstimate.Array(leafPolygons.Length, 4) + Caching.MemoryEstimate.Array(polygons.Length, 8);
+        foreach (var p in polygons) bytes += 48 + Caching.MemoryEstimate.Array(p.Vertices.Length, 12);
+        EstimatedBytes = bytes;
     }
+
+    /// <summary>Estimated managed bytes of the tree and its polygons (for the graph's memory budget).</summary>
+    internal long EstimatedBytes { get; }
 
     private struct Node
     {

@@ -58,7 +58,11 @@ public sealed class BuildingModel
         Source = source;
         PartFrame = partFrame ?? AFrame.Identity;
         Scale = scale;
+        EstimatedBytes = 80 + Caching.MemoryEstimate.Of(source); // the physics tree is shared with static parts and counted there
     }
+
+    /// <summary>Estimated managed bytes of the model and its dat record, without the shared physics tree.</summary>
+    internal long EstimatedBytes { get; }
 
     /// <summary>The shell part's placement within the model: identity for a GfxObj, part 0's resting frame for a Setup.</summary>
     public AFrame PartFrame { get; }

@@ -17,7 +17,13 @@ public sealed class CellStructure
         PhysicsBsp = physicsBsp;
         PortalPolygons = portalPolygons;
         Source = source;
+        long bytes = 64 + cellBsp.EstimatedBytes + physicsBsp.EstimatedBytes + Caching.MemoryEstimate.Of(source) + Caching.MemoryEstimate.Array(portalPolygons.Count, 8);
+        foreach (var p in portalPolygons) bytes += 64 + Caching.MemoryEstimate.Array(p.Vertices.Length, 12);
+        EstimatedBytes = bytes;
     }
+
+    /// <summary>Estimated managed bytes of the structure, its trees and its dat record (for the graph's memory budget).</summary>
+    internal long EstimatedBytes { get; }
 
     public uint EnvironmentId { get; }
     public uint StructureIndex { get; }
@@ -56,4 +62,25 @@ public sealed class PortalPolygon
     public ushort PolygonId { get; }
     public Vector3[] Vertices { get; }
     public Plane Plane { get; }
+
+    /// <summary>Does a sphere (cell space) touch the polygon: within its radius of the plane, over the polygon or near an edge?</summary>
+    public bool SphereTouches(Vector3 center, float radius)
+    {
+        float d = Plane.Distance(center);
+        if (!(MathF.Abs(d) <= radius)) return false;
+        var onPlane = center - Plane.Normal * d;
+        float reach2 = radius * radius - d * d;
+        bool inside = true;
+        float nearest2 = float.PositiveInfinity;
+        for (int i = 0; i < Vertices.Length; i++)
+        {
+            var a = Vertices[i];
+            var edge = Vertices[(i + 1) % Vertices.Length] - a;
+            var toPoint = onPlane - a;
+            if (Vector3.Dot(Vector3.Cross(edge, toPoint), Plane.Normal) < 0) inside = false;
+            float t = Math.Clamp(Vector3.Dot(toPoint, edge) / MathF.Max(edge.LengthSquared(), 1e-12f), 0, 1);
+            nearest2 = MathF.Min(nearest2, (toPoint - edge * t).LengthSquared());
+        }
+        return inside || nearest2 <= reach2;
+    }
 }

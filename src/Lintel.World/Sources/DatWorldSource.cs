@@ -1,18 +1,19 @@
-using System.Collections.Concurrent;
 using System.Numerics;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
-using Lintel.World.Bsp;
+using Lintel.Dat;
+using Lintel.World.Caching;
 using Lintel.World.Cells;
 using Lintel.World.Terrain;
 using DatEnvCell = Lintel.Dat.Records.EnvCell;
-using DatGfxObj = Lintel.Dat.Records.GfxObj;
 
 namespace Lintel.World.Sources;
 
 /// <summary>
 /// Builds landblocks from a folder holding client_cell_1.dat and client_portal.dat (retail or Lintel-written).
-/// Geometry shared between cells (Environments' CellStructs, building shells) is built once and cached.
+/// Geometry shared between landblocks (Environments' CellStructs, building shells, physics trees, model colliders,
+/// each landblock's outdoor colliders, which its neighbours reuse) is built once and cached; the cache entries are
+/// charged to the budget of the <see cref="CellGraph"/> that loads from this source, which evicts them when idle.
 /// Thread-safe: the dats are memory-mapped read-only and the caches are concurrent.
 /// </summary>
 public sealed class DatWorldSource : IWorldSource, IDisposable
@@ -20,10 +21,8 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     public const string CellDatName = "client_cell_1.dat";
     public const string PortalDatName = "client_portal.dat";
 
-    private readonly ConcurrentDictionary<(uint Env, uint Struct), CellStructure> _structures = new();
-    private readonly ConcurrentDictionary<uint, BuildingModel> _models = new();
-    private readonly ConcurrentDictionary<uint, PhysicsBsp?> _partBsps = new();
-    private readonly ConcurrentDictionary<uint, ModelColliders> _colliderTemplates = new();
+    private readonly PortalGeometry _geometry;
+    private readonly SharedCache<ushort, OutdoorColliders> _outdoor = new();
     private readonly float[] _heightTable;
 
     private DatWorldSource(string directory, DatFile cell, DatFile portal)
@@ -35,6 +34,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             throw new WorldDataException($"{portal.Path}: no Region 0x{Region.DefaultId:X8}; the terrain height table lives there");
         Region = portal.ReadRecord<Region>(Region.DefaultId);
         _heightTable = Region.LandDefs.LandHeightTable;
+        _geometry = new PortalGeometry(portal);
     }
 
     /// <summary>Opens the two dats in <paramref name="directory"/> (file names matched case-insensitively).</summary>
@@ -82,6 +82,12 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             if ((e.Id & 0xFFFF) == CellId.LandBlockPart && e.Id != DatIteration.RecordId) yield return (ushort)(e.Id >> 16);
     }
 
+    /// <summary>
+    /// Builds the landblock 0xXXYY (null if the cell dat has no LandBlock for it). Its own LandBlock and
+    /// LandBlockInfo records must be readable; anything else that cannot be built — an EnvCell (its record, frame or
+    /// structure), a listed EnvCell that is absent, a static object or building whose model or frame is unusable, a
+    /// neighbour whose outdoor objects cannot be read — is left out and listed in <see cref="Landblock.Faults"/>.
+    /// </summary>
     public Landblock? LoadLandblock(ushort landblock)
     {
         var blockId = new CellId(((uint)landblock << 16) | CellId.LandBlockPart);
@@ -89,19 +95,31 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         var terrain = LandblockTerrain.FromDat(Cell.ReadRecord<LandBlock>(blockId), _heightTable);
         var infoId = blockId.LandBlockInfoId;
         var info = Cell.Contains(infoId) ? Cell.ReadRecord<LandBlockInfo>(infoId) : null;
+        var load = new LandblockLoad(blockId);
 
         var envCells = new List<Cells.EnvCell>((int)Math.Min(info?.NumCells ?? 0, 0xFEFE));
         var colliders = new Dictionary<CellId, (List<StaticPart> Parts, List<StaticShape> Shapes)>();
         if (info != null)
         {
-            if (info.NumCells > CellId.LastEnvCell - CellId.FirstEnvCell + 1)
-                throw new WorldDataException($"{Cell.Path}: landblock info {infoId} claims {info.NumCells} EnvCells; at most {CellId.LastEnvCell - CellId.FirstEnvCell + 1} ids exist");
-            for (uint n = 0; n < info.NumCells; n++)
+            uint count = Math.Min(info.NumCells, (uint)(CellId.LastEnvCell - CellId.FirstEnvCell + 1));
+            if (count < info.NumCells)
+                load.Fault(LandblockFaultKind.MissingCell, infoId, $"landblock info {infoId} claims {info.NumCells} EnvCells; at most {count} ids exist");
+            for (uint n = 0; n < count; n++)
             {
                 var id = blockId.WithCellPart((ushort)(CellId.FirstEnvCell + n));
                 if (!Cell.Contains(id))
-                    throw new WorldDataException($"{Cell.Path}: landblock info {infoId} lists {info.NumCells} EnvCells but {id} is missing");
-                envCells.Add(BuildEnvCell(id, Cell.ReadRecord<DatEnvCell>(id), colliders));
+                {
+                    load.Fault(LandblockFaultKind.MissingCell, id, $"landblock info {infoId} lists {info.NumCells} EnvCells but {id} is not in {Cell.Path}");
+                    continue;
+                }
+                try
+                {
+                    envCells.Add(BuildEnvCell(id, Cell.ReadRecord<DatEnvCell>(id), colliders, load));
+                }
+                catch (Exception ex) when (ex is WorldDataException or DatFormatException)
+                {
+                    load.Fault(LandblockFaultKind.UnusableCell, id, $"EnvCell {id} is unusable: {ex.Message}");
+                }
             }
         }
 
@@ -113,15 +131,21 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         {
             for (int i = 0; i < info.Buildings.Count; i++)
             {
-                var b = BuildBuilding(blockId, i, info.Buildings[i]);
+                if (BuildBuilding(blockId, i, info.Buildings[i], load) is not { } b) continue;
                 buildings.Add(b);
                 buildingByCell.TryAdd(b.LandCell.CellPart, b); // retail CSortCell holds one building
             }
         }
 
-        var statics = info?.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame))).ToArray() ?? [];
-        var (parts, shapes) = Colliders($"landblock info {infoId}", statics);
-        AddNeighbourColliders(blockId, parts, shapes);
+        // The landblock's outdoor colliders, then its neighbours' that reach over the seams (retail shadows a
+        // static object into every cell it overlaps, across a landblock's edge too).
+        var own = _outdoor.GetOrBuild(landblock, _ => BuildOutdoor(blockId, info));
+        load.Held.Add(own);
+        var outdoor = own.Get($"landblock {blockId}")!;
+        load.Faults.AddRange(outdoor.Faults);
+        var parts = new List<StaticPart>(outdoor.Parts);
+        var shapes = new List<StaticShape>(outdoor.Shapes);
+        AddNeighbourColliders(blockId, parts, shapes, load);
         var partShadows = ShadowsByLandCell(parts, p => p.BoundingSphere);
         var shapeShadows = ShadowsByLandCell(shapes, s => s.BoundingSphere);
 
@@ -135,7 +159,81 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
                 landCells[index] = new LandCell(id, first, second, buildingByCell.GetValueOrDefault(id.CellPart), partShadows[index], shapeShadows[index], terrain.CellWater(cx, cy));
             }
 
-        return new Landblock(landblock, terrain, landCells, envCells, buildings, statics);
+        return new Landblock(landblock, terrain, landCells, envCells, buildings, outdoor.Objects, load.Faults)
+        {
+            Held = [.. load.Held],
+            Consulted = [.. load.Consulted],
+        };
+    }
+
+    /// <summary>
+    /// A landblock's outdoor objects: the LandBlockInfo's static objects. (Landscape scenery joins them here.)
+    /// </summary>
+    private static StaticObject[] OutdoorObjects(CellId blockId, LandBlockInfo? info) =>
+        info?.Objects.Select(o => new StaticObject(o.Id, AFrame.FromDat(o.Frame))).ToArray() ?? [];
+
+    /// <summary>The colliders of a landblock's outdoor objects in its own frame, built once and shared with its neighbours.</summary>
+    private Built<OutdoorColliders> BuildOutdoor(CellId blockId, LandBlockInfo? info)
+    {
+        var objects = OutdoorObjects(blockId, info);
+        var placer = new LandblockLoad(blockId);
+        var usable = new List<StaticObject>(objects.Length);
+        var parts = new List<StaticPart>();
+        var shapes = new List<StaticShape>();
+        placer.Place(_geometry, $"landblock info {blockId.LandBlockInfoId}", blockId, objects, usable, parts, shapes);
+        var built = new OutdoorColliders([.. usable], [.. parts], [.. shapes], [.. placer.Faults]);
+        long bytes = 96 + MemoryEstimate.Array(built.Objects.Length, 32) + MemoryEstimate.Array(built.Parts.Length, 8) + MemoryEstimate.Array(built.Shapes.Length, 8)
+            + built.Parts.Length * 72L + built.Shapes.Length * 88L + built.Faults.Length * 256L;
+        return new Built<OutdoorColliders>(built, bytes, [.. placer.Held]);
+    }
+
+    /// <summary>Reads a neighbour's LandBlockInfo for its outdoor colliders (a neighbour with no info has none).</summary>
+    private Built<OutdoorColliders> BuildNeighbourOutdoor(ushort landblock)
+    {
+        var blockId = new CellId(((uint)landblock << 16) | CellId.LandBlockPart);
+        var infoId = blockId.LandBlockInfoId;
+        return BuildOutdoor(blockId, Cell.Contains(infoId) ? Cell.ReadRecord<LandBlockInfo>(infoId) : null);
+    }
+
+    /// <summary>
+    /// Retail shadows a static object into every cell it overlaps, across a landblock's edge too: the colliders of
+    /// the eight neighbours' outdoor objects that reach over this block's square, re-expressed in its frame. Each
+    /// neighbour's colliders are built once and cached; a neighbour that contributes is held while this block is.
+    /// </summary>
+    private void AddNeighbourColliders(CellId blockId, List<StaticPart> parts, List<StaticShape> shapes, LandblockLoad load)
+    {
+        for (int dx = -1; dx <= 1; dx++)
+            for (int dy = -1; dy <= 1; dy++)
+            {
+                int nx = blockId.LandblockX + dx, ny = blockId.LandblockY + dy;
+                if ((dx == 0 && dy == 0) || nx is < 0 or > 0xFE || ny is < 0 or > 0xFE) continue;
+                var neighbour = CellId.FromParts((byte)nx, (byte)ny, CellId.LandBlockPart);
+                if (!Cell.Contains(neighbour)) continue;
+                var entry = _outdoor.GetOrBuild(neighbour.Landblock, BuildNeighbourOutdoor);
+                if (entry.Fault is { } fault)
+                {
+                    load.Consulted.Add(entry);
+                    load.Fault(LandblockFaultKind.NeighbourObjects, neighbour, $"the outdoor objects of neighbour {neighbour} cannot be read, so those reaching over the seam are missing: {fault.Message}");
+                    continue;
+                }
+                var theirs = entry.Value!;
+                var shift = LandDefs.GetBlockOffset(blockId, neighbour); // a point of the neighbour in this block's frame is p + shift
+                int before = parts.Count + shapes.Count;
+                foreach (var p in theirs.Parts)
+                    if (ReachesBlock(p.BoundingSphere, shift)) parts.Add(p with { Frame = p.Frame with { Origin = p.Frame.Origin + shift } });
+                foreach (var s in theirs.Shapes)
+                    if (ReachesBlock(s.BoundingSphere, shift)) shapes.Add(s with { Frame = s.Frame with { Origin = s.Frame.Origin + shift } });
+                if (parts.Count + shapes.Count > before) load.Held.Add(entry); // its copies share its models' trees
+                else load.Consulted.Add(entry);
+            }
+    }
+
+    /// <summary>Does a sphere of a neighbour, moved by <paramref name="shift"/> into this block's frame, reach over its 192 m square?</summary>
+    private static bool ReachesBlock(Sphere sphere, Vector3 shift)
+    {
+        var c = sphere.Center + shift;
+        float dx = c.X - Math.Clamp(c.X, 0, LandDefs.BlockLength), dy = c.Y - Math.Clamp(c.Y, 0, LandDefs.BlockLength);
+        return dx * dx + dy * dy <= sphere.Radius * sphere.Radius;
     }
 
     /// <summary>
@@ -164,10 +262,15 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         }
     }
 
-    private Cells.EnvCell BuildEnvCell(CellId id, DatEnvCell rec, Dictionary<CellId, (List<StaticPart> Parts, List<StaticShape> Shapes)> colliders)
+    /// <summary>An EnvCell from its record; throws when the cell cannot be built (its static objects that cannot are dropped instead).</summary>
+    private Cells.EnvCell BuildEnvCell(CellId id, DatEnvCell rec, Dictionary<CellId, (List<StaticPart> Parts, List<StaticShape> Shapes)> colliders, LandblockLoad load)
     {
         uint envId = rec.EnvironmentFullId;
-        var structure = GetStructure(envId, rec.CellStructure, id);
+        var frame = AFrame.FromDat(rec.Position);
+        if (!SetupRest.IsUsable(frame))
+            throw new WorldDataException($"its frame {frame.Origin} {frame.Orientation} is non-finite or has a zero rotation");
+        var structureEntry = _geometry.Structure(envId, rec.CellStructure);
+        var structure = structureEntry.Get($"its cell structure {rec.CellStructure} of Environment 0x{envId:X8}")!;
         var portals = new EnvCellPortal[rec.Portals.Count];
         for (int i = 0; i < portals.Length; i++)
         {
@@ -176,7 +279,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             for (int k = 0; k < structure.PortalPolygons.Count; k++)
                 if (structure.PortalPolygons[k].PolygonId == p.PolygonId) polygonIndex = k;
             if (polygonIndex < 0)
-                throw new WorldDataException($"EnvCell {id}: portal {i} names polygon {p.PolygonId}, which is not in the portal list of Environment 0x{envId:X8} structure {rec.CellStructure}");
+                throw new WorldDataException($"portal {i} names polygon {p.PolygonId}, which is not in the portal list of Environment 0x{envId:X8} structure {rec.CellStructure}");
             var other = p.ExitsToOutside ? CellId.None : id.WithCellPart(p.OtherCellId);
             portals[i] = new EnvCellPortal(other, p.OtherPortalId, polygonIndex, p.ExactMatch, p.PortalSide, (ushort)p.Flags);
         }
@@ -186,34 +289,13 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         for (int i = 0; i < statics.Length; i++) statics[i] = new StaticObject(rec.StaticObjects[i].Id, AFrame.FromDat(rec.StaticObjects[i].Frame));
         var surfaces = new uint[rec.Surfaces.Count];
         for (int i = 0; i < surfaces.Length; i++) surfaces[i] = rec.SurfaceFullId(i);
-        var (parts, shapes) = Colliders($"EnvCell {id}", statics);
+        var usable = new List<StaticObject>(statics.Length);
+        var parts = new List<StaticPart>();
+        var shapes = new List<StaticShape>();
+        load.Place(_geometry, $"EnvCell {id}", id, statics, usable, parts, shapes);
+        load.Held.Add(structureEntry);
         colliders[id] = (parts, shapes);
-        return new Cells.EnvCell(id, AFrame.FromDat(rec.Position), stabs, rec.SeenOutside, structure, portals, statics, surfaces, envId, parts, shapes);
-    }
-
-    /// <summary>
-    /// Retail shadows a static object into every cell it overlaps, across a landblock's edge too: the colliders of
-    /// the eight neighbours' outdoor objects, re-expressed in this block's frame (those that reach no cell of this
-    /// block are dropped by <see cref="ShadowsByLandCell"/>).
-    /// </summary>
-    private void AddNeighbourColliders(CellId blockId, List<StaticPart> parts, List<StaticShape> shapes)
-    {
-        for (int dx = -1; dx <= 1; dx++)
-            for (int dy = -1; dy <= 1; dy++)
-            {
-                int nx = blockId.LandblockX + dx, ny = blockId.LandblockY + dy;
-                if ((dx == 0 && dy == 0) || nx is < 0 or > 0xFE || ny is < 0 or > 0xFE) continue;
-                var neighbour = CellId.FromParts((byte)nx, (byte)ny, CellId.LandBlockPart);
-                var infoId = neighbour.LandBlockInfoId;
-                if (!Cell.Contains(infoId)) continue;
-                var objects = Cell.ReadRecord<LandBlockInfo>(infoId).Objects;
-                if (objects.Count == 0) continue;
-                var shift = LandDefs.GetBlockOffset(blockId, neighbour); // a point of the neighbour in this block's frame is p + shift
-                var statics = objects.Select(o => { var f = AFrame.FromDat(o.Frame); return new StaticObject(o.Id, f with { Origin = f.Origin + shift }); }).ToArray();
-                var (np, ns) = Colliders($"landblock info {infoId}", statics);
-                parts.AddRange(np);
-                shapes.AddRange(ns);
-            }
+        return new Cells.EnvCell(id, frame, stabs, rec.SeenOutside, structure, portals, usable.Count == statics.Length ? statics : [.. usable], surfaces, envId, parts, shapes);
     }
 
     /// <summary>
@@ -238,137 +320,24 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         return byCell;
     }
 
-    /// <summary>
-    /// The colliders of static objects, placed (retail <c>CPhysicsObj::FindObjCollisions</c>'s choice). An object
-    /// with a physics BSP collides by its parts: a GfxObj is one part at the object's frame; a Setup's parts stand
-    /// at its resting placement (retail <c>SetPlacementFrame(0x65)</c>, else the default placement 0). A Setup with
-    /// no part that has a physics BSP collides by its CylSpheres, else its Spheres, at the object's frame and scale
-    /// (a dat's static objects carry no scale, so 1).
-    /// </summary>
-    private (List<StaticPart> Parts, List<StaticShape> Shapes) Colliders(string owner, StaticObject[] statics)
+    /// <summary>A building of the LandBlockInfo, or null (and a fault) when its model or frame is unusable.</summary>
+    private Building? BuildBuilding(CellId blockId, int index, BuildInfo info, LandblockLoad load)
     {
-        var parts = new List<StaticPart>();
-        var shapes = new List<StaticShape>();
-        for (int i = 0; i < statics.Length; i++)
-        {
-            var f = statics[i].Frame;
-            if (!SetupRest.IsUsable(f))
-                throw new WorldDataException($"{owner}: static object {i} (0x{statics[i].ModelId:X8}) has a non-finite or zero-length frame {f.Origin} {f.Orientation}");
-            f = f with { Orientation = Quaternion.Normalize(f.Orientation) };
-            var model = ColliderTemplates(statics[i].ModelId, owner, i);
-            foreach (var t in model.Parts)
-                parts.Add(new StaticPart(t.GfxObjId, t.Bsp, f.Combine(t.Frame), t.Scale));
-            foreach (var t in model.Shapes)
-                shapes.Add(t with { Frame = f, Scale = 1 });
-        }
-        return (parts, shapes);
-    }
-
-    /// <summary>A model's colliding parts, or else its collision shapes, in model space; read once per model id.</summary>
-    private ModelColliders ColliderTemplates(uint modelId, string owner, int index)
-    {
-        if (_colliderTemplates.TryGetValue(modelId, out var cached)) return cached;
-        if (!Portal.Contains(modelId))
-            throw new WorldDataException($"{owner}: static object {index} names model 0x{modelId:X8}, which is not in {Portal.Path}");
-        var parts = new List<StaticPart>();
-        var shapes = new List<StaticShape>();
-        switch (modelId >> 24)
-        {
-            case 0x01:
-                if (PartBsp(modelId, owner) is { } bsp) parts.Add(new StaticPart(modelId, bsp, AFrame.Identity, 1));
-                break;
-            case 0x02:
-                var setup = Portal.ReadRecord<Setup>(modelId);
-                for (int k = 0; k < setup.Parts.Count; k++)
-                {
-                    if (PartBsp(setup.Parts[k], owner) is not { } partBsp) continue;
-                    var (local, scale) = SetupRest.Part(setup, k, owner);
-                    parts.Add(new StaticPart(setup.Parts[k], partBsp, local, scale));
-                }
-                if (parts.Count == 0) SetupShapes(setup, owner, shapes); // no physics BSP: the Setup's own shapes
-                break;
-            default:
-                throw new WorldDataException($"{owner}: static object {index} names 0x{modelId:X8}, which is neither a GfxObj (0x01……) nor a Setup (0x02……)");
-        }
-        return _colliderTemplates.GetOrAdd(modelId, new ModelColliders([.. parts], [.. shapes]));
-    }
-
-    /// <summary>A Setup's CylSpheres if it has any, else its Spheres (retail <c>CPartArray::GetCylSphere</c> / <c>GetSphere</c>), unplaced.</summary>
-    private static void SetupShapes(Setup setup, string owner, List<StaticShape> shapes)
-    {
-        if (setup.CylSpheres.Count > 0)
-        {
-            for (int k = 0; k < setup.CylSpheres.Count; k++)
-            {
-                var c = setup.CylSpheres[k];
-                CheckShape(setup, owner, "cylsphere", k, c.Origin, c.Radius, c.Height);
-                shapes.Add(new StaticShape(setup.Id, StaticShapeKind.CylSphere, c.Origin, c.Radius, c.Height, AFrame.Identity, 1));
-            }
-            return;
-        }
-        for (int k = 0; k < setup.Spheres.Count; k++)
-        {
-            var s = setup.Spheres[k];
-            CheckShape(setup, owner, "sphere", k, s.Center, s.Radius, 0);
-            shapes.Add(new StaticShape(setup.Id, StaticShapeKind.Sphere, s.Center, s.Radius, 0, AFrame.Identity, 1));
-        }
-    }
-
-    private static void CheckShape(Setup setup, string owner, string what, int k, Vector3 center, float radius, float height)
-    {
-        if (!float.IsFinite(center.X + center.Y + center.Z) || !(radius >= 0) || !float.IsFinite(radius) || !(height >= 0) || !float.IsFinite(height))
-            throw new WorldDataException($"{owner} Setup 0x{setup.Id:X8} {what} {k} has centre {center}, radius {radius} and height {height}; they must be finite, radius and height not negative");
-    }
-
-    /// <summary>What a model collides with: its parts' physics BSPs, or else (a Setup without any) its shapes.</summary>
-    private sealed record ModelColliders(StaticPart[] Parts, StaticShape[] Shapes);
-
-    private PhysicsBsp? PartBsp(uint gfxId, string owner)
-    {
-        if (_partBsps.TryGetValue(gfxId, out var cached)) return cached;
-        if (gfxId >> 24 != 0x01) throw new WorldDataException($"{owner}: model part 0x{gfxId:X8} is not a GfxObj id (0x01……)");
-        if (!Portal.Contains(gfxId)) throw new WorldDataException($"{owner}: model part 0x{gfxId:X8} is not in {Portal.Path}");
-        var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
-        return _partBsps.GetOrAdd(gfxId, BspOf(gfx));
-    }
-
-    /// <summary>A GfxObj's runtime collision tree, or null when it has none.</summary>
-    private static PhysicsBsp? BspOf(DatGfxObj gfx) => gfx.PhysicsBsp != null ? PhysicsBsp.FromDat(gfx.PhysicsBsp, gfx.PhysicsPolygons, gfx.Vertices) : null;
-
-    private CellStructure GetStructure(uint envId, uint structIndex, CellId forCell)
-    {
-        if (_structures.TryGetValue((envId, structIndex), out var cached)) return cached;
-        if (!Portal.Contains(envId))
-            throw new WorldDataException($"EnvCell {forCell}: Environment 0x{envId:X8} is not in {Portal.Path}");
-        var env = Portal.ReadRecord<EnvironmentRecord>(envId);
-        var cs = env.FindCellStruct(structIndex)
-            ?? throw new WorldDataException($"EnvCell {forCell}: Environment 0x{envId:X8} has no cell structure {structIndex}");
-        var portalPolygons = new PortalPolygon[cs.PortalPolygonIds.Count];
-        for (int i = 0; i < portalPolygons.Length; i++)
-        {
-            ushort pid = cs.PortalPolygonIds[i];
-            var poly = cs.FindPolygon(pid) ?? throw new WorldDataException($"Environment 0x{envId:X8} structure {structIndex}: portal polygon {pid} is not a polygon of the structure");
-            portalPolygons[i] = new PortalPolygon(pid, Resolve(poly, cs.Vertices, envId));
-        }
-        var built = new CellStructure(envId, structIndex, CellBsp.FromDat(cs.CellBsp), PhysicsBsp.FromDat(cs.PhysicsBsp, cs.PhysicsPolygons, cs.Vertices), portalPolygons, cs);
-        return _structures.GetOrAdd((envId, structIndex), built);
-    }
-
-    private static Vector3[] Resolve(Polygon polygon, VertexArray vertices, uint ownerId)
-    {
-        var result = new Vector3[polygon.VertexIds.Count];
-        for (int i = 0; i < result.Length; i++)
-        {
-            var v = vertices.Find(polygon.VertexIds[i]) ?? throw new WorldDataException($"0x{ownerId:X8}: polygon {polygon.Id} names vertex {polygon.VertexIds[i]}, which does not exist");
-            result[i] = v.Position;
-        }
-        return result;
-    }
-
-    private Building BuildBuilding(CellId blockId, int index, BuildInfo info)
-    {
-        var model = GetModel(info.ModelId, blockId);
         var frame = AFrame.FromDat(info.Frame);
+        string what = $"landblock {blockId}: building {index} (0x{info.ModelId:X8})";
+        if (!SetupRest.IsUsable(frame))
+        {
+            load.Fault(LandblockFaultKind.DroppedBuilding, blockId, $"{what} has a non-finite or zero-rotation frame {frame.Origin} {frame.Orientation}");
+            return null;
+        }
+        frame = frame with { Orientation = Quaternion.Normalize(frame.Orientation) };
+        var entry = _geometry.BuildingModel(info.ModelId);
+        if (entry.Fault is { } fault)
+        {
+            load.Fault(LandblockFaultKind.DroppedBuilding, blockId, $"{what} is left out: {fault.Message}");
+            return null;
+        }
+        load.Held.Add(entry);
         var portals = new Cells.BuildingPortal[info.Portals.Count];
         for (int i = 0; i < portals.Length; i++)
         {
@@ -378,27 +347,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             portals[i] = new Cells.BuildingPortal(blockId.WithCellPart(p.OtherCellId), p.OtherPortalId, stabs, p.ExactMatch, p.PortalSide, (ushort)p.Flags);
         }
         var landCell = LandDefs.GetOutsideCellId(blockId, frame.Origin);
-        return new Building(index, info.ModelId, frame, model, portals, landCell, info.NumLeaves);
-    }
-
-    private BuildingModel GetModel(uint modelId, CellId blockId)
-    {
-        if (_models.TryGetValue(modelId, out var cached)) return cached;
-        uint gfxId = modelId;
-        var partFrame = AFrame.Identity;
-        float scale = 1;
-        if (modelId >> 24 == 0x02)
-        {
-            if (!Portal.Contains(modelId)) throw new WorldDataException($"landblock {blockId}: building Setup 0x{modelId:X8} is not in {Portal.Path}");
-            var setup = Portal.ReadRecord<Setup>(modelId);
-            if (setup.Parts.Count == 0) throw new WorldDataException($"building Setup 0x{modelId:X8} has no parts");
-            gfxId = setup.Parts[0];
-            (partFrame, scale) = SetupRest.Part(setup, 0, $"landblock {blockId}: building"); // the shell, as any static part
-        }
-        if (!Portal.Contains(gfxId)) throw new WorldDataException($"landblock {blockId}: building model 0x{gfxId:X8} is not in {Portal.Path}");
-        var gfx = Portal.ReadRecord<DatGfxObj>(gfxId);
-        var bsp = _partBsps.GetOrAdd(gfxId, _ => BspOf(gfx)); // one tree per GfxObj, shared with static parts
-        return _models.GetOrAdd(modelId, new BuildingModel(gfxId, bsp, gfx, partFrame, scale));
+        return new Building(index, info.ModelId, frame, entry.Value!, portals, landCell, info.NumLeaves);
     }
 
     public void Dispose()
