@@ -1,7 +1,7 @@
 using System.Numerics;
+using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
-using Lintel.Dat;
 using Lintel.World.Caching;
 using Lintel.World.Cells;
 using Lintel.World.Terrain;
