@@ -19,7 +19,9 @@ public sealed record DatVerifyReport(string File, int Entries, int TypedRecords,
 /// <summary>
 /// Checks a whole dat: the header, every directory node (counts, order, key ranges, loops), every block chain
 /// (inside the file, no loops, no block used twice, next = 0 on the last block) and parses every record
-/// Lintel has a type for. Problems are collected, not thrown, so one run reports them all.
+/// Lintel has a type for. In a cell dat it also checks each landblock's EnvCells against its LandBlockInfo's
+/// count (the format stores only the count: the cells must be 0x0100 … 0x0100 + NumCells − 1, all present).
+/// Problems are collected, not thrown, so one run reports them all.
 /// </summary>
 public static class DatVerifier
 {
@@ -134,6 +136,7 @@ public static class DatVerifier
         }
 
         entries.Sort((a, b) => a.Id.CompareTo(b.Id));
+        var cellCounts = new Dictionary<ushort, (uint Count, DatEntry Info)>(); // landblock → its LandBlockInfo's NumCells
         int typed = 0, raw = 0;
         for (int i = 0; i < entries.Count && problems.Count < MaxProblems; i++)
         {
@@ -154,7 +157,8 @@ public static class DatVerifier
             }
             try
             {
-                DatRecordTypes.Read(dat, e); // the entry as the walk found it: a damaged tree may not find it by lookup
+                var record = DatRecordTypes.Read(dat, e); // the entry as the walk found it: a damaged tree may not find it by lookup
+                if (record is LandBlockInfo info) cellCounts[(ushort)(e.Id >> 16)] = (info.NumCells, e);
                 typed++;
             }
             catch (DatFormatException ex)
@@ -163,9 +167,56 @@ public static class DatVerifier
             }
             if ((i & 255) == 0) progress?.Report((i, entries.Count));
         }
+        if (dat.Kind == DatKind.Cell) CheckCellCounts(entries, cellCounts, Add);
         progress?.Report((entries.Count, entries.Count));
         if (problems.Count >= MaxProblems)
             problems.Add(new DatProblem(null, null, $"stopped after {MaxProblems} problems"));
         return new DatVerifyReport(dat.Path, entries.Count, typed, raw, problems);
+    }
+
+    /// <summary>
+    /// Per landblock (the sorted entries hold its EnvCells together): the EnvCells present must be exactly
+    /// 0x0100 … 0x0100 + NumCells − 1 of its LandBlockInfo. One problem per kind and landblock, naming the first id.
+    /// </summary>
+    private static void CheckCellCounts(List<DatEntry> sorted, Dictionary<ushort, (uint Count, DatEntry Info)> counts, Action<uint?, long?, string> add)
+    {
+        int i = 0;
+        while (i < sorted.Count)
+        {
+            ushort block = (ushort)(sorted[i].Id >> 16);
+            uint expect = counts.TryGetValue(block, out var c) ? c.Count : 0;
+            uint next = CellDatIds.FirstEnvCellPart; // the next part the count calls for
+            uint missing = 0, extra = 0;
+            uint? firstMissing = null, firstExtra = null;
+            DatEntry? extraEntry = null;
+            for (; i < sorted.Count && sorted[i].Id >> 16 == block; i++)
+            {
+                uint part = sorted[i].Id & 0xFFFF;
+                if (part < CellDatIds.FirstEnvCellPart || part > CellDatIds.LastEnvCellPart) continue;
+                if (part - CellDatIds.FirstEnvCellPart >= expect)
+                {
+                    if (extra++ == 0) (firstExtra, extraEntry) = (sorted[i].Id, sorted[i]);
+                    continue;
+                }
+                if (part > next)
+                {
+                    firstMissing ??= (uint)block << 16 | next;
+                    missing += part - next;
+                }
+                next = part + 1;
+            }
+            uint end = CellDatIds.FirstEnvCellPart + expect;
+            if (next < end)
+            {
+                firstMissing ??= (uint)block << 16 | next;
+                missing += end - next;
+            }
+            if (missing > 0)
+                add(c.Info.Id, c.Info.Offset, $"landblock info lists {expect} EnvCells but 0x{firstMissing:X8}{(missing > 1 ? $" and {missing - 1} more" : "")} {(missing > 1 ? "are" : "is")} not in the dat");
+            if (extra > 0)
+                add(firstExtra, extraEntry!.Value.Offset, counts.ContainsKey(block)
+                    ? $"EnvCell is beyond the {expect} its landblock info 0x{(uint)block << 16 | CellDatIds.LandBlockInfoCellPart:X8} lists{(extra > 1 ? $" (with {extra - 1} more)" : "")}: no loader will find it"
+                    : $"EnvCell{(extra > 1 ? $" and {extra - 1} more" : "")} in a landblock with no landblock info 0x{(uint)block << 16 | CellDatIds.LandBlockInfoCellPart:X8}: no loader will find {(extra > 1 ? "them" : "it")}");
+        }
     }
 }

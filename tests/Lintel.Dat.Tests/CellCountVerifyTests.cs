@@ -1,0 +1,57 @@
+using Lintel.Dat.Container;
+using Lintel.Dat.Records;
+using Xunit;
+
+namespace Lintel.Dat.Tests;
+
+/// <summary>
+/// Issue 15: `dat verify` checks each LandBlockInfo's cell count against the EnvCells present (the format stores only
+/// the count, so a loader looks for 0x0100 … 0x0100 + NumCells − 1).
+/// </summary>
+public class CellCountVerifyTests
+{
+    private static DatVerifyReport VerifyCellDat(params IDatRecord[] records)
+    {
+        using var dir = new TempDir();
+        var path = dir.File("client_cell_1.dat");
+        using (var editor = DatEditor.Create(path, DatKind.Cell, 256))
+        {
+            editor.FixedDate = 1_700_000_000;
+            foreach (var r in records) editor.Put(r);
+            editor.Commit();
+        }
+        using var dat = DatFile.Open(path);
+        return DatVerifier.Verify(dat);
+    }
+
+    private static LandBlockInfo Info(uint block, uint cells) => new() { Id = block << 16 | 0xFFFE, NumCells = cells };
+
+    private static EnvCell Cell(uint block, ushort part) => new() { Id = block << 16 | part, EnvironmentId = 0x0101 };
+
+    [Fact]
+    public void MatchingCountsAreClean()
+    {
+        var report = VerifyCellDat(Info(0xA9B4, 3), Cell(0xA9B4, 0x0100), Cell(0xA9B4, 0x0101), Cell(0xA9B4, 0x0102), Info(0xA9B5, 0));
+        Assert.True(report.IsClean, string.Join("\n", report.Problems));
+    }
+
+    [Fact]
+    public void ACountedCellThatIsAbsentIsAProblemNamingIt()
+    {
+        var report = VerifyCellDat(Info(0xA9B4, 5), Cell(0xA9B4, 0x0100), Cell(0xA9B4, 0x0102), Cell(0xA9B4, 0x0103));
+        var p = Assert.Single(report.Problems);
+        Assert.Equal(0xA9B4FFFEu, p.Id);
+        Assert.Contains("lists 5 EnvCells but 0xA9B40101 and 1 more are not in the dat", p.Message); // 0x0101 and 0x0104
+    }
+
+    [Fact]
+    public void CellsBeyondTheCountOrWithoutAnInfoAreProblems()
+    {
+        var report = VerifyCellDat(Info(0xA9B4, 1), Cell(0xA9B4, 0x0100), Cell(0xA9B4, 0x0101), Cell(0xA9B4, 0x0102), Cell(0x1010, 0x0100));
+        Assert.Equal(2, report.Problems.Count);
+        Assert.Equal(0x10100100u, report.Problems[0].Id);
+        Assert.Contains("no landblock info 0x1010FFFE", report.Problems[0].Message);
+        Assert.Equal(0xA9B40101u, report.Problems[1].Id);
+        Assert.Contains("beyond the 1 its landblock info 0xA9B4FFFE lists (with 1 more)", report.Problems[1].Message);
+    }
+}
