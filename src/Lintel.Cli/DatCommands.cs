@@ -2,7 +2,6 @@ using System.CommandLine;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
 using Lintel.Dat.Textures;
-using Spectre.Console;
 using StbImageWriteSharp;
 
 namespace Lintel.Cli;
@@ -163,25 +162,8 @@ internal static class DatCommands
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var d = OpenDat(p.GetValue(file)!);
-            DatVerifyReport report;
-            bool interactive = !p.GetValue(json) && !Console.IsErrorRedirected && ReferenceEquals(console.Error, Console.Error) && d.Length > 32 << 20;
-            if (interactive)
-            {
-                DatVerifyReport? result = null;
-                var ansi = AnsiConsole.Create(new AnsiConsoleSettings { Out = new AnsiConsoleOutput(Console.Error) });
-                ansi.Progress().Start(ctx =>
-                {
-                    var task = ctx.AddTask($"verifying {Path.GetFileName(d.Path)}");
-                    result = DatVerifier.Verify(d, new Progress<(int Done, int Total)>(x =>
-                    {
-                        task.MaxValue = Math.Max(1, x.Total);
-                        task.Value = x.Done;
-                    }));
-                    task.Value = task.MaxValue;
-                });
-                report = result!;
-            }
-            else report = DatVerifier.Verify(d);
+            bool interactive = !p.GetValue(json) && d.Length > 32 << 20;
+            var report = CliProgress.Run(console, interactive, $"verifying {Path.GetFileName(d.Path)}", progress => DatVerifier.Verify(d, progress));
             if (p.GetValue(json))
             {
                 CliJson.Write(console.Out, new

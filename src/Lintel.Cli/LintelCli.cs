@@ -29,6 +29,7 @@ public static class LintelCli
         var bench = new Command("bench", "Measure Lintel's hot paths on this machine and world.");
         bench.Subcommands.Add(WalkCommands.BenchWalk(console));
         bench.Subcommands.Add(ViewCommands.BenchPView(console));
+        bench.Subcommands.Add(StreamBench.Create(console));
         root.Subcommands.Add(bench);
         var parse = root.Parse(args);
         if (parse.Errors.Count > 0)

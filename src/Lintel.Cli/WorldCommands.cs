@@ -2,6 +2,7 @@ using System.CommandLine;
 using System.Globalization;
 using System.Numerics;
 using Lintel.Authoring;
+using Lintel.Authoring.Synthetic;
 using Lintel.World;
 using Lintel.World.Cells;
 using Lintel.World.Sources;
@@ -15,7 +16,9 @@ internal static class WorldCommands
     {
         var world = new Command("world", "Build the sample world or describe a world (a folder with client_cell_1.dat and client_portal.dat).");
         world.Subcommands.Add(Build(console));
-        world.Subcommands.Add(Info(console));
+        world.Subcommands.Add(Synth(console));
+        world.Subcommands.Add(WorldSurveyCommands.Info(console));
+        world.Subcommands.Add(WorldSurveyCommands.Census(console));
         yield return world;
         yield return Cell(console);
         yield return Locate(console);
@@ -23,7 +26,7 @@ internal static class WorldCommands
 
     internal static Option<string?> WorldOption() => new("--world") { Description = "World folder (client_cell_1.dat, client_portal.dat, manifest.json). Default: the sample world, built on first use." };
 
-    private static Option<bool> JsonOption() => new("--json") { Description = "Machine-readable JSON output." };
+    internal static Option<bool> JsonOption() => new("--json") { Description = "Machine-readable JSON output." };
 
     private static Command Build(CliConsole console)
     {
@@ -46,48 +49,28 @@ internal static class WorldCommands
         return cmd;
     }
 
-    private static Command Info(CliConsole console)
+    private static Command Synth(CliConsole console)
     {
-        var world = WorldOption();
-        var json = JsonOption();
-        var cmd = new Command("info", "Landblocks, cells, buildings and named places of a world.") { world, json };
+        var landblocks = new Option<int>("--landblocks") { Description = $"How many landblocks (1..{SyntheticWorld.MaxLandblocks}; 65025 is the retail map).", Required = true };
+        var seed = new Option<ulong>("--seed") { Description = "Seed (default 1): the same seed and size give the same bytes.", DefaultValueFactory = _ => 1 };
+        var output = new Option<string>("--out") { Description = "Folder to write the world into.", Required = true };
+        var buildingKinds = new Option<int>("--building-kinds") { Description = "Kinds of building, each its own Environment (default 512).", DefaultValueFactory = _ => new SyntheticWorldOptions().BuildingKinds };
+        var dungeonKinds = new Option<int>("--dungeon-kinds") { Description = "Kinds of dungeon, 30–200 rooms, each its own Environment (default 96).", DefaultValueFactory = _ => new SyntheticWorldOptions().DungeonKinds };
+        var cmd = new Command("synth", "Write a deterministic synthetic world of retail size and shape (generated, not retail data) for benchmarks and scale tests.") { landblocks, seed, output, buildingKinds, dungeonKinds };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
-            using var opened = OpenedWorld.Open(p.GetValue(world), console);
-            var blocks = opened.Source.LandblockIds().Select(id => opened.Graph.GetLandblock(id)!).ToList();
-            var rows = blocks.Select(b => new
-            {
-                landblock = $"0x{b.Id:X4}",
-                envCells = b.EnvCells.Count,
-                buildings = b.Buildings.Count,
-                allHeightsZero = b.Terrain.AllHeightsZero,
-                seenOutsideCells = b.EnvCells.Count(c => c.SeenOutside),
-                farCells = b.EnvCells.Count(c => !LandDefs.InBlock(c.Frame.Origin, 0)),
-            }).ToList();
-            if (p.GetValue(json))
-            {
-                CliJson.Write(console.Out, new
-                {
-                    world = opened.Directory,
-                    landblocks = rows,
-                    envCells = rows.Sum(r => r.envCells),
-                    buildings = rows.Sum(r => r.buildings),
-                    places = opened.Manifest?.Places.Select(x => new { name = x.Name, cell = x.Cell, position = x.Position, description = x.Description }),
-                    views = opened.Manifest?.Views.Select(v => v.Name),
-                });
-                return 0;
-            }
-            var o = console.Out;
-            o.WriteLine($"world {opened.Directory}");
-            o.WriteLine($"{rows.Count} landblocks, {rows.Sum(r => r.envCells)} EnvCells, {rows.Sum(r => r.buildings)} buildings");
-            foreach (var r in rows)
-                o.WriteLine($"  {r.landblock}  {r.envCells,5} EnvCells ({r.seenOutsideCells} see outside{(r.farCells > 0 ? $", {r.farCells} outside the block's square" : "")})  {r.buildings} buildings{(r.allHeightsZero ? "  terrain all zero (dungeon)" : "")}");
-            if (opened.Manifest is { } m)
-            {
-                o.WriteLine($"{m.Places.Count} places:");
-                foreach (var place in m.Places) o.WriteLine($"  {place.Name,-28} {place.Cell}  ({string.Join(", ", place.Position.Select(F))}){(place.Description != null ? "  " + place.Description : "")}");
-                o.WriteLine($"{m.Views.Count} views: {string.Join(", ", m.Views.Select(v => v.Name))}");
-            }
+            int n = p.GetValue(landblocks);
+            if (n is < 1 or > SyntheticWorld.MaxLandblocks) throw new CliUsageException($"--landblocks {n}: use 1..{SyntheticWorld.MaxLandblocks}");
+            var dir = p.GetValue(output)!;
+            var sw = System.Diagnostics.Stopwatch.StartNew();
+            int bk = p.GetValue(buildingKinds), dk = p.GetValue(dungeonKinds);
+            if (bk is < 1 or > 4096) throw new CliUsageException($"--building-kinds {bk}: use 1..4096");
+            if (dk is < 1 or > 1024) throw new CliUsageException($"--dungeon-kinds {dk}: use 1..1024");
+            var options = new SyntheticWorldOptions { Landblocks = n, Seed = p.GetValue(seed), BuildingKinds = bk, DungeonKinds = dk };
+            var s = CliProgress.Run(console, n >= 1000, $"writing {n:N0} landblocks", progress => SyntheticWorld.Write(dir, options, progress));
+            console.Out.WriteLine($"wrote {dir} in {sw.Elapsed.TotalSeconds:F1} s (synthetic, seed {options.Seed}): {s.Landblocks:N0} landblocks, {s.EnvCells:N0} EnvCells, "
+                + $"{s.Buildings:N0} buildings on {s.BuildingLandblocks:N0} landblocks, {s.Dungeons:N0} dungeons, {s.Objects:N0} outdoor objects, {s.Environments} Environments; "
+                + $"client_cell_1.dat {s.CellDatBytes / 1e6:F1} MB, client_portal.dat {s.PortalDatBytes / 1e6:F1} MB");
             return 0;
         }));
         return cmd;

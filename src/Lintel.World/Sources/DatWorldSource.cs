@@ -24,6 +24,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     private readonly PortalGeometry _geometry;
     private readonly SharedCache<ushort, OutdoorColliders> _outdoor = new();
     private readonly float[] _heightTable;
+    private long _outdoorBuilds;
 
     private DatWorldSource(string directory, DatFile cell, DatFile portal)
     {
@@ -71,6 +72,13 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     }
 
     public string Directory { get; }
+
+    /// <summary>Shared geometry entries cached now (built or faulted): structures, models, trees, colliders, outdoor colliders.</summary>
+    public int CachedGeometryEntries => _geometry.Count + _outdoor.Count;
+
+    /// <summary>How many times a landblock's outdoor colliders were built (once per landblock while they stay cached, however many neighbours use them).</summary>
+    public long OutdoorColliderBuilds => Interlocked.Read(ref _outdoorBuilds);
+
     public DatFile Cell { get; }
     public DatFile Portal { get; }
     public Region Region { get; }
@@ -175,6 +183,7 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
     /// <summary>The colliders of a landblock's outdoor objects in its own frame, built once and shared with its neighbours.</summary>
     private Built<OutdoorColliders> BuildOutdoor(CellId blockId, LandBlockInfo? info)
     {
+        Interlocked.Increment(ref _outdoorBuilds);
         var objects = OutdoorObjects(blockId, info);
         var placer = new LandblockLoad(blockId);
         var usable = new List<StaticObject>(objects.Length);
@@ -269,8 +278,8 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
         var frame = AFrame.FromDat(rec.Position);
         if (!SetupRest.IsUsable(frame))
             throw new WorldDataException($"its frame {frame.Origin} {frame.Orientation} is non-finite or has a zero rotation");
-        var structureEntry = _geometry.Structure(envId, rec.CellStructure);
-        var structure = structureEntry.Get($"its cell structure {rec.CellStructure} of Environment 0x{envId:X8}")!;
+        var structureEntry = _geometry.Environment(envId);
+        var structure = structureEntry.Get($"its Environment 0x{envId:X8}")!.Get(rec.CellStructure);
         var portals = new EnvCellPortal[rec.Portals.Count];
         for (int i = 0; i < portals.Length; i++)
         {

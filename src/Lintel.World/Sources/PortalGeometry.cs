@@ -12,23 +12,35 @@ namespace Lintel.World.Sources;
 internal sealed record ModelColliders(StaticPart[] Parts, StaticShape[] Shapes);
 
 /// <summary>
+/// The runtime structures of one Environment's CellStructs, built together from one read of the record (a dungeon's
+/// rooms use many structures of one Environment); a structure that cannot be built keeps its reason.
+/// </summary>
+internal sealed class EnvironmentStructures(uint environmentId, Dictionary<uint, CellStructure> built, Dictionary<uint, string> faults)
+{
+    /// <summary>CellStruct <paramref name="index"/>, or a <see cref="WorldDataException"/> saying why there is none.</summary>
+    public CellStructure Get(uint index) =>
+        built.TryGetValue(index, out var s) ? s
+        : throw new WorldDataException(faults.TryGetValue(index, out var why) ? why : $"Environment 0x{environmentId:X8} has no cell structure {index}");
+}
+
+/// <summary>
 /// The geometry of a portal dat that landblocks share, each built once per id and kept as a resident of the graph's
-/// budget: cell structures (retail <c>CCellStruct</c>, per Environment and CellStruct), building shell models, the
+/// budget: cell structures (retail <c>CCellStruct</c>, all of an Environment's at once), building shell models, the
 /// physics tree of each GfxObj, and each model's colliders. A record that cannot be built is remembered as a fault
 /// (its message names the record, not whoever asked), so it is read and rejected once.
 /// </summary>
 internal sealed class PortalGeometry(DatFile portal)
 {
-    private readonly SharedCache<(uint Env, uint Struct), CellStructure> _structures = new();
+    private readonly SharedCache<uint, EnvironmentStructures> _environments = new();
     private readonly SharedCache<uint, BuildingModel> _models = new();
     private readonly SharedCache<uint, PhysicsBsp> _partBsps = new();
     private readonly SharedCache<uint, ModelColliders> _colliders = new();
 
     /// <summary>Entries cached now (built or faulted), across all kinds.</summary>
-    public int Count => _structures.Count + _models.Count + _partBsps.Count + _colliders.Count;
+    public int Count => _environments.Count + _models.Count + _partBsps.Count + _colliders.Count;
 
-    /// <summary>CellStruct <paramref name="structIndex"/> of Environment <paramref name="envId"/> as a runtime structure.</summary>
-    public Shared<CellStructure> Structure(uint envId, uint structIndex) => _structures.GetOrBuild((envId, structIndex), BuildStructure);
+    /// <summary>The runtime structures of Environment <paramref name="envId"/> (a fault when the record is missing or unreadable).</summary>
+    public Shared<EnvironmentStructures> Environment(uint envId) => _environments.GetOrBuild(envId, BuildEnvironment);
 
     /// <summary>A building's shell: a GfxObj, or part 0 of a Setup at its resting placement.</summary>
     public Shared<BuildingModel> BuildingModel(uint modelId) => _models.GetOrBuild(modelId, BuildModel);
@@ -36,23 +48,47 @@ internal sealed class PortalGeometry(DatFile portal)
     /// <summary>A static object's colliders in model space: its parts' physics BSPs, else its Setup's shapes.</summary>
     public Shared<ModelColliders> Colliders(uint modelId) => _colliders.GetOrBuild(modelId, BuildColliders);
 
-    private Built<CellStructure> BuildStructure((uint Env, uint Struct) key)
+    private Built<EnvironmentStructures> BuildEnvironment(uint envId)
     {
-        var (envId, structIndex) = key;
         if (!portal.Contains(envId))
             throw new WorldDataException($"Environment 0x{envId:X8} is not in {portal.Path}");
         var env = portal.ReadRecord<EnvironmentRecord>(envId);
-        var cs = env.FindCellStruct(structIndex)
-            ?? throw new WorldDataException($"Environment 0x{envId:X8} has no cell structure {structIndex}");
+        var built = new Dictionary<uint, CellStructure>(env.CellStructs.Count);
+        var faults = new Dictionary<uint, string>();
+        long bytes = 96;
+        foreach (var cs in env.CellStructs)
+        {
+            try
+            {
+                var structure = BuildStructure(envId, cs);
+                if (built.TryAdd(cs.Id, structure)) bytes += structure.EstimatedBytes + 32;
+            }
+            catch (WorldDataException ex)
+            {
+                faults.TryAdd(cs.Id, ex.Message);
+                bytes += SharedCache<uint, EnvironmentStructures>.FaultBytes;
+            }
+        }
+        return new Built<EnvironmentStructures>(new EnvironmentStructures(envId, built, faults), bytes, []);
+    }
+
+    private static CellStructure BuildStructure(uint envId, CellStruct cs)
+    {
         var portalPolygons = new PortalPolygon[cs.PortalPolygonIds.Count];
         for (int i = 0; i < portalPolygons.Length; i++)
         {
             ushort pid = cs.PortalPolygonIds[i];
-            var poly = cs.FindPolygon(pid) ?? throw new WorldDataException($"Environment 0x{envId:X8} structure {structIndex}: portal polygon {pid} is not a polygon of the structure");
+            var poly = cs.FindPolygon(pid) ?? throw new WorldDataException($"Environment 0x{envId:X8} structure {cs.Id}: portal polygon {pid} is not a polygon of the structure");
             portalPolygons[i] = new PortalPolygon(pid, Resolve(poly, cs.Vertices, envId));
         }
-        var built = new CellStructure(envId, structIndex, CellBsp.FromDat(cs.CellBsp), PhysicsBsp.FromDat(cs.PhysicsBsp, cs.PhysicsPolygons, cs.Vertices), portalPolygons, cs);
-        return new Built<CellStructure>(built, built.EstimatedBytes, []);
+        try
+        {
+            return new CellStructure(envId, cs.Id, CellBsp.FromDat(cs.CellBsp), PhysicsBsp.FromDat(cs.PhysicsBsp, cs.PhysicsPolygons, cs.Vertices), portalPolygons, cs);
+        }
+        catch (WorldDataException ex)
+        {
+            throw new WorldDataException($"Environment 0x{envId:X8} structure {cs.Id}: {ex.Message}", ex);
+        }
     }
 
     private static Vector3[] Resolve(Polygon polygon, VertexArray vertices, uint ownerId)

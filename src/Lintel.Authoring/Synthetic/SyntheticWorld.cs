@@ -1,0 +1,218 @@
+using System.Globalization;
+using System.Numerics;
+using Lintel.Authoring.Sample;
+using Lintel.Dat;
+using Lintel.Dat.Container;
+using Lintel.Dat.Records;
+using Lintel.World.Sources;
+
+namespace Lintel.Authoring.Synthetic;
+
+/// <summary>Options of a <see cref="SyntheticWorld"/>.</summary>
+public sealed record SyntheticWorldOptions
+{
+    /// <summary>How many landblocks (1 … 65,025, the retail map's 255 × 255), laid out row by row in a square from 0x0000.</summary>
+    public int Landblocks { get; init; } = 650;
+
+    /// <summary>The seed: the same seed and options give the same bytes.</summary>
+    public ulong Seed { get; init; } = 1;
+
+    /// <summary>Kinds of building (each its own Environment and shell), 1 … 4,096.</summary>
+    public int BuildingKinds { get; init; } = SynthTemplates.DefaultBuildingKinds;
+
+    /// <summary>Kinds of dungeon (each its own Environment; sizes spread over 30 … 200 rooms), 1 … 1,024.</summary>
+    public int DungeonKinds { get; init; } = SynthTemplates.DefaultDungeonKinds;
+}
+
+/// <summary>What a synthetic world holds.</summary>
+public sealed record SyntheticWorldSummary(int Landblocks, int BuildingLandblocks, int Buildings, int Dungeons, int EnvCells, int Objects,
+    int Environments, long CellDatBytes, long PortalDatBytes);
+
+/// <summary>
+/// A deterministic <b>synthetic</b> world of retail size and shape, for benchmarks and scale tests (it is generated,
+/// not retail data): every landblock has a LandBlock and a LandBlockInfo; rolling terrain shared across seams with
+/// scenery bits in its terrain words; about a third of the landblocks hold 1–6 buildings (2–10 rooms each) and 3 %
+/// are dungeons (30–200 rooms, flat all-zero terrain, some rooms spilling outside the block's square); the others
+/// are open land with outdoor objects (GfxObjs, a Setup of parts, a Setup of shapes). The structures are
+/// 512 building and 96 dungeon kinds by default, each its own Environment, stamped into the landblocks. At 65,025 landblocks that is about 680,000 EnvCells and 810,000 entries,
+/// like a retail client_cell_1.dat. Written with <see cref="DatEditor"/> (beside, flushed, renamed).
+/// </summary>
+public static class SyntheticWorld
+{
+    public const int MaxLandblocks = 255 * 255;
+
+    /// <summary>Share of landblocks that are dungeons, and of those that hold buildings.</summary>
+    public const float DungeonShare = 0.03f, BuildingShare = 1 / 3f;
+
+    /// <summary>The Unix time stamped on every entry (for reproducible files).</summary>
+    public const uint FixedDate = 1_600_000_000;
+
+    private const float Slot = 48; // buildings stand in a 4 × 4 grid of 48 m slots
+
+    public static SyntheticWorldSummary Write(string directory, SyntheticWorldOptions options, IProgress<(int Done, int Total)>? progress = null)
+    {
+        if (options.Landblocks is < 1 or > MaxLandblocks)
+            throw new ArgumentOutOfRangeException(nameof(options), $"Landblocks {options.Landblocks}: use 1..{MaxLandblocks}");
+        if (options.BuildingKinds is < 1 or > SynthTemplates.MaxBuildingKinds)
+            throw new ArgumentOutOfRangeException(nameof(options), $"BuildingKinds {options.BuildingKinds}: use 1..{SynthTemplates.MaxBuildingKinds}");
+        if (options.DungeonKinds is < 1 or > SynthTemplates.MaxDungeonKinds)
+            throw new ArgumentOutOfRangeException(nameof(options), $"DungeonKinds {options.DungeonKinds}: use 1..{SynthTemplates.MaxDungeonKinds}");
+        ulong seed = options.Seed;
+        var buildings = new StructureTemplate[options.BuildingKinds];
+        var dungeons = new StructureTemplate[options.DungeonKinds];
+        Parallel.For(0, buildings.Length + dungeons.Length, i =>
+        {
+            if (i < buildings.Length) buildings[i] = SynthTemplates.Building(i, seed);
+            else dungeons[i - buildings.Length] = SynthTemplates.Dungeon(i - buildings.Length, dungeons.Length, seed);
+        });
+
+        Directory.CreateDirectory(directory);
+        var manifestPath = Path.Combine(directory, WorldManifest.FileName);
+        if (File.Exists(manifestPath)) File.Delete(manifestPath); // the manifest marks a complete world: it goes last
+        var table = LandHeightTables.RetailLike();
+        var manifest = new WorldManifest { Name = $"synthetic world: {options.Landblocks} landblocks, seed {seed} (generated, not retail data)" };
+        int width = (int)Math.Ceiling(Math.Sqrt(options.Landblocks));
+        int buildingBlocks = 0, buildingCount = 0, dungeonCount = 0, envCells = 0, objects = 0;
+
+        var cellPath = Path.Combine(directory, DatWorldSource.CellDatName);
+        using (var cell = DatEditor.Create(cellPath, DatKind.Cell, 256, overwrite: true))
+        {
+            cell.FixedDate = FixedDate;
+            cell.Put(DatIteration.Complete(1));
+            for (int i = 0; i < options.Landblocks; i++)
+            {
+                ushort id = (ushort)((i % width) << 8 | i / width);
+                var rng = new SynthRandom(seed, id);
+                float kind = rng.NextSingle();
+                var info = new LandBlockInfo { Id = CellDatIds.LandBlockInfoId((byte)(id >> 8), (byte)id) };
+                if (kind < DungeonShare)
+                {
+                    var t = dungeons[rng.Next(0, dungeons.Length)];
+                    var placement = new Frame(new Vector3(rng.Next(0, 96), rng.Next(0, 96), -30), Quaternion.Identity);
+                    cell.Put(TerrainAuthoring.FlatLandBlock(id));
+                    foreach (var c in t.Cells(id, CellDatIds.FirstEnvCellPart, placement)) cell.Put(c);
+                    info.NumCells = (uint)t.CellCount;
+                    if (dungeonCount++ == 0) Place(manifest, "synth.dungeon", t.Cells(id, CellDatIds.FirstEnvCellPart, placement).First(), "the first room of the first dungeon");
+                }
+                else
+                {
+                    cell.Put(TerrainAuthoring.LandBlock(id, table, Height, (x, y) => Terrain(seed, x, y), hasObjects: true));
+                    var footprints = new List<(Vector2 At, float Radius)>();
+                    if (kind < DungeonShare + BuildingShare)
+                    {
+                        buildingBlocks++;
+                        ushort next = CellDatIds.FirstEnvCellPart;
+                        var slots = Enumerable.Range(0, 16).OrderBy(_ => rng.NextUInt64()).Take(rng.Next(1, 7));
+                        foreach (int slot in slots)
+                        {
+                            var t = buildings[rng.Next(0, buildings.Length)];
+                            float room = MathF.Max(0, Slot / 2 - t.FootprintRadius);
+                            var at = new Vector2((slot % 4 + 0.5f) * Slot + (rng.NextSingle() * 2 - 1) * room, (slot / 4 + 0.5f) * Slot + (rng.NextSingle() * 2 - 1) * room);
+                            var placement = Placement.At(new Vector3(at, GroundUnder(id, at, t.FootprintRadius)), 90 * rng.Next(0, 4));
+                            foreach (var c in t.Cells(id, next, placement)) cell.Put(c);
+                            info.Buildings.Add(t.Building(next, placement)!);
+                            if (buildingCount++ == 0) Place(manifest, "synth.building", t.Cells(id, next, placement).First(), "the street-door room of the first building");
+                            next += (ushort)t.CellCount;
+                            footprints.Add((at, t.FootprintRadius));
+                        }
+                        info.NumCells = (uint)(next - CellDatIds.FirstEnvCellPart);
+                    }
+                    else if (manifest.FindPlace("synth.open") == null)
+                    {
+                        manifest.Places.Add(new ManifestPlace { Name = "synth.open", Cell = Hex(CellDatIds.CellId((uint)id << 16, 0x001C)), Position = [84, 84, Height((id >> 8) * 192f + 84, (id & 0xFF) * 192f + 84)], Description = "open land in the first open landblock (land cell (3, 3))" });
+                    }
+                    AddObjects(info, id, seed, ref rng, footprints);
+                }
+                envCells += (int)info.NumCells;
+                objects += info.Objects.Count;
+                cell.Put(info);
+                if ((i & 255) == 0) progress?.Report((i, options.Landblocks));
+            }
+            cell.Commit();
+        }
+
+        var portalPath = Path.Combine(directory, DatWorldSource.PortalDatName);
+        using (var portal = DatEditor.Create(portalPath, DatKind.Portal, 1024, overwrite: true))
+        {
+            portal.FixedDate = FixedDate;
+            portal.Put(DatIteration.Complete(1));
+            portal.Put(TerrainAuthoring.CreateRegion("Lintel synthetic", table));
+            portal.Put(SampleAssets.Body());
+            foreach (var r in SampleAssets.MaterialRecords()) portal.Put(r);
+            foreach (var r in SynthTemplates.Props()) portal.Put(r);
+            foreach (var t in buildings.Concat(dungeons))
+            {
+                portal.Put(t.Environment);
+                if (t.Shell is { } shell) portal.Put(shell);
+            }
+            portal.Commit();
+        }
+        progress?.Report((options.Landblocks, options.Landblocks));
+        manifest.Save(manifestPath);
+        return new SyntheticWorldSummary(options.Landblocks, buildingBlocks, buildingCount, dungeonCount, envCells, objects,
+            buildings.Length + dungeons.Length, new FileInfo(cellPath).Length, new FileInfo(portalPath).Length);
+
+        float Height(float x, float y) => SynthTerrain.Height(seed, x, y);
+        float GroundUnder(ushort id, Vector2 at, float radius)
+        {
+            float top = 0;
+            for (int k = 0; k <= 8; k++)
+            {
+                var p = k == 8 ? at : at + radius * new Vector2(MathF.Cos(k * MathF.PI / 4), MathF.Sin(k * MathF.PI / 4));
+                top = MathF.Max(top, Height((id >> 8) * 192f + p.X, (id & 0xFF) * 192f + p.Y));
+            }
+            return MathF.Round(top + 0.05f, 2);
+        }
+    }
+
+    /// <summary>Outdoor objects of a landblock: 0–8 props on open ground (clear of the buildings), some by the seams.</summary>
+    private static void AddObjects(LandBlockInfo info, ushort id, ulong seed, ref SynthRandom rng, List<(Vector2 At, float Radius)> footprints)
+    {
+        uint[] models = [SynthTemplates.Crate, SynthTemplates.Pillar, SynthTemplates.Wall, SynthTemplates.CrateStack, SynthTemplates.Tree];
+        int n = rng.Next(0, 9);
+        for (int k = 0, tries = 0; k < n && tries < 40; tries++)
+        {
+            var p = new Vector2(rng.NextSingle() * 190 + 1, rng.NextSingle() * 190 + 1);
+            if (footprints.Any(f => Vector2.Distance(f.At, p) < f.Radius + 3)) continue;
+            float z = SynthTerrain.Height(seed, (id >> 8) * 192f + p.X, (id & 0xFF) * 192f + p.Y);
+            info.Objects.Add(new Stab(models[rng.Next(0, models.Length)], Placement.At(new Vector3(p, z), rng.Next(0, 360))));
+            k++;
+        }
+    }
+
+    private static ushort Terrain(ulong seed, float x, float y)
+    {
+        float h = SynthTerrain.Height(seed, x, y);
+        int type = h < SynthTerrain.WaterLevel ? 19 : h < 30 ? 3 : h < 55 ? 1 : h < 70 ? 21 : h < 80 ? 14 : 15; // water, lush, grass, forest, rock, snow
+        int scenery = (int)(SynthRandom.Mix(seed ^ (ulong)(uint)(int)x << 20 ^ (ulong)(uint)(int)y) & 31);
+        return TerrainWord.Make(0, type, scenery);
+    }
+
+    private static void Place(WorldManifest manifest, string name, EnvCell cell, string description) =>
+        manifest.Places.Add(new ManifestPlace { Name = name, Cell = Hex(cell.Id), Position = [cell.Position.Origin.X, cell.Position.Origin.Y, cell.Position.Origin.Z], Description = description });
+
+    private static string Hex(uint id) => "0x" + id.ToString("X8", CultureInfo.InvariantCulture);
+}
+
+/// <summary>The synthetic world's terrain: value noise in world metres (so landblocks agree on their seams), 0 … ~95 m.</summary>
+internal static class SynthTerrain
+{
+    public const float WaterLevel = 12;
+
+    public static float Height(ulong seed, float x, float y) =>
+        MathF.Max(0, 42 + 34 * Noise(seed, x / 1536, y / 1536, 1) + 12 * Noise(seed, x / 384, y / 384, 2) + 3 * Noise(seed, x / 96, y / 96, 3));
+
+    /// <summary>Smooth value noise in [−1, 1]: hashed lattice values, smoothstep-interpolated.</summary>
+    private static float Noise(ulong seed, float x, float y, int octave)
+    {
+        int x0 = (int)MathF.Floor(x), y0 = (int)MathF.Floor(y);
+        float fx = x - x0, fy = y - y0;
+        fx = fx * fx * (3 - 2 * fx);
+        fy = fy * fy * (3 - 2 * fy);
+        float a = Lattice(seed, x0, y0, octave), b = Lattice(seed, x0 + 1, y0, octave), c = Lattice(seed, x0, y0 + 1, octave), d = Lattice(seed, x0 + 1, y0 + 1, octave);
+        return a + (b - a) * fx + (c - a) * fy + (a - b - c + d) * fx * fy;
+    }
+
+    private static float Lattice(ulong seed, int x, int y, int octave) =>
+        (SynthRandom.Mix(seed * 31 + (ulong)octave << 48 ^ (ulong)(uint)x << 24 ^ (uint)y) >> 40) * (2f / (1 << 24)) - 1;
+}

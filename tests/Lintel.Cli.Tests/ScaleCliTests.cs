@@ -1,0 +1,107 @@
+using System.Text.Json;
+using Xunit;
+
+namespace Lintel.Cli.Tests;
+
+/// <summary>A small synthetic world written once by `lintel world synth` (few kinds, so it is quick).</summary>
+public sealed class SynthWorld : IDisposable
+{
+    public SynthWorld()
+    {
+        Directory = Path.Combine(Path.GetTempPath(), "lintel-cli-synth-" + Guid.NewGuid().ToString("N"));
+        var (code, output, err) = WorldCliTests.Run("world", "synth", "--landblocks", "120", "--seed", "5", "--building-kinds", "12", "--dungeon-kinds", "3", "--out", Directory);
+        if (code != 0) throw new InvalidOperationException(err);
+        Output = output;
+    }
+
+    public string Directory { get; }
+    public string Output { get; }
+
+    public void Dispose()
+    {
+        try
+        {
+            System.IO.Directory.Delete(Directory, true);
+        }
+        catch (IOException)
+        {
+        }
+    }
+}
+
+/// <summary>Issue 15: `world synth`, the streaming `world info`, `world census` and `bench stream`.</summary>
+public class ScaleCliTests : IClassFixture<SynthWorld>
+{
+    private readonly SynthWorld _w;
+
+    public ScaleCliTests(SynthWorld w) => _w = w;
+
+    private JsonElement Json(params string[] args)
+    {
+        var (code, output, err) = WorldCliTests.Run([.. args, "--world", _w.Directory, "--json"]);
+        Assert.True(code == 0, err);
+        return JsonDocument.Parse(output).RootElement;
+    }
+
+    [Fact]
+    public void SynthSaysWhatItWroteAndThatItIsSynthetic()
+    {
+        Assert.Contains("120 landblocks", _w.Output);
+        Assert.Contains("synthetic", _w.Output);
+        Assert.True(File.Exists(Path.Combine(_w.Directory, "manifest.json")));
+    }
+
+    [Fact]
+    public void InfoAndCensusAgreeOnTheWorld()
+    {
+        var info = Json("world", "info");
+        var census = Json("world", "census").GetProperty("census");
+        Assert.Equal(120, info.GetProperty("landblocks").GetArrayLength());
+        Assert.Equal(120, census.GetProperty("landblocks").GetInt64());
+        Assert.Equal(120 * 64, census.GetProperty("landCells").GetInt64());
+        Assert.Equal(info.GetProperty("envCells").GetInt64(), census.GetProperty("envCells").GetInt64());
+        Assert.Equal(info.GetProperty("buildings").GetInt64(), census.GetProperty("buildings").GetInt64());
+        int dungeons = info.GetProperty("landblocks").EnumerateArray().Count(l => l.GetProperty("dungeon").GetBoolean());
+        Assert.Equal(dungeons, census.GetProperty("dungeons").GetInt64());
+        Assert.Equal(0, census.GetProperty("missingCells").GetInt64());
+        Assert.True(census.GetProperty("stabListSizes").GetProperty("count").GetInt64() == census.GetProperty("envCells").GetInt64());
+        Assert.Contains(census.GetProperty("recordTypes").EnumerateArray(), t => t.GetProperty("type").GetString() == "EnvCell" && t.GetProperty("count").GetInt64() == census.GetProperty("envCells").GetInt64());
+        Assert.Contains(census.GetProperty("bsps").EnumerateArray(), b => b.GetProperty("kind").GetString() == "cell struct: physics" && b.GetProperty("trees").GetInt64() > 0);
+        Assert.Contains(info.GetProperty("places").EnumerateArray(), p => p.GetProperty("name").GetString() == "synth.dungeon");
+    }
+
+    [Fact]
+    public void CensusTextNamesEachCount()
+    {
+        var (code, output, err) = WorldCliTests.Run("world", "census", "--world", _w.Directory);
+        Assert.True(code == 0, err);
+        foreach (var word in new[] { "landblocks", "EnvCells", "buildings", "portals", "seen_outside", "dungeons", "stab lists", "BSP", "records" })
+            Assert.Contains(word, output);
+    }
+
+    [Fact]
+    public void BenchStreamStreamsEveryLandblockWithinTheBudget()
+    {
+        var r = Json("bench", "stream", "--budget", "2");
+        Assert.Equal(120, r.GetProperty("loads").GetInt32());
+        Assert.True(r.GetProperty("evictions").GetInt64() > 0);
+        Assert.True(r.GetProperty("residentBytesAtEnd").GetInt64() <= 2 << 20);
+        Assert.Equal(0, r.GetProperty("warmLookupBytesPerCall").GetDouble());
+    }
+
+    [Fact]
+    public void BadArgumentsAreOneLineAndExitTwo()
+    {
+        foreach (var args in new[]
+        {
+            new[] { "world", "synth", "--landblocks", "0", "--out", Path.Combine(_w.Directory, "x") },
+            ["world", "synth", "--landblocks", "65026", "--out", Path.Combine(_w.Directory, "x")],
+            ["bench", "stream", "--budget", "0", "--world", _w.Directory],
+        })
+        {
+            var (code, _, err) = WorldCliTests.Run(args);
+            Assert.Equal(2, code);
+            Assert.StartsWith("lintel: ", err);
+        }
+    }
+}
