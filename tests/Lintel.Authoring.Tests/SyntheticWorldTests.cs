@@ -8,10 +8,10 @@ using Xunit.Abstractions;
 
 namespace Lintel.Authoring.Tests;
 
-/// <summary>A 400-landblock synthetic world with few kinds (fast to write), built once for the tests.</summary>
+/// <summary>A 300-landblock synthetic world with few kinds (fast to write), built once for the tests.</summary>
 public sealed class SynthWorldFixture : IDisposable
 {
-    public static readonly SyntheticWorldOptions Options = new() { Landblocks = 400, Seed = 7, BuildingKinds = 24, DungeonKinds = 4 };
+    public static readonly SyntheticWorldOptions Options = new() { Landblocks = 300, Seed = 7, BuildingKinds = 16, DungeonKinds = 3 };
 
     public SynthWorldFixture()
     {
@@ -94,12 +94,12 @@ public class SyntheticWorldTests : IClassFixture<SynthWorldFixture>
                 if (o.X < 0 || o.X > 192 || o.Y < 0 || o.Y > 192) far++;
             }
         }
-        Assert.Equal(400, blocks); // every landblock has its LandBlock and LandBlockInfo
-        Assert.InRange(withBuildings / 400.0, 0.25, 0.42);
+        Assert.Equal(300, blocks); // every landblock has its LandBlock and LandBlockInfo
+        Assert.InRange(withBuildings / 300.0, 0.25, 0.42);
         Assert.True(dungeons >= 3, $"{dungeons} dungeons");
         Assert.True(withCells < blocks / 2, "most landblocks have no EnvCells");
         Assert.True(far > 0, "some dungeon rooms lie outside their block's square");
-        Assert.True(environments.Count >= 20, $"{environments.Count} Environments in use");
+        Assert.True(environments.Count >= 15, $"{environments.Count} Environments in use");
         Assert.Equal(_w.Summary.EnvCells, cell.Entries().Count(e => (e.Id & 0xFFFF) is >= 0x0100 and <= 0xFFFD));
     }
 

@@ -124,14 +124,14 @@ public sealed class DegradeTests : IDisposable
         // Room a itself stays usable: a body walks about in it, away from the doorway to b.
         var body = new PhysicsBody(_graph, TerrainWorld.Person);
         body.Place(new Position(_a, new Vector3(100, 100.8f, -20)));
-        for (int i = 0; i < 30; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(2.5f, 0, 0));
-        for (int i = 0; i < 30; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(-2.5f, 0, 0));
+        for (int i = 0; i < 30; i++) body.Tick(1 / 30.0, new Vector3(2.5f, 0, 0));
+        for (int i = 0; i < 30; i++) body.Tick(1 / 30.0, new Vector3(-2.5f, 0, 0));
         Assert.Equal(_a, body.Cell!.Id);
         // Walking into the doorway of b uses the portal to it: the tick fails with the error naming both cells.
         body.Place(new Position(_a, new Vector3(100, 100.8f, -20)));
         var walk = Assert.Throws<WorldDataException>(() =>
         {
-            for (int i = 0; i < 90; i++) body.Update(1 / 30.0 + 1e-6, new Vector3(0, 2.5f, 0));
+            for (int i = 0; i < 90; i++) body.Tick(1 / 30.0, new Vector3(0, 2.5f, 0));
         });
         Assert.Contains(_b.ToString(), walk.Message);
         Assert.Contains(_a.ToString(), walk.Message);
