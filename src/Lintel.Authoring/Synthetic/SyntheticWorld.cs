@@ -47,8 +47,6 @@ public static class SyntheticWorld
     /// <summary>The Unix time stamped on every entry (for reproducible files).</summary>
     public const uint FixedDate = 1_600_000_000;
 
-    private const float Slot = 48; // buildings stand in a 4 × 4 grid of 48 m slots
-
     public static SyntheticWorldSummary Write(string directory, SyntheticWorldOptions options, IProgress<(int Done, int Total)>? progress = null)
     {
         if (options.Landblocks is < 1 or > MaxLandblocks)
@@ -57,116 +55,155 @@ public static class SyntheticWorld
             throw new ArgumentOutOfRangeException(nameof(options), $"BuildingKinds {options.BuildingKinds}: use 1..{SynthTemplates.MaxBuildingKinds}");
         if (options.DungeonKinds is < 1 or > SynthTemplates.MaxDungeonKinds)
             throw new ArgumentOutOfRangeException(nameof(options), $"DungeonKinds {options.DungeonKinds}: use 1..{SynthTemplates.MaxDungeonKinds}");
-        ulong seed = options.Seed;
+        var world = new SynthWorldWriter(options);
+        Directory.CreateDirectory(directory);
+        // Both dats are written beside the world's (a world already there stays whole until they are complete), then
+        // renamed into place; the manifest, which marks a complete world, goes last.
+        var cellPath = Path.Combine(directory, DatWorldSource.CellDatName);
+        var portalPath = Path.Combine(directory, DatWorldSource.PortalDatName);
+        var manifestPath = Path.Combine(directory, WorldManifest.FileName);
+        string cellTemp = cellPath + ".synth.tmp", portalTemp = portalPath + ".synth.tmp";
+        try
+        {
+            world.WriteCellDat(cellTemp, progress);
+            world.WritePortalDat(portalTemp);
+        }
+        catch
+        {
+            File.Delete(cellTemp);
+            File.Delete(portalTemp);
+            throw;
+        }
+        if (File.Exists(manifestPath)) File.Delete(manifestPath);
+        File.Move(cellTemp, cellPath, overwrite: true);
+        File.Move(portalTemp, portalPath, overwrite: true);
+        world.Manifest.Save(manifestPath);
+        progress?.Report((options.Landblocks, options.Landblocks));
+        return world.Summary(new FileInfo(cellPath).Length, new FileInfo(portalPath).Length);
+    }
+}
+
+/// <summary>The writing of one synthetic world: its templates, what it has written so far, and its manifest.</summary>
+internal sealed class SynthWorldWriter
+{
+    private const float Slot = 48; // buildings stand in a 4 × 4 grid of 48 m slots
+
+    private readonly SyntheticWorldOptions _options;
+    private readonly ulong _seed;
+    private readonly StructureTemplate[] _buildings;
+    private readonly StructureTemplate[] _dungeons;
+    private readonly float[] _table = LandHeightTables.RetailLike();
+    private int _buildingBlocks, _buildingCount, _dungeonCount, _envCells, _objects;
+
+    public SynthWorldWriter(SyntheticWorldOptions options)
+    {
+        _options = options;
+        _seed = options.Seed;
         var buildings = new StructureTemplate[options.BuildingKinds];
         var dungeons = new StructureTemplate[options.DungeonKinds];
+        ulong seed = _seed;
         Parallel.For(0, buildings.Length + dungeons.Length, i =>
         {
             if (i < buildings.Length) buildings[i] = SynthTemplates.Building(i, seed);
             else dungeons[i - buildings.Length] = SynthTemplates.Dungeon(i - buildings.Length, dungeons.Length, seed);
         });
+        (_buildings, _dungeons) = (buildings, dungeons);
+        Manifest = new WorldManifest { Name = $"synthetic world: {options.Landblocks} landblocks, seed {_seed} (generated, not retail data)" };
+    }
 
-        Directory.CreateDirectory(directory);
-        var manifestPath = Path.Combine(directory, WorldManifest.FileName);
-        if (File.Exists(manifestPath)) File.Delete(manifestPath); // the manifest marks a complete world: it goes last
-        var table = LandHeightTables.RetailLike();
-        var manifest = new WorldManifest { Name = $"synthetic world: {options.Landblocks} landblocks, seed {seed} (generated, not retail data)" };
-        int width = (int)Math.Ceiling(Math.Sqrt(options.Landblocks));
-        int buildingBlocks = 0, buildingCount = 0, dungeonCount = 0, envCells = 0, objects = 0;
+    public WorldManifest Manifest { get; }
 
-        var cellPath = Path.Combine(directory, DatWorldSource.CellDatName);
-        using (var cell = DatEditor.Create(cellPath, DatKind.Cell, 256, overwrite: true))
+    public SyntheticWorldSummary Summary(long cellBytes, long portalBytes) =>
+        new(_options.Landblocks, _buildingBlocks, _buildingCount, _dungeonCount, _envCells, _objects, _buildings.Length + _dungeons.Length, cellBytes, portalBytes);
+
+    /// <summary>Per landblock, row by row from 0x0000: its LandBlock, its structures' EnvCells and its LandBlockInfo.</summary>
+    public void WriteCellDat(string path, IProgress<(int Done, int Total)>? progress)
+    {
+        using var cell = DatEditor.Create(path, DatKind.Cell, 256, overwrite: true);
+        cell.FixedDate = SyntheticWorld.FixedDate;
+        cell.Put(DatIteration.Complete(1));
+        int width = (int)Math.Ceiling(Math.Sqrt(_options.Landblocks));
+        for (int i = 0; i < _options.Landblocks; i++)
         {
-            cell.FixedDate = FixedDate;
-            cell.Put(DatIteration.Complete(1));
-            for (int i = 0; i < options.Landblocks; i++)
+            ushort id = (ushort)((i % width) << 8 | i / width);
+            var rng = new SynthRandom(_seed, id);
+            float kind = rng.NextSingle();
+            var info = new LandBlockInfo { Id = CellDatIds.LandBlockInfoId((byte)(id >> 8), (byte)id) };
+            if (kind < SyntheticWorld.DungeonShare) Dungeon(cell, id, info, ref rng);
+            else
             {
-                ushort id = (ushort)((i % width) << 8 | i / width);
-                var rng = new SynthRandom(seed, id);
-                float kind = rng.NextSingle();
-                var info = new LandBlockInfo { Id = CellDatIds.LandBlockInfoId((byte)(id >> 8), (byte)id) };
-                if (kind < DungeonShare)
+                cell.Put(TerrainAuthoring.LandBlock(id, _table, Height, Terrain, hasObjects: true));
+                var footprints = new List<(Vector2 At, float Radius)>();
+                if (kind < SyntheticWorld.DungeonShare + SyntheticWorld.BuildingShare) Buildings(cell, id, info, ref rng, footprints);
+                else if (Manifest.FindPlace("synth.open") == null)
                 {
-                    var t = dungeons[rng.Next(0, dungeons.Length)];
-                    var placement = new Frame(new Vector3(rng.Next(0, 96), rng.Next(0, 96), -30), Quaternion.Identity);
-                    cell.Put(TerrainAuthoring.FlatLandBlock(id));
-                    foreach (var c in t.Cells(id, CellDatIds.FirstEnvCellPart, placement)) cell.Put(c);
-                    info.NumCells = (uint)t.CellCount;
-                    if (dungeonCount++ == 0) Place(manifest, "synth.dungeon", t.Cells(id, CellDatIds.FirstEnvCellPart, placement).First(), "the first room of the first dungeon");
+                    float z = Height((id >> 8) * 192f + 84, (id & 0xFF) * 192f + 84);
+                    Manifest.Places.Add(new ManifestPlace { Name = "synth.open", Cell = Hex(CellDatIds.CellId((uint)id << 16, 0x001C)), Position = [84, 84, z], Description = "open land in the first open landblock (land cell (3, 3))" });
                 }
-                else
-                {
-                    cell.Put(TerrainAuthoring.LandBlock(id, table, Height, (x, y) => Terrain(seed, x, y), hasObjects: true));
-                    var footprints = new List<(Vector2 At, float Radius)>();
-                    if (kind < DungeonShare + BuildingShare)
-                    {
-                        buildingBlocks++;
-                        ushort next = CellDatIds.FirstEnvCellPart;
-                        var slots = Enumerable.Range(0, 16).OrderBy(_ => rng.NextUInt64()).Take(rng.Next(1, 7));
-                        foreach (int slot in slots)
-                        {
-                            var t = buildings[rng.Next(0, buildings.Length)];
-                            float room = MathF.Max(0, Slot / 2 - t.FootprintRadius);
-                            var at = new Vector2((slot % 4 + 0.5f) * Slot + (rng.NextSingle() * 2 - 1) * room, (slot / 4 + 0.5f) * Slot + (rng.NextSingle() * 2 - 1) * room);
-                            var placement = Placement.At(new Vector3(at, GroundUnder(id, at, t.FootprintRadius)), 90 * rng.Next(0, 4));
-                            foreach (var c in t.Cells(id, next, placement)) cell.Put(c);
-                            info.Buildings.Add(t.Building(next, placement)!);
-                            if (buildingCount++ == 0) Place(manifest, "synth.building", t.Cells(id, next, placement).First(), "the street-door room of the first building");
-                            next += (ushort)t.CellCount;
-                            footprints.Add((at, t.FootprintRadius));
-                        }
-                        info.NumCells = (uint)(next - CellDatIds.FirstEnvCellPart);
-                    }
-                    else if (manifest.FindPlace("synth.open") == null)
-                    {
-                        manifest.Places.Add(new ManifestPlace { Name = "synth.open", Cell = Hex(CellDatIds.CellId((uint)id << 16, 0x001C)), Position = [84, 84, Height((id >> 8) * 192f + 84, (id & 0xFF) * 192f + 84)], Description = "open land in the first open landblock (land cell (3, 3))" });
-                    }
-                    AddObjects(info, id, seed, ref rng, footprints);
-                }
-                envCells += (int)info.NumCells;
-                objects += info.Objects.Count;
-                cell.Put(info);
-                if ((i & 255) == 0) progress?.Report((i, options.Landblocks));
+                Objects(info, id, ref rng, footprints);
             }
-            cell.Commit();
+            _envCells += (int)info.NumCells;
+            _objects += info.Objects.Count;
+            cell.Put(info);
+            if ((i & 255) == 0) progress?.Report((i, _options.Landblocks));
         }
+        cell.Commit();
+    }
 
-        var portalPath = Path.Combine(directory, DatWorldSource.PortalDatName);
-        using (var portal = DatEditor.Create(portalPath, DatKind.Portal, 1024, overwrite: true))
+    /// <summary>The Region, the body, the materials, the props and every template's Environment and shell.</summary>
+    public void WritePortalDat(string path)
+    {
+        using var portal = DatEditor.Create(path, DatKind.Portal, 1024, overwrite: true);
+        portal.FixedDate = SyntheticWorld.FixedDate;
+        portal.Put(DatIteration.Complete(1));
+        portal.Put(TerrainAuthoring.CreateRegion("Lintel synthetic", _table));
+        portal.Put(SampleAssets.Body());
+        foreach (var r in SampleAssets.MaterialRecords()) portal.Put(r);
+        foreach (var r in SynthTemplates.Props()) portal.Put(r);
+        foreach (var t in _buildings.Concat(_dungeons))
         {
-            portal.FixedDate = FixedDate;
-            portal.Put(DatIteration.Complete(1));
-            portal.Put(TerrainAuthoring.CreateRegion("Lintel synthetic", table));
-            portal.Put(SampleAssets.Body());
-            foreach (var r in SampleAssets.MaterialRecords()) portal.Put(r);
-            foreach (var r in SynthTemplates.Props()) portal.Put(r);
-            foreach (var t in buildings.Concat(dungeons))
-            {
-                portal.Put(t.Environment);
-                if (t.Shell is { } shell) portal.Put(shell);
-            }
-            portal.Commit();
+            portal.Put(t.Environment);
+            if (t.Shell is { } shell) portal.Put(shell);
         }
-        progress?.Report((options.Landblocks, options.Landblocks));
-        manifest.Save(manifestPath);
-        return new SyntheticWorldSummary(options.Landblocks, buildingBlocks, buildingCount, dungeonCount, envCells, objects,
-            buildings.Length + dungeons.Length, new FileInfo(cellPath).Length, new FileInfo(portalPath).Length);
+        portal.Commit();
+    }
 
-        float Height(float x, float y) => SynthTerrain.Height(seed, x, y);
-        float GroundUnder(ushort id, Vector2 at, float radius)
+    /// <summary>A dungeon landblock: flat all-zero terrain, one dungeon 30 m below, no buildings, no outdoor objects.</summary>
+    private void Dungeon(DatEditor cell, ushort id, LandBlockInfo info, ref SynthRandom rng)
+    {
+        var t = _dungeons[rng.Next(0, _dungeons.Length)];
+        var placement = new Frame(new Vector3(rng.Next(0, 96), rng.Next(0, 96), -30), Quaternion.Identity);
+        cell.Put(TerrainAuthoring.FlatLandBlock(id));
+        foreach (var c in t.Cells(id, CellDatIds.FirstEnvCellPart, placement)) cell.Put(c);
+        info.NumCells = (uint)t.CellCount;
+        if (_dungeonCount++ == 0) Place("synth.dungeon", t.Cells(id, CellDatIds.FirstEnvCellPart, placement).First(), "the first room of the first dungeon");
+    }
+
+    /// <summary>1–6 buildings in distinct 48 m slots, each turned a multiple of 90° and standing on the highest ground under it.</summary>
+    private void Buildings(DatEditor cell, ushort id, LandBlockInfo info, ref SynthRandom rng, List<(Vector2 At, float Radius)> footprints)
+    {
+        _buildingBlocks++;
+        ushort next = CellDatIds.FirstEnvCellPart;
+        int count = rng.Next(1, 7);
+        var slots = new List<int>(16);
+        for (int k = 0; k < 16; k++) slots.Insert(rng.Next(0, slots.Count + 1), k);
+        foreach (int slot in slots.Take(count))
         {
-            float top = 0;
-            for (int k = 0; k <= 8; k++)
-            {
-                var p = k == 8 ? at : at + radius * new Vector2(MathF.Cos(k * MathF.PI / 4), MathF.Sin(k * MathF.PI / 4));
-                top = MathF.Max(top, Height((id >> 8) * 192f + p.X, (id & 0xFF) * 192f + p.Y));
-            }
-            return MathF.Round(top + 0.05f, 2);
+            var t = _buildings[rng.Next(0, _buildings.Length)];
+            float room = MathF.Max(0, Slot / 2 - t.FootprintRadius);
+            var at = new Vector2((slot % 4 + 0.5f) * Slot + (rng.NextSingle() * 2 - 1) * room, (slot / 4 + 0.5f) * Slot + (rng.NextSingle() * 2 - 1) * room);
+            var placement = Placement.At(new Vector3(at, GroundUnder(id, at, t.FootprintRadius)), 90 * rng.Next(0, 4));
+            foreach (var c in t.Cells(id, next, placement)) cell.Put(c);
+            info.Buildings.Add(t.Building(next, placement)!);
+            if (_buildingCount++ == 0) Place("synth.building", t.Cells(id, next, placement).First(), "the street-door room of the first building");
+            next += (ushort)t.CellCount;
+            footprints.Add((at, t.FootprintRadius));
         }
+        info.NumCells = (uint)(next - CellDatIds.FirstEnvCellPart);
     }
 
     /// <summary>Outdoor objects of a landblock: 0–8 props on open ground (clear of the buildings), some by the seams.</summary>
-    private static void AddObjects(LandBlockInfo info, ushort id, ulong seed, ref SynthRandom rng, List<(Vector2 At, float Radius)> footprints)
+    private void Objects(LandBlockInfo info, ushort id, ref SynthRandom rng, List<(Vector2 At, float Radius)> footprints)
     {
         uint[] models = [SynthTemplates.Crate, SynthTemplates.Pillar, SynthTemplates.Wall, SynthTemplates.CrateStack, SynthTemplates.Tree];
         int n = rng.Next(0, 9);
@@ -174,22 +211,36 @@ public static class SyntheticWorld
         {
             var p = new Vector2(rng.NextSingle() * 190 + 1, rng.NextSingle() * 190 + 1);
             if (footprints.Any(f => Vector2.Distance(f.At, p) < f.Radius + 3)) continue;
-            float z = SynthTerrain.Height(seed, (id >> 8) * 192f + p.X, (id & 0xFF) * 192f + p.Y);
+            float z = Height((id >> 8) * 192f + p.X, (id & 0xFF) * 192f + p.Y);
             info.Objects.Add(new Stab(models[rng.Next(0, models.Length)], Placement.At(new Vector3(p, z), rng.Next(0, 360))));
             k++;
         }
     }
 
-    private static ushort Terrain(ulong seed, float x, float y)
+    private float Height(float x, float y) => SynthTerrain.Height(_seed, x, y);
+
+    /// <summary>The terrain word at a world point: a type by height, and scenery bits from a hash.</summary>
+    private ushort Terrain(float x, float y)
     {
-        float h = SynthTerrain.Height(seed, x, y);
+        float h = Height(x, y);
         int type = h < SynthTerrain.WaterLevel ? 19 : h < 30 ? 3 : h < 55 ? 1 : h < 70 ? 21 : h < 80 ? 14 : 15; // water, lush, grass, forest, rock, snow
-        int scenery = (int)(SynthRandom.Mix(seed ^ (ulong)(uint)(int)x << 20 ^ (ulong)(uint)(int)y) & 31);
+        int scenery = (int)(SynthRandom.Mix(_seed ^ (ulong)(uint)(int)x << 20 ^ (ulong)(uint)(int)y) & 31);
         return TerrainWord.Make(0, type, scenery);
     }
 
-    private static void Place(WorldManifest manifest, string name, EnvCell cell, string description) =>
-        manifest.Places.Add(new ManifestPlace { Name = name, Cell = Hex(cell.Id), Position = [cell.Position.Origin.X, cell.Position.Origin.Y, cell.Position.Origin.Z], Description = description });
+    private float GroundUnder(ushort id, Vector2 at, float radius)
+    {
+        float top = 0;
+        for (int k = 0; k <= 8; k++)
+        {
+            var p = k == 8 ? at : at + radius * new Vector2(MathF.Cos(k * MathF.PI / 4), MathF.Sin(k * MathF.PI / 4));
+            top = MathF.Max(top, Height((id >> 8) * 192f + p.X, (id & 0xFF) * 192f + p.Y));
+        }
+        return MathF.Round(top + 0.05f, 2);
+    }
+
+    private void Place(string name, EnvCell cell, string description) =>
+        Manifest.Places.Add(new ManifestPlace { Name = name, Cell = Hex(cell.Id), Position = [cell.Position.Origin.X, cell.Position.Origin.Y, cell.Position.Origin.Z], Description = description });
 
     private static string Hex(uint id) => "0x" + id.ToString("X8", CultureInfo.InvariantCulture);
 }

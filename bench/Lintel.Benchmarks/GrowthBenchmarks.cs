@@ -1,0 +1,115 @@
+using BenchmarkDotNet.Attributes;
+using BenchmarkDotNet.Engines;
+using Lintel.Authoring.Synthetic;
+using Lintel.Dat.Container;
+using Lintel.World;
+using Lintel.World.Sources;
+using Lintel.World.Survey;
+
+namespace Lintel.Benchmarks;
+
+/// <summary>Where the synthetic worlds of the growth benchmarks live (written once, reused): $LINTEL_BENCH_WORLDS, else /tmp.</summary>
+internal static class GrowthWorlds
+{
+    public static string Root => Environment.GetEnvironmentVariable("LINTEL_BENCH_WORLDS") ?? Path.Combine(Path.GetTempPath(), "lintel-bench-worlds");
+
+    /// <summary>The synthetic world of <paramref name="landblocks"/> landblocks (seed 1, default kinds), written if absent.</summary>
+    public static string Get(int landblocks)
+    {
+        var dir = Path.Combine(Root, $"synth-{landblocks}");
+        if (!File.Exists(Path.Combine(dir, "manifest.json"))) SyntheticWorld.Write(dir, new SyntheticWorldOptions { Landblocks = landblocks });
+        return dir;
+    }
+}
+
+/// <summary>
+/// Issue 15: whole-world costs at 650, 6,500 and 65,025 landblocks (the retail map) of the synthetic world, each
+/// one cold run per iteration (Monitoring): writing the world, verifying its cell dat, the census, and streaming
+/// every landblock through one CellGraph with the default 512 MiB budget. Linear growth means ×10 per step.
+/// </summary>
+[SimpleJob(RunStrategy.Monitoring, launchCount: 1, warmupCount: 1, iterationCount: 3)]
+[MemoryDiagnoser]
+public class GrowthBenchmarks
+{
+    private string _world = "";
+    private string _scratch = "";
+
+    [Params(650, 6500, 65025)]
+    public int Landblocks { get; set; }
+
+    [GlobalSetup]
+    public void Setup()
+    {
+        _world = GrowthWorlds.Get(Landblocks);
+        _scratch = Path.Combine(GrowthWorlds.Root, $"scratch-{Landblocks}");
+    }
+
+    [GlobalCleanup]
+    public void Cleanup()
+    {
+        if (Directory.Exists(_scratch)) Directory.Delete(_scratch, true);
+    }
+
+    [Benchmark]
+    public long Write() => SyntheticWorld.Write(_scratch, new SyntheticWorldOptions { Landblocks = Landblocks }).CellDatBytes;
+
+    [Benchmark]
+    public int VerifyCellDat()
+    {
+        using var dat = DatFile.Open(Path.Combine(_world, DatWorldSource.CellDatName));
+        return DatVerifier.Verify(dat).Entries;
+    }
+
+    [Benchmark]
+    public long Census()
+    {
+        using var world = DatWorldSource.Open(_world);
+        return WorldCensus.Take(world).EnvCells;
+    }
+
+    [Benchmark]
+    public long StreamGraph()
+    {
+        using var world = DatWorldSource.Open(_world);
+        var graph = new CellGraph(world);
+        foreach (var id in world.LandblockIds()) graph.GetLandblock(id);
+        return graph.Memory.Loads;
+    }
+}
+
+/// <summary>Issue 15: a lookup costs the same in a world of 650 or 65,025 landblocks (dat directory and cell graph, warm).</summary>
+[MemoryDiagnoser]
+public class GrowthLookupBenchmarks
+{
+    private DatWorldSource _world = null!;
+    private CellGraph _graph = null!;
+    private uint[] _envCellIds = [];
+    private CellId _cell;
+    private int _i;
+
+    [Params(650, 6500, 65025)]
+    public int Landblocks { get; set; }
+
+    [GlobalSetup]
+    public void Setup()
+    {
+        _world = DatWorldSource.Open(GrowthWorlds.Get(Landblocks));
+        var rng = new Random(5);
+        var all = _world.Cell.Entries().Where(e => (e.Id & 0xFFFF) is >= 0x0100 and <= 0xFFFD).Select(e => e.Id).ToArray();
+        _envCellIds = [.. Enumerable.Range(0, 1024).Select(_ => all[rng.Next(all.Length)])];
+        _graph = new CellGraph(_world);
+        _cell = new CellId(_envCellIds[0]);
+        _graph.GetVisible(_cell);
+    }
+
+    [GlobalCleanup]
+    public void Cleanup() => _world.Dispose();
+
+    /// <summary>The directory entry of a random EnvCell (B-tree walk through the cached nodes).</summary>
+    [Benchmark]
+    public bool DatEntryLookup() => _world.Cell.TryGetEntry(_envCellIds[_i++ & 1023], out _);
+
+    /// <summary>A cell of a loaded landblock through the graph (the sweep's and PView's lookup).</summary>
+    [Benchmark]
+    public Lintel.World.Cells.ObjCell? GraphLookup() => _graph.GetVisible(_cell);
+}
