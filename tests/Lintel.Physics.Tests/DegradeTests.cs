@@ -155,3 +155,48 @@ internal static class FaultAssertions
     /// <summary>Fails with the fault when a match expected of it does not hold.</summary>
     public static void AssertTrue(this bool matches, LandblockFault fault) => Assert.True(matches, $"unexpected fault {fault.Kind} {fault.Cell}: {fault.Message}");
 }
+
+/// <summary>Issue 15: a building whose shell is missing, and an EnvCell whose Environment is missing, leave only themselves out.</summary>
+public sealed class DegradedBuildingTests : IDisposable
+{
+    private const ushort Block = 0x4242;
+    private readonly Lintel.Samples.TempWorld _world;
+    private readonly CellId _a, _c;
+
+    public DegradedBuildingTests()
+    {
+        var line = Lintel.Samples.AuthoredWorlds.RoomLine(Block);
+        line.Building!.ModelId = 0x01000AFF; // no such shell in the portal dat
+        line.Cell("c").EnvironmentId = 0x0999; // no such Environment
+        _world = new Lintel.Samples.TempWorld(Block, (_, _) => 0, line);
+        _a = new CellId(line.CellId("a"));
+        _c = new CellId(line.CellId("c"));
+    }
+
+    public void Dispose() => _world.Dispose();
+
+    [Fact]
+    public void TheBuildingAndTheCellAreLeftOutAndTheRestLoads()
+    {
+        var block = _world.Graph.GetLandblock(Block)!;
+        Assert.Empty(block.Buildings);
+        Assert.Equal(2, block.EnvCells.Count); // a and b
+        Assert.Collection(block.Faults.OrderBy(f => f.Kind),
+            f =>
+            {
+                Assert.Equal(LandblockFaultKind.UnusableCell, f.Kind);
+                Assert.Equal(_c, f.Cell);
+                Assert.Contains("Environment 0x0D000999 is not in", f.Message);
+            },
+            f =>
+            {
+                Assert.Equal(LandblockFaultKind.DroppedBuilding, f.Kind);
+                Assert.Contains("0x01000AFF", f.Message);
+            });
+        Assert.Equal(LandblockFaultKind.UnusableCell, block.FaultOf(_c)!.Kind);
+        Assert.Null(block.FaultOf(_a));
+        Assert.True(_world.Graph.TryGetEnvCell(_a, out _));
+        Assert.False(_world.Graph.TryGetEnvCell(_c, out _)); // never throws
+        Assert.Throws<WorldDataException>(() => _world.Graph.GetEnvCell(_c));
+    }
+}

@@ -122,11 +122,7 @@ internal sealed class ResidentSet
         lock (_lock) Trim(null);
     }
 
-    private bool Mine(Resident r)
-    {
-        r.Owner ??= this;
-        return r.Owner == this;
-    }
+    private bool Mine(Resident r) => (Interlocked.CompareExchange(ref r.Owner, this, null) ?? this) == this;
 
     private void Trim(Resident? keep)
     {
