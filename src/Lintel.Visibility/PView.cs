@@ -38,6 +38,7 @@ public sealed class PView
     private readonly List<CellState> _drawList = new(64);
     private readonly List<int> _outside = new(8);
     private int _stamp;
+    private int _sweepAt = StateSweepFloor;
     private Camera _camera;
     private ViewBasis _basis;
     private EnvCell? _stabRoot;
@@ -153,6 +154,7 @@ public sealed class PView
     private void ConstructView(Camera camera, EnvCell root, ReadOnlySpan<int> rootRegion, bool drawLandscape, EnvCell? stabRoot)
     {
         _stamp++;
+        if (_states.Count > _sweepAt) SweepStates();
         _camera = camera;
         _basis = new ViewBasis(camera);
         _drawLandscape = drawLandscape;
@@ -176,6 +178,23 @@ public sealed class PView
             }
             ClipPortals(state);
         }
+    }
+
+    /// <summary>Per-cell states kept before old ones are swept; the sweep runs again only when the states have doubled.</summary>
+    private const int StateSweepFloor = 4_096;
+
+    /// <summary>Traversals a cell's state survives unvisited before a sweep may drop it.</summary>
+    private const int StateLifetime = 256;
+
+    /// <summary>
+    /// Drops the states of cells no recent traversal visited, so a camera crossing the world keeps neither a state per
+    /// cell it ever saw nor the cells of landblocks the graph has since unloaded. Amortised O(1) per state; allocates nothing.
+    /// </summary>
+    private void SweepStates()
+    {
+        foreach (var (id, state) in _states)
+            if (_stamp - state.Stamp > StateLifetime) _states.Remove(id);
+        _sweepAt = Math.Max(StateSweepFloor, 2 * _states.Count);
     }
 
     /// <summary>Retail <c>PView::InitCell</c>: a fresh state for this traversal (stamped, never bulk-cleared).</summary>
