@@ -1,5 +1,8 @@
 using BenchmarkDotNet.Attributes;
+using BenchmarkDotNet.Configs;
 using BenchmarkDotNet.Engines;
+using BenchmarkDotNet.Jobs;
+using BenchmarkDotNet.Toolchains.InProcess.Emit;
 using Lintel.Authoring.Synthetic;
 using Lintel.Dat.Container;
 using Lintel.World;
@@ -23,11 +26,21 @@ internal static class GrowthWorlds
 }
 
 /// <summary>
-/// Issue 15: whole-world costs at 650, 6,500 and 65,025 landblocks (the retail map) of the synthetic world, each
-/// one cold run per iteration (Monitoring): writing the world, verifying its cell dat, the census, and streaming
-/// every landblock through one CellGraph with the default 512 MiB budget. Linear growth means ×10 per step.
+/// Whole-world runs take seconds to minutes: one cold run per iteration (Monitoring), in the host process (building a
+/// separate benchmark project per job is needless for runs this long, and times out on a busy machine).
 /// </summary>
-[SimpleJob(RunStrategy.Monitoring, launchCount: 1, warmupCount: 1, iterationCount: 3)]
+public sealed class GrowthConfig : ManualConfig
+{
+    public GrowthConfig() =>
+        AddJob(Job.Default.WithStrategy(RunStrategy.Monitoring).WithLaunchCount(1).WithWarmupCount(1).WithIterationCount(3).WithToolchain(InProcessEmitToolchain.Instance));
+}
+
+/// <summary>
+/// Issue 15: whole-world costs at 650, 6,500 and 65,025 landblocks (the retail map) of the synthetic world:
+/// writing the world, verifying its cell dat, the census, and streaming every landblock through one CellGraph with
+/// the default 512 MiB budget. Linear growth means ×10 per step.
+/// </summary>
+[Config(typeof(GrowthConfig))]
 [MemoryDiagnoser]
 public class GrowthBenchmarks
 {
@@ -79,6 +92,7 @@ public class GrowthBenchmarks
 
 /// <summary>Issue 15: a lookup costs the same in a world of 650 or 65,025 landblocks (dat directory and cell graph, warm).</summary>
 [MemoryDiagnoser]
+[InProcess]
 public class GrowthLookupBenchmarks
 {
     private DatWorldSource _world = null!;

@@ -115,6 +115,8 @@ public sealed class DatWorldSource : IWorldSource, IDisposable
             for (uint n = 0; n < count; n++)
             {
                 var id = blockId.WithCellPart((ushort)(CellId.FirstEnvCell + n));
+                // Retail fetches EnvCells by id when something names them; a number the count covers but no record
+                // holds (a world cut out of a bigger one) is a cell nobody can reach, not a reason to lose the block.
                 if (!Cell.Contains(id))
                 {
                     load.Fault(LandblockFaultKind.MissingCell, id, $"landblock info {infoId} lists {info.NumCells} EnvCells but {id} is not in {Cell.Path}");
