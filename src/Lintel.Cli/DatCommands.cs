@@ -174,13 +174,15 @@ internal static class DatCommands
                     typedRecords = report.TypedRecords,
                     rawRecords = report.RawRecords,
                     problems = report.Problems.Select(x => new { id = x.Id is uint i ? CliIds.Hex(i) : null, fileOffset = x.FileOffset, message = x.Message }),
+                    warnings = report.Warnings.Select(x => new { id = x.Id is uint i ? CliIds.Hex(i) : null, fileOffset = x.FileOffset, message = x.Message }),
                 });
             }
             else
             {
                 foreach (var problem in report.Problems) console.Out.WriteLine(problem);
+                foreach (var warning in report.Warnings) console.Out.WriteLine($"warning: {warning}");
                 console.Out.WriteLine(report.IsClean
-                    ? $"{report.File}: OK — {report.Entries:N0} entries, {report.TypedRecords:N0} parsed as typed records, {report.RawRecords:N0} kept raw"
+                    ? $"{report.File}: OK — {report.Entries:N0} entries, {report.TypedRecords:N0} parsed as typed records, {report.RawRecords:N0} kept raw{(report.Warnings.Count > 0 ? $" ({report.Warnings.Count} warnings)" : "")}"
                     : $"{report.File}: {report.Problems.Count} problem(s) in {report.Entries:N0} entries");
             }
             return report.IsClean ? 0 : LintelCli.Failure;

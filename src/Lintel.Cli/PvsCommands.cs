@@ -1,7 +1,9 @@
 using System.CommandLine;
+using System.Text;
+using System.Text.Json;
 using Lintel.Authoring;
 using Lintel.Authoring.Import;
-using Lintel.World.Cells;
+using Lintel.World;
 
 namespace Lintel.Cli;
 
@@ -26,67 +28,167 @@ internal static class PvsCommands
                 uint v = CliIds.Parse(lbText, "landblock");
                 only = v <= 0xFFFF ? (ushort)v : (ushort)(v >> 16);
             }
-            var blocks = new List<(Landblock Block, LandblockVisibility Seen, List<CellCheck> Checks)>();
-            string cellDat;
-            using (var opened = OpenedWorld.Open(p.GetValue(world), console))
+            // Streams: landblocks are solved in parallel batches and reported in id order; nothing is kept but the
+            // running totals (and, for --write, the computed lists), so a retail-size world fits the graph's budget.
+            var opened = OpenedWorld.Open(p.GetValue(world), console);
+            string cellDat = opened.Source.Cell.Path;
+            var ids = opened.Source.LandblockIds().Where(id => only == null || id == only).ToList();
+            if (only is ushort o && ids.Count == 0)
             {
-                cellDat = opened.Source.Cell.Path;
-                var ids = opened.Source.LandblockIds().Where(id => only == null || id == only).ToList();
-                if (only is ushort o && ids.Count == 0) throw new CliUsageException($"landblock 0x{o:X4} is not in this world");
-                foreach (var id in ids)
+                opened.Dispose();
+                throw new CliUsageException($"landblock 0x{o:X4} is not in this world");
+            }
+            var toWrite = doWrite ? new List<LandblockVisibility>() : null;
+            var tally = new PvsTally();
+            var report = p.GetValue(json) ? new PvsJson(console.Out) : null;
+            try
+            {
+                foreach (var (seen, checks) in Solved(opened, ids))
                 {
-                    var block = opened.Graph.GetLandblock(id)!;
-                    if (block.EnvCells.Count == 0) continue;
-                    var seen = LandblockPvs.Solve(block);
-                    blocks.Add((block, seen, StabLists.Compare(block, seen)));
+                    toWrite?.Add(seen);
+                    tally.Add(seen, checks);
+                    if (report != null)
+                    {
+                        report.Add(checks);
+                        continue;
+                    }
+                    foreach (var w in seen.Warnings) console.Out.WriteLine($"note: {w}");
+                    foreach (var c in checks) console.Out.WriteLine(Line(c));
                 }
             }
-            var checks = blocks.SelectMany(b => b.Checks).ToList();
-            var warnings = blocks.SelectMany(b => b.Seen.Warnings).ToList();
-            int missing = checks.Sum(c => c.Missing.Count), extra = checks.Sum(c => c.Extra.Count);
-            int holes = checks.Count(c => c.HasHole);
-            int changed = doWrite ? StabLists.Write(cellDat, blocks.Select(b => b.Seen)) : 0;
-            if (p.GetValue(json))
+            finally
             {
-                CliJson.Write(console.Out, new
-                {
-                    cells = checks.Count,
-                    missing,
-                    extra,
-                    cellsWithHoles = holes,
-                    looseCells = checks.Count(c => c.IsLoose),
-                    written = doWrite ? changed : (int?)null,
-                    warnings,
-                    details = checks.Select(c => new
-                    {
-                        cell = c.Cell.ToString(),
-                        stored = c.Stored.Select(s => s.ToString()),
-                        computed = c.Computed.Select(s => s.ToString()),
-                        missing = c.Missing.Select(s => s.ToString()),
-                        extra = c.Extra.Select(s => s.ToString()),
-                        storedSeenOutside = c.StoredSeenOutside,
-                        computedSeenOutside = c.ComputedSeenOutside,
-                    }),
-                });
+                opened.Dispose(); // the dat is rewritten below: close it first
             }
+            int changed = toWrite != null ? StabLists.Write(cellDat, toWrite) : 0;
+            int holes = tally.Holes;
+            if (report != null) report.End(tally, doWrite ? changed : null);
             else
             {
-                var o = console.Out;
-                foreach (var w in warnings) o.WriteLine($"note: {w}");
-                foreach (var c in checks)
-                {
-                    string so = c.StoredSeenOutside == c.ComputedSeenOutside ? "" : $"  seen_outside stored {c.StoredSeenOutside}, computed {c.ComputedSeenOutside}";
-                    string verdict = c.HasHole ? "HOLE " : c.IsLoose ? "loose" : "ok   ";
-                    o.WriteLine($"{verdict} {c.Cell}  computed {c.Computed.Count,3}, stored {c.Stored.Count,3}" +
-                        (c.Missing.Count > 0 ? $"  missing {string.Join(" ", c.Missing)}" : "") +
-                        (c.Extra.Count > 0 ? $"  extra {string.Join(" ", c.Extra)}" : "") + so);
-                }
-                o.WriteLine($"{checks.Count} cells: {holes} with visibility holes ({missing} cells missing), {checks.Count(c => c.IsLoose)} loose ({extra} cells beyond the computed sets)");
-                if (doWrite) o.WriteLine($"wrote {changed} records into {cellDat}");
+                console.Out.WriteLine($"{tally.Cells} cells: {holes} with visibility holes ({tally.Missing} cells missing), {tally.Loose} loose ({tally.Extra} cells beyond the computed sets)");
+                if (doWrite) console.Out.WriteLine($"wrote {changed} records into {cellDat}");
             }
             return doCheck && holes > 0 ? LintelCli.Failure : 0;
         }));
         return cmd;
+    }
+
+    /// <summary>Each landblock with EnvCells, solved and compared, in id order; batches run in parallel (the graph is thread-safe).</summary>
+    private static IEnumerable<(LandblockVisibility Seen, List<CellCheck> Checks)> Solved(OpenedWorld opened, List<ushort> ids)
+    {
+        const int Batch = 32;
+        var results = new (LandblockVisibility Seen, List<CellCheck> Checks)?[Batch];
+        for (int start = 0; start < ids.Count; start += Batch)
+        {
+            int n = Math.Min(Batch, ids.Count - start);
+            Parallel.For(0, n, i =>
+            {
+                var block = opened.Graph.GetLandblock(ids[start + i])!;
+                if (block.EnvCells.Count == 0)
+                {
+                    results[i] = null;
+                    return;
+                }
+                var seen = LandblockPvs.Solve(block);
+                results[i] = (seen, StabLists.Compare(block, seen));
+            });
+            for (int i = 0; i < n; i++)
+                if (results[i] is { } r) yield return r;
+        }
+    }
+
+    private static string Line(CellCheck c)
+    {
+        string so = c.StoredSeenOutside == c.ComputedSeenOutside ? "" : $"  seen_outside stored {c.StoredSeenOutside}, computed {c.ComputedSeenOutside}";
+        string verdict = c.HasHole ? "HOLE " : c.IsLoose ? "loose" : "ok   ";
+        return $"{verdict} {c.Cell}  computed {c.Computed.Count,3}, stored {c.Stored.Count,3}" +
+            (c.Missing.Count > 0 ? $"  missing {string.Join(" ", c.Missing)}" : "") +
+            (c.Extra.Count > 0 ? $"  extra {string.Join(" ", c.Extra)}" : "") + so;
+    }
+
+    /// <summary>The running totals of a check.</summary>
+    private sealed class PvsTally
+    {
+        public int Cells, Missing, Extra, Holes, Loose;
+        public List<string> Warnings { get; } = [];
+
+        public void Add(LandblockVisibility seen, List<CellCheck> checks)
+        {
+            Warnings.AddRange(seen.Warnings);
+            foreach (var c in checks)
+            {
+                Cells++;
+                Missing += c.Missing.Count;
+                Extra += c.Extra.Count;
+                if (c.HasHole) Holes++;
+                if (c.IsLoose) Loose++;
+            }
+        }
+    }
+
+    /// <summary>The --json document, written as the details come (the totals follow them).</summary>
+    private sealed class PvsJson
+    {
+        private readonly TextWriter _out;
+        private readonly MemoryStream _buffer = new();
+        private readonly Utf8JsonWriter _w;
+
+        public PvsJson(TextWriter output)
+        {
+            _out = output;
+            _w = new Utf8JsonWriter(_buffer, new JsonWriterOptions { Indented = true, Encoder = CliJson.Options.Encoder });
+            _w.WriteStartObject();
+            _w.WriteStartArray("details");
+        }
+
+        public void Add(List<CellCheck> checks)
+        {
+            foreach (var c in checks)
+            {
+                _w.WriteStartObject();
+                _w.WriteString("cell", c.Cell.ToString());
+                Ids("stored", c.Stored);
+                Ids("computed", c.Computed);
+                Ids("missing", c.Missing);
+                Ids("extra", c.Extra);
+                _w.WriteBoolean("storedSeenOutside", c.StoredSeenOutside);
+                _w.WriteBoolean("computedSeenOutside", c.ComputedSeenOutside);
+                _w.WriteEndObject();
+            }
+            Flush();
+        }
+
+        public void End(PvsTally t, int? written)
+        {
+            _w.WriteEndArray();
+            _w.WriteNumber("cells", t.Cells);
+            _w.WriteNumber("missing", t.Missing);
+            _w.WriteNumber("extra", t.Extra);
+            _w.WriteNumber("cellsWithHoles", t.Holes);
+            _w.WriteNumber("looseCells", t.Loose);
+            if (written is int n) _w.WriteNumber("written", n);
+            else _w.WriteNull("written");
+            _w.WriteStartArray("warnings");
+            foreach (var warning in t.Warnings) _w.WriteStringValue(warning);
+            _w.WriteEndArray();
+            _w.WriteEndObject();
+            Flush();
+            _out.WriteLine();
+        }
+
+        private void Ids(string name, IReadOnlyList<CellId> ids)
+        {
+            _w.WriteStartArray(name);
+            foreach (var id in ids) _w.WriteStringValue(id.ToString());
+            _w.WriteEndArray();
+        }
+
+        private void Flush()
+        {
+            _w.Flush();
+            _out.Write(Encoding.UTF8.GetString(_buffer.GetBuffer(), 0, (int)_buffer.Length));
+            _buffer.SetLength(0);
+        }
     }
 
     public static Command Import(CliConsole console)

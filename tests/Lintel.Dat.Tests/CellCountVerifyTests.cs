@@ -6,7 +6,8 @@ namespace Lintel.Dat.Tests;
 
 /// <summary>
 /// Issue 15: `dat verify` checks each LandBlockInfo's cell count against the EnvCells present (the format stores only
-/// the count, so a loader looks for 0x0100 … 0x0100 + NumCells − 1).
+/// the count, so a loader looks for 0x0100 … 0x0100 + NumCells − 1). Mismatches are warnings: the records read fine,
+/// and the loader copes (an absent cell is missing, an extra one unreachable).
 /// </summary>
 public class CellCountVerifyTests
 {
@@ -33,25 +34,28 @@ public class CellCountVerifyTests
     {
         var report = VerifyCellDat(Info(0xA9B4, 3), Cell(0xA9B4, 0x0100), Cell(0xA9B4, 0x0101), Cell(0xA9B4, 0x0102), Info(0xA9B5, 0));
         Assert.True(report.IsClean, string.Join("\n", report.Problems));
+        Assert.Empty(report.Warnings);
     }
 
     [Fact]
-    public void ACountedCellThatIsAbsentIsAProblemNamingIt()
+    public void ACountedCellThatIsAbsentIsAWarningNamingIt()
     {
         var report = VerifyCellDat(Info(0xA9B4, 5), Cell(0xA9B4, 0x0100), Cell(0xA9B4, 0x0102), Cell(0xA9B4, 0x0103));
-        var p = Assert.Single(report.Problems);
+        Assert.True(report.IsClean);
+        var p = Assert.Single(report.Warnings);
         Assert.Equal(0xA9B4FFFEu, p.Id);
         Assert.Contains("lists 5 EnvCells but 0xA9B40101 and 1 more are not in the dat", p.Message); // 0x0101 and 0x0104
     }
 
     [Fact]
-    public void CellsBeyondTheCountOrWithoutAnInfoAreProblems()
+    public void CellsBeyondTheCountOrWithoutAnInfoAreWarnings()
     {
         var report = VerifyCellDat(Info(0xA9B4, 1), Cell(0xA9B4, 0x0100), Cell(0xA9B4, 0x0101), Cell(0xA9B4, 0x0102), Cell(0x1010, 0x0100));
-        Assert.Equal(2, report.Problems.Count);
-        Assert.Equal(0x10100100u, report.Problems[0].Id);
-        Assert.Contains("no landblock info 0x1010FFFE", report.Problems[0].Message);
-        Assert.Equal(0xA9B40101u, report.Problems[1].Id);
-        Assert.Contains("beyond the 1 its landblock info 0xA9B4FFFE lists (with 1 more)", report.Problems[1].Message);
+        Assert.True(report.IsClean);
+        Assert.Equal(2, report.Warnings.Count);
+        Assert.Equal(0x10100100u, report.Warnings[0].Id);
+        Assert.Contains("no landblock info 0x1010FFFE", report.Warnings[0].Message);
+        Assert.Equal(0xA9B40101u, report.Warnings[1].Id);
+        Assert.Contains("beyond the 1 its landblock info 0xA9B4FFFE lists (with 1 more)", report.Warnings[1].Message);
     }
 }

@@ -13,6 +13,12 @@ public sealed record DatProblem(uint? Id, long? FileOffset, string Message)
 /// <summary>The result of verifying a dat.</summary>
 public sealed record DatVerifyReport(string File, int Entries, int TypedRecords, int RawRecords, IReadOnlyList<DatProblem> Problems)
 {
+    /// <summary>
+    /// Records that read fine but do not fit together (a landblock's EnvCells against its LandBlockInfo's count): the
+    /// loader copes (the absent cell is missing, the extra one unreachable), so they do not make the file unclean.
+    /// </summary>
+    public IReadOnlyList<DatProblem> Warnings { get; init; } = [];
+
     public bool IsClean => Problems.Count == 0;
 }
 
@@ -20,8 +26,8 @@ public sealed record DatVerifyReport(string File, int Entries, int TypedRecords,
 /// Checks a whole dat: the header, every directory node (counts, order, key ranges, loops), every block chain
 /// (inside the file, no loops, no block used twice, next = 0 on the last block) and parses every record
 /// Lintel has a type for. In a cell dat it also checks each landblock's EnvCells against its LandBlockInfo's
-/// count (the format stores only the count: the cells must be 0x0100 … 0x0100 + NumCells − 1, all present).
-/// Problems are collected, not thrown, so one run reports them all.
+/// count (the format stores only the count: a loader looks for 0x0100 … 0x0100 + NumCells − 1) and reports each
+/// mismatch as a warning. Problems are collected, not thrown, so one run reports them all.
 /// </summary>
 public static class DatVerifier
 {
@@ -167,11 +173,16 @@ public static class DatVerifier
             }
             if ((i & 255) == 0) progress?.Report((i, entries.Count));
         }
-        if (dat.Kind == DatKind.Cell) CheckCellCounts(entries, cellCounts, Add);
+        var warnings = new List<DatProblem>();
+        if (dat.Kind == DatKind.Cell)
+            CheckCellCounts(entries, cellCounts, (id, offset, message) =>
+            {
+                if (warnings.Count < MaxProblems) warnings.Add(new DatProblem(id, offset, message));
+            });
         progress?.Report((entries.Count, entries.Count));
         if (problems.Count >= MaxProblems)
             problems.Add(new DatProblem(null, null, $"stopped after {MaxProblems} problems"));
-        return new DatVerifyReport(dat.Path, entries.Count, typed, raw, problems);
+        return new DatVerifyReport(dat.Path, entries.Count, typed, raw, problems) { Warnings = warnings };
     }
 
     /// <summary>
