@@ -81,21 +81,29 @@ internal static class WorldCommands
         var id = new Argument<string>("id") { Description = "Cell id (0xA9B40100) or a place name from the manifest." };
         var world = WorldOption();
         var json = JsonOption();
-        var cmd = new Command("cell", "One cell: portals, stab list, seen_outside and a geometry summary.") { id, world, json };
+        var cmd = new Command("cell", "One cell: portals, stab list, seen_outside, a geometry summary, its colliders and what the load left out.") { id, world, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var cellId = opened.ResolveCell(p.GetValue(id)!);
             var cell = opened.Graph.GetVisible(cellId) ?? throw new CliUsageException($"cell {cellId} is not in this world");
-            var summary = Describe(cell);
-            if (p.GetValue(json)) CliJson.Write(console.Out, summary);
-            else WriteCell(console.Out, cell);
+            var leftOut = LeftOut(opened.Graph.GetLandblock(cellId.Landblock)!, cell);
+            if (p.GetValue(json)) CliJson.Write(console.Out, Describe(cell, leftOut));
+            else
+            {
+                WriteCell(console.Out, cell);
+                foreach (var f in leftOut) console.Out.WriteLine($"left out     {f.Kind}: {f.Message}");
+            }
             return 0;
         }));
         return cmd;
     }
 
-    private static object Describe(ObjCell cell)
+    /// <summary>What the load left out that concerns this cell: its own dropped objects; for a land cell, its landblock's outdoor ones.</summary>
+    private static List<LandblockFault> LeftOut(Landblock block, ObjCell cell) =>
+        [.. block.Faults.Where(f => f.Cell == cell.Id || (cell is LandCell && f.Cell == block.LandBlockId))];
+
+    private static object Describe(ObjCell cell, List<LandblockFault> leftOut)
     {
         if (cell is EnvCell e)
         {
@@ -121,6 +129,7 @@ internal static class WorldCommands
                 geometry = new { vertices = src.Vertices.Vertices.Count, drawingPolygons = src.Polygons.Count, physicsPolygons = src.PhysicsPolygons.Count, portalPolygons = src.PortalPolygonIds.Count },
                 statics = e.Statics.Count,
                 colliders = Colliders(e.StaticParts, e.StaticShapes),
+                leftOut = leftOut.Select(f => new { kind = f.Kind.ToString(), message = f.Message }),
             };
         }
         var l = (LandCell)cell;
@@ -133,6 +142,7 @@ internal static class WorldCommands
             triangles = new[] { l.First, l.Second }.Select(t => new[] { Vec(t.A), Vec(t.B), Vec(t.C) }),
             building = l.Building is { } b ? new { index = b.Index, model = $"0x{b.ModelId:X8}", portals = b.Portals.Select(x => new { to = x.OtherCell.ToString(), otherPortal = x.OtherPortalIndex, stabList = x.StabList.Select(s => s.ToString()) }) } : null,
             colliders = Colliders(l.StaticParts, l.StaticShapes),
+            leftOut = leftOut.Select(f => new { kind = f.Kind.ToString(), message = f.Message }),
         };
     }
 

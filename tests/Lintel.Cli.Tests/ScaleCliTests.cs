@@ -105,3 +105,47 @@ public class ScaleCliTests : IClassFixture<SynthWorld>
         }
     }
 }
+
+/// <summary>Issue 15: damaged data on the command line: `lintel cell` says what was left out, and an unusable cell is one line and exit 1.</summary>
+public class DamagedWorldCliTests
+{
+    [Fact]
+    public void CellListsWhatWasLeftOutAndAnUnusableCellIsAOneLineError()
+    {
+        using var dir = new Lintel.Dat.Tests.TempDir();
+        const ushort Block = 0x5151;
+        var s = new Lintel.Authoring.StructureBuilder("pair", Block, placement: Lintel.Authoring.Placement.At(new System.Numerics.Vector3(96, 96, 0)));
+        var a = s.AddRoom("a", new Lintel.Authoring.Box3(new(-2, 0, 0), new(2, 4, 3)));
+        var b = s.AddRoom("b", new Lintel.Authoring.Box3(new(-2, 4, 0), new(2, 8, 3)));
+        s.Connect(a, b, Lintel.Authoring.Opening.Door());
+        s.AddStatic(a, 0x01000BFF, new System.Numerics.Vector3(0, 2, 0)); // no such model
+        var built = s.Build();
+        built.Cell("b").Position = new Lintel.Dat.Frame(new System.Numerics.Vector3(float.NaN, 0, 0), System.Numerics.Quaternion.Identity);
+        var region = Lintel.Authoring.TerrainAuthoring.CreateRegion();
+        using (var cell = Lintel.Dat.Container.DatEditor.Create(dir.File("client_cell_1.dat"), Lintel.Dat.Container.DatKind.Cell, 256))
+        {
+            cell.Put(Lintel.Authoring.TerrainAuthoring.LandBlock(Block, region.LandDefs.LandHeightTable, (_, _) => 0));
+            cell.Put(new Lintel.Authoring.LandBlockInfoBuilder(Block).Add(built).Build());
+            foreach (var r in built.CellDatRecords) cell.Put(r);
+            cell.Commit();
+        }
+        using (var portal = Lintel.Dat.Container.DatEditor.Create(dir.File("client_portal.dat"), Lintel.Dat.Container.DatKind.Portal, 1024))
+        {
+            portal.Put(region);
+            foreach (var r in built.PortalDatRecords) portal.Put(r);
+            portal.Commit();
+        }
+
+        var (code, output, err) = WorldCliTests.Run("cell", $"0x{built.CellId("a"):X8}", "--world", dir.Path, "--json");
+        Assert.True(code == 0, err);
+        var left = Assert.Single(JsonDocument.Parse(output).RootElement.GetProperty("leftOut").EnumerateArray());
+        Assert.Equal("DroppedObject", left.GetProperty("kind").GetString());
+        Assert.Contains("0x01000BFF", left.GetProperty("message").GetString());
+
+        (code, _, err) = WorldCliTests.Run("cell", $"0x{built.CellId("b"):X8}", "--world", dir.Path);
+        Assert.Equal(1, code);
+        Assert.StartsWith("lintel: ", err);
+        Assert.Contains($"0x{built.CellId("b"):X8} is unusable", err);
+        Assert.Single(err.Split('\n', StringSplitOptions.RemoveEmptyEntries));
+    }
+}
