@@ -35,6 +35,7 @@ public static class LintelCli
         bench.Subcommands.Add(WalkCommands.BenchWalk(console));
         bench.Subcommands.Add(WalkCommands.BenchCrowd(console));
         bench.Subcommands.Add(ViewCommands.BenchPView(console));
+        bench.Subcommands.Add(StreamBench.Create(console));
         root.Subcommands.Add(bench);
         var parse = root.Parse(args);
         if (parse.Errors.Count > 0)

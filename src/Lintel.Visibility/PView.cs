@@ -38,6 +38,7 @@ public sealed class PView
     private readonly List<CellState> _drawList = new(64);
     private readonly List<int> _outside = new(8);
     private int _stamp;
+    private int _sweepAt = StateSweepFloor;
     private Camera _camera;
     private ViewBasis _basis;
     private EnvCell? _stabRoot;
@@ -105,7 +106,7 @@ public sealed class PView
                     foreach (var door in building.Portals)
                     {
                         portals++;
-                        if (_graph.GetEnvCell(door.OtherCell) is not { } interior || door.OtherPortalIndex >= interior.Portals.Count) continue;
+                        if (!_graph.TryGetEnvCell(door.OtherCell, out var interior) || door.OtherPortalIndex >= interior.Portals.Count) continue;
                         var exit = interior.Portals[door.OtherPortalIndex];
                         int doorHandle = ProjectDoor(interior, exit);
                         if (doorHandle < 0) continue;
@@ -153,6 +154,7 @@ public sealed class PView
     private void ConstructView(Camera camera, EnvCell root, ReadOnlySpan<int> rootRegion, bool drawLandscape, EnvCell? stabRoot)
     {
         _stamp++;
+        if (_states.Count > _sweepAt) SweepStates();
         _camera = camera;
         _basis = new ViewBasis(camera);
         _drawLandscape = drawLandscape;
@@ -176,6 +178,23 @@ public sealed class PView
             }
             ClipPortals(state);
         }
+    }
+
+    /// <summary>Per-cell states kept before old ones are swept; the sweep runs again only when the states have doubled.</summary>
+    private const int StateSweepFloor = 4_096;
+
+    /// <summary>Traversals a cell's state survives unvisited before a sweep may drop it.</summary>
+    private const int StateLifetime = 256;
+
+    /// <summary>
+    /// Drops the states of cells no recent traversal visited, so a camera crossing the world keeps neither a state per
+    /// cell it ever saw nor the cells of landblocks the graph has since unloaded. Amortised O(1) per state; allocates nothing.
+    /// </summary>
+    private void SweepStates()
+    {
+        foreach (var (id, state) in _states)
+            if (_stamp - state.Stamp > StateLifetime) _states.Remove(id);
+        _sweepAt = Math.Max(StateSweepFloor, 2 * _states.Count);
     }
 
     /// <summary>Retail <c>PView::InitCell</c>: a fresh state for this traversal (stamped, never bulk-cleared).</summary>
@@ -229,10 +248,9 @@ public sealed class PView
             CellState? target = null;
             if (!cp.ExitsToOutside)
             {
-                if (_graph.GetEnvCell(cp.OtherCell) is not { } other)
+                if (!_graph.TryGetEnvCell(cp.OtherCell, out var other))
                 {
-                    // Real data has gaps: a portal to a missing cell is an error only when it is in view.
-                    if (ProjectPortalInto(cell, cp, portal, requireEyeOutside: false) > 0) throw cell.MissingNeighbour(p);
+                    if (PortalInView(state, cp, from, to)) throw _graph.PortalError(cell.Id, p, cp.OtherCell); // used: seen through
                     continue;
                 }
                 if (_stabRoot != null && other.Id != _stabRoot.Id && !_stabRoot.StabListContains(other.Id)) continue; // DrawInside seeds from the stab list
@@ -253,6 +271,20 @@ public sealed class PView
                 else AddView(target, handle);
             }
         }
+    }
+
+    /// <summary>Does portal <paramref name="cp"/> of the cell show through any of its view pieces <paramref name="from"/>..<paramref name="to"/>?</summary>
+    private bool PortalInView(CellState state, EnvCellPortal cp, int from, int to)
+    {
+        Span<Vector2> portal = stackalloc Vector2[ScreenClip.MaxVertices];
+        Span<Vector2> clipped = stackalloc Vector2[ScreenClip.MaxVertices];
+        int n = ProjectPortalInto(state.Cell, cp, portal, requireEyeOutside: false);
+        for (int k = from; k < to && n > 0; k++)
+        {
+            var (start, count) = _polygons[state.Polygons[k]];
+            if (ScreenClip.ClipConvex(portal[..n], System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count), clipped) > 0) return true;
+        }
+        return false;
     }
 
     private CellState? InitCellIfNew(EnvCell other)

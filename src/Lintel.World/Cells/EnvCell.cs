@@ -59,28 +59,6 @@ public sealed class EnvCell : ObjCell
 
     public override bool PointInCell(Vector3 landblockPoint) => Structure.CellBsp.PointInCell(Frame.GlobalToLocal(landblockPoint));
 
-    /// <summary>
-    /// Whether a sphere (landblock-local) reaches portal <paramref name="portalIndex"/>'s polygon: within its radius
-    /// of the portal's plane and of the polygon's bounding circle there. Used to tell when a portal is really in use.
-    /// </summary>
-    public bool SphereReachesPortal(int portalIndex, Sphere landblockSphere)
-    {
-        var polygon = Structure.PortalPolygons[Portals[portalIndex].PolygonIndex];
-        var c = Frame.GlobalToLocal(landblockSphere.Center);
-        float r = landblockSphere.Radius + Geometry.Epsilon;
-        if (MathF.Abs(polygon.Plane.Distance(c)) >= r) return false;
-        var mid = Vector3.Zero;
-        foreach (var v in polygon.Vertices) mid += v;
-        mid /= Math.Max(1, polygon.Vertices.Length);
-        float reach = 0;
-        foreach (var v in polygon.Vertices) reach = MathF.Max(reach, Vector3.Distance(v, mid));
-        return Vector3.Distance(c, mid) < reach + r;
-    }
-
-    /// <summary>The error for a portal whose neighbour is not in the world, naming both cells.</summary>
-    public WorldDataException MissingNeighbour(int portalIndex) =>
-        new($"EnvCell {Id} portal {portalIndex} leads to {Portals[portalIndex].OtherCell}, which is not in the world");
-
     public override BoundingType SphereIntersectsCell(Sphere landblockSphere) =>
         Structure.CellBsp.SphereIntersectsCell(Frame.GlobalToLocal(landblockSphere.Center), landblockSphere.Radius);
 }
