@@ -12,6 +12,9 @@ public sealed record BodyShape(Sphere[] Spheres, float StepUpHeight, float StepD
     /// <summary>Retail's dummy sphere for objects whose Setup has none.</summary>
     public static readonly Sphere DummySphere = new(new Vector3(0, 0, 0.1f), 0.1f);
 
+    /// <summary>The Setup (0x02……) the shape was read from, which is also what draws the body; 0 when made by hand.</summary>
+    public uint SetupId { get; init; }
+
     public static BodyShape FromSetup(Setup setup)
     {
         var spheres = setup.Spheres.Count == 0
@@ -20,7 +23,7 @@ public sealed record BodyShape(Sphere[] Spheres, float StepUpHeight, float StepD
         foreach (var s in spheres)
             if (!(s.Radius > 0) || !float.IsFinite(s.Radius) || !float.IsFinite(s.Center.X + s.Center.Y + s.Center.Z))
                 throw new ArgumentException($"Setup 0x{setup.Id:X8} has a sphere with centre {s.Center} and radius {s.Radius}; radii must be positive and finite");
-        return new BodyShape(spheres, setup.StepUpHeight, setup.StepDownHeight, setup.Height, setup.Radius);
+        return new BodyShape(spheres, setup.StepUpHeight, setup.StepDownHeight, setup.Height, setup.Radius) { SetupId = setup.Id };
     }
 
     public Sphere Foot => Spheres[0];

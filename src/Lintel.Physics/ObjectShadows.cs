@@ -1,4 +1,5 @@
 using Lintel.World;
+using Lintel.World.Cells;
 
 namespace Lintel.Physics;
 
@@ -8,7 +9,7 @@ namespace Lintel.Physics;
 /// array), so other bodies' sweeps collide with it from any of them. One registry per simulated world, owned by
 /// its caller; bodies sharing it see each other. Not thread-safe: run the bodies of one registry on one thread.
 /// </summary>
-public sealed class ObjectShadows
+public sealed class ObjectShadows : IShadowObjectSource
 {
     private static readonly PhysicsBody[] None = [];
     private readonly Dictionary<CellId, List<PhysicsBody>> _byCell = [];
@@ -19,6 +20,25 @@ public sealed class ObjectShadows
 
     /// <summary>Number of cells holding at least one body.</summary>
     public int OccupiedCells => _byCell.Count;
+
+    /// <summary>The bodies shadowed into <paramref name="cell"/> as drawable objects (their Setup, committed frame and cylinder).</summary>
+    public void AddShadowObjects(CellId cell, List<CellObject> into)
+    {
+        ArgumentNullException.ThrowIfNull(into);
+        if (!_byCell.TryGetValue(cell, out var list)) return;
+        foreach (var body in list)
+        {
+            var p = body.Position;
+            into.Add(new CellObject(CellObjectKind.Body, body.Shape.SetupId, cell, p.Cell.Landblock, p.Frame, 1, body.Shape.Radius, body.Shape.Height, body));
+        }
+    }
+
+    /// <summary>Every cell holding a body.</summary>
+    public void AddOccupiedCells(List<CellId> into)
+    {
+        ArgumentNullException.ThrowIfNull(into);
+        foreach (var id in _byCell.Keys) into.Add(id);
+    }
 
     internal void Add(CellId cell, PhysicsBody body)
     {

@@ -62,12 +62,13 @@ public sealed class FrameRenderer
             {
                 case PlanStepKind.Landscape:
                     DrawLandscape(frame);
+                    DrawObjects(frame, step.Objects, PixelSource.BuildingExterior, 0);
                     break;
                 case PlanStepKind.ClearDepth:
                     raster.ClearDepth();
                     break;
                 case PlanStepKind.Cell:
-                    DrawCell(frame, step.Cell);
+                    if (DrawCell(frame, step.Cell)) DrawObjects(frame, step.Objects, PixelSource.Cell, step.Cell.Value);
                     break;
                 default:
                     frame.Problems.Add($"unknown plan step {step.Kind}");
@@ -166,30 +167,43 @@ public sealed class FrameRenderer
             var gfx = building.Model.Source;
             DrawModel(f, landblock.Id, gfx, building.ShellFrame, building.Model.Scale);
         }
-        if (!f.Options.CellStatics || _models == null) return;
-        foreach (var stat in landblock.Statics) DrawStatic(f, landblock.Id, stat);
     }
 
-    private void DrawCell(FrameContext f, CellId id)
+    private bool DrawCell(FrameContext f, CellId id)
     {
         var cell = f.Graph.GetEnvCell(id);
         if (cell == null)
         {
             f.Problems.Add($"plan names EnvCell {id}, which the graph does not have");
-            return;
+            return false;
         }
         _raster!.SetWriter(PixelSource.Cell, id.Value);
         var mesh = _meshes.For(cell.Structure.Source);
         _meshRenderer!.Draw(mesh, ModelToCamera(f.Camera, id.Landblock, cell.Frame), cell.SurfaceIds, f.Materials, f.Shading);
-        if (!f.Options.CellStatics || _models == null) return;
-        foreach (var stat in cell.Statics) DrawStatic(f, id.Landblock, stat); // static frames are in the landblock's frame, like the cell's own
+        return true;
     }
 
-    /// <summary>A static object: a GfxObj at its frame, or a Setup's parts at rest (unknown ids draw nothing).</summary>
-    private void DrawStatic(FrameContext f, ushort landblock, StaticObject stat)
+    /// <summary>
+    /// A step's objects (retail <c>DrawObjCellForDummies</c>: the cell's object lists, clipped to its region like the
+    /// cell): statics and bodies by their model's parts; a body whose model has nothing to draw as a stand-in prism of
+    /// its cylinder, so it is never invisible.
+    /// </summary>
+    private void DrawObjects(FrameContext f, IReadOnlyList<CellObject> objects, PixelSource source, uint cell)
     {
-        foreach (var part in _models!.GetParts(stat.ModelId))
-            DrawModel(f, landblock, part.GfxObj, stat.Frame.Combine(part.Frame), part.Scale);
+        if (!f.Options.CellStatics || objects.Count == 0) return;
+        for (int i = 0; i < objects.Count; i++)
+        {
+            var o = objects[i];
+            _raster!.SetWriter(o.Kind == CellObjectKind.Body ? PixelSource.Body : source, cell);
+            var parts = _models?.GetParts(o.ModelId) ?? [];
+            foreach (var part in parts)
+                DrawModel(f, o.Landblock, part.GfxObj, o.Frame.Combine(part.Frame), part.Scale * o.Scale);
+            if (parts.Count == 0 && o.Kind == CellObjectKind.Body && o.Radius > 0 && o.Height > 0)
+            {
+                var toCamera = Matrix4x4.CreateScale(o.Radius, o.Radius, o.Height) * ModelToCamera(f.Camera, o.Landblock, o.Frame);
+                _meshRenderer!.Draw(BodyStandIn.Mesh, toCamera, null, BodyStandIn.Materials, f.Shading);
+            }
+        }
     }
 
     /// <summary>A GfxObj placed by <paramref name="frame"/> in <paramref name="landblock"/>'s frame, uniformly scaled.</summary>

@@ -17,4 +17,7 @@ public enum PixelSource : byte
 
     /// <summary>An EnvCell's geometry or one of its static objects; the cell id is in <see cref="RenderedFrame.CellIds"/>.</summary>
     Cell,
+
+    /// <summary>A moving body drawn in a step (the step's cell id, if any, is in <see cref="RenderedFrame.CellIds"/>).</summary>
+    Body,
 }

@@ -64,7 +64,15 @@ public enum PlanStepKind
 }
 
 /// <summary>One ordered step of a frame plan.</summary>
-public sealed record PlanStep(PlanStepKind Kind, CellId Cell, ScreenRegion Region);
+public sealed record PlanStep(PlanStepKind Kind, CellId Cell, ScreenRegion Region)
+{
+    /// <summary>
+    /// The objects this step draws, clipped to its region (retail draws each visible cell's object lists in that
+    /// cell's turn): for a cell step the cell's statics and the bodies shadowed into it; for a landscape step the
+    /// outdoor statics and bodies of the land cells it draws. An object in a cell that is not visible is in no step.
+    /// </summary>
+    public IReadOnlyList<Lintel.World.Cells.CellObject> Objects { get; init; } = [];
+}
 
 /// <summary>
 /// The output of visibility for one frame, in draw order: the seam between PView and any renderer. From an

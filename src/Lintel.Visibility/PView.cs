@@ -28,36 +28,66 @@ public sealed class PView
         public bool Drawn;
         public bool Queued;
         public float Distance;
+        public int CountedFrame;
     }
 
     private readonly CellGraph _graph;
+    private readonly IShadowObjectSource? _shadows;
     private readonly Dictionary<CellId, CellState> _states = new();
     private readonly List<Vector2> _vertices = new(1024);
     private readonly List<(int Start, int Count)> _polygons = new(256);
     private readonly List<CellState> _todo = new(64);
     private readonly List<CellState> _drawList = new(64);
     private readonly List<int> _outside = new(8);
+    private readonly List<CellId> _occupied = new(64);
+    private readonly FramePlanBuffer _planScratch = new();
     private int _stamp;
+    private int _frame;
     private Camera _camera;
     private ViewBasis _basis;
     private EnvCell? _stabRoot;
     private bool _drawLandscape;
     private int _portalsTested, _clips, _reprocessed;
 
-    public PView(CellGraph graph) => _graph = graph;
+    /// <param name="graph">The world.</param>
+    /// <param name="shadows">Where the bodies shadowed into cells come from (a physics registry); null to list only static objects.</param>
+    public PView(CellGraph graph, IShadowObjectSource? shadows = null)
+    {
+        ArgumentNullException.ThrowIfNull(graph);
+        _graph = graph;
+        _shadows = shadows;
+    }
+
+    /// <summary>Landblocks drawn around the camera's by a landscape step: 1 = the 3×3 block (retail's near landscape).</summary>
+    public const int LandscapeRadius = 1;
 
     // ---------------------------------------------------------------- the decision
 
     /// <summary>
     /// Retail <c>SmartBox::RenderNormalMode</c>: one decision per frame from the viewer's physics cell. A land cell
     /// draws the landscape (and building interiors through their doors); an EnvCell draws inside, with the
-    /// landscape only through exit portals and only when the cell's <c>seen_outside</c> allows.
+    /// landscape only through exit portals and only when the cell's <c>seen_outside</c> allows. Allocates the
+    /// returned plan; a per-frame caller uses <see cref="BuildFrame(Camera, CellId, FramePlanBuffer)"/>.
     /// </summary>
     public FramePlan BuildFrame(Camera camera, CellId root)
     {
+        BuildFrame(camera, root, _planScratch);
+        return _planScratch.ToPlan();
+    }
+
+    /// <summary>
+    /// <see cref="BuildFrame(Camera, CellId)"/> into reusable storage: the same plan, with each step's objects (the
+    /// cell's statics and the bodies shadowed into it), and no allocation once <paramref name="into"/> and this
+    /// instance are warm.
+    /// </summary>
+    public void BuildFrame(Camera camera, CellId root, FramePlanBuffer into)
+    {
+        ArgumentNullException.ThrowIfNull(into);
         Validate(camera);
         var cell = _graph.GetVisible(root) ?? throw new ArgumentException($"cell {root} is not in the world", nameof(root));
-        return cell is EnvCell env ? DrawInside(camera, env) : DrawOutside(camera, (LandCell)cell);
+        into.Begin(camera, root);
+        if (cell is EnvCell env) DrawInside(camera, env, into);
+        else DrawOutside(camera, into);
     }
 
     private static void Validate(in Camera c)
@@ -67,39 +97,40 @@ public sealed class PView
             throw new ArgumentException($"camera eye {c.Eye}, yaw {c.YawDegrees}, pitch {c.PitchDegrees}, fov {c.FovYDegrees}, aspect {c.Aspect}: needs finite values, 1 < fov < 179 and aspect > 0", nameof(c));
     }
 
-    /// <summary>Retail <c>PView::DrawInside</c>: stab-list seeded traversal from an EnvCell.</summary>
-    private FramePlan DrawInside(Camera camera, EnvCell root)
+    /// <summary>Retail <c>PView::DrawInside</c>: stab-list seeded traversal from an EnvCell, then <c>DrawCells</c>' order.</summary>
+    private void DrawInside(Camera camera, EnvCell root, FramePlanBuffer into)
     {
         BeginFrame(camera);
         _fullScreenHandle[0] = AddPolygon(ScreenPolygonFull);
         ConstructView(camera, root, _fullScreenHandle, drawLandscape: root.SeenOutside, stabRoot: root);
-        var steps = new List<PlanStep>();
-        var outside = Region(_outside);
-        bool landscape = !outside.IsEmpty;
-        if (landscape)
+        if (_outside.Count > 0)
         {
-            steps.Add(new PlanStep(PlanStepKind.Landscape, CellId.None, outside));
-            steps.Add(new PlanStep(PlanStepKind.ClearDepth, CellId.None, outside)); // retail's conditional Z-only clear
+            int first = CopyPolygons(_outside, into);
+            into.SetOutsideView(first, _outside.Count);
+            int objects = into.ObjectTotal;
+            AddLandscapeObjects(camera, into);
+            into.AddStep(PlanStepKind.Landscape, CellId.None, first, _outside.Count, objects);
+            into.AddStep(PlanStepKind.ClearDepth, CellId.None, first, _outside.Count, into.ObjectTotal); // retail's conditional Z-only clear
         }
-        foreach (var s in _drawList) steps.Add(new PlanStep(PlanStepKind.Cell, s.Cell.Id, Region(s.Polygons)));
-        return new FramePlan(camera, root.Id, landscape, outside, steps, Stats());
+        AddCellSteps(into);
+        into.Finish(Stats());
     }
 
     /// <summary>The landscape pass: everything outdoors, plus each building interior seen through its doors (retail <c>ConstructView(CBldPortal*)</c>).</summary>
-    private FramePlan DrawOutside(Camera camera, LandCell root)
+    private void DrawOutside(Camera camera, FramePlanBuffer into)
     {
         BeginFrame(camera);
-        var steps = new List<PlanStep> { new(PlanStepKind.Landscape, CellId.None, ScreenRegion.FullScreen) };
-        var seen = new HashSet<CellId>();
+        int full = into.AddPolygon(ScreenPolygonFull);
+        into.SetOutsideView(full, 1);
+        AddLandscapeObjects(camera, into);
+        into.AddStep(PlanStepKind.Landscape, CellId.None, full, 1, 0);
+        _frame++;
         int portals = 0, clips = 0, cells = 0, reprocessed = 0;
-        for (int dx = -1; dx <= 1; dx++)
+        for (int dx = -LandscapeRadius; dx <= LandscapeRadius; dx++)
         {
-            for (int dy = -1; dy <= 1; dy++)
+            for (int dy = -LandscapeRadius; dy <= LandscapeRadius; dy++)
             {
-                int bx = (camera.Landblock >> 8) + dx, by = (camera.Landblock & 0xFF) + dy;
-                if ((uint)bx > 0xFE || (uint)by > 0xFE) continue;
-                var block = _graph.GetLandblock((ushort)(bx << 8 | by));
-                if (block == null) continue;
+                if (LandscapeBlock(camera, dx, dy) is not { } block) continue;
                 foreach (var building in block.Buildings)
                 {
                     foreach (var door in building.Portals)
@@ -115,24 +146,108 @@ public sealed class PView
                         portals += _portalsTested;
                         clips += _clips;
                         reprocessed += _reprocessed;
-                        var doorRegion = Region(doorHandle);
-                        steps.Add(new PlanStep(PlanStepKind.ClearDepth, CellId.None, doorRegion));
+                        int doorPolygon = CopyPolygon(doorHandle, into);
+                        into.AddStep(PlanStepKind.ClearDepth, CellId.None, doorPolygon, 1, into.ObjectTotal);
                         foreach (var s in _drawList)
                         {
-                            steps.Add(new PlanStep(PlanStepKind.Cell, s.Cell.Id, Region(s.Polygons)));
-                            if (seen.Add(s.Cell.Id)) cells++;
+                            if (s.CountedFrame != _frame)
+                            {
+                                s.CountedFrame = _frame;
+                                cells++;
+                            }
                         }
+                        AddCellSteps(into);
                     }
                 }
             }
         }
-        return new FramePlan(camera, root.Id, true, ScreenRegion.FullScreen, steps, new PViewStats(cells, portals, clips, reprocessed));
+        into.Finish(new PViewStats(cells, portals, clips, reprocessed));
+    }
+
+    /// <summary>The landblock (dx, dy) from the camera's, if it is in range and in the world.</summary>
+    private Landblock? LandscapeBlock(in Camera camera, int dx, int dy)
+    {
+        int bx = (camera.Landblock >> 8) + dx, by = (camera.Landblock & 0xFF) + dy;
+        if ((uint)bx > 0xFE || (uint)by > 0xFE) return null;
+        return _graph.GetLandblock((ushort)(bx << 8 | by));
+    }
+
+    /// <summary>Appends the draw list as cell steps, each with its view polygons and its objects (retail <c>DrawCells</c> → <c>DrawObjCellForDummies</c>).</summary>
+    private void AddCellSteps(FramePlanBuffer into)
+    {
+        foreach (var s in _drawList)
+        {
+            int first = CopyPolygons(s.Polygons, into);
+            int objects = into.ObjectTotal;
+            AddCellObjects(s.Cell, into.ObjectList);
+            into.AddStep(PlanStepKind.Cell, s.Cell.Id, first, s.Polygons.Count, objects);
+        }
+    }
+
+    /// <summary>An EnvCell's objects: its statics (in its landblock's frame), then the bodies shadowed into it.</summary>
+    private void AddCellObjects(EnvCell cell, List<CellObject> into)
+    {
+        var statics = cell.Statics;
+        for (int i = 0; i < statics.Count; i++)
+            into.Add(new CellObject(CellObjectKind.Static, statics[i].ModelId, cell.Id, cell.Id.Landblock, statics[i].Frame, 1, 0, 0, null));
+        _shadows?.AddShadowObjects(cell.Id, into);
+    }
+
+    /// <summary>
+    /// The objects of the land cells the landscape draws (retail <c>LScape::draw</c> over each land cell's object list):
+    /// every outdoor static of the landscape's landblocks, attributed to the land cell holding its origin, and the
+    /// bodies shadowed into their land cells.
+    /// </summary>
+    private void AddLandscapeObjects(in Camera camera, FramePlanBuffer into)
+    {
+        var list = into.ObjectList;
+        for (int dx = -LandscapeRadius; dx <= LandscapeRadius; dx++)
+        {
+            for (int dy = -LandscapeRadius; dy <= LandscapeRadius; dy++)
+            {
+                if (LandscapeBlock(camera, dx, dy) is not { } block) continue;
+                var statics = block.Statics;
+                for (int i = 0; i < statics.Count; i++)
+                    list.Add(new CellObject(CellObjectKind.Static, statics[i].ModelId, LandCellOf(block.Id, statics[i].Frame.Origin), block.Id, statics[i].Frame, 1, 0, 0, null));
+            }
+        }
+        if (_shadows == null) return;
+        _occupied.Clear();
+        _shadows.AddOccupiedCells(_occupied);
+        foreach (var id in _occupied)
+        {
+            if (!id.IsLandCell) continue;
+            int dx = (id.Landblock >> 8) - (camera.Landblock >> 8), dy = (id.Landblock & 0xFF) - (camera.Landblock & 0xFF);
+            if (Math.Abs(dx) > LandscapeRadius || Math.Abs(dy) > LandscapeRadius) continue;
+            _shadows.AddShadowObjects(id, list);
+        }
+    }
+
+    /// <summary>The land cell of <paramref name="landblock"/> under a landblock-local point (clamped to the block: an object standing just past its edge belongs to its last cell).</summary>
+    private static CellId LandCellOf(ushort landblock, Vector3 p)
+    {
+        int cx = Math.Clamp((int)MathF.Floor(p.X / LandDefs.CellLength), 0, LandDefs.CellsPerBlock - 1);
+        int cy = Math.Clamp((int)MathF.Floor(p.Y / LandDefs.CellLength), 0, LandDefs.CellsPerBlock - 1);
+        return CellId.LandCell((byte)(landblock >> 8), (byte)landblock, cx, cy);
+    }
+
+    private int CopyPolygons(List<int> handles, FramePlanBuffer into)
+    {
+        int first = into.PolygonTotal;
+        foreach (int h in handles) CopyPolygon(h, into);
+        return first;
+    }
+
+    private int CopyPolygon(int handle, FramePlanBuffer into)
+    {
+        var (start, count) = _polygons[handle];
+        return into.AddPolygon(System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count));
     }
 
     // ---------------------------------------------------------------- the traversal
 
     /// <summary>
-    /// The traversal alone from an EnvCell (what <see cref="BuildFrame"/> runs inside), for benchmarks and tools:
+    /// The traversal alone from an EnvCell (what <see cref="BuildFrame(Camera, CellId)"/> runs inside), for benchmarks and tools:
     /// fills <see cref="VisibleCount"/> / <see cref="VisibleCell"/> and the outside view without building a plan.
     /// Allocation-free once warm.
     /// </summary>
@@ -366,25 +481,6 @@ public sealed class PView
 
     /// <summary>Polygons of the outside view of the last traversal.</summary>
     public int OutsidePolygonCount => _outside.Count;
-
-    private ScreenRegion Region(int handle) => new([Polygon(handle)]);
-
-    private ScreenPolygon Polygon(int handle)
-    {
-        var (start, count) = _polygons[handle];
-        return new ScreenPolygon(_vertices.GetRange(start, count));
-    }
-
-    private ScreenRegion Region(List<int> handles)
-    {
-        var polys = new List<ScreenPolygon>(handles.Count);
-        foreach (int h in handles)
-        {
-            var (start, count) = _polygons[h];
-            polys.Add(new ScreenPolygon(_vertices.GetRange(start, count)));
-        }
-        return new ScreenRegion(polys);
-    }
 
     private PViewStats Stats() => new(_drawList.Count, _portalsTested, _clips, _reprocessed);
 }

@@ -16,6 +16,7 @@ public sealed class SampleWorldFixture : IDisposable
 
     public WorldManifest Manifest => _host.Manifest;
     public CellGraph Graph => _host.Graph;
+    public Lintel.World.Sources.DatWorldSource Source => _host.Source;
     public DatAssetSource Assets { get; }
 
     public (Camera Camera, CellId Root) View(string name, float aspect = 16f / 9)

@@ -221,7 +221,8 @@ public class FrameRendererTests
         var room = Scenes.Room(Scenes.BoxRoom(), RoomOrigin, statics: [new StaticObject(crate.Id, new AFrame(RoomOrigin + new Vector3(4, 6, 0), Quaternion.Identity))]);
         var graph = new TestWorld().Add(Scenes.FlatLandblock(Scenes.Block, cells: [room])).Graph();
         var camera = Scenes.Camera(RoomOrigin + new Vector3(4, 2, 0.5f), aspect: (float)W / H);
-        var plan = IndoorPlan(camera, room, seenOutside: false);
+        var plan = new PView(graph).BuildFrame(camera, room.Id); // the plan lists the cell's statics in its step
+        Assert.Contains(plan.Steps, s => s.Cell == room.Id && s.Objects.Any(o => o.ModelId == crate.Id && o.Kind == CellObjectKind.Static));
         var materials = Scenes.RoomMaterials().Add(0x08000050, new Rgba(20, 20, 200));
 
         var withStatics = new FrameRenderer(graph, materials, new TestModels(crate)).Render(plan, W, H, Flat);
@@ -231,8 +232,9 @@ public class FrameRendererTests
         Assert.Equal(3.5f, withStatics.Depth[H / 2 * W + W / 2], 2);
 
         var without = new FrameRenderer(graph, materials).Render(plan, W, H, Flat);
-        // Without a model source the ray runs on through the door, where this plan draws nothing.
-        Assert.Equal(PixelSource.Clear, without.SourceAt(W / 2, H / 2));
+        // Without a model source the ray runs on through the door, to what the plan draws there.
+        Assert.NotEqual(PixelSource.Cell, without.SourceAt(W / 2, H / 2));
+        Assert.NotEqual(new Rgba(20, 20, 200), without.ColorAt(W / 2, H / 2));
     }
 
     [Fact]
