@@ -26,6 +26,7 @@ public static class LintelCli
         root.Subcommands.Add(WalkCommands.Walk(console));
         root.Subcommands.Add(ViewCommands.PView(console));
         root.Subcommands.Add(ViewCommands.Render(console));
+        root.Subcommands.Add(ServeCommand.Create(console));
         var bench = new Command("bench", "Measure Lintel's hot paths on this machine and world.");
         bench.Subcommands.Add(WalkCommands.BenchWalk(console));
         bench.Subcommands.Add(ViewCommands.BenchPView(console));

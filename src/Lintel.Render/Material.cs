@@ -50,6 +50,14 @@ public sealed class Material
     public Rgba Color { get; }
 
     public bool HasTexture => _texels != null;
+
+    /// <summary>The texture as an RGBA image (a copy), or null for a solid material: what a GPU renderer uploads.</summary>
+    public RgbaImage? ToImage()
+    {
+        if (_texels == null) return null;
+        var bytes = MemoryMarshal.AsBytes(_texels.AsSpan()).ToArray();
+        return new RgbaImage(TextureWidth, TextureHeight, bytes);
+    }
     public int TextureWidth { get; }
     public int TextureHeight { get; }
     public MaterialBlend Blend { get; }

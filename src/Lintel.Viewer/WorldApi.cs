@@ -1,0 +1,263 @@
+using System.Collections.Concurrent;
+using System.Numerics;
+using System.Text.Json;
+using Lintel.Dat.Records;
+using Lintel.Dat.Textures;
+using Lintel.Render;
+using Lintel.World;
+using LandDefs = Lintel.World.LandDefs;
+
+namespace Lintel.Viewer;
+
+/// <summary>A request for something the world does not have (404), or a malformed id (400).</summary>
+internal sealed class ApiException(int status, string message) : Exception(message)
+{
+    public int Status { get; } = status;
+}
+
+/// <summary>
+/// The world as the page needs it, one JSON document (or PNG) per id, built once and cached: the manifest's places
+/// and views, landblocks (terrain, retail texture merging per land cell, building shells, outdoor statics, the map),
+/// EnvCells (geometry as the software renderer meshes it, portals, stab list, statics), models, surfaces and textures.
+/// Positions are in each record's own frame, as the dats give them; the page places them.
+/// </summary>
+internal sealed class WorldApi
+{
+    private static readonly JsonSerializerOptions Json = new() { PropertyNamingPolicy = JsonNamingPolicy.CamelCase };
+    private readonly ViewerWorld _world;
+    private readonly ConcurrentDictionary<string, byte[]> _cache = new();
+    private readonly MeshCache _meshes = new();
+
+    public WorldApi(ViewerWorld world) => _world = world;
+
+    public byte[] Health(int sessions) => Serialize(new
+    {
+        world = Path.GetFullPath(_world.Directory),
+        landblocks = _world.Landblocks.Count,
+        cells = _world.EnvCellCount,
+        landCells = _world.Landblocks.Count * LandDefs.CellsPerBlock * LandDefs.CellsPerBlock,
+        sessions,
+    });
+
+    public byte[] WorldInfo() => Cached("world", () => new
+    {
+        name = _world.Manifest?.Name ?? Path.GetFileName(Path.GetFullPath(_world.Directory)),
+        landblocks = _world.Landblocks.Select(Hex16),
+        bodySetup = Hex(_world.BodySetup.Id),
+        body = new
+        {
+            spheres = _world.BodyShape.Spheres.Select(s => new { center = V(s.Center), radius = s.Radius }),
+            height = _world.BodyShape.Height,
+            radius = _world.BodyShape.Radius,
+        },
+        tickRate = (int)Math.Round(1 / Simulation.TickSeconds),
+        places = (_world.Manifest?.Places ?? []).Select(p => new { name = p.Name, cell = p.Cell, position = p.Position, description = p.Description }),
+        views = (_world.Manifest?.Views ?? []).Select(v => new { name = v.Name, cell = v.Cell, eye = v.Eye, yaw = v.Yaw, pitch = v.Pitch, fov = v.Fov, description = v.Description }),
+        terrain = TerrainInfo(),
+    });
+
+    /// <summary>The Region's terrain textures and alpha maps (surface-texture ids the page fetches as PNG), or null when it has none.</summary>
+    private object? TerrainInfo()
+    {
+        var merge = _world.Source.Region.Terrain.LandSurfaces.TexMerge;
+        if (merge.TerrainDescs.Count == 0) return null;
+        var types = Enumerable.Range(0, TerrainBlend.RoadType + 1).Select(t => TerrainBlend.TerrainTexture(merge, t) is { } tex ? new { texture = Hex(tex.TextureId), tiling = Math.Max(1u, tex.TexTiling) } : null);
+        return new { types, alphaMaps = TerrainBlend.AlphaMaps(merge).Select(Hex) };
+    }
+
+    public byte[] LandblockJson(string idText)
+    {
+        ushort id = ParseLandblock(idText);
+        return Cached("lb" + id, () =>
+        {
+            var block = _world.Graph.GetLandblock(id) ?? throw new ApiException(404, $"landblock 0x{id:X4} is not in this world");
+            var t = block.Terrain;
+            var merge = _world.Source.Region.Terrain.LandSurfaces.TexMerge;
+            var palette = TerrainPalette.Default;
+            var cells = new List<object>(64);
+            for (int cx = 0; cx < LandDefs.CellsPerBlock; cx++)
+            {
+                for (int cy = 0; cy < LandDefs.CellsPerBlock; cy++)
+                {
+                    uint code = TerrainBlend.PaletteCode(t.TerrainWord(cx, cy), t.TerrainWord(cx + 1, cy), t.TerrainWord(cx + 1, cy + 1), t.TerrainWord(cx, cy + 1));
+                    var blend = merge.TerrainDescs.Count > 0 ? TerrainBlend.Select(merge, code) : null;
+                    cells.Add(new
+                    {
+                        split = t.CellSplitsSouthWestToNorthEast(cx, cy) ? "sw-ne" : "se-nw",
+                        blend = blend == null ? null : new
+                        {
+                            baseType = blend.BaseType,
+                            overlays = blend.Overlays.Select(o => new[] { o.TerrainType, o.AlphaMap, o.Rotation }),
+                            roads = blend.Roads.Select(o => new[] { o.TerrainType, o.AlphaMap, o.Rotation }),
+                        },
+                    });
+                }
+            }
+            var colors = new List<int[]>(81);
+            for (int vx = 0; vx <= LandDefs.CellsPerBlock; vx++)
+                for (int vy = 0; vy <= LandDefs.CellsPerBlock; vy++)
+                {
+                    var c = palette.For(t.TerrainWord(vx, vy));
+                    colors.Add([c.R, c.G, c.B]);
+                }
+            return new
+            {
+                id = Hex16(id),
+                heights = t.Heights.ToArray().Select(h => MathF.Round(h, 3)),
+                colors,
+                cells,
+                flatDungeon = t.AllHeightsZero && block.Buildings.Count == 0 && block.EnvCells.Count > 0,
+                buildings = block.Buildings.Select(b => new
+                {
+                    model = Hex(b.Model.GfxObjId),
+                    frame = F(b.ShellFrame),
+                    scale = b.Model.Scale,
+                    portals = b.Portals.Select(p => p.OtherCell.ToString()),
+                }),
+                statics = block.Statics.Select(s => new { model = Hex(s.ModelId), frame = F(s.Frame) }),
+                envCells = block.EnvCells.OrderBy(c => c.Id.Value).Select(c => new { id = c.Id.ToString(), bounds = Bounds(c), seenOutside = c.SeenOutside }),
+            };
+        });
+    }
+
+    public byte[] CellJson(string idText)
+    {
+        var id = ParseCell(idText);
+        return Cached("cell" + id.Value, () =>
+        {
+            var cell = _world.Graph.GetEnvCell(id) ?? throw new ApiException(404, $"EnvCell {id} is not in this world");
+            var polys = cell.Structure.PortalPolygons;
+            return new
+            {
+                id = id.ToString(),
+                frame = F(cell.Frame),
+                seenOutside = cell.SeenOutside,
+                stabList = cell.StabList.Select(s => s.ToString()),
+                portals = cell.Portals.Select(p => new
+                {
+                    other = p.ExitsToOutside ? null : p.OtherCell.ToString(),
+                    vertices = polys[p.PolygonIndex].Vertices.Select(V),
+                }),
+                mesh = MeshJson(_meshes.For(cell.Structure.Source)),
+                surfaces = cell.SurfaceIds.Select(Hex),
+                statics = cell.Statics.Select(s => new { model = Hex(s.ModelId), frame = F(s.Frame) }),
+                bounds = Bounds(cell),
+            };
+        });
+    }
+
+    public byte[] ModelJson(string idText)
+    {
+        uint id = ParseId(idText, "model");
+        return Cached("model" + id, () =>
+        {
+            if (id >> 24 == 0x02)
+            {
+                if (!_world.Source.Portal.Contains(id)) throw new ApiException(404, $"Setup 0x{id:X8} is not in this world");
+                var parts = _world.Assets.GetParts(id);
+                return (object)new { kind = "setup", parts = parts.Select(p => new { gfx = Hex(p.GfxObj.Id), frame = F(p.Frame), scale = p.Scale }) };
+            }
+            var gfx = _world.Assets.GetGfxObj(id) ?? throw new ApiException(404, $"GfxObj 0x{id:X8} is not in this world (or cannot be read)");
+            return new { kind = "gfx", mesh = MeshJson(_meshes.For(gfx)), surfaces = gfx.Surfaces.Select(Hex) };
+        });
+    }
+
+    public byte[] SurfaceJson(string idText)
+    {
+        uint id = ParseId(idText, "surface");
+        return Cached("surface" + id, () =>
+        {
+            var m = _world.Assets.GetMaterial(id);
+            return new
+            {
+                color = new[] { m.Color.R, m.Color.G, m.Color.B },
+                blend = m.Blend switch { MaterialBlend.AlphaTest => "alphatest", MaterialBlend.Translucent => "translucent", _ => "opaque" },
+                opacity = m.Opacity,
+                luminous = m.Luminous,
+                texture = m.HasTexture,
+                fallback = m.IsFallback,
+            };
+        });
+    }
+
+    /// <summary>A Surface's texture (0x08……, through the clip-map rule) or a SurfaceTexture's (0x05……, for terrain and alpha maps) as PNG.</summary>
+    public byte[] TexturePng(string idText)
+    {
+        uint id = ParseId(idText, "texture");
+        return _cache.GetOrAdd("tex" + id, _ =>
+        {
+            uint kind = id >> 24;
+            RgbaImage? image = kind switch
+            {
+                0x08 => _world.Assets.GetMaterial(id).ToImage(),
+                0x05 => DecodeSurfaceTexture(id),
+                _ => throw new ApiException(400, $"0x{id:X8} is neither a Surface (0x08……) nor a SurfaceTexture (0x05……)"),
+            };
+            return PngFile.Encode(image ?? throw new ApiException(404, $"0x{id:X8} has no texture"));
+        });
+    }
+
+    private RgbaImage DecodeSurfaceTexture(uint id)
+    {
+        try
+        {
+            var portal = _world.Source.Portal;
+            var tex = portal.ReadRecord<SurfaceTexture>(id);
+            if (tex.RenderSurfaceIds.Count == 0) throw new ApiException(404, $"SurfaceTexture 0x{id:X8} lists no render surfaces");
+            var render = portal.ReadRecord<RenderSurface>(tex.RenderSurfaceIds[0]);
+            var palette = TextureDecoder.RequiresPalette(render.Format) && render.DefaultPaletteId is uint p and not 0 ? portal.ReadRecord<Palette>(p) : null;
+            return TextureDecoder.Decode(render, palette, default);
+        }
+        catch (Exception e) when (e is Lintel.Dat.DatFormatException or Lintel.Dat.Container.DatEntryNotFoundException or TextureDecodeException)
+        {
+            throw new ApiException(404, $"SurfaceTexture 0x{id:X8}: {e.Message}");
+        }
+    }
+
+    private static object MeshJson(Mesh mesh) => new
+    {
+        positions = mesh.Positions.SelectMany(p => new[] { R(p.X), R(p.Y), R(p.Z) }),
+        uvs = mesh.UVs.SelectMany(p => new[] { R(p.X), R(p.Y) }),
+        indices = mesh.Indices,
+        parts = mesh.Parts.Select(p => new { surface = p.SurfaceIndex, first = p.FirstTriangle, count = p.TriangleCount, twoSided = p.TwoSided }),
+    };
+
+    /// <summary>An EnvCell's box in its landblock's frame (for the map).</summary>
+    private object Bounds(Lintel.World.Cells.EnvCell cell)
+    {
+        var mesh = _meshes.For(cell.Structure.Source);
+        var min = new Vector3(float.MaxValue);
+        var max = new Vector3(float.MinValue);
+        foreach (var p in mesh.Positions.Length > 0 ? mesh.Positions : [Vector3.Zero])
+        {
+            var g = cell.Frame.LocalToGlobal(p);
+            min = Vector3.Min(min, g);
+            max = Vector3.Max(max, g);
+        }
+        return new { min = V(min), max = V(max) };
+    }
+
+    private byte[] Cached(string key, Func<object> build) => _cache.GetOrAdd(key, _ => Serialize(build()));
+
+    private static byte[] Serialize(object value) => JsonSerializer.SerializeToUtf8Bytes(value, Json);
+
+    private static float R(float v) => MathF.Round(v, 4);
+
+    private static float[] V(Vector3 v) => [R(v.X), R(v.Y), R(v.Z)];
+
+    private static object F(AFrame f) => new { origin = V(f.Origin), orientation = new[] { f.Orientation.X, f.Orientation.Y, f.Orientation.Z, f.Orientation.W } };
+
+    private static string Hex(uint id) => $"0x{id:X8}";
+
+    private static string Hex16(ushort id) => $"0x{id:X4}";
+
+    private static uint ParseId(string text, string what) =>
+        CellIdLike.TryParseHex(text, out uint id) ? id : throw new ApiException(400, $"'{text}' is not a {what} id");
+
+    private static CellId ParseCell(string text) =>
+        CellId.TryParse(text, out var id) && id.IsEnvCell ? id : throw new ApiException(400, $"'{text}' is not an EnvCell id (0xXXYY0100–0xXXYYFFFD)");
+
+    private static ushort ParseLandblock(string text) =>
+        CellIdLike.TryParseHex(text, out uint v) && v <= 0xFFFF && (v >> 8) <= 0xFE && (v & 0xFF) <= 0xFE ? (ushort)v
+        : CellId.TryParse(text, out var c) ? c.Landblock : throw new ApiException(400, $"'{text}' is not a landblock id (0xXXYY)");
+}
