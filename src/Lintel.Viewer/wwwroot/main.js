@@ -28,6 +28,7 @@ async function api(path, kind = 'json') {
   return createImageBitmap(await r.blob());
 }
 
+if (params.get('hud') === '0') { $('hud').style.display = 'none'; $('help').style.display = 'none'; }
 const canvas = $('view');
 const gl = canvas.getContext('webgl2', { stencil: true, antialias: false, preserveDrawingBuffer: true });
 if (!gl) {
@@ -75,7 +76,9 @@ async function start() {
     canvas.focus();
   });
   const toggles = { portals: 't-portals', regions: 't-regions', stabs: 't-stabs', spheres: 't-spheres', wireframe: 't-wire' };
-  const opts = {};
+  const opts = { sources: params.get('sources') === '1' };
+  state.opts = opts;
+  state.look = look;
   for (const [k, id] of Object.entries(toggles)) { opts[k] = $(id).checked; $(id).addEventListener('change', e => { opts[k] = e.target.checked; canvas.focus(); }); }
 
   // ---------------------------------------------------------------- the socket

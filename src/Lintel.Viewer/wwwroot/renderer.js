@@ -14,9 +14,10 @@ void main() { vec4 w = uModel * vec4(aPos, 1.0); vWorld = w.xyz; vUv = aUv; gl_P
 const MESH_FS = `#version 300 es
 precision highp float;
 in vec2 vUv; in vec3 vWorld;
-uniform sampler2D uTex; uniform bool uHasTex; uniform vec4 uColor; uniform bool uAlphaTest; uniform bool uLit; uniform vec3 uLight;
+uniform sampler2D uTex; uniform bool uHasTex; uniform vec4 uColor; uniform bool uAlphaTest; uniform bool uLit; uniform vec3 uLight; uniform vec4 uSource;
 out vec4 outColor;
 void main() {
+  if (uSource.a > 0.0) { outColor = uSource; return; }
   vec4 c = uHasTex ? texture(uTex, vUv) * vec4(1.0, 1.0, 1.0, uColor.a) : uColor;
   if (uAlphaTest && c.a < 0.5) discard;
   vec3 n = normalize(cross(dFdx(vWorld), dFdy(vWorld)));
@@ -41,12 +42,13 @@ precision highp float;
 precision highp sampler2DArray;
 in vec2 vUv; in vec3 vColor; in vec3 vWorld;
 flat in uvec4 vLayers; flat in uvec4 vAlphas; flat in uvec4 vRots;
-uniform bool uTextured; uniform sampler2DArray uTerrain; uniform sampler2DArray uAlpha; uniform float uTiling[33]; uniform vec3 uLight;
+uniform bool uTextured; uniform sampler2DArray uTerrain; uniform sampler2DArray uAlpha; uniform float uTiling[33]; uniform vec3 uLight; uniform vec4 uSource;
 out vec4 outColor;
 vec2 rot(uint r, vec2 uv) { return r == 0u ? uv : r == 1u ? vec2(1.0 - uv.y, uv.x) : r == 2u ? vec2(1.0 - uv.x, 1.0 - uv.y) : vec2(uv.y, 1.0 - uv.x); }
 vec3 layer(uint l) { return texture(uTerrain, vec3(vUv * uTiling[l], float(l))).rgb; }
 float keep(uint a, uint r) { float a8 = texture(uAlpha, vec3(rot(r, vUv), float(a))).r * 255.0; return (a8 + clamp(a8 - 128.0, 0.0, 1.0)) / 256.0; }
 void main() {
+  if (uSource.a > 0.0) { outColor = uSource; return; }
   vec3 c = vColor;
   if (uTextured) {
     c = layer(vLayers.x);
@@ -77,9 +79,10 @@ void main() { outColor = uColor; }`;
 const SKY_FS = `#version 300 es
 precision highp float;
 in vec2 vNdc;
-uniform vec3 uF, uR, uU; uniform vec2 uHalf;
+uniform vec3 uF, uR, uU; uniform vec2 uHalf; uniform vec4 uSource;
 out vec4 outColor;
 void main() {
+  if (uSource.a > 0.0) { outColor = uSource; return; }
   vec3 d = normalize(uF + vNdc.x * uHalf.x * uR + vNdc.y * uHalf.y * uU);
   float t = clamp(d.z * 1.6 + 0.15, 0.0, 1.0);
   outColor = vec4(mix(vec3(0.80, 0.86, 0.92), vec3(0.33, 0.55, 0.86), t), 1.0);
@@ -91,6 +94,13 @@ void main() { gl_Position = uViewProj * uModel * vec4(aPos, 1.0); }`;
 
 const LIGHT = (() => { const l = [0.35, 0.55, 0.76]; const n = Math.hypot(...l); return l.map(x => x / n); })();
 const BODY_COLOR = [0.9, 0.24, 0.78, 1];
+
+/**
+ * The "sources" view (opts.sources) draws every pixel in one flat colour telling what drew it, as the software
+ * renderer's PixelSource does: what the browser tests read.
+ */
+export const SOURCE_COLORS = { sky: [0, 0, 1, 1], terrain: [0, 1, 0, 1], exterior: [1, 0, 0, 1], cell: [0.5, 0.5, 0.5, 1], body: [1, 0, 1, 1] };
+const NO_SOURCE = [0, 0, 0, 0];
 
 export class Renderer {
   constructor(gl, api) {
@@ -405,6 +415,7 @@ export class Renderer {
     gl.uniform3fv(this.sky.u.uR, r);
     gl.uniform3fv(this.sky.u.uU, u);
     gl.uniform2f(this.sky.u.uHalf, t * this.aspect, t);
+    gl.uniform4fv(this.sky.u.uSource, this.source('sky'));
     gl.bindVertexArray(this.quad.vao);
     gl.drawArrays(gl.TRIANGLES, 0, this.quad.count);
     this.drawCalls++;
@@ -421,6 +432,7 @@ export class Renderer {
         if (!json) continue;
         const offset = blockOffset(lb, this.camLb);
         if (!json.flatDungeon) this.drawTerrain(lb, json, offset);
+        this.kind = 'exterior';
         for (const b of json.buildings) this.drawModel(b.model, b.frame, b.scale, offset);
       }
     }
@@ -442,6 +454,7 @@ export class Renderer {
     gl.uniformMatrix4fv(p.u.uModel, false, modelMatrix([0, 0, 0], [0, 0, 0, 1], 1, offset));
     gl.uniformMatrix4fv(p.u.uViewProj, false, this.viewProj);
     gl.uniform3fv(p.u.uLight, LIGHT);
+    gl.uniform4fv(p.u.uSource, this.source('terrain'));
     const ta = this.terrainArrays;
     gl.uniform1i(p.u.uTextured, ta ? 1 : 0);
     if (ta) {
@@ -471,6 +484,7 @@ export class Renderer {
     if (!cell) return;
     const offset = blockOffset(step.cell >>> 16, this.camLb);
     const mesh = this.meshOf('cell' + step.cell, cell.mesh);
+    this.kind = 'cell';
     this.drawMesh(mesh, cell.surfaces, modelMatrix(cell.frame.origin, cell.frame.orientation, 1, offset));
     // The cell's objects in the cell's turn, clipped like the cell (retail DrawObjCellForDummies).
     for (const run of step.statics)
@@ -479,6 +493,8 @@ export class Renderer {
   }
 
   drawBodies(bodies) {
+    const kind = this.kind;
+    this.kind = 'body';
     for (const b of bodies) {
       if (b.id === this.self) continue; // first person: the eye is inside its own body
       const frame = { origin: b.position, orientation: headingQuat(b.yaw) };
@@ -491,7 +507,10 @@ export class Renderer {
         this.drawMesh(this.standIn, null, m, BODY_COLOR);
       }
     }
+    this.kind = kind;
   }
+
+  source(kind) { return this.opts.sources ? SOURCE_COLORS[kind] : NO_SOURCE; }
 
   /** A GfxObj or a Setup's parts at `frame` in a landblock shifted by `offset`; false when nothing could be drawn (yet). */
   drawModel(id, frame, scale, offset, mustDraw = false) {
@@ -515,6 +534,7 @@ export class Renderer {
     gl.uniformMatrix4fv(p.u.uViewProj, false, this.viewProj);
     gl.uniform3fv(p.u.uLight, LIGHT);
     gl.uniform1i(p.u.uTex, 0);
+    gl.uniform4fv(p.u.uSource, this.source(this.kind));
     if (this.opts.wireframe) {
       gl.useProgram(this.line.p);
       gl.uniformMatrix4fv(this.line.u.uModel, false, model);
