@@ -253,6 +253,13 @@ internal sealed class Simulation : IBodyDirectory, IDisposable
         }
     }
 
+    /// <summary>Forgets the recorded tick and frame times (a load test measures from here on).</summary>
+    public void ResetStats() => _commands.Enqueue(() =>
+    {
+        _tickTimes.Clear();
+        _frameTimes.Clear();
+    });
+
     /// <summary>Tick and per-frame server cost percentiles, in microseconds.</summary>
     public object Stats() => new
     {
@@ -282,6 +289,8 @@ internal sealed class LatencyRecorder(int capacity)
         _ring[_count % _ring.Length] = ticks;
         Volatile.Write(ref _count, _count + 1);
     }
+
+    public void Clear() => Volatile.Write(ref _count, 0);
 
     public object Summary()
     {
