@@ -150,39 +150,47 @@ internal static class ViewCommands
         var view = new Option<string?>("--view") { Description = "A named view (default: every view whose root is an EnvCell)." };
         var world = WorldCommands.WorldOption();
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
-        var cmd = new Command("pview", "ConstructView time and bytes allocated per traversal, on this machine and world.") { view, world, json };
+        var cmd = new Command("pview", "PView time and bytes allocated per frame (ConstructView from an EnvCell, the landscape pass with its door traversals from a land cell), on this machine and world.") { view, world, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var views = (opened.Manifest?.Views ?? []).Where(v => p.GetValue(view) is not string n || string.Equals(v.Name, n, StringComparison.OrdinalIgnoreCase)).ToList();
             if (views.Count == 0) throw new CliUsageException(p.GetValue(view) is string n ? $"no view '{n}'" : "this world names no views");
             var pv = new Lintel.Visibility.PView(opened.Graph);
+            var plan = new FramePlanBuffer();
             var rng = new Random(42);
             var samples = new List<double>(views.Count * 2000);
             long bytes = 0, traversals = 0;
             foreach (var v in views)
             {
-                if (opened.Graph.GetEnvCell(v.CellId) is not EnvCell root) continue;
                 var cam = new Camera(v.CellId.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, v.Fov, 16f / 9);
+                if (opened.Graph.GetVisible(v.CellId) == null) throw new CliUsageException($"view '{v.Name}': cell {v.CellId} is not in this world");
+                // From an EnvCell: ConstructView (DrawInside's traversal). From a land cell: the landscape pass's frame,
+                // each building interior traversed through its doors (DrawOutside), into a reusable plan.
+                var envRoot = opened.Graph.GetEnvCell(v.CellId);
+                void Once(Camera c)
+                {
+                    if (envRoot != null) pv.ConstructView(c, envRoot);
+                    else pv.BuildFrame(c, v.CellId, plan);
+                }
                 // Warm up for half a second so tiered JIT recompilation does not land in the measured samples.
                 var warm = Stopwatch.StartNew();
-                for (int i = 0; warm.ElapsedMilliseconds < 500; i++) pv.ConstructView(cam with { YawDegrees = v.Yaw + (i % 90) - 45 }, root);
+                for (int i = 0; warm.ElapsedMilliseconds < 500; i++) Once(cam with { YawDegrees = v.Yaw + (i % 90) - 45 });
                 for (int i = 0; i < 2000; i++)
                 {
                     var c = cam with { YawDegrees = v.Yaw + (float)(rng.NextDouble() * 90 - 45), PitchDegrees = (float)(rng.NextDouble() * 40 - 20) };
                     long before = GC.GetAllocatedBytesForCurrentThread();
                     long t0 = Stopwatch.GetTimestamp();
-                    pv.ConstructView(c, root);
+                    Once(c);
                     samples.Add(Stopwatch.GetElapsedTime(t0).TotalMicroseconds);
                     bytes += GC.GetAllocatedBytesForCurrentThread() - before;
                     traversals++;
                 }
             }
-            if (traversals == 0) throw new CliUsageException("no view is rooted in an EnvCell");
             samples.Sort();
             double median = samples[samples.Count / 2], p99 = samples[(int)(samples.Count * 0.99)];
             if (p.GetValue(json)) CliJson.Write(console.Out, new { medianMicroseconds = Math.Round(median, 2), p99Microseconds = Math.Round(p99, 2), bytesPerTraversal = (double)bytes / traversals, traversals });
-            else console.Out.WriteLine($"ConstructView over {traversals:N0} poses: median {median:F2} µs, p99 {p99:F2} µs, {(double)bytes / traversals:F1} bytes allocated per traversal");
+            else console.Out.WriteLine($"PView over {traversals:N0} poses: median {median:F2} µs, p99 {p99:F2} µs, {(double)bytes / traversals:F1} bytes allocated per traversal");
             return 0;
         }));
         return cmd;

@@ -131,10 +131,13 @@ public sealed class PView
             for (int dy = -LandscapeRadius; dy <= LandscapeRadius; dy++)
             {
                 if (LandscapeBlock(camera, dx, dy) is not { } block) continue;
-                foreach (var building in block.Buildings)
+                var buildings = block.Buildings;
+                for (int b = 0; b < buildings.Count; b++) // indexed: an interface's foreach would allocate its enumerator
                 {
-                    foreach (var door in building.Portals)
+                    var doors = buildings[b].Portals;
+                    for (int d = 0; d < doors.Count; d++)
                     {
+                        var door = doors[d];
                         portals++;
                         if (_graph.GetEnvCell(door.OtherCell) is not { } interior || door.OtherPortalIndex >= interior.Portals.Count) continue;
                         var exit = interior.Portals[door.OtherPortalIndex];

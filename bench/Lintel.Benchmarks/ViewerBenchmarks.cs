@@ -1,0 +1,119 @@
+using System.Numerics;
+using BenchmarkDotNet.Attributes;
+using Lintel.Samples;
+using Lintel.Viewer;
+using Lintel.Visibility;
+using Lintel.World;
+
+namespace Lintel.Benchmarks;
+
+/// <summary>
+/// The viewer server's cost per session per frame: one 1/30 s step of the body (walking), PView from its physics
+/// cell into the session's reusable plan, and the binary frame encoding — what the simulation loop does for each
+/// session every tick (the socket send excluded). The body walks to and fro inside one cell, turning round every
+/// half second; a tick that crosses a cell also formats one small cell-change message, which is not measured here.
+/// </summary>
+[MemoryDiagnoser]
+public class ViewerBenchmarks
+{
+    private SampleWorldHost _host = null!;
+    private ViewerWorld _world = null!;
+    private Simulation _simulation = null!;
+    private ViewerSession _cottage = null!, _grid = null!, _street = null!;
+    private uint _tick;
+
+    [GlobalSetup]
+    public void Setup()
+    {
+        _host = BenchWorld.Create();
+        _world = ViewerWorld.Open(_host.Directory);
+        _simulation = new Simulation(_world);
+        _cottage = Join("cottage.main", null);
+        var grid = _host.Manifest.FindView("grid-middle")!;
+        _grid = Join(null, new Position(grid.CellId, new AFrame(new Vector3(grid.Eye[0], grid.Eye[1], grid.Eye[2]), Quaternion.Identity)));
+        _street = Join("street.cottage-door", null);
+        for (int i = 0; i < 600; i++)
+        {
+            Frame(_cottage, 90);
+            Frame(_grid, 45);
+            Street();
+        }
+    }
+
+    private ViewerSession Join(string? place, Position? at)
+    {
+        var s = _simulation.Join(place).GetAwaiter().GetResult();
+        if (at is { } p) s.Body.Place(p);
+        return s;
+    }
+
+    /// <summary>Walks to and fro along a heading (turning round every 15 ticks) and builds the frame.</summary>
+    private int Frame(ViewerSession s, float heading)
+    {
+        _tick++;
+        float yaw = (_tick / 15 & 1) == 0 ? heading : heading + 180;
+        s.Input = new InputState(1, 0, yaw, (_tick % 20) - 10, Walk: true, Jump: false);
+        s.Advance(Simulation.TickSeconds);
+        return s.BuildFrame(_tick, _simulation, out _).Length;
+    }
+
+    /// <summary>Standing on the street looking north through the cottage's door (turning ±20°), so its interior is drawn through it.</summary>
+    private int Street()
+    {
+        _tick++;
+        _street.Input = new InputState(0, 0, (_tick % 40) - 20, 0, Walk: true, Jump: false);
+        _street.Advance(Simulation.TickSeconds);
+        return _street.BuildFrame(_tick, _simulation, out _).Length;
+    }
+
+    [GlobalCleanup]
+    public void Cleanup()
+    {
+        _simulation.Dispose();
+        _world.Dispose();
+        _host.Dispose();
+    }
+
+    [Benchmark]
+    public int CottageFrame() => Frame(_cottage, 90);
+
+    [Benchmark]
+    public int GridFrame() => Frame(_grid, 45);
+
+    [Benchmark]
+    public int StreetFrame() => Street();
+}
+
+/// <summary>PView's frame from an outdoor view: the street looking north at the cottage, its interior drawn through the door.</summary>
+[MemoryDiagnoser]
+public class OutdoorPViewBenchmarks
+{
+    private SampleWorldHost _host = null!;
+    private PView _pview = null!;
+    private readonly FramePlanBuffer _plan = new();
+    private Camera[] _poses = [];
+    private CellId _root;
+    private int _i;
+
+    [GlobalSetup]
+    public void Setup()
+    {
+        _host = BenchWorld.Create();
+        _pview = new PView(_host.Graph);
+        var v = _host.Manifest.FindView("cottage-door-from-street")!;
+        _root = v.CellId;
+        var rng = new Random(7);
+        _poses = [.. Enumerable.Range(0, 256).Select(_ => new Camera(_root.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw + rng.NextSingle() * 40 - 20, v.Pitch + rng.NextSingle() * 20 - 10, v.Fov, 16f / 9))];
+        for (int i = 0; i < 1000; i++) Street();
+    }
+
+    [GlobalCleanup]
+    public void Cleanup() => _host.Dispose();
+
+    [Benchmark]
+    public int Street()
+    {
+        _pview.BuildFrame(_poses[_i++ & 255], _root, _plan);
+        return _plan.CellStepCount;
+    }
+}
