@@ -4,7 +4,6 @@ using System.Globalization;
 using System.Numerics;
 using Lintel.Visibility;
 using Lintel.World;
-using Lintel.World.Cells;
 
 namespace Lintel.Cli;
 
