@@ -174,7 +174,8 @@ internal static class ViewCommands
                 }
                 // Warm up for half a second so tiered JIT recompilation does not land in the measured samples.
                 var warm = Stopwatch.StartNew();
-                for (int i = 0; warm.ElapsedMilliseconds < 500; i++) Once(cam with { YawDegrees = v.Yaw + (i % 90) - 45 });
+                var warmRng = new Random(7); // the measured poses' distribution, so the plan's storage has grown to fit them
+                while (warm.ElapsedMilliseconds < 500) Once(cam with { YawDegrees = v.Yaw + (float)(warmRng.NextDouble() * 90 - 45), PitchDegrees = (float)(warmRng.NextDouble() * 40 - 20) });
                 for (int i = 0; i < 2000; i++)
                 {
                     var c = cam with { YawDegrees = v.Yaw + (float)(rng.NextDouble() * 90 - 45), PitchDegrees = (float)(rng.NextDouble() * 40 - 20) };
