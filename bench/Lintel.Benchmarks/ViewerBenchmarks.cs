@@ -35,7 +35,7 @@ public class ViewerBenchmarks
         for (int i = 0; i < 600; i++)
         {
             Frame(_cottage, 90);
-            Frame(_grid, 45);
+            Frame(_grid, 0);
             Street();
         }
     }
@@ -78,7 +78,7 @@ public class ViewerBenchmarks
     public int CottageFrame() => Frame(_cottage, 90);
 
     [Benchmark]
-    public int GridFrame() => Frame(_grid, 45);
+    public int GridFrame() => Frame(_grid, 0);
 
     [Benchmark]
     public int StreetFrame() => Street();
