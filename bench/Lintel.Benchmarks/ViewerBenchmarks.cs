@@ -29,13 +29,13 @@ public class ViewerBenchmarks
         _world = ViewerWorld.Open(_host.Directory);
         _simulation = new Simulation(_world);
         _cottage = Join("cottage.main", null);
-        var grid = _host.Manifest.FindView("grid-middle")!;
-        _grid = Join(null, new Position(grid.CellId, new AFrame(new Vector3(grid.Eye[0], grid.Eye[1], grid.Eye[2]), Quaternion.Identity)));
+        var grid = _host.Manifest.FindView("grid-middle")!; // its eye is 1.6 m up: the body stands on the floor below it
+        _grid = Join(null, new Position(grid.CellId, new AFrame(new Vector3(grid.Eye[0], grid.Eye[1], 0), Quaternion.Identity)));
         _street = Join("street.cottage-door", null);
         for (int i = 0; i < 600; i++)
         {
             Frame(_cottage, 90);
-            Frame(_grid, 0);
+            Frame(_grid, 45);
             Street();
         }
     }
@@ -78,7 +78,7 @@ public class ViewerBenchmarks
     public int CottageFrame() => Frame(_cottage, 90);
 
     [Benchmark]
-    public int GridFrame() => Frame(_grid, 0);
+    public int GridFrame() => Frame(_grid, 45);
 
     [Benchmark]
     public int StreetFrame() => Street();
