@@ -99,6 +99,7 @@ async function start() {
     try {
       state.frame = decodeFrame(e.data);
       state.frames++;
+      showCell(state.frame.cell); // at once, not at the next animation frame: a slow page still shows every cell
       if (!Number.isFinite(look.yaw)) look.yaw = state.frame.camera.yaw;
     } catch (err) {
       state.errors.push(String(err));
@@ -106,7 +107,7 @@ async function start() {
   };
   function onText(m) {
     if (m.type === 'hello') { state.self = m.session; state.hello = m; }
-    else if (m.type === 'cell') logCell(`${m.from} → ${m.to}`, m);
+    else if (m.type === 'cell') { logCell(`${m.from} → ${m.to}`, m); showCell(parseInt(m.to, 16)); } // never dropped, unlike a frame
     else if (m.type === 'teleported') logCell(`teleported to ${m.cell}`, m);
     else if (m.type === 'error') { state.errors.push(m.message); logLine(`error: ${m.message}`); if (m.fatal) fail(`The server ended this session: ${m.message}`); }
   }
@@ -163,9 +164,6 @@ function hud(renderer) {
   const f = state.frame;
   if (!f) return;
   const env = (f.cell & 0xffff) >= 0x100;
-  setText('hud-cell', hex(f.cell));
-  setText('hud-kind', env ? 'EnvCell' : 'LandCell');
-  setText('hud-landblock', `landblock ${hex(f.cell >>> 16, 4)}`);
   setText('hud-visible', String(f.steps.filter(s => s.kind === STEP_CELL).length));
   setText('hud-outside', f.landscapeDrawn ? 'yes' : 'no');
   setText('hud-pview', (f.pviewNs / 1000).toFixed(1));
@@ -174,6 +172,13 @@ function hud(renderer) {
   setText('hud-position', f.position.map(x => x.toFixed(2)).join(', '));
   setText('hud-ground', f.onWalkable ? 'on ground' : 'in the air');
   drawMap(renderer, f, env);
+}
+
+/** The HUD's cell, its kind and landblock. */
+function showCell(cell) {
+  setText('hud-cell', hex(cell));
+  setText('hud-kind', (cell & 0xffff) >= 0x100 ? 'EnvCell' : 'LandCell');
+  setText('hud-landblock', `landblock ${hex(cell >>> 16, 4)}`);
 }
 
 function setText(id, text) {
