@@ -86,6 +86,7 @@ async function start() {
   wsUrl.protocol = wsUrl.protocol === 'https:' ? 'wss:' : 'ws:';
   const ws = new WebSocket(wsUrl);
   ws.binaryType = 'arraybuffer';
+  let cellTick = -1;
   const send = (m) => { if (ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(m)); };
   state.send = send;
   ws.onopen = () => { state.connected = true; sendViewport(); };
@@ -99,7 +100,9 @@ async function start() {
     try {
       state.frame = decodeFrame(e.data);
       state.frames++;
-      showCell(state.frame.cell); // at once, not at the next animation frame: a slow page still shows every cell
+      // At once, not at the next animation frame, so a slow page still shows every cell; but never from a frame older
+      // than the last cell change (a frame the socket was still sending when the body crossed).
+      if (state.frame.tick >= cellTick) showCell(state.frame.cell);
       if (!Number.isFinite(look.yaw)) look.yaw = state.frame.camera.yaw;
     } catch (err) {
       state.errors.push(String(err));
@@ -107,8 +110,8 @@ async function start() {
   };
   function onText(m) {
     if (m.type === 'hello') { state.self = m.session; state.hello = m; }
-    else if (m.type === 'cell') { logCell(`${m.from} → ${m.to}`, m); showCell(parseInt(m.to, 16)); } // never dropped, unlike a frame
-    else if (m.type === 'teleported') logCell(`teleported to ${m.cell}`, m);
+    else if (m.type === 'cell') { cellTick = m.tick; logCell(`${m.from} → ${m.to}`, m); showCell(parseInt(m.to, 16)); } // never dropped, unlike a frame
+    else if (m.type === 'teleported') { cellTick = m.tick; logCell(`teleported to ${m.cell}`, m); showCell(parseInt(m.cell, 16)); }
     else if (m.type === 'error') { state.errors.push(m.message); logLine(`error: ${m.message}`); if (m.fatal) fail(`The server ended this session: ${m.message}`); }
   }
   function logCell(text, m) { state.cellChanges.push(m); logLine(text); }
