@@ -29,6 +29,7 @@ public static class LintelCli
         root.Subcommands.Add(ViewCommands.PView(console));
         root.Subcommands.Add(ViewCommands.Render(console));
         root.Subcommands.Add(ServeCommand.Create(console));
+        root.Subcommands.Add(ExportCommands.Create(console));
         var bench = new Command("bench", "Measure Lintel's hot paths on this machine and world.");
         bench.Subcommands.Add(WalkCommands.BenchWalk(console));
         bench.Subcommands.Add(WalkCommands.BenchCrowd(console));
