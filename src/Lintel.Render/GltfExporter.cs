@@ -1,5 +1,4 @@
 using System.Numerics;
-using System.Text.Json;
 using System.Text.Json.Nodes;
 using Lintel.World;
 using Lintel.World.Cells;
@@ -327,7 +326,7 @@ public static class GltfExporter
             // Nodes whose mesh came out empty (-1) carry no mesh.
             foreach (var n in _nodes.OfType<JsonObject>())
                 if (n["mesh"] is JsonValue v && v.GetValue<int>() < 0) n.Remove("mesh");
-            var json = System.Text.Encoding.UTF8.GetBytes(root.ToJsonString(new JsonSerializerOptions { WriteIndented = false }));
+            var json = System.Text.Encoding.UTF8.GetBytes(root.ToJsonString());
             int jsonPadded = (json.Length + 3) & ~3;
             long total = 12 + 8 + jsonPadded + 8 + _bin.Length;
             using var bw = new BinaryWriter(output, System.Text.Encoding.UTF8, leaveOpen: true);
