@@ -17,6 +17,9 @@ public class CellObjectTests : IClassFixture<SampleWorldFixture>
 {
     private const int W = 480, H = 270;
     private static readonly CellId Vestibule = new(0xA9B40100), MainRoom = new(0xA9B40101);
+    /// <summary>The cottage's and the street's floor (z 26.7) plus the retail human's resting lift (foot sphere r 0.48 at z 0.475): 5 mm.</summary>
+    private const float Floor = 26.705f;
+
     private readonly SampleWorldFixture _w;
 
     public CellObjectTests(SampleWorldFixture w) => _w = w;
@@ -33,8 +36,8 @@ public class CellObjectTests : IClassFixture<SampleWorldFixture>
     private (Camera Camera, PhysicsBody Viewer, PhysicsBody Other, ObjectShadows Shadows) Scene(float otherX)
     {
         var shadows = new ObjectShadows();
-        var viewer = Body(shadows, Vestibule, new Vector3(30, 97.2f, 26.7f));
-        var other = Body(shadows, MainRoom, new Vector3(otherX, 101.5f, 26.7f));
+        var viewer = Body(shadows, Vestibule, new Vector3(30, 97.2f, Floor));
+        var other = Body(shadows, MainRoom, new Vector3(otherX, 101.5f, Floor));
         Assert.Equal(Vestibule, viewer.CellId);
         Assert.Equal(MainRoom, other.CellId);
         var eye = viewer.Position.Frame.Origin + new Vector3(0, 0, 1.6f);
@@ -61,6 +64,8 @@ public class CellObjectTests : IClassFixture<SampleWorldFixture>
         var (camera, viewer, other, shadows) = Scene(31.5f);
         var renderer = new FrameRenderer(_w.Graph, _w.Assets);
         var plan = new PView(_w.Graph, shadows).BuildFrame(camera, viewer.CellId);
+        // First person: the viewer's own body (whose parts reach into the view below the eye) is not drawn.
+        plan = plan with { Steps = [.. plan.Steps.Select(s => s with { Objects = [.. s.Objects.Where(o => !ReferenceEquals(o.Owner, viewer))] })] };
         var withBody = renderer.Render(plan, W, H);
         var door = plan.Steps.Single(s => s.Cell == MainRoom).Region;
 
@@ -114,8 +119,8 @@ public class CellObjectTests : IClassFixture<SampleWorldFixture>
     public void OutdoorsTheLandscapeStepCarriesTheStreetsBodiesAndStatics()
     {
         var shadows = new ObjectShadows();
-        var viewer = Body(shadows, new CellId(0xA9B40014), new Vector3(60, 78, 26.7f));
-        var other = Body(shadows, new CellId(0xA9B40014), new Vector3(60, 75, 26.7f));
+        var viewer = Body(shadows, new CellId(0xA9B40014), new Vector3(60, 78, Floor));
+        var other = Body(shadows, new CellId(0xA9B40014), new Vector3(60, 75, Floor));
         var camera = new Camera(0xA9B4, viewer.Position.Frame.Origin + new Vector3(0, 0, 1.6f), 180, -10, 70, (float)W / H);
         var plan = new PView(_w.Graph, shadows).BuildFrame(camera, viewer.CellId);
         var landscape = plan.Steps.Single(s => s.Kind == PlanStepKind.Landscape);
