@@ -126,9 +126,10 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
         await a.Page.WaitForTimeoutAsync(300);
         pa = await a.PositionAsync();
         pb = await b.PositionAsync();
-        float radius = _server.World.BodyShape.Radius;
+        // Creatures collide by their spheres (retail), not by the Setup's wider bounding radius.
+        float radius = _server.World.BodyShape.Foot.Radius;
         float apart = new Vector2(pa.X - pb.X, pa.Y - pb.Y).Length();
-        Assert.True(apart >= 2 * radius - 0.02f, $"A walked into B: their centres are {apart:F3} m apart, less than two radii ({2 * radius} m)");
+        Assert.True(apart >= 2 * radius - 0.02f, $"A walked into B: their centres are {apart:F3} m apart, less than two sphere radii ({2 * radius} m)");
     }
 
     [BrowserFact]
