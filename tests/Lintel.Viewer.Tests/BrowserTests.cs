@@ -133,6 +133,26 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
     }
 
     [BrowserFact]
+    public async Task TheDrawCallsFollowTheVisibleCellsNotTheLoadedWorld()
+    {
+        // The sample world holds hundreds of EnvCells (the dungeon, the 500-cell corridor, the buildings); the page draws
+        // only the frame plan's cells and their objects: a stencil pass and a few surface batches each.
+        int loaded = _server.World.EnvCellCount;
+        Assert.True(loaded > 500, $"the world has many cells ({loaded})");
+        await using var page = await Open("place=dungeon.crossing&yaw=0&pitch=0&hud=0");
+        foreach (int yaw in new[] { 0, 90, 180, 270 })
+        {
+            await page.LookAsync(yaw, 0);
+            int steps = await page.EvalAsync<int>("() => window.lintel.frame.steps.filter(s => s.polygons.length > 0).length");
+            int objects = await page.EvalAsync<int>("() => window.lintel.frame.steps.reduce((n, s) => n + s.bodies.length + s.statics.reduce((m, r) => m + r.count, 0), 0)");
+            int calls = await page.EvalAsync<int>("() => window.lintel.drawCalls");
+            Assert.True(calls > 0, "the page drew the frame");
+            Assert.True(calls <= 12 * steps + 30 * objects + 2, $"heading {yaw}: {calls} draw calls for {steps} visible cells and {objects} objects");
+            Assert.True(calls < loaded, $"heading {yaw}: {calls} draw calls, as many as the world's {loaded} cells");
+        }
+    }
+
+    [BrowserFact]
     public async Task WithoutWebGl2ThePageSaysSoInsteadOfShowingABlankCanvas()
     {
         var page = await _browser.Browser.NewPageAsync();
