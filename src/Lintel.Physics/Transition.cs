@@ -593,6 +593,12 @@ internal sealed class Transition
     /// Retail <c>CSphere::slide_sphere</c> on the global sphere whose candidate centre is <paramref name="center"/>
     /// (candidate's landblock) and current centre <paramref name="currCenter"/> (current position's landblock).
     /// </summary>
+    /// <remarks>
+    /// A surface facing straight against the ground (a ceiling over a floor, or a floor seen from below by a head
+    /// poking up through a hole) leaves no crease to slide along: retail blocks the step (<c>COLLIDED</c>) with the
+    /// reversed step as the collision normal. ACE's port returns OK there, which accepts the overlapping candidate —
+    /// a grounded head then walks into a floor's edge (issue 14, the pit rim).
+    /// </remarks>
     public TransitionState SlideSphere(Vector3 collisionNormal, Vector3 currCenter, Vector3 center)
     {
         var path = SpherePath;
@@ -621,7 +627,7 @@ internal sealed class Transition
         }
         var back = CollisionInfo.NormalizeOrZero(-delta);
         if (back != Vector3.Zero) ci.SetCollisionNormal(back);
-        return TransitionState.OK;
+        return TransitionState.Collided;
     }
 
     /// <summary>Retail <c>CTransition::edge_slide</c>: a grounded object that lost its floor either walks off (falls) or slides along the edge.</summary>

@@ -49,17 +49,8 @@ public class SoakTests(SampleWorldFixture w, ITestOutputHelper output) : IClassF
         var captures = Path.Combine(Path.GetTempPath(), $"lintel-soak-{seed}");
         var r = Soak(seed, 100_000, captures);
         output.WriteLine($"seed {seed}: {r.BodyTicks} body-ticks, {r.CellChanges} cell changes, {r.Seconds:F1} s");
-        // One open violation is known and quarantined here only (the fixed-seed soak and the 10⁶ record stay strict):
-        // a body falling down the dungeon's pit close to its edge can end a tick with its head sphere up to ~65 mm into
-        // the pit's rim (seed 742622551; SoakRegressionTests.FallingDownAPitNearItsEdgeNeverCatchesTheHeadInTheRim).
-        var open = r.Details.Where(KnownOpen).ToList();
-        foreach (var v in open) output.WriteLine($"known open: round {v.Round}: {v.Kind}: {v.Detail} ({v.Capture})");
-        Assert.True(r.TotalViolations == open.Count && open.Count == r.Details.Count(KnownOpen), Describe(r));
+        Assert.True(r.TotalViolations == 0, Describe(r));
     }
-
-    /// <summary>The quarantined open violation: penetration of less than 100 mm in the dungeon's lower room, under the pit.</summary>
-    private static bool KnownOpen(SoakViolation v) =>
-        v.Kind == SoakViolationKind.Penetration && v.Cell == new CellId(0x01F00110) && v.Position.X is > 62 and < 66 && v.Position.Y is > 24 and < 28 && v.Detail.Split(' ')[0] is var mm && float.TryParse(mm, System.Globalization.CultureInfo.InvariantCulture, out var d) && d < 100;
 
     [Fact]
     public void TheSameSeedGivesTheSameSoak()
@@ -212,15 +203,31 @@ public class SoakRegressionTests(SampleWorldFixture w) : IClassFixture<SampleWor
     /// <summary>The captures in captures/ were recorded on .NET 10.</summary>
     internal static bool RecordingRuntime() => Environment.Version.Major == 10;
 
-    [Fact(Skip = "open (issue 14): a body falling down the dungeon's pit near its edge catches its head sphere 42 mm into the rim; see docs/reliability.md")]
+    [Fact]
     public void FallingDownAPitNearItsEdgeNeverCatchesTheHeadInTheRim()
     {
-        // Soak seed 742622551, round 3755: body 3 walks into the upper room's pit, hangs by its head sphere on the rim at
-        // z −1.07 and then slides 42 mm into it.
+        if (!RecordingRuntime()) return; // see LeavingADoorFastAndAtAnAngleNeverEndsInsideTheJamb
+        // Soak seed 742622551, round 3755: body 3 runs into the upper room's pit, whose rim is a floor of no thickness
+        // (the lower room's ceiling and the upper room's floor share z 0). It catches on the rim and then hangs by its
+        // head sphere, which pokes up through the hole, until the stationary-fall rule gives it a ground plane in mid-air.
+        // Walking on from there, the head met the upper floor's polygon only edge-on (a negative hit): sliding against
+        // a floor facing the ground plane has no crease, and the tick ended with the head 42 mm into the rim. Retail's
+        // slide_sphere blocks that step (ACE's port accepted it).
         var capture = Path.Combine(AppContext.BaseDirectory, "captures", "pit-edge-head.jsonl");
+        int lastTick = File.ReadAllLines(capture).Count(l => l.Contains("\"kind\":\"tick\"", StringComparison.Ordinal));
         float worst = 0;
-        WalkReplay.Replay(w.Graph, capture, 1e-4f, (_, body) => worst = MathF.Max(worst, Penetration.Measure(w.Graph, body)));
+        PhysicsBody? head = null;
+        var r = WalkReplay.Replay(w.Graph, capture, 1e-4f, (i, body) =>
+        {
+            worst = MathF.Max(worst, Penetration.Measure(w.Graph, body));
+            if (i == 3) head = body;
+        });
+        // Everything before the step into the rim replays as recorded; only that last tick differs: blocked, not inside.
+        Assert.True(r.Divergence == null || (r.TicksCompared == lastTick && r.Divergence.StartsWith("body 3 tick 3755:", StringComparison.Ordinal)),
+            $"diverged early, after {r.TicksCompared} of {lastTick} ticks: {r.Divergence}");
         Assert.True(worst <= SoakInvariants.Tolerance, $"{worst * 1000:F1} mm into geometry");
+        Assert.Equal(new CellId(0x01F00110), head!.CellId);
+        Assert.Equal(new Vector3(62.96492f, 25.774534f, -1.0682001f), head.Position.Origin); // held where it hung
     }
 
     [Fact]
