@@ -53,6 +53,39 @@ public class SoakTests(SampleWorldFixture w, ITestOutputHelper output) : IClassF
     }
 
     [Fact]
+    public void APlacementPushedOutOfItsCellIntoTheGroundIsNotASoakStart()
+    {
+        // Soak seed 1000000, round 17701: a group was placed again where it stood on the mansion's basement stairs.
+        // Body 1, placed first, stands where body 3's head was, so placement's ring search (retail find_placement_pos)
+        // moved body 3 1.33 m sideways, out of the stairs into the earth beside them, in no cell: it was adjusted to the
+        // land cell there and accepted without that cell's terrain ever being collided (the stairs' cell array is
+        // pruned to its stab list) — 1.6 m under the ground. Retail places the same way; the soak starts no walk there.
+        var capture = Path.Combine(AppContext.BaseDirectory, "captures", "stairs-placement-under-terrain.jsonl");
+        var headers = File.ReadAllLines(capture).Where(l => l.Contains("\"kind\":\"header\"", StringComparison.Ordinal))
+            .Select(l => System.Text.Json.JsonDocument.Parse(l).RootElement).ToList();
+        var shadows = new ObjectShadows();
+        var runner = new SoakRunner(w.Graph, w.Shape, Spawns(), new SoakOptions { BodyTicks = 1, Seed = 1 });
+        var placed = new List<(PhysicsBody Body, Position Requested)>();
+        foreach (var h in headers)
+        {
+            var at = h.GetProperty("outPosition").EnumerateArray().Select(e => e.GetSingle()).ToArray();
+            Assert.True(CellId.TryParse(h.GetProperty("outCell").GetString(), out var cell));
+            var requested = new Position(cell, new Vector3(at[0], at[1], at[2]));
+            var body = new PhysicsBody(w.Graph, w.Shape, shadows);
+            body.Place(requested, keepVelocity: true);
+            placed.Add((body, requested));
+        }
+        var (stairs, asked) = placed[3];
+        Assert.True(asked.Cell.IsEnvCell);
+        Assert.Equal(new CellId(0xAAB40013), stairs.CellId); // pushed out of the stairs, into the land cell beside them
+        Assert.True(new SoakInvariants(w.Graph).DepthBelowTerrain(stairs) > 1); // a metre and more under the ground
+        Assert.False(runner.InTheOpen(stairs, asked, mustStand: false));
+        // Body 1, placed where it was asked to on the stairs, is a good start.
+        Assert.Equal(placed[1].Requested.Cell, placed[1].Body.CellId);
+        Assert.True(runner.InTheOpen(placed[1].Body, placed[1].Requested, mustStand: false));
+    }
+
+    [Fact]
     public void TheSameSeedGivesTheSameSoak()
     {
         var a = Soak(7, 4_000);

@@ -291,7 +291,7 @@ public sealed class SoakRunner
                 try
                 {
                     body.Place(requested, keepVelocity: true);
-                    if (teleport && !InTheOpen(body, requested))
+                    if (!InTheOpen(body, requested, mustStand: teleport))
                     {
                         body.RemoveShadows(); // a spawn inside a wall: try another
                         continue;
@@ -311,15 +311,19 @@ public sealed class SoakRunner
     }
 
     /// <summary>
-    /// Whether a teleport's spot is one a body can walk from: it stands on walkable ground, stays the kind of cell asked
-    /// for, and a body placed outdoors does not overlap any interior. A spot inside a building's walls (in no cell) is resolved by placement
-    /// to the land cell under it (retail <c>AdjustPosition</c>), from where the interior walls are never collided; the
-    /// soak tests walking, not teleports into walls, so it picks another spot (see docs/reliability.md).
+    /// Whether a placement's spot is one a body can walk from: it stays the kind of cell asked for, a body placed
+    /// outdoors does not overlap any interior, and (<paramref name="mustStand"/>, for a teleport) it stands on walkable
+    /// ground. A spot inside a building's walls or under the terrain, in no cell, is resolved by placement to the land
+    /// cell under it (retail <c>AdjustPosition</c>, and the ring search of <c>find_placement_pos</c> when the asked-for
+    /// spot is taken), from where the interior walls and that cell's terrain are never collided; the soak tests walking,
+    /// not placements into walls, so it picks another spot (see docs/reliability.md). A body placed again where it stood
+    /// may be in the air.
     /// </summary>
-    private bool InTheOpen(PhysicsBody body, Position requested)
+    internal bool InTheOpen(PhysicsBody body, Position requested, bool mustStand)
     {
         // Standing on ground: a spot under a ramp or stairs (inside the cell's volume, below its floor) is not one.
-        if (!body.OnWalkable || requested.Cell.IsEnvCell != body.CellId.IsEnvCell) return false;
+        if (mustStand && !body.OnWalkable) return false;
+        if (requested.Cell.IsEnvCell != body.CellId.IsEnvCell) return false;
         if (body.CellId.IsEnvCell) return true;
         var foot = body.Position.Frame.LocalToGlobal(body.Shape.Foot.Center);
         var block = _graph.GetLandblock(body.CellId.Landblock);
