@@ -2,7 +2,6 @@ using System.CommandLine;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
 using Lintel.Dat.Textures;
-using Spectre.Console;
 using StbImageWriteSharp;
 
 namespace Lintel.Cli;
@@ -163,25 +162,8 @@ internal static class DatCommands
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var d = OpenDat(p.GetValue(file)!);
-            DatVerifyReport report;
-            bool interactive = !p.GetValue(json) && !Console.IsErrorRedirected && ReferenceEquals(console.Error, Console.Error) && d.Length > 32 << 20;
-            if (interactive)
-            {
-                DatVerifyReport? result = null;
-                var ansi = AnsiConsole.Create(new AnsiConsoleSettings { Out = new AnsiConsoleOutput(Console.Error) });
-                ansi.Progress().Start(ctx =>
-                {
-                    var task = ctx.AddTask($"verifying {Path.GetFileName(d.Path)}");
-                    result = DatVerifier.Verify(d, new Progress<(int Done, int Total)>(x =>
-                    {
-                        task.MaxValue = Math.Max(1, x.Total);
-                        task.Value = x.Done;
-                    }));
-                    task.Value = task.MaxValue;
-                });
-                report = result!;
-            }
-            else report = DatVerifier.Verify(d);
+            bool interactive = !p.GetValue(json) && d.Length > 32 << 20;
+            var report = CliProgress.Run(console, interactive, $"verifying {Path.GetFileName(d.Path)}", progress => DatVerifier.Verify(d, progress));
             if (p.GetValue(json))
             {
                 CliJson.Write(console.Out, new
@@ -192,13 +174,15 @@ internal static class DatCommands
                     typedRecords = report.TypedRecords,
                     rawRecords = report.RawRecords,
                     problems = report.Problems.Select(x => new { id = x.Id is uint i ? CliIds.Hex(i) : null, fileOffset = x.FileOffset, message = x.Message }),
+                    warnings = report.Warnings.Select(x => new { id = x.Id is uint i ? CliIds.Hex(i) : null, fileOffset = x.FileOffset, message = x.Message }),
                 });
             }
             else
             {
                 foreach (var problem in report.Problems) console.Out.WriteLine(problem);
+                foreach (var warning in report.Warnings) console.Out.WriteLine($"warning: {warning}");
                 console.Out.WriteLine(report.IsClean
-                    ? $"{report.File}: OK — {report.Entries:N0} entries, {report.TypedRecords:N0} parsed as typed records, {report.RawRecords:N0} kept raw"
+                    ? $"{report.File}: OK — {report.Entries:N0} entries, {report.TypedRecords:N0} parsed as typed records, {report.RawRecords:N0} kept raw{(report.Warnings.Count > 0 ? $" ({report.Warnings.Count} warnings)" : "")}"
                     : $"{report.File}: {report.Problems.Count} problem(s) in {report.Entries:N0} entries");
             }
             return report.IsClean ? 0 : LintelCli.Failure;

@@ -2,8 +2,10 @@ using System.CommandLine;
 using System.Globalization;
 using System.Numerics;
 using Lintel.Authoring;
+using Lintel.Authoring.Synthetic;
 using Lintel.World;
 using Lintel.World.Cells;
+using Lintel.World.Checks;
 using Lintel.World.Sources;
 
 namespace Lintel.Cli;
@@ -15,7 +17,10 @@ internal static class WorldCommands
     {
         var world = new Command("world", "Build the sample world or describe a world (a folder with client_cell_1.dat and client_portal.dat).");
         world.Subcommands.Add(Build(console));
-        world.Subcommands.Add(Info(console));
+        world.Subcommands.Add(Synth(console));
+        world.Subcommands.Add(WorldSurveyCommands.Info(console));
+        world.Subcommands.Add(WorldSurveyCommands.Census(console));
+        world.Subcommands.Add(Check(console));
         yield return world;
         yield return Cell(console);
         yield return Locate(console);
@@ -23,7 +28,7 @@ internal static class WorldCommands
 
     internal static Option<string?> WorldOption() => new("--world") { Description = "World folder (client_cell_1.dat, client_portal.dat, manifest.json). Default: the sample world, built on first use." };
 
-    private static Option<bool> JsonOption() => new("--json") { Description = "Machine-readable JSON output." };
+    internal static Option<bool> JsonOption() => new("--json") { Description = "Machine-readable JSON output." };
 
     private static Command Build(CliConsole console)
     {
@@ -46,49 +51,62 @@ internal static class WorldCommands
         return cmd;
     }
 
-    private static Command Info(CliConsole console)
+    private static Command Synth(CliConsole console)
+    {
+        var landblocks = new Option<int>("--landblocks") { Description = $"How many landblocks (1..{SyntheticWorld.MaxLandblocks}; 65025 is the retail map).", Required = true };
+        var seed = new Option<ulong>("--seed") { Description = "Seed (default 1): the same seed and size give the same bytes.", DefaultValueFactory = _ => 1 };
+        var output = new Option<string>("--out") { Description = "Folder to write the world into.", Required = true };
+        var buildingKinds = new Option<int>("--building-kinds") { Description = "Kinds of building, each its own Environment (default 512).", DefaultValueFactory = _ => new SyntheticWorldOptions().BuildingKinds };
+        var dungeonKinds = new Option<int>("--dungeon-kinds") { Description = "Kinds of dungeon, 30–200 rooms, each its own Environment (default 96).", DefaultValueFactory = _ => new SyntheticWorldOptions().DungeonKinds };
+        var cmd = new Command("synth", "Write a deterministic synthetic world of retail size and shape (generated, not retail data) for benchmarks and scale tests.") { landblocks, seed, output, buildingKinds, dungeonKinds };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            int n = p.GetValue(landblocks);
+            if (n is < 1 or > SyntheticWorld.MaxLandblocks) throw new CliUsageException($"--landblocks {n}: use 1..{SyntheticWorld.MaxLandblocks}");
+            var dir = p.GetValue(output)!;
+            var sw = System.Diagnostics.Stopwatch.StartNew();
+            int bk = p.GetValue(buildingKinds), dk = p.GetValue(dungeonKinds);
+            if (bk is < 1 or > 4096) throw new CliUsageException($"--building-kinds {bk}: use 1..4096");
+            if (dk is < 1 or > 1024) throw new CliUsageException($"--dungeon-kinds {dk}: use 1..1024");
+            var options = new SyntheticWorldOptions { Landblocks = n, Seed = p.GetValue(seed), BuildingKinds = bk, DungeonKinds = dk };
+            var s = CliProgress.Run(console, n >= 1000, $"writing {n:N0} landblocks", progress => SyntheticWorld.Write(dir, options, progress));
+            console.Out.WriteLine($"wrote {dir} in {sw.Elapsed.TotalSeconds:F1} s (synthetic, seed {options.Seed}): {s.Landblocks:N0} landblocks, {s.EnvCells:N0} EnvCells, "
+                + $"{s.Buildings:N0} buildings on {s.BuildingLandblocks:N0} landblocks, {s.Dungeons:N0} dungeons, {s.Objects:N0} outdoor objects, {s.Environments} Environments; "
+                + $"client_cell_1.dat {s.CellDatBytes / 1e6:F1} MB, client_portal.dat {s.PortalDatBytes / 1e6:F1} MB");
+            return 0;
+        }));
+        return cmd;
+    }
+
+    private static Command Check(CliConsole console)
     {
         var world = WorldOption();
         var json = JsonOption();
-        var cmd = new Command("info", "Landblocks, cells, buildings and named places of a world.") { world, json };
+        var cmd = new Command("check", "Lint a world for what readers of retail data trip on: leaf BSP roots, dangling ids, portals that disagree, missing cells, bad frames, creatures without parts. Exit 0 only when clean.") { world, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
-            using var opened = OpenedWorld.Open(p.GetValue(world), console);
-            var blocks = opened.Source.LandblockIds().Select(id => opened.Graph.GetLandblock(id)!).ToList();
-            var rows = blocks.Select(b => new
-            {
-                landblock = $"0x{b.Id:X4}",
-                envCells = b.EnvCells.Count,
-                buildings = b.Buildings.Count,
-                allHeightsZero = b.Terrain.AllHeightsZero,
-                seenOutsideCells = b.EnvCells.Count(c => c.SeenOutside),
-                farCells = b.EnvCells.Count(c => !LandDefs.InBlock(c.Frame.Origin, 0)),
-            }).ToList();
+            var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
+            var creatures = new List<uint> { 0x02000001 };
+            if (WorldManifest.TryLoadFrom(dir)?.BodySetup is { } body && CliIds.TryParse(body, out uint bodyId) && !creatures.Contains(bodyId)) creatures.Add(bodyId);
+            var findings = WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures });
             if (p.GetValue(json))
             {
                 CliJson.Write(console.Out, new
                 {
-                    world = opened.Directory,
-                    landblocks = rows,
-                    envCells = rows.Sum(r => r.envCells),
-                    buildings = rows.Sum(r => r.buildings),
-                    places = opened.Manifest?.Places.Select(x => new { name = x.Name, cell = x.Cell, position = x.Position, description = x.Description }),
-                    views = opened.Manifest?.Views.Select(v => v.Name),
+                    world = dir,
+                    clean = findings.Count == 0,
+                    count = findings.Count,
+                    findings = findings.Select(f => new { record = $"0x{f.RecordId:X8}", kind = f.Kind.ToString(), message = f.Message }),
                 });
-                return 0;
             }
-            var o = console.Out;
-            o.WriteLine($"world {opened.Directory}");
-            o.WriteLine($"{rows.Count} landblocks, {rows.Sum(r => r.envCells)} EnvCells, {rows.Sum(r => r.buildings)} buildings");
-            foreach (var r in rows)
-                o.WriteLine($"  {r.landblock}  {r.envCells,5} EnvCells ({r.seenOutsideCells} see outside{(r.farCells > 0 ? $", {r.farCells} outside the block's square" : "")})  {r.buildings} buildings{(r.allHeightsZero ? "  terrain all zero (dungeon)" : "")}");
-            if (opened.Manifest is { } m)
+            else
             {
-                o.WriteLine($"{m.Places.Count} places:");
-                foreach (var place in m.Places) o.WriteLine($"  {place.Name,-28} {place.Cell}  ({string.Join(", ", place.Position.Select(F))}){(place.Description != null ? "  " + place.Description : "")}");
-                o.WriteLine($"{m.Views.Count} views: {string.Join(", ", m.Views.Select(v => v.Name))}");
+                foreach (var f in findings) console.Out.WriteLine(f.ToString());
+                console.Out.WriteLine(findings.Count == 0
+                    ? $"{dir}: clean"
+                    : $"{dir}: {findings.Count} finding(s) in {findings.Select(f => f.RecordId).Distinct().Count()} record(s)");
             }
-            return 0;
+            return findings.Count == 0 ? 0 : LintelCli.Failure;
         }));
         return cmd;
     }
@@ -98,21 +116,29 @@ internal static class WorldCommands
         var id = new Argument<string>("id") { Description = "Cell id (0xA9B40100) or a place name from the manifest." };
         var world = WorldOption();
         var json = JsonOption();
-        var cmd = new Command("cell", "One cell: portals, stab list, seen_outside and a geometry summary.") { id, world, json };
+        var cmd = new Command("cell", "One cell: portals, stab list, seen_outside, a geometry summary, its colliders and what the load left out.") { id, world, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var cellId = opened.ResolveCell(p.GetValue(id)!);
             var cell = opened.Graph.GetVisible(cellId) ?? throw new CliUsageException($"cell {cellId} is not in this world");
-            var summary = Describe(cell);
-            if (p.GetValue(json)) CliJson.Write(console.Out, summary);
-            else WriteCell(console.Out, cell);
+            var leftOut = LeftOut(opened.Graph.GetLandblock(cellId.Landblock)!, cell);
+            if (p.GetValue(json)) CliJson.Write(console.Out, Describe(cell, leftOut));
+            else
+            {
+                WriteCell(console.Out, cell);
+                foreach (var f in leftOut) console.Out.WriteLine($"left out     {f.Kind}: {f.Message}");
+            }
             return 0;
         }));
         return cmd;
     }
 
-    private static object Describe(ObjCell cell)
+    /// <summary>What the load left out that concerns this cell: its own dropped objects; for a land cell, its landblock's outdoor ones.</summary>
+    private static List<LandblockFault> LeftOut(Landblock block, ObjCell cell) =>
+        [.. block.Faults.Where(f => f.Cell == cell.Id || (cell is LandCell && f.Cell == block.LandBlockId))];
+
+    private static object Describe(ObjCell cell, List<LandblockFault> leftOut)
     {
         if (cell is EnvCell e)
         {
@@ -138,6 +164,7 @@ internal static class WorldCommands
                 geometry = new { vertices = src.Vertices.Vertices.Count, drawingPolygons = src.Polygons.Count, physicsPolygons = src.PhysicsPolygons.Count, portalPolygons = src.PortalPolygonIds.Count },
                 statics = e.Statics.Count,
                 colliders = Colliders(e.StaticParts, e.StaticShapes),
+                leftOut = leftOut.Select(f => new { kind = f.Kind.ToString(), message = f.Message }),
             };
         }
         var l = (LandCell)cell;
@@ -150,22 +177,24 @@ internal static class WorldCommands
             triangles = new[] { l.First, l.Second }.Select(t => new[] { Vec(t.A), Vec(t.B), Vec(t.C) }),
             building = l.Building is { } b ? new { index = b.Index, model = $"0x{b.ModelId:X8}", portals = b.Portals.Select(x => new { to = x.OtherCell.ToString(), otherPortal = x.OtherPortalIndex, stabList = x.StabList.Select(s => s.ToString()) }) } : null,
             colliders = Colliders(l.StaticParts, l.StaticShapes),
+            leftOut = leftOut.Select(f => new { kind = f.Kind.ToString(), message = f.Message }),
         };
     }
 
     /// <summary>The static-object colliders a cell holds (an outdoor one in every land cell it reaches over).</summary>
     private static object[] Colliders(IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes) =>
     [
-        .. parts.Select(p => (object)new { kind = "bsp", model = $"0x{p.GfxObjId:X8}", origin = Vec(p.Frame.Origin), scale = p.Scale }),
-        .. shapes.Select(s => (object)new { kind = s.Kind == StaticShapeKind.CylSphere ? "cylsphere" : "sphere", model = $"0x{s.SetupId:X8}", origin = Vec(s.PlacedCenter), radius = s.PlacedRadius, height = s.PlacedHeight }),
+        .. parts.Select(p => (object)new { kind = "bsp", model = $"0x{p.GfxObjId:X8}", origin = Vec(p.Frame.Origin), scale = p.Scale, scenery = p.IsScenery }),
+        .. shapes.Select(s => (object)new { kind = s.Kind == StaticShapeKind.CylSphere ? "cylsphere" : "sphere", model = $"0x{s.SetupId:X8}", origin = Vec(s.PlacedCenter), radius = s.PlacedRadius, height = s.PlacedHeight, scenery = s.IsScenery }),
     ];
 
     private static void WriteColliders(TextWriter o, IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes)
     {
-        o.WriteLine($"colliders    {parts.Count + shapes.Count} static-object part(s)");
-        foreach (var p in parts) o.WriteLine($"  BSP of 0x{p.GfxObjId:X8} at ({string.Join(", ", Vec(p.Frame.Origin).Select(F))}){(p.Scale != 1 ? $" ×{F(p.Scale)}" : "")}");
+        int scenery = parts.Count(p => p.IsScenery) + shapes.Count(s => s.IsScenery);
+        o.WriteLine($"colliders    {parts.Count + shapes.Count} static-object part(s){(scenery > 0 ? $", {scenery} of them scenery" : "")}");
+        foreach (var p in parts) o.WriteLine($"  BSP of 0x{p.GfxObjId:X8} at ({string.Join(", ", Vec(p.Frame.Origin).Select(F))}){(p.Scale != 1 ? $" ×{F(p.Scale)}" : "")}{(p.IsScenery ? "  (scenery)" : "")}");
         foreach (var s in shapes)
-            o.WriteLine($"  {(s.Kind == StaticShapeKind.CylSphere ? "cylinder" : "sphere")} of 0x{s.SetupId:X8} at ({string.Join(", ", Vec(s.PlacedCenter).Select(F))}), radius {F(s.PlacedRadius)}{(s.Kind == StaticShapeKind.CylSphere ? $", height {F(s.PlacedHeight)}" : "")}");
+            o.WriteLine($"  {(s.Kind == StaticShapeKind.CylSphere ? "cylinder" : "sphere")} of 0x{s.SetupId:X8} at ({string.Join(", ", Vec(s.PlacedCenter).Select(F))}), radius {F(s.PlacedRadius)}{(s.Kind == StaticShapeKind.CylSphere ? $", height {F(s.PlacedHeight)}" : "")}{(s.IsScenery ? "  (scenery)" : "")}");
     }
 
     private static void WriteCell(TextWriter o, ObjCell cell)

@@ -20,7 +20,7 @@ internal static class PlacementStart
             if (graph.GetEnvCell(id) is not { } env) return null;
             if (env.PointInCell(foot)) return (env, p);
             foreach (var sid in env.StabList)
-                if (graph.GetEnvCell(sid) is { } other && other.PointInCell(foot)) return (other, p with { Cell = sid });
+                if (graph.TryGetEnvCell(sid, out var other) && other.PointInCell(foot)) return (other, p with { Cell = sid });
             if (!env.SeenOutside) return null;
         }
         if (!LandDefs.AdjustToOutside(ref id, ref origin)) return null;
@@ -30,7 +30,7 @@ internal static class PlacementStart
         if (land.Building != null)
         {
             foreach (var portal in land.Building.Portals)
-                if (graph.GetEnvCell(portal.OtherCell) is { } inside && inside.PointInCell(foot - LandDefs.GetBlockOffset(p.Cell, inside.Id)))
+                if (graph.TryGetEnvCell(portal.OtherCell, out var inside) && inside.PointInCell(foot - LandDefs.GetBlockOffset(p.Cell, inside.Id)))
                     return (inside, new Position(inside.Id, new AFrame(origin + LandDefs.GetBlockOffset(inside.Id, id), p.Frame.Orientation)));
         }
         return (land, new Position(id, new AFrame(origin, p.Frame.Orientation)));
