@@ -15,7 +15,7 @@ command -v afl-fuzz >/dev/null || { echo "fuzz/run.sh: afl-fuzz not found (apt-g
 if [ ! -f "$build/.instrumented" ]; then
   dotnet publish "$here/Lintel.Fuzz" -c Release -o "$build" --nologo -v q
   # Instrument the assemblies whose branches the fuzzer should see (not the harness, not the BCL).
-  for dll in Lintel.Dat Lintel.World Lintel.Physics Lintel.Scenarios Lintel.Authoring; do
+  for dll in Lintel.Dat Lintel.World Lintel.Physics Lintel.Scenarios Lintel.Authoring Lintel.Viewer; do
     "$tool/sharpfuzz" "$build/$dll.dll"
   done
   touch "$build/.instrumented"

@@ -27,12 +27,12 @@ public static class FuzzTargets
         ["texture"] = Texture,
         ["scenario"] = Scenario,
         ["capture"] = Capture,
-        // ["viewer-message"] = ViewerMessage: the viewer's WebSocket messages (issue 11) — see fuzz/README.md.
+        ["viewer-message"] = ViewerMessage,
     };
 
     /// <summary>The exceptions a reader may throw at bad input: Lintel's typed ones.</summary>
     public static bool IsTyped(Exception ex) => ex is DatFormatException or DatEntryNotFoundException or TextureDecodeException or WorldDataException
-        or Lintel.Physics.PlacementException;
+        or Lintel.Physics.PlacementException or Lintel.Viewer.ClientMessageException;
 
     /// <summary>Runs one input through a target, turning a typed exception into "rejected" (false).</summary>
     public static bool Accepts(string target, byte[] input)
@@ -139,6 +139,39 @@ public static class FuzzTargets
         WalkReplay.Replay(FlatWorld.Graph.Value, path);
     }
 
+    // ------------------------------------------------------------------ the viewer's WebSocket messages
+
+    /// <summary>
+    /// One client → server WebSocket text message, through the parser the viewer's server applies to each one
+    /// (<c>ClientMessage.Parse</c>). What it accepts must also be what the protocol promises the simulation: finite
+    /// values inside their documented ranges (docs/viewer-protocol.md), or the fuzzer reports it.
+    /// </summary>
+    public static void ViewerMessage(byte[] input)
+    {
+        switch (Lintel.Viewer.ClientMessage.Parse(input))
+        {
+            case Lintel.Viewer.ClientMessage.Input { State: var s }:
+                Within(s.Forward, -1, 1, "forward");
+                Within(s.Strafe, -1, 1, "strafe");
+                Within(s.Yaw, 0, 360, "yaw");
+                Within(s.Pitch, -89, 89, "pitch");
+                break;
+            case Lintel.Viewer.ClientMessage.Teleport t:
+                if (t.Place == null && (!t.Cell.IsInRange || !float.IsFinite(t.Position.X) || !float.IsFinite(t.Position.Y) || !float.IsFinite(t.Position.Z)))
+                    throw new InvalidOperationException($"teleport accepted with cell {t.Cell} and position {t.Position}");
+                break;
+            case Lintel.Viewer.ClientMessage.Viewport v:
+                Within(v.Aspect, 0.2f, 5, "aspect");
+                Within(v.Fov, 20, 120, "fov");
+                break;
+        }
+    }
+
+    private static void Within(float v, float lo, float hi, string name)
+    {
+        if (!(v >= lo && v <= hi)) throw new InvalidOperationException($"{name} {v} accepted outside {lo}..{hi}");
+    }
+
     /// <summary>A scratch file per process and kind, reused by every execution.</summary>
     private static string ScratchFile(string ext) =>
         Path.Combine(Directory.Exists("/dev/shm") ? "/dev/shm" : Path.GetTempPath(), $"lintel-fuzz-{Environment.ProcessId}.{ext}");
@@ -180,7 +213,21 @@ public static class FuzzTargets
         }
         foreach (var (name, json) in scenarios) yield return ("scenario", name, Encoding.UTF8.GetBytes(json));
         yield return ("capture", "flat-walk.jsonl", Encoding.UTF8.GetBytes(FlatCapture()));
+        foreach (var (name, json) in ViewerMessages) yield return ("viewer-message", name, Encoding.UTF8.GetBytes(json));
     }
+
+    /// <summary>The messages a page sends (docs/viewer-protocol.md), as seeds.</summary>
+    private static readonly (string Name, string Json)[] ViewerMessages =
+    [
+        ("input.json", """{"type":"input","forward":1,"strafe":0,"yaw":180,"pitch":-5,"walk":false,"jump":false}"""),
+        ("input-jump.json", """{"type":"input","forward":-0.5,"strafe":1,"yaw":-90.25,"pitch":89,"walk":true,"jump":true}"""),
+        ("input-empty.json", """{"type":"input"}"""),
+        ("teleport-place.json", """{"type":"teleport","place":"cottage.cellar"}"""),
+        ("teleport-cell.json", """{"type":"teleport","cell":"0xA9B40101","position":[30,102,26.7]}"""),
+        ("teleport-land.json", """{"type":"teleport","cell":"0xA9B4000C","position":[1e2,-0.5,0]}"""),
+        ("viewport.json", """{"type":"viewport","aspect":1.78,"fov":70}"""),
+        ("unknown.json", """{"type":"dance"}"""),
+    ];
 
     /// <summary>A short capture of a walk on the flat world.</summary>
     private static string FlatCapture()
