@@ -37,6 +37,8 @@ internal abstract record ClientMessage
     public static ClientMessage Parse(ReadOnlySpan<byte> utf8)
     {
         if (utf8.Length > MaxBytes) throw new ClientMessageException($"message of {utf8.Length} bytes; at most {MaxBytes}");
+        // JsonDocument only checks UTF-8 inside a string when the string is read, and then throws InvalidOperationException.
+        if (!System.Text.Unicode.Utf8.IsValid(utf8)) throw new ClientMessageException("not UTF-8 text");
         JsonDocument doc;
         try
         {
@@ -80,8 +82,20 @@ internal abstract record ClientMessage
         return new Teleport(null, cell, new Vector3(v[0], v[1], v[2]));
     }
 
-    private static string? Str(JsonElement o, string name) =>
-        o.TryGetProperty(name, out var v) ? v.ValueKind == JsonValueKind.String ? v.GetString() : throw new ClientMessageException($"\"{name}\" must be a string") : null;
+    private static string? Str(JsonElement o, string name)
+    {
+        if (!o.TryGetProperty(name, out var v)) return null;
+        if (v.ValueKind != JsonValueKind.String) throw new ClientMessageException($"\"{name}\" must be a string");
+        try
+        {
+            return v.GetString();
+        }
+        catch (InvalidOperationException)
+        {
+            // An escape that is no text, such as a lone surrogate "\ud800" (found by fuzzing, fuzz/corpus/viewer-message).
+            throw new ClientMessageException($"\"{name}\" is not valid text");
+        }
+    }
 
     private static bool Bool(JsonElement o, string name) =>
         o.TryGetProperty(name, out var v) && (v.ValueKind switch
