@@ -254,7 +254,7 @@ internal static class DatCommands
     /// The entry date to stamp: $SOURCE_DATE_EPOCH (the reproducible-builds convention: seconds since 1970) when set,
     /// so the same edit gives the same bytes; else null (now).
     /// </summary>
-    private static uint? SourceDateEpoch() =>
+    internal static uint? SourceDateEpoch() =>
         uint.TryParse(Environment.GetEnvironmentVariable("SOURCE_DATE_EPOCH"), out var seconds) ? seconds : null;
 
     /// <summary>Follows Surface → SurfaceTexture → RenderSurface (+ palette) and decodes, applying the clip-map rule for clip-map surfaces.</summary>

@@ -60,7 +60,7 @@ internal static class PvsCommands
             {
                 opened.Dispose(); // the dat is rewritten below: close it first
             }
-            int changed = toWrite != null ? StabLists.Write(cellDat, toWrite) : 0;
+            int changed = toWrite != null ? StabLists.Write(cellDat, toWrite, DatCommands.SourceDateEpoch()) : 0;
             int holes = tally.Holes;
             if (report != null) report.End(tally, doWrite ? changed : null);
             else

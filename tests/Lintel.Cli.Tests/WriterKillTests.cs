@@ -53,17 +53,31 @@ public class WriterKillTests(ITestOutputHelper output)
     /// <summary>
     /// Restores the old files, starts the writer, kills it after a random delay within its full run's duration (plus a
     /// tenth), then checks every target file is the old or the new one. Returns how often the kill landed while it ran.
+    /// With <paramref name="raceTheCommit"/>, every other point instead waits for the writer's temporary file
+    /// (`.NAME.*.tmp` beside the first target) to appear and kills it 0–10 ms later: a writer that spends most of its
+    /// run computing and little writing is then still caught mid-rewrite and around the rename.
     /// </summary>
-    private int KillAtRandomPoints(string writer, string[] args, IReadOnlyDictionary<string, byte[]> old, IReadOnlyDictionary<string, byte[]> @new, TimeSpan full)
+    private int KillAtRandomPoints(string writer, string[] args, IReadOnlyDictionary<string, byte[]> old, IReadOnlyDictionary<string, byte[]> @new, TimeSpan full, bool raceTheCommit = false)
     {
         var rng = new Random(Seed);
-        int killed = 0, asOld = 0, asNew = 0;
+        int killed = 0, asOld = 0, asNew = 0, midWrite = 0;
+        var first = old.Keys.First();
         for (int point = 0; point < Points; point++)
         {
             foreach (var (file, bytes) in old) File.WriteAllBytes(file, bytes);
             var delay = TimeSpan.FromMilliseconds(rng.NextDouble() * full.TotalMilliseconds * 1.1);
+            var afterTemp = TimeSpan.FromMilliseconds(rng.NextDouble() * 10);
             using var proc = Process.Start(Writer(args))!;
-            if (!proc.WaitForExit(delay))
+            bool exited;
+            if (raceTheCommit && point % 2 == 1)
+            {
+                while (!proc.HasExited && !TempBeside(first)) Thread.Yield();
+                var clock = Stopwatch.StartNew();
+                while (clock.Elapsed < afterTemp && !proc.HasExited) Thread.SpinWait(100);
+                exited = proc.HasExited;
+            }
+            else exited = proc.WaitForExit(delay);
+            if (!exited)
             {
                 proc.Kill(entireProcessTree: true); // SIGKILL: no finally blocks, no flushes
                 killed++;
@@ -71,6 +85,11 @@ public class WriterKillTests(ITestOutputHelper output)
             proc.WaitForExit();
             foreach (var (file, oldBytes) in old)
             {
+                // A temporary file left beside the target (`.NAME.*.tmp`, DatEditor and WalkRecorder) means the kill
+                // caught the writer mid-rewrite; clear it so the next point counts afresh.
+                var leftovers = Directory.GetFiles(Path.GetDirectoryName(file)!, $".{Path.GetFileName(file)}.*.tmp");
+                if (leftovers.Length > 0) midWrite++;
+                foreach (var t in leftovers) File.Delete(t);
                 var now = File.ReadAllBytes(file);
                 bool isOld = now.AsSpan().SequenceEqual(oldBytes), isNew = now.AsSpan().SequenceEqual(@new[file]);
                 Assert.True(isOld || isNew, $"{writer}, kill point {point} ({delay.TotalMilliseconds:F0} ms, seed {Seed}): {Path.GetFileName(file)} is neither the old file nor the new one ({now.Length} bytes)");
@@ -83,9 +102,12 @@ public class WriterKillTests(ITestOutputHelper output)
                 }
             }
         }
-        output.WriteLine($"{writer}: {Points} kill points (seed {Seed}, full run {full.TotalMilliseconds:F0} ms): {killed} killed while running; files found old {asOld}, new {asNew}");
+        output.WriteLine($"{writer}: {Points} kill points (seed {Seed}, full run {full.TotalMilliseconds:F0} ms): {killed} killed while running, {midWrite} of them mid-rewrite (a temporary file left beside a target); files found old {asOld}, new {asNew}");
         return killed;
     }
+
+    private static bool TempBeside(string file) =>
+        Directory.EnumerateFiles(Path.GetDirectoryName(file)!, $".{Path.GetFileName(file)}.*.tmp").Any();
 
     private static Dictionary<string, byte[]> Snapshot(params string[] files) => files.ToDictionary(f => f, File.ReadAllBytes);
 
@@ -148,6 +170,32 @@ public class WriterKillTests(ITestOutputHelper output)
         string[] args = ["walk", "--scenario", "dungeon-walk", "--world", world, "--record", capture];
         var (@new, full) = FullRun(args, capture);
         Assert.True(KillAtRandomPoints("walk --record", args, old, @new, full) > 0, "every kill came after the writer finished: the test proved nothing");
+    }
+
+    [Fact]
+    public void PvsWriteKilledAnywhereLeavesTheOldCellDatOrTheNewOne()
+    {
+        using var dir = new TempDir();
+        var world = Path.Combine(dir.Path, "world");
+        Assert.Equal(0, RunToEnd(["world", "build", "--out", world, "--corridor", "20"]).Code);
+        var cellDat = Path.Combine(world, "client_cell_1.dat");
+        // Empty every EnvCell's stored stab list, so that --write rewrites each of them (hundreds of records), whatever
+        // the world's stored lists were.
+        using (var editor = DatEditor.Open(cellDat))
+        {
+            foreach (var id in editor.Ids().Where(id => (id & 0xFFFF) is >= 0x0100 and < 0xFFFE).ToList())
+            {
+                var cell = Lintel.Dat.Records.DatRecord.Parse<Lintel.Dat.Records.EnvCell>(editor.ReadBytes(id), id);
+                cell.VisibleCells.Clear();
+                editor.Put(cell);
+            }
+            editor.Commit();
+        }
+        var old = Snapshot(cellDat);
+        string[] args = ["pvs", "--world", world, "--write"];
+        var (@new, full) = FullRun(args, cellDat);
+        Assert.False(@new[cellDat].AsSpan().SequenceEqual(old[cellDat]));
+        Assert.True(KillAtRandomPoints("pvs --write", args, old, @new, full, raceTheCommit: true) > 0, "every kill came after the writer finished: the test proved nothing");
     }
 
     /// <summary>A dat on a 1 MiB tmpfs (root only: elsewhere the test says so and checks nothing).</summary>

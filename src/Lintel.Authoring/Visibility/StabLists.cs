@@ -42,11 +42,13 @@ public static class StabLists
     /// Replaces every EnvCell's stab list and seen_outside flag, and every building portal's stab list, with the
     /// computed ones in <paramref name="cellDatPath"/>. The dat is rewritten beside itself, flushed and renamed into
     /// place (<see cref="DatEditor.Commit"/>): if the process dies at any point, the original file is intact.
-    /// Returns the number of records changed.
+    /// Returns the number of records changed. <paramref name="entryDate"/> (seconds since 1970) stamps the rewritten
+    /// entries instead of now, so the same rewrite gives the same bytes.
     /// </summary>
-    public static int Write(string cellDatPath, IEnumerable<LandblockVisibility> computed)
+    public static int Write(string cellDatPath, IEnumerable<LandblockVisibility> computed, uint? entryDate = null)
     {
         using var editor = DatEditor.Open(cellDatPath);
+        editor.FixedDate = entryDate;
         int changed = 0;
         foreach (var block in computed)
         {
