@@ -12,13 +12,18 @@ tool=${SHARPFUZZ_TOOL:-/tmp/lintel-fuzz/sharpfuzz-tool}
 
 command -v afl-fuzz >/dev/null || { echo "fuzz/run.sh: afl-fuzz not found (apt-get install afl++)"; exit 1; }
 [ -x "$tool/sharpfuzz" ] || dotnet tool install --tool-path "$tool" SharpFuzz.CommandLine --version 2.3.0
-if [ ! -f "$build/.instrumented" ]; then
-  dotnet publish "$here/Lintel.Fuzz" -c Release -o "$build" --nologo -v q
-  # Instrument the assemblies whose branches the fuzzer should see (not the harness, not the BCL).
-  for dll in Lintel.Dat Lintel.World Lintel.Physics Lintel.Scenarios Lintel.Authoring Lintel.Viewer; do
-    "$tool/sharpfuzz" "$build/$dll.dll"
+# The assemblies whose branches the fuzzer should see (not the harness, not the BCL). The build is reused until this
+# list changes; delete $build after changing Lintel's code.
+instrument="Lintel.Dat Lintel.World Lintel.Physics Lintel.Scenarios Lintel.Authoring Lintel.Viewer"
+if [ "$(cat "$build/.instrumented" 2>/dev/null)" != "$instrument" ]; then
+  # A fresh folder: publishing over instrumented assemblies would keep them, and instrumenting twice fails.
+  rm -rf "$build.new"
+  dotnet publish "$here/Lintel.Fuzz" -c Release -o "$build.new" --nologo -v q
+  for dll in $instrument; do
+    "$tool/sharpfuzz" "$build.new/$dll.dll"
   done
-  touch "$build/.instrumented"
+  echo "$instrument" > "$build.new/.instrumented"
+  rm -rf "$build" && mv "$build.new" "$build"
 fi
 mkdir -p "$out"
 # Resume if the output folder has a queue, else start from the committed corpus.
