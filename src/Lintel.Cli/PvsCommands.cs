@@ -38,23 +38,32 @@ internal static class PvsCommands
                 opened.Dispose();
                 throw new CliUsageException($"landblock 0x{o:X4} is not in this world");
             }
+            // Only landblocks whose dat holds EnvCells have stab lists (a building's cells are its landblock's): the
+            // others, most of a retail world, are not loaded at all.
+            ids = [.. ids.Where(id => HasEnvCells(opened.Source.Cell, id))];
             var toWrite = doWrite ? new List<LandblockVisibility>() : null;
             var tally = new PvsTally();
             var report = p.GetValue(json) ? new PvsJson(console.Out) : null;
+            var clock = System.Diagnostics.Stopwatch.StartNew();
             try
             {
-                foreach (var (seen, checks) in Solved(opened, ids))
+                // The rows go to stdout: a bar on the terminal only when they go to a file.
+                CliProgress.Run(console, Console.IsOutputRedirected, $"solving {ids.Count:N0} landblocks", progress =>
                 {
-                    toWrite?.Add(seen);
-                    tally.Add(seen, checks);
-                    if (report != null)
+                    foreach (var (seen, checks) in Solved(opened, ids, progress))
                     {
-                        report.Add(checks);
-                        continue;
+                        toWrite?.Add(seen);
+                        tally.Add(seen, checks);
+                        if (report != null)
+                        {
+                            report.Add(checks);
+                            continue;
+                        }
+                        foreach (var w in seen.Warnings) console.Out.WriteLine($"note: {w}");
+                        foreach (var c in checks) console.Out.WriteLine(Line(c));
                     }
-                    foreach (var w in seen.Warnings) console.Out.WriteLine($"note: {w}");
-                    foreach (var c in checks) console.Out.WriteLine(Line(c));
-                }
+                    return 0;
+                });
             }
             finally
             {
@@ -62,10 +71,11 @@ internal static class PvsCommands
             }
             int changed = toWrite != null ? StabLists.Write(cellDat, toWrite) : 0;
             int holes = tally.Holes;
-            if (report != null) report.End(tally, doWrite ? changed : null);
+            double seconds = Math.Round(clock.Elapsed.TotalSeconds, 3);
+            if (report != null) report.End(tally, doWrite ? changed : null, seconds);
             else
             {
-                console.Out.WriteLine($"{tally.Cells} cells: {holes} with visibility holes ({tally.Missing} cells missing), {tally.Loose} loose ({tally.Extra} cells beyond the computed sets)");
+                console.Out.WriteLine($"{tally.Cells} cells in {ids.Count} landblocks: {holes} with visibility holes ({tally.Missing} cells missing), {tally.Loose} loose ({tally.Extra} cells beyond the computed sets), in {seconds:F1} s");
                 if (doWrite) console.Out.WriteLine($"wrote {changed} records into {cellDat}");
             }
             return doCheck && holes > 0 ? LintelCli.Failure : 0;
@@ -73,8 +83,8 @@ internal static class PvsCommands
         return cmd;
     }
 
-    /// <summary>Each landblock with EnvCells, solved and compared, in id order; batches run in parallel (the graph is thread-safe).</summary>
-    private static IEnumerable<(LandblockVisibility Seen, List<CellCheck> Checks)> Solved(OpenedWorld opened, List<ushort> ids)
+    /// <summary>Each landblock, solved and compared, in id order; batches run in parallel (the graph is thread-safe).</summary>
+    private static IEnumerable<(LandblockVisibility Seen, List<CellCheck> Checks)> Solved(OpenedWorld opened, List<ushort> ids, IProgress<(int, int)>? progress)
     {
         const int Batch = 32;
         var results = new (LandblockVisibility Seen, List<CellCheck> Checks)?[Batch];
@@ -94,7 +104,15 @@ internal static class PvsCommands
             });
             for (int i = 0; i < n; i++)
                 if (results[i] is { } r) yield return r;
+            progress?.Report((start + n, ids.Count));
         }
+    }
+
+    private static bool HasEnvCells(Lintel.Dat.Container.DatFile cell, ushort landblock)
+    {
+        uint block = (uint)landblock << 16;
+        using var e = cell.Entries(block | CellId.FirstEnvCell, block | CellId.LastEnvCell).GetEnumerator();
+        return e.MoveNext();
     }
 
     private static string Line(CellCheck c)
@@ -158,7 +176,7 @@ internal static class PvsCommands
             Flush();
         }
 
-        public void End(PvsTally t, int? written)
+        public void End(PvsTally t, int? written, double seconds)
         {
             _w.WriteEndArray();
             _w.WriteNumber("cells", t.Cells);
@@ -166,6 +184,7 @@ internal static class PvsCommands
             _w.WriteNumber("extra", t.Extra);
             _w.WriteNumber("cellsWithHoles", t.Holes);
             _w.WriteNumber("looseCells", t.Loose);
+            _w.WriteNumber("seconds", seconds);
             if (written is int n) _w.WriteNumber("written", n);
             else _w.WriteNull("written");
             _w.WriteStartArray("warnings");

@@ -30,9 +30,11 @@ internal static class StreamBench
                 var o = console.Out;
                 o.WriteLine($"{r.Loads:N0} landblocks streamed in {r.Seconds:F1} s through a {r.BudgetBytes >> 20:N0} MiB budget");
                 o.WriteLine($"per load      first 10 %: mean {r.FirstDecileMeanUs:F0} µs, median {r.FirstDecileMedianUs:F0} µs; last 10 %: mean {r.LastDecileMeanUs:F0} µs, median {r.LastDecileMedianUs:F0} µs (end/start {r.EndToStart:F2})");
+                o.WriteLine($"per tenth     mean µs {string.Join(" ", r.TenthMeansUs.Select(t => t.ToString("F0", System.Globalization.CultureInfo.InvariantCulture)))}");
                 o.WriteLine($"budget        {r.Evictions:N0} evictions, {r.TrimStepsPerLoad:F2} trim steps per load; {r.LandblocksAtEnd:N0} landblocks and {r.ResidentBytesAtEnd / 1e6:F1} MB estimated at the end");
                 o.WriteLine($"live heap     peak {r.PeakLiveHeapBytes / 1e6:F1} MB above the {r.BaselineHeapBytes / 1e6:F1} MB before streaming ({r.PeakLiveHeapBytes / (double)r.BudgetBytes:F2} × the budget); estimate at that sample {r.EstimateAtPeakBytes / 1e6:F1} MB");
-                o.WriteLine($"outdoor       {r.OutdoorColliderBuildsPerLandblock:F2} outdoor-collider builds per landblock (1 = each built once, reused by its neighbours)");
+                o.WriteLine($"outdoor       {r.OutdoorColliderBuildsPerLandblock:F2} outdoor-collider builds per landblock (1 = each built once, reused by its neighbours); "
+                    + $"{r.SceneryObjects:N0} scenery objects generated ({r.SceneryObjects / (double)r.Loads:F1} per landblock), {r.StaticObjects:N0} static objects, {r.Faults:N0} faults");
                 o.WriteLine($"lookup        {r.WarmLookupNs:F1} ns per warm GetVisible, {r.WarmLookupBytesPerCall:F3} bytes allocated per call");
             }
             return 0;
@@ -43,7 +45,8 @@ internal static class StreamBench
     /// <summary>The result; times from Stopwatch on this machine (a field check, not a BenchmarkDotNet run).</summary>
     internal sealed record Result(int Loads, double Seconds, long BudgetBytes, double FirstDecileMeanUs, double FirstDecileMedianUs, double LastDecileMeanUs,
         double LastDecileMedianUs, double EndToStart, long Evictions, double TrimStepsPerLoad, int LandblocksAtEnd, long ResidentBytesAtEnd,
-        long BaselineHeapBytes, long PeakLiveHeapBytes, long EstimateAtPeakBytes, double OutdoorColliderBuildsPerLandblock, double WarmLookupNs, double WarmLookupBytesPerCall);
+        long BaselineHeapBytes, long PeakLiveHeapBytes, long EstimateAtPeakBytes, double OutdoorColliderBuildsPerLandblock, long SceneryObjects, long StaticObjects, long Faults,
+        double WarmLookupNs, double WarmLookupBytesPerCall, double[] TenthMeansUs);
 
     private static Result Run(OpenedWorld opened, ushort[] ids, long budget, IProgress<(int, int)>? progress)
     {
@@ -51,13 +54,14 @@ internal static class StreamBench
         var graph = new CellGraph(opened.Source, new CellGraphOptions { MemoryBudgetBytes = budget });
         var ticks = new long[ids.Length];
         int every = Math.Max(1, ids.Length / 64);
-        long peak = 0, estimateAtPeak = 0;
+        long peak = 0, estimateAtPeak = 0, scenery = 0, statics = 0, faults = 0;
         var total = Stopwatch.StartNew();
         for (int i = 0; i < ids.Length; i++)
         {
             long t0 = Stopwatch.GetTimestamp();
-            graph.GetLandblock(ids[i]);
+            var block = graph.GetLandblock(ids[i]);
             ticks[i] = Stopwatch.GetTimestamp() - t0;
+            if (block != null) (scenery, statics, faults) = (scenery + block.Scenery.Count, statics + block.Statics.Count, faults + block.Faults.Count);
             if (i % every == every - 1 || i == ids.Length - 1)
             {
                 long live = GC.GetTotalMemory(forceFullCollection: true) - baseline; // live objects only, outside the timed loads
@@ -71,6 +75,12 @@ internal static class StreamBench
         var last = ticks[^decile..];
         double Us(double t) => t * 1e6 / Stopwatch.Frequency;
         var m = graph.Memory;
+        var tenths = new double[10];
+        for (int k = 0; k < 10; k++)
+        {
+            int from = ids.Length * k / 10, to = Math.Max(from + 1, ids.Length * (k + 1) / 10);
+            tenths[k] = Math.Round(Us(ticks[from..Math.Min(to, ids.Length)].Average()), 1);
+        }
 
         // A warm lookup: a land cell of the last landblock, resident now.
         var cell = new CellId((uint)ids[^1] << 16 | 0x0001);
@@ -84,7 +94,7 @@ internal static class StreamBench
 
         return new Result(ids.Length, total.Elapsed.TotalSeconds, budget, Us(first.Average()), Us(Median(first)), Us(last.Average()), Us(Median(last)),
             last.Average() / Math.Max(1, first.Average()), m.Evictions, (double)m.TrimSteps / Math.Max(1, m.Loads), graph.LoadedLandblocks.Count, graph.LoadedBytes,
-            baseline, peak, estimateAtPeak, (double)opened.Source.OutdoorColliderBuilds / ids.Length, lookupNs, (double)allocated / Lookups);
+            baseline, peak, estimateAtPeak, (double)opened.Source.OutdoorColliderBuilds / ids.Length, scenery, statics, faults, lookupNs, (double)allocated / Lookups, tenths);
     }
 
     private static double Median(long[] values)

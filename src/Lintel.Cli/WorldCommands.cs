@@ -88,7 +88,9 @@ internal static class WorldCommands
             var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
             var creatures = new List<uint> { 0x02000001 };
             if (WorldManifest.TryLoadFrom(dir)?.BodySetup is { } body && CliIds.TryParse(body, out uint bodyId) && !creatures.Contains(bodyId)) creatures.Add(bodyId);
-            var findings = WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures });
+            var clock = System.Diagnostics.Stopwatch.StartNew();
+            var findings = CliProgress.Run(console, true, "checking", progress => WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures, Progress = progress }));
+            double seconds = Math.Round(clock.Elapsed.TotalSeconds, 3);
             if (p.GetValue(json))
             {
                 CliJson.Write(console.Out, new
@@ -96,15 +98,16 @@ internal static class WorldCommands
                     world = dir,
                     clean = findings.Count == 0,
                     count = findings.Count,
+                    seconds,
                     findings = findings.Select(f => new { record = $"0x{f.RecordId:X8}", kind = f.Kind.ToString(), message = f.Message }),
                 });
             }
             else
             {
                 foreach (var f in findings) console.Out.WriteLine(f.ToString());
-                console.Out.WriteLine(findings.Count == 0
+                console.Out.WriteLine((findings.Count == 0
                     ? $"{dir}: clean"
-                    : $"{dir}: {findings.Count} finding(s) in {findings.Select(f => f.RecordId).Distinct().Count()} record(s)");
+                    : $"{dir}: {findings.Count} finding(s) in {findings.Select(f => f.RecordId).Distinct().Count()} record(s)") + $" (checked in {seconds:F1} s)");
             }
             return findings.Count == 0 ? 0 : LintelCli.Failure;
         }));

@@ -53,9 +53,16 @@ internal sealed class SampleTerrain
     /// The Region, shaped as retail's: the 32 terrain types each listing the scene types (none, woodland, rocky), the
     /// scene table, and the terrain texturing (a TerrainTex per type, corner, side and road blend masks).
     /// </summary>
-    public Region CreateRegion()
+    public Region CreateRegion() => RetailShapedRegion("Lintel sample world", Table);
+
+    /// <summary>
+    /// The sample world's Region shape for any authored world (the synthetic world uses it too): the scene tables
+    /// and terrain texturing of <see cref="CreateRegion"/> over <paramref name="heightTable"/>. The portal dat needs
+    /// <see cref="SampleScenery.Records"/> and <see cref="SampleLandscape.Records"/> beside it.
+    /// </summary>
+    public static Region RetailShapedRegion(string name, float[] heightTable)
     {
-        var region = TerrainAuthoring.CreateRegion("Lintel sample world", Table);
+        var region = TerrainAuthoring.CreateRegion(name, heightTable);
         region.PartsMask |= RegionParts.HasSceneInfo;
         region.Scene = SampleScenery.SceneDesc();
         foreach (var t in region.Terrain.TerrainTypes) t.SceneTypes = SampleScenery.TerrainSceneTypes();

@@ -30,8 +30,9 @@ public sealed record SyntheticWorldSummary(int Landblocks, int BuildingLandblock
 
 /// <summary>
 /// A deterministic <b>synthetic</b> world of retail size and shape, for benchmarks and scale tests (it is generated,
-/// not retail data): every landblock has a LandBlock and a LandBlockInfo; rolling terrain shared across seams with
-/// scenery bits in its terrain words; about a third of the landblocks hold 1–6 buildings (2–10 rooms each) and 3 %
+/// not retail data): every landblock has a LandBlock and a LandBlockInfo; rolling terrain shared across seams whose
+/// terrain words carry scene slots, from which the engine generates landscape scenery at load as retail does (the
+/// Region's scene tables, Scenes of trees and rocks: <see cref="Lintel.World.Scenery.LandScenes"/>); about a third of the landblocks hold 1–6 buildings (2–10 rooms each) and 3 %
 /// are dungeons (30–200 rooms, flat all-zero terrain, some rooms spilling outside the block's square); the others
 /// are open land with outdoor objects (GfxObjs, a Setup of parts, a Setup of shapes). The structures are
 /// 512 building and 96 dungeon kinds by default, each its own Environment, stamped into the landblocks. At 65,025 landblocks that is about 680,000 EnvCells and 810,000 entries,
@@ -150,16 +151,21 @@ internal sealed class SynthWorldWriter
         cell.Commit();
     }
 
-    /// <summary>The Region, the body, the materials, the props and every template's Environment and shell.</summary>
+    /// <summary>
+    /// The Region (the sample world's scene tables and terrain texturing), the body, the materials, the landscape
+    /// textures, the scenery's Scenes and models, the props and every template's Environment and shell.
+    /// </summary>
     public void WritePortalDat(string path)
     {
         using var portal = DatEditor.Create(path, DatKind.Portal, 1024, overwrite: true);
         portal.FixedDate = SyntheticWorld.FixedDate;
         portal.Put(DatIteration.Complete(1));
-        portal.Put(TerrainAuthoring.CreateRegion("Lintel synthetic", _table));
+        portal.Put(SampleTerrain.RetailShapedRegion("Lintel synthetic", _table));
         portal.Put(SampleBody.Setup());
         foreach (var r in SampleBody.Parts()) portal.Put(r);
         foreach (var r in SampleAssets.MaterialRecords()) portal.Put(r);
+        foreach (var r in SampleLandscape.Records()) portal.Put(r);
+        foreach (var r in SampleScenery.Records()) portal.Put(r);
         foreach (var r in SynthTemplates.Props()) portal.Put(r);
         foreach (var t in _buildings.Concat(_dungeons))
         {
@@ -220,13 +226,33 @@ internal sealed class SynthWorldWriter
 
     private float Height(float x, float y) => SynthTerrain.Height(_seed, x, y);
 
-    /// <summary>The terrain word at a world point: a type by height, and scenery bits from a hash.</summary>
+    /// <summary>The terrain word at a world point (a land vertex): a type by height, and a scene slot drawn for that type.</summary>
     private ushort Terrain(float x, float y)
     {
         float h = Height(x, y);
         int type = h < SynthTerrain.WaterLevel ? 19 : h < 30 ? 3 : h < 55 ? 1 : h < 70 ? 21 : h < 80 ? 14 : 15; // water, lush, grass, forest, rock, snow
-        int scenery = (int)(SynthRandom.Mix(_seed ^ (ulong)(uint)(int)x << 20 ^ (ulong)(uint)(int)y) & 31);
-        return TerrainWord.Make(0, type, scenery);
+        return TerrainWord.Make(0, type, SceneSlot(type, SynthRandom.Mix(_seed ^ (ulong)(uint)(int)x << 20 ^ (ulong)(uint)(int)y)));
+    }
+
+    /// <summary>
+    /// A vertex's scene slot. Every terrain type of the Region lists the scene types none, woodland, rocky (slots 0–2,
+    /// <see cref="SampleScenery"/>): woods on the forest floor, copses on the grass, boulders on rock and snow. A few
+    /// vertices carry a slot past the list, which retail reads as no scenery (real terrain words have such bits too).
+    /// </summary>
+    internal static int SceneSlot(int terrainType, ulong hash)
+    {
+        float draw = (hash >> 40) * (1f / (1 << 24));
+        var (woods, rocks) = terrainType switch
+        {
+            21 => (0.6f, 0.05f), // ForestFloor
+            1 or 3 => (0.1f, 0.03f), // Grassland, LushGrass
+            14 => (0.02f, 0.3f), // SemiBarrenRock
+            15 => (0f, 0.1f), // Snow
+            _ => (0f, 0f),
+        };
+        if (draw < woods) return SampleScenery.Woodland;
+        if (draw < woods + rocks) return SampleScenery.Rocky;
+        return draw >= 0.97f ? 3 + (int)(hash % 29) : SampleScenery.NoScenery; // 3 … 31: past the list
     }
 
     private float GroundUnder(ushort id, Vector2 at, float radius)

@@ -1,3 +1,4 @@
+using System.Collections.Concurrent;
 using System.Numerics;
 using Lintel.Dat;
 using Lintel.Dat.Container;
@@ -54,13 +55,20 @@ public sealed record WorldCheckOptions
 {
     /// <summary>The Setups bodies are made from (they need parts); default the human, 0x02000001.</summary>
     public IReadOnlyList<uint> CreatureSetups { get; init; } = [0x02000001];
+
+    /// <summary>Threads to check on (0: one per core).</summary>
+    public int Parallelism { get; init; }
+
+    /// <summary>Gets (done, total) in records as the check goes (portal dat, then cell dat).</summary>
+    public IProgress<(int Done, int Total)>? Progress { get; init; }
 }
 
 /// <summary>
 /// A lint of a world's dats for everything a reader of retail data assumes: internal BSP roots, ids that resolve,
 /// portals that agree both ways, stab lists and cell structures that exist, creatures with parts, usable frames,
-/// Region tables in range. Reads every record once, a landblock's EnvCells at a time; never throws for bad data
-/// (an unreadable record is a finding). Reports are sorted by record id.
+/// Region tables in range. Reads every record once, a landblock's EnvCells at a time, in parallel batches (memory is
+/// one batch of landblocks and the portal dat's Environments, whatever the world's size); never throws for bad data
+/// (an unreadable record is a finding). Reports are sorted by record id, the same on any number of threads.
 /// </summary>
 public static class WorldChecker
 {
@@ -84,16 +92,88 @@ public static class WorldChecker
     {
         ArgumentNullException.ThrowIfNull(cell);
         ArgumentNullException.ThrowIfNull(portal);
-        var run = new Run(cell, portal, highres, options ?? new WorldCheckOptions());
-        run.CheckPortal();
-        run.CheckCell();
-        return [.. run.Findings.OrderBy(f => f.RecordId).ThenBy(f => f.Kind)];
+        options ??= new WorldCheckOptions();
+        var environments = new ConcurrentDictionary<uint, EnvironmentRecord?>();
+        Run NewRun() => new(cell, portal, highres, options, environments);
+        var findings = new List<WorldFinding>();
+        int total = portal.Count + cell.Count, done = 0;
+        void Step(int n)
+        {
+            done += n;
+            options.Progress?.Report((done, total));
+        }
+
+        // The portal dat first: every Environment is read (and cached) there, so an unreadable one is reported once,
+        // on itself, before the cells that use it look it up.
+        var head = NewRun();
+        head.CheckPortalHead();
+        findings.AddRange(head.Findings);
+        InBatches(portal.Entries(), 512, options.Parallelism, (entry, run) => run.CheckPortalEntry(entry.Id), NewRun, findings, Step);
+        var tail = NewRun();
+        tail.CheckCreatures();
+        findings.AddRange(tail.Findings);
+
+        // Then the cell dat, a landblock's records at a time (its EnvCells' portals are checked against each other).
+        InBatches(LandblockGroups(cell), 256, options.Parallelism, (group, run) => run.CheckLandblock(group), NewRun, findings, n => Step(n));
+        options.Progress?.Report((total, total));
+        return [.. findings.OrderBy(f => f.RecordId).ThenBy(f => f.Kind)];
     }
 
-    private sealed class Run(DatFile cell, DatFile portal, DatFile? highres, WorldCheckOptions options)
+    /// <summary>
+    /// <paramref name="work"/> on every item, a batch at a time in parallel, each item with its own <see cref="Run"/>;
+    /// the findings are appended in item order, so the report does not depend on the threads.
+    /// </summary>
+    private static void InBatches<T>(IEnumerable<T> items, int batch, int parallelism, Action<T, Run> work, Func<Run> newRun, List<WorldFinding> into, Action<int> progressed)
+    {
+        var options = new ParallelOptions { MaxDegreeOfParallelism = parallelism > 0 ? parallelism : System.Environment.ProcessorCount };
+        var pending = new List<T>(batch);
+        var runs = new Run[batch];
+        using var e = items.GetEnumerator();
+        bool more = true;
+        while (more)
+        {
+            pending.Clear();
+            while (pending.Count < batch && (more = e.MoveNext())) pending.Add(e.Current);
+            if (pending.Count == 0) return;
+            Parallel.For(0, pending.Count, options, i =>
+            {
+                runs[i] = newRun();
+                work(pending[i], runs[i]);
+            });
+            int records = 0;
+            for (int i = 0; i < pending.Count; i++)
+            {
+                into.AddRange(runs[i].Findings);
+                records += runs[i].Records;
+            }
+            progressed(records);
+        }
+    }
+
+    /// <summary>The cell dat's entries grouped by landblock (0xXXYY……), in id order; the iteration record is left out.</summary>
+    private static IEnumerable<List<DatEntry>> LandblockGroups(DatFile cell)
+    {
+        var group = new List<DatEntry>();
+        foreach (var entry in cell.Entries())
+        {
+            if (entry.Id == DatIteration.RecordId) continue;
+            if (group.Count > 0 && (entry.Id & 0xFFFF0000) != (group[0].Id & 0xFFFF0000))
+            {
+                yield return group;
+                group = [];
+            }
+            group.Add(entry);
+        }
+        if (group.Count > 0) yield return group;
+    }
+
+    /// <summary>One piece of the check: its findings, and the portal dat's Environments shared by every piece.</summary>
+    private sealed class Run(DatFile cell, DatFile portal, DatFile? highres, WorldCheckOptions options, ConcurrentDictionary<uint, EnvironmentRecord?> environments)
     {
         public List<WorldFinding> Findings { get; } = [];
-        private readonly Dictionary<uint, EnvironmentRecord?> _environments = [];
+
+        /// <summary>Records this piece visited (for progress).</summary>
+        public int Records { get; private set; }
 
         private void Add(uint id, FindingKind kind, string message) => Findings.Add(new WorldFinding(id, kind, message));
 
@@ -156,28 +236,33 @@ public static class WorldChecker
 
         // ------------------------------------------------------------ portal dat
 
-        public void CheckPortal()
+        public void CheckPortalHead()
         {
             if (!portal.Contains(Region.DefaultId)) Add(Region.DefaultId, FindingKind.Region, "the portal dat has no Region (the height table and scene tables live there)");
-            foreach (var entry in portal.Entries())
+        }
+
+        public void CheckPortalEntry(uint id)
+        {
+            Records++;
+            switch (DatRecordTypes.Classify(DatKind.Portal, id))
             {
-                uint id = entry.Id;
-                switch (DatRecordTypes.Classify(DatKind.Portal, id))
-                {
-                    case DatRecordType.GfxObj when Read<GfxObj>(portal, id) is { } g: GfxObj(g); break;
-                    case DatRecordType.Setup when Read<Setup>(portal, id) is { } s: Setup(s); break;
-                    case DatRecordType.Environment when Environment(id) is { } e: EnvironmentTrees(e); break;
-                    case DatRecordType.Surface when Read<Surface>(portal, id) is { } s: Surface(s); break;
-                    case DatRecordType.SurfaceTexture when Read<SurfaceTexture>(portal, id) is { } t:
-                        foreach (var r in t.RenderSurfaceIds) Expect(id, r, r >> 24 == 0x07 ? 0x07u : 0x06u, "render surface");
-                        break;
-                    case DatRecordType.RenderSurface when Read<RenderSurface>(portal, id) is { } r:
-                        if (r.DefaultPaletteId is uint palette) Expect(id, palette, 0x04, "default palette");
-                        break;
-                    case DatRecordType.Scene when Read<Scene>(portal, id) is { } sc: Scene(sc); break;
-                    case DatRecordType.Region when Read<Region>(portal, id) is { } rg: RegionTables(rg); break;
-                }
+                case DatRecordType.GfxObj when Read<GfxObj>(portal, id) is { } g: GfxObj(g); break;
+                case DatRecordType.Setup when Read<Setup>(portal, id) is { } s: Setup(s); break;
+                case DatRecordType.Environment when Environment(id) is { } e: EnvironmentTrees(e); break;
+                case DatRecordType.Surface when Read<Surface>(portal, id) is { } s: Surface(s); break;
+                case DatRecordType.SurfaceTexture when Read<SurfaceTexture>(portal, id) is { } t:
+                    foreach (var r in t.RenderSurfaceIds) Expect(id, r, r >> 24 == 0x07 ? 0x07u : 0x06u, "render surface");
+                    break;
+                case DatRecordType.RenderSurface when Read<RenderSurface>(portal, id) is { } r:
+                    if (r.DefaultPaletteId is uint palette) Expect(id, palette, 0x04, "default palette");
+                    break;
+                case DatRecordType.Scene when Read<Scene>(portal, id) is { } sc: Scene(sc); break;
+                case DatRecordType.Region when Read<Region>(portal, id) is { } rg: RegionTables(rg); break;
             }
+        }
+
+        public void CheckCreatures()
+        {
             foreach (uint creature in options.CreatureSetups)
             {
                 if (!portal.Contains(creature)) Add(creature, FindingKind.CreatureWithoutParts, "the creature Setup is not in the portal dat");
@@ -187,10 +272,8 @@ public static class WorldChecker
 
         private EnvironmentRecord? Environment(uint id)
         {
-            if (_environments.TryGetValue(id, out var e)) return e;
-            e = portal.Contains(id) ? Read<EnvironmentRecord>(portal, id) : null;
-            _environments[id] = e;
-            return e;
+            if (environments.TryGetValue(id, out var e)) return e;
+            return environments.GetOrAdd(id, portal.Contains(id) ? Read<EnvironmentRecord>(portal, id) : null);
         }
 
         private void GfxObj(GfxObj g)
@@ -266,20 +349,14 @@ public static class WorldChecker
 
         // ------------------------------------------------------------ cell dat
 
-        public void CheckCell()
+        /// <summary>One landblock's records (LandBlock, LandBlockInfo, EnvCells), then its EnvCells' portals and stab lists against each other.</summary>
+        public void CheckLandblock(List<DatEntry> records)
         {
-            uint block = uint.MaxValue;
             var cells = new Dictionary<uint, DatEnvCell>();
-            foreach (var entry in cell.Entries())
+            foreach (var entry in records)
             {
                 uint id = entry.Id;
-                if (id == DatIteration.RecordId) continue;
-                if ((id & 0xFFFF0000) != block)
-                {
-                    Portals(cells);
-                    cells.Clear();
-                    block = id & 0xFFFF0000;
-                }
+                Records++;
                 switch (DatRecordTypes.Classify(DatKind.Cell, id))
                 {
                     case DatRecordType.EnvCell when Read<DatEnvCell>(cell, id) is { } c:
