@@ -1,7 +1,12 @@
+using Lintel.Authoring.Sample;
 using Lintel.Authoring.Synthetic;
+using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
 using Lintel.World;
+using Landblock = Lintel.World.Cells.Landblock;
+using LandblockFaultKind = Lintel.World.Cells.LandblockFaultKind;
+using Lintel.World.Checks;
 using Lintel.World.Sources;
 using Xunit;
 using Xunit.Abstractions;
@@ -154,5 +159,103 @@ public class SyntheticWorldTests : IClassFixture<SynthWorldFixture>
         Assert.Equal(ids.Count, source2.OutdoorColliderBuilds);
         Assert.Equal(0, all.Memory.Evictions);
         Assert.True(source.CachedGeometryEntries < source2.CachedGeometryEntries, "the small budget evicted idle geometry from the source's caches");
+    }
+
+    [Fact]
+    public void WorldCheckFindsNothingToReport() => Assert.Empty(WorldChecker.Check(_w.Directory));
+
+    [Fact]
+    public void LandscapeSceneryIsGeneratedFromTheRegionsSceneTablesAndCollidesWhereRetailAllowsIt()
+    {
+        using var source = DatWorldSource.Open(_w.Directory);
+        Assert.True(source.SceneTables.SceneTypeCount >= 3, "the Region has scene tables");
+        var graph = new CellGraph(source, new CellGraphOptions { MemoryBudgetBytes = 16L << 20 });
+        int blocks = 0, withScenery = 0, scenery = 0, trees = 0, rocks = 0, colliding = 0;
+        foreach (var id in source.LandblockIds())
+        {
+            var lb = graph.GetLandblock(id)!;
+            blocks++;
+            scenery += lb.Scenery.Count;
+            if (lb.Scenery.Count > 0) withScenery++;
+            trees += lb.Scenery.Count(o => o.ModelId == SampleScenery.TreeSetup);
+            rocks += lb.Scenery.Count(o => o.ModelId == SampleScenery.Rock);
+            Assert.All(lb.Scenery, o => Assert.True(o.IsScenery));
+            if (lb.EnvCells.Count > 0 && lb.Buildings.Count == 0) Assert.Empty(lb.Scenery); // a dungeon's flat, all-zero terrain has none
+            // Retail init_buildings claims a building's land cell: no scenery stands in it.
+            var claimed = lb.Buildings.Select(b => b.LandCell.CellPart).ToHashSet();
+            Assert.DoesNotContain(lb.Scenery, o => claimed.Contains(CellId.LandCell(0, 0, (int)(o.Frame.Origin.X / 24), (int)(o.Frame.Origin.Y / 24)).CellPart));
+            // Every generated tree trunk and rock collides in the land cell under it.
+            foreach (var o in lb.Scenery)
+            {
+                var cell = lb.GetLandCell((int)(o.Frame.Origin.X / 24), (int)(o.Frame.Origin.Y / 24));
+                if (cell.StaticParts.Any(part => part.GfxObjId is SampleScenery.Trunk or SampleScenery.Rock && Vector2Distance(part.Frame.Origin, o.Frame.Origin) < 0.01f)) colliding++;
+            }
+        }
+        _out.WriteLine($"{scenery} scenery objects ({trees} trees, {rocks} rocks) on {withScenery} of {blocks} landblocks");
+        Assert.True(trees > 0 && rocks > 0);
+        Assert.True(withScenery > blocks / 3, $"scenery on {withScenery} of {blocks} landblocks");
+        Assert.InRange(scenery / (double)blocks, 4, 200);
+        Assert.Equal(scenery, colliding);
+    }
+
+    private static float Vector2Distance(System.Numerics.Vector3 a, System.Numerics.Vector3 b) => System.Numerics.Vector2.Distance(new(a.X, a.Y), new(b.X, b.Y));
+
+    [Fact]
+    public void AMissingCellAndAMissingModelLeaveOnlyThemselvesOutAndTheNeighboursLoadAsBefore()
+    {
+        // A building landblock inside the map (all 8 neighbours present), from the pristine world.
+        ushort target;
+        Dictionary<ushort, (int Cells, int Statics, int Scenery, int Buildings)> before;
+        using (var source = DatWorldSource.Open(_w.Directory))
+        {
+            var ids = source.LandblockIds().ToHashSet();
+            var graph = new CellGraph(source);
+            target = ids.Order().First(id => Neighbours(id).All(ids.Contains) && graph.GetLandblock(id)!.Buildings.Count > 0 && graph.GetLandblock(id)!.EnvCells.Count >= 3);
+            before = Neighbours(target).Append(target).ToDictionary(id => id, id => Counts(graph.GetLandblock(id)!));
+        }
+        var dir = Path.Combine(Path.GetTempPath(), "lintel-synth-damaged-" + Guid.NewGuid().ToString("N"));
+        Directory.CreateDirectory(dir);
+        try
+        {
+            foreach (var f in Directory.GetFiles(_w.Directory)) File.Copy(f, Path.Combine(dir, Path.GetFileName(f)));
+            uint missingCell = (uint)target << 16 | 0x0101, infoId = (uint)target << 16 | 0xFFFE;
+            const uint NoSuchModel = 0x01000BFF;
+            using (var cell = DatEditor.Open(Path.Combine(dir, DatWorldSource.CellDatName)))
+            {
+                Assert.True(cell.Delete(missingCell));
+                var info = DatRecord.Parse<LandBlockInfo>(cell.ReadBytes(infoId), infoId);
+                info.Objects.Add(new Stab(NoSuchModel, new Frame(new System.Numerics.Vector3(5, 5, 30), System.Numerics.Quaternion.Identity)));
+                cell.Put(info);
+                cell.Commit();
+            }
+            using var damaged = DatWorldSource.Open(dir);
+            var graph = new CellGraph(damaged);
+            var block = graph.GetLandblock(target)!;
+            Assert.Contains(block.Faults, f => f.Kind == LandblockFaultKind.MissingCell && f.Cell == new CellId(missingCell));
+            Assert.Contains(block.Faults, f => f.Kind == LandblockFaultKind.DroppedObject && f.Message.Contains("0x01000BFF"));
+            Assert.Equal(2, block.Faults.Count);
+            var (cells, statics, sceneryCount, buildings) = before[target];
+            Assert.Equal((cells - 1, statics, sceneryCount, buildings), Counts(block));
+            Assert.Null(graph.GetEnvCell(new CellId(missingCell)));
+            foreach (var n in Neighbours(target))
+            {
+                var lb = graph.GetLandblock(n)!;
+                Assert.Empty(lb.Faults);
+                Assert.Equal(before[n], Counts(lb));
+            }
+        }
+        finally
+        {
+            Directory.Delete(dir, true);
+        }
+
+        static (int, int, int, int) Counts(Landblock lb) => (lb.EnvCells.Count, lb.Statics.Count, lb.Scenery.Count, lb.Buildings.Count);
+        static IEnumerable<ushort> Neighbours(ushort id)
+        {
+            int x = id >> 8, y = id & 0xFF;
+            for (int dx = -1; dx <= 1; dx++)
+                for (int dy = -1; dy <= 1; dy++)
+                    if ((dx, dy) != (0, 0) && x + dx is >= 0 and < 255 && y + dy is >= 0 and < 255) yield return (ushort)((x + dx) << 8 | (y + dy));
+        }
     }
 }

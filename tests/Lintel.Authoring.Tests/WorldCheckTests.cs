@@ -53,7 +53,10 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
     }
 
     /// <summary>A copy of the world with <paramref name="edit"/> applied to the named dat, then checked.</summary>
-    private IReadOnlyList<WorldFinding> Planted(string dat, Action<DatEditor> edit)
+    private IReadOnlyList<WorldFinding> Planted(string dat, Action<DatEditor> edit) => WorldChecker.Check(PlantedCopy(dat, edit));
+
+    /// <summary>A copy of the world with <paramref name="edit"/> applied to the named dat (deleted with the test).</summary>
+    private string PlantedCopy(string dat, Action<DatEditor> edit)
     {
         var dir = Path.Combine(Path.GetTempPath(), "lintel-check-copy-" + Guid.NewGuid().ToString("N"));
         _copies.Add(dir);
@@ -64,7 +67,47 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
             edit(editor);
             editor.Commit();
         }
-        return WorldChecker.Check(dir);
+        return dir;
+    }
+
+    [Fact]
+    public void TheReportIsTheSameOnOneThreadAsOnEveryCoreAndProgressReachesEveryRecord()
+    {
+        // Defects in several landblocks and in the portal dat: the cottage's cellar gone, a dungeon room's stab list
+        // naming a cell that does not exist, the well-head's surface dangling.
+        var dir = PlantedCopy(Cell, e =>
+        {
+            e.Delete(Cellar);
+            var crypt = Get<Lintel.Dat.Records.EnvCell>(e, Crypt);
+            crypt.VisibleCells.Add(0x0FFF);
+            e.Put(crypt);
+        });
+        using (var editor = DatEditor.Open(Path.Combine(dir, Portal)))
+        {
+            var g = Get<GfxObj>(editor, WellHead);
+            g.Surfaces = [0x0800BEEF];
+            editor.Put(g);
+            editor.Commit();
+        }
+        var reports = new List<(int Done, int Total)>();
+        var one = WorldChecker.Check(dir, new WorldCheckOptions { Parallelism = 1 });
+        var every = WorldChecker.Check(dir, new WorldCheckOptions { Parallelism = 2, Progress = new SyncProgress(reports.Add) });
+        Assert.Equal(one, every);
+        Assert.Contains(every, f => f.RecordId == Stairs && f.Kind == FindingKind.MissingCell);
+        Assert.Contains(every, f => f.RecordId == Crypt && f.Kind == FindingKind.StabMissing);
+        Assert.Contains(every, f => f.RecordId == WellHead && f.Kind == FindingKind.DanglingId);
+        Assert.NotEmpty(reports);
+        Assert.Equal(reports[^1].Total, reports[^1].Done);
+        using var cell = DatFile.Open(Path.Combine(dir, Cell));
+        using var portal = DatFile.Open(Path.Combine(dir, Portal));
+        Assert.Equal(cell.Count + portal.Count, reports[^1].Total);
+        Assert.True(reports.Zip(reports.Skip(1)).All(p => p.First.Done <= p.Second.Done), "progress only goes forward");
+    }
+
+    /// <summary>An IProgress that reports on the caller's thread (Progress&lt;T&gt; posts to the thread pool).</summary>
+    private sealed class SyncProgress(Action<(int, int)> report) : IProgress<(int Done, int Total)>
+    {
+        public void Report((int Done, int Total) value) => report(value);
     }
 
     private static T Get<T>(DatEditor e, uint id)

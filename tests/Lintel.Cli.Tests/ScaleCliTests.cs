@@ -87,6 +87,22 @@ public class ScaleCliTests : IClassFixture<SynthWorld>
         Assert.True(r.GetProperty("evictions").GetInt64() > 0);
         Assert.True(r.GetProperty("residentBytesAtEnd").GetInt64() <= 2 << 20);
         Assert.Equal(0, r.GetProperty("warmLookupBytesPerCall").GetDouble());
+        Assert.True(r.GetProperty("sceneryObjects").GetInt64() > 0, "streaming the synthetic world generates its landscape scenery");
+        Assert.Equal(0, r.GetProperty("faults").GetInt64());
+        Assert.Equal(10, r.GetProperty("tenthMeansUs").GetArrayLength());
+    }
+
+    [Fact]
+    public void WorldCheckIsCleanAndPvsCheckCoversEveryEnvCellOfTheSyntheticWorld()
+    {
+        var check = Json("world", "check");
+        Assert.True(check.GetProperty("clean").GetBoolean());
+        Assert.True(check.GetProperty("seconds").GetDouble() > 0);
+        var census = Json("world", "census").GetProperty("census");
+        var pvs = Json("pvs", "--check");
+        Assert.Equal(census.GetProperty("envCells").GetInt64(), pvs.GetProperty("cells").GetInt32());
+        Assert.Equal(0, pvs.GetProperty("cellsWithHoles").GetInt32());
+        Assert.True(pvs.GetProperty("seconds").GetDouble() > 0);
     }
 
     [Fact]
