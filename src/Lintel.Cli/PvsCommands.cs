@@ -75,7 +75,7 @@ internal static class PvsCommands
             if (report != null) report.End(tally, doWrite ? changed : null, seconds);
             else
             {
-                console.Out.WriteLine($"{tally.Cells} cells in {ids.Count} landblocks: {holes} with visibility holes ({tally.Missing} cells missing), {tally.Loose} loose ({tally.Extra} cells beyond the computed sets), in {seconds:F1} s");
+                console.Out.WriteLine($"{tally.Cells} cells in {ids.Count} landblock{(ids.Count == 1 ? "" : "s")}: {holes} with visibility holes ({tally.Missing} cells missing), {tally.Loose} loose ({tally.Extra} cells beyond the computed sets), in {seconds:F1} s");
                 if (doWrite) console.Out.WriteLine($"wrote {changed} records into {cellDat}");
             }
             return doCheck && holes > 0 ? LintelCli.Failure : 0;

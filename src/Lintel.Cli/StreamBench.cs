@@ -30,7 +30,8 @@ internal static class StreamBench
                 var o = console.Out;
                 o.WriteLine($"{r.Loads:N0} landblocks streamed in {r.Seconds:F1} s through a {r.BudgetBytes >> 20:N0} MiB budget");
                 o.WriteLine($"per load      first 10 %: mean {r.FirstDecileMeanUs:F0} µs, median {r.FirstDecileMedianUs:F0} µs; last 10 %: mean {r.LastDecileMeanUs:F0} µs, median {r.LastDecileMedianUs:F0} µs (end/start {r.EndToStart:F2})");
-                o.WriteLine($"per tenth     mean µs {string.Join(" ", r.TenthMeansUs.Select(t => t.ToString("F0", System.Globalization.CultureInfo.InvariantCulture)))}");
+                o.WriteLine($"per tenth     mean µs {string.Join(" ", r.TenthMeansUs.Select(t => t.ToString("F0", System.Globalization.CultureInfo.InvariantCulture)))}; "
+                    + $"CPU µs per load {string.Join(" ", r.TenthCpuUs.Select(t => t.ToString("F0", System.Globalization.CultureInfo.InvariantCulture)))}");
                 o.WriteLine($"budget        {r.Evictions:N0} evictions, {r.TrimStepsPerLoad:F2} trim steps per load; {r.LandblocksAtEnd:N0} landblocks and {r.ResidentBytesAtEnd / 1e6:F1} MB estimated at the end");
                 o.WriteLine($"live heap     peak {r.PeakLiveHeapBytes / 1e6:F1} MB above the {r.BaselineHeapBytes / 1e6:F1} MB before streaming ({r.PeakLiveHeapBytes / (double)r.BudgetBytes:F2} × the budget); estimate at that sample {r.EstimateAtPeakBytes / 1e6:F1} MB");
                 o.WriteLine($"outdoor       {r.OutdoorColliderBuildsPerLandblock:F2} outdoor-collider builds per landblock (1 = each built once, reused by its neighbours); "
@@ -46,7 +47,7 @@ internal static class StreamBench
     internal sealed record Result(int Loads, double Seconds, long BudgetBytes, double FirstDecileMeanUs, double FirstDecileMedianUs, double LastDecileMeanUs,
         double LastDecileMedianUs, double EndToStart, long Evictions, double TrimStepsPerLoad, int LandblocksAtEnd, long ResidentBytesAtEnd,
         long BaselineHeapBytes, long PeakLiveHeapBytes, long EstimateAtPeakBytes, double OutdoorColliderBuildsPerLandblock, long SceneryObjects, long StaticObjects, long Faults,
-        double WarmLookupNs, double WarmLookupBytesPerCall, double[] TenthMeansUs);
+        double WarmLookupNs, double WarmLookupBytesPerCall, double[] TenthMeansUs, double[] TenthCpuUs);
 
     private static Result Run(OpenedWorld opened, ushort[] ids, long budget, IProgress<(int, int)>? progress)
     {
@@ -55,6 +56,18 @@ internal static class StreamBench
         var ticks = new long[ids.Length];
         int every = Math.Max(1, ids.Length / 64);
         long peak = 0, estimateAtPeak = 0, scenery = 0, statics = 0, faults = 0;
+        // The process's CPU time per load in each tenth (the loads' own thread, the GC's and the JIT's), less the heap
+        // samples' forced collections: on a shared machine wall time says how busy the others were, CPU time does not.
+        using var self = Process.GetCurrentProcess();
+        TimeSpan Cpu()
+        {
+            self.Refresh();
+            return self.TotalProcessorTime;
+        }
+        var tenthCpu = new double[10];
+        var tenthStart = Cpu();
+        var sampling = TimeSpan.Zero;
+        int tenth = 0;
         var total = Stopwatch.StartNew();
         for (int i = 0; i < ids.Length; i++)
         {
@@ -64,9 +77,18 @@ internal static class StreamBench
             if (block != null) (scenery, statics, faults) = (scenery + block.Scenery.Count, statics + block.Statics.Count, faults + block.Faults.Count);
             if (i % every == every - 1 || i == ids.Length - 1)
             {
+                var s0 = Cpu();
                 long live = GC.GetTotalMemory(forceFullCollection: true) - baseline; // live objects only, outside the timed loads
                 if (live > peak) (peak, estimateAtPeak) = (live, graph.LoadedBytes);
                 progress?.Report((i + 1, ids.Length));
+                sampling += Cpu() - s0;
+            }
+            while (tenth < 10 && i + 1 == Math.Max(1, ids.Length * (tenth + 1) / 10))
+            {
+                var now = Cpu();
+                int loads = Math.Max(1, ids.Length * (tenth + 1) / 10 - ids.Length * tenth / 10);
+                tenthCpu[tenth++] = Math.Round((now - tenthStart - sampling).TotalMilliseconds * 1000 / loads, 1);
+                (tenthStart, sampling) = (now, TimeSpan.Zero);
             }
         }
         total.Stop();
@@ -94,7 +116,7 @@ internal static class StreamBench
 
         return new Result(ids.Length, total.Elapsed.TotalSeconds, budget, Us(first.Average()), Us(Median(first)), Us(last.Average()), Us(Median(last)),
             last.Average() / Math.Max(1, first.Average()), m.Evictions, (double)m.TrimSteps / Math.Max(1, m.Loads), graph.LoadedLandblocks.Count, graph.LoadedBytes,
-            baseline, peak, estimateAtPeak, (double)opened.Source.OutdoorColliderBuilds / ids.Length, scenery, statics, faults, lookupNs, (double)allocated / Lookups, tenths);
+            baseline, peak, estimateAtPeak, (double)opened.Source.OutdoorColliderBuilds / ids.Length, scenery, statics, faults, lookupNs, (double)allocated / Lookups, tenths, tenthCpu);
     }
 
     private static double Median(long[] values)

@@ -90,6 +90,8 @@ public class ScaleCliTests : IClassFixture<SynthWorld>
         Assert.True(r.GetProperty("sceneryObjects").GetInt64() > 0, "streaming the synthetic world generates its landscape scenery");
         Assert.Equal(0, r.GetProperty("faults").GetInt64());
         Assert.Equal(10, r.GetProperty("tenthMeansUs").GetArrayLength());
+        Assert.Equal(10, r.GetProperty("tenthCpuUs").GetArrayLength());
+        Assert.All(r.GetProperty("tenthCpuUs").EnumerateArray(), t => Assert.True(t.GetDouble() >= 0));
     }
 
     [Fact]
