@@ -4,12 +4,12 @@ using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
 using Lintel.World;
-using Landblock = Lintel.World.Cells.Landblock;
-using LandblockFaultKind = Lintel.World.Cells.LandblockFaultKind;
 using Lintel.World.Checks;
 using Lintel.World.Sources;
 using Xunit;
 using Xunit.Abstractions;
+using Landblock = Lintel.World.Cells.Landblock;
+using LandblockFaultKind = Lintel.World.Cells.LandblockFaultKind;
 
 namespace Lintel.Authoring.Tests;
 
