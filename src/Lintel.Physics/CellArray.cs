@@ -1,3 +1,4 @@
+using System.Numerics;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -11,6 +12,15 @@ internal sealed class CellArray
 {
     private readonly List<ObjCell> _cells = new(16);
 
+    // What the array was last built from (see RememberBuild): find_cell_list is a function of these alone.
+    private bool _built;
+    private CellId _builtCell;
+    private Vector3 _builtOrigin;
+    private int _builtSpheres;
+    private Sphere _builtSphere0, _builtSphere1;
+    private bool _builtDoNotLoad;
+    private bool _builtPicked;
+
     /// <summary>Retail <c>added_outside</c>: the outdoor neighbourhood has been added.</summary>
     public bool AddedOutside;
 
@@ -21,15 +31,23 @@ internal sealed class CellArray
 
     public ObjCell this[int index] => _cells[index];
 
+    /// <summary>The containing cell the last build picked (when it picked).</summary>
+    public ObjCell? BuiltContaining { get; private set; }
+
+    /// <summary>Whether the last build's seed or portals reached an interior cell (retail sets <c>hits_interior_cell</c>), the pick aside.</summary>
+    public bool BuiltHitsInterior { get; private set; }
+
     public void Clear()
     {
         _cells.Clear();
         AddedOutside = false;
+        _built = false;
     }
 
     /// <summary>Retail <c>add_cell</c>: duplicates (by id) are ignored.</summary>
     public void Add(ObjCell cell)
     {
+        _built = false;
         for (int i = 0; i < _cells.Count; i++)
             if (_cells[i].Id == cell.Id) return;
         _cells.Add(cell);
@@ -42,5 +60,43 @@ internal sealed class CellArray
         return false;
     }
 
-    public void RemoveAt(int index) => _cells.RemoveAt(index);
+    public void RemoveAt(int index)
+    {
+        _built = false;
+        _cells.RemoveAt(index);
+    }
+
+    /// <summary>
+    /// Lintel: records that <c>find_cell_list</c> has just built the array from these inputs, with this result.
+    /// </summary>
+    public void RememberBuild(Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, bool picked, ObjCell? containing, bool hitsInterior)
+    {
+        _built = true;
+        _builtCell = pos.Cell;
+        _builtOrigin = pos.Frame.Origin;
+        _builtSpheres = numSphere;
+        _builtSphere0 = numSphere > 0 ? spheres[0] : default;
+        _builtSphere1 = numSphere > 1 ? spheres[1] : default;
+        _builtDoNotLoad = DoNotLoadCells;
+        _builtPicked = picked;
+        BuiltContaining = containing;
+        BuiltHitsInterior = hitsInterior;
+    }
+
+    /// <summary>
+    /// Lintel: whether the array already holds what <c>find_cell_list</c> would build from these inputs — the same
+    /// candidate cell, origin and spheres (and a pick, when one is wanted). The sweep asks for the same spot twice in a
+    /// row on every grounded sub-step: the keep-grounded step down's placement check re-tests the spot the step down
+    /// has just settled on. Retail keeps a <c>cell_array_valid</c> flag in the sphere path; matching the inputs makes
+    /// the reuse exact whatever path led here (the landblocks are immutable, so the same inputs give the same cells).
+    /// </summary>
+    public bool IsBuiltFor(Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, bool pick)
+    {
+        if (!_built || (pick && !_builtPicked) || _builtCell != pos.Cell || _builtSpheres != numSphere || _builtDoNotLoad != DoNotLoadCells) return false;
+        if (_builtOrigin != pos.Frame.Origin) return false;
+        if (numSphere > 0 && !Same(_builtSphere0, spheres[0])) return false;
+        return numSphere <= 1 || Same(_builtSphere1, spheres[1]);
+    }
+
+    private static bool Same(Sphere a, Sphere b) => a.Center == b.Center && a.Radius == b.Radius;
 }

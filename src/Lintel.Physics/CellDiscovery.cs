@@ -24,6 +24,15 @@ internal sealed class CellDiscovery
     /// </summary>
     public ObjCell? FindCellList(CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, SpherePath? path, bool pick)
     {
+        if (array.IsBuiltFor(pos, numSphere, spheres, pick))
+        {
+            // Built for exactly these inputs already (CellArray.IsBuiltFor): the same cells, pick and flag.
+            var built = pick ? array.BuiltContaining : null;
+            if (path != null && (array.BuiltHitsInterior || built is EnvCell)) path.HitsInteriorCell = true;
+            return built;
+        }
+        bool hitsInteriorBefore = path is { HitsInteriorCell: true };
+        if (path != null) path.HitsInteriorCell = false; // to learn what this build sets; restored below
         array.Clear();
         var id = pos.Cell;
         ObjCell? visible = _graph.GetVisible(id);
@@ -36,11 +45,13 @@ internal sealed class CellDiscovery
         else AddAllOutsideCells(array, pos, numSphere, spheres);
 
         ObjCell? containing = null;
+        bool discoveryHitsInterior = path is { HitsInteriorCell: true };
         if (visible != null && numSphere > 0)
         {
             for (int i = 0; i < array.Count; i++) // the count grows as transit cells are added: a transitive closure
                 FindTransitCells(array[i], array, pos, numSphere, spheres, path);
 
+            discoveryHitsInterior = path is { HitsInteriorCell: true };
             if (pick)
             {
                 for (int i = 0; i < array.Count; i++)
@@ -66,6 +77,8 @@ internal sealed class CellDiscovery
                 if (cid != visible.Id && !visible.StabListContains(cid)) array.RemoveAt(i);
             }
         }
+        array.RememberBuild(pos, numSphere, spheres, pick, containing, discoveryHitsInterior);
+        if (path != null && hitsInteriorBefore) path.HitsInteriorCell = true;
         return containing;
     }
 
