@@ -68,19 +68,28 @@ public readonly record struct Plane(Vector3 Normal, float D)
 /// Retail <c>AFrame</c>: an origin and a unit quaternion. local→global rotates then translates;
 /// global→local subtracts the origin then applies the inverse rotation.
 /// </summary>
+/// <remarks>
+/// An unrotated frame (most cells, and every body that has not turned) skips the quaternion: the sweep rotates
+/// spheres into cell frames many times per sub-step, and <see cref="Vector3.Transform(Vector3, Quaternion)"/> by the
+/// identity is <c>v</c> (on .NET 10 bit for bit, as <c>v + 0</c> is, zero signs included), so the shortcut changes no result.
+/// </remarks>
 public readonly record struct AFrame(Vector3 Origin, Quaternion Orientation)
 {
     public static AFrame Identity => new(Vector3.Zero, Quaternion.Identity);
 
     public static AFrame FromDat(Lintel.Dat.Frame f) => new(f.Origin, f.Orientation);
 
-    public Vector3 LocalToGlobal(Vector3 local) => Origin + Vector3.Transform(local, Orientation);
+    public Vector3 LocalToGlobal(Vector3 local) => Origin + Rotate(local, Orientation);
 
-    public Vector3 GlobalToLocal(Vector3 global) => Vector3.Transform(global - Origin, Quaternion.Conjugate(Orientation));
+    public Vector3 GlobalToLocal(Vector3 global) => Unrotate(global - Origin, Orientation);
 
-    public Vector3 LocalToGlobalVector(Vector3 v) => Vector3.Transform(v, Orientation);
+    public Vector3 LocalToGlobalVector(Vector3 v) => Rotate(v, Orientation);
 
-    public Vector3 GlobalToLocalVector(Vector3 v) => Vector3.Transform(v, Quaternion.Conjugate(Orientation));
+    public Vector3 GlobalToLocalVector(Vector3 v) => Unrotate(v, Orientation);
+
+    private static Vector3 Rotate(Vector3 v, Quaternion q) => q.IsIdentity ? v + Vector3.Zero : Vector3.Transform(v, q);
+
+    private static Vector3 Unrotate(Vector3 v, Quaternion q) => q.IsIdentity ? v + Vector3.Zero : Vector3.Transform(v, Quaternion.Conjugate(q));
 
     /// <summary>A plane given in this frame's local space, expressed in the parent space.</summary>
     public Plane LocalToGlobal(Plane p)
