@@ -10,7 +10,14 @@ namespace Lintel.Physics;
 /// </summary>
 internal sealed class CellArray
 {
-    private readonly List<ObjCell> _cells = new(16);
+    private ObjCell[] _cells = new ObjCell[16];
+    private int _count;
+
+    // Per cell: sphere centres in the cell's own frame, once computed during a build (bit s of _hasLocal: sphere s).
+    // A cell's centres are needed by the portal test that adds it, by its own exit-portal tests and by the pick;
+    // computing them once is the same arithmetic as computing them three times.
+    private Vector3[] _local = new Vector3[32];
+    private byte[] _hasLocal = new byte[16];
 
     // What the array was last built from (see RememberBuild): find_cell_list is a function of these alone.
     private bool _built;
@@ -27,7 +34,7 @@ internal sealed class CellArray
     /// <summary>Retail <c>do_not_load_cells</c>: prune to the stab list for interior positions. On for sweeps.</summary>
     public bool DoNotLoadCells = true;
 
-    public int Count => _cells.Count;
+    public int Count => _count;
 
     public ObjCell this[int index] => _cells[index];
 
@@ -39,31 +46,61 @@ internal sealed class CellArray
 
     public void Clear()
     {
-        _cells.Clear();
+        Array.Clear(_cells, 0, _count); // no stale references to unloaded cells
+        _count = 0;
         AddedOutside = false;
         _built = false;
     }
 
-    /// <summary>Retail <c>add_cell</c>: duplicates (by id) are ignored.</summary>
-    public void Add(ObjCell cell)
+    /// <summary>Retail <c>add_cell</c>: duplicates (by id) are ignored. Returns the cell's index.</summary>
+    public int Add(ObjCell cell)
     {
         _built = false;
-        for (int i = 0; i < _cells.Count; i++)
-            if (_cells[i].Id == cell.Id) return;
-        _cells.Add(cell);
+        int found = IndexOf(cell.Id);
+        if (found >= 0) return found;
+        if (_count == _cells.Length) Grow();
+        _cells[_count] = cell;
+        _hasLocal[_count] = 0;
+        return _count++;
     }
 
-    public bool Contains(CellId id)
+    public bool Contains(CellId id) => IndexOf(id) >= 0;
+
+    public int IndexOf(CellId id)
     {
-        for (int i = 0; i < _cells.Count; i++)
-            if (_cells[i].Id == id) return true;
-        return false;
+        for (int i = 0; i < _count; i++)
+            if (_cells[i].Id == id) return i;
+        return -1;
     }
 
     public void RemoveAt(int index)
     {
         _built = false;
-        _cells.RemoveAt(index);
+        _count--;
+        Array.Copy(_cells, index + 1, _cells, index, _count - index);
+        Array.Copy(_hasLocal, index + 1, _hasLocal, index, _count - index);
+        Array.Copy(_local, 2 * (index + 1), _local, 2 * index, 2 * (_count - index));
+        _cells[_count] = null!;
+    }
+
+    /// <summary>Sphere <paramref name="sphere"/>'s centre in cell <paramref name="index"/>'s frame, if this build has computed it.</summary>
+    public bool TryGetLocalCenter(int index, int sphere, out Vector3 local)
+    {
+        local = _local[2 * index + sphere];
+        return (_hasLocal[index] & (1 << sphere)) != 0;
+    }
+
+    public void SetLocalCenter(int index, int sphere, Vector3 local)
+    {
+        _local[2 * index + sphere] = local;
+        _hasLocal[index] |= (byte)(1 << sphere);
+    }
+
+    private void Grow()
+    {
+        Array.Resize(ref _cells, _cells.Length * 2);
+        Array.Resize(ref _hasLocal, _cells.Length);
+        Array.Resize(ref _local, 2 * _cells.Length);
     }
 
     /// <summary>

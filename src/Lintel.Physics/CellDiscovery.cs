@@ -1,3 +1,4 @@
+using System.Numerics;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -49,7 +50,7 @@ internal sealed class CellDiscovery
         if (visible != null && numSphere > 0)
         {
             for (int i = 0; i < array.Count; i++) // the count grows as transit cells are added: a transitive closure
-                FindTransitCells(array[i], array, pos, numSphere, spheres, path);
+                FindTransitCells(i, array, pos, numSphere, spheres, path);
 
             discoveryHitsInterior = path is { HitsInteriorCell: true };
             if (pick)
@@ -57,8 +58,11 @@ internal sealed class CellDiscovery
                 for (int i = 0; i < array.Count; i++)
                 {
                     var cell = array[i];
-                    var p = spheres[0].Center - LandDefs.GetBlockOffset(pos.Cell, cell.Id);
-                    if (!cell.PointInCell(p)) continue;
+                    // ObjCell.PointInCell; an EnvCell's centre in its frame is the one its portal test computed.
+                    bool inside = cell is EnvCell env
+                        ? env.Structure.CellBsp.PointInCell(LocalCenter(array, i, env, 0, pos, spheres))
+                        : cell.PointInCell(spheres[0].Center - LandDefs.GetBlockOffset(pos.Cell, cell.Id));
+                    if (!inside) continue;
                     containing = cell;
                     if (cell.Id.IsEnvCell)
                     {
@@ -82,9 +86,10 @@ internal sealed class CellDiscovery
         return containing;
     }
 
-    private void FindTransitCells(ObjCell cell, CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, SpherePath? path)
+    private void FindTransitCells(int index, CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, SpherePath? path)
     {
-        if (cell is EnvCell env) FindEnvTransitCells(env, array, pos, numSphere, spheres);
+        var cell = array[index];
+        if (cell is EnvCell env) FindEnvTransitCells(env, index, array, pos, numSphere, spheres);
         else if (cell is LandCell land)
         {
             // Retail CLandCell::find_transit_cells: the neighbourhood again, then the building on this cell.
@@ -93,40 +98,59 @@ internal sealed class CellDiscovery
         }
     }
 
-    /// <summary>Retail <c>CEnvCell::find_transit_cells</c> (sphere variant).</summary>
-    private void FindEnvTransitCells(EnvCell cell, CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres)
+    /// <summary>Sphere <paramref name="s"/>'s centre in the frame of EnvCell <paramref name="index"/> of the array (computed once per build).</summary>
+    private static Vector3 LocalCenter(CellArray array, int index, EnvCell cell, int s, Position pos, ReadOnlySpan<Sphere> spheres)
+    {
+        if (array.TryGetLocalCenter(index, s, out var local)) return local;
+        local = cell.Frame.GlobalToLocal(spheres[s].Center - LandDefs.GetBlockOffset(pos.Cell, cell.Id));
+        array.SetLocalCenter(index, s, local);
+        return local;
+    }
+
+    /// <summary>
+    /// Retail <c>CEnvCell::find_transit_cells</c> (sphere variant). A neighbour already in the array is not tested
+    /// again (adding it again would change nothing); a neighbour is reached through the portal's own link
+    /// (retail <c>other_cell_ptr</c>, <see cref="EnvCell.PortalCell"/>), the graph only for one its landblock lacks.
+    /// </summary>
+    private void FindEnvTransitCells(EnvCell cell, int index, CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres)
     {
         bool checkOutside = false;
-        var toCell = LandDefs.GetBlockOffset(pos.Cell, cell.Id);
-        for (int p = 0; p < cell.Portals.Count; p++)
+        var portals = cell.Portals;
+        for (int p = 0; p < portals.Count; p++)
         {
-            var portal = cell.Portals[p];
-            var plane = cell.Structure.PortalPolygons[portal.PolygonIndex].Plane;
+            var portal = portals[p];
             if (portal.ExitsToOutside)
             {
                 // The exit's plane is infinite here: near it, the outdoor cells become candidates.
+                var plane = cell.Structure.PortalPolygons[portal.PolygonIndex].Plane;
                 for (int s = 0; s < numSphere && !checkOutside; s++)
                 {
-                    float d = plane.Distance(cell.Frame.GlobalToLocal(spheres[s].Center - toCell));
+                    float d = plane.Distance(LocalCenter(array, index, cell, s, pos, spheres));
                     float rad = spheres[s].Radius + Geometry.Epsilon;
                     if (d > -rad && d < rad) checkOutside = true;
                 }
                 continue;
             }
-            if (!_graph.TryGetEnvCell(portal.OtherCell, out var other))
+            var other = cell.PortalCell(p);
+            if (other == null && !_graph.TryGetEnvCell(portal.OtherCell, out other))
             {
                 // A neighbour the world lacks or could not build is an error only when a sphere reaches its doorway.
+                var polygon = cell.Structure.PortalPolygons[portal.PolygonIndex];
                 for (int s = 0; s < numSphere; s++)
-                    if (cell.Structure.PortalPolygons[portal.PolygonIndex].SphereTouches(cell.Frame.GlobalToLocal(spheres[s].Center - toCell), spheres[s].Radius + Geometry.Epsilon))
+                    if (polygon.SphereTouches(LocalCenter(array, index, cell, s, pos, spheres), spheres[s].Radius + Geometry.Epsilon))
                         throw _graph.PortalError(cell.Id, p, portal.OtherCell);
                 continue;
             }
+            if (array.Contains(other.Id)) continue;
             var toOther = LandDefs.GetBlockOffset(pos.Cell, other.Id);
+            var bsp = other.Structure.CellBsp;
             for (int s = 0; s < numSphere; s++)
             {
-                if (other.SphereIntersectsCell(new Sphere(spheres[s].Center - toOther, spheres[s].Radius)) != BoundingType.Outside)
+                // EnvCell.SphereIntersectsCell, with the centre kept for the new entry.
+                var local = other.Frame.GlobalToLocal(spheres[s].Center - toOther);
+                if (bsp.SphereIntersectsCell(local, spheres[s].Radius) != BoundingType.Outside)
                 {
-                    array.Add(other);
+                    array.SetLocalCenter(array.Add(other), s, local);
                     break;
                 }
             }
@@ -145,9 +169,11 @@ internal sealed class CellDiscovery
             var toInterior = LandDefs.GetBlockOffset(pos.Cell, interior.Id);
             for (int s = 0; s < numSphere; s++)
             {
-                if (interior.SphereIntersectsCell(new Sphere(spheres[s].Center - toInterior, spheres[s].Radius)) == BoundingType.Outside) continue;
+                // EnvCell.SphereIntersectsCell, with the centre kept for the entry.
+                var local = interior.Frame.GlobalToLocal(spheres[s].Center - toInterior);
+                if (interior.Structure.CellBsp.SphereIntersectsCell(local, spheres[s].Radius) == BoundingType.Outside) continue;
                 if (path != null) path.HitsInteriorCell = true;
-                array.Add(interior);
+                array.SetLocalCenter(array.Add(interior), s, local);
                 break;
             }
         }

@@ -57,6 +57,28 @@ public sealed class EnvCell : ObjCell
         }
     }
 
+    private EnvCell?[]? _portalCells;
+
+    /// <summary>
+    /// Retail <c>CCellPortal::other_cell_ptr</c>: the neighbour through portal <paramref name="portal"/>, as its
+    /// landblock resolved it when it was built; null for an exit, for a neighbour that landblock lacks or could not
+    /// build (ask the <see cref="CellGraph"/>, which says why), and for a cell no landblock holds. Saves the sweep a
+    /// lookup per portal.
+    /// </summary>
+    public EnvCell? PortalCell(int portal) => _portalCells is { } cells && (uint)portal < (uint)cells.Length ? cells[portal] : null;
+
+    /// <summary>Resolves every portal's neighbour among the landblock's own EnvCells (called once, as the landblock is built).</summary>
+    internal void LinkPortals(ushort landblock, IReadOnlyDictionary<CellId, EnvCell> cells)
+    {
+        var links = new EnvCell?[Portals.Count];
+        for (int i = 0; i < links.Length; i++)
+        {
+            var other = Portals[i].OtherCell;
+            if (other != CellId.None && other.Landblock == landblock && cells.TryGetValue(other, out var cell)) links[i] = cell;
+        }
+        _portalCells = links;
+    }
+
     public override bool PointInCell(Vector3 landblockPoint) => Structure.CellBsp.PointInCell(Frame.GlobalToLocal(landblockPoint));
 
     public override BoundingType SphereIntersectsCell(Sphere landblockSphere) =>

@@ -25,6 +25,7 @@ public sealed class Landblock
         Terrain = terrain;
         _landCells = landCells;
         _envCells = envCells.ToDictionary(c => c.Id);
+        foreach (var cell in _envCells.Values) cell.LinkPortals(id, _envCells);
         Buildings = buildings;
         Statics = statics;
         Scenery = scenery ?? [];
@@ -103,7 +104,8 @@ public sealed class Landblock
             bytes += landCell + Colliders(l.StaticParts.Count, l.StaticShapes.Count);
         foreach (var c in _envCells.Values)
         {
-            bytes += envCell + MemoryEstimate.Array(c.Portals.Count, 8) + c.Portals.Count * portal + MemoryEstimate.Array(c.StabList.Count, 4)
+            // the portals and their links (EnvCell.PortalCell)
+            bytes += envCell + 2 * MemoryEstimate.Array(c.Portals.Count, 8) + c.Portals.Count * portal + MemoryEstimate.Array(c.StabList.Count, 4)
                 + MemoryEstimate.Array(c.Statics.Count, 32) + MemoryEstimate.Array(c.SurfaceIds.Count, 4) + Colliders(c.StaticParts.Count, c.StaticShapes.Count);
         }
         foreach (var b in Buildings)
