@@ -29,12 +29,19 @@ public sealed class PhysicsBsp
     private readonly int[] _leafPolygons;
     private readonly PhysicsPolygon[] _polygons;
 
+    // The polygons' planes side by side: every sphere query a leaf answers starts with "is the plane within the
+    // sphere's reach?" (PhysicsPolygon.PolygonHitsSpherePrecise's first test), which rejects most of a leaf's
+    // polygons; asking it here, on packed planes and without a call, is the same test and the same answer.
+    private readonly Plane[] _planes;
+
     private PhysicsBsp(Node[] nodes, int[] leafPolygons, PhysicsPolygon[] polygons)
     {
         _nodes = nodes;
         _leafPolygons = leafPolygons;
         _polygons = polygons;
-        long bytes = 40 + Caching.MemoryEstimate.Array(nodes.Length, 52) + Caching.MemoryEstimate.Array(leafPolygons.Length, 4) + Caching.MemoryEstimate.Array(polygons.Length, 8);
+        _planes = new Plane[polygons.Length];
+        for (int i = 0; i < polygons.Length; i++) _planes[i] = polygons[i].Plane;
+        long bytes = 40 + Caching.MemoryEstimate.Array(nodes.Length, 52) + Caching.MemoryEstimate.Array(leafPolygons.Length, 4) + Caching.MemoryEstimate.Array(polygons.Length, 8 + 16);
         foreach (var p in polygons) bytes += 48 + Caching.MemoryEstimate.Array(p.Vertices.Length, 12);
         EstimatedBytes = bytes;
     }
@@ -139,6 +146,13 @@ public sealed class PhysicsBsp
 
     private ReadOnlySpan<int> LeafPolygons(in Node n) => new(_leafPolygons, n.FirstPolygon, n.PolygonCount);
 
+    /// <summary>
+    /// Polygon <paramref name="p"/>'s plane is within the sphere's reach (r − ε): false exactly when
+    /// <see cref="PhysicsPolygon.PolygonHitsSpherePrecise"/> would fail its first test, so every polygon test of a
+    /// sphere query may skip the polygon then.
+    /// </summary>
+    private bool InReach(int p, Sphere sphere) => !(sphere.Radius - Geometry.Epsilon < MathF.Abs(_planes[p].Distance(sphere.Center)));
+
     // ---------------------------------------------------------------- sphere_intersects_solid
 
     /// <summary>Retail <c>BSPNODE::sphere_intersects_solid</c>.</summary>
@@ -160,7 +174,7 @@ public sealed class PhysicsBsp
             if (centerCheck && n.Solid) return true;
             if (!Intersects(n, sphere)) return false;
             foreach (int p in LeafPolygons(n))
-                if (_polygons[p].HitsSphere(sphere)) return true;
+                if (InReach(p, sphere) && _polygons[p].HitsSphere(sphere)) return true;
             return false;
         }
 
@@ -211,7 +225,7 @@ public sealed class PhysicsBsp
             {
                 foreach (int p in LeafPolygons(n))
                 {
-                    if (_polygons[p].HitsSphere(sphere))
+                    if (InReach(p, sphere) && _polygons[p].HitsSphere(sphere))
                     {
                         hitPoly = _polygons[p];
                         return true;
@@ -282,6 +296,7 @@ public sealed class PhysicsBsp
             if (n.PolygonCount == 0 || !Intersects(n, sphere)) return false;
             foreach (int p in LeafPolygons(n))
             {
+                if (!InReach(p, sphere)) continue; // no overlap: neither struck nor hit
                 var polygon = _polygons[p];
                 bool hits = polygon.PosHitsSphere(sphere, movement, out var c, out bool overlaps);
                 if (overlaps)
@@ -320,6 +335,7 @@ public sealed class PhysicsBsp
             if (n.PolygonCount == 0 || !Intersects(n, sphere)) return false;
             foreach (int p in LeafPolygons(n))
             {
+                if (!InReach(p, sphere)) continue;
                 var polygon = _polygons[p];
                 if (polygon.WalkableHitsSphere(sphere, up, walkableAllowance) && polygon.CheckSmallWalkable(sphere, up)) return true;
             }
@@ -365,6 +381,7 @@ public sealed class PhysicsBsp
             if (n.PolygonCount == 0 || !Intersects(n, sphere)) return;
             foreach (int p in LeafPolygons(n))
             {
+                if (!InReach(p, sphere)) continue; // the sphere as the leaf's earlier polygons left it
                 var candidate = _polygons[p];
                 if (candidate.WalkableHitsSphere(sphere, up, walkableAllowance) && candidate.AdjustSphereToPlane(ref sphere, movement, ref walkInterp))
                 {
