@@ -1,3 +1,4 @@
+using System.Numerics;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -9,7 +10,23 @@ namespace Lintel.Physics;
 /// </summary>
 internal sealed class CellArray
 {
-    private readonly List<ObjCell> _cells = new(16);
+    private ObjCell[] _cells = new ObjCell[16];
+    private int _count;
+
+    // Per cell: sphere centres in the cell's own frame, once computed during a build (bit s of _hasLocal: sphere s).
+    // A cell's centres are needed by the portal test that adds it, by its own exit-portal tests and by the pick;
+    // computing them once is the same arithmetic as computing them three times.
+    private Vector3[] _local = new Vector3[32];
+    private byte[] _hasLocal = new byte[16];
+
+    // What the array was last built from (see RememberBuild): find_cell_list is a function of these alone.
+    private bool _built;
+    private CellId _builtCell;
+    private Vector3 _builtOrigin;
+    private int _builtSpheres;
+    private Sphere _builtSphere0, _builtSphere1;
+    private bool _builtDoNotLoad;
+    private bool _builtPicked;
 
     /// <summary>Retail <c>added_outside</c>: the outdoor neighbourhood has been added.</summary>
     public bool AddedOutside;
@@ -17,30 +34,106 @@ internal sealed class CellArray
     /// <summary>Retail <c>do_not_load_cells</c>: prune to the stab list for interior positions. On for sweeps.</summary>
     public bool DoNotLoadCells = true;
 
-    public int Count => _cells.Count;
+    public int Count => _count;
 
     public ObjCell this[int index] => _cells[index];
 
+    /// <summary>The containing cell the last build picked (when it picked).</summary>
+    public ObjCell? BuiltContaining { get; private set; }
+
+    /// <summary>Whether the last build's seed or portals reached an interior cell (retail sets <c>hits_interior_cell</c>), the pick aside.</summary>
+    public bool BuiltHitsInterior { get; private set; }
+
     public void Clear()
     {
-        _cells.Clear();
+        Array.Clear(_cells, 0, _count); // no stale references to unloaded cells
+        _count = 0;
         AddedOutside = false;
+        _built = false;
     }
 
-    /// <summary>Retail <c>add_cell</c>: duplicates (by id) are ignored.</summary>
-    public void Add(ObjCell cell)
+    /// <summary>Retail <c>add_cell</c>: duplicates (by id) are ignored. Returns the cell's index.</summary>
+    public int Add(ObjCell cell)
     {
-        for (int i = 0; i < _cells.Count; i++)
-            if (_cells[i].Id == cell.Id) return;
-        _cells.Add(cell);
+        _built = false;
+        int found = IndexOf(cell.Id);
+        if (found >= 0) return found;
+        if (_count == _cells.Length) Grow();
+        _cells[_count] = cell;
+        _hasLocal[_count] = 0;
+        return _count++;
     }
 
-    public bool Contains(CellId id)
+    public bool Contains(CellId id) => IndexOf(id) >= 0;
+
+    public int IndexOf(CellId id)
     {
-        for (int i = 0; i < _cells.Count; i++)
-            if (_cells[i].Id == id) return true;
-        return false;
+        for (int i = 0; i < _count; i++)
+            if (_cells[i].Id == id) return i;
+        return -1;
     }
 
-    public void RemoveAt(int index) => _cells.RemoveAt(index);
+    public void RemoveAt(int index)
+    {
+        _built = false;
+        _count--;
+        Array.Copy(_cells, index + 1, _cells, index, _count - index);
+        Array.Copy(_hasLocal, index + 1, _hasLocal, index, _count - index);
+        Array.Copy(_local, 2 * (index + 1), _local, 2 * index, 2 * (_count - index));
+        _cells[_count] = null!;
+    }
+
+    /// <summary>Sphere <paramref name="sphere"/>'s centre in cell <paramref name="index"/>'s frame, if this build has computed it.</summary>
+    public bool TryGetLocalCenter(int index, int sphere, out Vector3 local)
+    {
+        local = _local[2 * index + sphere];
+        return (_hasLocal[index] & (1 << sphere)) != 0;
+    }
+
+    public void SetLocalCenter(int index, int sphere, Vector3 local)
+    {
+        _local[2 * index + sphere] = local;
+        _hasLocal[index] |= (byte)(1 << sphere);
+    }
+
+    private void Grow()
+    {
+        Array.Resize(ref _cells, _cells.Length * 2);
+        Array.Resize(ref _hasLocal, _cells.Length);
+        Array.Resize(ref _local, 2 * _cells.Length);
+    }
+
+    /// <summary>
+    /// Lintel: records that <c>find_cell_list</c> has just built the array from these inputs, with this result.
+    /// </summary>
+    public void RememberBuild(Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, bool picked, ObjCell? containing, bool hitsInterior)
+    {
+        _built = true;
+        _builtCell = pos.Cell;
+        _builtOrigin = pos.Frame.Origin;
+        _builtSpheres = numSphere;
+        _builtSphere0 = numSphere > 0 ? spheres[0] : default;
+        _builtSphere1 = numSphere > 1 ? spheres[1] : default;
+        _builtDoNotLoad = DoNotLoadCells;
+        _builtPicked = picked;
+        BuiltContaining = containing;
+        BuiltHitsInterior = hitsInterior;
+    }
+
+    /// <summary>
+    /// Lintel: whether the array already holds what <c>find_cell_list</c> would build from these inputs — the same
+    /// candidate cell, origin and spheres (and a pick, when one is wanted). The sweep asks for the same spot twice in a
+    /// row on every grounded sub-step: the keep-grounded step down's placement check re-tests the spot the step down
+    /// has just settled on. Retail keeps a <c>cell_array_valid</c> flag in the sphere path; matching the inputs makes
+    /// the reuse exact whatever path led here (the landblocks are immutable, so the same inputs give the same cells).
+    /// </summary>
+    public bool IsBuiltFor(Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, bool pick)
+    {
+        if (!_built || (pick && !_builtPicked) || _builtCell != pos.Cell || _builtSpheres != numSphere || _builtDoNotLoad != DoNotLoadCells) return false;
+        if (_builtOrigin != pos.Frame.Origin) return false;
+        if (numSphere > 0 && !Same(_builtSphere0, spheres[0])) return false;
+        return numSphere <= 1 || Same(_builtSphere1, spheres[1]);
+    }
+
+    private static bool Same(Sphere a, Sphere b) => a.Center == b.Center && a.Radius == b.Radius;
 }
