@@ -42,7 +42,7 @@ public sealed class PhysicsBsp
         _planes = new Plane[polygons.Length];
         for (int i = 0; i < polygons.Length; i++) _planes[i] = polygons[i].Plane;
         long bytes = 40 + Caching.MemoryEstimate.Array(nodes.Length, 52) + Caching.MemoryEstimate.Array(leafPolygons.Length, 4) + Caching.MemoryEstimate.Array(polygons.Length, 8 + 16);
-        foreach (var p in polygons) bytes += 48 + Caching.MemoryEstimate.Array(p.Vertices.Length, 12);
+        foreach (var p in polygons) bytes += p.EstimatedBytes;
         EstimatedBytes = bytes;
     }
 
@@ -163,29 +163,42 @@ public sealed class PhysicsBsp
     /// </remarks>
     public bool SphereIntersectsSolid(Sphere sphere, bool centerCheck) => SphereIntersectsSolid(0, sphere, centerCheck);
 
+    // The recursive queries below descend a single child in a loop rather than a call (the tree is walked in the same
+    // order; a straddled split still recurses into its first child): most nodes send the sphere one way only.
     private bool SphereIntersectsSolid(int index, Sphere sphere, bool centerCheck)
     {
-        if (index < 0) return false;
-        ref readonly var n = ref _nodes[index];
-        if (n.IsLeaf)
-        {
-            // retail BSPLEAF::sphere_intersects_solid
-            if (n.PolygonCount == 0) return false;
-            if (centerCheck && n.Solid) return true;
-            if (!Intersects(n, sphere)) return false;
-            foreach (int p in LeafPolygons(n))
-                if (InReach(p, sphere) && _polygons[p].HitsSphere(sphere)) return true;
-            return false;
-        }
-
-        if (!Intersects(n, sphere)) return false;
-        float d = SplitDistance(n, sphere.Center);
         float reach = sphere.Radius - Geometry.Epsilon;
-        if (d >= reach) return SphereIntersectsSolid(n.Positive, sphere, centerCheck);
-        if (d <= -reach) return SphereIntersectsSolid(n.Negative, sphere, centerCheck);
-        if (d < 0)
-            return SphereIntersectsSolid(n.Positive, sphere, false) || SphereIntersectsSolid(n.Negative, sphere, centerCheck);
-        return SphereIntersectsSolid(n.Positive, sphere, centerCheck) || SphereIntersectsSolid(n.Negative, sphere, false);
+        while (index >= 0)
+        {
+            ref readonly var n = ref _nodes[index];
+            if (n.IsLeaf)
+            {
+                // retail BSPLEAF::sphere_intersects_solid
+                if (n.PolygonCount == 0) return false;
+                if (centerCheck && n.Solid) return true;
+                if (!Intersects(n, sphere)) return false;
+                foreach (int p in LeafPolygons(n))
+                    if (InReach(p, sphere) && _polygons[p].HitsSphere(sphere)) return true;
+                return false;
+            }
+
+            if (!Intersects(n, sphere)) return false;
+            float d = SplitDistance(n, sphere.Center);
+            if (d >= reach) index = n.Positive;
+            else if (d <= -reach) index = n.Negative;
+            else if (d < 0)
+            {
+                if (SphereIntersectsSolid(n.Positive, sphere, false)) return true;
+                index = n.Negative;
+            }
+            else
+            {
+                if (SphereIntersectsSolid(n.Positive, sphere, centerCheck)) return true;
+                index = n.Negative;
+                centerCheck = false;
+            }
+        }
+        return false;
     }
 
     // ---------------------------------------------------------------- sphere_intersects_solid_poly
@@ -288,34 +301,40 @@ public sealed class PhysicsBsp
 
     private bool SphereIntersectsPoly(int index, Sphere sphere, Vector3 movement, ref PhysicsPolygon? struck, ref Vector3 contact)
     {
-        if (index < 0) return false;
-        ref readonly var n = ref _nodes[index];
-        if (n.IsLeaf)
-        {
-            // retail BSPLEAF::sphere_intersects_poly
-            if (n.PolygonCount == 0 || !Intersects(n, sphere)) return false;
-            foreach (int p in LeafPolygons(n))
-            {
-                if (!InReach(p, sphere)) continue; // no overlap: neither struck nor hit
-                var polygon = _polygons[p];
-                bool hits = polygon.PosHitsSphere(sphere, movement, out var c, out bool overlaps);
-                if (overlaps)
-                {
-                    struck = polygon;
-                    contact = c;
-                }
-                if (hits) return true;
-            }
-            return false;
-        }
-
-        if (!Intersects(n, sphere)) return false;
-        float d = SplitDistance(n, sphere.Center);
         float reach = sphere.Radius - Geometry.Epsilon;
-        if (d >= reach) return SphereIntersectsPoly(n.Positive, sphere, movement, ref struck, ref contact);
-        if (d <= -reach) return SphereIntersectsPoly(n.Negative, sphere, movement, ref struck, ref contact);
-        return SphereIntersectsPoly(n.Positive, sphere, movement, ref struck, ref contact)
-            || SphereIntersectsPoly(n.Negative, sphere, movement, ref struck, ref contact);
+        while (index >= 0)
+        {
+            ref readonly var n = ref _nodes[index];
+            if (n.IsLeaf)
+            {
+                // retail BSPLEAF::sphere_intersects_poly
+                if (n.PolygonCount == 0 || !Intersects(n, sphere)) return false;
+                foreach (int p in LeafPolygons(n))
+                {
+                    if (!InReach(p, sphere)) continue; // no overlap: neither struck nor hit
+                    var polygon = _polygons[p];
+                    bool hits = polygon.PosHitsSphere(sphere, movement, out var c, out bool overlaps);
+                    if (overlaps)
+                    {
+                        struck = polygon;
+                        contact = c;
+                    }
+                    if (hits) return true;
+                }
+                return false;
+            }
+
+            if (!Intersects(n, sphere)) return false;
+            float d = SplitDistance(n, sphere.Center);
+            if (d >= reach) index = n.Positive;
+            else if (d <= -reach) index = n.Negative;
+            else
+            {
+                if (SphereIntersectsPoly(n.Positive, sphere, movement, ref struck, ref contact)) return true;
+                index = n.Negative;
+            }
+        }
+        return false;
     }
 
     // ---------------------------------------------------------------- hits_walkable
@@ -327,27 +346,34 @@ public sealed class PhysicsBsp
 
     private bool HitsWalkable(int index, Sphere sphere, Vector3 up, float walkableAllowance)
     {
-        if (index < 0) return false;
-        ref readonly var n = ref _nodes[index];
-        if (n.IsLeaf)
-        {
-            // retail BSPLEAF::hits_walkable
-            if (n.PolygonCount == 0 || !Intersects(n, sphere)) return false;
-            foreach (int p in LeafPolygons(n))
-            {
-                if (!InReach(p, sphere)) continue;
-                var polygon = _polygons[p];
-                if (polygon.WalkableHitsSphere(sphere, up, walkableAllowance) && polygon.CheckSmallWalkable(sphere, up)) return true;
-            }
-            return false;
-        }
-
-        if (!Intersects(n, sphere)) return false;
-        float d = SplitDistance(n, sphere.Center);
         float reach = sphere.Radius - Geometry.Epsilon;
-        if (d >= reach) return HitsWalkable(n.Positive, sphere, up, walkableAllowance);
-        if (d <= -reach) return HitsWalkable(n.Negative, sphere, up, walkableAllowance);
-        return HitsWalkable(n.Positive, sphere, up, walkableAllowance) || HitsWalkable(n.Negative, sphere, up, walkableAllowance);
+        while (index >= 0)
+        {
+            ref readonly var n = ref _nodes[index];
+            if (n.IsLeaf)
+            {
+                // retail BSPLEAF::hits_walkable
+                if (n.PolygonCount == 0 || !Intersects(n, sphere)) return false;
+                foreach (int p in LeafPolygons(n))
+                {
+                    if (!InReach(p, sphere)) continue;
+                    var polygon = _polygons[p];
+                    if (polygon.WalkableHitsSphere(sphere, up, walkableAllowance) && polygon.CheckSmallWalkable(sphere, up)) return true;
+                }
+                return false;
+            }
+
+            if (!Intersects(n, sphere)) return false;
+            float d = SplitDistance(n, sphere.Center);
+            if (d >= reach) index = n.Positive;
+            else if (d <= -reach) index = n.Negative;
+            else
+            {
+                if (HitsWalkable(n.Positive, sphere, up, walkableAllowance)) return true;
+                index = n.Negative;
+            }
+        }
+        return false;
     }
 
     // ---------------------------------------------------------------- find_walkable
@@ -373,40 +399,38 @@ public sealed class PhysicsBsp
 
     private void FindWalkable(int index, ref Sphere sphere, Vector3 movement, Vector3 up, float walkableAllowance, ref float walkInterp, ref PhysicsPolygon? polygon, ref bool changed)
     {
-        if (index < 0) return;
-        ref readonly var n = ref _nodes[index];
-        if (n.IsLeaf)
+        while (index >= 0)
         {
-            // retail BSPLEAF::find_walkable
-            if (n.PolygonCount == 0 || !Intersects(n, sphere)) return;
-            foreach (int p in LeafPolygons(n))
+            ref readonly var n = ref _nodes[index];
+            if (n.IsLeaf)
             {
-                if (!InReach(p, sphere)) continue; // the sphere as the leaf's earlier polygons left it
-                var candidate = _polygons[p];
-                if (candidate.WalkableHitsSphere(sphere, up, walkableAllowance) && candidate.AdjustSphereToPlane(ref sphere, movement, ref walkInterp))
+                // retail BSPLEAF::find_walkable
+                if (n.PolygonCount == 0 || !Intersects(n, sphere)) return;
+                foreach (int p in LeafPolygons(n))
                 {
-                    changed = true;
-                    polygon = candidate;
+                    if (!InReach(p, sphere)) continue; // the sphere as the leaf's earlier polygons left it
+                    var candidate = _polygons[p];
+                    if (candidate.WalkableHitsSphere(sphere, up, walkableAllowance) && candidate.AdjustSphereToPlane(ref sphere, movement, ref walkInterp))
+                    {
+                        changed = true;
+                        polygon = candidate;
+                    }
                 }
+                return;
             }
-            return;
-        }
 
-        if (!Intersects(n, sphere)) return;
-        float d = SplitDistance(n, sphere.Center);
-        float reach = sphere.Radius - Geometry.Epsilon;
-        if (d >= reach)
-        {
-            FindWalkable(n.Positive, ref sphere, movement, up, walkableAllowance, ref walkInterp, ref polygon, ref changed);
-            return;
+            if (!Intersects(n, sphere)) return;
+            // The sphere moves as polygons adjust it: the reach is of the sphere as it is at this node.
+            float d = SplitDistance(n, sphere.Center);
+            float reach = sphere.Radius - Geometry.Epsilon;
+            if (d >= reach) index = n.Positive;
+            else if (d <= -reach) index = n.Negative;
+            else
+            {
+                FindWalkable(n.Positive, ref sphere, movement, up, walkableAllowance, ref walkInterp, ref polygon, ref changed);
+                index = n.Negative;
+            }
         }
-        if (d <= -reach)
-        {
-            FindWalkable(n.Negative, ref sphere, movement, up, walkableAllowance, ref walkInterp, ref polygon, ref changed);
-            return;
-        }
-        FindWalkable(n.Positive, ref sphere, movement, up, walkableAllowance, ref walkInterp, ref polygon, ref changed);
-        FindWalkable(n.Negative, ref sphere, movement, up, walkableAllowance, ref walkInterp, ref polygon, ref changed);
     }
 
     // ---------------------------------------------------------------- point_intersects_solid

@@ -22,13 +22,38 @@ public sealed class PhysicsPolygon
     /// <summary>Retail's lower bound for the remaining interpolation after <c>adjust_sphere_to_plane</c>.</summary>
     public const float MinWalkInterp = -0.5f;
 
+    /// <summary>
+    /// Edge i runs from vertex i − 1 (the last, for i = 0) to vertex i, as every edge loop here walks them. Its
+    /// in-plane normal N × edge and the squared lengths are what those loops compute for every edge of every test;
+    /// computed once here, the same arithmetic, they give the same answers.
+    /// </summary>
+    private readonly struct Edge(Vector3 start, Vector3 vector, Vector3 normal)
+    {
+        public readonly Vector3 Start = start;
+        public readonly Vector3 Vector = vector;
+        public readonly Vector3 Normal = normal;
+        public readonly float LengthSq = vector.LengthSquared();
+        public readonly float NormalLengthSq = normal.LengthSquared();
+    }
+
+    private readonly Edge[] _edges;
+
     public PhysicsPolygon(ushort id, Vector3[] vertices, int sidesType)
     {
         Id = id;
         Vertices = vertices;
         SidesType = sidesType;
         Plane = Plane.FromPolygon(vertices);
+        _edges = new Edge[vertices.Length];
+        for (int i = 0, prev = vertices.Length - 1; i < vertices.Length; prev = i, i++)
+        {
+            var edge = vertices[i] - vertices[prev];
+            _edges[i] = new Edge(vertices[prev], edge, Vector3.Cross(Plane.Normal, edge));
+        }
     }
+
+    /// <summary>Estimated managed bytes of the polygon (for the graph's memory budget).</summary>
+    internal long EstimatedBytes => 56 + Caching.MemoryEstimate.Array(Vertices.Length, 12) + Caching.MemoryEstimate.Array(_edges.Length, 44);
 
     public ushort Id { get; }
     public Vector3[] Vertices { get; }
@@ -65,16 +90,15 @@ public sealed class PhysicsPolygon
         float reach = sphere.Radius - Geometry.Epsilon;
         if (reach < MathF.Abs(dist)) return false;
 
-        var v = Vertices;
-        if (v.Length == 0) return true;
+        var edges = _edges;
+        if (edges.Length == 0) return true;
         float diskSq = reach * reach - dist * dist;
 
         // First pass: a contact point inside every edge is a hit.
-        int prev = v.Length - 1;
         bool inside = true;
-        for (int i = 0; i < v.Length; prev = i, i++)
+        for (int i = 0; i < edges.Length; i++)
         {
-            if (Vector3.Dot(contact - v[prev], Vector3.Cross(n, v[i] - v[prev])) < 0)
+            if (Vector3.Dot(contact - edges[i].Start, edges[i].Normal) < 0)
             {
                 inside = false;
                 break;
@@ -83,18 +107,16 @@ public sealed class PhysicsPolygon
         if (inside) return true;
 
         // Second pass: the disk must reach an edge segment or a vertex.
-        prev = v.Length - 1;
-        for (int i = 0; i < v.Length; prev = i, i++)
+        for (int i = 0; i < edges.Length; i++)
         {
-            var edge = v[i] - v[prev];
-            var disp = contact - v[prev];
-            var cross = Vector3.Cross(n, edge);
-            float side = Vector3.Dot(disp, cross);
+            ref readonly var e = ref edges[i];
+            var disp = contact - e.Start;
+            float side = Vector3.Dot(disp, e.Normal);
             if (side < 0)
             {
-                if (cross.LengthSquared() * diskSq < side * side) return false;
-                float along = Vector3.Dot(disp, edge);
-                if (along >= 0 && along <= edge.LengthSquared()) return true;
+                if (e.NormalLengthSq * diskSq < side * side) return false;
+                float along = Vector3.Dot(disp, e.Vector);
+                if (along >= 0 && along <= e.LengthSq) return true;
             }
             if (disp.LengthSquared() <= diskSq) return true;
         }
@@ -146,20 +168,18 @@ public sealed class PhysicsPolygon
         if (MathF.Abs(angle) < Geometry.Epsilon) return false;
 
         var center = sphere.Center - up * (Plane.Distance(sphere.Center) / angle);
-        var v = Vertices;
+        var edges = _edges;
         bool result = true;
-        int prev = v.Length - 1;
-        for (int i = 0; i < v.Length; prev = i, i++)
+        for (int i = 0; i < edges.Length; i++)
         {
-            var edge = v[i] - v[prev];
-            var disp = center - v[prev];
-            var cross = Vector3.Cross(n, edge);
-            float side = Vector3.Dot(disp, cross);
+            ref readonly var e = ref edges[i];
+            var disp = center - e.Start;
+            float side = Vector3.Dot(disp, e.Normal);
             if (side < 0)
             {
-                if (cross.LengthSquared() * radiusSq < side * side) return false;
-                float along = Vector3.Dot(disp, edge);
-                if (along >= 0 && along <= edge.LengthSquared()) return true;
+                if (e.NormalLengthSq * radiusSq < side * side) return false;
+                float along = Vector3.Dot(disp, e.Vector);
+                if (along >= 0 && along <= e.LengthSq) return true;
                 result = false;
             }
             if (disp.LengthSquared() <= radiusSq) return true;
