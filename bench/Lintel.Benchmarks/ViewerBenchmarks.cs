@@ -28,24 +28,21 @@ public class ViewerBenchmarks
         _host = BenchWorld.Create();
         _world = ViewerWorld.Open(_host.Directory);
         _simulation = new Simulation(_world);
-        _cottage = Join("cottage.main", null);
-        var grid = _host.Manifest.FindView("grid-middle")!; // its eye is 1.6 m up: the body stands on the floor below it
-        _grid = Join(null, new Position(grid.CellId, new AFrame(new Vector3(grid.Eye[0], grid.Eye[1], 0), Quaternion.Identity)));
-        _street = Join("street.cottage-door", null);
+        _cottage = Join("cottage.main");
+        // The middle room under the grid-middle view (a body put at the floor's z 0 instead ends up on the terrain outside).
+        _grid = Join("grid.middle");
+        _street = Join("street.cottage-door");
         for (int i = 0; i < 600; i++)
         {
             Frame(_cottage, 90);
             Frame(_grid, 45);
             Street();
         }
+        if (_grid.Body.CellId != _host.Manifest.FindPlace("grid.middle")!.CellId)
+            throw new InvalidOperationException($"the grid body is in {_grid.Body.CellId}, not the grid's middle room");
     }
 
-    private ViewerSession Join(string? place, Position? at)
-    {
-        var s = _simulation.Join(place).GetAwaiter().GetResult();
-        if (at is { } p) s.Body.Place(p);
-        return s;
-    }
+    private ViewerSession Join(string place) => _simulation.Join(place).GetAwaiter().GetResult();
 
     /// <summary>Walks to and fro along a heading (turning round every 15 ticks) and builds the frame.</summary>
     private int Frame(ViewerSession s, float heading)

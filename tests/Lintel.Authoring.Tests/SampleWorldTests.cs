@@ -485,6 +485,7 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
         {
             var manifest = SampleWorld.Build(dir, new SampleWorldOptions { GridSize = 4, CorridorLength = 2 });
             Assert.NotNull(manifest.FindPlace("grid.corner"));
+            Assert.Equal(manifest.FindView("grid-middle")!.CellId, manifest.FindPlace("grid.middle")!.CellId);
             using var source = DatWorldSource.Open(dir);
             var graph = new CellGraph(source);
             var grid = graph.GetLandblock(SampleIds.Grid)!;

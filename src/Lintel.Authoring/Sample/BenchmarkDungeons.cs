@@ -48,7 +48,11 @@ internal static class BenchmarkDungeons
         m.PlaceOnFloor("grid.corner", built.CellId(Name(0, 0)), new Vector3(2, 2, 0), $"the south-west room of the {n} × {n} benchmark grid (4 m rooms, 1 m doors, floor z 0)");
         m.PlaceOnFloor("grid.far-corner", built.CellId(Name(n - 1, n - 1)), new Vector3(Segment * n - 2, Segment * n - 2, 0), "the north-east room of the benchmark grid");
         int mid = n / 2;
-        m.View("grid-middle", built.CellId(Name(mid, mid)), new Vector3(Segment * mid + 2, Segment * mid + 2, 0), 45, 0, "the middle of the benchmark grid, looking diagonally across its rooms");
+        var middle = new Vector3(Segment * mid + 2, Segment * mid + 2, 0);
+        // Where a body stands (resting on the floor): one put at z 0 overlaps the floor, and placement moves it to the
+        // nearest clear spot, which is on this landblock's terrain outside the grid.
+        m.PlaceOnFloor("grid.middle", built.CellId(Name(mid, mid)), middle, "the middle room of the benchmark grid, under the grid-middle view's eye");
+        m.View("grid-middle", built.CellId(Name(mid, mid)), middle, 45, 0, "the middle of the benchmark grid, looking diagonally across its rooms");
         return built;
     }
 
