@@ -11,7 +11,8 @@ namespace Lintel.Benchmarks;
 /// The viewer server's cost per session per frame: one 1/30 s step of the body (walking), PView from its physics
 /// cell into the session's reusable plan, and the binary frame encoding — what the simulation loop does for each
 /// session every tick (the socket send excluded). The body walks to and fro inside one cell, turning round every
-/// half second; a tick that crosses a cell also formats one small cell-change message, which is not measured here.
+/// half second, and never leaves it (a tick that crossed into another cell would also format a small cell-change
+/// message; the setup checks the grid's body is still in its room).
 /// </summary>
 [MemoryDiagnoser]
 public class ViewerBenchmarks
@@ -20,7 +21,7 @@ public class ViewerBenchmarks
     private ViewerWorld _world = null!;
     private Simulation _simulation = null!;
     private ViewerSession _cottage = null!, _grid = null!, _street = null!;
-    private uint _tick;
+    private uint _cottageTick, _gridTick, _streetTick; // each session's own clock, so its warm-up walks the poses it is measured on
 
     [GlobalSetup]
     public void Setup()
@@ -34,9 +35,9 @@ public class ViewerBenchmarks
         _street = Join("street.cottage-door");
         for (int i = 0; i < 600; i++)
         {
-            Frame(_cottage, 90);
-            Frame(_grid, 45);
-            Street();
+            CottageFrame();
+            GridFrame();
+            StreetFrame();
         }
         if (_grid.Body.CellId != _host.Manifest.FindPlace("grid.middle")!.CellId)
             throw new InvalidOperationException($"the grid body is in {_grid.Body.CellId}, not the grid's middle room");
@@ -44,23 +45,26 @@ public class ViewerBenchmarks
 
     private ViewerSession Join(string place) => _simulation.Join(place).GetAwaiter().GetResult();
 
-    /// <summary>Walks to and fro along a heading (turning round every 15 ticks) and builds the frame.</summary>
-    private int Frame(ViewerSession s, float heading)
+    /// <summary>
+    /// Walks to and fro along a heading (turning round every 15 ticks, the pitch sweeping ±10°) and builds the frame.
+    /// The poses repeat every 60 ticks, so the 600 of the setup visit every one the measurement does.
+    /// </summary>
+    private int Frame(ViewerSession s, ref uint tick, float heading)
     {
-        _tick++;
-        float yaw = (_tick / 15 & 1) == 0 ? heading : heading + 180;
-        s.Input = new InputState(1, 0, yaw, (_tick % 20) - 10, Walk: true, Jump: false);
+        tick++;
+        float yaw = (tick / 15 & 1) == 0 ? heading : heading + 180;
+        s.Input = new InputState(1, 0, yaw, (tick % 20) - 10, Walk: true, Jump: false);
         s.Advance(Simulation.TickSeconds);
-        return s.BuildFrame(_tick, _simulation, out _).Length;
+        return s.BuildFrame(tick, _simulation, out _).Length;
     }
 
     /// <summary>Standing on the street looking north through the cottage's door (turning ±20°), so its interior is drawn through it.</summary>
     private int Street()
     {
-        _tick++;
-        _street.Input = new InputState(0, 0, (_tick % 40) - 20, 0, Walk: true, Jump: false);
+        _streetTick++;
+        _street.Input = new InputState(0, 0, (_streetTick % 40) - 20, 0, Walk: true, Jump: false);
         _street.Advance(Simulation.TickSeconds);
-        return _street.BuildFrame(_tick, _simulation, out _).Length;
+        return _street.BuildFrame(_streetTick, _simulation, out _).Length;
     }
 
     [GlobalCleanup]
@@ -72,10 +76,10 @@ public class ViewerBenchmarks
     }
 
     [Benchmark]
-    public int CottageFrame() => Frame(_cottage, 90);
+    public int CottageFrame() => Frame(_cottage, ref _cottageTick, 90);
 
     [Benchmark]
-    public int GridFrame() => Frame(_grid, 45);
+    public int GridFrame() => Frame(_grid, ref _gridTick, 45);
 
     [Benchmark]
     public int StreetFrame() => Street();
