@@ -132,6 +132,12 @@ internal static class ViewCommands
     internal static Lintel.Render.RenderedFrame RenderFrame(OpenedWorld world, Camera camera, CellId root, int width, int height, bool overlay, out FramePlan plan)
     {
         plan = new Lintel.Visibility.PView(world.Graph).BuildFrame(camera, root);
+        return RenderPlan(world, plan, width, height, overlay);
+    }
+
+    /// <summary>The renderer executing a plan PView has already built.</summary>
+    internal static Lintel.Render.RenderedFrame RenderPlan(OpenedWorld world, FramePlan plan, int width, int height, bool overlay)
+    {
         var assets = new Lintel.Render.DatAssetSource(world.Source.Portal);
         return new Lintel.Render.FrameRenderer(world.Graph, assets).Render(plan, width, height, new Lintel.Render.RenderOptions { Overlay = overlay });
     }

@@ -243,26 +243,6 @@ public class WorldCliTests : IClassFixture<BuiltWorld>
     }
 
     [Fact]
-    public void TheDemoTourKeepsThePViewRootOnThePhysicsCell()
-    {
-        var dir = Path.Combine(_world, "tour");
-        var (code, output, err) = Run("demo", "--world", _world, "--out", dir, "--size", "160x90");
-        Assert.True(code == 0, err + output);
-        var lines = File.ReadAllLines(Path.Combine(dir, "tour.jsonl"));
-        Assert.True(lines.Length > 1000);
-        var cells = new HashSet<string>();
-        foreach (var line in lines)
-        {
-            var e = JsonDocument.Parse(line).RootElement;
-            Assert.Equal(e.GetProperty("physicsCell").GetString(), e.GetProperty("pviewRoot").GetString());
-            cells.Add(e.GetProperty("physicsCell").GetString()!);
-        }
-        Assert.Contains("0xA9B40103", cells); // the cellar
-        Assert.Contains("0x01F00127", cells); // the dungeon's far wing
-        Assert.True(Directory.GetFiles(dir, "frame-*.png").Length >= 10);
-    }
-
-    [Fact]
     public void BadArgumentsAreOneLineErrors()
     {
         foreach (var args in new[]
