@@ -1,3 +1,5 @@
+using System.Collections;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -9,28 +11,53 @@ namespace Lintel.Physics;
 /// array), so other bodies' sweeps collide with it from any of them. One registry per simulated world, owned by
 /// its caller; bodies sharing it see each other. Not thread-safe: run the bodies of one registry on one thread.
 /// </summary>
+/// <remarks>
+/// Memory follows the number of shadow entries (one per body per cell it is in), not how they are spread over
+/// cells: a cell's list is a chain of fixed-size chunks taken from the registry's own free list, and a cell keeps
+/// no entry once empty. <c>n</c> entries never need more than <c>n</c> chunks nor more than <c>n</c> occupied
+/// cells, so once the registry has room for the most entries it holds at once (<see cref="EnsureCapacity"/>, or
+/// doubling as the total grows), moving bodies from cell to cell allocates nothing, however they crowd together.
+/// </remarks>
 public sealed class ObjectShadows : IShadowObjectSource
 {
     private static readonly PhysicsBody[] None = [];
-    private readonly Dictionary<CellId, List<PhysicsBody>> _byCell = [];
-    private readonly Stack<List<PhysicsBody>> _spare = new(); // emptied lists, reused so moving allocates nothing
+    private readonly Dictionary<CellId, ShadowList> _byCell = [];
+    private ShadowList? _free; // spare chunks, linked through their Next
+    private int _capacity, _entries;
 
-    /// <summary>The bodies shadowed into a cell (empty if none); valid until the next move.</summary>
+    /// <summary>The bodies shadowed into a cell (empty if none), in the order they entered it; valid until the next move.</summary>
     public IReadOnlyList<PhysicsBody> In(CellId cell) => _byCell.TryGetValue(cell, out var list) ? list : None;
 
     /// <summary>Number of cells holding at least one body.</summary>
     public int OccupiedCells => _byCell.Count;
+
+    /// <summary>
+    /// Makes room for <paramref name="entries"/> shadow entries at once (a body in three cells is three entries),
+    /// so that moving bodies allocates nothing while the total stays within it. Without it the room doubles as the
+    /// total reaches new highs.
+    /// </summary>
+    /// <remarks>A body in the open is in at most four cells (the land cells round a corner).</remarks>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="entries"/> is negative.</exception>
+    public void EnsureCapacity(int entries)
+    {
+        ArgumentOutOfRangeException.ThrowIfNegative(entries);
+        if (entries <= _capacity) return;
+        _byCell.EnsureCapacity(entries); // n entries occupy at most n cells
+        for (; _capacity < entries; _capacity++) _free = new ShadowList { Next = _free }; // and at most n chunks (each holds at least one)
+    }
 
     /// <summary>The bodies shadowed into <paramref name="cell"/> as drawable objects (their Setup, committed frame and cylinder).</summary>
     public void AddShadowObjects(CellId cell, List<CellObject> into)
     {
         ArgumentNullException.ThrowIfNull(into);
         if (!_byCell.TryGetValue(cell, out var list)) return;
-        foreach (var body in list)
-        {
-            var p = body.Position;
-            into.Add(new CellObject(CellObjectKind.Body, body.Shape.SetupId, cell, p.Cell.Landblock, p.Frame, 1, body.Shape.Radius, body.Shape.Height, body));
-        }
+        for (var chunk = list; chunk != null; chunk = chunk.Next)
+            for (int i = 0; i < chunk.Filled; i++)
+            {
+                var body = chunk.Slots[i]!;
+                var p = body.Position;
+                into.Add(new CellObject(CellObjectKind.Body, body.Shape.SetupId, cell, p.Cell.Landblock, p.Frame, 1, body.Shape.Radius, body.Shape.Height, body));
+            }
     }
 
     /// <summary>Every cell holding a body.</summary>
@@ -40,20 +67,117 @@ public sealed class ObjectShadows : IShadowObjectSource
         foreach (var id in _byCell.Keys) into.Add(id);
     }
 
+    /// <summary>Appends <paramref name="body"/> to the cell's list (retail <c>add_shadow_object</c>).</summary>
     internal void Add(CellId cell, PhysicsBody body)
     {
+        if (_entries == _capacity) EnsureCapacity(Math.Max(16, 2 * _capacity));
+        _entries++;
         if (!_byCell.TryGetValue(cell, out var list))
         {
-            list = _spare.Count > 0 ? _spare.Pop() : [];
+            list = Take();
             _byCell[cell] = list;
         }
-        list.Add(body);
+        var tail = list;
+        while (tail.Next != null) tail = tail.Next;
+        if (tail.Filled == ShadowList.Width) tail = tail.Next = Take();
+        tail.Slots[tail.Filled++] = body;
+        list.Count++;
     }
 
+    /// <summary>
+    /// Takes the first <paramref name="body"/> out of the cell's list, the bodies after it moving up one (retail
+    /// <c>remove_shadow_object</c>); a cell left empty gives its chunks back.
+    /// </summary>
     internal void Remove(CellId cell, PhysicsBody body)
     {
-        if (!_byCell.TryGetValue(cell, out var list) || !list.Remove(body) || list.Count > 0) return;
-        _byCell.Remove(cell); // a cell keeps no entry once empty: memory follows the bodies, not the cells ever visited
-        _spare.Push(list);
+        if (!_byCell.TryGetValue(cell, out var list)) return;
+        var chunk = list;
+        int at = 0;
+        while (!ReferenceEquals(chunk.Slots[at], body))
+        {
+            if (++at < chunk.Filled) continue;
+            if (chunk.Next == null) return; // not in this cell
+            chunk = chunk.Next;
+            at = 0;
+        }
+        _entries--;
+        list.Count--;
+        // Shift the rest of the chain up one slot.
+        while (true)
+        {
+            for (int i = at + 1; i < chunk.Filled; i++) chunk.Slots[i - 1] = chunk.Slots[i];
+            var next = chunk.Next;
+            if (next == null) break;
+            chunk.Slots[ShadowList.Width - 1] = next.Slots[0];
+            chunk = next;
+            at = 0;
+        }
+        chunk.Slots[--chunk.Filled] = null;
+        if (chunk.Filled > 0) return;
+        if (ReferenceEquals(chunk, list))
+        {
+            _byCell.Remove(cell);
+            Give(list);
+            return;
+        }
+        var before = list;
+        while (!ReferenceEquals(before.Next, chunk)) before = before.Next!;
+        before.Next = null;
+        Give(chunk);
+    }
+
+    private ShadowList Take()
+    {
+        var chunk = _free!; // _entries <= _capacity: a free chunk is always there
+        _free = chunk.Next;
+        chunk.Next = null;
+        return chunk;
+    }
+
+    private void Give(ShadowList chunk)
+    {
+        chunk.Count = 0;
+        chunk.Next = _free;
+        _free = chunk;
+    }
+
+    /// <summary>
+    /// One chunk of a cell's shadow list; the first chunk is the list itself (<see cref="Count"/> is the whole
+    /// chain's). Every chunk but the last is full, so body <c>i</c> is in chunk <c>i / Width</c>.
+    /// </summary>
+    private sealed class ShadowList : IReadOnlyList<PhysicsBody>
+    {
+        public const int Width = 4;
+        public Four Slots;
+        public int Filled;
+        public int Count;
+        public ShadowList? Next;
+
+        int IReadOnlyCollection<PhysicsBody>.Count => Count;
+
+        public PhysicsBody this[int index]
+        {
+            get
+            {
+                if ((uint)index >= (uint)Count) throw new ArgumentOutOfRangeException(nameof(index), index, $"the cell holds {Count} bodies");
+                var chunk = this;
+                for (; index >= Width; index -= Width) chunk = chunk.Next!;
+                return chunk.Slots[index]!;
+            }
+        }
+
+        public IEnumerator<PhysicsBody> GetEnumerator()
+        {
+            for (var chunk = this; chunk != null; chunk = chunk.Next)
+                for (int i = 0; i < chunk.Filled; i++) yield return chunk.Slots[i]!;
+        }
+
+        IEnumerator IEnumerable.GetEnumerator() => GetEnumerator();
+    }
+
+    [InlineArray(ShadowList.Width)]
+    private struct Four
+    {
+        private PhysicsBody? _first;
     }
 }
