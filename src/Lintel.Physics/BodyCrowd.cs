@@ -10,7 +10,8 @@ namespace Lintel.Physics;
 /// were added, each worker with its own transition. A body reaches at most one land cell beyond its landblock, so
 /// bodies of landblocks stepped together never meet — and the crowd checks it: a body that meets another one that
 /// is moving in the same phase from another landblock fails the tick (<see cref="InvalidOperationException"/>)
-/// rather than give an answer that depends on timing. Shadows are re-registered between phases, in body order.
+/// rather than give an answer that depends on timing. Shadows are re-registered between phases, landblock by
+/// landblock in id order, each landblock's bodies in the order they were added.
 /// The result of a tick does not depend on the number of workers: one worker gives exactly what two give.
 /// </summary>
 public sealed class BodyCrowd : IDisposable
@@ -20,9 +21,14 @@ public sealed class BodyCrowd : IDisposable
     private readonly Transition[] _transitions;
     private readonly Thread[] _threads;
     private readonly Barrier? _barrier;
-    private readonly Dictionary<ushort, List<int>> _byLandblock = [];
-    private readonly List<List<int>>[] _phases = [[], [], [], []];
-    private List<List<int>> _current = [];
+    // Grouping, rebuilt every tick without allocating (a counting sort of the bodies by landblock):
+    private readonly int[] _perLandblock = new int[ushort.MaxValue + 1]; // bodies counted into each landblock, then its bucket's next slot
+    private int[] _order = []; // body indices, bucket after bucket, each bucket in body order
+    private Bucket[] _buckets = []; // by phase, then landblock id
+    private int[] _largestFirst = []; // bucket indices, by phase, then size (largest first), then landblock id
+    private readonly int[] _phaseStart = new int[5]; // phase p's buckets are [_phaseStart[p], _phaseStart[p + 1])
+    private int _first, _end; // the buckets of the phase being stepped, in _largestFirst
+    private readonly Comparison<int> _bySize;
     private ReadOnlyMemory<Vector3> _walk;
     private double _seconds;
     private int _next;
@@ -37,6 +43,12 @@ public sealed class BodyCrowd : IDisposable
         ArgumentNullException.ThrowIfNull(graph);
         if (workers < 0) throw new ArgumentOutOfRangeException(nameof(workers), workers, "zero (one per processor) or more");
         _graph = graph;
+        _bySize = (x, y) =>
+        {
+            ref readonly var a = ref _buckets[x];
+            ref readonly var b = ref _buckets[y];
+            return a.Count != b.Count ? b.Count - a.Count : a.Landblock - b.Landblock;
+        };
         Workers = workers == 0 ? Environment.ProcessorCount : workers;
         _transitions = new Transition[Workers];
         for (int i = 0; i < Workers; i++) _transitions[i] = new Transition(graph) { CrowdCheck = true };
@@ -70,6 +82,13 @@ public sealed class BodyCrowd : IDisposable
         body.Place(at);
         body.ShadowsDeferred = true;
         _bodies.Add(body);
+        if (_order.Length < _bodies.Count)
+        {
+            int room = Math.Max(16, 2 * _order.Length);
+            _order = new int[room];
+            _buckets = new Bucket[Math.Min(room, _perLandblock.Length)];
+            _largestFirst = new int[_buckets.Length];
+        }
         return body;
     }
 
@@ -86,15 +105,17 @@ public sealed class BodyCrowd : IDisposable
         ObjectDisposedException.ThrowIf(_stopping, this);
         _walk = walkVelocities;
         _seconds = seconds;
+        Shadows.EnsureCapacity(4 * _bodies.Count); // a body in the open is in at most four cells: moving then never grows the registry
         Group();
         for (int phase = 0; phase < 4; phase++)
         {
-            _current = _phases[phase];
-            if (_current.Count == 0) continue;
+            _first = _phaseStart[phase];
+            _end = _phaseStart[phase + 1];
+            if (_first == _end) continue;
             _phaseStamp++;
-            for (int b = 0; b < _current.Count; b++)
-                foreach (int i in _current[b]) _bodies[i].CrowdPhase = _phaseStamp;
-            _next = 0;
+            var order = _order.AsSpan(_buckets[_first].Start, _buckets[_end - 1].Start + _buckets[_end - 1].Count - _buckets[_first].Start);
+            foreach (int i in order) _bodies[i].CrowdPhase = _phaseStamp;
+            _next = _first;
             if (_barrier != null)
             {
                 _barrier.SignalAndWait(); // start
@@ -107,27 +128,51 @@ public sealed class BodyCrowd : IDisposable
                 _failure = null;
                 throw failure is InvalidOperationException ? new InvalidOperationException(failure.Message, failure) : new AggregateException(failure);
             }
-            // Between phases, on this thread, in body order: the registry's lists come out the same however the work was shared.
-            for (int b = 0; b < _current.Count; b++)
-                foreach (int i in _current[b]) _bodies[i].ApplyPendingShadows();
+            // Between phases, on this thread, landblock by landblock in id order and each in body order: the
+            // registry's lists come out the same however the work was shared.
+            foreach (int i in order) _bodies[i].ApplyPendingShadows();
         }
     }
 
-    /// <summary>Buckets the bodies by landblock (where each stands at the start of the tick) and the buckets by colour.</summary>
+    /// <summary>
+    /// Buckets the bodies by landblock (where each stands at the start of the tick) and the buckets by colour: a
+    /// counting sort into <see cref="_order"/>, the buckets of each phase in landblock id order, and the order they
+    /// are handed out in (largest first, so no worker is left with a big one at the end of a phase).
+    /// </summary>
     private void Group()
     {
-        foreach (var list in _byLandblock.Values) list.Clear();
-        foreach (var phase in _phases) phase.Clear();
+        var count = _perLandblock;
+        int buckets = 0;
         for (int i = 0; i < _bodies.Count; i++)
         {
             var body = _bodies[i];
             ushort lb = body.Position.Cell.Landblock;
             body.CrowdBucket = lb;
-            if (!_byLandblock.TryGetValue(lb, out var list)) _byLandblock[lb] = list = [];
-            list.Add(i);
+            if (count[lb]++ == 0) _buckets[buckets++] = new Bucket(lb, 0);
         }
-        foreach (var (lb, list) in _byLandblock)
-            if (list.Count > 0) _phases[((lb >> 8) & 1) * 2 + (lb & 1)].Add(list);
+        var sorted = _buckets.AsSpan(0, buckets);
+        for (int b = 0; b < buckets; b++) sorted[b].Count = count[sorted[b].Landblock];
+        sorted.Sort(static (x, y) => x.Phase != y.Phase ? x.Phase - y.Phase : x.Landblock - y.Landblock);
+        int start = 0;
+        for (int b = 0; b < buckets; b++)
+        {
+            sorted[b].Start = start;
+            count[sorted[b].Landblock] = start; // now the bucket's next free slot
+            start += sorted[b].Count;
+        }
+        for (int i = 0; i < _bodies.Count; i++) _order[count[_bodies[i].CrowdBucket]++] = i;
+        for (int b = 0; b < buckets; b++) count[sorted[b].Landblock] = 0;
+
+        int phase = 0;
+        _phaseStart[0] = 0;
+        for (int b = 0; b < buckets; b++)
+        {
+            while (sorted[b].Phase > phase) _phaseStart[++phase] = b;
+            _largestFirst[b] = b;
+        }
+        while (phase < 4) _phaseStart[++phase] = buckets;
+        for (int p = 0; p < 4; p++)
+            _largestFirst.AsSpan(_phaseStart[p], _phaseStart[p + 1] - _phaseStart[p]).Sort(_bySize);
     }
 
     private void Work(int worker)
@@ -139,11 +184,11 @@ public sealed class BodyCrowd : IDisposable
             while (true)
             {
                 int k = Interlocked.Increment(ref _next) - 1;
-                if (k >= _current.Count) return;
-                var bucket = _current[k];
-                for (int j = 0; j < bucket.Count; j++)
+                if (k >= _end) return;
+                var bucket = _buckets[_largestFirst[k]];
+                for (int j = bucket.Start; j < bucket.Start + bucket.Count; j++)
                 {
-                    int i = bucket[j];
+                    int i = _order[j];
                     var body = _bodies[i];
                     t.CrowdPhase = _phaseStamp;
                     t.CrowdBucket = body.CrowdBucket;
@@ -185,5 +230,16 @@ public sealed class BodyCrowd : IDisposable
             foreach (var th in _threads) th.Join();
             _barrier.Dispose();
         }
+    }
+
+    /// <summary>The bodies of one landblock this tick: <see cref="_order"/>[Start, Start + Count).</summary>
+    private struct Bucket(ushort landblock, int start)
+    {
+        public readonly ushort Landblock = landblock;
+        public int Start = start;
+        public int Count;
+
+        /// <summary>Its colour on the 2×2 checkerboard of landblock ids: neighbours never share one.</summary>
+        public readonly int Phase => ((Landblock >> 8) & 1) * 2 + (Landblock & 1);
     }
 }

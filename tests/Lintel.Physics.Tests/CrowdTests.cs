@@ -59,6 +59,33 @@ public class CrowdTests
         long before = GC.GetAllocatedBytesForCurrentThread();
         for (int i = 0; i < 60; i++) crowd.Tick(1 / 30.0, walk);
         Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
+
+        // A wandering crowd, packed tight (about three bodies per land cell): cells fill and empty, some reach more
+        // bodies than ever before, bodies move between landblocks — and still nothing is allocated.
+        using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 800, landblocks: 4, workers: 1, seed: 3);
+        for (int i = 0; i < 30; i++) run.Step();
+        int peakBefore = PeakBodiesInACell(run.Crowd);
+        before = GC.GetAllocatedBytesForCurrentThread();
+        int peak = 0;
+        for (int i = 0; i < 150; i++)
+        {
+            run.Step();
+            if (i % 10 == 9)
+            {
+                long paused = GC.GetAllocatedBytesForCurrentThread();
+                peak = Math.Max(peak, PeakBodiesInACell(run.Crowd));
+                before += GC.GetAllocatedBytesForCurrentThread() - paused; // the look itself is not the crowd's
+            }
+        }
+        Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
+        Assert.True(peak > peakBefore, $"the run should crowd some cell beyond its warm-up peak of {peakBefore} (saw {peak})");
+    }
+
+    private static int PeakBodiesInACell(BodyCrowd crowd)
+    {
+        var cells = new List<CellId>();
+        crowd.Shadows.AddOccupiedCells(cells);
+        return cells.Max(c => crowd.Shadows.In(c).Count);
     }
 
     [Fact]
