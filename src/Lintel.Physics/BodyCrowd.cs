@@ -32,7 +32,7 @@ public sealed class BodyCrowd : IDisposable
     private ReadOnlyMemory<Vector3> _walk;
     private double _seconds;
     private int _next;
-    private int _phaseStamp;
+    private int _tickStamp, _phaseStamp; // the crowd check's marks: a body steps in phase _tickStamp + its colour
     private volatile bool _stopping;
     private Exception? _failure;
 
@@ -112,9 +112,8 @@ public sealed class BodyCrowd : IDisposable
             _first = _phaseStart[phase];
             _end = _phaseStart[phase + 1];
             if (_first == _end) continue;
-            _phaseStamp++;
+            _phaseStamp = _tickStamp + phase;
             var order = _order.AsSpan(_buckets[_first].Start, _buckets[_end - 1].Start + _buckets[_end - 1].Count - _buckets[_first].Start);
-            foreach (int i in order) _bodies[i].CrowdPhase = _phaseStamp;
             _next = _first;
             if (_barrier != null)
             {
@@ -143,11 +142,13 @@ public sealed class BodyCrowd : IDisposable
     {
         var count = _perLandblock;
         int buckets = 0;
+        _tickStamp += 4;
         for (int i = 0; i < _bodies.Count; i++)
         {
             var body = _bodies[i];
             ushort lb = body.Position.Cell.Landblock;
             body.CrowdBucket = lb;
+            body.CrowdPhase = _tickStamp + Bucket.PhaseOf(lb);
             if (count[lb]++ == 0) _buckets[buckets++] = new Bucket(lb, 0);
         }
         var sorted = _buckets.AsSpan(0, buckets);
@@ -240,6 +241,8 @@ public sealed class BodyCrowd : IDisposable
         public int Count;
 
         /// <summary>Its colour on the 2×2 checkerboard of landblock ids: neighbours never share one.</summary>
-        public readonly int Phase => ((Landblock >> 8) & 1) * 2 + (Landblock & 1);
+        public readonly int Phase => PhaseOf(Landblock);
+
+        public static int PhaseOf(ushort landblock) => ((landblock >> 8) & 1) * 2 + (landblock & 1);
     }
 }

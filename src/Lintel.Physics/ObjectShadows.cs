@@ -90,28 +90,10 @@ public sealed class ObjectShadows : IShadowObjectSource
     /// </summary>
     internal void Remove(CellId cell, PhysicsBody body)
     {
-        if (!_byCell.TryGetValue(cell, out var list)) return;
-        var chunk = list;
-        int at = 0;
-        while (!ReferenceEquals(chunk.Slots[at], body))
-        {
-            if (++at < chunk.Filled) continue;
-            if (chunk.Next == null) return; // not in this cell
-            chunk = chunk.Next;
-            at = 0;
-        }
+        if (!_byCell.TryGetValue(cell, out var list) || !Find(list, body, out var chunk, out int at)) return;
         _entries--;
         list.Count--;
-        // Shift the rest of the chain up one slot.
-        while (true)
-        {
-            for (int i = at + 1; i < chunk.Filled; i++) chunk.Slots[i - 1] = chunk.Slots[i];
-            var next = chunk.Next;
-            if (next == null) break;
-            chunk.Slots[ShadowList.Width - 1] = next.Slots[0];
-            chunk = next;
-            at = 0;
-        }
+        chunk = ShiftUp(chunk, at);
         chunk.Slots[--chunk.Filled] = null;
         if (chunk.Filled > 0) return;
         if (ReferenceEquals(chunk, list))
@@ -124,6 +106,50 @@ public sealed class ObjectShadows : IShadowObjectSource
         while (!ReferenceEquals(before.Next, chunk)) before = before.Next!;
         before.Next = null;
         Give(chunk);
+    }
+
+    /// <summary>
+    /// <see cref="Remove"/> then <see cref="Add"/> for a cell the body stays in, done in place: the body moves to
+    /// the end of the cell's list (appended if it was not in it).
+    /// </summary>
+    internal void MoveToEnd(CellId cell, PhysicsBody body)
+    {
+        if (!_byCell.TryGetValue(cell, out var list) || !Find(list, body, out var chunk, out int at))
+        {
+            Add(cell, body);
+            return;
+        }
+        var last = ShiftUp(chunk, at);
+        last.Slots[last.Filled - 1] = body;
+    }
+
+    /// <summary>Where the first <paramref name="body"/> is in a cell's chain.</summary>
+    private static bool Find(ShadowList list, PhysicsBody body, out ShadowList chunk, out int at)
+    {
+        chunk = list;
+        at = 0;
+        while (!ReferenceEquals(chunk.Slots[at], body))
+        {
+            if (++at < chunk.Filled) continue;
+            if (chunk.Next == null) return false;
+            chunk = chunk.Next;
+            at = 0;
+        }
+        return true;
+    }
+
+    /// <summary>Moves every body after slot <paramref name="at"/> of <paramref name="chunk"/> up one; returns the chain's last chunk, whose last slot is then free to write.</summary>
+    private static ShadowList ShiftUp(ShadowList chunk, int at)
+    {
+        while (true)
+        {
+            for (int i = at + 1; i < chunk.Filled; i++) chunk.Slots[i - 1] = chunk.Slots[i];
+            var next = chunk.Next;
+            if (next == null) return chunk;
+            chunk.Slots[ShadowList.Width - 1] = next.Slots[0];
+            chunk = next;
+            at = 0;
+        }
     }
 
     private ShadowList Take()

@@ -242,14 +242,21 @@ public sealed class PhysicsBody
         if (Cell != null && !into.Contains(Cell.Id)) into.Add(Cell.Id);
     }
 
+    /// <summary>
+    /// Retail <c>remove_shadows_from_cells</c> then <c>add_shadows_to_cell</c>: afterwards the body is last in the
+    /// list of each of <paramref name="cells"/> and in no other. A cell it stays in is re-entered in place, which
+    /// leaves the lists as taking it out of every cell and putting it back would, with one look-up instead of four.
+    /// </summary>
     private void ApplyShadowCells(List<CellId> cells)
     {
-        RemoveShadows();
+        var shadows = Shadows!;
+        for (int i = 0; i < _shadowCells.Count; i++)
+            if (!cells.Contains(_shadowCells[i])) shadows.Remove(_shadowCells[i], this);
         for (int i = 0; i < cells.Count; i++)
-        {
-            _shadowCells.Add(cells[i]);
-            Shadows!.Add(cells[i], this);
-        }
+            if (_shadowCells.Contains(cells[i])) shadows.MoveToEnd(cells[i], this);
+            else shadows.Add(cells[i], this);
+        _shadowCells.Clear();
+        for (int i = 0; i < cells.Count; i++) _shadowCells.Add(cells[i]);
     }
 
     /// <summary>

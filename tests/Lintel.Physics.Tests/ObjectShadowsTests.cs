@@ -77,4 +77,39 @@ public class ObjectShadowsTests
         Assert.Equal(64, shadows.OccupiedCells);
         for (int i = 0; i < b.Length; i++) Assert.Contains(b[i], shadows.In(CellId.LandCell(0x40, 0x40, i % 8, i / 8 % 8)));
     }
+
+    [Fact]
+    public void RandomAddsRemovesAndReentriesMatchPlainLists()
+    {
+        var shadows = new ObjectShadows();
+        var b = Bodies(shadows, 14);
+        CellId[] cells = [A, B, CellId.LandCell(0x40, 0x40, 2, 2)];
+        var model = cells.ToDictionary(c => c, _ => new List<PhysicsBody>());
+        var rng = new Random(5);
+        for (int step = 0; step < 3000; step++)
+        {
+            var cell = cells[rng.Next(cells.Length)];
+            var body = b[rng.Next(b.Length)];
+            var list = model[cell];
+            switch (rng.Next(3))
+            {
+                case 0 when !list.Contains(body): // a body enters a cell once
+                    shadows.Add(cell, body);
+                    list.Add(body);
+                    break;
+                case 1:
+                    shadows.Remove(cell, body);
+                    list.Remove(body);
+                    break;
+                case 2: // re-entered in place: the same as out and back in
+                    shadows.MoveToEnd(cell, body);
+                    list.Remove(body);
+                    list.Add(body);
+                    break;
+            }
+            Assert.Equal(list, shadows.In(cell));
+        }
+        foreach (var cell in cells) Assert.Equal(model[cell], shadows.In(cell));
+        Assert.Equal(model.Count(kv => kv.Value.Count > 0), shadows.OccupiedCells);
+    }
 }
