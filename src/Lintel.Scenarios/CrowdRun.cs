@@ -131,8 +131,8 @@ public sealed class CrowdRun : IDisposable
             if (g.X < 10 || g.Y < 10 || g.X > _extent - 10 || g.Y > _extent - 10) h = MathF.Atan2(_extent / 2 - g.Y, _extent / 2 - g.X);
             _heading[i] = h;
             _walk[i] = new Vector3(MathF.Cos(h) * Speed, MathF.Sin(h) * Speed, 0);
+            _cells[i] = body.CellId;
         }
-        for (int i = 0; i < bodies.Count; i++) _cells[i] = bodies[i].CellId;
         _crowd.Tick(Tick, _walk);
         for (int i = 0; i < bodies.Count; i++)
             if (bodies[i].CellId != _cells[i]) _cellChanges++;
