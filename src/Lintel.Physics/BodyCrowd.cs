@@ -20,7 +20,7 @@ public sealed class BodyCrowd : IDisposable
     private readonly List<PhysicsBody> _bodies = [];
     private readonly Transition[] _transitions;
     private readonly Thread[] _threads;
-    private readonly Barrier? _barrier;
+    private readonly PhaseGate? _gate;
     // Grouping, rebuilt every tick without allocating (a counting sort of the bodies by landblock):
     private readonly int[] _perLandblock = new int[ushort.MaxValue + 1]; // bodies counted into each landblock, then its bucket's next slot
     private int[] _order = []; // body indices, bucket after bucket, each bucket in body order
@@ -55,7 +55,7 @@ public sealed class BodyCrowd : IDisposable
         _threads = new Thread[Workers - 1];
         if (Workers > 1)
         {
-            _barrier = new Barrier(Workers);
+            _gate = new PhaseGate(Workers - 1);
             for (int i = 0; i < _threads.Length; i++)
             {
                 int worker = i + 1;
@@ -105,6 +105,7 @@ public sealed class BodyCrowd : IDisposable
         ObjectDisposedException.ThrowIf(_stopping, this);
         _walk = walkVelocities;
         _seconds = seconds;
+        _gate?.WakeSleepers(); // helpers that blocked since the last tick start spinning while this thread groups
         Shadows.EnsureCapacity(4 * _bodies.Count); // a body in the open is in at most four cells: moving then never grows the registry
         Group();
         for (int phase = 0; phase < 4; phase++)
@@ -115,13 +116,9 @@ public sealed class BodyCrowd : IDisposable
             _phaseStamp = _tickStamp + phase;
             var order = _order.AsSpan(_buckets[_first].Start, _buckets[_end - 1].Start + _buckets[_end - 1].Count - _buckets[_first].Start);
             _next = _first;
-            if (_barrier != null)
-            {
-                _barrier.SignalAndWait(); // start
-                Work(0);
-                _barrier.SignalAndWait(); // done
-            }
-            else Work(0);
+            _gate?.Open();
+            Work(0);
+            _gate?.WaitForHelpers();
             if (_failure is { } failure)
             {
                 _failure = null;
@@ -211,12 +208,13 @@ public sealed class BodyCrowd : IDisposable
 
     private void WorkerLoop(int worker)
     {
+        int seen = 0;
         while (true)
         {
-            _barrier!.SignalAndWait();
+            seen = _gate!.WaitForPhase(seen);
             if (_stopping) return;
             Work(worker);
-            _barrier.SignalAndWait();
+            _gate.Done();
         }
     }
 
@@ -225,11 +223,10 @@ public sealed class BodyCrowd : IDisposable
     {
         if (_stopping) return;
         _stopping = true;
-        if (_barrier != null)
+        if (_gate != null)
         {
-            _barrier.SignalAndWait();
+            _gate.Open();
             foreach (var th in _threads) th.Join();
-            _barrier.Dispose();
         }
     }
 

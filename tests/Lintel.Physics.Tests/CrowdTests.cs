@@ -27,6 +27,24 @@ public class CrowdTests
     }
 
     [Fact]
+    public async Task HelpersThatBlockedBetweenTicksComeBackForTheNext()
+    {
+        ulong Run(bool pauses)
+        {
+            using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 200, landblocks: 4, workers: 2, seed: 11);
+            for (int i = 0; i < 12; i++)
+            {
+                run.Step();
+                if (pauses && i % 3 == 0) Thread.Sleep(40); // longer than the helpers spin: they block, and must be woken
+            }
+            return run.Checksum();
+        }
+        var steady = Run(false);
+        var pausing = await Task.Run(() => Run(true)).WaitAsync(TimeSpan.FromSeconds(60)); // a lost wake-up would hang here
+        Assert.Equal(steady, pausing);
+    }
+
+    [Fact]
     public void BodiesEitherSideOfALandblockSeamCollide()
     {
         var graph = new CellGraph(new TerrainWorld((x, y) => 10));
