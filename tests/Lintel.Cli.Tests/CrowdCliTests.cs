@@ -1,0 +1,46 @@
+using System.Text.Json;
+using Xunit;
+
+namespace Lintel.Cli.Tests;
+
+/// <summary>`lintel bench crowd`: its JSON, one worker against two, and its argument errors.</summary>
+public class CrowdCliTests(BuiltWorld w) : IClassFixture<BuiltWorld>
+{
+    private JsonElement Crowd(int workers)
+    {
+        var (code, output, err) = WorldCliTests.Run("bench", "crowd", "--bodies", "300", "--landblocks", "4", "--ticks", "20", "--workers", workers.ToString(), "--world", w.Directory, "--json");
+        Assert.True(code == 0, err + output);
+        return JsonDocument.Parse(output).RootElement.Clone();
+    }
+
+    [Fact]
+    public void ACrowdReportsItsTicksAndTwoWorkersGiveWhatOneGives()
+    {
+        var one = Crowd(1);
+        var two = Crowd(2);
+        Assert.Equal(300, two.GetProperty("bodies").GetInt32());
+        Assert.Equal(4, two.GetProperty("landblocks").GetInt32());
+        Assert.Equal(2, two.GetProperty("workers").GetInt32());
+        Assert.Equal(20, two.GetProperty("ticks").GetInt32());
+        Assert.True(two.GetProperty("tickMedianMs").GetDouble() > 0);
+        Assert.True(two.GetProperty("tickP99Ms").GetDouble() >= two.GetProperty("tickMedianMs").GetDouble());
+        Assert.True(two.GetProperty("bytesPerTick").GetDouble() >= 0); // process-wide: other tests allocate meanwhile
+        Assert.True(two.GetProperty("cellChanges").GetInt32() > 0);
+        Assert.Equal(one.GetProperty("checksum").GetString(), two.GetProperty("checksum").GetString());
+        Assert.Equal(one.GetProperty("cellChanges").GetInt32(), two.GetProperty("cellChanges").GetInt32());
+    }
+
+    [Theory]
+    [InlineData("--bodies", "0")]
+    [InlineData("--landblocks", "5000")]
+    [InlineData("--workers", "-1")]
+    [InlineData("--ticks", "0")]
+    [InlineData("--landblock", "0x0101")]
+    public void BadArgumentsExitWithTwoAndOneLine(params string[] args)
+    {
+        var (code, _, err) = WorldCliTests.Run(["bench", "crowd", .. args, "--world", w.Directory]);
+        Assert.Equal(2, code);
+        Assert.StartsWith("lintel: ", err);
+        Assert.Single(err.Trim().Split('\n'));
+    }
+}
