@@ -27,6 +27,24 @@ public class CrowdTests
     }
 
     [Fact]
+    public async Task HelpersThatBlockedBetweenTicksComeBackForTheNext()
+    {
+        ulong Run(bool pauses)
+        {
+            using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 200, landblocks: 4, workers: 2, seed: 11);
+            for (int i = 0; i < 12; i++)
+            {
+                run.Step();
+                if (pauses && i % 3 == 0) Thread.Sleep(40); // longer than the helpers spin: they block, and must be woken
+            }
+            return run.Checksum();
+        }
+        var steady = Run(false);
+        var pausing = await Task.Run(() => Run(true)).WaitAsync(TimeSpan.FromSeconds(60)); // a lost wake-up would hang here
+        Assert.Equal(steady, pausing);
+    }
+
+    [Fact]
     public void BodiesEitherSideOfALandblockSeamCollide()
     {
         var graph = new CellGraph(new TerrainWorld((x, y) => 10));
@@ -59,6 +77,33 @@ public class CrowdTests
         long before = GC.GetAllocatedBytesForCurrentThread();
         for (int i = 0; i < 60; i++) crowd.Tick(1 / 30.0, walk);
         Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
+
+        // A wandering crowd, packed tight (about three bodies per land cell): cells fill and empty, some reach more
+        // bodies than ever before, bodies move between landblocks — and still nothing is allocated.
+        using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 800, landblocks: 4, workers: 1, seed: 3);
+        for (int i = 0; i < 30; i++) run.Step();
+        int peakBefore = PeakBodiesInACell(run.Crowd);
+        before = GC.GetAllocatedBytesForCurrentThread();
+        int peak = 0;
+        for (int i = 0; i < 150; i++)
+        {
+            run.Step();
+            if (i % 10 == 9)
+            {
+                long paused = GC.GetAllocatedBytesForCurrentThread();
+                peak = Math.Max(peak, PeakBodiesInACell(run.Crowd));
+                before += GC.GetAllocatedBytesForCurrentThread() - paused; // the look itself is not the crowd's
+            }
+        }
+        Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
+        Assert.True(peak > peakBefore, $"the run should crowd some cell beyond its warm-up peak of {peakBefore} (saw {peak})");
+    }
+
+    private static int PeakBodiesInACell(BodyCrowd crowd)
+    {
+        var cells = new List<CellId>();
+        crowd.Shadows.AddOccupiedCells(cells);
+        return cells.Max(c => crowd.Shadows.In(c).Count);
     }
 
     [Fact]
