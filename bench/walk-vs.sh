@@ -15,12 +15,16 @@ trap 'git -C "$root" worktree remove --force "$work/base-src" >/dev/null 2>&1 ||
 
 echo "== building $base (worktree $work/base-src) and this checkout ($(git -C "$root" rev-parse --short HEAD)), Release"
 git -C "$root" worktree add --detach "$work/base-src" "$base" >/dev/null 2>&1
-dotnet build -c Release "$work/base-src/src/Lintel.Cli" -o "$work/base" >"$work/build-base.log" 2>&1 || { tail -20 "$work/build-base.log"; exit 1; }
-dotnet build -c Release "$root/src/Lintel.Cli" -o "$work/head" >"$work/build-head.log" 2>&1 || { tail -20 "$work/build-head.log"; exit 1; }
+dotnet build -c Release -f net10.0 "$work/base-src/src/Lintel.Cli" -o "$work/base" >"$work/build-base.log" 2>&1 || { tail -20 "$work/build-base.log"; exit 1; }
+dotnet build -c Release -f net10.0 "$root/src/Lintel.Cli" -o "$work/head" >"$work/build-head.log" 2>&1 || { tail -20 "$work/build-head.log"; exit 1; }
 dotnet build-server shutdown >/dev/null 2>&1 || true
 
 "$work/head/lintel" world build --out "$work/world" >/dev/null
-rate() { "$1/lintel" bench walk --world "$work/world" --seconds "$seconds" --json | tr -d ' \n' | sed -E 's/.*"transitionsPerSecond":([0-9.]+).*"bytesPerTransition":([0-9.]+).*/\1 \2/'; }
+rate() {
+  local out
+  out=$("$1/lintel" bench walk --world "$work/world" --seconds "$seconds" --json) || { echo "$1/lintel bench walk failed" >&2; return 1; }
+  tr -d ' \n' <<<"$out" | sed -E 's/.*"transitionsPerSecond":([0-9.]+).*"bytesPerTransition":([0-9.]+).*/\1 \2/'; echo
+}
 
 printf '%-5s %14s %14s %8s %s\n' pair "base t/s" "head t/s" ratio "bytes/transition (base, head)"
 ratios=()
