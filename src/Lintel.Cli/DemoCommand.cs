@@ -242,7 +242,7 @@ internal static class DemoCommand
             return env.Structure.PhysicsBsp.SphereIntersectsSolid(new Sphere(env.Frame.GlobalToLocal(eye), r - 0.01f), true) || !env.PointInCell(eye);
         if (cell is LandCell land)
         {
-            float ground = land.First.PointInPoly2D(eye.X, eye.Y) ? land.First.PlaneHeightAt(eye.X, eye.Y) : land.Second.PlaneHeightAt(eye.X, eye.Y);
+            float ground = land.TriangleAt(eye.X, eye.Y).PlaneHeightAt(eye.X, eye.Y);
             return eye.Z - r < ground - 0.01f;
         }
         return false;

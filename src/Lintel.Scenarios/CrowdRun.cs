@@ -106,7 +106,7 @@ public sealed class CrowdRun : IDisposable
             float y = (slot / side + 0.5f) * spacing + (rng.NextSingle() - 0.5f) * spacing * 0.6f;
             var cell = CellId.LandCell(bx, by, (int)(x / LandDefs.CellLength), (int)(y / LandDefs.CellLength));
             var land = Graph.GetLandCell(cell)!;
-            float ground = land.First.PointInPoly2D(x, y) ? land.First.PlaneHeightAt(x, y) : land.Second.PlaneHeightAt(x, y);
+            float ground = land.TriangleAt(x, y).PlaneHeightAt(x, y);
             _crowd.Add(shape, new Position(cell, new Vector3(x, y, ground + 0.05f)));
             _heading[n] = rng.NextSingle() * MathF.Tau;
         }

@@ -53,7 +53,7 @@ public class CameraTests : IClassFixture<SampleWorldFixture>
         }
         else if (camera.Cell is LandCell land)
         {
-            float ground = land.First.PointInPoly2D(eye.X, eye.Y) ? land.First.PlaneHeightAt(eye.X, eye.Y) : land.Second.PlaneHeightAt(eye.X, eye.Y);
+            float ground = land.TriangleAt(eye.X, eye.Y).PlaneHeightAt(eye.X, eye.Y);
             Assert.True(eye.Z - ViewerCamera.ViewerSphere.Radius >= ground - 0.01f, $"{where}: the eye {eye} is under the terrain ({ground})");
         }
     }

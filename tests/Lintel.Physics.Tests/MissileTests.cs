@@ -69,7 +69,7 @@ public class MissileTests : IClassFixture<SampleWorldFixture>
         Assert.Equal(0xAAB4, down.Cell.Landblock);
         var land = _w.Graph.GetLandCell(down.Cell)!;
         var p = down.Point;
-        float ground = land.First.PointInPoly2D(p.X, p.Y) ? land.First.PlaneHeightAt(p.X, p.Y) : land.Second.PlaneHeightAt(p.X, p.Y);
+        float ground = land.TriangleAt(p.X, p.Y).PlaneHeightAt(p.X, p.Y);
         Assert.InRange(down.Position.Origin.Z - R - ground, -0.01f, 0.01f); // the projectile rests on the terrain where it struck
         Assert.True(down.Normal.Z > 0.9f);
         // Along its straight path (no gravity): x advanced 4 m per metre dropped.

@@ -101,7 +101,7 @@ public sealed class SoakInvariants
         var cell = body.CellId;
         if (!cell.IsLandCell || _graph.GetLandCell(cell) is not { } land) return 0;
         var foot = body.Position.Frame.LocalToGlobal(body.Shape.Foot.Center);
-        var t = land.First.PointInPoly2D(foot.X, foot.Y) ? land.First : land.Second;
+        var t = land.TriangleAt(foot.X, foot.Y);
         float ground = t.PlaneHeightAt(foot.X, foot.Y) - land.Water.DepthAt(foot.X, foot.Y);
         return MathF.Max(0, ground - foot.Z);
     }

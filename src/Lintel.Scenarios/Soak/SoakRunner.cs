@@ -120,7 +120,7 @@ public sealed class SoakRunner
                 int cx = (i * 3 + 1) % 8, cy = (i * 5 + 2) % 8;
                 var land = block.GetLandCell(cx, cy);
                 float x = cx * LandDefs.CellLength + 12, y = cy * LandDefs.CellLength + 12;
-                var tri = land.First.PointInPoly2D(x, y) ? land.First : land.Second;
+                var tri = land.TriangleAt(x, y);
                 candidates.Add(new Position(land.Id, new Vector3(x, y, tri.PlaneHeightAt(x, y) + 0.05f)));
             }
         }

@@ -41,6 +41,12 @@ public sealed class LandCell : ObjCell
     public LandCellWater Water { get; }
     public TerrainTriangle Second { get; }
 
+    /// <summary>
+    /// The triangle whose terrain lies under a landblock-local point of the cell: <see cref="First"/> when it holds the
+    /// point in XY (boundary inclusive), else <see cref="Second"/>.
+    /// </summary>
+    public TerrainTriangle TriangleAt(float x, float y) => First.PointInPoly2D(x, y) ? First : Second;
+
     /// <summary>The building on this cell (its shell and its portals into the interior), if any.</summary>
     public Building? Building { get; }
 
