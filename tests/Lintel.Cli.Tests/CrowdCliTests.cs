@@ -27,6 +27,7 @@ public class CrowdCliTests(BuiltWorld w) : IClassFixture<BuiltWorld>
         Assert.True(two.GetProperty("bytesPerTick").GetDouble() >= 0); // process-wide: other tests allocate meanwhile
         Assert.True(two.GetProperty("cellChanges").GetInt32() > 0);
         Assert.Equal(one.GetProperty("checksum").GetString(), two.GetProperty("checksum").GetString());
+        Assert.Equal("AA04D8A75054F26B", one.GetProperty("checksum").GetString()); // what main gave (61bc54b) before the parallel re-registration
         Assert.Equal(one.GetProperty("cellChanges").GetInt32(), two.GetProperty("cellChanges").GetInt32());
     }
 

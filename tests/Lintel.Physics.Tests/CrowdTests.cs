@@ -26,6 +26,67 @@ public class CrowdTests
         Assert.NotEqual(one, Run(2, seed: 8)); // the checksum is of the run, not a constant
     }
 
+    /// <summary>
+    /// The same run as main gave before the shadows were re-registered in parallel (computed on 61bc54b): every
+    /// body's cell and position bits, and every cell's shadow list (which bodies, in which order), on one worker and two.
+    /// </summary>
+    [Theory]
+    [InlineData(1)]
+    [InlineData(2)]
+    public void ACrowdRunGivesWhatItGaveBeforeTheParallelReRegistration(int workers)
+    {
+        using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 1000, landblocks: 16, workers, seed: 21);
+        for (int i = 0; i < 60; i++) run.Step();
+        Assert.Equal(PinnedChecksum, run.Checksum());
+        Assert.Equal(PinnedShadows, ShadowFingerprint(run.Crowd));
+    }
+
+    private const ulong PinnedChecksum = 13728377933864352502, PinnedShadows = 3920572381013077138;
+
+    [Fact]
+    public void EveryCellsShadowListIsTheSameOnTwoWorkersAsOnOne()
+    {
+        using var one = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 900, landblocks: 9, workers: 1, seed: 4);
+        using var two = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 900, landblocks: 9, workers: 2, seed: 4);
+        for (int tick = 1; tick <= 60; tick++)
+        {
+            one.Step();
+            two.Step();
+            if (tick % 15 != 0) continue;
+            var a = ShadowLists(one.Crowd);
+            var b = ShadowLists(two.Crowd);
+            Assert.Equal(a.Keys.Order(), b.Keys.Order());
+            foreach (var (cell, bodies) in a) Assert.Equal(bodies, b[cell]);
+            Assert.True(a.Count > 100, $"only {a.Count} cells occupied");
+            Assert.Contains(a.Values, list => list.Count > 2); // some cells hold several bodies
+            for (int i = 0; i < one.Crowd.Bodies.Count; i++) Assert.Equal(one.Crowd.Bodies[i].ShadowCells, two.Crowd.Bodies[i].ShadowCells);
+        }
+    }
+
+    /// <summary>Every occupied cell's shadow list, as body indices in list order.</summary>
+    private static Dictionary<CellId, List<int>> ShadowLists(BodyCrowd crowd)
+    {
+        var index = new Dictionary<PhysicsBody, int>(ReferenceEqualityComparer.Instance);
+        for (int i = 0; i < crowd.Bodies.Count; i++) index[crowd.Bodies[i]] = i;
+        var cells = new List<CellId>();
+        crowd.Shadows.AddOccupiedCells(cells);
+        Assert.Equal(cells.Count, crowd.Shadows.OccupiedCells);
+        return cells.ToDictionary(c => c, c => crowd.Shadows.In(c).Select(b => index[b]).ToList());
+    }
+
+    private static ulong ShadowFingerprint(BodyCrowd crowd)
+    {
+        ulong h = 1469598103934665603UL;
+        void Mix(uint v) => h = (h ^ v) * 1099511628211UL;
+        foreach (var (cell, bodies) in ShadowLists(crowd).OrderBy(kv => kv.Key))
+        {
+            Mix(cell.Value);
+            Mix((uint)bodies.Count);
+            foreach (int b in bodies) Mix((uint)b);
+        }
+        return h;
+    }
+
     [Fact]
     public async Task HelpersThatBlockedBetweenTicksComeBackForTheNext()
     {
