@@ -10,8 +10,13 @@ namespace Lintel.Physics;
 /// were added, each worker with its own transition. A body reaches at most one land cell beyond its landblock, so
 /// bodies of landblocks stepped together never meet — and the crowd checks it: a body that meets another one that
 /// is moving in the same phase from another landblock fails the tick (<see cref="InvalidOperationException"/>)
-/// rather than give an answer that depends on timing. Shadows are re-registered between phases, landblock by
-/// landblock in id order, each landblock's bodies in the order they were added.
+/// rather than give an answer that depends on timing. After each phase's stepping, once every worker has finished
+/// it, the workers re-register the phase's shadows, again landblock by landblock, each landblock's bodies in the
+/// order they were added: in one phase a land cell's list is written by the bodies of one landblock only (the
+/// landblocks that can reach a cell are neighbours, so of different colours), so every list comes out as one thread
+/// would leave it; an EnvCell that bodies of two landblocks enter in one phase fails the tick. The walks can be
+/// chosen on the workers too (<see cref="Tick(double, ReadOnlyMemory{Vector3}, Action{int, int}?)"/>), so the only
+/// serial part of a tick is sorting the bodies into landblocks.
 /// The result of a tick does not depend on the number of workers: one worker gives exactly what two give.
 /// </summary>
 public sealed class BodyCrowd : IDisposable
@@ -23,13 +28,16 @@ public sealed class BodyCrowd : IDisposable
     private readonly PhaseGate? _gate;
     // Grouping, rebuilt every tick without allocating (a counting sort of the bodies by landblock):
     private readonly int[] _perLandblock = new int[ushort.MaxValue + 1]; // bodies counted into each landblock, then its bucket's next slot
+    private ushort[] _landblockOf = []; // each body's landblock this tick (read on the workers, before grouping)
     private int[] _order = []; // body indices, bucket after bucket, each bucket in body order
     private Bucket[] _buckets = []; // by phase, then landblock id
     private int[] _largestFirst = []; // bucket indices, by phase, then size (largest first), then landblock id
     private readonly int[] _phaseStart = new int[5]; // phase p's buckets are [_phaseStart[p], _phaseStart[p + 1])
-    private int _first, _end; // the buckets of the phase being stepped, in _largestFirst
+    private Part _part; // what the workers are doing
+    private int _end; // the work items of the part: body ranges, or the phase's buckets in _largestFirst
     private readonly Comparison<int> _bySize;
     private ReadOnlyMemory<Vector3> _walk;
+    private Action<int, int>? _chooseWalks;
     private double _seconds;
     private int _next;
     private int _tickStamp, _phaseStamp; // the crowd check's marks: a body steps in phase _tickStamp + its colour
@@ -86,6 +94,7 @@ public sealed class BodyCrowd : IDisposable
         {
             int room = Math.Max(16, 2 * _order.Length);
             _order = new int[room];
+            _landblockOf = new ushort[room];
             _buckets = new Bucket[Math.Min(room, _perLandblock.Length)];
             _largestFirst = new int[_buckets.Length];
         }
@@ -98,56 +107,91 @@ public sealed class BodyCrowd : IDisposable
     /// </summary>
     /// <exception cref="ArgumentException">There is not one walk velocity per body.</exception>
     /// <exception cref="InvalidOperationException">Bodies of two landblocks stepped at once met (see the class remarks).</exception>
-    public void Tick(double seconds, ReadOnlyMemory<Vector3> walkVelocities)
+    public void Tick(double seconds, ReadOnlyMemory<Vector3> walkVelocities) => Tick(seconds, walkVelocities, null);
+
+    /// <summary>
+    /// <see cref="Tick(double, ReadOnlyMemory{Vector3})"/>, the walks chosen first on the crowd's threads:
+    /// <paramref name="chooseWalks"/>(first, end) is called for ranges of body indices that together cover every body
+    /// once, before any body moves, and writes the walk velocities of bodies [first, end) into the memory behind
+    /// <paramref name="walkVelocities"/>. It may read any body and write its own per-body state for those indices,
+    /// nothing else: which thread gets which range changes from tick to tick, so what it writes for a body must depend
+    /// on nothing but that body. It should not allocate, or the tick does.
+    /// </summary>
+    /// <exception cref="ArgumentException">There is not one walk velocity per body.</exception>
+    /// <exception cref="InvalidOperationException">Bodies of two landblocks stepped at once met (see the class remarks).</exception>
+    /// <exception cref="AggregateException"><paramref name="chooseWalks"/> (or a body's step) threw; the tick is lost.</exception>
+    public void Tick(double seconds, ReadOnlyMemory<Vector3> walkVelocities, Action<int, int>? chooseWalks)
     {
         if (walkVelocities.Length != _bodies.Count)
             throw new ArgumentException($"{walkVelocities.Length} walk velocities for {_bodies.Count} bodies", nameof(walkVelocities));
         ObjectDisposedException.ThrowIf(_stopping, this);
         _walk = walkVelocities;
         _seconds = seconds;
-        _gate?.WakeSleepers(); // helpers that blocked since the last tick start spinning while this thread groups
-        Shadows.EnsureCapacity(4 * _bodies.Count); // a body in the open is in at most four cells: moving then never grows the registry
-        Group();
-        for (int phase = 0; phase < 4; phase++)
+        _chooseWalks = chooseWalks;
+        _tickStamp += 4;
+        _gate?.WakeSleepers(); // helpers that blocked since the last tick start spinning for the first part
+        try
         {
-            _first = _phaseStart[phase];
-            _end = _phaseStart[phase + 1];
-            if (_first == _end) continue;
-            _phaseStamp = _tickStamp + phase;
-            var order = _order.AsSpan(_buckets[_first].Start, _buckets[_end - 1].Start + _buckets[_end - 1].Count - _buckets[_first].Start);
-            _next = _first;
-            _gate?.Open();
-            Work(0);
-            _gate?.WaitForHelpers();
-            if (_failure is { } failure)
+            Run(Part.Prepare, 0, (_bodies.Count + RangeLength - 1) / RangeLength); // choose walks, read each body's landblock
+            Group();
+            // Room for every entry (a body in the open is in at most four cells) and for the cells a phase's bodies may
+            // empty (at most four a body), which stay linked until the phase's writes end: moving never grows the registry.
+            Shadows.EnsureCapacity(8 * _bodies.Count);
+            for (int phase = 0; phase < 4; phase++)
             {
-                _failure = null;
-                throw failure is InvalidOperationException ? new InvalidOperationException(failure.Message, failure) : new AggregateException(failure);
+                int first = _phaseStart[phase], end = _phaseStart[phase + 1];
+                if (first == end) continue;
+                _phaseStamp = _tickStamp + phase;
+                Run(Part.Step, first, end);
+                Shadows.BeginConcurrentWrites();
+                try
+                {
+                    Run(Part.Apply, first, end); // the same buckets, the same hand-out: nobody reads the registry meanwhile
+                }
+                finally
+                {
+                    Shadows.EndConcurrentWrites();
+                }
             }
-            // Between phases, on this thread, landblock by landblock in id order and each in body order: the
-            // registry's lists come out the same however the work was shared.
-            foreach (int i in order) _bodies[i].ApplyPendingShadows();
+        }
+        finally
+        {
+            _chooseWalks = null;
+        }
+    }
+
+    /// <summary>Bodies in one range handed to <see cref="Part.Prepare"/>.</summary>
+    private const int RangeLength = 256;
+
+    /// <summary>Runs work items [first, end) of one part on every worker and waits for all of them.</summary>
+    private void Run(Part part, int first, int end)
+    {
+        _part = part;
+        _next = first;
+        _end = end;
+        _gate?.Open();
+        Work(0);
+        _gate?.WaitForHelpers();
+        if (_failure is { } failure)
+        {
+            _failure = null;
+            throw failure is InvalidOperationException ? new InvalidOperationException(failure.Message, failure) : new AggregateException(failure);
         }
     }
 
     /// <summary>
-    /// Buckets the bodies by landblock (where each stands at the start of the tick) and the buckets by colour: a
-    /// counting sort into <see cref="_order"/>, the buckets of each phase in landblock id order, and the order they
-    /// are handed out in (largest first, so no worker is left with a big one at the end of a phase).
+    /// Buckets the bodies by landblock (where each stands at the start of the tick, read by <see cref="Part.Prepare"/>)
+    /// and the buckets by colour: a counting sort into <see cref="_order"/>, the buckets of each phase in landblock id
+    /// order, and the order they are handed out in (largest first, so no worker is left with a big one at the end of a
+    /// phase). It reads only this crowd's arrays, not the bodies.
     /// </summary>
     private void Group()
     {
         var count = _perLandblock;
+        var landblockOf = _landblockOf.AsSpan(0, _bodies.Count);
         int buckets = 0;
-        _tickStamp += 4;
-        for (int i = 0; i < _bodies.Count; i++)
-        {
-            var body = _bodies[i];
-            ushort lb = body.Position.Cell.Landblock;
-            body.CrowdBucket = lb;
-            body.CrowdPhase = _tickStamp + Bucket.PhaseOf(lb);
+        foreach (ushort lb in landblockOf)
             if (count[lb]++ == 0) _buckets[buckets++] = new Bucket(lb, 0);
-        }
         var sorted = _buckets.AsSpan(0, buckets);
         for (int b = 0; b < buckets; b++) sorted[b].Count = count[sorted[b].Landblock];
         sorted.Sort(static (x, y) => x.Phase != y.Phase ? x.Phase - y.Phase : x.Landblock - y.Landblock);
@@ -158,7 +202,7 @@ public sealed class BodyCrowd : IDisposable
             count[sorted[b].Landblock] = start; // now the bucket's next free slot
             start += sorted[b].Count;
         }
-        for (int i = 0; i < _bodies.Count; i++) _order[count[_bodies[i].CrowdBucket]++] = i;
+        for (int i = 0; i < landblockOf.Length; i++) _order[count[landblockOf[i]]++] = i;
         for (int b = 0; b < buckets; b++) count[sorted[b].Landblock] = 0;
 
         int phase = 0;
@@ -175,27 +219,24 @@ public sealed class BodyCrowd : IDisposable
 
     private void Work(int worker)
     {
-        var t = _transitions[worker];
-        var walk = _walk.Span;
         try
         {
             while (true)
             {
                 int k = Interlocked.Increment(ref _next) - 1;
                 if (k >= _end) return;
-                var bucket = _buckets[_largestFirst[k]];
-                for (int j = bucket.Start; j < bucket.Start + bucket.Count; j++)
+                switch (_part)
                 {
-                    int i = _order[j];
-                    var body = _bodies[i];
-                    t.CrowdPhase = _phaseStamp;
-                    t.CrowdBucket = body.CrowdBucket;
-                    body.TickWith(t, _seconds, walk[i]);
-                    if (t.CrowdConflict)
-                    {
-                        t.CrowdConflict = false;
-                        throw new InvalidOperationException($"body {i} in landblock 0x{body.CrowdBucket:X4} met a body moving at the same time from another landblock");
-                    }
+                    case Part.Prepare:
+                        Prepare(k * RangeLength, Math.Min(_bodies.Count, (k + 1) * RangeLength));
+                        break;
+                    case Part.Step:
+                        Step(_transitions[worker], _buckets[_largestFirst[k]]);
+                        break;
+                    default:
+                        var bucket = _buckets[_largestFirst[k]];
+                        for (int j = bucket.Start; j < bucket.Start + bucket.Count; j++) _bodies[_order[j]].ApplyPendingShadows();
+                        break;
                 }
             }
         }
@@ -203,6 +244,38 @@ public sealed class BodyCrowd : IDisposable
         {
             Interlocked.CompareExchange(ref _failure, ex, null);
             Interlocked.Exchange(ref _next, int.MaxValue / 2); // the others stop taking work
+        }
+    }
+
+    /// <summary>Bodies [first, end): their walks chosen, their landblock (and so their phase) read.</summary>
+    private void Prepare(int first, int end)
+    {
+        _chooseWalks?.Invoke(first, end);
+        for (int i = first; i < end; i++)
+        {
+            var body = _bodies[i];
+            ushort lb = body.Position.Cell.Landblock;
+            _landblockOf[i] = lb;
+            body.CrowdBucket = lb;
+            body.CrowdPhase = _tickStamp + Bucket.PhaseOf(lb);
+        }
+    }
+
+    private void Step(Transition t, Bucket bucket)
+    {
+        var walk = _walk.Span;
+        for (int j = bucket.Start; j < bucket.Start + bucket.Count; j++)
+        {
+            int i = _order[j];
+            var body = _bodies[i];
+            t.CrowdPhase = _phaseStamp;
+            t.CrowdBucket = body.CrowdBucket;
+            body.TickWith(t, _seconds, walk[i]);
+            if (t.CrowdConflict)
+            {
+                t.CrowdConflict = false;
+                throw new InvalidOperationException($"body {i} in landblock 0x{body.CrowdBucket:X4} met a body moving at the same time from another landblock");
+            }
         }
     }
 
@@ -228,6 +301,19 @@ public sealed class BodyCrowd : IDisposable
             _gate.Open();
             foreach (var th in _threads) th.Join();
         }
+    }
+
+    /// <summary>The parts of a tick the workers share.</summary>
+    private enum Part
+    {
+        /// <summary>Work item k: bodies [k·<see cref="RangeLength"/>, (k + 1)·<see cref="RangeLength"/>), prepared.</summary>
+        Prepare,
+
+        /// <summary>Work item k: bucket <see cref="_largestFirst"/>[k]'s bodies, stepped.</summary>
+        Step,
+
+        /// <summary>Work item k: bucket <see cref="_largestFirst"/>[k]'s bodies, their shadows re-registered.</summary>
+        Apply,
     }
 
     /// <summary>The bodies of one landblock this tick: <see cref="_order"/>[Start, Start + Count).</summary>

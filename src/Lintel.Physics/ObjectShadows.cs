@@ -1,4 +1,5 @@
 using System.Collections;
+using System.Numerics;
 using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Cells;
@@ -9,27 +10,52 @@ namespace Lintel.Physics;
 /// The moving objects each cell holds (retail <c>CObjCell::shadow_object_list</c>): after every move a body is
 /// entered into the cells its spheres overlap (retail <c>add_shadows_to_cell</c> with the transition's cell
 /// array), so other bodies' sweeps collide with it from any of them. One registry per simulated world, owned by
-/// its caller; bodies sharing it see each other. Not thread-safe: run the bodies of one registry on one thread.
+/// its caller; bodies sharing it see each other.
 /// </summary>
 /// <remarks>
+/// <para>
 /// Memory follows the number of shadow entries (one per body per cell it is in), not how they are spread over
 /// cells: a cell's list is a chain of fixed-size chunks taken from the registry's own free list, and a cell keeps
 /// no entry once empty. <c>n</c> entries never need more than <c>n</c> chunks nor more than <c>n</c> occupied
 /// cells, so once the registry has room for the most entries it holds at once (<see cref="EnsureCapacity"/>, or
 /// doubling as the total grows), moving bodies from cell to cell allocates nothing, however they crowd together.
+/// </para>
+/// <para>
+/// Threads: reading (<see cref="In"/>, <see cref="AddShadowObjects"/>, <see cref="AddOccupiedCells"/>,
+/// <see cref="OccupiedCells"/>, a body's sweep) and writing (a body's commit, placement or
+/// <see cref="PhysicsBody.RemoveShadows"/>, <see cref="EnsureCapacity"/>) never overlap, and a registry written
+/// from one thread at a time needs nothing more: run its bodies on one thread. The one exception is a
+/// <see cref="BodyCrowd"/>, whose workers re-register shadows at once (between its internal
+/// <c>BeginConcurrentWrites</c> and <c>EndConcurrentWrites</c>, with no reader running): then any number of threads
+/// may write as long as no two write the same land cell's list at once (the crowd's phases see to it: a land cell is
+/// written by the bodies of one landblock in a phase). Finding a cell is lock-free; linking a new cell in, taking or
+/// giving chunks, and every write to an EnvCell (which bodies of two landblocks may both reach) hold a lock; a cell
+/// emptied meanwhile stays linked until the end. A single-threaded writer takes no lock.
+/// </para>
 /// </remarks>
 public sealed class ObjectShadows : IShadowObjectSource
 {
+    private const uint HashFactor = 0x9E3779B1u; // Fibonacci hashing of the cell id
+    private const int MinBuckets = 16;
     private static readonly PhysicsBody[] None = [];
-    private readonly Dictionary<CellId, ShadowList> _byCell = [];
+    private readonly object _sync = new(); // held by concurrent writers for what they share (see the remarks)
+    private ShadowList?[] _buckets = new ShadowList?[MinBuckets]; // each occupied cell's list, by hash of its id, chained through Chain
+    private int _shift = 32 - BitOperations.Log2(MinBuckets);
+    // Every occupied cell's list at a position that a cell taking over an emptied one's reuses, last emptied first:
+    // AddOccupiedCells gives them in that order, as the registry's dictionary did before.
+    private ShadowList?[] _slots = [];
+    private int[] _freeSlots = [];
+    private int _slotCount, _freeSlotCount;
     private ShadowList? _free; // spare chunks, linked through their Next
-    private int _capacity, _entries;
+    private ShadowList? _vacated; // concurrent writes: cells emptied, still linked, chained through NextVacated
+    private int _capacity; // chunks made
+    private bool _concurrent;
 
     /// <summary>The bodies shadowed into a cell (empty if none), in the order they entered it; valid until the next move.</summary>
-    public IReadOnlyList<PhysicsBody> In(CellId cell) => _byCell.TryGetValue(cell, out var list) ? list : None;
+    public IReadOnlyList<PhysicsBody> In(CellId cell) => Find(cell) is { Count: > 0 } list ? list : None;
 
     /// <summary>Number of cells holding at least one body.</summary>
-    public int OccupiedCells => _byCell.Count;
+    public int OccupiedCells => _slotCount - _freeSlotCount;
 
     /// <summary>
     /// Makes room for <paramref name="entries"/> shadow entries at once (a body in three cells is three entries),
@@ -41,17 +67,14 @@ public sealed class ObjectShadows : IShadowObjectSource
     public void EnsureCapacity(int entries)
     {
         ArgumentOutOfRangeException.ThrowIfNegative(entries);
-        if (entries <= _capacity) return;
-        _byCell.EnsureCapacity(entries); // n entries occupy at most n cells
-        for (; _capacity < entries; _capacity++) _free = new ShadowList { Next = _free }; // and at most n chunks (each holds at least one)
+        if (entries > _capacity) Grow(entries);
     }
 
     /// <summary>The bodies shadowed into <paramref name="cell"/> as drawable objects (their Setup, committed frame and cylinder).</summary>
     public void AddShadowObjects(CellId cell, List<CellObject> into)
     {
         ArgumentNullException.ThrowIfNull(into);
-        if (!_byCell.TryGetValue(cell, out var list)) return;
-        for (var chunk = list; chunk != null; chunk = chunk.Next)
+        for (var chunk = Find(cell); chunk != null; chunk = chunk.Next)
             for (int i = 0; i < chunk.Filled; i++)
             {
                 var body = chunk.Slots[i]!;
@@ -60,28 +83,39 @@ public sealed class ObjectShadows : IShadowObjectSource
             }
     }
 
-    /// <summary>Every cell holding a body.</summary>
+    /// <summary>Every cell holding a body, in the order they were occupied (a newly occupied cell takes the place of the one emptied last).</summary>
     public void AddOccupiedCells(List<CellId> into)
     {
         ArgumentNullException.ThrowIfNull(into);
-        foreach (var id in _byCell.Keys) into.Add(id);
+        for (int i = 0; i < _slotCount; i++)
+            if (_slots[i] is { } list) into.Add(list.Cell);
+    }
+
+    /// <summary>A crowd's workers are about to write at once (see the class remarks); called with no other call running.</summary>
+    internal void BeginConcurrentWrites() => _concurrent = true;
+
+    /// <summary>The concurrent writes are over: the cells they emptied are let go. Called with no other call running.</summary>
+    internal void EndConcurrentWrites()
+    {
+        _concurrent = false;
+        for (var list = _vacated; list != null;)
+        {
+            var next = list.NextVacated;
+            list.NextVacated = null;
+            list.Vacated = false;
+            if (list.Count == 0) Unlink(list);
+            list = next;
+        }
+        _vacated = null;
+        if (_buckets.Length < _capacity) Rehash(_capacity);
     }
 
     /// <summary>Appends <paramref name="body"/> to the cell's list (retail <c>add_shadow_object</c>).</summary>
+    /// <exception cref="InvalidOperationException">Bodies of two crowd landblocks entered the cell in one phase.</exception>
     internal void Add(CellId cell, PhysicsBody body)
     {
-        if (_entries == _capacity) EnsureCapacity(Math.Max(16, 2 * _capacity));
-        _entries++;
-        if (!_byCell.TryGetValue(cell, out var list))
-        {
-            list = Take();
-            _byCell[cell] = list;
-        }
-        var tail = list;
-        while (tail.Next != null) tail = tail.Next;
-        if (tail.Filled == ShadowList.Width) tail = tail.Next = Take();
-        tail.Slots[tail.Filled++] = body;
-        list.Count++;
+        if (!_concurrent || cell.IsLandCell) AddTo(cell, body);
+        else lock (_sync) AddTo(cell, body);
     }
 
     /// <summary>
@@ -90,37 +124,166 @@ public sealed class ObjectShadows : IShadowObjectSource
     /// </summary>
     internal void Remove(CellId cell, PhysicsBody body)
     {
-        if (!_byCell.TryGetValue(cell, out var list) || !Find(list, body, out var chunk, out int at)) return;
-        _entries--;
-        list.Count--;
-        chunk = ShiftUp(chunk, at);
-        chunk.Slots[--chunk.Filled] = null;
-        if (chunk.Filled > 0) return;
-        if (ReferenceEquals(chunk, list))
-        {
-            _byCell.Remove(cell);
-            Give(list);
-            return;
-        }
-        var before = list;
-        while (!ReferenceEquals(before.Next, chunk)) before = before.Next!;
-        before.Next = null;
-        Give(chunk);
+        if (!_concurrent || cell.IsLandCell) RemoveFrom(cell, body);
+        else lock (_sync) RemoveFrom(cell, body);
     }
 
     /// <summary>
     /// <see cref="Remove"/> then <see cref="Add"/> for a cell the body stays in, done in place: the body moves to
     /// the end of the cell's list (appended if it was not in it).
     /// </summary>
+    /// <exception cref="InvalidOperationException">Bodies of two crowd landblocks entered the cell in one phase.</exception>
     internal void MoveToEnd(CellId cell, PhysicsBody body)
     {
-        if (!_byCell.TryGetValue(cell, out var list) || !Find(list, body, out var chunk, out int at))
+        if (!_concurrent || cell.IsLandCell) MoveToEndIn(cell, body);
+        else lock (_sync) MoveToEndIn(cell, body);
+    }
+
+    private void AddTo(CellId cell, PhysicsBody body)
+    {
+        var list = Find(cell) ?? LinkIn(cell);
+        Stamp(list, body);
+        var tail = list;
+        while (tail.Next != null) tail = tail.Next;
+        if (tail.Filled == ShadowList.Width)
         {
-            Add(cell, body);
+            Lock();
+            tail = tail.Next = Take();
+            Unlock();
+        }
+        tail.Slots[tail.Filled++] = body;
+        list.Count++;
+    }
+
+    private void RemoveFrom(CellId cell, PhysicsBody body)
+    {
+        if (Find(cell) is not { } list || !Find(list, body, out var chunk, out int at)) return;
+        list.Count--;
+        chunk = ShiftUp(chunk, at);
+        chunk.Slots[--chunk.Filled] = null;
+        if (chunk.Filled > 0) return;
+        Lock();
+        if (!ReferenceEquals(chunk, list))
+        {
+            var before = list;
+            while (!ReferenceEquals(before.Next, chunk)) before = before.Next!;
+            before.Next = null;
+            Give(chunk);
+        }
+        else if (!_concurrent) Unlink(list);
+        else if (!list.Vacated)
+        {
+            // Left linked: another writer's lock-free search may be passing through it.
+            list.Vacated = true;
+            list.NextVacated = _vacated;
+            _vacated = list;
+        }
+        Unlock();
+    }
+
+    private void MoveToEndIn(CellId cell, PhysicsBody body)
+    {
+        if (Find(cell) is not { } list || !Find(list, body, out var chunk, out int at))
+        {
+            AddTo(cell, body);
             return;
         }
+        Stamp(list, body);
         var last = ShiftUp(chunk, at);
         last.Slots[last.Filled - 1] = body;
+    }
+
+    /// <summary>
+    /// Marks the cell as entered by the body's crowd landblock in its phase. Bodies of two landblocks entering one
+    /// cell in the same phase would leave its order to which thread came first, so the crowd fails the tick instead
+    /// (only an EnvCell can be reached from two landblocks stepped together; its writes hold the lock).
+    /// </summary>
+    private static void Stamp(ShadowList list, PhysicsBody body)
+    {
+        if (body.CrowdPhase == 0) return; // not in a crowd
+        if (list.WriterPhase == body.CrowdPhase && list.WriterBucket != body.CrowdBucket)
+            throw new InvalidOperationException($"bodies of landblocks 0x{list.WriterBucket:X4} and 0x{body.CrowdBucket:X4} entered cell {list.Cell} in the same crowd phase");
+        list.WriterPhase = body.CrowdPhase;
+        list.WriterBucket = body.CrowdBucket;
+    }
+
+    private int Bucket(CellId cell) => (int)((cell.Value * HashFactor) >> _shift);
+
+    /// <summary>The cell's list (empty only while concurrent writes leave an emptied cell linked), or null.</summary>
+    private ShadowList? Find(CellId cell)
+    {
+        for (var list = Volatile.Read(ref _buckets[Bucket(cell)]); list != null; list = list.Chain)
+            if (list.Cell == cell) return list;
+        return null;
+    }
+
+    /// <summary>Gives a newly occupied cell a list: linked at the head of its bucket's chain, published last.</summary>
+    private ShadowList LinkIn(CellId cell)
+    {
+        Lock();
+        try
+        {
+            if (_concurrent && Find(cell) is { } linked) return linked; // another writer's, meanwhile (an EnvCell: both hold the lock)
+            var list = Take();
+            list.Cell = cell;
+            list.Slot = _freeSlotCount > 0 ? _freeSlots[--_freeSlotCount] : _slotCount++;
+            _slots[list.Slot] = list;
+            ref var head = ref _buckets[Bucket(cell)];
+            list.Chain = head;
+            Volatile.Write(ref head, list);
+            return list;
+        }
+        finally
+        {
+            Unlock();
+        }
+    }
+
+    /// <summary>Takes an emptied cell's list out of its chain and gives it back (no concurrent writer running).</summary>
+    private void Unlink(ShadowList list)
+    {
+        ref var link = ref _buckets[Bucket(list.Cell)];
+        while (!ReferenceEquals(link, list)) link = ref link!.Chain;
+        link = list.Chain;
+        _slots[list.Slot] = null;
+        _freeSlots[_freeSlotCount++] = list.Slot;
+        Give(list);
+    }
+
+    /// <summary>Room for <paramref name="entries"/>: chunks and slots now; the buckets when no concurrent writer may be searching them.</summary>
+    private void Grow(int entries)
+    {
+        for (; _capacity < entries; _capacity++) _free = new ShadowList { Next = _free }; // n entries need at most n chunks
+        if (_slots.Length < _capacity) // and occupy at most n cells
+        {
+            Array.Resize(ref _slots, _capacity);
+            Array.Resize(ref _freeSlots, _capacity);
+        }
+        if (!_concurrent && _buckets.Length < _capacity) Rehash(_capacity);
+    }
+
+    private void Rehash(int cells)
+    {
+        int size = (int)BitOperations.RoundUpToPowerOf2((uint)Math.Max(MinBuckets, cells));
+        _buckets = new ShadowList?[size];
+        _shift = 32 - BitOperations.Log2((uint)size);
+        for (int i = 0; i < _slotCount; i++)
+        {
+            if (_slots[i] is not { } list) continue;
+            ref var head = ref _buckets[Bucket(list.Cell)];
+            list.Chain = head;
+            head = list;
+        }
+    }
+
+    private void Lock()
+    {
+        if (_concurrent) Monitor.Enter(_sync);
+    }
+
+    private void Unlock()
+    {
+        if (_concurrent) Monitor.Exit(_sync);
     }
 
     /// <summary>Where the first <paramref name="body"/> is in a cell's chain.</summary>
@@ -154,7 +317,8 @@ public sealed class ObjectShadows : IShadowObjectSource
 
     private ShadowList Take()
     {
-        var chunk = _free!; // _entries <= _capacity: a free chunk is always there
+        if (_free == null) Grow(Math.Max(16, 2 * _capacity));
+        var chunk = _free!;
         _free = chunk.Next;
         chunk.Next = null;
         return chunk;
@@ -163,13 +327,17 @@ public sealed class ObjectShadows : IShadowObjectSource
     private void Give(ShadowList chunk)
     {
         chunk.Count = 0;
+        chunk.Cell = default;
+        chunk.Chain = null;
+        chunk.WriterPhase = 0;
         chunk.Next = _free;
         _free = chunk;
     }
 
     /// <summary>
     /// One chunk of a cell's shadow list; the first chunk is the list itself (<see cref="Count"/> is the whole
-    /// chain's). Every chunk but the last is full, so body <c>i</c> is in chunk <c>i / Width</c>.
+    /// chain's, and it carries the cell's place in the registry). Every chunk but the last is full, so body <c>i</c>
+    /// is in chunk <c>i / Width</c>.
     /// </summary>
     private sealed class ShadowList : IReadOnlyList<PhysicsBody>
     {
@@ -178,6 +346,15 @@ public sealed class ObjectShadows : IShadowObjectSource
         public int Filled;
         public int Count;
         public ShadowList? Next;
+        // The first chunk's: the cell, the next list in its bucket, its slot, the crowd phase and landblock that last
+        // entered a body into it, and whether concurrent writes emptied it.
+        public CellId Cell;
+        public ShadowList? Chain;
+        public int Slot;
+        public int WriterPhase;
+        public ushort WriterBucket;
+        public bool Vacated;
+        public ShadowList? NextVacated;
 
         int IReadOnlyCollection<PhysicsBody>.Count => Count;
 

@@ -4,9 +4,10 @@ namespace Lintel.Physics;
 
 /// <summary>
 /// How a <see cref="BodyCrowd"/>'s thread starts its helper threads on a phase and waits for them to finish it.
-/// A helper that has finished spins for a while before it blocks: between two phases the caller's thread does a
-/// millisecond or so of serial work, and a thread that had blocked (its core gone idle) can take several
-/// milliseconds to be woken again on a virtual machine — longer than the phase itself. Blocking is kept for long
+/// A helper that has finished spins for a while before it blocks: a tick runs nine parts back to back (choosing
+/// walks, then stepping and re-registering shadows for each of four phases), the caller's thread doing a little
+/// serial work before some of them, and a thread that had blocked (its core gone idle) can take several
+/// milliseconds to be woken again on a virtual machine — longer than a part itself. Blocking is kept for long
 /// gaps (between ticks of a real 30 Hz loop), so an idle crowd costs no CPU.
 /// </summary>
 internal sealed class PhaseGate(int helpers)

@@ -282,7 +282,7 @@ public sealed class PhysicsBody
         _shadowsPending = true;
     }
 
-    /// <summary>Writes the shadows a deferred commit recorded (single-threaded, between a crowd's phases).</summary>
+    /// <summary>Writes the shadows a deferred commit recorded (between a crowd's phases, by its workers at once: see <see cref="ObjectShadows"/>).</summary>
     internal void ApplyPendingShadows()
     {
         if (!_shadowsPending) return;

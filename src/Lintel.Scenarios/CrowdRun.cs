@@ -77,7 +77,8 @@ public sealed class CrowdRun : IDisposable
     private readonly uint _seed;
     private readonly float _extent;
     private readonly ClonedTerrainWorld _world;
-    private readonly CellId[] _cells;
+    private readonly CellId[] _cells; // each body's cell when its walk was last chosen
+    private readonly Action<int, int> _chooseWalks;
     private int _tick, _cellChanges;
 
     public CrowdRun(Landblock source, BodyShape shape, int bodies, int landblocks, int workers, int seed)
@@ -109,18 +110,31 @@ public sealed class CrowdRun : IDisposable
             float ground = land.TriangleAt(x, y).PlaneHeightAt(x, y);
             _crowd.Add(shape, new Position(cell, new Vector3(x, y, ground + 0.05f)));
             _heading[n] = rng.NextSingle() * MathF.Tau;
+            _cells[n] = _crowd.Bodies[n].CellId;
         }
+        _chooseWalks = ChooseWalks;
     }
 
     public CellGraph Graph { get; }
     public int Landblocks { get; }
     public BodyCrowd Crowd => _crowd;
 
-    /// <summary>One 1/30 s tick: every body's walk is chosen (deterministically, on this thread), then the crowd steps.</summary>
+    /// <summary>One 1/30 s tick: every body's walk is chosen (deterministically, on the crowd's threads), then the crowd steps.</summary>
     public void Step()
     {
+        _crowd.Tick(Tick, _walk, _chooseWalks);
+        _tick++;
+    }
+
+    /// <summary>
+    /// The walks of bodies [first, end), each from its own state and a hash of its index and the tick; on the way,
+    /// counts those whose cell changed in the last tick.
+    /// </summary>
+    private void ChooseWalks(int first, int end)
+    {
         var bodies = _crowd.Bodies;
-        for (int i = 0; i < bodies.Count; i++)
+        int changed = 0;
+        for (int i = first; i < end; i++)
         {
             var body = bodies[i];
             float h = _heading[i];
@@ -131,12 +145,23 @@ public sealed class CrowdRun : IDisposable
             if (g.X < 10 || g.Y < 10 || g.X > _extent - 10 || g.Y > _extent - 10) h = MathF.Atan2(_extent / 2 - g.Y, _extent / 2 - g.X);
             _heading[i] = h;
             _walk[i] = new Vector3(MathF.Cos(h) * Speed, MathF.Sin(h) * Speed, 0);
+            if (body.CellId != _cells[i]) changed++;
             _cells[i] = body.CellId;
         }
-        _crowd.Tick(Tick, _walk);
+        if (changed > 0) Interlocked.Add(ref _cellChanges, changed);
+    }
+
+    /// <summary>Bodies whose cell changed in the ticks stepped so far (counting the last tick's, which the next walk pass would).</summary>
+    private int CellChanges()
+    {
+        var bodies = _crowd.Bodies;
         for (int i = 0; i < bodies.Count; i++)
-            if (bodies[i].CellId != _cells[i]) _cellChanges++;
-        _tick++;
+            if (bodies[i].CellId != _cells[i])
+            {
+                _cellChanges++;
+                _cells[i] = bodies[i].CellId;
+            }
+        return _cellChanges;
     }
 
     /// <summary>A repeatable number in [0, 1) for body <paramref name="i"/> at this tick (the run's seed mixed in).</summary>
@@ -154,7 +179,7 @@ public sealed class CrowdRun : IDisposable
     {
         for (int i = 0; i < warmup; i++) Step();
         var times = new double[ticks];
-        int changesBefore = _cellChanges;
+        int changesBefore = CellChanges();
         long bytes = GC.GetTotalAllocatedBytes(precise: true);
         for (int i = 0; i < ticks; i++)
         {
@@ -165,7 +190,7 @@ public sealed class CrowdRun : IDisposable
         bytes = GC.GetTotalAllocatedBytes(precise: true) - bytes;
         Array.Sort(times);
         return new CrowdResult(_crowd.Bodies.Count, Landblocks, _crowd.Workers, ticks, times[ticks / 2], times[Math.Min(ticks - 1, (int)Math.Ceiling(ticks * 0.99) - 1)],
-            (double)bytes / ticks, _cellChanges - changesBefore, Checksum());
+            (double)bytes / ticks, CellChanges() - changesBefore, Checksum());
     }
 
     /// <summary>A hash of every body's cell and position bits.</summary>

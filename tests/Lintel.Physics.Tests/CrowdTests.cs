@@ -175,3 +175,48 @@ public class CrowdTests
         Assert.Throws<ArgumentException>(() => crowd.Tick(1 / 30.0, new Vector3[2]));
     }
 }
+
+/// <summary>A crowd at a building's door: bodies shadowed into its rooms (EnvCells) give the same on one worker and two.</summary>
+public class CrowdBuildingTests(BuildingWorld w) : IClassFixture<BuildingWorld>
+{
+    [Fact]
+    public void ACrowdThroughADoorGivesTheSameOnOneWorkerAndTwo()
+    {
+        (List<string> Bodies, int RoomEntries) Run(int workers)
+        {
+            using var crowd = new BodyCrowd(w.Graph, workers);
+            var walk = new List<Vector3>();
+            for (int i = 0; i < 18; i++)
+            {
+                // Twelve in single file up to the door (x = 99, y = 99), six more crossing in front of the building.
+                var at = i < 12 ? new Vector3(99, 97 - 1.5f * i, 0) : new Vector3(93 + 2 * (i - 12), 95, 0);
+                crowd.Add(w.Shape, new Position(LandDefs.GetOutsideCellId(new CellId(0xA9B4FFFF), at), at));
+                walk.Add(i < 12 ? new Vector3(0, 2.5f, 0) : new Vector3(i % 2 == 0 ? 2 : -2, 0, 0));
+            }
+            var forth = walk.ToArray();
+            var back = walk.Select(v => -v).ToArray();
+            int roomEntries = 0;
+            for (int tick = 0; tick < 150; tick++)
+            {
+                crowd.Tick(1 / 30.0, tick < 100 ? forth : back);
+                roomEntries += crowd.Bodies.Sum(b => b.ShadowCells.Count(c => c.IsEnvCell));
+            }
+            var cells = new List<CellId>();
+            crowd.Shadows.AddOccupiedCells(cells);
+            var lists = cells.Order().Select(c => $"{c}: {string.Join(",", crowd.Shadows.In(c).Select(b => IndexOf(crowd, b)))}");
+            return ([.. crowd.Bodies.Select(b => $"{b.CellId} {b.Position.Origin.X:R} {b.Position.Origin.Y:R} {b.Position.Origin.Z:R}"), .. lists], roomEntries);
+        }
+        var one = Run(1);
+        Assert.True(one.RoomEntries > 100, $"the bodies should reach the rooms ({one.RoomEntries} room entries)");
+        var two = Run(2);
+        Assert.Equal(one.Bodies, two.Bodies);
+        Assert.Equal(one.RoomEntries, two.RoomEntries);
+    }
+
+    private static int IndexOf(BodyCrowd crowd, PhysicsBody body)
+    {
+        for (int i = 0; i < crowd.Bodies.Count; i++)
+            if (ReferenceEquals(crowd.Bodies[i], body)) return i;
+        return -1;
+    }
+}

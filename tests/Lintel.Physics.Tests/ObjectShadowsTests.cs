@@ -112,4 +112,153 @@ public class ObjectShadowsTests
         foreach (var cell in cells) Assert.Equal(model[cell], shadows.In(cell));
         Assert.Equal(model.Count(kv => kv.Value.Count > 0), shadows.OccupiedCells);
     }
+
+    /// <summary>
+    /// The occupied cells come in the order a dictionary of cells gives (what the registry was before): occupied
+    /// first, first; a newly occupied cell in the place of the one emptied last. PView draws land cells' bodies in it.
+    /// </summary>
+    [Fact]
+    public void OccupiedCellsComeInTheOrderADictionaryGives()
+    {
+        var shadows = new ObjectShadows();
+        var b = Bodies(shadows, 6);
+        var cells = Enumerable.Range(0, 40).Select(i => CellId.LandCell((byte)(0x40 + i / 16), 0x40, i % 8, i / 8 % 2)).ToArray();
+        var model = new Dictionary<CellId, List<PhysicsBody>>();
+        var rng = new Random(9);
+        var occupied = new List<CellId>();
+        for (int step = 0; step < 4000; step++)
+        {
+            var cell = cells[rng.Next(cells.Length)];
+            var body = b[rng.Next(b.Length)];
+            if (model.TryGetValue(cell, out var list) && list.Remove(body))
+            {
+                shadows.Remove(cell, body);
+                if (list.Count == 0) model.Remove(cell);
+            }
+            else
+            {
+                shadows.Add(cell, body);
+                if (list == null) model[cell] = list = [];
+                list.Add(body);
+            }
+            occupied.Clear();
+            shadows.AddOccupiedCells(occupied);
+            Assert.Equal(model.Keys, occupied);
+        }
+    }
+
+    /// <summary>
+    /// Bodies of two crowd landblocks stepped in the same phase entering one cell would leave its order to timing:
+    /// the second fails, whichever cell; bodies of one landblock, or of another phase, do not.
+    /// </summary>
+    [Fact]
+    public void TwoCrowdLandblocksEnteringOneCellInAPhaseFail()
+    {
+        var shadows = new ObjectShadows();
+        var b = Bodies(shadows, 4);
+        var room = CellId.FromParts(0x41, 0x40, 0x0105);
+        b[0].CrowdPhase = b[1].CrowdPhase = b[2].CrowdPhase = 9;
+        b[0].CrowdBucket = b[1].CrowdBucket = 0x4040;
+        b[2].CrowdBucket = 0x4240;
+        b[3].CrowdPhase = 10;
+        b[3].CrowdBucket = 0x4240;
+        shadows.BeginConcurrentWrites();
+        shadows.Add(room, b[0]);
+        shadows.Add(room, b[1]);
+        shadows.MoveToEnd(room, b[0]);
+        var e = Assert.Throws<InvalidOperationException>(() => shadows.Add(room, b[2]));
+        Assert.Contains("0x4040", e.Message);
+        Assert.Throws<InvalidOperationException>(() => shadows.MoveToEnd(room, b[2]));
+        shadows.Remove(room, b[2]); // not there: nothing to order
+        shadows.EndConcurrentWrites();
+        shadows.Add(room, b[3]); // a later phase
+        Assert.Equal([b[1], b[0], b[3]], shadows.In(room));
+    }
+
+    /// <summary>
+    /// A crowd's workers re-register shadows at once, each into cells no other is writing: two threads adding, moving
+    /// and removing their own bodies in different cells of one landblock (land and EnvCells) and of its neighbours,
+    /// cells filling, emptying and crossing chunk ends, the registry growing as they go. Every list ends exactly as
+    /// each thread's own model says.
+    /// </summary>
+    [Fact]
+    public void TwoThreadsWritingDifferentCellsAtOnceLeaveExactlyTheirLists()
+    {
+        var shadows = new ObjectShadows();
+        var graph = new CellGraph(new TerrainWorld((x, y) => 10));
+        // Thread 0: the west half of 0x4040, two of its EnvCells and the east column of 0x3F40; thread 1: the east
+        // half, two other EnvCells and the west column of 0x4140. Each has its own bodies and a few busy cells.
+        var cells = new CellId[2][];
+        for (int w = 0; w < 2; w++)
+        {
+            var list = new List<CellId>();
+            for (int cx = 4 * w; cx < 4 * w + 4; cx++)
+                for (int cy = 0; cy < 8; cy++) list.Add(CellId.LandCell(0x40, 0x40, cx, cy));
+            list.Add(CellId.FromParts(0x40, 0x40, (ushort)(0x100 + 2 * w)));
+            list.Add(CellId.FromParts(0x40, 0x40, (ushort)(0x101 + 2 * w)));
+            for (int cy = 0; cy < 8; cy++) list.Add(w == 0 ? CellId.LandCell(0x3F, 0x40, 7, cy) : CellId.LandCell(0x41, 0x40, 0, cy));
+            cells[w] = [.. list];
+        }
+        var bodies = new PhysicsBody[2][];
+        var models = new Dictionary<CellId, List<PhysicsBody>>[2];
+        for (int w = 0; w < 2; w++)
+        {
+            bodies[w] = [.. Enumerable.Range(0, 30).Select(_ => new PhysicsBody(graph, TerrainWorld.Person, shadows))];
+            models[w] = cells[w].ToDictionary(c => c, _ => new List<PhysicsBody>());
+        }
+        var rngs = new[] { new Random(1), new Random(2) };
+        var name = new Dictionary<PhysicsBody, string>();
+        for (int w = 0; w < 2; w++)
+            for (int i = 0; i < bodies[w].Length; i++) name[bodies[w][i]] = $"{w}:{i}";
+
+        void Ops(int w, Barrier start)
+        {
+            var rng = rngs[w];
+            var own = cells[w];
+            start.SignalAndWait();
+            for (int op = 0; op < 600; op++)
+            {
+                var cell = rng.Next(2) == 0 ? own[rng.Next(3)] : own[rng.Next(own.Length)]; // the first three are busy
+                var body = bodies[w][rng.Next(bodies[w].Length)];
+                var model = models[w][cell];
+                switch (rng.Next(3))
+                {
+                    case 0 when !model.Contains(body):
+                        shadows.Add(cell, body);
+                        model.Add(body);
+                        break;
+                    case 1:
+                        shadows.Remove(cell, body);
+                        model.Remove(body);
+                        break;
+                    case 2:
+                        shadows.MoveToEnd(cell, body);
+                        model.Remove(body);
+                        model.Add(body);
+                        break;
+                }
+            }
+        }
+
+        for (int round = 0; round < 300; round++)
+        {
+            shadows.BeginConcurrentWrites();
+            using (var start = new Barrier(2))
+            {
+                var threads = new[] { new Thread(() => Ops(0, start)), new Thread(() => Ops(1, start)) };
+                foreach (var t in threads) t.Start();
+                foreach (var t in threads) t.Join();
+            }
+            shadows.EndConcurrentWrites();
+            int occupied = 0;
+            for (int w = 0; w < 2; w++)
+                foreach (var (cell, model) in models[w])
+                {
+                    Assert.Equal(model.Select(b => name[b]), shadows.In(cell).Select(b => name[b]));
+                    if (model.Count > 0) occupied++;
+                }
+            Assert.Equal(occupied, shadows.OccupiedCells);
+        }
+        Assert.Contains(models[0].Values.Concat(models[1].Values), m => m.Count > 8); // lists three chunks long
+    }
 }
