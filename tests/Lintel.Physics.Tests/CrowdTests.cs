@@ -168,6 +168,38 @@ public class CrowdTests
     }
 
     [Fact]
+    public void TheWalkChooserSeesEveryBodyOnceBeforeAnyMoves()
+    {
+        var graph = new CellGraph(new TerrainWorld((x, y) => 10));
+        using var crowd = new BodyCrowd(graph, workers: 2);
+        const int n = 600; // not a whole number of the chooser's ranges
+        for (int i = 0; i < n; i++)
+            crowd.Add(TerrainWorld.Person, new Position(CellId.LandCell(0x40, (byte)(0x40 + i % 2), i / 2 % 8, i / 16 % 8), new Vector3(i / 2 % 8 * 24 + 12, i / 16 % 8 * 24 + 2 + i / 128 * 4, 10)));
+        var walk = new Vector3[n];
+        var seen = new int[n];
+        var before = new Vector3[n];
+        for (int tick = 1; tick <= 3; tick++)
+        {
+            var starts = crowd.Bodies.Select(b => b.Position.Origin).ToArray();
+            crowd.Tick(1 / 30.0, walk, (first, end) =>
+            {
+                for (int i = first; i < end; i++)
+                {
+                    Interlocked.Increment(ref seen[i]);
+                    before[i] = crowd.Bodies[i].Position.Origin;
+                    walk[i] = new Vector3(i % 2 == 0 ? 2 : -2, 0, 0);
+                }
+            });
+            Assert.All(seen, s => Assert.Equal(tick, s));
+            Assert.Equal(starts, before); // chosen before any body moved
+            for (int i = 0; i < n; i++) Assert.Equal(i % 2 == 0, crowd.Bodies[i].Position.Origin.X > starts[i].X);
+        }
+        var e = Assert.Throws<AggregateException>(() => crowd.Tick(1 / 30.0, walk, (first, _) => throw new FormatException($"range at {first}")));
+        Assert.IsType<FormatException>(e.InnerException);
+        crowd.Tick(1 / 30.0, walk); // the crowd goes on
+    }
+
+    [Fact]
     public void OneWalkVelocityPerBodyIsRequired()
     {
         using var crowd = new BodyCrowd(new CellGraph(new TerrainWorld((x, y) => 10)), workers: 1);
