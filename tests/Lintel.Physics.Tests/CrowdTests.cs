@@ -26,6 +26,67 @@ public class CrowdTests
         Assert.NotEqual(one, Run(2, seed: 8)); // the checksum is of the run, not a constant
     }
 
+    /// <summary>
+    /// The same run as main gave before the shadows were re-registered in parallel (computed on 61bc54b): every
+    /// body's cell and position bits, and every cell's shadow list (which bodies, in which order), on one worker and two.
+    /// </summary>
+    [Theory]
+    [InlineData(1)]
+    [InlineData(2)]
+    public void ACrowdRunGivesWhatItGaveBeforeTheParallelReRegistration(int workers)
+    {
+        using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 1000, landblocks: 16, workers, seed: 21);
+        for (int i = 0; i < 60; i++) run.Step();
+        Assert.Equal(PinnedChecksum, run.Checksum());
+        Assert.Equal(PinnedShadows, ShadowFingerprint(run.Crowd));
+    }
+
+    private const ulong PinnedChecksum = 13728377933864352502, PinnedShadows = 3920572381013077138;
+
+    [Fact]
+    public void EveryCellsShadowListIsTheSameOnTwoWorkersAsOnOne()
+    {
+        using var one = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 900, landblocks: 9, workers: 1, seed: 4);
+        using var two = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 900, landblocks: 9, workers: 2, seed: 4);
+        for (int tick = 1; tick <= 60; tick++)
+        {
+            one.Step();
+            two.Step();
+            if (tick % 15 != 0) continue;
+            var a = ShadowLists(one.Crowd);
+            var b = ShadowLists(two.Crowd);
+            Assert.Equal(a.Keys.Order(), b.Keys.Order());
+            foreach (var (cell, bodies) in a) Assert.Equal(bodies, b[cell]);
+            Assert.True(a.Count > 100, $"only {a.Count} cells occupied");
+            Assert.Contains(a.Values, list => list.Count > 2); // some cells hold several bodies
+            for (int i = 0; i < one.Crowd.Bodies.Count; i++) Assert.Equal(one.Crowd.Bodies[i].ShadowCells, two.Crowd.Bodies[i].ShadowCells);
+        }
+    }
+
+    /// <summary>Every occupied cell's shadow list, as body indices in list order.</summary>
+    private static Dictionary<CellId, List<int>> ShadowLists(BodyCrowd crowd)
+    {
+        var index = new Dictionary<PhysicsBody, int>(ReferenceEqualityComparer.Instance);
+        for (int i = 0; i < crowd.Bodies.Count; i++) index[crowd.Bodies[i]] = i;
+        var cells = new List<CellId>();
+        crowd.Shadows.AddOccupiedCells(cells);
+        Assert.Equal(cells.Count, crowd.Shadows.OccupiedCells);
+        return cells.ToDictionary(c => c, c => crowd.Shadows.In(c).Select(b => index[b]).ToList());
+    }
+
+    private static ulong ShadowFingerprint(BodyCrowd crowd)
+    {
+        ulong h = 1469598103934665603UL;
+        void Mix(uint v) => h = (h ^ v) * 1099511628211UL;
+        foreach (var (cell, bodies) in ShadowLists(crowd).OrderBy(kv => kv.Key))
+        {
+            Mix(cell.Value);
+            Mix((uint)bodies.Count);
+            foreach (int b in bodies) Mix((uint)b);
+        }
+        return h;
+    }
+
     [Fact]
     public async Task HelpersThatBlockedBetweenTicksComeBackForTheNext()
     {
@@ -107,10 +168,87 @@ public class CrowdTests
     }
 
     [Fact]
+    public void TheWalkChooserSeesEveryBodyOnceBeforeAnyMoves()
+    {
+        var graph = new CellGraph(new TerrainWorld((x, y) => 10));
+        using var crowd = new BodyCrowd(graph, workers: 2);
+        const int n = 600; // not a whole number of the chooser's ranges
+        for (int i = 0; i < n; i++)
+            crowd.Add(TerrainWorld.Person, new Position(CellId.LandCell(0x40, (byte)(0x40 + i % 2), i / 2 % 8, i / 16 % 8), new Vector3(i / 2 % 8 * 24 + 12, i / 16 % 8 * 24 + 2 + i / 128 * 4, 10)));
+        var walk = new Vector3[n];
+        var seen = new int[n];
+        var before = new Vector3[n];
+        for (int tick = 1; tick <= 3; tick++)
+        {
+            var starts = crowd.Bodies.Select(b => b.Position.Origin).ToArray();
+            crowd.Tick(1 / 30.0, walk, (first, end) =>
+            {
+                for (int i = first; i < end; i++)
+                {
+                    Interlocked.Increment(ref seen[i]);
+                    before[i] = crowd.Bodies[i].Position.Origin;
+                    walk[i] = new Vector3(i % 2 == 0 ? 2 : -2, 0, 0);
+                }
+            });
+            Assert.All(seen, s => Assert.Equal(tick, s));
+            Assert.Equal(starts, before); // chosen before any body moved
+            for (int i = 0; i < n; i++) Assert.Equal(i % 2 == 0, crowd.Bodies[i].Position.Origin.X > starts[i].X);
+        }
+        var e = Assert.Throws<AggregateException>(() => crowd.Tick(1 / 30.0, walk, (first, _) => throw new FormatException($"range at {first}")));
+        Assert.IsType<FormatException>(e.InnerException);
+        crowd.Tick(1 / 30.0, walk); // the crowd goes on
+    }
+
+    [Fact]
     public void OneWalkVelocityPerBodyIsRequired()
     {
         using var crowd = new BodyCrowd(new CellGraph(new TerrainWorld((x, y) => 10)), workers: 1);
         crowd.Add(TerrainWorld.Person, new Position(CellId.LandCell(0x40, 0x40, 4, 4), new Vector3(100, 100, 10)));
         Assert.Throws<ArgumentException>(() => crowd.Tick(1 / 30.0, new Vector3[2]));
+    }
+}
+
+/// <summary>A crowd at a building's door: bodies shadowed into its rooms (EnvCells) give the same on one worker and two.</summary>
+public class CrowdBuildingTests(BuildingWorld w) : IClassFixture<BuildingWorld>
+{
+    [Fact]
+    public void ACrowdThroughADoorGivesTheSameOnOneWorkerAndTwo()
+    {
+        (List<string> Bodies, int RoomEntries) Run(int workers)
+        {
+            using var crowd = new BodyCrowd(w.Graph, workers);
+            var walk = new List<Vector3>();
+            for (int i = 0; i < 18; i++)
+            {
+                // Twelve in single file up to the door (x = 99, y = 99), six more crossing in front of the building.
+                var at = i < 12 ? new Vector3(99, 97 - 1.5f * i, 0) : new Vector3(93 + 2 * (i - 12), 95, 0);
+                crowd.Add(w.Shape, new Position(LandDefs.GetOutsideCellId(new CellId(0xA9B4FFFF), at), at));
+                walk.Add(i < 12 ? new Vector3(0, 2.5f, 0) : new Vector3(i % 2 == 0 ? 2 : -2, 0, 0));
+            }
+            var forth = walk.ToArray();
+            var back = walk.Select(v => -v).ToArray();
+            int roomEntries = 0;
+            for (int tick = 0; tick < 150; tick++)
+            {
+                crowd.Tick(1 / 30.0, tick < 100 ? forth : back);
+                roomEntries += crowd.Bodies.Sum(b => b.ShadowCells.Count(c => c.IsEnvCell));
+            }
+            var cells = new List<CellId>();
+            crowd.Shadows.AddOccupiedCells(cells);
+            var lists = cells.Order().Select(c => $"{c}: {string.Join(",", crowd.Shadows.In(c).Select(b => IndexOf(crowd, b)))}");
+            return ([.. crowd.Bodies.Select(b => $"{b.CellId} {b.Position.Origin.X:R} {b.Position.Origin.Y:R} {b.Position.Origin.Z:R}"), .. lists], roomEntries);
+        }
+        var one = Run(1);
+        Assert.True(one.RoomEntries > 100, $"the bodies should reach the rooms ({one.RoomEntries} room entries)");
+        var two = Run(2);
+        Assert.Equal(one.Bodies, two.Bodies);
+        Assert.Equal(one.RoomEntries, two.RoomEntries);
+    }
+
+    private static int IndexOf(BodyCrowd crowd, PhysicsBody body)
+    {
+        for (int i = 0; i < crowd.Bodies.Count; i++)
+            if (ReferenceEquals(crowd.Bodies[i], body)) return i;
+        return -1;
     }
 }
