@@ -33,7 +33,15 @@ internal abstract class Resident
     internal abstract void OnEvicted();
 
     /// <summary>Marks a use (lock-free; the set reads it when the resident reaches the old end of its list).</summary>
-    internal void Touch(long clock) => Volatile.Write(ref LastUse, clock);
+    /// <remarks>
+    /// The clock moves only when something is admitted, so nearly every use finds it already stored: reading first
+    /// keeps the lookup path from writing (and, between threads looking up the same landblock, from bouncing the
+    /// cache line) when nothing would change.
+    /// </remarks>
+    internal void Touch(long clock)
+    {
+        if (Volatile.Read(ref LastUse) != clock) Volatile.Write(ref LastUse, clock);
+    }
 }
 
 /// <summary>
