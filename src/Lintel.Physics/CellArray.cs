@@ -64,6 +64,17 @@ internal sealed class CellArray
         return _count++;
     }
 
+    /// <summary>
+    /// <see cref="Add"/> of a cell with id <paramref name="id"/> when the array already holds one: true, having done
+    /// what <see cref="Add"/> does for a duplicate; false, changing nothing, when it does not hold one.
+    /// </summary>
+    public bool AddExisting(CellId id)
+    {
+        if (IndexOf(id) < 0) return false;
+        _built = false;
+        return true;
+    }
+
     public bool Contains(CellId id) => IndexOf(id) >= 0;
 
     public int IndexOf(CellId id)
