@@ -201,6 +201,40 @@ public class CorruptionTests
         Assert.Equal(5u, Assert.Throws<DatFormatException>(() => broken.ReadBytes(5)).RecordId);
     }
 
+    /// <summary>
+    /// A compressed entry whose stored size is exactly 4 holds its uncompressed length and no zlib stream. Found by the
+    /// dat fuzzer: inflating nothing threw ArgumentNullException (an empty span pins to a null pointer) through
+    /// ReadBytes and out of DatVerifier.Verify, and `lintel dat verify` aborted.
+    /// </summary>
+    [Fact]
+    public void ACompressedEntryWithNoStreamIsAFormatErrorNotACrash()
+    {
+        const uint GfxObj = 0x01000001;
+        using var dir = new TempDir();
+        var path = dir.File("empty-zlib.dat");
+        using (var ed = DatEditor.Create(path, DatKind.Portal, 1024))
+        {
+            ed.Put(GfxObj, new byte[40], compress: true); // a typed record: verify parses it
+            ed.Commit();
+        }
+        var bytes = File.ReadAllBytes(path);
+        uint root;
+        using (var dat = DatFile.Open(path))
+        {
+            root = dat.Header.RootOffset;
+            Assert.True(dat.GetEntry(GfxObj).IsCompressed);
+        }
+        // entry 0's size field: node + 4 (next ptr) + 252 (branches+count) + 12.
+        BinaryPrimitives.WriteUInt32LittleEndian(bytes.AsSpan((int)root + 4 + 252 + 12), 4);
+        File.WriteAllBytes(path, bytes);
+        using var broken = DatFile.Open(path);
+        Assert.Equal(4u, broken.GetEntry(GfxObj).Size);
+        var ex = Assert.Throws<DatFormatException>(() => broken.ReadBytes(GfxObj));
+        Assert.Equal(GfxObj, ex.RecordId);
+        var report = DatVerifier.Verify(broken);
+        Assert.Contains(report.Problems, p => p.Id == GfxObj);
+    }
+
     [Fact]
     public void IterationRecordRoundTrips()
     {

@@ -279,6 +279,11 @@ public sealed unsafe class DatFile : IDisposable
 
     private void Inflate(ReadOnlySpan<byte> zlib, Span<byte> destination, in DatEntry e)
     {
+        if (destination.IsEmpty) return;
+        // A compressed entry of exactly 4 stored bytes holds its length and no stream: `fixed` gives a null pointer
+        // for an empty span, which UnmanagedMemoryStream refuses with an untyped exception (found by the dat fuzzer).
+        if (zlib.IsEmpty)
+            throw new DatFormatException($"a zlib stream of {destination.Length} bytes after the length, found none", Path, e.Id, e.Offset);
         try
         {
             fixed (byte* src = zlib)
