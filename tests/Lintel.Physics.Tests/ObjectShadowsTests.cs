@@ -91,22 +91,7 @@ public class ObjectShadowsTests
             var cell = cells[rng.Next(cells.Length)];
             var body = b[rng.Next(b.Length)];
             var list = model[cell];
-            switch (rng.Next(3))
-            {
-                case 0 when !list.Contains(body): // a body enters a cell once
-                    shadows.Add(cell, body);
-                    list.Add(body);
-                    break;
-                case 1:
-                    shadows.Remove(cell, body);
-                    list.Remove(body);
-                    break;
-                case 2: // re-entered in place: the same as out and back in
-                    shadows.MoveToEnd(cell, body);
-                    list.Remove(body);
-                    list.Add(body);
-                    break;
-            }
+            RandomEdit(shadows, cell, body, list, rng.Next(3));
             Assert.Equal(list, shadows.In(cell));
         }
         foreach (var cell in cells) Assert.Equal(model[cell], shadows.In(cell));
@@ -221,22 +206,7 @@ public class ObjectShadowsTests
                 var cell = rng.Next(2) == 0 ? own[rng.Next(3)] : own[rng.Next(own.Length)]; // the first three are busy
                 var body = bodies[w][rng.Next(bodies[w].Length)];
                 var model = models[w][cell];
-                switch (rng.Next(3))
-                {
-                    case 0 when !model.Contains(body):
-                        shadows.Add(cell, body);
-                        model.Add(body);
-                        break;
-                    case 1:
-                        shadows.Remove(cell, body);
-                        model.Remove(body);
-                        break;
-                    case 2:
-                        shadows.MoveToEnd(cell, body);
-                        model.Remove(body);
-                        model.Add(body);
-                        break;
-                }
+                RandomEdit(shadows, cell, body, model, rng.Next(3));
             }
         }
 
@@ -260,5 +230,26 @@ public class ObjectShadowsTests
             Assert.Equal(occupied, shadows.OccupiedCells);
         }
         Assert.Contains(models[0].Values.Concat(models[1].Values), m => m.Count > 8); // lists three chunks long
+    }
+
+    /// <summary>One random edit of a cell's shadow list, applied to the registry and to the model list alike.</summary>
+    private static void RandomEdit(ObjectShadows shadows, CellId cell, PhysicsBody body, List<PhysicsBody> model, int choice)
+    {
+        switch (choice)
+        {
+            case 0 when !model.Contains(body): // a body enters a cell once
+                shadows.Add(cell, body);
+                model.Add(body);
+                break;
+            case 1:
+                shadows.Remove(cell, body);
+                model.Remove(body);
+                break;
+            case 2: // re-entered in place: the same as out and back in
+                shadows.MoveToEnd(cell, body);
+                model.Remove(body);
+                model.Add(body);
+                break;
+        }
     }
 }
