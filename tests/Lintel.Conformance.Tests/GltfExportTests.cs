@@ -108,17 +108,19 @@ public class GltfExportTests : IClassFixture<SampleWorldFixture>
 /// <summary>
 /// The Khronos glTF validator (npm gltf-validator) run with node. It is looked for in $LINTEL_GLTF_VALIDATOR, else in
 /// .tools/gltf-validator above the test's folder (where .ci/run installs it: `npm install --prefix .tools/gltf-validator
-/// gltf-validator`). Missing, the test fails and says how to install it; LINTEL_SKIP_GLTF_VALIDATOR=1 skips the check.
+/// gltf-validator`). Missing, it is installed there with npm the same way (once, under a lock file, since both
+/// runtimes' test runs may get here at once), so a plain `dotnet test` in a fresh clone runs it; without npm the test
+/// fails and says how to install it. LINTEL_SKIP_GLTF_VALIDATOR=1 skips the check.
 /// </summary>
 internal static class Validator
 {
     public static JsonElement? Validate(string glb)
     {
         if (Environment.GetEnvironmentVariable("LINTEL_SKIP_GLTF_VALIDATOR") == "1") return null;
-        var dir = Environment.GetEnvironmentVariable("LINTEL_GLTF_VALIDATOR") is { Length: > 0 } d ? d : Find();
+        var dir = Environment.GetEnvironmentVariable("LINTEL_GLTF_VALIDATOR") is { Length: > 0 } d ? d : Find() ?? Install();
         var module = dir == null ? null : Path.Combine(dir, "node_modules", "gltf-validator");
         if (module == null || !Directory.Exists(module))
-            throw new InvalidOperationException("the glTF validator is not installed: run `npm install --prefix .tools/gltf-validator gltf-validator@2.0.0-dev.3.10` in the repository (.ci/run does), point LINTEL_GLTF_VALIDATOR at such a folder, or set LINTEL_SKIP_GLTF_VALIDATOR=1");
+            throw new InvalidOperationException($"the glTF validator is not installed and npm could not install it: run `npm install --prefix .tools/gltf-validator {Package}` in the repository (.ci/run does), point LINTEL_GLTF_VALIDATOR at such a folder, or set LINTEL_SKIP_GLTF_VALIDATOR=1");
         var script = "const v = require(process.argv[1]); const b = require('fs').readFileSync(process.argv[2]);"
             + "v.validateBytes(new Uint8Array(b)).then(r => console.log(JSON.stringify({ errors: r.issues.numErrors, warnings: r.issues.numWarnings, messages: r.issues.messages })), e => { console.error(String(e)); process.exit(3); });";
         var psi = new ProcessStartInfo("node") { RedirectStandardOutput = true, RedirectStandardError = true };
@@ -131,6 +133,54 @@ internal static class Validator
         if (!p.WaitForExit(60_000)) p.Kill();
         Assert.True(p.ExitCode == 0, $"the validator failed: {error}");
         return JsonDocument.Parse(output).RootElement.Clone();
+    }
+
+    private const string Package = "gltf-validator@2.0.0-dev.3.10";
+
+    /// <summary>Installs the validator into .tools/gltf-validator of the repository holding the tests (null when npm cannot).</summary>
+    private static string? Install()
+    {
+        var root = new DirectoryInfo(AppContext.BaseDirectory);
+        while (root != null && !File.Exists(Path.Combine(root.FullName, "Lintel.sln"))) root = root.Parent;
+        if (root == null) return null;
+        var tools = Directory.CreateDirectory(Path.Combine(root.FullName, ".tools"));
+        using var lockFile = AcquireLock(Path.Combine(tools.FullName, "gltf-validator.lock"));
+        var target = Path.Combine(tools.FullName, "gltf-validator");
+        if (Directory.Exists(Path.Combine(target, "node_modules", "gltf-validator"))) return target; // the other run's
+        var psi = new ProcessStartInfo("npm") { RedirectStandardOutput = true, RedirectStandardError = true };
+        foreach (var a in new[] { "install", "--prefix", target, Package, "--no-audit", "--no-fund" }) psi.ArgumentList.Add(a);
+        try
+        {
+            using var p = Process.Start(psi);
+            if (p == null) return null;
+            _ = p.StandardOutput.ReadToEndAsync(); // drained so npm never blocks on a full pipe
+            _ = p.StandardError.ReadToEndAsync();
+            if (!p.WaitForExit(300_000))
+            {
+                p.Kill(entireProcessTree: true);
+                return null;
+            }
+            return p.ExitCode == 0 ? target : null;
+        }
+        catch (System.ComponentModel.Win32Exception)
+        {
+            return null; // no npm
+        }
+    }
+
+    private static FileStream AcquireLock(string path)
+    {
+        for (int attempt = 0; ; attempt++)
+        {
+            try
+            {
+                return new FileStream(path, FileMode.OpenOrCreate, FileAccess.ReadWrite, FileShare.None);
+            }
+            catch (IOException) when (attempt < 600)
+            {
+                Thread.Sleep(500); // the other runtime's run is installing
+            }
+        }
     }
 
     private static string? Find()
