@@ -55,24 +55,32 @@ internal sealed class CellArray
     /// <summary>Retail <c>add_cell</c>: duplicates (by id) are ignored. Returns the cell's index.</summary>
     public int Add(ObjCell cell)
     {
-        _built = false;
         int found = IndexOf(cell.Id);
-        if (found >= 0) return found;
-        if (_count == _cells.Length) Grow();
-        _cells[_count] = cell;
-        _hasLocal[_count] = 0;
-        return _count++;
+        if (found < 0) return AddNew(cell);
+        _built = false;
+        return found;
     }
 
     /// <summary>
     /// <see cref="Add"/> of a cell with id <paramref name="id"/> when the array already holds one: true, having done
-    /// what <see cref="Add"/> does for a duplicate; false, changing nothing, when it does not hold one.
+    /// what <see cref="Add"/> does for a duplicate; false, changing nothing, when it does not hold one (then
+    /// <see cref="AddNew"/> adds the cell without searching again).
     /// </summary>
     public bool AddExisting(CellId id)
     {
         if (IndexOf(id) < 0) return false;
         _built = false;
         return true;
+    }
+
+    /// <summary><see cref="Add"/> of a cell whose id the array does not hold (the caller has just asked <see cref="AddExisting"/>).</summary>
+    public int AddNew(ObjCell cell)
+    {
+        _built = false;
+        if (_count == _cells.Length) Grow();
+        _cells[_count] = cell;
+        _hasLocal[_count] = 0;
+        return _count++;
     }
 
     public bool Contains(CellId id) => IndexOf(id) >= 0;

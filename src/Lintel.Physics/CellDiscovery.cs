@@ -228,6 +228,6 @@ internal sealed class CellDiscovery
         // The head's sphere is nearly always over the foot's cells: retail's add_cell would ignore the duplicate, so
         // the graph need not be asked for it (a concurrent look-up per cell, for every sphere of every build).
         if (array.AddExisting(id)) return;
-        if (_graph.GetLandCell(id) is { } cell) array.Add(cell);
+        if (_graph.GetLandCell(id) is { } cell) array.AddNew(cell);
     }
 }
