@@ -129,11 +129,17 @@ internal static class WalkCommands
         var landblocks = new Option<int>("--landblocks") { Description = "How many landblocks they are spread over (cloned from --landblock).", DefaultValueFactory = _ => 100 };
         var source = new Option<string>("--landblock") { Description = "The landblock whose terrain is cloned.", DefaultValueFactory = _ => "0xA9B4" };
         var workers = new Option<int>("--workers") { Description = "Threads (0: one per processor).", DefaultValueFactory = _ => 0 };
-        var ticks = new Option<int>("--ticks") { Description = "Ticks measured (after 30 of warm-up).", DefaultValueFactory = _ => 300 };
+        var ticks = new Option<int>("--ticks") { Description = "Ticks measured (after --warmup ticks).", DefaultValueFactory = _ => 300 };
+        var warmup = new Option<int>("--warmup") { Description = "Ticks stepped before measuring (the checksum counts them).", DefaultValueFactory = _ => 30 };
+        var jitSettle = new Option<int>("--jit-settle")
+        {
+            Description = "First step a scratch crowd of the same size until the JIT has compiled nothing for this many ticks (at most 1,000 ticks); 0: measure at once.",
+            DefaultValueFactory = _ => 60,
+        };
         var seed = new Option<int>("--seed") { Description = "Seeds the bodies' starts and headings.", DefaultValueFactory = _ => 1 };
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var world = WorldCommands.WorldOption();
-        var cmd = new Command("crowd", "A server's worth of bodies stepped every 1/30 s tick on every core: tick time and bytes allocated per tick.") { bodies, landblocks, source, workers, ticks, seed, world, json };
+        var cmd = new Command("crowd", "A server's worth of bodies stepped every 1/30 s tick on every core: tick time and bytes allocated per tick.") { bodies, landblocks, source, workers, ticks, warmup, jitSettle, seed, world, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             int n = p.GetValue(bodies), m = p.GetValue(landblocks), w = p.GetValue(workers), t = p.GetValue(ticks);
@@ -141,16 +147,26 @@ internal static class WalkCommands
             if (m < 1 || m > 4096) throw new CliUsageException("--landblocks must be in [1, 4096]");
             if (w < 0 || w > 256) throw new CliUsageException("--workers must be in [0, 256]");
             if (t < 1 || t > 100_000) throw new CliUsageException("--ticks must be in [1, 100000]");
+            int warm = p.GetValue(warmup), settle = p.GetValue(jitSettle);
+            if (warm < 0 || warm > 100_000) throw new CliUsageException("--warmup must be in [0, 100000]");
+            if (settle < 0 || settle > 1_000) throw new CliUsageException("--jit-settle must be in [0, 1000]");
             uint lbId = CliIds.Parse(p.GetValue(source)!, "--landblock");
             if (lbId > 0xFFFF) lbId >>= 16;
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var lb = opened.Graph.GetLandblock((ushort)lbId) ?? throw new CliUsageException($"--landblock 0x{lbId:X4}: the world has no such landblock");
-            using var run = new CrowdRun(lb, BodyShapeFor(opened), n, m, w, p.GetValue(seed));
-            var r = run.Measure(30, t);
+            var shape = BodyShapeFor(opened);
+            int jitTicks = 0;
+            if (settle > 0)
+            {
+                using var scratch = new CrowdRun(lb, shape, n, m, w, p.GetValue(seed));
+                jitTicks = scratch.StepUntilJitSettles(settle, 1_000);
+            }
+            using var run = new CrowdRun(lb, shape, n, m, w, p.GetValue(seed));
+            var r = run.Measure(warm, t);
             if (p.GetValue(json))
-                CliJson.Write(console.Out, new { bodies = r.Bodies, landblocks = r.Landblocks, workers = r.Workers, ticks = r.Ticks, tickMedianMs = Math.Round(r.TickMedianMs, 3), tickP99Ms = Math.Round(r.TickP99Ms, 3), bytesPerTick = Math.Round(r.BytesPerTick, 1), cellChanges = r.CellChanges, checksum = $"{r.Checksum:X16}" });
+                CliJson.Write(console.Out, new { bodies = r.Bodies, landblocks = r.Landblocks, workers = r.Workers, ticks = r.Ticks, warmupTicks = warm, jitWarmupTicks = jitTicks, tickMedianMs = Math.Round(r.TickMedianMs, 3), tickP99Ms = Math.Round(r.TickP99Ms, 3), bytesPerTick = Math.Round(r.BytesPerTick, 1), cellChanges = r.CellChanges, checksum = $"{r.Checksum:X16}" });
             else
-                console.Out.WriteLine($"{r.Bodies:N0} bodies over {r.Landblocks} landblocks on {r.Workers} threads: tick median {r.TickMedianMs:F2} ms, p99 {r.TickP99Ms:F2} ms, {r.BytesPerTick:N1} bytes allocated per tick, {r.CellChanges:N0} cell changes in {r.Ticks} ticks (checksum {r.Checksum:X16})");
+                console.Out.WriteLine($"{r.Bodies:N0} bodies over {r.Landblocks} landblocks on {r.Workers} threads: tick median {r.TickMedianMs:F2} ms, p99 {r.TickP99Ms:F2} ms, {r.BytesPerTick:N1} bytes allocated per tick, {r.CellChanges:N0} cell changes in {r.Ticks} ticks after {warm} of warm-up (checksum {r.Checksum:X16}; the JIT settled on a scratch crowd in {jitTicks} ticks)");
             return 0;
         }));
         return cmd;

@@ -31,8 +31,8 @@ public sealed class PhysicsBody
 {
     private Transition? _transition; // made on first use: a body ticked by a crowd borrows its worker's
     private readonly CellGraph _graph;
-    private readonly List<CellId> _shadowCells = [];
-    private readonly List<CellId> _pendingShadowCells = [];
+    private ShadowCellSet _shadowCells;
+    private ShadowCellSet _pendingShadowCells;
     private bool _shadowsPending;
     private double _pendingTime;
 
@@ -73,8 +73,8 @@ public sealed class PhysicsBody
     /// <summary>The registry through which this body and others collide with each other (null: it meets only the world).</summary>
     public ObjectShadows? Shadows { get; }
 
-    /// <summary>The cells this body is shadowed into (its transition's cell array at its last commit).</summary>
-    public IReadOnlyList<CellId> ShadowCells => _shadowCells;
+    /// <summary>The cells this body is shadowed into (its transition's cell array at its last commit): a copy, made on each call.</summary>
+    public IReadOnlyList<CellId> ShadowCells => _shadowCells.ToArray();
 
     public BodyShape Shape { get; }
 
@@ -220,7 +220,7 @@ public sealed class PhysicsBody
     public void RemoveShadows()
     {
         if (Shadows != null)
-            foreach (var id in _shadowCells) Shadows.Remove(id, this);
+            for (int i = 0; i < _shadowCells.Count; i++) Shadows.Remove(_shadowCells[i], this);
         _shadowCells.Clear();
     }
 
@@ -228,18 +228,17 @@ public sealed class PhysicsBody
     private void UpdateShadows(Transition t)
     {
         if (Shadows == null) return;
-        CollectShadowCells(t, _pendingShadowCells);
-        ApplyShadowCells(_pendingShadowCells);
+        CollectShadowCells(t, ref _pendingShadowCells);
+        ApplyShadowCells(in _pendingShadowCells);
     }
 
     /// <summary>The cells of the transition's cell array and the body's own cell, each once.</summary>
-    private void CollectShadowCells(Transition t, List<CellId> into)
+    private void CollectShadowCells(Transition t, ref ShadowCellSet into)
     {
         into.Clear();
         var cells = t.CellArray;
-        for (int i = 0; i < cells.Count; i++)
-            if (!into.Contains(cells[i].Id)) into.Add(cells[i].Id);
-        if (Cell != null && !into.Contains(Cell.Id)) into.Add(Cell.Id);
+        for (int i = 0; i < cells.Count; i++) into.AddUnique(cells[i].Id);
+        if (Cell != null) into.AddUnique(Cell.Id);
     }
 
     /// <summary>
@@ -247,7 +246,7 @@ public sealed class PhysicsBody
     /// list of each of <paramref name="cells"/> and in no other. A cell it stays in is re-entered in place, which
     /// leaves the lists as taking it out of every cell and putting it back would, with one look-up instead of four.
     /// </summary>
-    private void ApplyShadowCells(List<CellId> cells)
+    private void ApplyShadowCells(in ShadowCellSet cells)
     {
         var shadows = Shadows!;
         for (int i = 0; i < _shadowCells.Count; i++)
@@ -255,8 +254,7 @@ public sealed class PhysicsBody
         for (int i = 0; i < cells.Count; i++)
             if (_shadowCells.Contains(cells[i])) shadows.MoveToEnd(cells[i], this);
             else shadows.Add(cells[i], this);
-        _shadowCells.Clear();
-        for (int i = 0; i < cells.Count; i++) _shadowCells.Add(cells[i]);
+        _shadowCells.CopyFrom(cells);
     }
 
     /// <summary>
@@ -278,7 +276,7 @@ public sealed class PhysicsBody
     private void CapturePendingShadows(Transition t)
     {
         if (Shadows == null) return;
-        CollectShadowCells(t, _pendingShadowCells);
+        CollectShadowCells(t, ref _pendingShadowCells);
         _shadowsPending = true;
     }
 
@@ -287,7 +285,7 @@ public sealed class PhysicsBody
     {
         if (!_shadowsPending) return;
         _shadowsPending = false;
-        ApplyShadowCells(_pendingShadowCells);
+        ApplyShadowCells(in _pendingShadowCells);
     }
 
     private static ObjectInfoState KindState(ObjectKind kind)

@@ -1,4 +1,5 @@
 using System.Diagnostics;
+using System.Runtime;
 using System.Numerics;
 using Lintel.World;
 using Lintel.World.Cells;
@@ -172,6 +173,30 @@ public sealed class CrowdRun : IDisposable
         x *= 0x2C1B3C6Du;
         x ^= x >> 12;
         return (x >> 8) / 16777216f;
+    }
+
+    /// <summary>
+    /// Steps until the JIT has compiled no method, on any thread, for <paramref name="quietTicks"/> ticks in a row
+    /// (at most <paramref name="maxTicks"/> ticks); returns the ticks stepped. The runtime recompiles hot methods with
+    /// their profile for the first seconds of a run, on a background thread that takes a core from the workers: a
+    /// run measured meanwhile times the JIT as much as the crowd. Step a scratch crowd through it first (the JIT's
+    /// work is per process), and the measured run's results stay those of its own seed and ticks.
+    /// </summary>
+    public int StepUntilJitSettles(int quietTicks, int maxTicks)
+    {
+        ArgumentOutOfRangeException.ThrowIfNegative(quietTicks);
+        ArgumentOutOfRangeException.ThrowIfNegative(maxTicks);
+        long compiled = JitInfo.GetCompiledMethodCount();
+        int quiet = 0, stepped = 0;
+        while (quiet < quietTicks && stepped < maxTicks)
+        {
+            Step();
+            stepped++;
+            long now = JitInfo.GetCompiledMethodCount();
+            quiet = now == compiled ? quiet + 1 : 0;
+            compiled = now;
+        }
+        return stepped;
     }
 
     /// <summary>Steps <paramref name="warmup"/> ticks, then measures <paramref name="ticks"/> more.</summary>

@@ -6,9 +6,9 @@ namespace Lintel.Cli.Tests;
 /// <summary>`lintel bench crowd`: its JSON, one worker against two, and its argument errors.</summary>
 public class CrowdCliTests(BuiltWorld w) : IClassFixture<BuiltWorld>
 {
-    private JsonElement Crowd(int workers)
+    private JsonElement Crowd(int workers, params string[] more)
     {
-        var (code, output, err) = WorldCliTests.Run("bench", "crowd", "--bodies", "300", "--landblocks", "4", "--ticks", "20", "--workers", workers.ToString(), "--world", w.Directory, "--json");
+        var (code, output, err) = WorldCliTests.Run(["bench", "crowd", "--bodies", "300", "--landblocks", "4", "--ticks", "20", "--workers", workers.ToString(), "--world", w.Directory, "--json", .. more]);
         Assert.True(code == 0, err + output);
         return JsonDocument.Parse(output).RootElement.Clone();
     }
@@ -31,7 +31,26 @@ public class CrowdCliTests(BuiltWorld w) : IClassFixture<BuiltWorld>
         Assert.Equal(one.GetProperty("cellChanges").GetInt32(), two.GetProperty("cellChanges").GetInt32());
     }
 
+    [Fact]
+    public void TheJitWarmUpStepsAScratchCrowdAndLeavesTheMeasuredRunAsItWas()
+    {
+        var settled = Crowd(2, "--jit-settle", "5");
+        var direct = Crowd(2, "--jit-settle", "0");
+        Assert.InRange(settled.GetProperty("jitWarmupTicks").GetInt32(), 5, 1_000);
+        Assert.Equal(0, direct.GetProperty("jitWarmupTicks").GetInt32());
+        Assert.Equal(30, direct.GetProperty("warmupTicks").GetInt32());
+        Assert.Equal("AA04D8A75054F26B", settled.GetProperty("checksum").GetString());
+        Assert.Equal("AA04D8A75054F26B", direct.GetProperty("checksum").GetString());
+
+        // The warm-up ticks are the run's own: they move the bodies, so they change the checksum.
+        var longer = Crowd(1, "--jit-settle", "0", "--warmup", "31");
+        Assert.Equal(31, longer.GetProperty("warmupTicks").GetInt32());
+        Assert.NotEqual("AA04D8A75054F26B", longer.GetProperty("checksum").GetString());
+    }
+
     [Theory]
+    [InlineData("--warmup", "-1")]
+    [InlineData("--jit-settle", "1001")]
     [InlineData("--bodies", "0")]
     [InlineData("--landblocks", "5000")]
     [InlineData("--workers", "-1")]
