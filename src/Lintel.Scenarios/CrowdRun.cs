@@ -1,6 +1,6 @@
 using System.Diagnostics;
-using System.Runtime;
 using System.Numerics;
+using System.Runtime;
 using Lintel.World;
 using Lintel.World.Cells;
 using Lintel.World.Sources;
