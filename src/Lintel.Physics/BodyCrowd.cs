@@ -1,4 +1,6 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
+using System.Runtime.Intrinsics.X86;
 using Lintel.World;
 
 namespace Lintel.Physics;
@@ -235,7 +237,11 @@ public sealed class BodyCrowd : IDisposable
                         break;
                     default:
                         var bucket = _buckets[_largestFirst[k]];
-                        for (int j = bucket.Start; j < bucket.Start + bucket.Count; j++) _bodies[_order[j]].ApplyPendingShadows();
+                        for (int j = bucket.Start; j < bucket.Start + bucket.Count; j++)
+                        {
+                            if (j + 1 < bucket.Start + bucket.Count) Prefetch(_bodies[_order[j + 1]]);
+                            _bodies[_order[j]].ApplyPendingShadows();
+                        }
                         break;
                 }
             }
@@ -268,6 +274,7 @@ public sealed class BodyCrowd : IDisposable
         {
             int i = _order[j];
             var body = _bodies[i];
+            if (j + 1 < bucket.Start + bucket.Count) Prefetch(_bodies[_order[j + 1]]);
             t.CrowdPhase = _phaseStamp;
             t.CrowdBucket = body.CrowdBucket;
             body.TickWith(t, _seconds, walk[i]);
@@ -277,6 +284,28 @@ public sealed class BodyCrowd : IDisposable
                 throw new InvalidOperationException($"body {i} in landblock 0x{body.CrowdBucket:X4} met a body moving at the same time from another landblock");
             }
         }
+    }
+
+    /// <summary>
+    /// Asks the processor to start fetching the next body's fields while this one is worked on. Ten thousand bodies
+    /// fit in no cache, and every pass over them (step, shadows) began each body by waiting on memory; the bodies are
+    /// taken in landblock order, which is not their order in memory, so the hardware cannot guess the next one.
+    /// A prefetch is only a hint: if the object moves meanwhile nothing is wrong, only not sped up. The address is the
+    /// body's first field (<see cref="RawData"/> stands for it, as the runtime's own <c>GetRawData</c> does); the
+    /// first <see cref="BodyCacheLines"/> lines hold the fields a tick reads. x86 only; elsewhere a no-op.
+    /// </summary>
+    private static unsafe void Prefetch(PhysicsBody body)
+    {
+        if (!Sse.IsSupported) return;
+        byte* p = (byte*)Unsafe.AsPointer(ref Unsafe.As<RawData>(body).First);
+        for (int line = 0; line < BodyCacheLines; line++) Sse.Prefetch0(p + line * 64);
+    }
+
+    private const int BodyCacheLines = 6;
+
+    private sealed class RawData
+    {
+        public byte First = 0; // stands for the first field of any object: never read
     }
 
     private void WorkerLoop(int worker)
