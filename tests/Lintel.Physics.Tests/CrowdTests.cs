@@ -26,6 +26,19 @@ public class CrowdTests
         Assert.NotEqual(one, Run(2, seed: 8)); // the checksum is of the run, not a constant
     }
 
+    [Fact]
+    public void StepUntilJitSettlesStopsAtItsBoundAndStepsTheRun()
+    {
+        using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 50, landblocks: 1, workers: 1, seed: 5);
+        ulong before = run.Checksum();
+        // A quiet spell longer than the bound can never be seen: the bound ends it, after exactly that many ticks.
+        Assert.Equal(7, run.StepUntilJitSettles(quietTicks: 1_000, maxTicks: 7));
+        Assert.NotEqual(before, run.Checksum());
+        Assert.Equal(0, run.StepUntilJitSettles(quietTicks: 0, maxTicks: 7));
+        Assert.Throws<ArgumentOutOfRangeException>(() => run.StepUntilJitSettles(-1, 7));
+        Assert.Throws<ArgumentOutOfRangeException>(() => run.StepUntilJitSettles(1, -1));
+    }
+
     /// <summary>
     /// The same run as main gave before the shadows were re-registered in parallel (computed on 61bc54b): every
     /// body's cell and position bits, and every cell's shadow list (which bodies, in which order), on one worker and two.
