@@ -239,7 +239,7 @@ public sealed class BodyCrowd : IDisposable
                         var bucket = _buckets[_largestFirst[k]];
                         for (int j = bucket.Start; j < bucket.Start + bucket.Count; j++)
                         {
-                            if (j + 1 < bucket.Start + bucket.Count) Prefetch(_bodies[_order[j + 1]]);
+                            PrefetchNext(bucket, j);
                             _bodies[_order[j]].ApplyPendingShadows();
                         }
                         break;
@@ -274,7 +274,7 @@ public sealed class BodyCrowd : IDisposable
         {
             int i = _order[j];
             var body = _bodies[i];
-            if (j + 1 < bucket.Start + bucket.Count) Prefetch(_bodies[_order[j + 1]]);
+            PrefetchNext(bucket, j);
             t.CrowdPhase = _phaseStamp;
             t.CrowdBucket = body.CrowdBucket;
             body.TickWith(t, _seconds, walk[i]);
@@ -294,6 +294,12 @@ public sealed class BodyCrowd : IDisposable
     /// body's first field (<see cref="RawData"/> stands for it, as the runtime's own <c>GetRawData</c> does); the
     /// first <see cref="BodyCacheLines"/> lines hold the fields a tick reads. x86 only; elsewhere a no-op.
     /// </summary>
+    /// <param name="j">The place in <see cref="_order"/> of the body being worked on; the next one of its bucket is fetched.</param>
+    private void PrefetchNext(in Bucket bucket, int j)
+    {
+        if (j + 1 < bucket.Start + bucket.Count) Prefetch(_bodies[_order[j + 1]]);
+    }
+
     private static unsafe void Prefetch(PhysicsBody body)
     {
         if (!Sse.IsSupported) return;
