@@ -11,54 +11,70 @@ namespace Lintel.Physics;
 internal static class BspCollision
 {
     /// <summary>Retail <c>BSPTREE::find_collisions</c>: the first matching mode wins (placement, walkable probe, step-down, landing, grounded, airborne).</summary>
+    /// <remarks>
+    /// The landing, grounded and airborne modes are methods of their own: each inlines its BSP descents, whose locals
+    /// (the struck polygons among them) make a frame the runtime must zero on entry. Apart, only the calls in those
+    /// modes pay for it — not the placement checks and step-downs, which are two calls in three.
+    /// </remarks>
     public static TransitionState FindCollisions(Transition t, PhysicsBsp bsp, float scale)
     {
         var path = t.SpherePath;
-        var ci = t.CollisionInfo;
         var a = path.LocalSpaceSphere[0];
-        bool twoSpheres = path.NumSphere > 1;
-        var b = twoSpheres ? path.LocalSpaceSphere[1] : default;
-        var movement = a.Center - path.LocalSpaceCurrCenter[0];
-
         if (path.InsertType == InsertType.Placement || path.ObstructionEthereal)
         {
             bool centerCheck = !path.BuildingCheck || !path.HitsInteriorCell;
-            return bsp.SphereIntersectsSolid(a, centerCheck) || (twoSpheres && bsp.SphereIntersectsSolid(b, centerCheck))
+            return bsp.SphereIntersectsSolid(a, centerCheck) || (path.NumSphere > 1 && bsp.SphereIntersectsSolid(path.LocalSpaceSphere[1], centerCheck))
                 ? TransitionState.Collided : TransitionState.OK;
         }
         if (path.CheckWalkable)
             return bsp.HitsWalkable(a, path.LocalSpaceZ, path.WalkableAllowance) ? TransitionState.Collided : TransitionState.OK;
         if (path.StepDown) return StepSphereDown(t, bsp, a, scale);
+        if (path.Collide) return LandingCollisions(t, bsp, a, scale);
+        if (t.ObjectInfo.Has(ObjectInfoState.Contact)) return GroundedCollisions(t, bsp, a);
+        return AirborneCollisions(t, bsp, a, scale);
+    }
 
-        if (path.Collide)
+    /// <summary><c>find_collisions</c> with a landing pending (retail <c>path-&gt;collide</c>): rest on the walkable polygon below, if any.</summary>
+    private static TransitionState LandingCollisions(Transition t, PhysicsBsp bsp, Sphere a, float scale)
+    {
+        var path = t.SpherePath;
+        var movement = a.Center - path.LocalSpaceCurrCenter[0];
+        var moved = a;
+        float interp = path.WalkInterp;
+        if (bsp.FindWalkable(ref moved, movement, path.LocalSpaceZ, path.WalkableAllowance, ref interp, out var walkable) && walkable != null)
         {
-            var moved = a;
-            float interp = path.WalkInterp;
-            if (bsp.FindWalkable(ref moved, movement, path.LocalSpaceZ, path.WalkableAllowance, ref interp, out var walkable) && walkable != null)
-            {
-                path.WalkInterp = interp;
-                path.AddOffsetToCheckPos(path.LocalSpaceFrame.LocalToGlobalVector(moved.Center - a.Center) * scale);
-                SetContactPlaneFrom(t, walkable, scale);
-                path.SetWalkable(moved, walkable, path.LocalSpaceZ, path.LocalSpaceFrame, path.LocalSpaceCell, scale);
-                return TransitionState.Adjusted;
-            }
-            return TransitionState.OK;
+            path.WalkInterp = interp;
+            path.AddOffsetToCheckPos(path.LocalSpaceFrame.LocalToGlobalVector(moved.Center - a.Center) * scale);
+            SetContactPlaneFrom(t, walkable, scale);
+            path.SetWalkable(moved, walkable, path.LocalSpaceZ, path.LocalSpaceFrame, path.LocalSpaceCell, scale);
+            return TransitionState.Adjusted;
         }
+        return TransitionState.OK;
+    }
 
-        if (t.ObjectInfo.Has(ObjectInfoState.Contact))
+    /// <summary><c>find_collisions</c> in contact with the ground: the foot steps up what it strikes, the head slides along it.</summary>
+    private static TransitionState GroundedCollisions(Transition t, PhysicsBsp bsp, Sphere a)
+    {
+        var path = t.SpherePath;
+        var movement = a.Center - path.LocalSpaceCurrCenter[0];
+        if (bsp.SphereIntersectsPoly(a, movement, out var hitA, out _, out var negA)) return StepSphereUp(t, hitA!.Plane.Normal);
+        if (path.NumSphere > 1)
         {
-            if (bsp.SphereIntersectsPoly(a, movement, out var hitA, out _, out var negA)) return StepSphereUp(t, hitA!.Plane.Normal);
-            if (twoSpheres)
-            {
-                if (bsp.SphereIntersectsPoly(b, movement, out var hitB, out _, out var negB)) return SlideSphere(t, hitB!.Plane.Normal);
-                if (negB != null) return NegPolyHit(path, negB, stepUp: false);
-                if (negA != null) return NegPolyHit(path, negA, stepUp: true);
-            }
-            return TransitionState.OK;
+            if (bsp.SphereIntersectsPoly(path.LocalSpaceSphere[1], movement, out var hitB, out _, out var negB)) return SlideSphere(t, hitB!.Plane.Normal);
+            if (negB != null) return NegPolyHit(path, negB, stepUp: false);
+            if (negA != null) return NegPolyHit(path, negA, stepUp: true);
         }
+        return TransitionState.OK;
+    }
 
-        // Airborne: a hit (a negative one counts too) arms the landing test of the next attempt — or, for a
-        // path-clipped mover (the camera, a missile), stops it at the point of contact; only its foot sphere is tested.
+    /// <summary>
+    /// <c>find_collisions</c> in the air: a hit (a negative one counts too) arms the landing test of the next attempt —
+    /// or, for a path-clipped mover (the camera, a missile), stops it at the point of contact; only its foot sphere is tested.
+    /// </summary>
+    private static TransitionState AirborneCollisions(Transition t, PhysicsBsp bsp, Sphere a, float scale)
+    {
+        var path = t.SpherePath;
+        var movement = a.Center - path.LocalSpaceCurrCenter[0];
         bool footHit = bsp.SphereIntersectsPoly(a, movement, out var hit, out _, out var negFoot);
         if (t.ObjectInfo.Has(ObjectInfoState.PathClipped))
             return footHit || negFoot != null ? CollideWithPoint(t, bsp, a, path.LocalSpaceCurrCenter[0], (hit ?? negFoot)!, scale) : TransitionState.OK;
@@ -68,12 +84,12 @@ internal static class BspCollision
             path.SetCollide(path.LocalSpaceFrame.LocalToGlobalVector((hit ?? negFoot)!.Plane.Normal));
             return TransitionState.Adjusted;
         }
-        if (twoSpheres)
+        if (path.NumSphere > 1)
         {
-            bool headHit = bsp.SphereIntersectsPoly(b, movement, out var hitHead, out _, out var negHead);
+            bool headHit = bsp.SphereIntersectsPoly(path.LocalSpaceSphere[1], movement, out var hitHead, out _, out var negHead);
             if (headHit || negHead != null)
             {
-                ci.SetCollisionNormal(path.LocalSpaceFrame.LocalToGlobalVector((hitHead ?? negHead)!.Plane.Normal));
+                t.CollisionInfo.SetCollisionNormal(path.LocalSpaceFrame.LocalToGlobalVector((hitHead ?? negHead)!.Plane.Normal));
                 return TransitionState.Collided;
             }
         }

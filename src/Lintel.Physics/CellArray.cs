@@ -10,14 +10,12 @@ namespace Lintel.Physics;
 /// </summary>
 internal sealed class CellArray
 {
-    private ObjCell[] _cells = new ObjCell[16];
+    // One entry per cell: the cell, and the sphere centres in its own frame once a build has computed them. A cell's
+    // centres are needed by the portal test that adds it, by its own exit-portal tests and by the pick; computing them
+    // once is the same arithmetic as computing them three times. A struct array also spares each store the check an
+    // ObjCell[] needs (its runtime type could be EnvCell[]); the array is written on every find_cell_list.
+    private Entry[] _cells = new Entry[16];
     private int _count;
-
-    // Per cell: sphere centres in the cell's own frame, once computed during a build (bit s of _hasLocal: sphere s).
-    // A cell's centres are needed by the portal test that adds it, by its own exit-portal tests and by the pick;
-    // computing them once is the same arithmetic as computing them three times.
-    private Vector3[] _local = new Vector3[32];
-    private byte[] _hasLocal = new byte[16];
 
     // What the array was last built from (see RememberBuild): find_cell_list is a function of these alone.
     private bool _built;
@@ -36,7 +34,7 @@ internal sealed class CellArray
 
     public int Count => _count;
 
-    public ObjCell this[int index] => _cells[index];
+    public ObjCell this[int index] => _cells[index].Cell;
 
     /// <summary>The containing cell the last build picked (when it picked).</summary>
     public ObjCell? BuiltContaining { get; private set; }
@@ -78,8 +76,7 @@ internal sealed class CellArray
     {
         _built = false;
         if (_count == _cells.Length) Grow();
-        _cells[_count] = cell;
-        _hasLocal[_count] = 0;
+        _cells[_count] = new Entry { Cell = cell };
         return _count++;
     }
 
@@ -88,7 +85,7 @@ internal sealed class CellArray
     public int IndexOf(CellId id)
     {
         for (int i = 0; i < _count; i++)
-            if (_cells[i].Id == id) return i;
+            if (_cells[i].Cell.Id == id) return i;
         return -1;
     }
 
@@ -97,29 +94,28 @@ internal sealed class CellArray
         _built = false;
         _count--;
         Array.Copy(_cells, index + 1, _cells, index, _count - index);
-        Array.Copy(_hasLocal, index + 1, _hasLocal, index, _count - index);
-        Array.Copy(_local, 2 * (index + 1), _local, 2 * index, 2 * (_count - index));
-        _cells[_count] = null!;
+        _cells[_count] = default;
     }
 
     /// <summary>Sphere <paramref name="sphere"/>'s centre in cell <paramref name="index"/>'s frame, if this build has computed it.</summary>
     public bool TryGetLocalCenter(int index, int sphere, out Vector3 local)
     {
-        local = _local[2 * index + sphere];
-        return (_hasLocal[index] & (1 << sphere)) != 0;
+        ref readonly var e = ref _cells[index];
+        local = sphere == 0 ? e.Local0 : e.Local1;
+        return (e.HasLocal & (1 << sphere)) != 0;
     }
 
     public void SetLocalCenter(int index, int sphere, Vector3 local)
     {
-        _local[2 * index + sphere] = local;
-        _hasLocal[index] |= (byte)(1 << sphere);
+        ref var e = ref _cells[index];
+        if (sphere == 0) e.Local0 = local;
+        else e.Local1 = local;
+        e.HasLocal |= (byte)(1 << sphere);
     }
 
     private void Grow()
     {
         Array.Resize(ref _cells, _cells.Length * 2);
-        Array.Resize(ref _hasLocal, _cells.Length);
-        Array.Resize(ref _local, 2 * _cells.Length);
     }
 
     /// <summary>
@@ -155,4 +151,11 @@ internal sealed class CellArray
     }
 
     private static bool Same(Sphere a, Sphere b) => a.Center == b.Center && a.Radius == b.Radius;
+
+    private struct Entry
+    {
+        public ObjCell Cell;
+        public Vector3 Local0, Local1; // sphere 0's and 1's centres in the cell's frame (bit s of HasLocal: sphere s's is set)
+        public byte HasLocal;
+    }
 }
