@@ -29,19 +29,20 @@ public sealed class PhysicsBsp
     private readonly int[] _leafPolygons;
     private readonly PhysicsPolygon[] _polygons;
 
-    // The polygons' planes side by side: every sphere query a leaf answers starts with "is the plane within the
-    // sphere's reach?" (PhysicsPolygon.PolygonHitsSpherePrecise's first test), which rejects most of a leaf's
-    // polygons; asking it here, on packed planes and without a call, is the same test and the same answer.
-    private readonly Plane[] _planes;
+    // The leaves' polygons' planes side by side, slot for slot with _leafPolygons: every sphere query a leaf answers
+    // starts with "is the plane within the sphere's reach?" (PhysicsPolygon.PolygonHitsSpherePrecise's first test),
+    // which rejects most of a leaf's polygons; asking it here, on the leaf's planes in a row and without a call or an
+    // index to follow, is the same test and the same answer.
+    private readonly Plane[] _leafPlanes;
 
     private PhysicsBsp(Node[] nodes, int[] leafPolygons, PhysicsPolygon[] polygons)
     {
         _nodes = nodes;
         _leafPolygons = leafPolygons;
         _polygons = polygons;
-        _planes = new Plane[polygons.Length];
-        for (int i = 0; i < polygons.Length; i++) _planes[i] = polygons[i].Plane;
-        long bytes = 40 + Caching.MemoryEstimate.Array(nodes.Length, 52) + Caching.MemoryEstimate.Array(leafPolygons.Length, 4) + Caching.MemoryEstimate.Array(polygons.Length, 8 + 16);
+        _leafPlanes = new Plane[leafPolygons.Length];
+        for (int k = 0; k < leafPolygons.Length; k++) _leafPlanes[k] = polygons[leafPolygons[k]].Plane;
+        long bytes = 40 + Caching.MemoryEstimate.Array(nodes.Length, 52) + Caching.MemoryEstimate.Array(leafPolygons.Length, 4 + 16) + Caching.MemoryEstimate.Array(polygons.Length, 8);
         foreach (var p in polygons) bytes += p.EstimatedBytes;
         EstimatedBytes = bytes;
     }
@@ -144,14 +145,12 @@ public sealed class PhysicsBsp
 
     private static float SplitDistance(in Node n, Vector3 p) => Vector3.Dot(n.Normal, p) + n.D;
 
-    private ReadOnlySpan<int> LeafPolygons(in Node n) => new(_leafPolygons, n.FirstPolygon, n.PolygonCount);
-
     /// <summary>
-    /// Polygon <paramref name="p"/>'s plane is within the sphere's reach (r − ε): false exactly when
-    /// <see cref="PhysicsPolygon.PolygonHitsSpherePrecise"/> would fail its first test, so every polygon test of a
-    /// sphere query may skip the polygon then.
+    /// The plane of the polygon in leaf slot <paramref name="slot"/> (of <c>_leafPolygons</c>) is within the sphere's
+    /// reach (r − ε): false exactly when <see cref="PhysicsPolygon.PolygonHitsSpherePrecise"/> would fail its first
+    /// test, so every polygon test of a sphere query may skip the polygon then.
     /// </summary>
-    private bool InReach(int p, Sphere sphere) => !(sphere.Radius - Geometry.Epsilon < MathF.Abs(_planes[p].Distance(sphere.Center)));
+    private bool InReach(int slot, Sphere sphere) => !(sphere.Radius - Geometry.Epsilon < MathF.Abs(_leafPlanes[slot].Distance(sphere.Center)));
 
     // ---------------------------------------------------------------- sphere_intersects_solid
 
@@ -177,8 +176,8 @@ public sealed class PhysicsBsp
                 if (n.PolygonCount == 0) return false;
                 if (centerCheck && n.Solid) return true;
                 if (!Intersects(n, sphere)) return false;
-                foreach (int p in LeafPolygons(n))
-                    if (InReach(p, sphere) && _polygons[p].HitsSphere(sphere)) return true;
+                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k++)
+                    if (InReach(k, sphere) && _polygons[_leafPolygons[k]].HitsSphere(sphere)) return true;
                 return false;
             }
 
@@ -236,11 +235,11 @@ public sealed class PhysicsBsp
             if (centerCheck && n.Solid) centerSolid = true;
             if (Intersects(n, sphere))
             {
-                foreach (int p in LeafPolygons(n))
+                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k++)
                 {
-                    if (InReach(p, sphere) && _polygons[p].HitsSphere(sphere))
+                    if (InReach(k, sphere) && _polygons[_leafPolygons[k]].HitsSphere(sphere))
                     {
-                        hitPoly = _polygons[p];
+                        hitPoly = _polygons[_leafPolygons[k]];
                         return true;
                     }
                 }
@@ -309,10 +308,10 @@ public sealed class PhysicsBsp
             {
                 // retail BSPLEAF::sphere_intersects_poly
                 if (n.PolygonCount == 0 || !Intersects(n, sphere)) return false;
-                foreach (int p in LeafPolygons(n))
+                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k++)
                 {
-                    if (!InReach(p, sphere)) continue; // no overlap: neither struck nor hit
-                    var polygon = _polygons[p];
+                    if (!InReach(k, sphere)) continue; // no overlap: neither struck nor hit
+                    var polygon = _polygons[_leafPolygons[k]];
                     bool hits = polygon.PosHitsSphere(sphere, movement, out var c, out bool overlaps);
                     if (overlaps)
                     {
@@ -354,10 +353,10 @@ public sealed class PhysicsBsp
             {
                 // retail BSPLEAF::hits_walkable
                 if (n.PolygonCount == 0 || !Intersects(n, sphere)) return false;
-                foreach (int p in LeafPolygons(n))
+                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k++)
                 {
-                    if (!InReach(p, sphere)) continue;
-                    var polygon = _polygons[p];
+                    if (!InReach(k, sphere)) continue;
+                    var polygon = _polygons[_leafPolygons[k]];
                     if (polygon.WalkableHitsSphere(sphere, up, walkableAllowance) && polygon.CheckSmallWalkable(sphere, up)) return true;
                 }
                 return false;
@@ -406,10 +405,10 @@ public sealed class PhysicsBsp
             {
                 // retail BSPLEAF::find_walkable
                 if (n.PolygonCount == 0 || !Intersects(n, sphere)) return;
-                foreach (int p in LeafPolygons(n))
+                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k++)
                 {
-                    if (!InReach(p, sphere)) continue; // the sphere as the leaf's earlier polygons left it
-                    var candidate = _polygons[p];
+                    if (!InReach(k, sphere)) continue; // the sphere as the leaf's earlier polygons left it
+                    var candidate = _polygons[_leafPolygons[k]];
                     if (candidate.WalkableHitsSphere(sphere, up, walkableAllowance) && candidate.AdjustSphereToPlane(ref sphere, movement, ref walkInterp))
                     {
                         changed = true;
