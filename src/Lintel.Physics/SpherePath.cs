@@ -22,15 +22,15 @@ internal enum InsertType : byte
 internal sealed class SpherePath
 {
     public int NumSphere;
-    public readonly Sphere[] LocalSphere = new Sphere[2];
+    public Two<Sphere> LocalSphere;
     public Vector3 LocalLowPoint;
-    public readonly Sphere[] GlobalSphere = new Sphere[2];
+    public Two<Sphere> GlobalSphere;
     public Vector3 GlobalLowPoint;
-    public readonly Vector3[] GlobalCurrCenter = new Vector3[2];
+    public Two<Vector3> GlobalCurrCenter;
 
     // The spheres re-expressed in the frame of the cell or part being tested.
-    public readonly Sphere[] LocalSpaceSphere = new Sphere[2];
-    public readonly Vector3[] LocalSpaceCurrCenter = new Vector3[2];
+    public Two<Sphere> LocalSpaceSphere;
+    public Two<Vector3> LocalSpaceCurrCenter;
     public AFrame LocalSpaceFrame;
 
     /// <summary>The cell whose landblock <see cref="LocalSpaceFrame"/> is expressed in.</summary>
@@ -210,4 +210,14 @@ internal sealed class SpherePath
     public Vector3 CurToCheckBlockOffset => LandDefs.GetBlockOffset(CurPos.Cell, CheckPos.Cell);
 
     private static Position Moved(Position p, Vector3 offset) => new(p.Cell, new AFrame(p.Frame.Origin + offset, p.Frame.Orientation));
+}
+
+/// <summary>
+/// The sweep's two spheres' worth of something (retail's at most two spheres), held in the <see cref="SpherePath"/>
+/// itself rather than in an array of its own: one load less and no bounds check on every access of the hot loops.
+/// </summary>
+[System.Runtime.CompilerServices.InlineArray(2)]
+internal struct Two<T>
+{
+    private T _first;
 }
