@@ -14,6 +14,10 @@ public sealed class Landblock
 {
     private readonly LandCell[] _landCells;
     private readonly Dictionary<CellId, EnvCell> _envCells;
+
+    // The EnvCells again, by cell part − 0x100, when their ids are dense enough (a landblock's usually run from 0x0100
+    // with few gaps): the sweep looks a cell up on every find_cell_list, and an array read is cheaper than a hash.
+    private readonly EnvCell?[]? _envCellByPart;
     private readonly Dictionary<CellId, LandblockFault>? _unusable;
 
     public Landblock(ushort id, LandblockTerrain terrain, LandCell[] landCells, IEnumerable<EnvCell> envCells, IReadOnlyList<Building> buildings,
@@ -26,6 +30,7 @@ public sealed class Landblock
         _landCells = landCells;
         _envCells = envCells.ToDictionary(c => c.Id);
         foreach (var cell in _envCells.Values) cell.LinkPortals(id, _envCells);
+        _envCellByPart = IndexByPart(id, _envCells);
         Buildings = buildings;
         Statics = statics;
         Scenery = scenery ?? [];
@@ -75,13 +80,34 @@ public sealed class Landblock
     /// <exception cref="WorldDataException">The cell is in the dat but could not be built (it is in <see cref="Faults"/>).</exception>
     public EnvCell? GetEnvCell(CellId id)
     {
-        if (_envCells.TryGetValue(id, out var c)) return c;
+        if (LookUpEnvCell(id) is { } c) return c;
         if (_unusable != null && _unusable.TryGetValue(id, out var fault)) throw new WorldDataException(fault.Message);
         return null;
     }
 
     /// <summary>The EnvCell with this id, or null when the landblock has none or could not build it (never throws).</summary>
-    public EnvCell? FindEnvCell(CellId id) => _envCells.TryGetValue(id, out var c) ? c : null;
+    public EnvCell? FindEnvCell(CellId id) => LookUpEnvCell(id);
+
+    private EnvCell? LookUpEnvCell(CellId id)
+    {
+        if (_envCellByPart is not { } byPart) return _envCells.TryGetValue(id, out var c) ? c : null;
+        uint index = (uint)(id.CellPart - CellId.FirstEnvCell);
+        return id.Landblock == Id && index < (uint)byPart.Length ? byPart[index] : null;
+    }
+
+    private static EnvCell?[]? IndexByPart(ushort landblock, Dictionary<CellId, EnvCell> cells)
+    {
+        int last = -1;
+        foreach (var id in cells.Keys)
+        {
+            if (id.Landblock != landblock || !id.IsEnvCell) return null; // not this landblock's EnvCell id: the dictionary alone
+            last = Math.Max(last, id.CellPart - CellId.FirstEnvCell);
+        }
+        if (last < 0 || last + 1 > 2 * cells.Count + 64) return null; // none, or sparse: the dictionary alone
+        var byPart = new EnvCell?[last + 1];
+        foreach (var (id, cell) in cells) byPart[id.CellPart - CellId.FirstEnvCell] = cell;
+        return byPart;
+    }
 
     /// <summary>Why the EnvCell <paramref name="id"/> is unusable or missing, if the load left it out.</summary>
     public LandblockFault? FaultOf(CellId id)
@@ -99,7 +125,8 @@ public sealed class Landblock
     private long Estimate()
     {
         const long landCell = 224, envCell = 136, part = 72, shape = 88, portal = 48, building = 120;
-        long bytes = 160 + 7_600 + MemoryEstimate.Array(_landCells.Length, 8) + MemoryEstimate.Dictionary(_envCells.Count, 4, 8);
+        long bytes = 160 + 7_600 + MemoryEstimate.Array(_landCells.Length, 8) + MemoryEstimate.Dictionary(_envCells.Count, 4, 8)
+            + (_envCellByPart is { } byPart ? MemoryEstimate.Array(byPart.Length, 8) : 0);
         foreach (var l in _landCells)
             bytes += landCell + Colliders(l.StaticParts.Count, l.StaticShapes.Count);
         foreach (var c in _envCells.Values)
