@@ -21,15 +21,21 @@ public class CellGraphTests
             if (Delay) Thread.Sleep(2); // make concurrent first loads overlap
             var id = CellId.FromParts((byte)(landblock >> 8), (byte)landblock, CellId.LandBlockPart);
             var terrain = LandblockTerrain.FromHeights(id, new float[81]);
-            var cells = new LandCell[64];
-            for (int cx = 0; cx < 8; cx++)
-                for (int cy = 0; cy < 8; cy++)
-                {
-                    var (a, b) = terrain.CellTriangles(cx, cy);
-                    cells[cx * 8 + cy] = new LandCell(CellId.LandCell(id.LandblockX, id.LandblockY, cx, cy), a, b, null);
-                }
-            return new Landblock(landblock, terrain, cells, [], [], []);
+            return new Landblock(landblock, terrain, FlatLandCells(id, terrain), [], [], []);
         }
+    }
+
+    /// <summary>The 64 land cells of a landblock's terrain, with no buildings.</summary>
+    internal static LandCell[] FlatLandCells(CellId id, LandblockTerrain terrain)
+    {
+        var cells = new LandCell[64];
+        for (int cx = 0; cx < 8; cx++)
+            for (int cy = 0; cy < 8; cy++)
+            {
+                var (a, b) = terrain.CellTriangles(cx, cy);
+                cells[cx * 8 + cy] = new LandCell(CellId.LandCell(id.LandblockX, id.LandblockY, cx, cy), a, b, null);
+            }
+        return cells;
     }
 
     [Fact]

@@ -23,14 +23,7 @@ public class LandblockEnvCellLookupTests
     {
         var id = CellId.FromParts(0xA9, 0xB4, CellId.LandBlockPart);
         var terrain = LandblockTerrain.FromHeights(id, new float[81]);
-        var land = new LandCell[64];
-        for (int cx = 0; cx < 8; cx++)
-            for (int cy = 0; cy < 8; cy++)
-            {
-                var (a, b) = terrain.CellTriangles(cx, cy);
-                land[cx * 8 + cy] = new LandCell(CellId.LandCell(0xA9, 0xB4, cx, cy), a, b, null);
-            }
-        return new Landblock(Block, terrain, land, cells, [], []);
+        return new Landblock(Block, terrain, CellGraphTests.FlatLandCells(id, terrain), cells, [], []);
     }
 
     [Fact]
