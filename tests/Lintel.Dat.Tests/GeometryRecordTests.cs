@@ -4,7 +4,6 @@ using System.Text.Json;
 using CsCheck;
 using Lintel.Dat.IO;
 using Lintel.Dat.Records;
-using Lintel.Testing;
 using Xunit;
 
 namespace Lintel.Dat.Tests;

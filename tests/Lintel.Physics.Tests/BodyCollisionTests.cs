@@ -102,20 +102,15 @@ public class BodyCollisionTests
         var shadows = new ObjectShadows();
         var other = Body(graph, shadows, 70, 60.5f);
         var walker = Body(graph, shadows, 70, 59.5f);
-        void RoundTrip()
+        void Step(int i)
         {
-            for (int i = 0; i < 60; i++)
-            {
-                var v = new Vector3(i < 30 ? 4 : -4, 0, 0);
-                walker.Tick(1 / 30.0, v);
-                other.Tick(1 / 30.0, v);
-            }
+            var v = new Vector3(i < 30 ? 4 : -4, 0, 0);
+            walker.Tick(1 / 30.0, v);
+            other.Tick(1 / 30.0, v);
         }
-        RoundTrip(); // warm: JIT, the dictionary and the spare lists grown
+        for (int i = 0; i < 60; i++) Step(i); // warm: JIT, the dictionary and the spare lists grown
         Assert.True(walker.Position.Origin.X < 72 && other.Position.Origin.X < 72);
-        long before = GC.GetAllocatedBytesForCurrentThread();
-        RoundTrip();
-        Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
+        ThreadAllocations.AssertNoneInEachStep(60, Step);
         Assert.True(Horizontal(walker, other) >= 2 * Radius - 0.002f);
         Assert.Equal(2, shadows.In(walker.Cell!.Id).Count);
     }

@@ -119,14 +119,12 @@ public class TransitionAllocationTests : IClassFixture<BuildingWorld>
         }
         Walk(130, new Vector3(0, 3, 0));  // in through the door to room c (warms every path)
         Walk(130, new Vector3(0, -3, 0)); // and back out
-        long before = GC.GetAllocatedBytesForCurrentThread();
-        long transitions = body.TransitionCount;
-        Walk(130, new Vector3(0, 3, 0));
-        Walk(130, new Vector3(0, -3, 0));
         Walk(60, new Vector3(3, 0, 0));   // into a wall
-        long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
-        Assert.True(body.TransitionCount - transitions > 250);
-        Assert.Equal(0, bytes);
+        Walk(60, new Vector3(-3, 0, 0));  // and back
+        long transitions = body.TransitionCount;
+        // In to room c, back out, into a wall and back: each tick measured, the round walked again for the ticks a GC hit.
+        int rounds = ThreadAllocations.AssertNoneInEachStep(380, k => body.Tick(1 / 30.0, k < 130 ? new Vector3(0, 3, 0) : k < 260 ? new Vector3(0, -3, 0) : k < 320 ? new Vector3(3, 0, 0) : new Vector3(-3, 0, 0)));
+        Assert.True(body.TransitionCount - transitions > 250 * rounds);
     }
 }
 

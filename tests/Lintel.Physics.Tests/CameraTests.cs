@@ -177,9 +177,7 @@ public class CameraTests : IClassFixture<SampleWorldFixture>
         var near = new Position(inside.CellId, Head(body).Origin + new Vector3(0, -1, 0));
         var far = new Position(inside.CellId, Head(body).Origin + new Vector3(0, -4, 0));
         for (int i = 0; i < 20; i++) camera.Update(body, i % 2 == 0 ? near : far);
-        long before = GC.GetAllocatedBytesForCurrentThread();
-        for (int i = 0; i < 100; i++) camera.Update(body, i % 2 == 0 ? near : far);
-        Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
+        ThreadAllocations.AssertNoneInEachStep(100, i => camera.Update(body, i % 2 == 0 ? near : far));
     }
 
     [Fact]

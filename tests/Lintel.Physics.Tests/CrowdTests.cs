@@ -148,52 +148,25 @@ public class CrowdTests
             walk[i] = new Vector3(i % 2 == 0 ? 1 : -1, 0, 0);
         }
         for (int i = 0; i < 60; i++) crowd.Tick(1 / 30.0, walk);
-        var ticks = new TickAllocations();
-        for (int i = 0; i < 60; i++) ticks.Measure(() => crowd.Tick(1 / 30.0, walk));
-        ticks.AssertNoneOnceCompiled(60);
+        // Each tick measured on its own; the crowd steps on until 54 ticks could be measured free of the runtime's own work.
+        var ticks = new ThreadAllocations();
+        for (int i = 0; i < 600 && ticks.Trusted < 54; i++) ticks.Measure(() => crowd.Tick(1 / 30.0, walk));
+        ticks.AssertNone(atLeast: 54);
 
         // A wandering crowd, packed tight (about three bodies per land cell): cells fill and empty, some reach more
         // bodies than ever before, bodies move between landblocks — and still nothing is allocated.
         using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 800, landblocks: 4, workers: 1, seed: 3);
         for (int i = 0; i < 30; i++) run.Step();
         int peakBefore = PeakBodiesInACell(run.Crowd);
-        ticks = new TickAllocations();
+        ticks = new ThreadAllocations();
         int peak = 0;
-        for (int i = 0; i < 150; i++)
+        for (int i = 0; i < 1_500 && (ticks.Trusted < 135 || i < 150); i++)
         {
             ticks.Measure(run.Step);
             if (i % 10 == 9) peak = Math.Max(peak, PeakBodiesInACell(run.Crowd)); // the look itself is not the crowd's
         }
-        ticks.AssertNoneOnceCompiled(150);
+        ticks.AssertNone(atLeast: 135);
         Assert.True(peak > peakBefore, $"the run should crowd some cell beyond its warm-up peak of {peakBefore} (saw {peak})");
-    }
-
-    /// <summary>
-    /// Bytes each tick allocates on this thread, counting only the ticks in which this thread compiled no method. The
-    /// first call of a method compiles it on the calling thread (an on-stack replacement too), and what the runtime
-    /// allocates for that is the JIT's, not the crowd's; which tick that falls in depends on what the other tests in
-    /// this process have compiled already, so without this the test failed now and then (5,840 B in one tick of 150).
-    /// </summary>
-    private sealed class TickAllocations
-    {
-        private readonly System.Text.StringBuilder _allocating = new();
-        private int _compiledIn;
-
-        public void Measure(Action tick)
-        {
-            long jit = System.Runtime.JitInfo.GetCompiledMethodCount(currentThread: true);
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            tick();
-            long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
-            if (System.Runtime.JitInfo.GetCompiledMethodCount(currentThread: true) != jit) _compiledIn++;
-            else if (bytes != 0) _allocating.Append($"{bytes} B in a tick that compiled nothing; ");
-        }
-
-        public void AssertNoneOnceCompiled(int measured)
-        {
-            Assert.True(_allocating.Length == 0, _allocating.ToString());
-            Assert.True(_compiledIn <= measured / 10, $"this thread compiled methods in {_compiledIn} of {measured} ticks: too few were measured");
-        }
     }
 
     private static int PeakBodiesInACell(BodyCrowd crowd)

@@ -123,9 +123,7 @@ public class MissileTests : IClassFixture<SampleWorldFixture>
         var sweeper = new ShapeSweeper(_w.Graph);
         var from = Place("cottage.vestibule", 1);
         for (int i = 0; i < 5; i++) sweeper.Shoot(from, new Vector3(0, 20, 0));
-        long before = GC.GetAllocatedBytesForCurrentThread();
-        for (int i = 0; i < 20; i++) sweeper.Shoot(from, new Vector3(i % 2 == 0 ? 10 : -10, 20, 0));
-        Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
+        ThreadAllocations.AssertNoneInEachStep(20, i => sweeper.Shoot(from, new Vector3(i % 2 == 0 ? 10 : -10, 20, 0)));
         Assert.Throws<ArgumentException>(() => sweeper.Shoot(from, new Vector3(float.NaN, 0, 0)));
         Assert.Throws<ArgumentException>(() => sweeper.Shoot(from, Vector3.UnitX, radius: 0));
         Assert.Throws<ArgumentException>(() => sweeper.Shoot(from, Vector3.UnitX, seconds: -1));

@@ -50,22 +50,35 @@ public class ObjectShadowsTests
     [Fact]
     public void MovingBodiesBetweenCellsAllocatesNothingWithinTheReservedRoom()
     {
-        var shadows = new ObjectShadows();
-        var b = Bodies(shadows, 40);
-        shadows.EnsureCapacity(40);
-        // Many cells of one body each, then all forty crowded into one cell, then spread again: the most cells and
-        // the longest list come after the room was reserved, never before.
-        long before = GC.GetAllocatedBytesForCurrentThread();
-        for (int i = 0; i < b.Length; i++) shadows.Add(CellId.LandCell(0x40, 0x41, i / 8, i % 8), b[i]);
-        for (int i = 0; i < b.Length; i++)
+        // A fresh registry each attempt (an attempt the runtime skewed is set aside, see ThreadAllocations): the room
+        // must be enough the first time the registry grows into it.
+        for (int attempt = 0; ; attempt++)
         {
-            shadows.Remove(CellId.LandCell(0x40, 0x41, i / 8, i % 8), b[i]);
-            shadows.Add(B, b[i]);
+            var shadows = new ObjectShadows();
+            var b = Bodies(shadows, 40);
+            shadows.EnsureCapacity(40);
+            // Many cells of one body each, then all forty crowded into one cell, then spread again: the most cells and
+            // the longest list come after the room was reserved, never before.
+            var (bytes, trusted) = ThreadAllocations.MeasureOnce(() =>
+            {
+                for (int i = 0; i < b.Length; i++) shadows.Add(CellId.LandCell(0x40, 0x41, i / 8, i % 8), b[i]);
+                for (int i = 0; i < b.Length; i++)
+                {
+                    shadows.Remove(CellId.LandCell(0x40, 0x41, i / 8, i % 8), b[i]);
+                    shadows.Add(B, b[i]);
+                }
+                for (int i = b.Length - 1; i >= 0; i -= 3) shadows.Remove(B, b[i]);
+            });
+            Assert.Equal(b.Where((_, i) => (b.Length - 1 - i) % 3 != 0), shadows.In(B));
+            if (!trusted)
+            {
+                Assert.True(attempt < 50, "no attempt could be measured without a JIT compile or a GC pause");
+                continue;
+            }
+            Assert.Equal(0, bytes);
+            break;
         }
-        for (int i = b.Length - 1; i >= 0; i -= 3) shadows.Remove(B, b[i]);
-        Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
-        Assert.Equal(b.Where((_, i) => (b.Length - 1 - i) % 3 != 0), shadows.In(B));
-        Assert.Throws<ArgumentOutOfRangeException>(() => shadows.EnsureCapacity(-1));
+        Assert.Throws<ArgumentOutOfRangeException>(() => new ObjectShadows().EnsureCapacity(-1));
     }
 
     [Fact]

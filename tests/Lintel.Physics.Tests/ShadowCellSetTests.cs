@@ -39,13 +39,14 @@ public class ShadowCellSetTests
     {
         var set = default(ShadowCellSet);
         for (int i = 0; i < 20; i++) set.AddUnique(Cell(i));
-        long before = GC.GetAllocatedBytesForCurrentThread();
-        for (int round = 0; round < 100; round++)
+        ThreadAllocations.AssertNone(() =>
         {
-            set.Clear();
-            for (int i = 0; i < 20; i++) set.AddUnique(Cell(i));
-        }
-        Assert.Equal(0, GC.GetAllocatedBytesForCurrentThread() - before);
+            for (int round = 0; round < 100; round++)
+            {
+                set.Clear();
+                for (int i = 0; i < 20; i++) set.AddUnique(Cell(i));
+            }
+        });
         Assert.Equal(20, set.Count);
     }
 }

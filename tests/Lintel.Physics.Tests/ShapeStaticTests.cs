@@ -263,22 +263,17 @@ public sealed class ShapeStaticTests
     {
         using var world = Hall(out var hall, (Post, new(0, 5, 0)), (Stool, new(-3, 5, 0)), (Ball, new(3, 5, 0)));
         var body = new PhysicsBody(world.Graph, TerrainWorld.Person);
-        Span<float> lanes = [0.4f, -3f, 3.3f]; // round the post, over the stool, round the ball
-        void Lap(Span<float> xs)
+        float[] lanes = [0.4f, -3f, 3.3f]; // round the post, over the stool, round the ball
+        // A lap is three lanes of 61 steps: placed at the lane's start, then 60 ticks down it.
+        void Step(int k)
         {
-            foreach (float x in xs)
-            {
-                body.Place(new Position(hall, Origin + new Vector3(x, 8, 0)));
-                for (int i = 0; i < 60; i++) body.Tick(1 / 30.0, new Vector3(0, -2.5f, 0));
-            }
+            if (k % 61 == 0) body.Place(new Position(hall, Origin + new Vector3(lanes[k / 61], 8, 0)));
+            else body.Tick(1 / 30.0, new Vector3(0, -2.5f, 0));
         }
-        Lap(lanes);
-        long before = GC.GetAllocatedBytesForCurrentThread();
+        for (int k = 0; k < 183; k++) Step(k);
         long transitions = body.TransitionCount;
-        Lap(lanes);
-        long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
-        Assert.True(body.TransitionCount - transitions > 150);
-        Assert.Equal(0, bytes);
+        int rounds = ThreadAllocations.AssertNoneInEachStep(183, Step);
+        Assert.True(body.TransitionCount - transitions > 150 * rounds);
     }
 
     [Fact]

@@ -58,14 +58,12 @@ public class AllocationTests
         for (int i = 0; i < 400; i++) Frame();
         var cell = s.Body.CellId;
         fewestCellSteps = int.MaxValue;
-        long before = GC.GetAllocatedBytesForCurrentThread();
         int bytes = 0;
-        for (int i = 0; i < 300; i++) bytes += Frame();
-        long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+        // 300 frames a round (a whole number of turns and pitch sweeps, so every round walks the same), each measured.
+        ThreadAllocations.AssertNoneInEachStep(300, _ => bytes += Frame());
         Assert.Equal(cell, s.Body.CellId); // the walk stayed in its cell (a crossing formats a message)
         Assert.True(bytes > 0);
         Assert.True(fewestCellSteps >= minCellSteps, $"a frame saw only {fewestCellSteps} cell step(s)");
-        Assert.Equal(0, allocated);
         return s;
     }
 }

@@ -136,9 +136,7 @@ public class PViewTests : IClassFixture<LineWorld>
         var root = _w.Graph.GetEnvCell(_w.A)!;
         var cam = LineWorld.Cam(99, 100, 1.6f, 0);
         for (int i = 0; i < 50; i++) pv.ConstructView(cam, root);
-        long before = GC.GetAllocatedBytesForCurrentThread();
-        for (int i = 0; i < 1000; i++) pv.ConstructView(cam with { YawDegrees = i % 360 }, root);
-        Assert.Equal(before, GC.GetAllocatedBytesForCurrentThread());
+        ThreadAllocations.AssertNoneInEachStep(360, i => pv.ConstructView(cam with { YawDegrees = i }, root));
         Assert.True(pv.VisibleCount >= 1);
     }
 

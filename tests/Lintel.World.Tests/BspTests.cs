@@ -2,7 +2,6 @@ using System.Numerics;
 using CsCheck;
 using Lintel.Dat;
 using Lintel.Dat.Records;
-using Lintel.Testing;
 using Lintel.World.Bsp;
 using Xunit;
 
@@ -988,10 +987,7 @@ public class BspTests
         }
 
         Run(20_000); // warm-up (tiering)
-        long before = GC.GetAllocatedBytesForCurrentThread();
-        Run(10_000);
-        long after = GC.GetAllocatedBytesForCurrentThread();
-        Assert.Equal(before, after);
+        ThreadAllocations.AssertNone(() => Run(1_000), trusted: 10);
         Assert.NotEqual(0, sink);
     }
 }

@@ -1,7 +1,6 @@
 using System.Numerics;
 using CsCheck;
 using Lintel.Dat.Records;
-using Lintel.Testing;
 using Lintel.World.Terrain;
 using Xunit;
 
