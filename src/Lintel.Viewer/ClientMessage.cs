@@ -14,7 +14,7 @@ internal sealed class ClientMessageException(string message) : Exception(message
 /// <param name="Yaw">Heading in degrees (0 north, 90 east).</param>
 /// <param name="Pitch">Degrees up, −89 … 89.</param>
 /// <param name="Walk">Walk instead of run (shift).</param>
-/// <param name="Jump">Jump when next on the ground.</param>
+/// <param name="Jump">The jump key is held: held on the ground it charges the jump, released it jumps (retail).</param>
 internal readonly record struct InputState(float Forward, float Strafe, float Yaw, float Pitch, bool Walk, bool Jump);
 
 internal abstract record ClientMessage
@@ -30,11 +30,29 @@ internal abstract record ClientMessage
     /// <summary>The page's canvas shape and field of view.</summary>
     public sealed record Viewport(float Aspect, float Fov) : ClientMessage;
 
+    /// <summary>The deepest nesting a message may have (a message is one object of scalars and one array).</summary>
+    public const int MaxDepth = 4;
+
     /// <summary>
     /// Parses one text message. Unknown types, missing or non-finite fields and out-of-range values are a
-    /// <see cref="ClientMessageException"/> saying what is wrong; nothing else escapes.
+    /// <see cref="ClientMessageException"/> saying what is wrong; nothing else escapes — not invalid UTF-8, a lone
+    /// surrogate escaped in a name or a value, nesting past <see cref="MaxDepth"/> nor a number past a float's range.
     /// </summary>
     public static ClientMessage Parse(ReadOnlySpan<byte> utf8)
+    {
+        try
+        {
+            return ParseChecked(utf8);
+        }
+        catch (Exception e) when (e is InvalidOperationException or FormatException or ArgumentException or JsonException)
+        {
+            // System.Text.Json throws these when it unescapes text that is no text (a property name "\ud800" makes
+            // TryGetProperty throw InvalidOperationException): found by fuzzing, fuzz/corpus/viewer-message.
+            throw new ClientMessageException($"not a valid message: {e.Message}");
+        }
+    }
+
+    private static ClientMessage ParseChecked(ReadOnlySpan<byte> utf8)
     {
         if (utf8.Length > MaxBytes) throw new ClientMessageException($"message of {utf8.Length} bytes; at most {MaxBytes}");
         // JsonDocument only checks UTF-8 inside a string when the string is read, and then throws InvalidOperationException.
@@ -42,7 +60,7 @@ internal abstract record ClientMessage
         JsonDocument doc;
         try
         {
-            doc = JsonDocument.Parse(utf8.ToArray(), new JsonDocumentOptions { MaxDepth = 4 });
+            doc = JsonDocument.Parse(utf8.ToArray(), new JsonDocumentOptions { MaxDepth = MaxDepth });
         }
         catch (JsonException e)
         {
@@ -61,7 +79,7 @@ internal abstract record ClientMessage
                     Bool(root, "walk"), Bool(root, "jump"))),
                 "teleport" => ParseTeleport(root),
                 "viewport" => new Viewport(Range(Num(root, "aspect", 16f / 9), 0.2f, 5, "aspect"), Range(Num(root, "fov", 70), 20, 120, "fov")),
-                _ => throw new ClientMessageException($"unknown message type \"{type}\""),
+                _ => throw new ClientMessageException($"unknown message type \"{Shorten(type)}\""),
             };
         }
     }
@@ -70,7 +88,7 @@ internal abstract record ClientMessage
     {
         if (Str(root, "place") is string place) return new Teleport(place, CellId.None, default);
         string cellText = Str(root, "cell") ?? throw new ClientMessageException("teleport needs \"place\" or \"cell\" and \"position\"");
-        if (!CellId.TryParse(cellText, out var cell) || !cell.IsInRange) throw new ClientMessageException($"\"{cellText}\" is not a cell id");
+        if (!CellId.TryParse(cellText, out var cell) || !cell.IsInRange) throw new ClientMessageException($"\"{Shorten(cellText)}\" is not a cell id");
         if (!root.TryGetProperty("position", out var p) || p.ValueKind != JsonValueKind.Array || p.GetArrayLength() != 3)
             throw new ClientMessageException("\"position\" must be [x, y, z]");
         var v = new float[3];
@@ -97,6 +115,9 @@ internal abstract record ClientMessage
         }
     }
 
+    /// <summary>What a client sent, cut to 40 characters for an error reply (a reply never grows with the message).</summary>
+    internal static string Shorten(string text) => text.Length <= 40 ? text : string.Concat(text.AsSpan(0, 40), "…");
+
     private static bool Bool(JsonElement o, string name) =>
         o.TryGetProperty(name, out var v) && (v.ValueKind switch
         {
@@ -109,7 +130,7 @@ internal abstract record ClientMessage
     {
         if (!o.TryGetProperty(name, out var v)) return fallback;
         if (v.ValueKind != JsonValueKind.Number || !v.TryGetSingle(out float f) || !float.IsFinite(f))
-            throw new ClientMessageException($"\"{name}\" must be a finite number, got {v.GetRawText()}");
+            throw new ClientMessageException($"\"{name}\" must be a finite number, got {Shorten(v.GetRawText())}");
         return f;
     }
 

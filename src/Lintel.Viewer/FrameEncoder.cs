@@ -7,7 +7,11 @@ using Lintel.World.Cells;
 namespace Lintel.Viewer;
 
 /// <summary>What a frame says about the session's own body, beside the plan (for the HUD and the camera).</summary>
-internal readonly record struct FrameBody(uint Tick, CellId Cell, Vector3 Position, float Yaw, bool OnWalkable, bool InContact, uint PViewNanoseconds);
+/// <param name="Cell">The body's physics cell.</param>
+/// <param name="EyeCell">The eye's cell, PView's root (carried from the body's by the first-person camera).</param>
+/// <param name="JumpCharge">How far the held jump is charged, 0…1.</param>
+/// <param name="Charging">The jump key is held and charging.</param>
+internal readonly record struct FrameBody(uint Tick, CellId Cell, CellId EyeCell, Vector3 Position, float Yaw, bool OnWalkable, bool InContact, float JumpCharge, bool Charging, uint PViewNanoseconds);
 
 /// <summary>Names the bodies of a frame: the wire id of the session owning a body, and its heading.</summary>
 internal interface IBodyDirectory
@@ -24,7 +28,7 @@ internal interface IBodyDirectory
 internal sealed class FrameEncoder
 {
     public const byte FrameMessage = 1;
-    public const byte FormatVersion = 1;
+    public const byte FormatVersion = 2;
     public const float NdcScale = 32767f;
 
     /// <summary>Step kinds on the wire.</summary>
@@ -44,13 +48,15 @@ internal sealed class FrameEncoder
         var camera = plan.Camera;
         U8(FrameMessage);
         U8(FormatVersion);
-        ushort flags = (ushort)((plan.LandscapeDrawn ? 1 : 0) | (body.OnWalkable ? 2 : 0) | (body.InContact ? 4 : 0));
+        ushort flags = (ushort)((plan.LandscapeDrawn ? 1 : 0) | (body.OnWalkable ? 2 : 0) | (body.InContact ? 4 : 0) | (body.Charging ? 8 : 0));
         U16(flags);
         U32(body.Tick);
         U32(body.Cell.Value);
         V3(body.Position);
         F32(body.Yaw);
         U32(body.PViewNanoseconds);
+        U32(body.EyeCell.Value);
+        U8((byte)MathF.Round(Math.Clamp(body.JumpCharge, 0f, 1f) * 255));
         U16(camera.Landblock);
         V3(camera.Eye);
         F32(camera.YawDegrees);
@@ -124,6 +130,9 @@ internal sealed class FrameEncoder
         foreach (ref readonly var o in objects)
         {
             if (o.Kind != CellObjectKind.Body || count == byte.MaxValue || !bodies.TryGetBody(o.Owner, out ushort id, out float yaw)) continue;
+            // A body shadowed into two of the step's cells (the landscape step holds every land cell: one standing on
+            // a cell line is in both) is one body on the wire.
+            if (Listed(bodiesAt + 1, count, id)) continue;
             U16(id);
             U16(o.Landblock);
             V3(o.Frame.Origin);
@@ -132,6 +141,17 @@ internal sealed class FrameEncoder
         }
         _buffer[bodiesAt] = (byte)count;
     }
+
+    /// <summary>The step's first <paramref name="count"/> bodies, written from <paramref name="at"/>, include <paramref name="id"/>.</summary>
+    private bool Listed(int at, int count, ushort id)
+    {
+        for (int k = 0; k < count; k++)
+            if (BinaryPrimitives.ReadUInt16LittleEndian(_buffer.AsSpan(at + k * BodyBytes)) == id) return true;
+        return false;
+    }
+
+    /// <summary>A body on the wire: id, landblock, position, heading.</summary>
+    private const int BodyBytes = 2 + 2 + 12 + 4;
 
     private static short Ndc(float v) => (short)MathF.Round(Math.Clamp(v, -1f, 1f) * NdcScale);
 

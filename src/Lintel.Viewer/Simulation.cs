@@ -83,9 +83,13 @@ internal sealed class Simulation : IBodyDirectory, IDisposable
         ushort id = _nextId++;
         if (_nextId == 0) _nextId = 1;
         float eye = _world.BodyShape.Height > 0.5f ? _world.BodyShape.Height * 0.9f : 1.6f;
-        var session = new ViewerSession(id, body, new PView(_world.Graph, _shadows), eye);
+        var session = new ViewerSession(id, body, new PView(_world.Graph, _shadows), new ViewerCamera(_world.Graph, _shadows), eye);
         PlaceAtStart(session, place);
-        body.CellChanged += (_, e) => session.Post(JsonSerializer.Serialize(new { type = "cell", from = e.OldCell.ToString(), to = e.NewCell.ToString(), tick = _tick }));
+        body.CellChanged += (_, e) =>
+        {
+            // A teleport says where it went in its own message; a crossing says it in this one.
+            if (!session.Teleporting) session.Post(JsonSerializer.Serialize(new { type = "cell", from = e.OldCell.ToString(), to = e.NewCell.ToString(), tick = _tick }));
+        };
         _sessions.Add(session);
         _byBody[body] = session;
         Interlocked.Increment(ref _sessionCount);
@@ -110,7 +114,7 @@ internal sealed class Simulation : IBodyDirectory, IDisposable
             switch (message)
             {
                 case ClientMessage.Input i:
-                    session.Input = i.State;
+                    session.ApplyInput(i.State, _tick);
                     break;
                 case ClientMessage.Viewport v:
                     session.Aspect = v.Aspect;
@@ -135,9 +139,23 @@ internal sealed class Simulation : IBodyDirectory, IDisposable
 
     private void Teleport(ViewerSession session, ClientMessage.Teleport t)
     {
+        session.Teleporting = true;
+        try
+        {
+            Place(session, t);
+        }
+        finally
+        {
+            session.Teleporting = false;
+        }
+        session.Post(JsonSerializer.Serialize(new { type = "teleported", cell = session.Body.CellId.ToString(), tick = _tick }));
+    }
+
+    private void Place(ViewerSession session, ClientMessage.Teleport t)
+    {
         if (t.Place != null)
         {
-            var place = _world.Manifest?.FindPlace(t.Place) ?? throw new ClientMessageException($"no place \"{t.Place}\" in this world");
+            var place = _world.Manifest?.FindPlace(t.Place) ?? throw new ClientMessageException($"no place \"{ClientMessage.Shorten(t.Place)}\" in this world");
             session.Body.Place(new Position(place.CellId, new AFrame(place.Point, Quaternion.Identity)));
         }
         else
@@ -146,13 +164,12 @@ internal sealed class Simulation : IBodyDirectory, IDisposable
                 throw new ClientMessageException($"cell {t.Cell} is not in this world");
             session.Body.Place(new Position(t.Cell, new AFrame(t.Position, Quaternion.Identity)));
         }
-        session.Post(JsonSerializer.Serialize(new { type = "teleported", cell = session.Body.CellId.ToString(), tick = _tick }));
     }
 
     private void PlaceAtStart(ViewerSession session, string? name)
     {
         var places = _world.Manifest?.Places ?? [];
-        var requested = name != null ? _world.Manifest?.FindPlace(name) ?? throw new ClientMessageException($"no place \"{name}\" in this world") : null;
+        var requested = name != null ? _world.Manifest?.FindPlace(name) ?? throw new ClientMessageException($"no place \"{ClientMessage.Shorten(name)}\" in this world") : null;
         var order = new List<ManifestPlace>();
         if (requested != null) order.Add(requested);
         for (int k = 0; k < places.Count; k++) order.Add(places[(session.Id + k) % places.Count]);
@@ -260,16 +277,11 @@ internal sealed class Simulation : IBodyDirectory, IDisposable
         _frameTimes.Clear();
     });
 
-    /// <summary>Tick and per-frame server cost percentiles, in microseconds.</summary>
-    public object Stats() => new
-    {
-        sessions = SessionCount,
-        ticks = Ticks,
-        tick = _tickTimes.Summary(),
-        frame = _frameTimes.Summary(),
-        clientErrors = ClientErrors,
-        sessionFaults = SessionFaults,
-    };
+    /// <summary>Tick server cost percentiles, in microseconds.</summary>
+    public object TickSummary() => _tickTimes.Summary();
+
+    /// <summary>Per-frame (step + PView + encode) server cost percentiles, in microseconds.</summary>
+    public object FrameSummary() => _frameTimes.Summary();
 
     public void Dispose()
     {

@@ -1,5 +1,5 @@
-using System.Collections.Concurrent;
 using System.Numerics;
+using Microsoft.Extensions.Caching.Memory;
 using System.Text.Json;
 using Lintel.Dat.Records;
 using Lintel.Dat.Textures;
@@ -16,7 +16,8 @@ internal sealed class ApiException(int status, string message) : Exception(messa
 }
 
 /// <summary>
-/// The world as the page needs it, one JSON document (or PNG) per id, built once and cached: the manifest's places
+/// The world as the page needs it, one JSON document (or PNG) per id the world holds (404 for any other, never
+/// cached), kept in a cache bounded in bytes (the least recently used answer goes first): the manifest's places
 /// and views, landblocks (terrain, retail texture merging per land cell, building shells, outdoor statics, the map),
 /// EnvCells (geometry as the software renderer meshes it, portals, stab list, statics), models, surfaces and textures.
 /// Positions are in each record's own frame, as the dats give them; the page places them.
@@ -25,10 +26,21 @@ internal sealed class WorldApi
 {
     private static readonly JsonSerializerOptions Json = new() { PropertyNamingPolicy = JsonNamingPolicy.CamelCase };
     private readonly ViewerWorld _world;
-    private readonly ConcurrentDictionary<string, byte[]> _cache = new();
+    private readonly MemoryCache _cache;
     private readonly MeshCache _meshes = new();
 
-    public WorldApi(ViewerWorld world) => _world = world;
+    /// <param name="cacheBytes">The most bytes of answers kept.</param>
+    public WorldApi(ViewerWorld world, long cacheBytes = 64L << 20)
+    {
+        _world = world;
+        _cache = new MemoryCache(new MemoryCacheOptions { SizeLimit = cacheBytes, TrackStatistics = true, CompactionPercentage = 0.25 });
+    }
+
+    /// <summary>Bytes of answers held in the cache now.</summary>
+    public long CachedBytes => _cache.GetCurrentStatistics()?.CurrentEstimatedSize ?? 0;
+
+    /// <summary>Answers held in the cache now.</summary>
+    public long CachedEntries => _cache.GetCurrentStatistics()?.CurrentEntryCount ?? 0;
 
     public byte[] Health(int sessions) => Serialize(new
     {
@@ -166,12 +178,15 @@ internal sealed class WorldApi
     public byte[] SurfaceJson(string idText)
     {
         uint id = ParseId(idText, "surface");
+        if (id >> 24 != 0x08) throw new ApiException(400, $"0x{id:X8} is not a Surface id (0x08……)");
+        if (!_world.Source.Portal.Contains(id)) throw new ApiException(404, $"Surface 0x{id:X8} is not in this world");
         return Cached("surface" + id, () =>
         {
-            var m = _world.Assets.GetMaterial(id);
+            var m = Uncached().GetMaterial(id);
             return new
             {
-                color = new[] { m.Color.R, m.Color.G, m.Color.B },
+                // Numbers, not a byte array (which JSON would carry as base64).
+                color = new int[] { m.Color.R, m.Color.G, m.Color.B },
                 blend = m.Blend switch { MaterialBlend.AlphaTest => "alphatest", MaterialBlend.Translucent => "translucent", _ => "opaque" },
                 opacity = m.Opacity,
                 luminous = m.Luminous,
@@ -185,18 +200,21 @@ internal sealed class WorldApi
     public byte[] TexturePng(string idText)
     {
         uint id = ParseId(idText, "texture");
-        return _cache.GetOrAdd("tex" + id, _ =>
+        uint kind = id >> 24;
+        if (kind is not (0x08 or 0x05)) throw new ApiException(400, $"0x{id:X8} is neither a Surface (0x08……) nor a SurfaceTexture (0x05……)");
+        if (!_world.Source.Portal.Contains(id)) throw new ApiException(404, $"0x{id:X8} is not in this world");
+        return CachedBytesFor("tex" + id, () =>
         {
-            uint kind = id >> 24;
-            RgbaImage? image = kind switch
-            {
-                0x08 => _world.Assets.GetMaterial(id).ToImage(),
-                0x05 => DecodeSurfaceTexture(id),
-                _ => throw new ApiException(400, $"0x{id:X8} is neither a Surface (0x08……) nor a SurfaceTexture (0x05……)"),
-            };
+            RgbaImage? image = kind == 0x08 ? Uncached().GetMaterial(id).ToImage() : DecodeSurfaceTexture(id);
             return PngFile.Encode(image ?? throw new ApiException(404, $"0x{id:X8} has no texture"));
         });
     }
+
+    /// <summary>
+    /// A material source of its own for one answer: <see cref="ViewerWorld.Assets"/> keeps every material it decodes,
+    /// which would hold every texture ever asked for; the answer itself is what the bounded cache keeps.
+    /// </summary>
+    private DatAssetSource Uncached() => new(_world.Source.Portal);
 
     private RgbaImage DecodeSurfaceTexture(uint id)
     {
@@ -238,7 +256,16 @@ internal sealed class WorldApi
         return new { min = V(min), max = V(max) };
     }
 
-    private byte[] Cached(string key, Func<object> build) => _cache.GetOrAdd(key, _ => Serialize(build()));
+    private byte[] Cached(string key, Func<object> build) => CachedBytesFor(key, () => Serialize(build()));
+
+    /// <summary>The cached answer for <paramref name="key"/>, else built and cached with its size (an ApiException is not cached).</summary>
+    private byte[] CachedBytesFor(string key, Func<byte[]> build)
+    {
+        if (_cache.TryGetValue(key, out byte[]? hit) && hit != null) return hit;
+        var bytes = build();
+        _cache.Set(key, bytes, new MemoryCacheEntryOptions { Size = bytes.Length + key.Length * 2 + 64 });
+        return bytes;
+    }
 
     private static byte[] Serialize(object value) => JsonSerializer.SerializeToUtf8Bytes(value, Json);
 
@@ -258,7 +285,14 @@ internal sealed class WorldApi
     private static CellId ParseCell(string text) =>
         CellId.TryParse(text, out var id) && id.IsEnvCell ? id : throw new ApiException(400, $"'{text}' is not an EnvCell id (0xXXYY0100–0xXXYYFFFD)");
 
-    private static ushort ParseLandblock(string text) =>
-        CellIdLike.TryParseHex(text, out uint v) && v <= 0xFFFF && (v >> 8) <= 0xFE && (v & 0xFF) <= 0xFE ? (ushort)v
-        : CellId.TryParse(text, out var c) ? c.Landblock : throw new ApiException(400, $"'{text}' is not a landblock id (0xXXYY)");
+    /// <summary>A landblock id 0xXXYY (each part 0x00–0xFE), or a cell id naming one; anything else is a 400 naming the text.</summary>
+    private static ushort ParseLandblock(string text)
+    {
+        if (CellIdLike.TryParseHex(text, out uint v) && v <= 0xFFFF)
+        {
+            if ((v >> 8) <= 0xFE && (v & 0xFF) <= 0xFE) return (ushort)v;
+            throw new ApiException(400, $"'{text}' is not a landblock id: 0x{v:X4} has a part past 0xFE");
+        }
+        return CellId.TryParse(text, out var c) && c.IsInRange ? c.Landblock : throw new ApiException(400, $"'{text}' is not a landblock id (0xXXYY)");
+    }
 }

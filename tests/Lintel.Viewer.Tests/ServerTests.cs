@@ -12,7 +12,7 @@ using Xunit;
 namespace Lintel.Viewer.Tests;
 
 /// <summary>A decoded frame message (an independent reader of docs/viewer-protocol.md).</summary>
-internal sealed record WireFrame(uint Tick, uint Cell, Vector3 Position, bool Landscape, ushort CameraLandblock, Vector3 Eye, float Yaw, List<WireStep> Steps, int Bytes)
+internal sealed record WireFrame(uint Tick, uint Cell, uint EyeCell, Vector3 Position, bool Landscape, bool Charging, float Charge, ushort CameraLandblock, Vector3 Eye, float Yaw, List<WireStep> Steps, int Bytes)
 {
     public static WireFrame Decode(ReadOnlySpan<byte> b)
     {
@@ -23,12 +23,14 @@ internal sealed record WireFrame(uint Tick, uint Cell, Vector3 Position, bool La
         uint U32(ReadOnlySpan<byte> s) { var v = BinaryPrimitives.ReadUInt32LittleEndian(s[o..]); o += 4; return v; }
         float F32(ReadOnlySpan<byte> s) { var v = BinaryPrimitives.ReadSingleLittleEndian(s[o..]); o += 4; return v; }
         Assert.Equal(1, U8(b));
-        Assert.Equal(1, U8(b));
+        Assert.Equal(2, U8(b));
         ushort flags = U16(b);
         uint tick = U32(b), cell = U32(b);
         var pos = new Vector3(F32(b), F32(b), F32(b));
         F32(b);
         U32(b);
+        uint eyeCell = U32(b);
+        float charge = U8(b) / 255f;
         ushort lb = U16(b);
         var eye = new Vector3(F32(b), F32(b), F32(b));
         float yaw = F32(b);
@@ -74,7 +76,7 @@ internal sealed record WireFrame(uint Tick, uint Cell, Vector3 Position, bool La
             steps.Add(new WireStep(kind, stepCell, polys, statics, bodies));
         }
         Assert.Equal(b.Length, o);
-        return new WireFrame(tick, cell, pos, (flags & 1) != 0, lb, eye, yaw, steps, b.Length);
+        return new WireFrame(tick, cell, eyeCell, pos, (flags & 1) != 0, (flags & 8) != 0, charge, lb, eye, yaw, steps, b.Length);
     }
 }
 
@@ -219,14 +221,15 @@ public class ServerTests : IClassFixture<ViewerFixture>
     {
         await using var c = await TestClient.ConnectAsync(_f.Url, "place=cottage.door-inside");
         await c.SendAsync("{\"type\":\"input\",\"yaw\":180,\"pitch\":0}");
-        await c.WaitAsync(() => c.FrameCount > 5 && Math.Abs(c.LastFrame.Yaw - 180) < 0.01f);
+        try { await c.WaitAsync(() => c.FrameCount > 5 && Math.Abs(c.LastFrame.Yaw - 180) < 0.01f); } catch (TimeoutException) { throw new Exception($"frames {c.FrameCount} yaw {(c.FrameCount > 0 ? c.LastFrame.Yaw : -1)} texts {string.Join(";", c.Texts)}"); }
         var f = c.LastFrame;
         Assert.Equal(0xA9B40100u, f.Cell);
         Assert.True(f.Landscape);
         Assert.True(f.Bytes < 600, $"a cottage frame is a few hundred bytes ({f.Bytes})");
         // The same plan, rebuilt here from the same camera and root, matches step for step (regions to 1/32767 of the screen).
         var camera = new Camera(f.CameraLandblock, f.Eye, f.Yaw, 0, 70, 16f / 9);
-        var plan = new PView(_f.World.Graph).BuildFrame(camera, new CellId(f.Cell));
+        Assert.Equal(f.Cell, f.EyeCell); // standing in the vestibule, the eye is in the body's cell
+        var plan = new PView(_f.World.Graph).BuildFrame(camera, new CellId(f.EyeCell));
         Assert.Equal(plan.Steps.Count, f.Steps.Count);
         for (int i = 0; i < plan.Steps.Count; i++)
         {
