@@ -116,6 +116,7 @@ internal sealed class WorldApi
             {
                 id = Hex16(id),
                 heights = t.Heights.ToArray().Select(h => MathF.Round(h, 3)),
+                normals = Normals(id),
                 colors,
                 cells,
                 flatDungeon = t.AllHeightsZero && block.Buildings.Count == 0 && block.EnvCells.Count > 0,
@@ -131,6 +132,44 @@ internal sealed class WorldApi
                 envCells = block.EnvCells.OrderBy(c => c.Id.Value).Select(c => new { id = c.Id.ToString(), bounds = Bounds(c), seenOutside = c.SeenOutside }),
             };
         });
+    }
+
+    /// <summary>
+    /// The terrain's vertex normals (9×9 × xyz, index <c>vx·9 + vy</c>): the heightfield's gradient by central
+    /// differences over 24 m, reaching into the neighbouring landblocks where the world has them, so a vertex on a cell
+    /// or landblock edge has one normal for every triangle round it (lit without seams).
+    /// </summary>
+    private float[] Normals(ushort id)
+    {
+        int bx = id >> 8, by = id & 0xFF;
+        var blocks = new Lintel.World.Terrain.LandblockTerrain?[3, 3];
+        for (int dx = -1; dx <= 1; dx++)
+            for (int dy = -1; dy <= 1; dy++)
+            {
+                int x = bx + dx, y = by + dy;
+                if (x is >= 0 and <= 0xFE && y is >= 0 and <= 0xFE) blocks[dx + 1, dy + 1] = _world.Graph.GetLandblock((ushort)(x << 8 | y))?.Terrain;
+            }
+        // The height at vertex (vx, vy) of this landblock's grid, vx and vy in -1..9; null where no landblock has it.
+        float? H(int vx, int vy)
+        {
+            int dx = vx < 0 ? -1 : vx > 8 ? 1 : 0, dy = vy < 0 ? -1 : vy > 8 ? 1 : 0;
+            var t = blocks[dx + 1, dy + 1];
+            if (t == null) return null;
+            return t.Heights[(vx - dx * 8) * 9 + (vy - dy * 8)];
+        }
+        var normals = new float[81 * 3];
+        for (int vx = 0; vx <= 8; vx++)
+            for (int vy = 0; vy <= 8; vy++)
+            {
+                float h = H(vx, vy)!.Value;
+                float Slope(float? before, float? after) =>
+                    before is { } b && after is { } a ? (a - b) / (2 * LandDefs.CellLength) : after is { } a1 ? (a1 - h) / LandDefs.CellLength : before is { } b1 ? (h - b1) / LandDefs.CellLength : 0;
+                var n = Vector3.Normalize(new Vector3(-Slope(H(vx - 1, vy), H(vx + 1, vy)), -Slope(H(vx, vy - 1), H(vx, vy + 1)), 1));
+                normals[(vx * 9 + vy) * 3] = R(n.X);
+                normals[(vx * 9 + vy) * 3 + 1] = R(n.Y);
+                normals[(vx * 9 + vy) * 3 + 2] = R(n.Z);
+            }
+        return normals;
     }
 
     public byte[] CellJson(string idText)
@@ -191,6 +230,8 @@ internal sealed class WorldApi
                 opacity = m.Opacity,
                 luminous = m.Luminous,
                 texture = m.HasTexture,
+                // The texture's mean colour: what a page draws while the texture is on its way.
+                average = m.HasTexture && m.ToImage() is { } image ? Average(image) : null,
                 fallback = m.IsFallback,
             };
         });
@@ -215,6 +256,21 @@ internal sealed class WorldApi
     /// which would hold every texture ever asked for; the answer itself is what the bounded cache keeps.
     /// </summary>
     private DatAssetSource Uncached() => new(_world.Source.Portal);
+
+    private static int[] Average(RgbaImage image)
+    {
+        long r = 0, g = 0, b = 0, n = 0;
+        var px = image.Pixels;
+        for (int i = 0; i + 3 < px.Length; i += 4)
+        {
+            if (px[i + 3] < 128) continue; // holes of a clip map are not its colour
+            r += px[i];
+            g += px[i + 1];
+            b += px[i + 2];
+            n++;
+        }
+        return n == 0 ? [255, 255, 255] : [(int)(r / n), (int)(g / n), (int)(b / n)];
+    }
 
     private RgbaImage DecodeSurfaceTexture(uint id)
     {

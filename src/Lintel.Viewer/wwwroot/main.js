@@ -60,10 +60,16 @@ async function start() {
   let yaw = parseFloat(params.get('yaw') ?? 'NaN'), pitch = parseFloat(params.get('pitch') ?? '0');
   if (!Number.isFinite(pitch)) pitch = 0;
   const look = { yaw, pitch };
-  let jump = false;
-  addEventListener('keydown', e => { if (e.target.tagName === 'SELECT') return; keys.add(e.code); if (e.code === 'Space') { jump = true; e.preventDefault(); } });
-  addEventListener('keyup', e => keys.delete(e.code));
-  addEventListener('blur', () => keys.clear());
+  // Jump as retail: held, it charges (the server measures the charge and the HUD shows it); released, it jumps. The
+  // key's edges are sent at once, not at the next input tick, so a quick tap is never lost.
+  addEventListener('keydown', e => {
+    if (e.target.tagName === 'SELECT') return;
+    const fresh = !keys.has(e.code);
+    keys.add(e.code);
+    if (e.code === 'Space') { e.preventDefault(); if (fresh) sendInput(true); }
+  });
+  addEventListener('keyup', e => { const was = keys.delete(e.code); if (e.code === 'Space' && was) sendInput(true); });
+  addEventListener('blur', () => { const jumping = keys.has('Space'); keys.clear(); if (jumping) sendInput(true); });
   canvas.addEventListener('click', () => canvas.requestPointerLock?.());
   addEventListener('mousemove', e => {
     if (document.pointerLockElement !== canvas) return;
@@ -90,10 +96,14 @@ async function start() {
   const send = (m) => { if (ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(m)); };
   state.send = send;
   ws.onopen = () => { state.connected = true; sendViewport(); };
-  ws.onclose = () => {
+  ws.onclose = (e) => {
     state.connected = false;
     state.closed = true;
-    fail('The Lintel server went away (the connection closed). Start `lintel serve` again and reload this page.');
+    state.closeReason = e.reason;
+    if (state.failure) return; // the server already said why (a refused place, a fault)
+    fail(e.reason
+      ? `The Lintel server closed this session: ${e.reason}. Reload this page to start again.`
+      : 'The Lintel server went away (the connection closed). Start `lintel serve` again and reload this page.');
   };
   ws.onmessage = (e) => {
     if (typeof e.data === 'string') return onText(JSON.parse(e.data));
@@ -112,7 +122,7 @@ async function start() {
     if (m.type === 'hello') { state.self = m.session; state.hello = m; }
     else if (m.type === 'cell') { cellTick = m.tick; logCell(`${m.from} → ${m.to}`, m); showCell(parseInt(m.to, 16)); } // never dropped, unlike a frame
     else if (m.type === 'teleported') { cellTick = m.tick; logCell(`teleported to ${m.cell}`, m); showCell(parseInt(m.cell, 16)); }
-    else if (m.type === 'error') { state.errors.push(m.message); logLine(`error: ${m.message}`); if (m.fatal) fail(`The server ended this session: ${m.message}`); }
+    else if (m.type === 'error') { state.errors.push(m.message); logLine(`error: ${m.message}`); if (m.fatal) fail(`The server refused or ended this session: ${m.message}`); }
   }
   function logCell(text, m) { state.cellChanges.push(m); logLine(text); }
   function logLine(text) {
@@ -125,23 +135,27 @@ async function start() {
   addEventListener('resize', sendViewport);
 
   let lastInput = '', lastSent = 0;
-  setInterval(() => {
+  function sendInput(now) {
+    if (!Number.isFinite(look.yaw)) return;
     const fwd = (keys.has('KeyW') ? 1 : 0) - (keys.has('KeyS') ? 1 : 0);
     const strafe = (keys.has('KeyD') ? 1 : 0) - (keys.has('KeyA') ? 1 : 0);
+    const m = { type: 'input', forward: fwd, strafe, yaw: round(look.yaw), pitch: round(look.pitch), walk: keys.has('ShiftLeft') || keys.has('ShiftRight'), jump: keys.has('Space') };
+    const text = JSON.stringify(m);
+    // Send on every change, and twice a second anyway (a message sent before the socket opened is not lost).
+    if ((now || text !== lastInput || performance.now() - lastSent > 500) && ws.readyState === WebSocket.OPEN) {
+      send(m);
+      lastInput = text;
+      lastSent = performance.now();
+    }
+  }
+  state.sendInput = sendInput;
+  setInterval(() => {
     const turn = (keys.has('ArrowRight') ? 1 : 0) - (keys.has('ArrowLeft') ? 1 : 0);
     const tilt = (keys.has('ArrowUp') ? 1 : 0) - (keys.has('ArrowDown') ? 1 : 0);
     if (!Number.isFinite(look.yaw)) return;
     look.yaw = wrap(look.yaw + turn * 90 * 0.033);
     look.pitch = Math.max(-89, Math.min(89, look.pitch + tilt * 60 * 0.033));
-    const m = { type: 'input', forward: fwd, strafe, yaw: round(look.yaw), pitch: round(look.pitch), walk: keys.has('ShiftLeft') || keys.has('ShiftRight'), jump };
-    jump = false;
-    const text = JSON.stringify(m);
-    // Send on every change, and twice a second anyway (a message sent before the socket opened is not lost).
-    if ((text !== lastInput || m.jump || performance.now() - lastSent > 500) && ws.readyState === WebSocket.OPEN) {
-      send(m);
-      lastInput = text;
-      lastSent = performance.now();
-    }
+    sendInput(false);
   }, 33);
 
   // ---------------------------------------------------------------- drawing and the HUD
@@ -174,10 +188,14 @@ function hud(renderer) {
   setText('hud-draws', String(state.drawCalls));
   setText('hud-position', f.position.map(x => x.toFixed(2)).join(', '));
   setText('hud-ground', f.onWalkable ? 'on ground' : 'in the air');
+  setText('hud-eye', hex(f.eyeCell));
+  const bar = document.getElementById('hud-jump');
+  bar.style.width = `${Math.round(f.jumpCharge * 100)}%`;
+  bar.parentElement.classList.toggle('charging', f.charging);
   drawMap(renderer, f, env);
 }
 
-/** The HUD's cell, its kind and landblock. */
+/** The HUD's cell (the body's), its kind and landblock. */
 function showCell(cell) {
   setText('hud-cell', hex(cell));
   setText('hud-kind', (cell & 0xffff) >= 0x100 ? 'EnvCell' : 'LandCell');

@@ -31,16 +31,17 @@ layout(location = 2) in vec3 aColor;
 layout(location = 3) in uvec4 aLayers;
 layout(location = 4) in uvec4 aAlphas;
 layout(location = 5) in uvec4 aRots;
+layout(location = 6) in vec3 aNormal;
 uniform mat4 uModel, uViewProj;
-out vec2 vUv; out vec3 vColor; out vec3 vWorld;
+out vec2 vUv; out vec3 vColor; out vec3 vWorld; out vec3 vNormal;
 flat out uvec4 vLayers; flat out uvec4 vAlphas; flat out uvec4 vRots;
-void main() { vec4 w = uModel * vec4(aPos, 1.0); vWorld = w.xyz; vUv = aUv; vColor = aColor; vLayers = aLayers; vAlphas = aAlphas; vRots = aRots; gl_Position = uViewProj * w; }`;
+void main() { vec4 w = uModel * vec4(aPos, 1.0); vWorld = w.xyz; vUv = aUv; vColor = aColor; vNormal = aNormal; vLayers = aLayers; vAlphas = aAlphas; vRots = aRots; gl_Position = uViewProj * w; }`;
 // Retail TexMerge, per pixel: the base texture, then each overlay through its rotated alpha map keeping
 // W(a) = (a + (a > 128)) / 256 of what lies under it; then the road overlays. 255 marks an unused slot.
 const TERRAIN_FS = `#version 300 es
 precision highp float;
 precision highp sampler2DArray;
-in vec2 vUv; in vec3 vColor; in vec3 vWorld;
+in vec2 vUv; in vec3 vColor; in vec3 vWorld; in vec3 vNormal;
 flat in uvec4 vLayers; flat in uvec4 vAlphas; flat in uvec4 vRots;
 uniform bool uTextured; uniform sampler2DArray uTerrain; uniform sampler2DArray uAlpha; uniform float uTiling[33]; uniform vec3 uLight; uniform vec4 uSource;
 out vec4 outColor;
@@ -63,7 +64,8 @@ void main() {
       c = mix(layer(32u), c, keep(a, (vRots.y >> (2 * j)) & 3u));
     }
   }
-  vec3 n = normalize(cross(dFdx(vWorld), dFdy(vWorld)));
+  // The vertex normals are the heightfield's, shared by every triangle round a vertex (and across landblocks): no seams.
+  vec3 n = normalize(vNormal);
   outColor = vec4(c * (0.55 + 0.45 * max(0.0, dot(n, uLight))), 1.0);
 }`;
 const FLAT_VS = `#version 300 es
@@ -162,7 +164,9 @@ export class Renderer {
     const s = this.get(`/api/surface/${surfaceId}`);
     if (!s) return null;
     const gl = this.gl;
-    m = { color: [s.color[0] / 255, s.color[1] / 255, s.color[2] / 255, s.blend === 'translucent' ? s.opacity : 1], blend: s.blend, luminous: s.luminous, tex: null };
+    // A textured surface is drawn in its texture's mean colour until the texture arrives (never black).
+    const c = s.texture && s.average ? s.average : s.color;
+    m = { color: [c[0] / 255, c[1] / 255, c[2] / 255, s.blend === 'translucent' ? s.opacity : 1], blend: s.blend, luminous: s.luminous, tex: null };
     this.materials.set(surfaceId, m);
     if (s.texture) {
       this.api(`/api/texture/${surfaceId}`, 'image').then(img => {
@@ -173,6 +177,7 @@ export class Renderer {
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
         m.tex = tex;
+        m.color = [1, 1, 1, m.color[3]];
         this.onChange();
       }, () => {});
     }
@@ -228,7 +233,8 @@ export class Renderer {
     const gl = this.gl;
     const H = (vx, vy) => json.heights[vx * 9 + vy];
     const C = (vx, vy) => json.colors[vx * 9 + vy];
-    const pos = [], uv = [], col = [], layers = [], alphas = [], rots = [];
+    const N = (vx, vy) => json.normals.slice((vx * 9 + vy) * 3, (vx * 9 + vy) * 3 + 3);
+    const pos = [], uv = [], col = [], layers = [], alphas = [], rots = [], normals = [];
     for (let cx = 0; cx < 8; cx++) {
       for (let cy = 0; cy < 8; cy++) {
         const cell = json.cells[cx * 8 + cy];
@@ -242,6 +248,7 @@ export class Renderer {
           (rd[0] ? rd[0][2] : 0) | (rd[1] ? rd[1][2] : 0) << 2, rd[1] ? rd[1][1] : 255, 0];
         for (const [vx, vy, u, v] of tris) {
           pos.push(vx * 24, vy * 24, H(vx, vy));
+          normals.push(...N(vx, vy));
           uv.push(u, v);
           const c = C(vx, vy);
           col.push(c[0] / 255, c[1] / 255, c[2] / 255);
@@ -267,8 +274,15 @@ export class Renderer {
     attr(3, new Uint8Array(layers), 4, gl.UNSIGNED_BYTE);
     attr(4, new Uint8Array(alphas), 4, gl.UNSIGNED_BYTE);
     attr(5, new Uint8Array(rots), 4, gl.UNSIGNED_BYTE);
+    attr(6, new Float32Array(normals), 3, gl.FLOAT);
+    // Every side of every triangle, for the wireframe (LINES over the triangle list itself would skip a third of them).
+    const edges = new Uint32Array(pos.length / 3 * 2);
+    for (let t = 0; t < pos.length / 3; t += 3) edges.set([t, t + 1, t + 1, t + 2, t + 2, t], t * 2);
+    const eb = gl.createBuffer();
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, eb);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, edges, gl.STATIC_DRAW);
     gl.bindVertexArray(null);
-    m = { vao, count: pos.length / 3 };
+    m = { vao, count: pos.length / 3, edgeCount: edges.length };
     this.meshes.set(key, m);
     return m;
   }
@@ -284,23 +298,25 @@ export class Renderer {
       ctx.drawImage(img, 0, 0, size, size);
       return ctx.getImageData(0, 0, size, size).data;
     };
-    const make = async (ids) => {
+    const make = async (ids, mipmapped) => {
       const tex = gl.createTexture();
       gl.bindTexture(gl.TEXTURE_2D_ARRAY, tex);
-      gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA8, size, size, Math.max(1, ids.length));
+      gl.texStorage3D(gl.TEXTURE_2D_ARRAY, mipmapped ? Math.log2(size) + 1 : 1, gl.RGBA8, size, size, Math.max(1, ids.length));
       for (let i = 0; i < ids.length; i++) {
         if (!ids[i]) continue;
         try { gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, i, size, size, 1, gl.RGBA, gl.UNSIGNED_BYTE, await pixels(ids[i])); } catch { /* a missing texture stays black */ }
       }
-      gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+      // Terrain textures repeat many times across a landblock: without mipmaps the distance speckles.
+      if (mipmapped) gl.generateMipmap(gl.TEXTURE_2D_ARRAY);
+      gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, mipmapped ? gl.LINEAR_MIPMAP_LINEAR : gl.LINEAR);
       gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
       return tex;
     };
     const types = terrain.types.map(t => t ? t.texture : null);
     const tiling = new Float32Array(33);
     terrain.types.forEach((t, i) => { tiling[i] = t ? t.tiling : 1; });
-    const layersTex = await make(types);
-    const alphaTex = await make(terrain.alphaMaps);
+    const layersTex = await make(types, true);
+    const alphaTex = await make(terrain.alphaMaps, false);
     gl.bindTexture(gl.TEXTURE_2D_ARRAY, alphaTex);
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
@@ -472,9 +488,8 @@ export class Renderer {
     }
     gl.enable(gl.CULL_FACE);
     gl.bindVertexArray(m.vao);
-    if (this.opts.wireframe) {
-      gl.drawArrays(gl.LINES, 0, m.count);
-    } else gl.drawArrays(gl.TRIANGLES, 0, m.count);
+    if (this.opts.wireframe) gl.drawElements(gl.LINES, m.edgeCount, gl.UNSIGNED_INT, 0);
+    else gl.drawArrays(gl.TRIANGLES, 0, m.count);
     this.drawCalls++;
     gl.disable(gl.CULL_FACE);
   }
