@@ -96,6 +96,8 @@ void main() { gl_Position = uViewProj * uModel * vec4(aPos, 1.0); }`;
 
 const LIGHT = (() => { const l = [0.35, 0.55, 0.76]; const n = Math.hypot(...l); return l.map(x => x / n); })();
 const BODY_COLOR = [0.9, 0.24, 0.78, 1];
+// The wireframe's lines, on black (no sky): terrain and models apart.
+const WIRE_TERRAIN = [0.45, 1, 0.45, 1], WIRE_MODEL = [0.85, 0.95, 0.85, 1];
 
 /**
  * The "sources" view (opts.sources) draws every pixel in one flat colour telling what drew it, as the software
@@ -424,6 +426,7 @@ export class Renderer {
     // The sky, behind everything.
     const { f, r, u } = basis(this.cam.yaw, this.cam.pitch);
     const t = Math.tan(this.cam.fov * Math.PI / 360);
+    if (this.opts.wireframe) { this.drawLandscapeContents(step); return; }
     gl.depthMask(false);
     gl.useProgram(this.sky.p);
     gl.uniform1f(this.sky.u.uDepth, 1);
@@ -436,6 +439,10 @@ export class Renderer {
     gl.drawArrays(gl.TRIANGLES, 0, this.quad.count);
     this.drawCalls++;
     gl.depthMask(true);
+    this.drawLandscapeContents(step);
+  }
+
+  drawLandscapeContents(step) {
     // Terrain and building shells of the 3×3 landblocks round the camera (PView.LandscapeRadius).
     const blocks = new Set(this.world.landblocks.map(x => parseInt(x, 16)));
     for (let dx = -1; dx <= 1; dx++) {
@@ -488,8 +495,13 @@ export class Renderer {
     }
     gl.enable(gl.CULL_FACE);
     gl.bindVertexArray(m.vao);
-    if (this.opts.wireframe) gl.drawElements(gl.LINES, m.edgeCount, gl.UNSIGNED_INT, 0);
-    else gl.drawArrays(gl.TRIANGLES, 0, m.count);
+    if (this.opts.wireframe) {
+      gl.useProgram(this.line.p);
+      gl.uniformMatrix4fv(this.line.u.uModel, false, modelMatrix([0, 0, 0], [0, 0, 0, 1], 1, offset));
+      gl.uniformMatrix4fv(this.line.u.uViewProj, false, this.viewProj);
+      gl.uniform4fv(this.line.u.uColor, WIRE_TERRAIN);
+      gl.drawElements(gl.LINES, m.edgeCount, gl.UNSIGNED_INT, 0);
+    } else gl.drawArrays(gl.TRIANGLES, 0, m.count);
     this.drawCalls++;
     gl.disable(gl.CULL_FACE);
   }
@@ -555,7 +567,7 @@ export class Renderer {
       gl.useProgram(this.line.p);
       gl.uniformMatrix4fv(this.line.u.uModel, false, model);
       gl.uniformMatrix4fv(this.line.u.uViewProj, false, this.viewProj);
-      gl.uniform4f(this.line.u.uColor, 0.85, 0.95, 0.85, 1);
+      gl.uniform4fv(this.line.u.uColor, WIRE_MODEL);
       gl.bindVertexArray(mesh.lineVao);
       gl.drawElements(gl.LINES, mesh.edgeCount, gl.UNSIGNED_INT, 0);
       this.drawCalls++;

@@ -1,0 +1,297 @@
+using System.Net;
+using System.Net.Sockets;
+using System.Text;
+using Lintel.Samples;
+using Microsoft.Playwright;
+using Xunit;
+
+namespace Lintel.Viewer.Tests;
+
+/// <summary>
+/// What a person sharing the viewer, or a hostile page, does in a real browser: the network mode's printed link,
+/// a page from another origin, shutdown and refusals as the page shows them, jumps, colours and the wireframe.
+/// </summary>
+[Collection("browser")]
+public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserFixture>
+{
+    private readonly ViewerFixture _server;
+    private readonly BrowserFixture _browser;
+
+    public SafetyBrowserTests(ViewerFixture server, BrowserFixture browser)
+    {
+        _server = server;
+        _browser = browser;
+    }
+
+    private static string Shots => Path.Combine(Path.GetTempPath(), "lintel-viewer-shots");
+
+    private static async Task Shot(IPage page, string name)
+    {
+        Directory.CreateDirectory(Shots);
+        await page.ScreenshotAsync(new PageScreenshotOptions { Path = Path.Combine(Shots, name + ".png") });
+    }
+
+    [BrowserFact]
+    public async Task OpenToTheNetworkThePrintedLinkAloneBringsUpTheWholePage()
+    {
+        using var host = new SampleWorldHost();
+        using var world = ViewerWorld.Open(host.Directory);
+        await using var server = new ViewerServer(world, new ViewerOptions { Port = 0, OpenToNetwork = true });
+        await server.StartAsync();
+        // The printed link, on this machine's loopback address (the printed host name is this machine's).
+        var link = new Uri(server.LocalUrl!, "?token=" + server.Token + "&place=cottage.main");
+        await using var context = await _browser.Browser.NewContextAsync(new BrowserNewContextOptions { ViewportSize = new ViewportSize { Width = ViewerPage.Width, Height = ViewerPage.Height } });
+        var page = await context.NewPageAsync();
+        var failed = new List<string>();
+        page.Response += (_, r) => { if (r.Status >= 400) failed.Add($"{r.Status} {r.Url}"); };
+        await page.GotoAsync(link.ToString());
+        var viewer = new ViewerPage(page);
+        try
+        {
+            await viewer.WaitAsync("() => window.lintel.frames > 3 && window.lintel.self > 0", 10_000);
+        }
+        catch (TimeoutException)
+        {
+            await Shot(page, "network-mode-failed");
+            throw new InvalidOperationException($"refused: {string.Join("; ", failed)}; page: {await page.EvaluateAsync<string>("() => JSON.stringify({ f: window.lintel?.failure, e: window.lintel?.errors, c: window.lintel?.connected, r: window.lintel?.closeReason })")}");
+        }
+        await page.WaitForTimeoutAsync(1500);
+        await Shot(page, "network-mode");
+        Assert.True(await page.EvaluateAsync<int>("() => window.lintel.drawCalls") > 1, $"draws {await page.EvaluateAsync<int>("() => window.lintel.drawCalls")}; refused {string.Join("; ", failed)}");
+        Assert.Empty(failed); // viewer.css, main.js and its modules, the API and the socket: none was refused
+        // The stylesheet applied (it was a 401 before: the page had no HUD panel).
+        Assert.Equal("absolute", await page.EvalOnSelectorAsync<string>("#hud", "e => getComputedStyle(e).position"));
+        // The token's cookie is HttpOnly: the page's scripts cannot read it.
+        Assert.DoesNotContain(server.Token!, await page.EvaluateAsync<string>("() => document.cookie"), StringComparison.Ordinal);
+        // A browser without the link gets nothing.
+        await using var stranger = await _browser.Browser.NewContextAsync();
+        var other = await stranger.NewPageAsync();
+        var response = await other.GotoAsync(server.LocalUrl!.ToString());
+        Assert.Equal(401, response!.Status);
+        var css = await other.GotoAsync(new Uri(server.LocalUrl!, "viewer.css").ToString());
+        Assert.Equal(401, css!.Status);
+    }
+
+    [BrowserFact]
+    public async Task APageFromAnotherOriginOnLoopbackCanNeitherOpenASessionNorReadTheApi()
+    {
+        // The hostile page: served by a listener of its own on another loopback port (another origin).
+        int port = FreePort();
+        using var listener = new HttpListener();
+        listener.Prefixes.Add($"http://127.0.0.1:{port}/");
+        listener.Start();
+        string target = $"127.0.0.1:{_server.Url.Port}";
+        string html = $$"""
+            <!doctype html><title>elsewhere</title><script>
+            window.result = { opened: false, closed: false, frames: 0, api: 'pending', img: 'pending' };
+            const ws = new WebSocket('ws://{{target}}/ws?place=cottage.main');
+            ws.onopen = () => { window.result.opened = true; ws.send(JSON.stringify({ type: 'teleport', place: 'cottage.cellar' })); };
+            ws.onmessage = () => { window.result.frames++; };
+            ws.onclose = () => { window.result.closed = true; };
+            fetch('http://{{target}}/api/world').then(r => r.text()).then(t => { window.result.api = 'read ' + t.length; }, e => { window.result.api = 'refused'; });
+            fetch('http://{{target}}/api/world', { mode: 'no-cors' }).then(() => {}, () => {});
+            </script>
+            """;
+        var serve = Task.Run(async () =>
+        {
+            var ctx = await listener.GetContextAsync();
+            var bytes = Encoding.UTF8.GetBytes(html);
+            ctx.Response.ContentType = "text/html";
+            await ctx.Response.OutputStream.WriteAsync(bytes);
+            ctx.Response.Close();
+        });
+        int sessionsBefore = _server.Server.Sessions;
+        long refusedBefore = _server.Server.Refused;
+        var page = await _browser.Browser.NewPageAsync();
+        await page.GotoAsync($"http://127.0.0.1:{port}/");
+        await serve;
+        await page.WaitForFunctionAsync("() => window.result.closed && window.result.api !== 'pending'", null, new() { Timeout = 15_000 });
+        var result = await page.EvaluateAsync<System.Text.Json.JsonElement>("() => window.result");
+        Assert.False(result.GetProperty("opened").GetBoolean(), "the foreign page opened a session");
+        Assert.Equal(0, result.GetProperty("frames").GetInt32());
+        Assert.Equal("refused", result.GetProperty("api").GetString());
+        Assert.Equal(sessionsBefore, _server.Server.Sessions);
+        // The server itself said no (403) to the socket and to both fetches, not only the browser's CORS rule.
+        Assert.True(_server.Server.Refused >= refusedBefore + 3, $"{_server.Server.Refused - refusedBefore} refusals");
+        await page.CloseAsync();
+    }
+
+    [BrowserFact]
+    public async Task OnShutdownThePageSaysTheServerIsShuttingDownWithinASecond()
+    {
+        using var host = new SampleWorldHost();
+        using var world = ViewerWorld.Open(host.Directory);
+        var server = new ViewerServer(world, new ViewerOptions { Port = 0 });
+        await server.StartAsync();
+        var page = await ViewerPage.OpenAsync(_browser.Browser, server.LocalUrl!, "place=cottage.main");
+        var clock = System.Diagnostics.Stopwatch.StartNew();
+        await server.DisposeAsync();
+        var message = page.Page.Locator("#message");
+        await message.WaitForAsync(new() { State = WaitForSelectorState.Visible, Timeout = 5_000 });
+        clock.Stop();
+        Assert.True(clock.Elapsed < TimeSpan.FromSeconds(1.5), $"the page learnt of the shutdown after {clock.ElapsedMilliseconds} ms");
+        Assert.Contains("the server is shutting down", await message.TextContentAsync(), StringComparison.Ordinal);
+        await page.DisposeAsync();
+    }
+
+    [BrowserFact]
+    public async Task ARefusedPlaceShowsTheServersReason()
+    {
+        var page = await _browser.Browser.NewPageAsync();
+        await page.GotoAsync(new Uri(_server.Url, "?place=nowhere-at-all").ToString());
+        var message = page.Locator("#message");
+        await message.WaitForAsync(new() { State = WaitForSelectorState.Visible, Timeout = 10_000 });
+        string text = (await message.TextContentAsync())!;
+        Assert.Contains("no place \"nowhere-at-all\" in this world", text, StringComparison.Ordinal);
+        Assert.DoesNotContain("went away", text, StringComparison.Ordinal);
+        await page.CloseAsync();
+    }
+
+    /// <summary>Twelve quick taps of space (each press and release well inside one 33 ms tick): twelve jumps.</summary>
+    [BrowserFact]
+    public async Task EveryTapOfSpaceJumpsAndAHeldSpaceChargesAHigherJump()
+    {
+        await using var page = await ViewerPage.OpenAsync(_browser.Browser, _server.Url, "place=street.middle&yaw=0&pitch=0&hud=1");
+        int self = await page.EvalAsync<int>("() => window.lintel.self");
+        var session = _server.Server.SocketSessions.Single(s => s.Id == self);
+        await page.WaitAsync("() => window.lintel.frame.onWalkable");
+        int before = session.Jumps;
+        float lowPeak = 0;
+        for (int i = 0; i < 12; i++)
+        {
+            await page.WaitAsync("() => window.lintel.frame.onWalkable", 10_000);
+            float ground = (await page.PositionAsync()).Z;
+            await page.Page.Keyboard.PressAsync("Space"); // down and up at once
+            await page.WaitAsync("() => !window.lintel.frame.onWalkable", 5_000);
+            float peak = ground;
+            while (!await page.EvalAsync<bool>("() => window.lintel.frame.onWalkable"))
+            {
+                peak = MathF.Max(peak, (await page.PositionAsync()).Z);
+                await page.Page.WaitForTimeoutAsync(15);
+            }
+            lowPeak = MathF.Max(lowPeak, peak - ground);
+        }
+        Assert.Equal(before + 12, session.Jumps);
+        // Held a second: the HUD's bar fills, and the jump goes higher than a tap's.
+        await page.WaitAsync("() => window.lintel.frame.onWalkable", 10_000);
+        float z0 = (await page.PositionAsync()).Z;
+        await page.KeyDownAsync("Space");
+        await page.WaitAsync("() => window.lintel.frame.charging && window.lintel.frame.jumpCharge > 0.9", 10_000);
+        string width = await page.EvalAsync<string>("() => document.getElementById('hud-jump').style.width");
+        Assert.True(int.Parse(width.TrimEnd('%'), System.Globalization.CultureInfo.InvariantCulture) > 80, $"the charge bar shows {width}");
+        await Shot(page.Page, "jump-charging");
+        await page.KeyUpAsync("Space");
+        await page.WaitAsync("() => !window.lintel.frame.onWalkable", 5_000);
+        float high = 0;
+        while (!await page.EvalAsync<bool>("() => window.lintel.frame.onWalkable"))
+        {
+            high = MathF.Max(high, (await page.PositionAsync()).Z - z0);
+            await page.Page.WaitForTimeoutAsync(15);
+        }
+        Assert.True(high > lowPeak + 0.5f, $"a charged jump rose {high:F2} m, a tap {lowPeak:F2} m");
+    }
+
+    /// <summary>
+    /// No surface the view shows is black unless it is black: not the solid-coloured ones (their colour once went as
+    /// base64 and read NaN), and not the textured ones while their textures are still on the way (here: never come).
+    /// </summary>
+    [BrowserFact]
+    public async Task NoVisibleSurfaceRendersBlackEvenWithItsTextureStillPending()
+    {
+        foreach (bool pending in new[] { false, true })
+        {
+            var context = await _browser.Browser.NewContextAsync(new BrowserNewContextOptions { ViewportSize = new ViewportSize { Width = ViewerPage.Width, Height = ViewerPage.Height } });
+            if (pending) await context.RouteAsync("**/api/texture/0x08*", route => Task.Delay(60_000).ContinueWith(_ => route.AbortAsync()));
+            foreach (var (place, yaw, pitch) in new[] { ("street.middle", 0f, -8f), ("street.middle", 180f, -8f), ("cottage.main", 90f, -10f), ("inn.hall", 0f, 0f) })
+            {
+                var p = await context.NewPageAsync();
+                await p.GotoAsync(new Uri(_server.Url, $"?place={place}&yaw={yaw}&pitch={pitch}&hud=0").ToString());
+                var page = new ViewerPage(p);
+                await page.WaitAsync("() => window.lintel.frames > 3 && window.lintel.self > 0");
+                await page.LookAsync(yaw, pitch);
+                await p.WaitForTimeoutAsync(1500); // models and surfaces loaded
+                var (rgba, _) = await page.CaptureAsync();
+                await Shot(p, $"colours-{place}-{yaw}{(pending ? "-pending" : "")}");
+                int black = 0;
+                for (int i = 0; i < ViewerPage.Width * ViewerPage.Height; i++)
+                    if (rgba[4 * i] < 6 && rgba[4 * i + 1] < 6 && rgba[4 * i + 2] < 6) black++;
+                // The sample world has no black surface: a black pixel is a surface drawn without its colour.
+                Assert.True(black == 0, $"{place} at {yaw}°{(pending ? ", textures pending" : "")}: {black} black pixels");
+                await p.CloseAsync();
+            }
+            await context.DisposeAsync();
+        }
+    }
+
+    /// <summary>
+    /// In wireframe every side of every terrain triangle shows (lines over the triangle list itself skipped the land
+    /// cells' north–south sides). The oracle projects the land cells' sides itself, from the frame's camera and the
+    /// world's heights (on a side the terrain is the straight line between its two vertices), and looks for a line
+    /// pixel at each point sampled along them.
+    /// </summary>
+    [BrowserFact]
+    public async Task TheWireframeDrawsEverySideOfTheTerrainsTriangles()
+    {
+        await using var page = await ViewerPage.OpenAsync(_browser.Browser, _server.Url, "place=street.middle&yaw=30&pitch=-35&hud=0");
+        await page.EvalAsync<bool>("() => { window.lintel.opts.wireframe = true; return true; }");
+        await page.LookAsync(30, -35);
+        await page.Page.WaitForTimeoutAsync(500);
+        var (rgba, frame) = await page.CaptureAsync();
+        await Shot(page.Page, "wireframe");
+        var cam = frame.GetProperty("camera");
+        ushort lb = (ushort)cam.GetProperty("landblock").GetInt32();
+        var e = cam.GetProperty("eye");
+        var eye = new System.Numerics.Vector3(e[0].GetSingle(), e[1].GetSingle(), e[2].GetSingle());
+        float yaw = cam.GetProperty("yaw").GetSingle() * MathF.PI / 180, pitch = cam.GetProperty("pitch").GetSingle() * MathF.PI / 180;
+        float tan = MathF.Tan(cam.GetProperty("fov").GetSingle() * MathF.PI / 360), aspect = (float)ViewerPage.Width / ViewerPage.Height;
+        var f = new System.Numerics.Vector3(MathF.Sin(yaw) * MathF.Cos(pitch), MathF.Cos(yaw) * MathF.Cos(pitch), MathF.Sin(pitch));
+        var r = System.Numerics.Vector3.Normalize(new System.Numerics.Vector3(f.Y, -f.X, 0));
+        var u = System.Numerics.Vector3.Cross(r, f);
+        var heights = _server.World.Graph.GetLandblock(lb)!.Terrain.Heights.ToArray();
+        System.Numerics.Vector3 V(int vx, int vy) => new(vx * 24, vy * 24, heights[vx * 9 + vy]);
+        int hit = 0, miss = 0;
+        var missed = new List<string>();
+        void Side(System.Numerics.Vector3 a, System.Numerics.Vector3 b, string what)
+        {
+            foreach (float t in new[] { 0.3f, 0.5f, 0.7f })
+            {
+                var d = System.Numerics.Vector3.Lerp(a, b, t) - eye;
+                float z = System.Numerics.Vector3.Dot(d, f);
+                if (z < 3 || z > 150) continue; // near the eye a line is steep on screen; far ones crowd
+                float sx = (System.Numerics.Vector3.Dot(d, r) / (z * tan * aspect) + 1) / 2 * ViewerPage.Width;
+                float sy = (1 - System.Numerics.Vector3.Dot(d, u) / (z * tan)) / 2 * ViewerPage.Height;
+                if (sx < 4 || sy < 4 || sx > ViewerPage.Width - 5 || sy > ViewerPage.Height - 5) continue;
+                bool found = false;
+                for (int dy = -2; dy <= 2 && !found; dy++)
+                    for (int dx = -2; dx <= 2 && !found; dx++)
+                    {
+                        int i = 4 * (((int)sy + dy) * ViewerPage.Width + (int)sx + dx);
+                        found = rgba[i] is > 100 and < 130 && rgba[i + 1] > 240 && rgba[i + 2] is > 100 and < 130; // the terrain's line colour
+                    }
+                if (found) hit++;
+                else
+                {
+                    miss++;
+                    if (missed.Count < 10) missed.Add($"{what} at ({sx:F0},{sy:F0})");
+                }
+            }
+        }
+        for (int vx = 0; vx < 8; vx++)
+            for (int vy = 0; vy < 8; vy++)
+            {
+                Side(V(vx, vy), V(vx + 1, vy), $"east-west side {vx},{vy}");
+                Side(V(vx, vy), V(vx, vy + 1), $"north-south side {vx},{vy}");
+            }
+        Assert.True(hit > 40, $"{hit} sampled points on screen");
+        Assert.True(miss <= hit / 50, $"{miss} of {hit + miss} points on the cells' sides have no line: {string.Join("; ", missed)}");
+    }
+
+    private static int FreePort()
+    {
+        var l = new TcpListener(IPAddress.Loopback, 0);
+        l.Start();
+        int port = ((IPEndPoint)l.LocalEndpoint).Port;
+        l.Stop();
+        return port;
+    }
+}
