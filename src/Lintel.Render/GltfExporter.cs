@@ -12,7 +12,7 @@ public abstract record GltfScope
     {
     }
 
-    /// <summary>A landblock: its terrain, building shells, outdoor statics and every EnvCell.</summary>
+    /// <summary>A landblock: its terrain (none for a dungeon's flat, building-less landblock), building shells, outdoor statics and scenery, and every EnvCell.</summary>
     public sealed record WholeLandblock(ushort Landblock) : GltfScope;
 
     /// <summary>One EnvCell and its statics.</summary>
@@ -45,9 +45,13 @@ public static class GltfExporter
             case GltfScope.WholeLandblock lb:
                 {
                     var block = graph.GetLandblock(lb.Landblock) ?? throw new ArgumentException($"landblock 0x{lb.Landblock:X4} is not in this world", nameof(scope));
-                    w.Terrain(block);
+                    // A dungeon's landblock is all zero heights and no buildings: its terrain is never seen (retail draws no
+                    // landscape there), and exported it would be a grey plane through the cells at z = 0.
+                    bool dungeon = block.Terrain.AllHeightsZero && block.Buildings.Count == 0 && block.EnvCells.Count > 0;
+                    if (!dungeon) w.Terrain(block);
                     for (int i = 0; i < block.Buildings.Count; i++) w.Shell(block, i);
-                    foreach (var s in block.Statics) w.Static(s, block.Id, CellId.None);
+                    foreach (var s in block.Statics) w.Static(s, block.Id, CellId.None, "static");
+                    foreach (var s in block.Scenery) w.Static(s, block.Id, CellId.None, "scenery");
                     foreach (var cell in block.EnvCells.OrderBy(c => c.Id.Value)) w.Cell(cell);
                     break;
                 }
@@ -146,17 +150,22 @@ public static class GltfExporter
                 })]),
             };
             AddNode(node);
-            foreach (var s in cell.Statics) Static(s, cell.Id.Landblock, cell.Id);
+            foreach (var s in cell.Statics) Static(s, cell.Id.Landblock, cell.Id, "static");
         }
 
-        public void Static(StaticObject s, ushort landblock, CellId cell)
+        /// <summary>
+        /// An object (a static or a scenery instance): a node per part, each an instance of the part's one shared mesh
+        /// (written once however many objects use it). A scaled object scales its parts' offsets as well as the parts.
+        /// </summary>
+        public void Static(StaticObject s, ushort landblock, CellId cell, string kind)
         {
             foreach (var part in assets.GetParts(s.ModelId))
             {
                 int m = MeshOf(_cache.For(part.GfxObj), part.GfxObj.Surfaces, $"model 0x{part.GfxObj.Id:X8}");
-                var node = Placed($"static 0x{s.ModelId:X8}", s.Frame.Combine(part.Frame), landblock, part.Scale);
+                var partFrame = s.Scale == 1 ? part.Frame : new AFrame(part.Frame.Origin * s.Scale, part.Frame.Orientation);
+                var node = Placed($"{kind} 0x{s.ModelId:X8}", s.Frame.Combine(partFrame), landblock, part.Scale * s.Scale);
                 node["mesh"] = m;
-                node["extras"] = new JsonObject { ["model"] = $"0x{s.ModelId:X8}", ["cell"] = cell == CellId.None ? null : cell.ToString() };
+                node["extras"] = new JsonObject { ["model"] = $"0x{s.ModelId:X8}", ["kind"] = kind, ["cell"] = cell == CellId.None ? null : cell.ToString() };
                 AddNode(node);
             }
         }

@@ -58,6 +58,37 @@ public class GltfExportTests : IClassFixture<SampleWorldFixture>
         Assert.Equal(block.Buildings.Count, json.GetProperty("nodes").EnumerateArray().Count(n => n.TryGetProperty("extras", out var e) && e.TryGetProperty("building", out _)));
     }
 
+    /// <summary>
+    /// The town's export carries its outdoor statics and its scenery (once missing), one node per part, each an
+    /// instance of one mesh per GfxObj written once; and a dungeon's landblock has no terrain plane at z = 0 (once a
+    /// grey one filled its pit and fought its floors).
+    /// </summary>
+    [Fact]
+    public void StaticsAndSceneryAreInstancesOfSharedMeshesAndADungeonHasNoGroundPlane()
+    {
+        var json = Json(Export(new GltfScope.WholeLandblock(0xA9B4)));
+        var block = _w.Graph.GetLandblock(0xA9B4)!;
+        Assert.NotEmpty(block.Statics);
+        Assert.NotEmpty(block.Scenery);
+        var nodes = json.GetProperty("nodes").EnumerateArray().ToList();
+        int Expected(IEnumerable<Lintel.World.Cells.StaticObject> objects) => objects.Sum(o => _w.Assets.GetParts(o.ModelId).Count);
+        var statics = nodes.Where(n => n.GetProperty("name").GetString()!.StartsWith("static ", StringComparison.Ordinal) && n.GetProperty("extras").GetProperty("cell").ValueKind == JsonValueKind.Null).ToList();
+        var scenery = nodes.Where(n => n.GetProperty("name").GetString()!.StartsWith("scenery ", StringComparison.Ordinal)).ToList();
+        Assert.Equal(Expected(block.Statics), statics.Count);
+        Assert.Equal(Expected(block.Scenery), scenery.Count);
+        Assert.True(scenery.Count > 10, $"{scenery.Count} scenery parts");
+        // Instances: many scenery nodes, few meshes (one per GfxObj and surface list).
+        int distinctModels = block.Scenery.SelectMany(o => _w.Assets.GetParts(o.ModelId)).Select(p => p.GfxObj.Id).Distinct().Count();
+        Assert.Equal(distinctModels, scenery.Select(n => n.GetProperty("mesh").GetInt32()).Distinct().Count());
+        // A scaled scenery object keeps its scale.
+        var scaled = block.Scenery.First(o => o.Scale != 1);
+        Assert.Contains(scenery, n => n.TryGetProperty("scale", out var sc) && Math.Abs(sc[0].GetSingle() - scaled.Scale * _w.Assets.GetParts(scaled.ModelId)[0].Scale) < 1e-4);
+
+        var dungeon = Json(Export(new GltfScope.WholeLandblock(0x01F0)));
+        Assert.DoesNotContain(dungeon.GetProperty("nodes").EnumerateArray(), n => n.GetProperty("name").GetString()!.StartsWith("terrain", StringComparison.Ordinal));
+        Assert.Contains(dungeon.GetProperty("nodes").EnumerateArray(), n => n.GetProperty("name").GetString()!.StartsWith("cell ", StringComparison.Ordinal));
+    }
+
     [Fact]
     public void ABuildingIsItsShellAndTheCellsItsDoorsLeadInto()
     {
