@@ -22,10 +22,16 @@ internal static class ServeCommand
             using var viewerWorld = ViewerWorld.Open(dir);
             if (p.GetValue(place) is string name && viewerWorld.Manifest?.FindPlace(name) == null)
                 throw new CliUsageException($"--place '{name}' is not a place of this world");
-            var server = new ViewerServer(viewerWorld, new ViewerOptions { Port = n, OpenToNetwork = p.GetValue(open), StartPlace = p.GetValue(place), Log = line =>
+            var server = new ViewerServer(viewerWorld, new ViewerOptions
+            {
+                Port = n,
+                OpenToNetwork = p.GetValue(open),
+                StartPlace = p.GetValue(place),
+                Log = line =>
             {
                 lock (console.Error) console.Error.WriteLine(line); // Kestrel's threads may refuse two at once
-            } });
+            }
+            });
             try
             {
                 var url = server.StartAsync().GetAwaiter().GetResult();

@@ -1,10 +1,10 @@
 using System.Numerics;
-using Microsoft.Extensions.Caching.Memory;
 using System.Text.Json;
 using Lintel.Dat.Records;
 using Lintel.Dat.Textures;
 using Lintel.Render;
 using Lintel.World;
+using Microsoft.Extensions.Caching.Memory;
 using LandDefs = Lintel.World.LandDefs;
 
 namespace Lintel.Viewer;
