@@ -66,7 +66,49 @@ internal sealed class WorldApi
         places = (_world.Manifest?.Places ?? []).Select(p => new { name = p.Name, cell = p.Cell, position = p.Position, description = p.Description }),
         views = (_world.Manifest?.Views ?? []).Select(v => new { name = v.Name, cell = v.Cell, eye = v.Eye, yaw = v.Yaw, pitch = v.Pitch, fov = v.Fov, description = v.Description }),
         terrain = TerrainInfo(),
+        sky = SkyInfo(),
     });
+
+    /// <summary>
+    /// The Region's sky (its first day group, as retail picks one a day by chance and the viewer takes the first): the
+    /// time-of-day keyframes (fog, ambient and directional colours, the light's heading and pitch, sky object
+    /// replacements) and the sky objects with their time windows and arcs; null when the Region has none. Times are
+    /// fractions of the day, whose length in seconds is the Region's GameTime.
+    /// </summary>
+    private object? SkyInfo()
+    {
+        var region = _world.Source.Region;
+        if (region.Sky is not { DayGroups.Count: > 0 } sky || sky.DayGroups[0].SkyTimes.Count == 0) return null;
+        var group = sky.DayGroups[0];
+        static int[] Rgb(Lintel.Dat.ColorArgb c) => [c.R, c.G, c.B];
+        return new
+        {
+            dayLength = region.GameTime.DayLength,
+            dayGroup = group.DayName,
+            times = group.SkyTimes.OrderBy(t => t.Begin).Select(t => new
+            {
+                begin = t.Begin,
+                fog = Rgb(t.WorldFogColor),
+                fogMin = t.MinWorldFog,
+                fogMax = t.MaxWorldFog,
+                ambient = Rgb(t.AmbColor),
+                ambientBright = t.AmbBright,
+                light = Rgb(t.DirColor),
+                lightBright = t.DirBright,
+                lightHeading = t.DirHeading,
+                lightPitch = t.DirPitch,
+                replaces = t.SkyObjectReplaces.Select(r => new { index = r.ObjectIndex, gfx = r.GfxObjId == 0 ? null : Hex(r.GfxObjId), rotate = r.Rotate, transparent = r.Transparent, luminosity = r.Luminosity }),
+            }),
+            objects = group.SkyObjects.Select(o => new
+            {
+                beginTime = o.BeginTime,
+                endTime = o.EndTime,
+                beginAngle = o.BeginAngle,
+                endAngle = o.EndAngle,
+                gfx = o.DefaultGfxObjId == 0 ? null : Hex(o.DefaultGfxObjId),
+            }),
+        };
+    }
 
     /// <summary>The Region's terrain textures and alpha maps (surface-texture ids the page fetches as PNG), or null when it has none.</summary>
     private object? TerrainInfo()

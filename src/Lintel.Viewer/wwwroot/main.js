@@ -82,7 +82,7 @@ async function start() {
     canvas.focus();
   });
   const toggles = { portals: 't-portals', regions: 't-regions', stabs: 't-stabs', spheres: 't-spheres', wireframe: 't-wire' };
-  const opts = { sources: params.get('sources') === '1' };
+  const opts = { sources: params.get('sources') === '1', timeOfDay: params.has('time') ? parseFloat(params.get('time')) : NaN };
   state.opts = opts;
   state.look = look;
   for (const [k, id] of Object.entries(toggles)) { opts[k] = $(id).checked; $(id).addEventListener('change', e => { opts[k] = e.target.checked; canvas.focus(); }); }

@@ -81,10 +81,11 @@ void main() { outColor = uColor; }`;
 const SKY_FS = `#version 300 es
 precision highp float;
 in vec2 vNdc;
-uniform vec3 uF, uR, uU; uniform vec2 uHalf; uniform vec4 uSource;
+uniform vec3 uF, uR, uU; uniform vec2 uHalf; uniform vec4 uSource; uniform vec4 uSkyColor;
 out vec4 outColor;
 void main() {
   if (uSource.a > 0.0) { outColor = uSource; return; }
+  if (uSkyColor.a > 0.0) { outColor = vec4(uSkyColor.rgb, 1.0); return; } // the Region's sky colour at this time of day
   vec3 d = normalize(uF + vNdc.x * uHalf.x * uR + vNdc.y * uHalf.y * uU);
   float t = clamp(d.z * 1.6 + 0.15, 0.0, 1.0);
   outColor = vec4(mix(vec3(0.80, 0.86, 0.92), vec3(0.33, 0.55, 0.86), t), 1.0);
@@ -435,11 +436,45 @@ export class Renderer {
     gl.uniform3fv(this.sky.u.uU, u);
     gl.uniform2f(this.sky.u.uHalf, t * this.aspect, t);
     gl.uniform4fv(this.sky.u.uSource, this.source('sky'));
+    const sky = this.world.sky ? skyAt(this.world.sky, this.timeOfDay()) : null;
+    gl.uniform4fv(this.sky.u.uSkyColor, sky ? [sky.color[0] / 255, sky.color[1] / 255, sky.color[2] / 255, 1] : [0, 0, 0, 0]);
     gl.bindVertexArray(this.quad.vao);
     gl.drawArrays(gl.TRIANGLES, 0, this.quad.count);
     this.drawCalls++;
+    if (sky) this.drawSkyObjects(sky.objects);
     gl.depthMask(true);
     this.drawLandscapeContents(step);
+  }
+
+  /** The time of day, 0…1: the page's `?time=`, else the Region's day turning with the clock. */
+  timeOfDay() {
+    const t = this.opts.timeOfDay;
+    if (Number.isFinite(t)) return ((t % 1) + 1) % 1;
+    const day = this.world.sky && this.world.sky.dayLength;
+    return day > 0 ? (Date.now() / 1000 % day) / day : 0.5;
+  }
+
+  /**
+   * The sky objects (sun, moon, clouds, the dome) round the eye, unlit, behind everything: each turned by its heading
+   * about z, then along its arc about y (retail SkyDesc's frame of a sky object, as ACViewer and WorldBuilder read it).
+   */
+  drawSkyObjects(objects) {
+    const gl = this.gl;
+    const saved = this.viewProj, kind = this.kind;
+    this.viewProj = multiply(perspective(this.cam.fov, this.aspect, 0.1, 1e6), viewMatrix(this.cam.eye, this.cam.yaw, this.cam.pitch));
+    this.kind = 'sky';
+    this.unlit = true;
+    gl.disable(gl.DEPTH_TEST);
+    for (const o of objects) {
+      const model = this.model(o.gfx);
+      if (!model || model.kind !== 'gfx') continue;
+      const mesh = this.meshOf('gfx' + o.gfx, model.mesh);
+      this.drawMesh(mesh, model.surfaces, skyMatrix(this.cam.eye, o.heading, o.rotation), undefined, true);
+    }
+    gl.enable(gl.DEPTH_TEST);
+    this.unlit = false;
+    this.kind = kind;
+    this.viewProj = saved;
   }
 
   drawLandscapeContents(step) {
@@ -554,7 +589,7 @@ export class Renderer {
     return true;
   }
 
-  drawMesh(mesh, surfaces, model, solid) {
+  drawMesh(mesh, surfaces, model, solid, twoSided = false) {
     const gl = this.gl;
     const p = this.mesh;
     gl.useProgram(p.p);
@@ -580,7 +615,7 @@ export class Renderer {
         if (!solid && part.surface >= 0 && surfaces) {
           const m = this.material(surfaces[part.surface]);
           if (!m) continue;
-          color = m.color; tex = m.tex; blend = m.blend; lit = !m.luminous;
+          color = m.color; tex = m.tex; blend = m.blend; lit = !m.luminous && !this.unlit;
         }
         if ((blend === 'translucent') !== (pass === 1)) continue;
         gl.uniform4fv(p.u.uColor, color);
@@ -588,11 +623,12 @@ export class Renderer {
         gl.uniform1i(p.u.uAlphaTest, blend === 'alphatest' ? 1 : 0);
         gl.uniform1i(p.u.uLit, lit ? 1 : 0);
         if (tex) gl.bindTexture(gl.TEXTURE_2D, tex);
-        if (part.twoSided) gl.disable(gl.CULL_FACE); else gl.enable(gl.CULL_FACE);
+        if (part.twoSided || twoSided) gl.disable(gl.CULL_FACE); else gl.enable(gl.CULL_FACE);
         if (pass === 1) { gl.enable(gl.BLEND); gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA); gl.depthMask(false); }
+        else if (this.kind === 'sky') gl.depthMask(false);
         gl.drawElements(gl.TRIANGLES, part.count * 3, gl.UNSIGNED_INT, part.first * 12);
         this.drawCalls++;
-        if (pass === 1) { gl.disable(gl.BLEND); gl.depthMask(true); }
+        if (pass === 1 || this.kind === 'sky') { gl.disable(gl.BLEND); gl.depthMask(this.kind !== 'sky'); }
       }
     }
     gl.disable(gl.CULL_FACE);
@@ -661,6 +697,54 @@ export class Renderer {
     gl.drawArrays(gl.LINES, 0, points.length / 3);
     this.drawCalls++;
   }
+}
+
+/**
+ * The sky at time of day `t` (0…1): the colour between the two keyframes round it (the last that began at or before
+ * `t`, and the next, wrapping past midnight), and the sky objects shown then — an object is shown all day when its
+ * window is empty, else inside its window (which may wrap) — with their arc angle across the window and their
+ * GfxObj and heading as the current keyframe replaces them.
+ */
+export function skyAt(sky, t) {
+  const times = sky.times;
+  let k = times.length - 1;
+  for (let i = 0; i < times.length; i++) if (times[i].begin <= t) k = i;
+  const a = times[k], b = times[(k + 1) % times.length];
+  let span = b.begin - a.begin, into = t - a.begin;
+  if (span <= 0) span += 1;
+  if (into < 0) into += 1;
+  const f = times.length > 1 ? Math.min(1, into / span) : 0;
+  const color = a.fog.map((c, i) => Math.round(c + (b.fog[i] - c) * f));
+  const objects = [];
+  sky.objects.forEach((o, index) => {
+    let progress;
+    if (o.beginTime === o.endTime) progress = 0;
+    else if (o.beginTime < o.endTime) {
+      if (t < o.beginTime || t > o.endTime) return;
+      progress = (t - o.beginTime) / (o.endTime - o.beginTime);
+    } else {
+      if (t < o.beginTime && t > o.endTime) return;
+      progress = (t >= o.beginTime ? t - o.beginTime : t + 1 - o.beginTime) / (1 - o.beginTime + o.endTime);
+    }
+    const replace = a.replaces.find(r => r.index === index);
+    const gfx = replace && replace.gfx ? replace.gfx : o.gfx;
+    if (!gfx) return;
+    objects.push({ gfx, heading: replace ? replace.rotate : 0, rotation: o.beginAngle + (o.endAngle - o.beginAngle) * progress });
+  });
+  return { color, objects };
+}
+
+/** A sky object's matrix: at the eye, turned by `heading` about z, then by `rotation` about y (degrees, negated as retail's frame). */
+function skyMatrix(eye, heading, rotation) {
+  const h = -heading * Math.PI / 180, r = -rotation * Math.PI / 180;
+  const ch = Math.cos(h), sh = Math.sin(h), cr = Math.cos(r), sr = Math.sin(r);
+  // Ry(r) · Rz(h), column-major.
+  return new Float32Array([
+    cr * ch, sh, -sr * ch, 0,
+    -cr * sh, ch, sr * sh, 0,
+    sr, 0, cr, 0,
+    eye[0], eye[1], eye[2], 1,
+  ]);
 }
 
 function loop(vs) {

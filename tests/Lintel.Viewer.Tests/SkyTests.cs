@@ -1,0 +1,121 @@
+using System.Numerics;
+using Lintel.Authoring;
+using Lintel.Authoring.Sample;
+using Lintel.Dat;
+using Lintel.Dat.Container;
+using Lintel.Dat.Records;
+using Microsoft.Playwright;
+using Xunit;
+
+namespace Lintel.Viewer.Tests;
+
+/// <summary>
+/// The sample world with a sky written into its Region, as a user's own dats carry one: two time-of-day keyframes of
+/// distinct colours and a "sun" (a yellow box 400 m up) that crosses the sky from 0.25 to 0.75 of the day.
+/// </summary>
+public sealed class SkyWorldFixture : IAsyncLifetime
+{
+    public static readonly ColorArgb Dawn = new(0xFFC83C28), Noon = new(0xFF283CC8);
+    public const uint SunGfx = 0x0100F0A1, SunSurface = 0x0800F0A1;
+
+    public string Directory { get; } = Path.Combine(Path.GetTempPath(), "lintel-sky-" + Guid.NewGuid().ToString("N"));
+
+    public ViewerWorld World { get; private set; } = null!;
+
+    public ViewerServer Server { get; private set; } = null!;
+
+    public async Task InitializeAsync()
+    {
+        SampleWorld.Build(Directory);
+        string portal = Path.Combine(Directory, "client_portal.dat");
+        Region region;
+        using (var file = DatFile.Open(portal)) region = file.ReadRecord<Region>(Region.DefaultId);
+        region.Sky = new SkyDesc
+        {
+            TickSize = 1,
+            LightTickSize = 1,
+            DayGroups =
+            [
+                new DayGroup
+                {
+                    ChanceOfOccur = 1,
+                    DayName = "Test day",
+                    SkyObjects = [new SkyObject { BeginTime = 0.25f, EndTime = 0.75f, BeginAngle = -60, EndAngle = 60, DefaultGfxObjId = SunGfx }],
+                    SkyTimes =
+                    [
+                        new SkyTimeOfDay { Begin = 0, DirBright = 1, AmbBright = 0.5f, DirColor = new ColorArgb(0xFFFFFFFF), AmbColor = new ColorArgb(0xFF808080), WorldFogColor = Dawn, MinWorldFog = 80, MaxWorldFog = 350 },
+                        new SkyTimeOfDay { Begin = 0.5f, DirBright = 1, AmbBright = 0.5f, DirColor = new ColorArgb(0xFFFFFFFF), AmbColor = new ColorArgb(0xFF808080), WorldFogColor = Noon, MinWorldFog = 80, MaxWorldFog = 350 },
+                    ],
+                },
+            ],
+        };
+        region.PartsMask |= RegionParts.HasSkyInfo;
+        using (var editor = DatEditor.Open(portal))
+        {
+            editor.Put(region);
+            editor.Put(new Surface { Id = SunSurface, Type = SurfaceType.Base1Solid | SurfaceType.Luminous, Color = new ColorArgb(0xFFFFE000), Diffuse = 1 });
+            editor.Put(Props.Box(SunGfx, new Box3(new Vector3(-70, -70, 400), new Vector3(70, 70, 420)), SunSurface, collides: false));
+            editor.Commit();
+        }
+        World = ViewerWorld.Open(Directory);
+        Server = new ViewerServer(World, new ViewerOptions { Port = 0 });
+        await Server.StartAsync();
+    }
+
+    public async Task DisposeAsync()
+    {
+        await Server.DisposeAsync();
+        World.Dispose();
+        try
+        {
+            System.IO.Directory.Delete(Directory, true);
+        }
+        catch (IOException)
+        {
+        }
+    }
+}
+
+/// <summary>The sky drawn from the Region's sky data: its colour by time of day, its objects in their windows.</summary>
+[Collection("browser")]
+public class SkyTests : IClassFixture<SkyWorldFixture>, IClassFixture<BrowserFixture>
+{
+    private readonly SkyWorldFixture _sky;
+    private readonly BrowserFixture _browser;
+
+    public SkyTests(SkyWorldFixture sky, BrowserFixture browser)
+    {
+        _sky = sky;
+        _browser = browser;
+    }
+
+    [BrowserFact]
+    public async Task TheSkyTakesTheRegionsColoursAndObjectsByTimeOfDay()
+    {
+        foreach (var (time, sun) in new[] { (0.1f, false), (0.5f, true), (0.9f, false) })
+        {
+            string t = time.ToString(System.Globalization.CultureInfo.InvariantCulture);
+            await using var page = await ViewerPage.OpenAsync(_browser.Browser, _sky.Server.LocalUrl!, $"place=street.middle&yaw=0&pitch=60&hud=0&time={t}");
+            await page.LookAsync(0, 60);
+            await page.Page.WaitForTimeoutAsync(1000);
+            var (rgba, _) = await page.CaptureAsync();
+            Directory.CreateDirectory(Path.Combine(Path.GetTempPath(), "lintel-viewer-shots"));
+            await page.Page.ScreenshotAsync(new PageScreenshotOptions { Path = Path.Combine(Path.GetTempPath(), "lintel-viewer-shots", $"sky-{t}.png") });
+            // Between the keyframes at 0 (dawn) and 0.5 (noon), wrapping at midnight: the colour the day is at.
+            float f = time < 0.5f ? time / 0.5f : (time - 0.5f) / 0.5f;
+            var (from, to) = time < 0.5f ? (SkyWorldFixture.Dawn, SkyWorldFixture.Noon) : (SkyWorldFixture.Noon, SkyWorldFixture.Dawn);
+            int Mix(byte a, byte b) => (int)MathF.Round(a + (b - a) * f);
+            var expected = (Mix(from.R, to.R), Mix(from.G, to.G), Mix(from.B, to.B));
+            int sky = 0, yellow = 0;
+            for (int i = 0; i < ViewerPage.Width * ViewerPage.Height; i++)
+            {
+                int r = rgba[4 * i], g = rgba[4 * i + 1], b = rgba[4 * i + 2];
+                if (Math.Abs(r - expected.Item1) <= 2 && Math.Abs(g - expected.Item2) <= 2 && Math.Abs(b - expected.Item3) <= 2) sky++;
+                if (r > 240 && g > 210 && b < 20) yellow++;
+            }
+            Assert.True(sky > ViewerPage.Width * ViewerPage.Height / 4, $"time {t}: {sky} pixels of the sky's colour {expected}");
+            if (sun) Assert.True(yellow > 500, $"time {t}: the sun shows ({yellow} pixels)");
+            else Assert.Equal(0, yellow);
+        }
+    }
+}
