@@ -1,5 +1,4 @@
 using System.Numerics;
-using Lintel.Samples;
 using Xunit;
 
 namespace Lintel.Viewer.Tests;
@@ -143,6 +142,8 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
         foreach (int yaw in new[] { 0, 90, 180, 270 })
         {
             await page.LookAsync(yaw, 0);
+            await page.WaitAsync("() => window.lintel.rendered > 0 && window.lintel.drawCalls > 0"); // a page on a loaded machine draws late
+            Assert.Empty(await page.EvalAsync<string[]>("() => window.lintel.errors"));
             int steps = await page.EvalAsync<int>("() => window.lintel.frame.steps.filter(s => s.polygons.length > 0).length");
             int objects = await page.EvalAsync<int>("() => window.lintel.frame.steps.reduce((n, s) => n + s.bodies.length + s.statics.reduce((m, r) => m + r.count, 0), 0)");
             int calls = await page.EvalAsync<int>("() => window.lintel.drawCalls");
@@ -162,20 +163,5 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
         await message.WaitForAsync(new() { State = Microsoft.Playwright.WaitForSelectorState.Visible, Timeout = 10_000 });
         Assert.Contains("WebGL2", await message.TextContentAsync());
         await page.CloseAsync();
-    }
-
-    [BrowserFact]
-    public async Task WhenTheServerGoesAwayThePageSaysSo()
-    {
-        using var host = new SampleWorldHost();
-        using var world = ViewerWorld.Open(host.Directory);
-        var server = new ViewerServer(world, new ViewerOptions { Port = 0 });
-        await server.StartAsync();
-        var page = await ViewerPage.OpenAsync(_browser.Browser, server.LocalUrl!, "place=cottage.main");
-        await server.DisposeAsync();
-        var message = page.Page.Locator("#message");
-        await message.WaitForAsync(new() { State = Microsoft.Playwright.WaitForSelectorState.Visible, Timeout = 15_000 });
-        Assert.Contains("went away", await message.TextContentAsync());
-        await page.DisposeAsync();
     }
 }

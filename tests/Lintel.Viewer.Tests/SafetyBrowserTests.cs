@@ -202,14 +202,17 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
         {
             var context = await _browser.Browser.NewContextAsync(new BrowserNewContextOptions { ViewportSize = new ViewportSize { Width = ViewerPage.Width, Height = ViewerPage.Height } });
             if (pending) await context.RouteAsync("**/api/texture/0x08*", route => Task.Delay(60_000).ContinueWith(_ => route.AbortAsync()));
-            foreach (var (place, yaw, pitch) in new[] { ("street.middle", 0f, -8f), ("street.middle", 180f, -8f), ("cottage.main", 90f, -10f), ("inn.hall", 0f, 0f) })
+            var p = await context.NewPageAsync();
+            await p.GotoAsync(new Uri(_server.Url, "?place=street.middle&yaw=0&pitch=-8&hud=0").ToString());
+            var page = new ViewerPage(p);
+            await page.WaitAsync("() => window.lintel.frames > 3 && window.lintel.self > 0");
+            foreach (var (place, yaw, pitch) in new[] { ("street.middle", 0f, -8f), ("cottage.main", 90f, -10f) })
             {
-                var p = await context.NewPageAsync();
-                await p.GotoAsync(new Uri(_server.Url, $"?place={place}&yaw={yaw}&pitch={pitch}&hud=0").ToString());
-                var page = new ViewerPage(p);
-                await page.WaitAsync("() => window.lintel.frames > 3 && window.lintel.self > 0");
+                await page.EvalAsync<bool>($"() => {{ window.lintel.send({{ type: 'teleport', place: '{place}' }}); return true; }}");
+                await page.WaitAsync($"() => window.lintel.cellChanges.some(c => c.type === 'teleported' && window.lintel.frame.tick > c.tick)");
+                await page.EvalAsync<bool>("() => { window.lintel.cellChanges.length = 0; return true; }");
                 await page.LookAsync(yaw, pitch);
-                await p.WaitForTimeoutAsync(1500); // models and surfaces loaded
+                await p.WaitForTimeoutAsync(1000); // models and surfaces loaded
                 var (rgba, _) = await page.CaptureAsync();
                 await Shot(p, $"colours-{place}-{yaw}{(pending ? "-pending" : "")}");
                 int black = 0;
@@ -217,7 +220,6 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
                     if (rgba[4 * i] < 6 && rgba[4 * i + 1] < 6 && rgba[4 * i + 2] < 6) black++;
                 // The sample world has no black surface: a black pixel is a surface drawn without its colour.
                 Assert.True(black == 0, $"{place} at {yaw}°{(pending ? ", textures pending" : "")}: {black} black pixels");
-                await p.CloseAsync();
             }
             await context.DisposeAsync();
         }

@@ -92,12 +92,13 @@ public class SkyTests : IClassFixture<SkyWorldFixture>, IClassFixture<BrowserFix
     [BrowserFact]
     public async Task TheSkyTakesTheRegionsColoursAndObjectsByTimeOfDay()
     {
+        await using var page = await ViewerPage.OpenAsync(_browser.Browser, _sky.Server.LocalUrl!, "place=street.middle&yaw=0&pitch=60&hud=0&time=0.1");
+        await page.LookAsync(0, 60);
         foreach (var (time, sun) in new[] { (0.1f, false), (0.5f, true), (0.9f, false) })
         {
             string t = time.ToString(System.Globalization.CultureInfo.InvariantCulture);
-            await using var page = await ViewerPage.OpenAsync(_browser.Browser, _sky.Server.LocalUrl!, $"place=street.middle&yaw=0&pitch=60&hud=0&time={t}");
-            await page.LookAsync(0, 60);
-            await page.Page.WaitForTimeoutAsync(1000);
+            await page.EvalAsync<bool>($"() => {{ window.lintel.opts.timeOfDay = {t}; return true; }}");
+            await page.Page.WaitForTimeoutAsync(600); // a few frames at that time, the sun's model loaded
             var (rgba, _) = await page.CaptureAsync();
             Directory.CreateDirectory(Path.Combine(Path.GetTempPath(), "lintel-viewer-shots"));
             await page.Page.ScreenshotAsync(new PageScreenshotOptions { Path = Path.Combine(Path.GetTempPath(), "lintel-viewer-shots", $"sky-{t}.png") });

@@ -161,13 +161,19 @@ async function start() {
   // ---------------------------------------------------------------- drawing and the HUD
   let last = performance.now(), count = 0;
   function loop(now) {
-    resize();
-    renderer.render(state.frame, opts, state.self);
-    state.drawCalls = renderer.drawCalls;
-    count++;
-    if (now - last > 500) { state.fps = Math.round(count * 1000 / (now - last)); count = 0; last = now; }
-    hud(renderer);
+    // The next frame is asked for first: a frame that throws is logged, and drawing goes on.
     requestAnimationFrame(loop);
+    try {
+      resize();
+      renderer.render(state.frame, opts, state.self);
+      state.drawCalls = renderer.drawCalls;
+      state.rendered = (state.rendered || 0) + (state.frame ? 1 : 0);
+      count++;
+      if (now - last > 500) { state.fps = Math.round(count * 1000 / (now - last)); count = 0; last = now; }
+      hud(renderer);
+    } catch (err) {
+      if (state.errors.length < 100) state.errors.push(`render: ${err && err.stack || err}`);
+    }
   }
   requestAnimationFrame(loop);
 }
