@@ -177,8 +177,8 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
         float z0 = (await page.PositionAsync()).Z;
         await page.KeyDownAsync("Space");
         await page.WaitAsync("() => window.lintel.frame.charging && window.lintel.frame.jumpCharge > 0.9", 10_000);
-        string width = await page.EvalAsync<string>("() => document.getElementById('hud-jump').style.width");
-        Assert.True(int.Parse(width.TrimEnd('%'), System.Globalization.CultureInfo.InvariantCulture) > 80, $"the charge bar shows {width}");
+        // The HUD's bar shows it (drawn at the page's next animation frame, which a loaded machine delays).
+        await page.WaitAsync("() => parseInt(document.getElementById('hud-jump').style.width) > 80 && document.getElementById('hud-jump-bar').classList.contains('charging')", 10_000);
         await Shot(page.Page, "jump-charging");
         await page.KeyUpAsync("Space");
         await page.WaitAsync("() => !window.lintel.frame.onWalkable", 5_000);
