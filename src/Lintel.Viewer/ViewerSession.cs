@@ -51,6 +51,7 @@ internal sealed class ViewerSession
     private float _pendingJump = -1;
     private readonly ViewerCamera _eye;
     private string? _closeReason;
+    private readonly object _closeLock = new();
 
     public ViewerSession(ushort id, PhysicsBody body, PView pview, ViewerCamera eye, float eyeHeight)
     {
@@ -169,7 +170,6 @@ internal sealed class ViewerSession
             _pendingJump = -1;
         }
         Body.Tick(seconds, move * speed);
-        if (!Body.OnWalkable && _chargeStartTick >= 0 && !input.Jump) _chargeStartTick = -1;
     }
 
     /// <summary>Jumps that left the ground (for tests).</summary>
@@ -249,8 +249,12 @@ internal sealed class ViewerSession
     /// </summary>
     public void Drop(System.Net.WebSockets.WebSocketCloseStatus status, string reason)
     {
-        if (Interlocked.CompareExchange(ref _closeReason, CloseText(reason), null) != null) return;
-        CloseStatus = status;
+        lock (_closeLock)
+        {
+            if (_closeReason != null) return;
+            CloseStatus = status; // before the reason is published: a reader that sees the reason sees its code
+            Volatile.Write(ref _closeReason, CloseText(reason));
+        }
         Signal.Release();
         try
         {
