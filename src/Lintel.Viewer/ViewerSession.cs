@@ -35,8 +35,12 @@ internal sealed class ViewerSession
     /// <summary>Text messages a session may have waiting for its socket; past this it is dropped (a page that does not read).</summary>
     public const int MaxQueuedTexts = 256;
 
-    /// <summary>Frames in a row the socket may still be busy for (3 s); past this the session is dropped (a page that does not read).</summary>
-    public const int MaxFramesBehind = 90;
+    /// <summary>
+    /// Frames in a row the socket may still be busy for (15 s); past this the session is dropped (a page that does not
+    /// read). Frames are never queued (one waits at most), so this bounds no memory: it only tells a dead reader from a
+    /// page on a machine so loaded that it reads late.
+    /// </summary>
+    public const int MaxFramesBehind = 450;
 
     private readonly PView _pview;
     private readonly FramePlanBuffer _plan = new();

@@ -209,7 +209,14 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
             foreach (var (place, yaw, pitch) in new[] { ("street.middle", 0f, -8f), ("cottage.main", 90f, -10f) })
             {
                 await page.EvalAsync<bool>($"() => {{ window.lintel.send({{ type: 'teleport', place: '{place}' }}); return true; }}");
-                await page.WaitAsync($"() => window.lintel.cellChanges.some(c => c.type === 'teleported' && window.lintel.frame.tick > c.tick)");
+                try
+                {
+                    await page.WaitAsync($"() => window.lintel.cellChanges.some(c => c.type === 'teleported' && window.lintel.frame.tick > c.tick)");
+                }
+                catch (TimeoutException)
+                {
+                    throw new InvalidOperationException($"no teleport to {place}: {await page.EvalAsync<string>("() => JSON.stringify({ failure: window.lintel.failure, errors: window.lintel.errors, closed: window.lintel.closeReason, frames: window.lintel.frames })")}");
+                }
                 await page.EvalAsync<bool>("() => { window.lintel.cellChanges.length = 0; return true; }");
                 await page.LookAsync(yaw, pitch);
                 await p.WaitForTimeoutAsync(1000); // models and surfaces loaded

@@ -95,6 +95,35 @@ public class SimulationTests : IClassFixture<ViewerFixture>
         Assert.InRange(peak - ground, expected - 0.02f, expected + full / 30 + 0.02f);
     }
 
+    /// <summary>
+    /// The frame bound by counts: a socket that never finishes sending leaves every later frame undelivered (none is
+    /// queued), and after <see cref="ViewerSession.MaxFramesBehind"/> of them in a row the session is dropped, with
+    /// its reason; the text bound likewise after <see cref="ViewerSession.MaxQueuedTexts"/> unread texts.
+    /// </summary>
+    [Fact]
+    public async Task ASessionWhoseSocketNeverDrainsIsDroppedAtItsBounds()
+    {
+        using var sim = new Simulation(_f.World);
+        var frames = await sim.Join("cottage.main");
+        byte[] frame = new byte[300];
+        frames.Offer(frame); // taken by the socket, which never says it is done
+        for (int i = 1; i < ViewerSession.MaxFramesBehind; i++) frames.Offer(frame);
+        Assert.Null(frames.CloseReason);
+        frames.Offer(frame);
+        Assert.True(frames.SlowReader);
+        Assert.Contains("frames behind", frames.CloseReason, StringComparison.Ordinal);
+        Assert.Equal(ViewerSession.MaxFramesBehind, frames.DroppedFrames);
+
+        var texts = await sim.Join("cottage.main");
+        Texts(texts);
+        for (int i = 0; i < ViewerSession.MaxQueuedTexts; i++) texts.Post("{\"type\":\"error\",\"message\":\"x\"}");
+        Assert.Null(texts.CloseReason);
+        texts.Post("one too many");
+        Assert.True(texts.SlowReader);
+        Assert.Equal(ViewerSession.MaxQueuedTexts, texts.PeakQueuedTexts);
+        Assert.Equal(ViewerSession.MaxQueuedTexts, Texts(texts).Count);
+    }
+
     [Fact]
     public async Task ATeleportIsReportedOnceAsATeleport()
     {
