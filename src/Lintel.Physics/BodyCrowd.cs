@@ -43,6 +43,9 @@ public sealed class BodyCrowd : IDisposable
     private double _seconds;
     private int _next;
     private int _tickStamp, _phaseStamp; // the crowd check's marks: a body steps in phase _tickStamp + its colour
+    private int _nextPhase = -1; // the phase StepPhase steps next; -1 between ticks
+    private long _ticks;
+    private long _shadowEpoch; // the phase's shadow order, less the body's place: see Part.Apply
     private volatile bool _stopping;
     private Exception? _failure;
 
@@ -86,12 +89,22 @@ public sealed class BodyCrowd : IDisposable
 
     /// <summary>Adds a body and places it (retail placement: the nearest clear spot within 4 m).</summary>
     /// <exception cref="PlacementException">No cell holds the point, or every spot near it is blocked.</exception>
+    /// <exception cref="InvalidOperationException">Called in the middle of a tick.</exception>
     public PhysicsBody Add(BodyShape shape, Position at)
     {
+        ThrowIfInTick();
         var body = new PhysicsBody(_graph, shape, Shadows);
         body.Place(at);
         body.ShadowsDeferred = true;
+        body.ShadowOrder = ((5 * Ticks) << 32) | (uint)_bodies.Count; // placed between ticks, after every body before it
         _bodies.Add(body);
+        EnsureRoom();
+        return body;
+    }
+
+    /// <summary>The per-body arrays hold every body.</summary>
+    private void EnsureRoom()
+    {
         if (_order.Length < _bodies.Count)
         {
             int room = Math.Max(16, 2 * _order.Length);
@@ -100,7 +113,6 @@ public sealed class BodyCrowd : IDisposable
             _buckets = new Bucket[Math.Min(room, _perLandblock.Length)];
             _largestFirst = new int[_buckets.Length];
         }
-        return body;
     }
 
     /// <summary>
@@ -124,9 +136,25 @@ public sealed class BodyCrowd : IDisposable
     /// <exception cref="AggregateException"><paramref name="chooseWalks"/> (or a body's step) threw; the tick is lost.</exception>
     public void Tick(double seconds, ReadOnlyMemory<Vector3> walkVelocities, Action<int, int>? chooseWalks)
     {
+        BeginTick(seconds, walkVelocities, chooseWalks);
+        for (int phase = 0; phase < 4; phase++) StepPhase(phase);
+    }
+
+    /// <summary>
+    /// The first part of <see cref="Tick(double, ReadOnlyMemory{Vector3}, Action{int, int}?)"/>, for a caller that
+    /// has work of its own between the phases (a cluster region brings in the bodies its neighbours moved): the walks
+    /// are chosen and the bodies grouped by landblock; then <see cref="StepPhase"/> is called for phases 0, 1, 2 and 3
+    /// in turn, and the tick is whole. <paramref name="walkVelocities"/> is read until the last phase.
+    /// </summary>
+    /// <exception cref="ArgumentException">There is not one walk velocity per body.</exception>
+    /// <exception cref="InvalidOperationException">The last tick's phases were not all stepped.</exception>
+    /// <exception cref="AggregateException"><paramref name="chooseWalks"/> threw; the tick is lost.</exception>
+    public void BeginTick(double seconds, ReadOnlyMemory<Vector3> walkVelocities, Action<int, int>? chooseWalks)
+    {
         if (walkVelocities.Length != _bodies.Count)
             throw new ArgumentException($"{walkVelocities.Length} walk velocities for {_bodies.Count} bodies", nameof(walkVelocities));
         ObjectDisposedException.ThrowIf(_stopping, this);
+        if (_nextPhase >= 0) throw new InvalidOperationException($"the tick begun before has phases {_nextPhase} to 3 left to step");
         _walk = walkVelocities;
         _seconds = seconds;
         _chooseWalks = chooseWalks;
@@ -139,27 +167,106 @@ public sealed class BodyCrowd : IDisposable
             // Room for every entry (a body in the open is in at most four cells) and for the cells a phase's bodies may
             // empty (at most four a body), which stay linked until the phase's writes end: moving never grows the registry.
             Shadows.EnsureCapacity(8 * _bodies.Count);
-            for (int phase = 0; phase < 4; phase++)
-            {
-                int first = _phaseStart[phase], end = _phaseStart[phase + 1];
-                if (first == end) continue;
-                _phaseStamp = _tickStamp + phase;
-                Run(Part.Step, first, end);
-                Shadows.BeginConcurrentWrites();
-                try
-                {
-                    Run(Part.Apply, first, end); // the same buckets, the same hand-out: nobody reads the registry meanwhile
-                }
-                finally
-                {
-                    Shadows.EndConcurrentWrites();
-                }
-            }
         }
         finally
         {
             _chooseWalks = null;
         }
+        _nextPhase = 0;
+    }
+
+    /// <summary>
+    /// Steps the bodies of one colour of landblocks, then re-registers their shadows (see the class remarks): phase
+    /// <paramref name="phase"/> of the tick <see cref="BeginTick"/> began. After phase 3, <see cref="Ticks"/> counts the tick.
+    /// </summary>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="phase"/> is not the next phase of a begun tick.</exception>
+    /// <exception cref="InvalidOperationException">Bodies of two landblocks stepped at once met; the tick is lost.</exception>
+    /// <exception cref="AggregateException">A body's step threw; the tick is lost.</exception>
+    public void StepPhase(int phase)
+    {
+        if (phase != _nextPhase || phase < 0)
+            throw new ArgumentOutOfRangeException(nameof(phase), phase, _nextPhase < 0 ? "no tick has been begun (BeginTick)" : $"phase {_nextPhase} is next");
+        _nextPhase = -1; // a phase that throws loses the tick
+        int first = _phaseStart[phase], end = _phaseStart[phase + 1];
+        if (first != end)
+        {
+            _phaseStamp = _tickStamp + phase;
+            _shadowEpoch = ((5 * Ticks) + phase + 1) << 32;
+            Run(Part.Step, first, end);
+            Shadows.BeginConcurrentWrites();
+            try
+            {
+                Run(Part.Apply, first, end); // the same buckets, the same hand-out: nobody reads the registry meanwhile
+            }
+            finally
+            {
+                Shadows.EndConcurrentWrites();
+            }
+        }
+        if (phase < 3) _nextPhase = phase + 1;
+        else Ticks++;
+    }
+
+    /// <summary>
+    /// Ticks stepped whole. A body's place in the shadow lists is ordered by the tick and phase it was last
+    /// re-registered in (see <see cref="BodySnapshot.ShadowOrder"/>): a crowd resumed from snapshots taken after tick
+    /// <c>t</c> sets this to <c>t</c> before it steps, so the bodies it re-registers come after the restored ones.
+    /// </summary>
+    /// <exception cref="ArgumentOutOfRangeException">Set to a negative number.</exception>
+    /// <exception cref="InvalidOperationException">Set in the middle of a tick.</exception>
+    public long Ticks
+    {
+        get => _ticks;
+        set
+        {
+            ArgumentOutOfRangeException.ThrowIfNegative(value);
+            ThrowIfInTick();
+            _ticks = value;
+        }
+    }
+
+    /// <summary>
+    /// Puts a body restored from <paramref name="snapshot"/> at place <paramref name="index"/> of <see cref="Bodies"/>
+    /// (the order bodies step in within a landblock): a body handed over by another process, or resumed from a save.
+    /// Its shadows take their places in the registry's lists by <see cref="BodySnapshot.ShadowOrder"/>. Between ticks.
+    /// </summary>
+    /// <exception cref="ArgumentException">The snapshot's cell is not in this crowd's world, or a number in it is not finite.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="index"/> is outside [0, <see cref="Bodies"/>.Count].</exception>
+    /// <exception cref="InvalidOperationException">Called in the middle of a tick.</exception>
+    public PhysicsBody Insert(int index, BodyShape shape, BodySnapshot snapshot)
+    {
+        ArgumentNullException.ThrowIfNull(shape);
+        ArgumentNullException.ThrowIfNull(snapshot);
+        ArgumentOutOfRangeException.ThrowIfNegative(index);
+        ArgumentOutOfRangeException.ThrowIfGreaterThan(index, _bodies.Count);
+        ThrowIfInTick();
+        var body = new PhysicsBody(_graph, shape, Shadows);
+        body.Restore(snapshot);
+        body.ShadowsDeferred = true;
+        _bodies.Insert(index, body);
+        EnsureRoom();
+        return body;
+    }
+
+    /// <summary>Takes body <paramref name="index"/> out of the crowd and out of every shadow list (handed to another process, or despawned). Between ticks.</summary>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="index"/> is outside [0, <see cref="Bodies"/>.Count).</exception>
+    /// <exception cref="InvalidOperationException">Called in the middle of a tick.</exception>
+    public PhysicsBody RemoveAt(int index)
+    {
+        ArgumentOutOfRangeException.ThrowIfNegative(index);
+        ArgumentOutOfRangeException.ThrowIfGreaterThanOrEqual(index, _bodies.Count);
+        ThrowIfInTick();
+        var body = _bodies[index];
+        _bodies.RemoveAt(index);
+        body.RemoveShadows();
+        body.ShadowsDeferred = false;
+        body.CrowdPhase = 0;
+        return body;
+    }
+
+    private void ThrowIfInTick()
+    {
+        if (_nextPhase >= 0) throw new InvalidOperationException($"the crowd is in the middle of a tick (phase {_nextPhase} is next)");
     }
 
     /// <summary>Bodies in one range handed to <see cref="Part.Prepare"/>.</summary>
@@ -240,7 +347,7 @@ public sealed class BodyCrowd : IDisposable
                         for (int j = bucket.Start; j < bucket.Start + bucket.Count; j++)
                         {
                             PrefetchNext(bucket, j);
-                            _bodies[_order[j]].ApplyPendingShadows();
+                            _bodies[_order[j]].ApplyPendingShadows(_shadowEpoch | (uint)j); // j: body order within the bucket
                         }
                         break;
                 }

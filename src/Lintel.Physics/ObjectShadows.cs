@@ -139,6 +139,35 @@ public sealed class ObjectShadows : IShadowObjectSource
         else lock (_sync) MoveToEndIn(cell, body);
     }
 
+    /// <summary>
+    /// Enters <paramref name="body"/> into the cell's list after every body whose <see cref="PhysicsBody.ShadowOrder"/>
+    /// is not greater than its own, before the rest (a body restored from a snapshot: <see cref="PhysicsBody.Restore"/>).
+    /// A crowd's lists are in that order already, so the list comes out as it was where the snapshot was taken.
+    /// Not during a crowd's concurrent writes.
+    /// </summary>
+    internal void InsertInOrder(CellId cell, PhysicsBody body)
+    {
+        AddTo(cell, body);
+        var list = Find(cell)!;
+        // Bubble it back from the end past the later bodies (lists are short: the bodies in one cell).
+        int at = list.Count - 1;
+        while (at > 0)
+        {
+            ref var before = ref SlotAt(list, at - 1);
+            if (before!.ShadowOrder <= body.ShadowOrder) break;
+            SlotAt(list, at) = before;
+            before = body;
+            at--;
+        }
+    }
+
+    private static ref PhysicsBody? SlotAt(ShadowList list, int index)
+    {
+        var chunk = list;
+        for (; index >= ShadowList.Width; index -= ShadowList.Width) chunk = chunk.Next!;
+        return ref chunk.Slots[index];
+    }
+
     private void AddTo(CellId cell, PhysicsBody body)
     {
         var list = Find(cell) ?? LinkIn(cell);

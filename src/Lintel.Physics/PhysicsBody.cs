@@ -137,6 +137,68 @@ public sealed class PhysicsBody
     private Vector3 SlidingNormal { get; set; }
     private int FramesStationaryFall { get; set; }
 
+    /// <summary>The body's place in the shadow lists it is in (see <see cref="BodySnapshot.ShadowOrder"/>); set by a crowd when it re-registers the body.</summary>
+    internal long ShadowOrder;
+
+    /// <summary>The body's state between ticks, to move it to another process or save it (see <see cref="BodySnapshot"/>).</summary>
+    /// <exception cref="InvalidOperationException">The body has not been placed, or a crowd is in the middle of a tick with it.</exception>
+    public BodySnapshot Capture()
+    {
+        if (Cell == null) throw new InvalidOperationException("the body has not been placed");
+        if (_shadowsPending) throw new InvalidOperationException("the body is in the middle of a crowd's tick: capture it between ticks");
+        return new BodySnapshot(Position, Velocity, State, Kind, Friction, Elasticity, Contact, _contactOnShape, SlidingNormalValid ? SlidingNormal : null,
+            FramesStationaryFall, LastCollisionNormal, _pendingTime, TransitionCount, ShadowOrder, _shadowCells.ToArray());
+    }
+
+    /// <summary>
+    /// Makes this body the one <paramref name="snapshot"/> was taken of: its cell, position and all its motion state,
+    /// set as they were (no sweep, no placement: the snapshot's cell is the latch the next tick starts from). Its
+    /// shadows move to the snapshot's cells, each list taking it at the place its <see cref="BodySnapshot.ShadowOrder"/>
+    /// gives. Raises <see cref="CellChanged"/> when the cell differs from the one held.
+    /// </summary>
+    /// <exception cref="ArgumentException">The snapshot's cell is not in this body's world, or a number in it is not finite.</exception>
+    /// <exception cref="InvalidOperationException">A crowd is in the middle of a tick with this body.</exception>
+    public void Restore(BodySnapshot snapshot)
+    {
+        ArgumentNullException.ThrowIfNull(snapshot);
+        if (_shadowsPending) throw new InvalidOperationException("the body is in the middle of a crowd's tick: restore it between ticks");
+        var p = snapshot.Position;
+        if (!Finite(p.Origin) || !Finite(snapshot.Velocity) || !float.IsFinite(p.Frame.Orientation.X + p.Frame.Orientation.Y + p.Frame.Orientation.Z + p.Frame.Orientation.W)
+            || !double.IsFinite(snapshot.PendingTime) || snapshot.PendingTime < 0)
+            throw new ArgumentException($"the snapshot of a body in {p.Cell} holds a number that is not finite", nameof(snapshot));
+        var cell = (p.Cell.IsLandCell || p.Cell.IsEnvCell ? _graph.GetVisible(p.Cell) : null)
+            ?? throw new ArgumentException($"the snapshot's cell {p.Cell} is not in this world", nameof(snapshot));
+        foreach (var shadow in snapshot.ShadowCells)
+            if (!shadow.IsLandCell && !shadow.IsEnvCell) throw new ArgumentException($"the snapshot's shadow cell {shadow} is not a cell id", nameof(snapshot));
+        var old = CellId;
+        Position = p;
+        Cell = cell;
+        Velocity = snapshot.Velocity;
+        State = snapshot.State;
+        Kind = snapshot.Kind;
+        Friction = snapshot.Friction;
+        Elasticity = snapshot.Elasticity;
+        Contact = snapshot.Contact;
+        _contactOnShape = snapshot.ContactOnShape;
+        SlidingNormalValid = snapshot.SlidingNormal.HasValue;
+        SlidingNormal = snapshot.SlidingNormal ?? default;
+        FramesStationaryFall = snapshot.FramesStationaryFall;
+        LastCollisionNormal = snapshot.LastCollisionNormal;
+        _pendingTime = snapshot.PendingTime;
+        TransitionCount = snapshot.TransitionCount;
+        RemoveShadows();
+        ShadowOrder = snapshot.ShadowOrder;
+        foreach (var shadow in snapshot.ShadowCells)
+        {
+            if (_shadowCells.Contains(shadow)) continue;
+            _shadowCells.Add(shadow);
+            Shadows?.InsertInOrder(shadow, this);
+        }
+        if (old != cell.Id) CellChanged?.Invoke(this, new CellChangedEventArgs(old, cell.Id, Position));
+    }
+
+    private static bool Finite(Vector3 v) => float.IsFinite(v.X) && float.IsFinite(v.Y) && float.IsFinite(v.Z);
+
     /// <summary>
     /// Spawn or teleport: retail placement, the only place a cell is resolved from scratch. Finds a starting cell
     /// for the point (an EnvCell containing the foot centre, else the land cell under it), then resolves overlaps
@@ -281,10 +343,12 @@ public sealed class PhysicsBody
     }
 
     /// <summary>Writes the shadows a deferred commit recorded (between a crowd's phases, by its workers at once: see <see cref="ObjectShadows"/>).</summary>
-    internal void ApplyPendingShadows()
+    /// <param name="order">The body's new <see cref="ShadowOrder"/>: later than every other body's in the cells it enters.</param>
+    internal void ApplyPendingShadows(long order)
     {
         if (!_shadowsPending) return;
         _shadowsPending = false;
+        ShadowOrder = order;
         ApplyShadowCells(in _pendingShadowCells);
     }
 
