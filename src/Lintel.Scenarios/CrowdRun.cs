@@ -71,12 +71,11 @@ public sealed record CrowdResult(int Bodies, int Landblocks, int Workers, int Ti
 /// </summary>
 public sealed class CrowdRun : IDisposable
 {
-    private const float Speed = 2.5f, Tick = 1 / 30f;
+    private const float Tick = 1 / 30f;
     private readonly BodyCrowd _crowd;
     private readonly float[] _heading;
     private readonly Vector3[] _walk;
-    private readonly uint _seed;
-    private readonly float _extent;
+    private readonly CrowdWander _wander;
     private readonly ClonedTerrainWorld _world;
     private readonly CellId[] _cells; // each body's cell when its walk was last chosen
     private readonly Action<int, int> _chooseWalks;
@@ -86,12 +85,11 @@ public sealed class CrowdRun : IDisposable
     {
         if (bodies < 1) throw new ArgumentOutOfRangeException(nameof(bodies), bodies, "at least one body");
         if (landblocks < 1 || landblocks > 4096) throw new ArgumentOutOfRangeException(nameof(landblocks), landblocks, "1 to 4,096 landblocks");
-        int columns = (int)Math.Ceiling(Math.Sqrt(landblocks));
+        int columns = ColumnsFor(landblocks);
         _world = new ClonedTerrainWorld(source, 0x40, 0x40, columns);
         Graph = new CellGraph(_world, new CellGraphOptions { MemoryBudgetBytes = long.MaxValue });
         _crowd = new BodyCrowd(Graph, workers);
-        _seed = (uint)seed;
-        _extent = columns * LandDefs.BlockLength;
+        _wander = new CrowdWander(columns, seed);
         Landblocks = landblocks;
         _heading = new float[bodies];
         _cells = new CellId[bodies];
@@ -120,6 +118,21 @@ public sealed class CrowdRun : IDisposable
     public int Landblocks { get; }
     public BodyCrowd Crowd => _crowd;
 
+    /// <summary>The world the bodies walk on: the landblocks asked for, rounded up to a square of clones of the source landblock.</summary>
+    public ClonedTerrainWorld World => _world;
+
+    /// <summary>How the bodies choose their walks.</summary>
+    public CrowdWander Wander => _wander;
+
+    /// <summary>Ticks stepped.</summary>
+    public int Ticks => _tick;
+
+    /// <summary>Body <paramref name="body"/>'s heading (radians), the state its walk carries from tick to tick.</summary>
+    public float HeadingOf(int body) => _heading[body];
+
+    /// <summary>The columns (and rows) of the square of landblocks a run over <paramref name="landblocks"/> landblocks walks on.</summary>
+    public static int ColumnsFor(int landblocks) => (int)Math.Ceiling(Math.Sqrt(landblocks));
+
     /// <summary>One 1/30 s tick: every body's walk is chosen (deterministically, on the crowd's threads), then the crowd steps.</summary>
     public void Step()
     {
@@ -127,10 +140,7 @@ public sealed class CrowdRun : IDisposable
         _tick++;
     }
 
-    /// <summary>
-    /// The walks of bodies [first, end), each from its own state and a hash of its index and the tick; on the way,
-    /// counts those whose cell changed in the last tick.
-    /// </summary>
+    /// <summary>The walks of bodies [first, end), by <see cref="CrowdWander"/>; on the way, counts those whose cell changed in the last tick.</summary>
     private void ChooseWalks(int first, int end)
     {
         var bodies = _crowd.Bodies;
@@ -138,14 +148,7 @@ public sealed class CrowdRun : IDisposable
         for (int i = first; i < end; i++)
         {
             var body = bodies[i];
-            float h = _heading[i];
-            if (body.LastCollisionNormal is { } n && (n.X != 0 || n.Y != 0)) h = MathF.Atan2(n.Y, n.X) + (Hash(i) - 0.5f); // off what it hit
-            else h += (Hash(i) - 0.5f) * 0.2f;
-            // Back from the world's edge: aim at the centre when within 10 m of it.
-            var g = body.Position.Origin + new Vector3((body.Position.Cell.LandblockX - 0x40) * LandDefs.BlockLength, (body.Position.Cell.LandblockY - 0x40) * LandDefs.BlockLength, 0);
-            if (g.X < 10 || g.Y < 10 || g.X > _extent - 10 || g.Y > _extent - 10) h = MathF.Atan2(_extent / 2 - g.Y, _extent / 2 - g.X);
-            _heading[i] = h;
-            _walk[i] = new Vector3(MathF.Cos(h) * Speed, MathF.Sin(h) * Speed, 0);
+            _walk[i] = _wander.Choose(body, i, _tick, ref _heading[i]);
             if (body.CellId != _cells[i]) changed++;
             _cells[i] = body.CellId;
         }
@@ -163,16 +166,6 @@ public sealed class CrowdRun : IDisposable
                 _cells[i] = bodies[i].CellId;
             }
         return _cellChanges;
-    }
-
-    /// <summary>A repeatable number in [0, 1) for body <paramref name="i"/> at this tick (the run's seed mixed in).</summary>
-    private float Hash(int i)
-    {
-        uint x = (uint)i * 0x9E3779B1u ^ (uint)_tick * 0x85EBCA77u ^ _seed * 0xC2B2AE3Du;
-        x ^= x >> 15;
-        x *= 0x2C1B3C6Du;
-        x ^= x >> 12;
-        return (x >> 8) / 16777216f;
     }
 
     /// <summary>
@@ -221,15 +214,70 @@ public sealed class CrowdRun : IDisposable
     /// <summary>A hash of every body's cell and position bits.</summary>
     public ulong Checksum()
     {
-        ulong h = 1469598103934665603UL;
-        foreach (var b in _crowd.Bodies)
-        {
-            var o = b.Position.Origin;
-            foreach (uint v in (ReadOnlySpan<uint>)[b.CellId.Value, BitConverter.SingleToUInt32Bits(o.X), BitConverter.SingleToUInt32Bits(o.Y), BitConverter.SingleToUInt32Bits(o.Z)])
-                h = (h ^ v) * 1099511628211UL;
-        }
-        return h;
+        var sum = new CrowdChecksum();
+        foreach (var b in _crowd.Bodies) sum.Add(b.Position);
+        return sum.Value;
     }
 
     public void Dispose() => _crowd.Dispose();
+}
+
+/// <summary>
+/// The wander of a <see cref="CrowdRun"/>'s bodies: each walks at 2.5 m/s with its own heading, turning off what it
+/// hit and drifting a little otherwise, by a hash of its index, the tick and the seed; within 10 m of the world's
+/// edge it aims at the centre. A body's walk depends on nothing but its own state, its index and the tick, so the
+/// bodies can be walked on any thread, or on any machine that holds them.
+/// </summary>
+/// <param name="columns">Columns (and rows) of the square of landblocks, whose south-west one is 0x4040.</param>
+/// <param name="seed">The run's seed.</param>
+public sealed class CrowdWander(int columns, int seed)
+{
+    private const float Speed = 2.5f;
+    private readonly uint _seed = (uint)seed;
+    private readonly float _extent = columns * LandDefs.BlockLength;
+
+    /// <summary>Body <paramref name="index"/>'s walk velocity for tick <paramref name="tick"/> (0 for the first), turning <paramref name="heading"/>.</summary>
+    public Vector3 Choose(PhysicsBody body, int index, int tick, ref float heading)
+    {
+        ArgumentNullException.ThrowIfNull(body);
+        float h = heading;
+        if (body.LastCollisionNormal is { } n && (n.X != 0 || n.Y != 0)) h = MathF.Atan2(n.Y, n.X) + (Hash(index, tick) - 0.5f); // off what it hit
+        else h += (Hash(index, tick) - 0.5f) * 0.2f;
+        // Back from the world's edge: aim at the centre when within 10 m of it.
+        var g = body.Position.Origin + new Vector3((body.Position.Cell.LandblockX - 0x40) * LandDefs.BlockLength, (body.Position.Cell.LandblockY - 0x40) * LandDefs.BlockLength, 0);
+        if (g.X < 10 || g.Y < 10 || g.X > _extent - 10 || g.Y > _extent - 10) h = MathF.Atan2(_extent / 2 - g.Y, _extent / 2 - g.X);
+        heading = h;
+        return new Vector3(MathF.Cos(h) * Speed, MathF.Sin(h) * Speed, 0);
+    }
+
+    /// <summary>A repeatable number in [0, 1) for body <paramref name="i"/> at tick <paramref name="tick"/> (the run's seed mixed in).</summary>
+    private float Hash(int i, int tick)
+    {
+        uint x = (uint)i * 0x9E3779B1u ^ (uint)tick * 0x85EBCA77u ^ _seed * 0xC2B2AE3Du;
+        x ^= x >> 15;
+        x *= 0x2C1B3C6Du;
+        x ^= x >> 12;
+        return (x >> 8) / 16777216f;
+    }
+}
+
+/// <summary>
+/// The checksum of a crowd's state: an FNV-1a hash of every body's cell and position bits, added in body order
+/// (what <see cref="CrowdRun.Checksum"/> and a cluster's run report: equal runs give equal sums).
+/// </summary>
+public struct CrowdChecksum
+{
+    private ulong _h;
+
+    public CrowdChecksum() => _h = 1469598103934665603UL;
+
+    /// <summary>Adds the next body's committed position (cell and origin bits).</summary>
+    public void Add(Position position)
+    {
+        var o = position.Origin;
+        foreach (uint v in (ReadOnlySpan<uint>)[position.Cell.Value, BitConverter.SingleToUInt32Bits(o.X), BitConverter.SingleToUInt32Bits(o.Y), BitConverter.SingleToUInt32Bits(o.Z)])
+            _h = (_h ^ v) * 1099511628211UL;
+    }
+
+    public readonly ulong Value => _h;
 }
