@@ -137,8 +137,11 @@ public sealed class PhysicsBody
     private Vector3 SlidingNormal { get; set; }
     private int FramesStationaryFall { get; set; }
 
-    /// <summary>The body's place in the shadow lists it is in (see <see cref="BodySnapshot.ShadowOrder"/>); set by a crowd when it re-registers the body.</summary>
-    internal long ShadowOrder;
+    /// <summary>
+    /// The body's place in the shadow lists it is in (see <see cref="BodySnapshot.ShadowOrder"/>): a crowd sets it
+    /// each time it re-registers the body, so it changes exactly when a tick commits a move.
+    /// </summary>
+    public long ShadowOrder { get; internal set; }
 
     /// <summary>The body's state between ticks, to move it to another process or save it (see <see cref="BodySnapshot"/>).</summary>
     /// <exception cref="InvalidOperationException">The body has not been placed, or a crowd is in the middle of a tick with it.</exception>
