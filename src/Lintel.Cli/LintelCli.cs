@@ -39,6 +39,7 @@ public static class LintelCli
         bench.Subcommands.Add(ViewCommands.BenchPView(console));
         bench.Subcommands.Add(StreamBench.Create(console));
         root.Subcommands.Add(bench);
+        root.Subcommands.Add(ClusterCommands.Create(console));
         var parse = root.Parse(args);
         if (parse.Errors.Count > 0)
         {
