@@ -95,7 +95,19 @@ internal static class ClusterCommands
             c.Configure<ClientMessagingOptions>(o => o.ResponseTimeout = partTimeout);
         }).Build();
         await client.StartAsync();
-        var run = new ClusterRun(client.Services.GetRequiredService<IClusterClient>(), world, scenario, new ClusterRunOptions { PartTimeout = partTimeout });
+        var grains = client.Services.GetRequiredService<IClusterClient>();
+        if (silos.Count > 0)
+        {
+            // Regions are placed as they are first called: wait until every silo started here is in the cluster.
+            var management = grains.GetGrain<IManagementGrain>(0);
+            var waited = Stopwatch.StartNew();
+            while ((await management.GetHosts(onlyActive: true)).Count < silos.Count)
+            {
+                if (waited.Elapsed > TimeSpan.FromSeconds(60)) throw new IOException($"the cluster has not seen all {silos.Count} silos in 60 s");
+                await Task.Delay(100);
+            }
+        }
+        var run = new ClusterRun(grains, world, scenario, new ClusterRunOptions { PartTimeout = partTimeout });
         var clock = Stopwatch.StartNew();
         await run.StartAsync();
         double startSeconds = clock.Elapsed.TotalSeconds;
@@ -105,8 +117,8 @@ internal static class ClusterCommands
         {
             long tick = run.Tick;
             var step = run.StepAsync();
-            if (tick == killAt && run.Rollbacks == 0) silos.KillOne(console);
-            if (tick == hangAt && run.Rollbacks == 0) stopped = silos.StopOne(console);
+            if (tick == killAt && run.Rollbacks == 0) silos.KillOne(console, run.RegionsBySilo.Keys);
+            if (tick == hangAt && run.Rollbacks == 0) stopped = silos.StopOne(console, run.RegionsBySilo.Keys);
             var done = await step;
             stepped.Add(done);
             if (done.RolledBack)
@@ -228,10 +240,12 @@ internal static class ClusterCommands
     /// <summary>The silo processes `cluster run` starts on loopback: started one by one (each waits to say it is ready), stopped at the end.</summary>
     private sealed class SiloProcesses(CliConsole console, string worldDir, string landblock, string? redis, string clusterId) : IDisposable
     {
-        private readonly List<(Process Process, int Gateway)> _silos = [];
+        private readonly List<(Process Process, int Gateway, int Port)> _silos = [];
         private int? _primaryPort;
 
         public IEnumerable<int> Gateways => _silos.Select(s => s.Gateway);
+
+        public int Count => _silos.Count;
 
         public void Start(int delayMs)
         {
@@ -244,7 +258,7 @@ internal static class ClusterCommands
             psi.RedirectStandardOutput = true;
             psi.RedirectStandardError = true;
             var process = Process.Start(psi) ?? throw new IOException("could not start a silo process");
-            _silos.Add((process, gatewayPort));
+            _silos.Add((process, gatewayPort, siloPort));
             var errors = new System.Text.StringBuilder();
             process.ErrorDataReceived += (_, e) =>
             {
@@ -263,20 +277,30 @@ internal static class ClusterCommands
             console.Error.WriteLine($"silo {_silos.Count} (pid {process.Id}) ready: silo port {siloPort}, gateway {gatewayPort}{(delayMs > 0 ? $", every call {delayMs} ms late" : "")}");
         }
 
-        /// <summary>The launched silo to fault: the last one (never the first, which holds membership without Redis).</summary>
-        private Process Victim => _silos[^1].Process;
-
-        public void KillOne(CliConsole c)
+        /// <summary>
+        /// The launched silo to fault: the last one that runs regions (by its port in the silos' runtime identities,
+        /// "S127.0.0.1:PORT:…"), never the first (which holds membership without Redis).
+        /// </summary>
+        private (Process Process, int Number) Victim(IEnumerable<string> busy)
         {
-            c.Error.WriteLine($"killing silo {_silos.Count} (pid {Victim.Id})");
-            Victim.Kill();
+            for (int i = _silos.Count - 1; i > 0; i--)
+                if (busy.Any(id => id.Contains($":{_silos[i].Port}:", StringComparison.Ordinal))) return (_silos[i].Process, i + 1);
+            return (_silos[^1].Process, _silos.Count);
         }
 
-        public int StopOne(CliConsole c)
+        public void KillOne(CliConsole c, IEnumerable<string> busy)
         {
-            c.Error.WriteLine($"stopping silo {_silos.Count} (pid {Victim.Id}, SIGSTOP): it hangs");
-            Signal(Victim.Id, "STOP");
-            return Victim.Id;
+            var (process, number) = Victim(busy);
+            c.Error.WriteLine($"killing silo {number} (pid {process.Id})");
+            process.Kill();
+        }
+
+        public int StopOne(CliConsole c, IEnumerable<string> busy)
+        {
+            var (process, number) = Victim(busy);
+            c.Error.WriteLine($"stopping silo {number} (pid {process.Id}, SIGSTOP): it hangs");
+            Signal(process.Id, "STOP");
+            return process.Id;
         }
 
         public static void Signal(int pid, string signal)
@@ -287,7 +311,7 @@ internal static class ClusterCommands
 
         public void Dispose()
         {
-            foreach (var (process, _) in _silos)
+            foreach (var (process, _, _) in _silos)
             {
                 try
                 {

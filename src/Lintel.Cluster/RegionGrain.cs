@@ -12,6 +12,7 @@ namespace Lintel.Cluster;
 /// of the registry is in shadow order (<see cref="BodySnapshot.ShadowOrder"/>), so a mirror restored at any time
 /// takes the place in each list that the body holds in one process: a sweep meets the same bodies in the same order.
 /// </summary>
+[Orleans.Placement.ActivationCountBasedPlacement] // spread the regions over the silos (the fewest activations of two silos drawn)
 internal sealed class RegionGrain : Grain, IRegionGrain
 {
     /// <summary>The tick the crowd is stepped by: <see cref="CrowdRun"/>'s 1/30 s, a float widened.</summary>

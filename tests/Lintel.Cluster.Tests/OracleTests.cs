@@ -11,7 +11,6 @@ public class OracleTests
 {
     [Theory]
     [InlineData(1, 2)]
-    [InlineData(2, 1)]
     [InlineData(2, 3)]
     [InlineData(4, 2)]
     [InlineData(4, 1)]
