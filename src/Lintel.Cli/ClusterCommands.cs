@@ -140,9 +140,20 @@ internal static class ClusterCommands
         if (json)
             CliJson.Write(console.Out, new
             {
-                silos = run.Silos, regions = run.Regions.Count, bodies = scenario.Bodies, landblocks = scenario.Landblocks, ticks, checksum = $"{checksum:X16}", handOffs,
-                handOffsPerTick = Math.Round((double)handOffs / Math.Max(1, stepped.Count(x => !x.RolledBack)), 2), tickP50Ms = Math.Round(P(0.5), 3), tickP99Ms = Math.Round(P(0.99), 3),
-                bytesPerTick = Math.Round(bytesPerTick, 1), rollbacks = run.Rollbacks, ticksReplayed = run.TicksReplayed, startSeconds = Math.Round(startSeconds, 2),
+                silos = run.Silos,
+                regions = run.Regions.Count,
+                bodies = scenario.Bodies,
+                landblocks = scenario.Landblocks,
+                ticks,
+                checksum = $"{checksum:X16}",
+                handOffs,
+                handOffsPerTick = Math.Round((double)handOffs / Math.Max(1, stepped.Count(x => !x.RolledBack)), 2),
+                tickP50Ms = Math.Round(P(0.5), 3),
+                tickP99Ms = Math.Round(P(0.99), 3),
+                bytesPerTick = Math.Round(bytesPerTick, 1),
+                rollbacks = run.Rollbacks,
+                ticksReplayed = run.TicksReplayed,
+                startSeconds = Math.Round(startSeconds, 2),
             });
         else
             console.Out.WriteLine($"{scenario.Bodies:N0} bodies over {scenario.Landblocks} landblocks in {run.Regions.Count} regions on {run.Silos} silos: tick p50 {P(0.5):F2} ms, p99 {P(0.99):F2} ms, "
