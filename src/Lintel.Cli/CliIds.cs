@@ -8,7 +8,7 @@ internal static class CliIds
     public static uint Parse(string text, string what = "id")
     {
         if (!TryParse(text, out uint v))
-            throw new CliUsageException($"'{text}' is not a valid {what}: use hex (0x0D00012A) or decimal (218104106)");
+            throw new CliUsageException($"{CliRules.Quote(text)} is not a valid {what}: use hex (0x0D00012A) or decimal (218104106)");
         return v;
     }
 
@@ -24,10 +24,10 @@ internal static class CliIds
     /// <summary>"A-B" inclusive, each end hex or decimal.</summary>
     public static (uint Min, uint Max) ParseRange(string text)
     {
-        int dash = text.IndexOf('-', 1);
-        if (dash < 0) throw new CliUsageException($"'{text}' is not a range: use A-B, e.g. 0x01000000-0x0100FFFF");
+        int dash = text.Length > 1 ? text.IndexOf('-', 1) : -1;
+        if (dash < 0) throw new CliUsageException($"{CliRules.Quote(text)} is not a range: use A-B, e.g. 0x01000000-0x0100FFFF");
         uint a = Parse(text[..dash], "range start"), b = Parse(text[(dash + 1)..], "range end");
-        if (a > b) throw new CliUsageException($"range '{text}' ends before it starts");
+        if (a > b) throw new CliUsageException($"range {CliRules.Quote(text)} ends before it starts");
         return (a, b);
     }
 

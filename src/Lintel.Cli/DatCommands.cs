@@ -24,13 +24,15 @@ internal static class DatCommands
 
     private static Argument<string> FileArgument() => new("file") { Description = "Path of the .dat file." };
 
+    private static Argument<string> IdArgument(string description) =>
+        new Argument<string>("id") { Description = description }.Parses(text => CliIds.Parse(text));
+
     private static Option<bool> JsonOption() => new("--json") { Description = "Machine-readable JSON output." };
 
-    private static DatFile OpenDat(string path)
-    {
-        if (!File.Exists(path)) throw new FileNotFoundException($"{path}: no such file");
-        return DatFile.Open(path);
-    }
+    private static DatFile OpenDat(string path) => DatFile.Open(ExistingDat(path));
+
+    private static string ExistingDat(string path) =>
+        File.Exists(path) ? path : throw new FileNotFoundException($"{CliRules.Quote(path)}: no such file");
 
     private static Command Info(CliConsole console)
     {
@@ -83,7 +85,7 @@ internal static class DatCommands
         var file = FileArgument();
         var json = JsonOption();
         var type = new Option<string?>("--type") { Description = "Only records of this type (e.g. EnvCell, GfxObj, Setup) or with this id prefix (e.g. 0x0D)." };
-        var range = new Option<string?>("--range") { Description = "Only ids in A-B (inclusive, hex or decimal)." };
+        var range = new Option<string?>("--range") { Description = "Only ids in A-B (inclusive, hex or decimal)." }.Parses(text => CliIds.ParseRange(text));
         var cmd = new Command("ls", "List entries in id order.") { file, type, range, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
@@ -129,7 +131,7 @@ internal static class DatCommands
     private static Command Show(CliConsole console)
     {
         var file = FileArgument();
-        var id = new Argument<string>("id") { Description = "Entry id, hex (0x0D00012A) or decimal." };
+        var id = IdArgument("Entry id, hex (0x0D00012A) or decimal.");
         var cmd = new Command("show", "Print one record as JSON (typed when Lintel knows the type, else its entry and the first bytes).") { file, id };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
@@ -193,7 +195,7 @@ internal static class DatCommands
     private static Command Texture(CliConsole console)
     {
         var file = FileArgument();
-        var id = new Argument<string>("id") { Description = "A RenderSurface (0x06…), SurfaceTexture (0x05…) or Surface (0x08…) id." };
+        var id = IdArgument("A RenderSurface (0x06…), SurfaceTexture (0x05…) or Surface (0x08…) id.");
         var output = new Option<string>("--out") { Description = "PNG file to write.", Required = true };
         var paletteDat = new Option<string?>("--palette-dat") { Description = "Dat holding the palettes (default: the same file; use client_portal.dat for client_highres.dat textures)." };
         var cmd = new Command("texture", "Decode a texture to PNG.") { file, id, output, paletteDat };
@@ -214,15 +216,16 @@ internal static class DatCommands
     private static Command Put(CliConsole console)
     {
         var file = FileArgument();
-        var id = new Argument<string>("id") { Description = "Entry id, hex or decimal." };
+        var id = IdArgument("Entry id, hex or decimal.");
         var from = new Option<string>("--from") { Description = "File whose bytes become the entry's payload.", Required = true };
         var compress = new Option<bool>("--compress") { Description = "Store zlib-compressed (not understood by the retail client)." };
-        var cmd = new Command("put", "Insert or replace one entry. The dat is rewritten beside itself and renamed into place, so an interruption never damages it.") { file, id, from, compress };
+        var wait = CliRules.WaitOption();
+        var cmd = new Command("put", "Insert or replace one entry. The dat is rewritten beside itself and renamed into place, so an interruption never damages it; one writer at a time (others wait up to --wait seconds).") { file, id, from, compress, wait };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             uint key = CliIds.Parse(p.GetValue(id)!);
             var payload = File.ReadAllBytes(p.GetValue(from)!);
-            using var editor = DatEditor.Open(p.GetValue(file)!);
+            using var editor = DatEditor.Open(ExistingDat(p.GetValue(file)!), CliRules.Wait(p, wait));
             editor.FixedDate = SourceDateEpoch();
             bool existed = editor.Contains(key);
             editor.Put(key, payload, p.GetValue(compress));
@@ -236,12 +239,13 @@ internal static class DatCommands
     private static Command Remove(CliConsole console)
     {
         var file = FileArgument();
-        var id = new Argument<string>("id") { Description = "Entry id, hex or decimal." };
-        var cmd = new Command("rm", "Delete one entry (crash-safe, like put).") { file, id };
+        var id = IdArgument("Entry id, hex or decimal.");
+        var wait = CliRules.WaitOption();
+        var cmd = new Command("rm", "Delete one entry (crash-safe and one writer at a time, like put).") { file, id, wait };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             uint key = CliIds.Parse(p.GetValue(id)!);
-            using var editor = DatEditor.Open(p.GetValue(file)!);
+            using var editor = DatEditor.Open(ExistingDat(p.GetValue(file)!), CliRules.Wait(p, wait));
             if (!editor.Delete(key)) throw new DatEntryNotFoundException(editor.Path, key);
             editor.Commit();
             console.Out.WriteLine($"deleted {CliIds.Hex(key)}");

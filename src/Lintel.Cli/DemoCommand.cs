@@ -58,7 +58,7 @@ internal static class DemoCommand
     {
         var output = new Option<string>("--out") { Description = "Folder for tour.jsonl and the key-frame PNGs.", DefaultValueFactory = _ => "lintel-demo" };
         var world = WorldCommands.WorldOption();
-        var size = new Option<string>("--size") { Description = "Key-frame size WxH.", DefaultValueFactory = _ => "640x360" };
+        var size = ViewCommands.SizeOption("640x360");
         var cmd = new Command("demo", "The tour: walk the sample world with the physics body and a third-person camera, run PView every tick from the body's cell and from the camera's, render key frames.") { output, world, size };
         cmd.SetAction(p => LintelCli.Guard(console, () => Run(console, p.GetValue(output)!, p.GetValue(world), p.GetValue(size)!)));
         return cmd;

@@ -10,9 +10,9 @@ internal static class ExportCommands
     {
         var export = new Command("export", "Write part of a world in another format.");
         var world = WorldCommands.WorldOption();
-        var landblock = new Option<string?>("--landblock") { Description = "A landblock 0xXXYY: terrain, shells, outdoor statics and every EnvCell." };
+        var landblock = new Option<string?>("--landblock") { Description = "A landblock 0xXXYY: terrain, shells, outdoor statics and every EnvCell." }.Parses(text => Landblock(text));
         var cell = new Option<string?>("--cell") { Description = "One EnvCell (id or place) and its statics." };
-        var building = new Option<string?>("--building") { Description = "A building as LANDBLOCK:INDEX (e.g. 0xA9B4:0, see `lintel world info`): its shell and interior." };
+        var building = new Option<string?>("--building") { Description = "A building as LANDBLOCK:INDEX (e.g. 0xA9B4:0, see `lintel world info`): its shell and interior." }.Parses(text => Building(text));
         var output = new Option<string>("--out") { Description = "The .glb file to write.", Required = true };
         var gltf = new Command("gltf", "Binary glTF 2.0 (.glb): one node per cell with its portals, stab list and seen_outside in extras; textures embedded.") { world, landblock, cell, building, output };
         gltf.SetAction(p => LintelCli.Guard(console, () =>
@@ -30,11 +30,8 @@ internal static class ExportCommands
             }
             else
             {
-                var text = p.GetValue(building)!;
-                int colon = text.IndexOf(':');
-                if (colon < 0 || !int.TryParse(text[(colon + 1)..], out int index) || index < 0)
-                    throw new CliUsageException($"--building '{text}': use LANDBLOCK:INDEX, e.g. 0xA9B4:0");
-                scope = new GltfScope.OneBuilding(Landblock(text[..colon]), index);
+                var (lb, index) = Building(p.GetValue(building)!);
+                scope = new GltfScope.OneBuilding(lb, index);
             }
             var path = p.GetValue(output)!;
             var full = Path.GetFullPath(path);
@@ -66,11 +63,19 @@ internal static class ExportCommands
         return export;
     }
 
+    private static (ushort Landblock, int Index) Building(string text)
+    {
+        int colon = text.IndexOf(':');
+        if (colon < 0 || !int.TryParse(text[(colon + 1)..], System.Globalization.NumberStyles.None, System.Globalization.CultureInfo.InvariantCulture, out int index) || index > 0xFFFF)
+            throw new CliUsageException($"--building {CliRules.Quote(text)}: use LANDBLOCK:INDEX, e.g. 0xA9B4:0");
+        return (Landblock(text[..colon]), index);
+    }
+
     private static ushort Landblock(string text)
     {
         uint v = CliIds.Parse(text, "landblock");
         ushort lb = v <= 0xFFFF ? (ushort)v : (ushort)(v >> 16);
-        if ((lb >> 8) > 0xFE || (lb & 0xFF) > 0xFE) throw new CliUsageException($"'{text}' is not a landblock (0xXXYY, each part 0x00–0xFE)");
+        if ((lb >> 8) > 0xFE || (lb & 0xFF) > 0xFE) throw new CliUsageException($"{CliRules.Quote(text)} is not a landblock (0xXXYY, each part 0x00–0xFE)");
         return lb;
     }
 }

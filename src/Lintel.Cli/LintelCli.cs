@@ -42,8 +42,9 @@ public static class LintelCli
         var parse = root.Parse(args);
         if (parse.Errors.Count > 0)
         {
-            foreach (var e in parse.Errors) error.WriteLine($"lintel: {e.Message}");
-            error.WriteLine("Run 'lintel --help' for usage.");
+            // One line, whatever went wrong: the first error (the rest usually follow from it), and where help is.
+            var more = parse.Errors.Count > 1 ? $" (and {parse.Errors.Count - 1} more)" : "";
+            error.WriteLine($"lintel: {OneLine(parse.Errors[0].Message)}{more}; see lintel --help");
             return Usage;
         }
         return parse.Invoke(new InvocationConfiguration { Output = output, Error = error, EnableDefaultExceptionHandler = false });
@@ -58,15 +59,27 @@ public static class LintelCli
         }
         catch (CliUsageException ex)
         {
-            console.Error.WriteLine($"lintel: {ex.Message}");
+            console.Error.WriteLine($"lintel: {OneLine(ex.Message)}");
             return Usage;
+        }
+        catch (DatLockedException ex)
+        {
+            console.Error.WriteLine($"lintel: {OneLine(ex.Message)} (--wait SECONDS waits longer)");
+            return Failure;
         }
         catch (Exception ex) when (ex is DatFormatException or DatEntryNotFoundException or TextureDecodeException
             or WorldDataException or PlacementException or IOException or UnauthorizedAccessException or InvalidDataException)
         {
-            console.Error.WriteLine($"lintel: {ex.Message}");
+            console.Error.WriteLine($"lintel: {OneLine(ex.Message)}");
             return Failure;
         }
+    }
+
+    /// <summary>A message as one line of at most a few hundred characters (a parser error may repeat a huge argument).</summary>
+    internal static string OneLine(string message)
+    {
+        var line = message.ReplaceLineEndings(" ");
+        return line.Length <= 600 ? line : line[..600] + "…";
     }
 }
 

@@ -13,11 +13,12 @@ internal static class PvsCommands
     public static Command Pvs(CliConsole console)
     {
         var world = WorldCommands.WorldOption();
-        var landblock = new Option<string?>("--landblock") { Description = "Only this landblock (0xA9B4, or any cell id in it)." };
+        var landblock = new Option<string?>("--landblock") { Description = "Only this landblock (0xA9B4, or any cell id in it)." }.Parses(text => CliIds.Parse(text, "landblock"));
         var check = new Option<bool>("--check") { Description = "Compare each EnvCell's stored stab list and seen_outside with the computed ones; exit 1 on a visibility hole." };
         var write = new Option<bool>("--write") { Description = "Replace the stored stab lists, seen_outside flags and building-portal stab lists with the computed ones (crash-safe)." };
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };
-        var cmd = new Command("pvs", "Compute every EnvCell's stab list (potentially visible set) and seen_outside from the portal geometry.") { world, landblock, check, write, json };
+        var wait = CliRules.WaitOption();
+        var cmd = new Command("pvs", "Compute every EnvCell's stab list (potentially visible set) and seen_outside from the portal geometry.") { world, landblock, check, write, json, wait };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             bool doCheck = p.GetValue(check), doWrite = p.GetValue(write);
@@ -69,7 +70,7 @@ internal static class PvsCommands
             {
                 opened.Dispose(); // the dat is rewritten below: close it first
             }
-            int changed = toWrite != null ? StabLists.Write(cellDat, toWrite, DatCommands.SourceDateEpoch()) : 0;
+            int changed = toWrite != null ? StabLists.Write(cellDat, toWrite, DatCommands.SourceDateEpoch(), CliRules.Wait(p, wait)) : 0;
             int holes = tally.Holes;
             double seconds = Math.Round(clock.Elapsed.TotalSeconds, 3);
             if (report != null) report.End(tally, doWrite ? changed : null, seconds);
@@ -216,12 +217,13 @@ internal static class PvsCommands
         var dir = new Argument<string>("dir") { Description = "Folder of OpenAC cell dumps (searched recursively): 0xXXXXXXXX.json cells and *.gfxobj.json shells." };
         var output = new Option<string>("--out") { Description = "World folder to write (client_cell_1.dat, client_portal.dat, manifest.json).", Required = true };
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };
-        var openac = new Command("openac", "Turn eriknihlen/OpenAC EnvCell dumps into a world every lintel command runs on.") { dir, output, json };
+        var wait = CliRules.WaitOption();
+        var openac = new Command("openac", "Turn eriknihlen/OpenAC EnvCell dumps into a world every lintel command runs on.") { dir, output, json, wait };
         openac.SetAction(p => LintelCli.Guard(console, () =>
         {
             var imported = OpenAcImport.FromFolder(p.GetValue(dir)!);
             var outDir = p.GetValue(output)!;
-            imported.Write(outDir);
+            imported.Write(outDir, CliRules.Wait(p, wait));
             var cells = imported.CellRecords.OfType<Lintel.Dat.Records.EnvCell>().ToList();
             var buildings = imported.CellRecords.OfType<Lintel.Dat.Records.LandBlockInfo>().SelectMany(i => i.Buildings).ToList();
             if (p.GetValue(json))

@@ -23,12 +23,16 @@ internal static class SampleWorldCache
         var dir = DefaultDirectory;
         if (File.Exists(Path.Combine(dir, WorldManifest.FileName))) return dir;
         console.Error.WriteLine($"building the sample world into {dir} (first use)…");
-        BuildInto(dir, null, null);
+        BuildInto(dir, null, null, Lintel.Dat.Container.DatWriteLock.DefaultWait);
         return dir;
     }
 
-    /// <summary>Builds into <paramref name="dir"/> via a temporary sibling folder and a rename.</summary>
-    public static WorldManifest BuildInto(string dir, int? grid, int? corridor)
+    /// <summary>
+    /// Builds into <paramref name="dir"/> via a temporary sibling folder and a rename. Over an existing world, the dats'
+    /// write locks are held while their files are replaced (waiting up to <paramref name="lockWait"/> for another
+    /// writer), and each replaced file keeps its mode, owner and group.
+    /// </summary>
+    public static WorldManifest BuildInto(string dir, int? grid, int? corridor, TimeSpan lockWait)
     {
         var full = Path.GetFullPath(dir);
         var parent = Path.GetDirectoryName(full)!;
@@ -39,12 +43,27 @@ internal static class SampleWorldCache
             var manifest = SampleWorld.Build(temp, new SampleWorldOptions { GridSize = grid, CorridorLength = corridor ?? 500 });
             if (Directory.Exists(full))
             {
-                // Replace the files one by one (each a rename), keeping anything else the user put there.
-                foreach (var f in Directory.GetFiles(temp)) File.Move(f, Path.Combine(full, Path.GetFileName(f)), overwrite: true);
+                // Replace the files one by one (each a rename), keeping anything else the user put there; each dat under
+                // its write lock, so no other writer's change to it is lost. The temporary world's lock files stay behind.
+                var files = Directory.GetFiles(temp).Where(f => !f.EndsWith(Lintel.Dat.Container.DatWriteLock.LockSuffix, StringComparison.Ordinal)
+                    && !f.EndsWith(Lintel.Dat.Container.DatWriteLock.LockSuffix + ".pid", StringComparison.Ordinal)).ToList();
+                var dats = files.Where(f => f.EndsWith(".dat", StringComparison.OrdinalIgnoreCase)).ToList();
+                var locks = new List<Lintel.Dat.Container.DatWriteLock>();
+                try
+                {
+                    foreach (var f in dats) locks.Add(Lintel.Dat.Container.DatWriteLock.Acquire(Path.Combine(full, Path.GetFileName(f)), lockWait));
+                    for (int i = 0; i < dats.Count; i++) locks[i].Replace(dats[i]);
+                    foreach (var f in files.Except(dats)) File.Move(f, Path.Combine(full, Path.GetFileName(f)), overwrite: true);
+                }
+                finally
+                {
+                    foreach (var l in locks) l.Dispose();
+                }
                 Directory.Delete(temp, recursive: true);
             }
             else
             {
+                foreach (var f in Directory.GetFiles(temp, "*" + Lintel.Dat.Container.DatWriteLock.LockSuffix + "*")) File.Delete(f); // nobody holds them
                 try
                 {
                     Directory.Move(temp, full);

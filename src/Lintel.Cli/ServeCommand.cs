@@ -10,18 +10,17 @@ internal static class ServeCommand
     public static Command Create(CliConsole console)
     {
         var world = WorldCommands.WorldOption();
-        var port = new Option<int>("--port") { Description = "TCP port (0 picks a free one).", DefaultValueFactory = _ => 5170 };
+        var port = new Option<int>("--port") { Description = "TCP port, 0..65535 (0 picks a free one).", DefaultValueFactory = _ => 5170 }.Within(0, 65535);
         var open = new Option<bool>("--open-to-network") { Description = "Listen on every interface, not only 127.0.0.1; every request then needs the token printed at start-up." };
         var place = new Option<string?>("--place") { Description = "Where new sessions start (a place of the manifest)." };
         var cmd = new Command("serve", "Walk through the world in a browser: serves the WebGL2 viewer and a WebSocket per session; the server steps every body and runs PView from its physics cell each frame.") { world, port, open, place };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             int n = p.GetValue(port);
-            if (n is < 0 or > 65535) throw new CliUsageException($"--port {n}: use 0..65535");
             var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
             using var viewerWorld = ViewerWorld.Open(dir);
             if (p.GetValue(place) is string name && viewerWorld.Manifest?.FindPlace(name) == null)
-                throw new CliUsageException($"--place '{name}' is not a place of this world");
+                throw new CliUsageException($"--place {CliRules.Quote(name)} is not a place of this world");
             var server = new ViewerServer(viewerWorld, new ViewerOptions { Port = n, OpenToNetwork = p.GetValue(open), StartPlace = p.GetValue(place) });
             try
             {

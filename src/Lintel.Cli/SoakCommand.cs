@@ -9,9 +9,9 @@ internal static class SoakCommand
 {
     public static Command Create(CliConsole console)
     {
-        var bodyTicks = new Option<long>("--body-ticks") { Description = "Body-ticks to run (bodies × ticks).", Required = true };
-        var bodies = new Option<int>("--bodies") { Description = "Bodies at once (in groups of 4 that meet each other).", DefaultValueFactory = _ => 16 };
-        var seed = new Option<int?>("--seed") { Description = "Seed of every random choice (default: a fresh one, printed)." };
+        var bodyTicks = new Option<long>("--body-ticks") { Description = "Body-ticks to run (bodies × ticks), 1..10000000000.", Required = true }.Within(1, 10_000_000_000);
+        var bodies = new Option<int>("--bodies") { Description = "Bodies at once (in groups of 4 that meet each other), 1..10000.", DefaultValueFactory = _ => 16 }.Within(1, 10_000);
+        var seed = new Option<int?>("--seed") { Description = "Seed of every random choice, 0 or more (default: a fresh one, printed)." }.Within(0, int.MaxValue);
         var captures = new Option<string>("--captures") { Description = "Folder for the captures of violations.", DefaultValueFactory = _ => "soak-captures" };
         var json = new Option<bool>("--json") { Description = "Machine-readable result: bodyTicks, violations by kind, cellChanges, seconds." };
         var world = WorldCommands.WorldOption();
@@ -23,10 +23,7 @@ internal static class SoakCommand
         {
             long n = p.GetValue(bodyTicks);
             int b = p.GetValue(bodies);
-            if (n < 1 || n > 10_000_000_000) throw new CliUsageException("--body-ticks must be in 1..10000000000");
-            if (b is < 1 or > 10_000) throw new CliUsageException("--bodies must be in 1..10000");
             int s = p.GetValue(seed) ?? Random.Shared.Next(int.MaxValue);
-            if (s < 0) throw new CliUsageException("--seed must be ≥ 0");
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var shape = WalkCommands.BodyShapeFor(opened);
             var spawns = SoakRunner.SpawnPoints(opened.Graph, shape, opened.Source.LandblockIds(), opened.Manifest);

@@ -13,13 +13,12 @@ internal static class StreamBench
     public static Command Create(CliConsole console)
     {
         var world = WorldCommands.WorldOption();
-        var budget = new Option<long>("--budget") { Description = "The graph's memory budget in MiB (default: CellGraph's, 512).", DefaultValueFactory = _ => new CellGraphOptions().MemoryBudgetBytes >> 20 };
+        var budget = new Option<long>("--budget") { Description = "The graph's memory budget in MiB, 1..1048576 (default: CellGraph's, 512).", DefaultValueFactory = _ => new CellGraphOptions().MemoryBudgetBytes >> 20 }.Within(1, 1 << 20);
         var json = WorldCommands.JsonOption();
         var cmd = new Command("stream", "Load every landblock through one CellGraph: per-load cost at the start and the end, evictions, trimming cost and the live heap against the budget.") { world, budget, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             long mib = p.GetValue(budget);
-            if (mib is < 1 or > 1 << 20) throw new CliUsageException($"--budget {mib}: use 1..1048576 (MiB)");
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var ids = opened.Source.LandblockIds().ToArray();
             if (ids.Length == 0) throw new CliUsageException($"{opened.Directory} has no landblocks");

@@ -11,16 +11,15 @@ internal static class SweepCommands
 {
     public static Command Camera(CliConsole console)
     {
-        var cell = new Option<string>("--cell") { Description = "The cell the head is in (its landblock's frame holds --head and --eye).", Required = true };
-        var head = new Option<string>("--head") { Description = "Where the boom starts: X,Y,Z landblock-local metres.", Required = true };
-        var eye = new Option<string>("--eye") { Description = "Where the camera wants to be: X,Y,Z in the same frame.", Required = true };
+        var cell = CellOption("The cell the head is in (its landblock's frame holds --head and --eye).");
+        var head = VectorOption("--head", "Where the boom starts: X,Y,Z landblock-local metres.");
+        var eye = VectorOption("--eye", "Where the camera wants to be: X,Y,Z in the same frame.");
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var world = WorldCommands.WorldOption();
         var cmd = new Command("camera", "Sweep the camera's viewer sphere from a head to an eye: where it stops and which cell it is in.") { cell, head, eye, world, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             var id = new CellId(CliIds.Parse(p.GetValue(cell)!, "--cell"));
-            if (!id.IsInRange) throw new CliUsageException($"--cell {p.GetValue(cell)}: not a land cell or EnvCell id");
             var h = Vector(p.GetValue(head)!, "--head");
             var e = Vector(p.GetValue(eye)!, "--eye");
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
@@ -39,11 +38,12 @@ internal static class SweepCommands
 
     public static Command Shoot(CliConsole console)
     {
-        var cell = new Option<string>("--cell") { Description = "The cell the shot starts in.", Required = true };
-        var from = new Option<string>("--from") { Description = "Launch point: X,Y,Z landblock-local metres.", Required = true };
-        var velocity = new Option<string>("--velocity") { Description = "X,Y,Z metres per second.", Required = true };
-        var radius = new Option<float>("--radius") { Description = "The projectile sphere's radius, metres.", DefaultValueFactory = _ => ShapeSweeper.DefaultProjectileRadius };
-        var seconds = new Option<double>("--seconds") { Description = "Longest flight, seconds.", DefaultValueFactory = _ => 2.0 };
+        var cell = CellOption("The cell the shot starts in.");
+        var from = VectorOption("--from", "Launch point: X,Y,Z landblock-local metres.");
+        var velocity = VectorOption("--velocity", "X,Y,Z metres per second, each within ±10000.", 10_000);
+        var radius = new Option<float>("--radius") { Description = "The projectile sphere's radius, metres, in (0, 10].", DefaultValueFactory = _ => ShapeSweeper.DefaultProjectileRadius }
+            .Within(0, 10, minExclusive: true);
+        var seconds = new Option<double>("--seconds") { Description = "Longest flight, seconds, in (0, 60].", DefaultValueFactory = _ => 2.0 }.Within(0, 60, minExclusive: true);
         var gravity = new Option<bool>("--gravity") { Description = "Let the shot fall." };
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var world = WorldCommands.WorldOption();
@@ -51,13 +51,10 @@ internal static class SweepCommands
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             var id = new CellId(CliIds.Parse(p.GetValue(cell)!, "--cell"));
-            if (!id.IsInRange) throw new CliUsageException($"--cell {p.GetValue(cell)}: not a land cell or EnvCell id");
             var f = Vector(p.GetValue(from)!, "--from");
-            var v = Vector(p.GetValue(velocity)!, "--velocity");
+            var v = Vector(p.GetValue(velocity)!, "--velocity", 10_000);
             float r = p.GetValue(radius);
             double s = p.GetValue(seconds);
-            if (!(r > 0) || r > 10) throw new CliUsageException("--radius must be in (0, 10]");
-            if (!(s > 0) || s > 60) throw new CliUsageException("--seconds must be in (0, 60]");
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var shot = new ShapeSweeper(opened.Graph).Shoot(new Position(id, f), v, r, s, p.GetValue(gravity));
             if (!shot.Succeeded) throw new WorldDataException($"cannot fire from {WorldCommands.F(f.X)},{WorldCommands.F(f.Y)},{WorldCommands.F(f.Z)} near {id}: no cell holds it, or it starts inside something");
@@ -92,12 +89,15 @@ internal static class SweepCommands
         return cmd;
     }
 
-    private static Vector3 Vector(string text, string what)
-    {
-        var parts = text.Split(',');
-        var v = new float[3];
-        if (parts.Length != 3 || !parts.Select((x, i) => float.TryParse(x, NumberStyles.Float, CultureInfo.InvariantCulture, out v[i]) && float.IsFinite(v[i])).All(ok => ok))
-            throw new CliUsageException($"{what} '{text}': use three finite numbers X,Y,Z");
-        return new Vector3(v[0], v[1], v[2]);
-    }
+    private static Vector3 Vector(string text, string what, float limit = 1e6f) => CliRules.ParseVector(text, what, limit);
+
+    private static Option<string> VectorOption(string name, string description, float limit = 1e6f) =>
+        new Option<string>(name) { Description = description, Required = true }.Parses(text => CliRules.ParseVector(text, name, limit));
+
+    /// <summary>A land cell or EnvCell id.</summary>
+    private static Option<string> CellOption(string description) =>
+        new Option<string>("--cell") { Description = description, Required = true }.Parses(text =>
+        {
+            if (!new CellId(CliIds.Parse(text, "--cell")).IsInRange) throw new CliUsageException($"--cell {CliRules.Quote(text)}: not a land cell or EnvCell id");
+        });
 }

@@ -15,10 +15,12 @@ internal static class ViewCommands
     {
         public Option<string?> View { get; } = new("--view") { Description = "A named view from the world's manifest (see --list)." };
         public Option<string?> Cell { get; } = new("--cell") { Description = "The viewer's physics cell (the PView root), e.g. 0xA9B40100." };
-        public Option<string?> Eye { get; } = new("--eye") { Description = "Eye point X,Y,Z in that cell's landblock frame (projection only)." };
-        public Option<float> Yaw { get; } = new("--yaw") { Description = "Heading in degrees: 0 = north (+Y), 90 = east (+X)." };
-        public Option<float> Pitch { get; } = new("--pitch") { Description = "Degrees up (negative looks down)." };
-        public Option<float?> Fov { get; } = new("--fov") { Description = "Vertical field of view in degrees (default 70)." };
+        public Option<string?> Eye { get; } = new Option<string?>("--eye") { Description = "Eye point X,Y,Z in that cell's landblock frame (projection only)." }
+            .Parses(text => CliRules.ParseVector(text, "--eye"));
+
+        public Option<float> Yaw { get; } = new Option<float>("--yaw") { Description = "Heading in degrees, -360..360: 0 = north (+Y), 90 = east (+X)." }.Within(-360, 360);
+        public Option<float> Pitch { get; } = new Option<float>("--pitch") { Description = "Degrees up, -90..90 (negative looks down)." }.Within(-90, 90);
+        public Option<float?> Fov { get; } = new Option<float?>("--fov") { Description = "Vertical field of view in degrees, in (0, 180) (default 70)." }.Within(0, 180, minExclusive: true, maxExclusive: true);
         public Option<bool> List { get; } = new("--list") { Description = "List the named views." };
 
         public void AddTo(Command c)
@@ -37,19 +39,15 @@ internal static class ViewCommands
         {
             if (p.GetValue(View) is string name)
             {
-                var v = world.Manifest?.FindView(name) ?? throw new CliUsageException($"no view '{name}' in this world (try --list)");
+                var v = world.Manifest?.FindView(name) ?? throw new CliUsageException($"no view {CliRules.Quote(name)} in this world (try --list)");
                 var cell = v.CellId;
                 return (new Camera(cell.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, p.GetValue(Fov) ?? v.Fov, aspect), cell, v.Name);
             }
             if (p.GetValue(Cell) is not string cellText || p.GetValue(Eye) is not string eyeText)
                 throw new CliUsageException("give --view NAME, or --cell ID --eye X,Y,Z [--yaw D --pitch D]");
             var root = world.ResolveCell(cellText);
-            var parts = eyeText.Split(',');
-            if (parts.Length != 3 || !parts.All(x => float.TryParse(x, NumberStyles.Float, CultureInfo.InvariantCulture, out var f) && float.IsFinite(f)))
-                throw new CliUsageException($"--eye '{eyeText}': use three finite numbers X,Y,Z");
-            var eye = new Vector3(parts.Select(x => float.Parse(x, CultureInfo.InvariantCulture)).ToArray());
+            var eye = CliRules.ParseVector(eyeText, "--eye");
             float fov = p.GetValue(Fov) ?? 70;
-            if (fov is < 10 or > 170) throw new CliUsageException($"--fov {fov}: use 10..170 degrees");
             if (world.Graph.GetVisible(root) == null) throw new CliUsageException($"cell {root} is not in this world");
             return (new Camera(root.Landblock, eye, p.GetValue(Yaw), p.GetValue(Pitch), fov, aspect), root, "ad-hoc");
         }
@@ -108,7 +106,7 @@ internal static class ViewCommands
     {
         var vp = new ViewpointOptions();
         var world = WorldCommands.WorldOption();
-        var size = new Option<string>("--size") { Description = "Image size WxH.", DefaultValueFactory = _ => "960x540" };
+        var size = SizeOption("960x540");
         var output = new Option<string>("--out") { Description = "PNG file to write.", Required = true };
         var overlay = new Option<bool>("--overlay") { Description = "Outline each cell's clip region and the outside view, and label cells." };
         var cmd = new Command("render", "Render a viewpoint with the headless renderer, executing PView's frame plan.") { world, size, output, overlay };
@@ -145,10 +143,15 @@ internal static class ViewCommands
     internal static (int W, int H) ParseSize(string text)
     {
         var parts = text.ToLowerInvariant().Split('x');
-        if (parts.Length != 2 || !int.TryParse(parts[0], out int w) || !int.TryParse(parts[1], out int h) || w is < 16 or > 8192 || h is < 16 or > 8192)
-            throw new CliUsageException($"--size '{text}': use WxH, each 16..8192, e.g. 960x540");
+        if (parts.Length != 2 || !int.TryParse(parts[0], NumberStyles.None, CultureInfo.InvariantCulture, out int w) || !int.TryParse(parts[1], NumberStyles.None, CultureInfo.InvariantCulture, out int h)
+            || w is < 16 or > 8192 || h is < 16 or > 8192)
+            throw new CliUsageException($"--size {CliRules.Quote(text)}: use WxH, each 16..8192, e.g. 960x540");
         return (w, h);
     }
+
+    /// <summary>An image size option WxH, each side 16..8192.</summary>
+    internal static Option<string> SizeOption(string defaultSize) =>
+        new Option<string>("--size") { Description = "Image size WxH, each 16..8192.", DefaultValueFactory = _ => defaultSize }.Parses(text => ParseSize(text));
 
     public static Command BenchPView(CliConsole console)
     {
@@ -160,7 +163,7 @@ internal static class ViewCommands
         {
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var views = (opened.Manifest?.Views ?? []).Where(v => p.GetValue(view) is not string n || string.Equals(v.Name, n, StringComparison.OrdinalIgnoreCase)).ToList();
-            if (views.Count == 0) throw new CliUsageException(p.GetValue(view) is string n ? $"no view '{n}'" : "this world names no views");
+            if (views.Count == 0) throw new CliUsageException(p.GetValue(view) is string n ? $"no view {CliRules.Quote(n)}" : "this world names no views");
             var pv = new Lintel.Visibility.PView(opened.Graph);
             var plan = new FramePlanBuffer();
             var rng = new Random(42);

@@ -1,6 +1,5 @@
 using System.CommandLine;
 using System.Diagnostics;
-using System.Globalization;
 using System.Numerics;
 using Lintel.Dat.Records;
 using Lintel.Physics;
@@ -16,10 +15,12 @@ internal static class WalkCommands
     {
         var scenario = new Option<string?>("--scenario") { Description = "A scenario by name (see --list) or a scenario .json file." };
         var list = new Option<bool>("--list") { Description = "List the built-in scenarios." };
-        var from = new Option<string?>("--from") { Description = "Ad-hoc walk start: CELL:X,Y,Z (landblock-local metres)." };
-        var to = new Option<string?>("--to") { Description = "Ad-hoc walk target: X,Y,Z in the start cell's landblock frame." };
-        var speed = new Option<float>("--speed") { Description = "Walking speed for --to, m/s.", DefaultValueFactory = _ => 4f };
+        var from = new Option<string?>("--from") { Description = "Ad-hoc walk start: CELL:X,Y,Z (landblock-local metres)." }.Parses(text => ParseStart(text));
+        var to = new Option<string?>("--to") { Description = "Ad-hoc walk target: X,Y,Z in the start cell's landblock frame; the walk reports whether it got there (exit 1 if not)." }
+            .Parses(text => CliRules.ParseVector(text, "--to"));
+        var speed = new Option<float>("--speed") { Description = "Walking speed for --to, m/s, in (0, 1000].", DefaultValueFactory = _ => 4f }.Within(0, 1000, minExclusive: true);
         var mode = new Option<string>("--mode") { Description = "swept (retail) or static (the re-derive bug, for comparison).", DefaultValueFactory = _ => "swept" };
+        mode.AcceptOnlyFromAmong("swept", "static");
         var record = new Option<string?>("--record") { Description = "Write every tick as JSON lines to this file." };
         var replay = new Option<string?>("--replay") { Description = "Replay a recorded walk and report the first divergence." };
         var json = new Option<bool>("--json") { Description = "Machine-readable summary." };
@@ -51,8 +52,13 @@ internal static class WalkCommands
                 return r.Divergence == null ? 0 : LintelCli.Failure;
             }
             WalkScenario sc;
+            Vector3? target = null;
             if (p.GetValue(scenario) is string name) sc = Scenarios.Find(name);
-            else if (p.GetValue(from) is string f && p.GetValue(to) is string t) sc = AdHoc(f, t, p.GetValue(speed));
+            else if (p.GetValue(from) is string f && p.GetValue(to) is string t)
+            {
+                sc = AdHoc(f, t, p.GetValue(speed));
+                target = CliRules.ParseVector(t, "--to");
+            }
             else throw new CliUsageException("give --scenario NAME, --list, --replay FILE, or --from CELL:X,Y,Z --to X,Y,Z");
             var shape = BodyShapeFor(opened);
             var runner = new WalkRunner(opened.Graph, opened.Manifest, shape);
@@ -62,6 +68,10 @@ internal static class WalkCommands
             {
                 if (!quiet) console.Out.WriteLine($"tick {c.Tick,5}: {c.From} → {c.To}  at ({F(c.Position.X)}, {F(c.Position.Y)}, {F(c.Position.Z)})");
             }, recorder);
+            var broken = sc.Expect?.Check(result) ?? [];
+            // The ad-hoc walk's target, reached when the body stands within ReachedWithin of it across the ground.
+            float? missedBy = target is { } goal ? Vector2.Distance(new Vector2(result.FinalPosition.X, result.FinalPosition.Y), new Vector2(goal.X, goal.Y)) : null;
+            bool reached = missedBy is not float d || d <= ReachedWithin;
             if (quiet)
             {
                 CliJson.Write(console.Out, new
@@ -78,6 +88,10 @@ internal static class WalkCommands
                     maxPenetration = result.MaxPenetration,
                     grounded = result.EndsGrounded,
                     visitedCells = result.VisitedCells.Select(c => c.ToString()),
+                    expectationsMet = sc.Expect == null ? (bool?)null : broken.Count == 0,
+                    failedExpectations = broken,
+                    targetReached = target == null ? (bool?)null : reached,
+                    targetDistance = missedBy is float md ? MathF.Round(md, 3) : (float?)null,
                 });
             }
             else
@@ -86,6 +100,21 @@ internal static class WalkCommands
                     console.Out.WriteLine($"start moved {F(result.StartShift)} m to ({string.Join(", ", WorldCommands.Vec(result.Start.Origin).Select(F))}) in {result.Start.Cell}: the requested spot is blocked");
                 console.Out.WriteLine($"{result.Scenario} ({(m == MembershipMode.Swept ? "swept" : "static")}): {result.Ticks} ticks, {result.CellChanges.Count} cell changes, {result.SpuriousChanges} spurious");
                 console.Out.WriteLine($"final cell {result.FinalCell} at ({string.Join(", ", WorldCommands.Vec(result.FinalPosition).Select(F))}), {(result.EndsGrounded ? "grounded" : "airborne")}, max penetration {result.MaxPenetration * 1000:F2} mm");
+                if (target is { } g && missedBy is float miss)
+                    console.Out.WriteLine(reached
+                        ? $"reached the target ({F(g.X)}, {F(g.Y)}, {F(g.Z)}): {F(miss)} m from it"
+                        : $"did not reach the target ({F(g.X)}, {F(g.Y)}, {F(g.Z)}): stopped {F(miss)} m from it after {result.Ticks} ticks");
+                if (sc.Expect != null && broken.Count == 0) console.Out.WriteLine("expectations met");
+            }
+            if (broken.Count > 0)
+            {
+                console.Error.WriteLine($"lintel: {result.Scenario}: {broken.Count} expectation(s) failed: {string.Join("; ", broken)}");
+                return LintelCli.Failure;
+            }
+            if (!reached)
+            {
+                console.Error.WriteLine($"lintel: the walk did not reach --to: it stopped {F(missedBy!.Value)} m away, in {result.FinalCell}");
+                return LintelCli.Failure;
             }
             return 0;
         }));
@@ -94,14 +123,13 @@ internal static class WalkCommands
 
     public static Command BenchWalk(CliConsole console)
     {
-        var seconds = new Option<double>("--seconds") { Description = "How long to measure.", DefaultValueFactory = _ => 3.0 };
+        var seconds = new Option<double>("--seconds") { Description = "How long to measure, in (0, 3600].", DefaultValueFactory = _ => 3.0 }.Within(0, 3600, minExclusive: true);
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var world = WorldCommands.WorldOption();
         var cmd = new Command("walk", "Transitions per second and bytes allocated per transition, on this machine and world.") { seconds, world, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             double s = p.GetValue(seconds);
-            if (!(s > 0) || s > 3600) throw new CliUsageException("--seconds must be in (0, 3600]");
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var manifest = opened.Manifest ?? throw new CliUsageException($"{opened.Directory} has no manifest.json naming the places of the benchmark walk");
             var walk = new MixedWalk(opened.Graph, manifest, BodyShapeFor(opened), MixedWalk.SampleLegs);
@@ -125,17 +153,17 @@ internal static class WalkCommands
 
     public static Command BenchCrowd(CliConsole console)
     {
-        var bodies = new Option<int>("--bodies") { Description = "How many bodies.", DefaultValueFactory = _ => 10_000 };
-        var landblocks = new Option<int>("--landblocks") { Description = "How many landblocks they are spread over (cloned from --landblock).", DefaultValueFactory = _ => 100 };
-        var source = new Option<string>("--landblock") { Description = "The landblock whose terrain is cloned.", DefaultValueFactory = _ => "0xA9B4" };
-        var workers = new Option<int>("--workers") { Description = "Threads (0: one per processor).", DefaultValueFactory = _ => 0 };
-        var ticks = new Option<int>("--ticks") { Description = "Ticks measured (after --warmup ticks).", DefaultValueFactory = _ => 300 };
-        var warmup = new Option<int>("--warmup") { Description = "Ticks stepped before measuring (the checksum counts them).", DefaultValueFactory = _ => 30 };
+        var bodies = new Option<int>("--bodies") { Description = "How many bodies (1..1000000).", DefaultValueFactory = _ => 10_000 }.Within(1, 1_000_000);
+        var landblocks = new Option<int>("--landblocks") { Description = "How many landblocks they are spread over (cloned from --landblock), 1..4096.", DefaultValueFactory = _ => 100 }.Within(1, 4096);
+        var source = new Option<string>("--landblock") { Description = "The landblock whose terrain is cloned.", DefaultValueFactory = _ => "0xA9B4" }.Parses(text => CliIds.Parse(text, "--landblock"));
+        var workers = new Option<int>("--workers") { Description = "Threads (0: one per processor; at most 256).", DefaultValueFactory = _ => 0 }.Within(0, 256);
+        var ticks = new Option<int>("--ticks") { Description = "Ticks measured (after --warmup ticks), 1..100000.", DefaultValueFactory = _ => 300 }.Within(1, 100_000);
+        var warmup = new Option<int>("--warmup") { Description = "Ticks stepped before measuring (the checksum counts them), 0..100000.", DefaultValueFactory = _ => 30 }.Within(0, 100_000);
         var jitSettle = new Option<int>("--jit-settle")
         {
             Description = "First step a scratch crowd of the same size until the JIT has compiled nothing for this many ticks (at most 1,000 ticks); 0: measure at once.",
             DefaultValueFactory = _ => 60,
-        };
+        }.Within(0, 1_000);
         var seed = new Option<int>("--seed") { Description = "Seeds the bodies' starts and headings.", DefaultValueFactory = _ => 1 };
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var world = WorldCommands.WorldOption();
@@ -143,13 +171,7 @@ internal static class WalkCommands
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             int n = p.GetValue(bodies), m = p.GetValue(landblocks), w = p.GetValue(workers), t = p.GetValue(ticks);
-            if (n < 1 || n > 1_000_000) throw new CliUsageException("--bodies must be in [1, 1000000]");
-            if (m < 1 || m > 4096) throw new CliUsageException("--landblocks must be in [1, 4096]");
-            if (w < 0 || w > 256) throw new CliUsageException("--workers must be in [0, 256]");
-            if (t < 1 || t > 100_000) throw new CliUsageException("--ticks must be in [1, 100000]");
             int warm = p.GetValue(warmup), settle = p.GetValue(jitSettle);
-            if (warm < 0 || warm > 100_000) throw new CliUsageException("--warmup must be in [0, 100000]");
-            if (settle < 0 || settle > 1_000) throw new CliUsageException("--jit-settle must be in [0, 1000]");
             uint lbId = CliIds.Parse(p.GetValue(source)!, "--landblock");
             if (lbId > 0xFFFF) lbId >>= 16;
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
@@ -172,10 +194,13 @@ internal static class WalkCommands
         return cmd;
     }
 
+    /// <summary>How close across the ground an ad-hoc walk must end to its --to target to have reached it, metres.</summary>
+    internal const float ReachedWithin = 0.25f;
+
     internal static BodyShape BodyShapeFor(OpenedWorld world)
     {
         var setupText = world.Manifest?.BodySetup ?? "0x02000001";
-        if (!CellId.TryParse(setupText, out var setupId)) throw new CliUsageException($"manifest bodySetup '{setupText}' is not an id");
+        if (!CellId.TryParse(setupText, out var setupId)) throw new CliUsageException($"manifest bodySetup {CliRules.Quote(setupText)} is not an id");
         if (!world.Source.Portal.Contains(setupId.Value))
             throw new CliUsageException($"the world has no body Setup 0x{setupId.Value:X8} in client_portal.dat");
         return BodyShape.FromSetup(world.Source.Portal.ReadRecord<Setup>(setupId.Value));
@@ -183,27 +208,25 @@ internal static class WalkCommands
 
     private static WalkScenario AdHoc(string from, string to, float speed)
     {
-        int colon = from.IndexOf(':');
-        if (colon < 0) throw new CliUsageException($"--from '{from}': use CELL:X,Y,Z");
-        var start = ParseVector(from[(colon + 1)..], "--from");
-        var target = ParseVector(to, "--to");
+        var (cell, start) = ParseStart(from);
+        var target = CliRules.ParseVector(to, "--to");
         var dist = Vector2.Distance(new Vector2(start.X, start.Y), new Vector2(target.X, target.Y));
         int ticks = (int)Math.Clamp(MathF.Ceiling(dist / MathF.Max(speed, 0.1f) * 30) + 30, 1, 100_000);
         return new WalkScenario
         {
             Name = "ad-hoc",
-            StartCell = from[..colon],
+            StartCell = cell,
             StartPosition = [start.X, start.Y, start.Z],
             Legs = [new WalkLeg { Ticks = ticks, Towards = [target.X, target.Y, target.Z], Speed = speed }],
         };
     }
 
-    private static Vector3 ParseVector(string text, string what)
+    /// <summary>--from CELL:X,Y,Z: a cell id and a finite point.</summary>
+    private static (string Cell, Vector3 Point) ParseStart(string from)
     {
-        var parts = text.Split(',');
-        if (parts.Length != 3 || !parts.All(x => float.TryParse(x, NumberStyles.Float, CultureInfo.InvariantCulture, out var v) && float.IsFinite(v)))
-            throw new CliUsageException($"{what} '{text}': use three finite numbers X,Y,Z");
-        return new Vector3(parts.Select(x => float.Parse(x, CultureInfo.InvariantCulture)).ToArray());
+        int colon = from.IndexOf(':');
+        if (colon < 0 || !CellId.TryParse(from[..colon], out _)) throw new CliUsageException($"--from {CliRules.Quote(from)}: use CELL:X,Y,Z, e.g. 0xA9B40031:84,24,94");
+        return (from[..colon], CliRules.ParseVector(from[(colon + 1)..], "--from"));
     }
 
     private static string F(float v) => WorldCommands.F(v);
@@ -227,6 +250,6 @@ internal static class Scenarios
     {
         if (nameOrPath.EndsWith(".json", StringComparison.OrdinalIgnoreCase) && File.Exists(nameOrPath)) return WalkScenario.Load(nameOrPath);
         return All().FirstOrDefault(s => string.Equals(s.Name, nameOrPath, StringComparison.OrdinalIgnoreCase))
-            ?? throw new CliUsageException($"no scenario '{nameOrPath}' (try lintel walk --list)");
+            ?? throw new CliUsageException($"no scenario {CliRules.Quote(nameOrPath)} (try lintel walk --list)");
     }
 }

@@ -33,18 +33,17 @@ internal static class WorldCommands
     private static Command Build(CliConsole console)
     {
         var output = new Option<string?>("--out") { Description = "Folder to write the world into (default: the sample-world cache)." };
-        var grid = new Option<int?>("--grid") { Description = "Also write an N×N grid dungeon of rooms joined by doorways (N = 32 gives 1,024 cells)." };
-        var corridor = new Option<int?>("--corridor") { Description = "Length of the benchmark corridor dungeon (default 500 cells)." };
-        var cmd = new Command("build", "Write the deterministic sample world as real dats, with manifest.json.") { output, grid, corridor };
+        var grid = new Option<int?>("--grid") { Description = "Also write an N×N grid dungeon of rooms joined by doorways, N in 1..128 (N = 32 gives 1,024 cells)." }.Within(1, 128);
+        var corridor = new Option<int?>("--corridor") { Description = "Length of the benchmark corridor dungeon, 2..20000 (default 500 cells)." }.Within(2, 20_000);
+        var wait = CliRules.WaitOption();
+        var cmd = new Command("build", "Write the deterministic sample world as real dats, with manifest.json.") { output, grid, corridor, wait };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             int? n = p.GetValue(grid);
-            if (n is < 1 or > 128) throw new CliUsageException($"--grid {n}: use 1..128");
             int? c = p.GetValue(corridor);
-            if (c is < 2 or > 20_000) throw new CliUsageException($"--corridor {c}: use 2..20000");
             var dir = p.GetValue(output) ?? SampleWorldCache.DefaultDirectory;
             var sw = System.Diagnostics.Stopwatch.StartNew();
-            var manifest = SampleWorldCache.BuildInto(dir, n, c);
+            var manifest = SampleWorldCache.BuildInto(dir, n, c, CliRules.Wait(p, wait));
             console.Out.WriteLine($"wrote {dir} in {sw.Elapsed.TotalSeconds:F1} s: {manifest.Places.Count} places, {manifest.Views.Count} views");
             return 0;
         }));
@@ -53,22 +52,20 @@ internal static class WorldCommands
 
     private static Command Synth(CliConsole console)
     {
-        var landblocks = new Option<int>("--landblocks") { Description = $"How many landblocks (1..{SyntheticWorld.MaxLandblocks}; 65025 is the retail map).", Required = true };
+        var landblocks = new Option<int>("--landblocks") { Description = $"How many landblocks (1..{SyntheticWorld.MaxLandblocks}; 65025 is the retail map).", Required = true }.Within(1, SyntheticWorld.MaxLandblocks);
         var seed = new Option<ulong>("--seed") { Description = "Seed (default 1): the same seed and size give the same bytes.", DefaultValueFactory = _ => 1 };
         var output = new Option<string>("--out") { Description = "Folder to write the world into.", Required = true };
-        var buildingKinds = new Option<int>("--building-kinds") { Description = "Kinds of building, each its own Environment (default 512).", DefaultValueFactory = _ => new SyntheticWorldOptions().BuildingKinds };
-        var dungeonKinds = new Option<int>("--dungeon-kinds") { Description = "Kinds of dungeon, 30–200 rooms, each its own Environment (default 96).", DefaultValueFactory = _ => new SyntheticWorldOptions().DungeonKinds };
-        var cmd = new Command("synth", "Write a deterministic synthetic world of retail size and shape (generated, not retail data) for benchmarks and scale tests.") { landblocks, seed, output, buildingKinds, dungeonKinds };
+        var buildingKinds = new Option<int>("--building-kinds") { Description = "Kinds of building, each its own Environment, 1..4096 (default 512).", DefaultValueFactory = _ => new SyntheticWorldOptions().BuildingKinds }.Within(1, 4096);
+        var dungeonKinds = new Option<int>("--dungeon-kinds") { Description = "Kinds of dungeon, 30–200 rooms, each its own Environment, 1..1024 (default 96).", DefaultValueFactory = _ => new SyntheticWorldOptions().DungeonKinds }.Within(1, 1024);
+        var wait = CliRules.WaitOption();
+        var cmd = new Command("synth", "Write a deterministic synthetic world of retail size and shape (generated, not retail data) for benchmarks and scale tests.") { landblocks, seed, output, buildingKinds, dungeonKinds, wait };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             int n = p.GetValue(landblocks);
-            if (n is < 1 or > SyntheticWorld.MaxLandblocks) throw new CliUsageException($"--landblocks {n}: use 1..{SyntheticWorld.MaxLandblocks}");
             var dir = p.GetValue(output)!;
             var sw = System.Diagnostics.Stopwatch.StartNew();
             int bk = p.GetValue(buildingKinds), dk = p.GetValue(dungeonKinds);
-            if (bk is < 1 or > 4096) throw new CliUsageException($"--building-kinds {bk}: use 1..4096");
-            if (dk is < 1 or > 1024) throw new CliUsageException($"--dungeon-kinds {dk}: use 1..1024");
-            var options = new SyntheticWorldOptions { Landblocks = n, Seed = p.GetValue(seed), BuildingKinds = bk, DungeonKinds = dk };
+            var options = new SyntheticWorldOptions { Landblocks = n, Seed = p.GetValue(seed), BuildingKinds = bk, DungeonKinds = dk, LockWait = CliRules.Wait(p, wait) };
             var s = CliProgress.Run(console, n >= 1000, $"writing {n:N0} landblocks", progress => SyntheticWorld.Write(dir, options, progress));
             console.Out.WriteLine($"wrote {dir} in {sw.Elapsed.TotalSeconds:F1} s (synthetic, seed {options.Seed}): {s.Landblocks:N0} landblocks, {s.EnvCells:N0} EnvCells, "
                 + $"{s.Buildings:N0} buildings on {s.BuildingLandblocks:N0} landblocks, {s.Dungeons:N0} dungeons, {s.Objects:N0} outdoor objects, {s.Environments} Environments; "
@@ -234,10 +231,10 @@ internal static class WorldCommands
 
     private static Command Locate(CliConsole console)
     {
-        var x = new Argument<float>("x");
-        var y = new Argument<float>("y");
-        var z = new Argument<float>("z");
-        var landblock = new Option<string>("--landblock") { Description = "Landblock (0xA9B4, or any cell id in it).", Required = true };
+        var x = new Argument<float>("x").Within(-1e6f, 1e6f);
+        var y = new Argument<float>("y").Within(-1e6f, 1e6f);
+        var z = new Argument<float>("z").Within(-1e6f, 1e6f);
+        var landblock = new Option<string>("--landblock") { Description = "Landblock (0xA9B4, or any cell id in it).", Required = true }.Parses(text => CliIds.Parse(text, "landblock"));
         var world = WorldOption();
         var json = JsonOption();
         var cmd = new Command("locate", "Which cells contain a landblock-local point, and which one the retail pick chooses (an interior cell wins).") { x, y, z, landblock, world, json };
@@ -298,7 +295,7 @@ internal sealed class OpenedWorld : IDisposable
     {
         if (CellId.TryParse(text, out var id)) return id;
         if (Manifest?.FindPlace(text) is { } place) return place.CellId;
-        throw new CliUsageException($"'{text}' is neither a cell id nor a place in the manifest{(Manifest != null ? $" (places: {string.Join(", ", Manifest.Places.Select(x => x.Name))})" : "")}");
+        throw new CliUsageException($"{CliRules.Quote(text)} is neither a cell id nor a place in the manifest{(Manifest != null ? $" (places: {CliRules.Quote(string.Join(", ", Manifest.Places.Select(x => x.Name)))})" : "")}");
     }
 
     public void Dispose() => Source.Dispose();

@@ -100,7 +100,7 @@ public sealed class WalkRunner
 
     private List<Vector3> PlanRoute(PhysicsBody body, string placeName)
     {
-        var place = _manifest?.FindPlace(placeName) ?? throw new WorldDataException($"the world has no place '{placeName}'");
+        var place = _manifest?.FindPlace(placeName) ?? throw new WorldDataException($"the world has no place {WorldDataException.Quote(placeName)}");
         return RoutePlanner.Route(_graph, body.Position, place.CellId, place.Point);
     }
 

@@ -25,7 +25,7 @@ public sealed class ImportedWorld
     public IReadOnlyList<string> Notes { get; }
 
     /// <summary>Writes client_cell_1.dat, client_portal.dat and (last) manifest.json into <paramref name="directory"/>, each beside its old copy and renamed into place.</summary>
-    public void Write(string directory) => WorldFolder.Write(directory, CellRecords, PortalRecords, Manifest);
+    public void Write(string directory, TimeSpan? lockWait = null) => WorldFolder.Write(directory, CellRecords, PortalRecords, Manifest, lockWait);
 }
 
 /// <summary>

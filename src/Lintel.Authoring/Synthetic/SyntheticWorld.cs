@@ -22,6 +22,9 @@ public sealed record SyntheticWorldOptions
 
     /// <summary>Kinds of dungeon (each its own Environment; sizes spread over 30 … 200 rooms), 1 … 1,024.</summary>
     public int DungeonKinds { get; init; } = SynthTemplates.DefaultDungeonKinds;
+
+    /// <summary>How long to wait for another writer of the world's dats (<see cref="Lintel.Dat.Container.DatWriteLock"/>).</summary>
+    public TimeSpan LockWait { get; init; } = Lintel.Dat.Container.DatWriteLock.DefaultWait;
 }
 
 /// <summary>What a synthetic world holds.</summary>
@@ -63,21 +66,27 @@ public static class SyntheticWorld
         var cellPath = Path.Combine(directory, DatWorldSource.CellDatName);
         var portalPath = Path.Combine(directory, DatWorldSource.PortalDatName);
         var manifestPath = Path.Combine(directory, WorldManifest.FileName);
-        string cellTemp = cellPath + ".synth.tmp", portalTemp = portalPath + ".synth.tmp";
+        // One writer at a time: both dats' write locks are held from before the first byte to the last rename, and a
+        // read-only dat is refused before anything is written.
+        using var cellLock = Lintel.Dat.Container.DatWriteLock.Acquire(cellPath, options.LockWait);
+        using var portalLock = Lintel.Dat.Container.DatWriteLock.Acquire(portalPath, options.LockWait);
+        string cellTemp = cellLock.TargetPath + ".synth.tmp", portalTemp = portalLock.TargetPath + ".synth.tmp";
         try
         {
             world.WriteCellDat(cellTemp, progress);
             world.WritePortalDat(portalTemp);
+            if (File.Exists(manifestPath)) File.Delete(manifestPath);
+            cellLock.Replace(cellTemp);
+            portalLock.Replace(portalTemp);
         }
-        catch
+        finally
         {
-            File.Delete(cellTemp);
-            File.Delete(portalTemp);
-            throw;
+            foreach (var f in new[] { cellTemp, portalTemp })
+            {
+                File.Delete(f);
+                File.Delete(f + Lintel.Dat.Container.DatWriteLock.LockSuffix); // the temporary file's own lock, held by nobody now
+            }
         }
-        if (File.Exists(manifestPath)) File.Delete(manifestPath);
-        File.Move(cellTemp, cellPath, overwrite: true);
-        File.Move(portalTemp, portalPath, overwrite: true);
         world.Manifest.Save(manifestPath);
         progress?.Report((options.Landblocks, options.Landblocks));
         return world.Summary(new FileInfo(cellPath).Length, new FileInfo(portalPath).Length);

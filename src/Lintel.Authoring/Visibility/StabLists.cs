@@ -45,9 +45,11 @@ public static class StabLists
     /// Returns the number of records changed. <paramref name="entryDate"/> (seconds since 1970) stamps the rewritten
     /// entries instead of now, so the same rewrite gives the same bytes.
     /// </summary>
-    public static int Write(string cellDatPath, IEnumerable<LandblockVisibility> computed, uint? entryDate = null)
+    public static int Write(string cellDatPath, IEnumerable<LandblockVisibility> computed, uint? entryDate = null, TimeSpan? lockWait = null)
     {
-        using var editor = DatEditor.Open(cellDatPath);
+        // The dat's write lock is held from the read of each record to the rename (another writer waits, or this one
+        // waits up to lockWait for it), so a change made by another writer meanwhile is never lost.
+        using var editor = DatEditor.Open(cellDatPath, lockWait ?? DatWriteLock.DefaultWait);
         editor.FixedDate = entryDate;
         int changed = 0;
         foreach (var block in computed)

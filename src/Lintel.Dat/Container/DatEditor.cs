@@ -10,6 +10,14 @@ namespace Lintel.Dat.Container;
 /// an interrupted commit leaves the existing dat exactly as it was. Written files follow the writer
 /// recommendations: zeroed unused branch slots, next = 0 only on a chain's last block, entries sorted by
 /// unsigned id, FileSize equal to the real length.
+/// <para>
+/// An editor holds the dat's <see cref="DatWriteLock"/> from <see cref="Open(string)"/> or <see cref="Create(string, DatKind, int, bool)"/>
+/// until <see cref="Dispose"/>, so its read, its changes and its commits are never interleaved with another writer's
+/// (another process's or another editor's): a second editor of the same dat waits for the first to be disposed, up to
+/// its lock wait, then fails with a <see cref="DatLockedException"/>. Readers (<see cref="DatFile"/>) are never blocked.
+/// A commit keeps the dat's permission bits, owner and group, writes through a symbolic link to its target, and
+/// refuses a read-only dat; another hard link to the dat keeps the old content.
+/// </para>
 /// </summary>
 public sealed class DatEditor : IDisposable
 {
@@ -18,29 +26,60 @@ public sealed class DatEditor : IDisposable
     private readonly SortedDictionary<uint, Pending> _changes = new();
     private DatFile? _base;
     private DatHeader _header;
+    private DatWriteLock? _lock;
 
-    private DatEditor(string path, DatFile? baseFile, DatHeader header)
+    private DatEditor(string path, DatWriteLock writeLock, DatFile? baseFile, DatHeader header)
     {
         Path = path;
+        _lock = writeLock;
         _base = baseFile;
         _header = header;
     }
 
-    /// <summary>Creates a new, empty dat on disk (refusing to replace an existing file unless asked).</summary>
-    public static DatEditor Create(string path, DatKind kind, int blockSize, bool overwrite = false)
+    /// <summary>
+    /// Creates a new, empty dat (refusing to replace an existing file unless asked). A new file is written at once; an
+    /// existing one (with <paramref name="overwrite"/>) stays as it was until the first <see cref="Commit"/> replaces it.
+    /// </summary>
+    public static DatEditor Create(string path, DatKind kind, int blockSize, bool overwrite = false) =>
+        Create(path, kind, blockSize, overwrite, DatWriteLock.DefaultWait);
+
+    /// <summary>As <see cref="Create(string, DatKind, int, bool)"/>, waiting up to <paramref name="lockWait"/> for another writer of the file.</summary>
+    public static DatEditor Create(string path, DatKind kind, int blockSize, bool overwrite, TimeSpan lockWait)
     {
-        if (!overwrite && File.Exists(path))
-            throw new IOException($"{path}: already exists (pass overwrite to replace it)");
-        var editor = new DatEditor(path, null, DatHeader.CreateNew(kind, blockSize));
-        editor.Commit();
-        return editor;
+        var writeLock = DatWriteLock.Acquire(path, lockWait);
+        try
+        {
+            bool exists = File.Exists(writeLock.TargetPath);
+            if (!overwrite && exists)
+                throw new IOException($"{path}: already exists (pass overwrite to replace it)");
+            var editor = new DatEditor(path, writeLock, null, DatHeader.CreateNew(kind, blockSize));
+            if (!exists) editor.Commit();
+            return editor;
+        }
+        catch
+        {
+            writeLock.Dispose();
+            throw;
+        }
     }
 
-    /// <summary>Opens an existing dat for editing.</summary>
-    public static DatEditor Open(string path)
+    /// <summary>Opens an existing dat for editing, waiting up to <see cref="DatWriteLock.DefaultWait"/> for another writer of it.</summary>
+    public static DatEditor Open(string path) => Open(path, DatWriteLock.DefaultWait);
+
+    /// <summary>Opens an existing dat for editing, waiting up to <paramref name="lockWait"/> for another writer of it.</summary>
+    public static DatEditor Open(string path, TimeSpan lockWait)
     {
-        var file = DatFile.Open(path);
-        return new DatEditor(path, file, file.Header.Clone());
+        var writeLock = DatWriteLock.Acquire(path, lockWait);
+        try
+        {
+            var file = DatFile.Open(path);
+            return new DatEditor(path, writeLock, file, file.Header.Clone());
+        }
+        catch
+        {
+            writeLock.Dispose();
+            throw;
+        }
     }
 
     public string Path { get; }
@@ -65,6 +104,7 @@ public sealed class DatEditor : IDisposable
     /// <summary>Inserts or replaces an entry. With <paramref name="compress"/>, stores it zlib-compressed (4-byte length prefix).</summary>
     public void Put(uint id, ReadOnlySpan<byte> payload, bool compress = false, int? iteration = null)
     {
+        ThrowIfDisposed();
         byte[] stored;
         ushort flags = 0;
         if (compress)
@@ -91,6 +131,7 @@ public sealed class DatEditor : IDisposable
     /// <summary>Deletes an entry; returns false if there was none.</summary>
     public bool Delete(uint id)
     {
+        ThrowIfDisposed();
         bool existed = Contains(id);
         if (existed)
         {
@@ -101,11 +142,12 @@ public sealed class DatEditor : IDisposable
     }
 
     public bool Contains(uint id) =>
-        _changes.TryGetValue(id, out var p) ? p.Stored != null : _base != null && _base.Contains(id);
+        _lock == null ? throw new ObjectDisposedException(nameof(DatEditor)) : _changes.TryGetValue(id, out var p) ? p.Stored != null : _base != null && _base.Contains(id);
 
     /// <summary>The current payload of an entry, pending changes included.</summary>
     public byte[] ReadBytes(uint id)
     {
+        ThrowIfDisposed();
         if (_changes.TryGetValue(id, out var p))
         {
             if (p.Stored == null) throw new DatEntryNotFoundException(Path, id);
@@ -121,6 +163,12 @@ public sealed class DatEditor : IDisposable
 
     /// <summary>Ids present after the pending changes, ascending.</summary>
     public IEnumerable<uint> Ids()
+    {
+        ThrowIfDisposed();
+        return IdsAfterChanges();
+    }
+
+    private IEnumerable<uint> IdsAfterChanges()
     {
         using var changes = _changes.GetEnumerator();
         bool more = changes.MoveNext();
@@ -148,9 +196,8 @@ public sealed class DatEditor : IDisposable
     /// <summary>Writes the dat with all pending changes to a temporary file, then atomically replaces the original.</summary>
     public void Commit()
     {
-        var dir = System.IO.Path.GetDirectoryName(System.IO.Path.GetFullPath(Path))!;
-        Directory.CreateDirectory(dir);
-        var temp = System.IO.Path.Combine(dir, $".{System.IO.Path.GetFileName(Path)}.{Guid.NewGuid():N}.tmp");
+        var writeLock = _lock ?? throw new ObjectDisposedException(nameof(DatEditor));
+        var temp = writeLock.NewTemporaryPath();
         try
         {
             using (var stream = new FileStream(temp, FileMode.CreateNew, FileAccess.ReadWrite, FileShare.None, 1 << 16))
@@ -171,7 +218,7 @@ public sealed class DatEditor : IDisposable
             }
             _base?.Dispose();
             _base = null;
-            File.Move(temp, Path, overwrite: true);
+            writeLock.Replace(temp);
         }
         catch
         {
@@ -222,6 +269,8 @@ public sealed class DatEditor : IDisposable
         return result;
     }
 
+    private void ThrowIfDisposed() => ObjectDisposedException.ThrowIf(_lock == null, this);
+
     private static void TryDelete(string path)
     {
         try
@@ -236,9 +285,12 @@ public sealed class DatEditor : IDisposable
         }
     }
 
+    /// <summary>Closes the committed dat and releases the write lock; uncommitted changes are dropped.</summary>
     public void Dispose()
     {
         _base?.Dispose();
         _base = null;
+        _lock?.Dispose();
+        _lock = null;
     }
 }
