@@ -10,7 +10,9 @@ namespace Lintel.Render;
 /// <summary>
 /// Materials and models read from a portal dat: Surface → SurfaceTexture → its first RenderSurface → Palette,
 /// decoded once and cached. Whatever goes wrong (missing record, bad bytes, unsupported format) yields the
-/// fallback checker and a line in <see cref="Problems"/>, never an exception in a frame. Thread-safe.
+/// fallback checker and a line in <see cref="Problems"/>, never an exception in a frame. Thread-safe. The portal dat
+/// belongs to the caller and must outlive this source: a lookup after it is disposed throws
+/// <see cref="ObjectDisposedException"/> (not cached as a fallback).
 /// </summary>
 public sealed class DatAssetSource : IAssetSource
 {
@@ -50,7 +52,7 @@ public sealed class DatAssetSource : IAssetSource
             }
             return [.. parts];
         }
-        catch (Exception e) when (e is not OutOfMemoryException)
+        catch (Exception e) when (e is not (OutOfMemoryException or ObjectDisposedException))
         {
             _problems[modelId] = $"model 0x{modelId:X8}: {e.Message}";
             return [];
@@ -81,7 +83,7 @@ public sealed class DatAssetSource : IAssetSource
             var image = TextureDecoder.Decode(render, palette, TextureDecodeOptions.For(surface));
             return Material.Textured(image, blend, opacity, luminous);
         }
-        catch (Exception e) when (e is not OutOfMemoryException) // a frame must never crash on bad data
+        catch (Exception e) when (e is not (OutOfMemoryException or ObjectDisposedException)) // a frame must never crash on bad data
         {
             return Fail(surfaceId, e.Message);
         }
@@ -100,7 +102,7 @@ public sealed class DatAssetSource : IAssetSource
         {
             return _portal.ReadRecord<GfxObj>(id);
         }
-        catch (Exception e) when (e is not OutOfMemoryException)
+        catch (Exception e) when (e is not (OutOfMemoryException or ObjectDisposedException))
         {
             _problems[id] = $"model 0x{id:X8}: {e.Message}";
             return null;

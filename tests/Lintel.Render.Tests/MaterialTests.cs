@@ -31,6 +31,21 @@ public class MaterialTests
         return DatFile.Open(path);
     }
 
+    /// <summary>Issue 24, item 3: the source throws once its dat is disposed, instead of an access violation or a cached fallback.</summary>
+    [Fact]
+    public void AnAssetSourceWhoseDatWasDisposedThrowsObjectDisposed()
+    {
+        using var dir = new TempDir();
+        var dat = PortalDat(dir);
+        var source = new DatAssetSource(dat);
+        Assert.False(source.GetMaterial(Solid).HasTexture);
+        dat.Dispose();
+        Assert.Throws<ObjectDisposedException>(() => source.GetMaterial(Argb));
+        Assert.Throws<ObjectDisposedException>(() => source.GetGfxObj(0x01000001));
+        Assert.Throws<ObjectDisposedException>(() => source.GetParts(0x02000001));
+        Assert.Empty(source.Problems);
+    }
+
     [Fact]
     public void SurfacesResolveToColoursAndTextures()
     {

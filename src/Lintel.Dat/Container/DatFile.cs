@@ -10,7 +10,15 @@ namespace Lintel.Dat.Container;
 /// <summary>
 /// A dat file opened read-only through a memory map. Safe for any number of concurrent readers: the
 /// file is never reopened per lookup, parsed directory nodes are cached, and a lookup of a cached path
-/// allocates nothing. Spans handed out point into the map and are valid until <see cref="Dispose"/>.
+/// allocates nothing.
+/// <para>
+/// Lifetime: whoever opened the file owns it and disposes it; everything that reads through it (a
+/// <c>DatWorldSource</c> and its <c>CellGraph</c>, a <c>DatAssetSource</c>, an editor) must be done first. Every member
+/// called after <see cref="Dispose"/> throws <see cref="ObjectDisposedException"/>, also when another thread disposes
+/// the file during the call: each read holds a reference on the map, which is unmapped when the last read ends, so a
+/// read never touches unmapped memory. The spans <see cref="RawSpan"/> and <see cref="TryGetContiguousPayload"/> hand
+/// out point into the map: read them before disposing the file (they cannot throw; that is what makes them free).
+/// </para>
 /// </summary>
 public sealed unsafe class DatFile : IDisposable
 {
@@ -25,7 +33,7 @@ public sealed unsafe class DatFile : IDisposable
     private readonly byte* _base;
     private readonly ConcurrentDictionary<uint, DirectoryNode> _nodes = new();
     private int _entryCount = -1;
-    private bool _disposed;
+    private volatile bool _disposed;
 
     private DatFile(string path, FileStream stream)
     {
@@ -66,19 +74,46 @@ public sealed unsafe class DatFile : IDisposable
     public DatKind Kind => Header.Kind;
     public int BlockSize => Header.BlockSize;
 
-    /// <summary>The raw bytes of the file at an absolute offset, checked against the file's end.</summary>
+    /// <summary>The raw bytes of the file at an absolute offset, checked against the file's end (valid until <see cref="Dispose"/>).</summary>
     public ReadOnlySpan<byte> RawSpan(long offset, int length)
     {
-        ObjectDisposedException.ThrowIf(_disposed, this);
+        using var map = Map();
         if (offset < 0 || length < 0 || offset + length > Length)
             throw new DatFormatException($"{length} bytes at offset 0x{offset:X} inside a file of {Length} bytes", Path, fileOffset: offset);
         return new ReadOnlySpan<byte>(_base + offset, length);
+    }
+
+    /// <summary>
+    /// A reference on the map for the length of a read: throws <see cref="ObjectDisposedException"/> once the file is
+    /// disposed, and keeps the view mapped while held, however another thread disposes it meanwhile.
+    /// </summary>
+    internal MapLease Map()
+    {
+        ObjectDisposedException.ThrowIf(_disposed, this);
+        var handle = _view.SafeMemoryMappedViewHandle;
+        bool added = false;
+        try
+        {
+            handle.DangerousAddRef(ref added);
+        }
+        catch (ObjectDisposedException)
+        {
+            throw new ObjectDisposedException(GetType().FullName, $"{Path} was disposed while it was being read");
+        }
+        return new MapLease(handle);
+    }
+
+    /// <summary>Holds the view's handle while a read runs (<see cref="Map"/>).</summary>
+    internal readonly ref struct MapLease(System.Runtime.InteropServices.SafeHandle handle)
+    {
+        public void Dispose() => handle.DangerousRelease();
     }
 
     // ---- directory ----
 
     internal DirectoryNode GetNode(uint offset)
     {
+        ObjectDisposedException.ThrowIf(_disposed, this);
         if (_nodes.TryGetValue(offset, out var node)) return node;
         Span<byte> buf = stackalloc byte[DirectoryNode.ByteSize];
         ReadChain(offset, DirectoryNode.ByteSize, buf, null);
@@ -89,6 +124,7 @@ public sealed unsafe class DatFile : IDisposable
     /// <summary>Looks up an entry by id. No allocation once the nodes on the path are cached.</summary>
     public bool TryGetEntry(uint id, out DatEntry entry)
     {
+        ObjectDisposedException.ThrowIf(_disposed, this);
         uint offset = Header.RootOffset;
         for (int depth = 0; offset != 0; depth++)
         {
@@ -118,6 +154,12 @@ public sealed unsafe class DatFile : IDisposable
     /// a node reached twice (a looping directory) throws.
     /// </summary>
     public IEnumerable<DatEntry> Entries(uint min = 0, uint max = uint.MaxValue)
+    {
+        ObjectDisposedException.ThrowIf(_disposed, this);
+        return EntriesInRange(min, max);
+    }
+
+    private IEnumerable<DatEntry> EntriesInRange(uint min, uint max)
     {
         if (Header.RootOffset == 0) yield break;
         var visited = new HashSet<uint>();
@@ -175,6 +217,7 @@ public sealed unsafe class DatFile : IDisposable
     {
         get
         {
+            ObjectDisposedException.ThrowIf(_disposed, this);
             if (_entryCount < 0)
             {
                 int n = 0;
@@ -190,6 +233,7 @@ public sealed unsafe class DatFile : IDisposable
     /// <summary>Copies a stored chain of <paramref name="size"/> bytes starting at <paramref name="offset"/>.</summary>
     internal void ReadChain(uint offset, int size, Span<byte> destination, uint? id)
     {
+        using var map = Map();
         int bs = Header.BlockSize, payload = bs - 4, copied = 0;
         long pos = offset;
         // A chain that revisits a block loops. Short chains (the common case) check a stack list; long ones a set.
@@ -243,6 +287,7 @@ public sealed unsafe class DatFile : IDisposable
     /// </summary>
     public bool TryGetContiguousPayload(in DatEntry e, out ReadOnlySpan<byte> payload)
     {
+        using var map = Map();
         CheckStoredSize(e);
         if (!e.IsCompressed && e.Size <= Header.BlockPayload && e.Offset >= DatHeader.ByteSize && e.Offset + 4L + e.Size <= Length)
         {
@@ -328,7 +373,8 @@ public sealed unsafe class DatFile : IDisposable
     public T ParseRecord<T>(in DatEntry e)
         where T : IDatRecord<T>
     {
-        if (TryGetContiguousPayload(e, out var span)) return Parse<T>(span, e);
+        using (var map = Map()) // the span is read inside the lease
+            if (TryGetContiguousPayload(e, out var span)) return Parse<T>(span, e);
         int length = GetPayloadLength(e);
         byte[] rented = ArrayPool<byte>.Shared.Rent(length);
         try
@@ -362,6 +408,7 @@ public sealed unsafe class DatFile : IDisposable
     /// <summary>Maps an offset inside an uncompressed payload to its absolute file offset by walking the chain.</summary>
     public long PayloadToFileOffset(in DatEntry e, long payloadOffset)
     {
+        using var map = Map();
         int payload = Header.BlockPayload;
         long pos = e.Offset;
         for (long skip = payloadOffset; skip >= payload; skip -= payload)
@@ -373,10 +420,17 @@ public sealed unsafe class DatFile : IDisposable
         return pos + 4 + payloadOffset % payload;
     }
 
+    /// <summary>
+    /// Closes the file. Reads under way on other threads finish first (the view is unmapped when the last ends); every
+    /// later call throws <see cref="ObjectDisposedException"/>.
+    /// </summary>
     public void Dispose()
     {
-        if (_disposed) return;
-        _disposed = true;
+        lock (_nodes)
+        {
+            if (_disposed) return;
+            _disposed = true;
+        }
         _view.SafeMemoryMappedViewHandle.ReleasePointer();
         _view.Dispose();
         _map.Dispose();

@@ -36,6 +36,7 @@ public static class DatVerifier
 
     public static DatVerifyReport Verify(DatFile dat, IProgress<(int Done, int Total)>? progress = null, CancellationToken cancel = default)
     {
+        using var map = dat.Map(); // the spans read below stay mapped however another thread disposes the file
         var problems = new List<DatProblem>();
         void Add(uint? id, long? offset, string message)
         {
