@@ -251,7 +251,7 @@ public class ContainerTests
             Assert.Throws<IOException>(() => ed.Commit());
         }
         Assert.Equal(before, File.ReadAllBytes(path));
-        Assert.Single(Directory.GetFiles(dir.Path));
+        Assert.Equal(["keep.dat", "keep.dat.lock"], Directory.GetFiles(dir.Path).Select(Path.GetFileName).Order()); // no temporary file; the lock file stays
         using var dat = DatFile.Open(path);
         Assert.Equal(PayloadFor(3, 700), dat.ReadBytes(3));
     }

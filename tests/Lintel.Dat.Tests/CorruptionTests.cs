@@ -131,27 +131,6 @@ public class CorruptionTests
     }
 
     [Fact]
-    public void ALoopingBTreeIsReported()
-    {
-        using var dir = new TempDir();
-        var path = MakeDat(dir, count: 2000, payload: 10);
-        var bytes = File.ReadAllBytes(path);
-        uint root;
-        using (var dat = DatFile.Open(path))
-        {
-            root = dat.Header.RootOffset;
-            var node = dat.GetNode(root);
-            Assert.False(node.IsLeaf);
-            // Point the root's last child back at the root.
-            BinaryPrimitives.WriteUInt32LittleEndian(bytes.AsSpan((int)root + 4 + node.Entries.Length * 4), root);
-        }
-        File.WriteAllBytes(path, bytes);
-        using var broken = DatFile.Open(path);
-        Assert.Contains("B-tree", Assert.Throws<DatFormatException>(() => broken.Entries().Count()).Message);
-        Assert.Contains("B-tree", Assert.Throws<DatFormatException>(() => broken.Contains(uint.MaxValue)).Message);
-    }
-
-    [Fact]
     public void AnImpossibleEntryCountIsReported()
     {
         using var dir = new TempDir();

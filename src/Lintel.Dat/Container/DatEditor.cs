@@ -266,6 +266,10 @@ public sealed class DatEditor : IDisposable
         }
         for (; more; more = changes.MoveNext())
             if (changes.Current.Value.Stored != null) WriteChange(changes.Current.Key, changes.Current.Value);
+        // A directory whose damage hides entries (an unreadable node, a child outside the file) is not rewritten: the new
+        // file would drop them for good. Damage that only disorders it (ids out of order, a loop) loses nothing.
+        if (_base is { DirectoryLostEntries: true } damaged)
+            throw new DatFormatException($"a directory whose every entry can be read, but {damaged.DirectoryDamage![0].Message}: a rewrite would lose the entries under it, so the dat is left as it is (`lintel dat verify` lists the damage)", Path);
         return result;
     }
 

@@ -10,6 +10,14 @@ public sealed class DatEntryNotFoundException : KeyNotFoundException
         Id = id;
     }
 
+    /// <summary>As above, saying why the entry may be missing (a damaged directory).</summary>
+    public DatEntryNotFoundException(string file, uint id, string note)
+        : base($"{file}: no entry with id 0x{id:X8} ({note})")
+    {
+        File = file;
+        Id = id;
+    }
+
     public string File { get; }
     public uint Id { get; }
 }

@@ -121,16 +121,23 @@ public sealed unsafe class DatFile : IDisposable
         return _nodes.GetOrAdd(offset, node);
     }
 
-    /// <summary>Looks up an entry by id. No allocation once the nodes on the path are cached.</summary>
+    /// <summary>
+    /// Looks up an entry by id. No allocation once the nodes on the path are cached. On a damaged directory (a node
+    /// whose ids are out of order, a child outside the file or unreadable, a loop) the lookup does not fail: it answers
+    /// from every entry still reachable from the root (found once, by a walk of the whole tree, then kept). Only a root
+    /// node that cannot be read at all is a <see cref="DatFormatException"/>.
+    /// </summary>
     public bool TryGetEntry(uint id, out DatEntry entry)
     {
         ObjectDisposedException.ThrowIf(_disposed, this);
         uint offset = Header.RootOffset;
         for (int depth = 0; offset != 0; depth++)
         {
-            if (depth >= MaxTreeDepth)
-                throw new DatFormatException($"a B-tree at most {MaxTreeDepth} levels deep (the directory loops)", Path, id, offset);
-            var node = GetNode(offset);
+            if (depth >= MaxTreeDepth) return Salvaged().TryGet(id, out entry); // deeper than any real tree: it loops
+            DirectoryNode node;
+            if (depth == 0) node = GetNode(offset); // an unreadable root leaves nothing to find: that is an error
+            else if (!TryGetNode(offset, out node)) return Salvaged().TryGet(id, out entry);
+            if (!node.IsSorted) return Salvaged().TryGet(id, out entry);
             int i = Array.BinarySearch(node.Ids, id);
             if (i >= 0)
             {
@@ -139,19 +146,109 @@ public sealed unsafe class DatFile : IDisposable
             }
             if (node.IsLeaf) break;
             offset = node.Children[~i];
+            if (offset == 0) return Salvaged().TryGet(id, out entry); // a dangling child
         }
+        // A miss on a directory known to be damaged: the id may sit where the damage put it.
+        if (_salvage is { } known) return known.TryGet(id, out entry);
         entry = default;
         return false;
+    }
+
+    private bool TryGetNode(uint offset, out DirectoryNode node)
+    {
+        try
+        {
+            node = GetNode(offset);
+            return true;
+        }
+        catch (DatFormatException)
+        {
+            node = null!;
+            return false;
+        }
+    }
+
+    private DirectorySalvage? _salvage;
+
+    /// <summary>Every entry reachable from the root, and what is damaged on the way: walked once, when damage is first met.</summary>
+    private DirectorySalvage Salvaged()
+    {
+        if (_salvage is { } s) return s;
+        lock (_nodes)
+        {
+            ObjectDisposedException.ThrowIf(_disposed, this);
+            return _salvage ??= DirectorySalvage.Walk(this);
+        }
+    }
+
+    /// <summary>The directory's damage as a salvaging lookup met it (null when no lookup has met any).</summary>
+    internal IReadOnlyList<DatProblem>? DirectoryDamage => _salvage?.Damage;
+
+    /// <summary>Whether the damage a lookup met cost entries (a node that cannot be read, a child outside the file).</summary>
+    internal bool DirectoryLostEntries => _salvage?.LostEntries == true;
+
+    /// <summary>
+    /// The reachable entries of a damaged directory, found by a depth-first walk that visits each node once (so a loop
+    /// ends), skips children outside the file or unreadable, and scans unsorted nodes whole.
+    /// </summary>
+    private sealed class DirectorySalvage
+    {
+        private readonly Dictionary<uint, DatEntry> _entries = [];
+
+        public List<DatProblem> Damage { get; } = [];
+
+        /// <summary>The entries in id order (for enumeration).</summary>
+        public DatEntry[] Sorted { get; private set; } = [];
+
+        public bool TryGet(uint id, out DatEntry entry) => _entries.TryGetValue(id, out entry);
+
+        public static DirectorySalvage Walk(DatFile dat)
+        {
+            var s = new DirectorySalvage();
+            var visited = new HashSet<uint>();
+            var stack = new Stack<(uint Offset, uint Parent)>();
+            stack.Push((dat.Header.RootOffset, 0));
+            while (stack.Count > 0)
+            {
+                var (offset, parent) = stack.Pop();
+                if (!visited.Add(offset))
+                {
+                    s.Damage.Add(new DatProblem(null, offset, $"directory node 0x{offset:X} is reached twice, from node 0x{parent:X} (the B-tree loops)"));
+                    continue;
+                }
+                DirectoryNode node;
+                try
+                {
+                    node = dat.GetNode(offset);
+                }
+                catch (DatFormatException ex)
+                {
+                    s.Damage.Add(new DatProblem(null, offset, $"directory node 0x{offset:X} (child of node 0x{parent:X}) cannot be read: {ex.Expected}; its entries are lost"));
+                    continue;
+                }
+                if (node.Damage != null) s.Damage.Add(new DatProblem(null, offset, $"directory node 0x{offset:X}: {node.Damage}"));
+                foreach (var e in node.Entries) s._entries.TryAdd(e.Id, e);
+                for (int c = node.Children.Length - 1; c >= 0; c--)
+                    if (node.Children[c] != 0) stack.Push((node.Children[c], offset));
+            }
+            s.Sorted = [.. s._entries.Values.OrderBy(e => e.Id)];
+            return s;
+        }
+
+        /// <summary>Whether the damage cost entries (an unreadable node or a dangling child), not only order.</summary>
+        public bool LostEntries => Damage.Exists(d => d.Message.Contains("cannot be read", StringComparison.Ordinal) || d.Message.Contains("points outside the file", StringComparison.Ordinal));
     }
 
     public bool Contains(uint id) => TryGetEntry(id, out _);
 
     public DatEntry GetEntry(uint id) =>
-        TryGetEntry(id, out var e) ? e : throw new DatEntryNotFoundException(Path, id);
+        TryGetEntry(id, out var e) ? e
+        : DirectoryLostEntries ? throw new DatEntryNotFoundException(Path, id, $"the directory is damaged and some entries cannot be reached ({DirectoryDamage![0].Message}; `lintel dat verify` lists all)")
+        : throw new DatEntryNotFoundException(Path, id);
 
     /// <summary>
-    /// Every entry with min ≤ id ≤ max, in ascending id order. Subtrees outside the range are skipped;
-    /// a node reached twice (a looping directory) throws.
+    /// Every entry with min ≤ id ≤ max, in ascending id order. Subtrees outside the range are skipped. On a damaged
+    /// directory (see <see cref="TryGetEntry"/>) the rest comes from every entry still reachable, in id order.
     /// </summary>
     public IEnumerable<DatEntry> Entries(uint min = 0, uint max = uint.MaxValue)
     {
@@ -162,12 +259,25 @@ public sealed unsafe class DatFile : IDisposable
     private IEnumerable<DatEntry> EntriesInRange(uint min, uint max)
     {
         if (Header.RootOffset == 0) yield break;
+        if (_salvage != null)
+        {
+            foreach (var e in SalvagedRange(min, max, null)) yield return e;
+            yield break;
+        }
         var visited = new HashSet<uint>();
         var stack = new Stack<(DirectoryNode Node, int Next)>();
-        stack.Push((Visit(Header.RootOffset, visited, 0), 0));
+        stack.Push((GetNode(Header.RootOffset), 0)); // an unreadable root is an error
+        visited.Add(Header.RootOffset);
+        uint? last = null;
         while (stack.Count > 0)
         {
             var (node, next) = stack.Pop();
+            if (!node.IsSorted || node.Damage != null)
+            {
+                // Damage: the rest in id order from what is reachable (everything after what was already given).
+                foreach (var e in SalvagedRange(min, max, last)) yield return e;
+                yield break;
+            }
             int n = node.Entries.Length;
             if (next == 0 && !node.IsLeaf)
             {
@@ -181,6 +291,7 @@ public sealed unsafe class DatFile : IDisposable
                 for (int k = i >= 0 ? i : ~i; k < n; k++)
                 {
                     if (node.Ids[k] > max) yield break;
+                    last = node.Ids[k];
                     yield return node.Entries[k];
                 }
                 continue;
@@ -190,26 +301,47 @@ public sealed unsafe class DatFile : IDisposable
             if ((next & 1) == 0)
             {
                 int child = next / 2;
+                uint childOffset = node.Children[child];
+                if (stack.Count + 1 >= MaxTreeDepth || !visited.Add(childOffset) || !TryGetNode(childOffset, out var childNode))
+                {
+                    foreach (var e in SalvagedRange(min, max, last)) yield return e;
+                    yield break;
+                }
                 stack.Push((node, next + 1));
-                stack.Push((Visit(node.Children[child], visited, stack.Count), 0));
+                stack.Push((childNode, 0));
             }
             else
             {
                 int k = next / 2;
                 if (node.Ids[k] > max) yield break;
-                if (node.Ids[k] >= min) yield return node.Entries[k];
+                if (node.Ids[k] >= min)
+                {
+                    last = node.Ids[k];
+                    yield return node.Entries[k];
+                }
                 stack.Push((node, next + 1));
             }
         }
     }
 
-    private DirectoryNode Visit(uint offset, HashSet<uint> visited, int depth)
+    /// <summary>The salvaged entries with min ≤ id ≤ max and id after <paramref name="after"/>, in id order.</summary>
+    private IEnumerable<DatEntry> SalvagedRange(uint min, uint max, uint? after)
     {
-        if (!visited.Add(offset))
-            throw new DatFormatException("a directory tree, but a node is reached twice (the B-tree loops)", Path, fileOffset: offset);
-        if (depth >= MaxTreeDepth)
-            throw new DatFormatException($"a B-tree at most {MaxTreeDepth} levels deep", Path, fileOffset: offset);
-        return GetNode(offset);
+        var sorted = Salvaged().Sorted;
+        uint from = after is uint a ? Math.Max(min, a == uint.MaxValue ? a : a + 1) : min;
+        if (after == uint.MaxValue) yield break;
+        int lo = 0, hi = sorted.Length;
+        while (lo < hi)
+        {
+            int mid = (lo + hi) >>> 1;
+            if (sorted[mid].Id < from) lo = mid + 1;
+            else hi = mid;
+        }
+        for (int i = lo; i < sorted.Length && sorted[i].Id <= max; i++)
+        {
+            ObjectDisposedException.ThrowIf(_disposed, this);
+            yield return sorted[i];
+        }
     }
 
     /// <summary>Number of entries (walks the directory once, then cached).</summary>

@@ -100,21 +100,23 @@ public static class DatVerifier
         }
 
         // Directory: depth-first with key bounds, so misplaced ids and loops are found.
+        // Every damaged node is named with its offset; the walk goes on past it, so the entries still reachable are
+        // checked too (what a lookup still finds).
         var visited = new HashSet<uint>();
-        var stack = new Stack<(uint Offset, ulong Min, ulong Max, int Depth)>();
-        if (h.RootOffset != 0) stack.Push((h.RootOffset, 0, uint.MaxValue, 0));
+        var stack = new Stack<(uint Offset, ulong Min, ulong Max, int Depth, uint Parent)>();
+        if (h.RootOffset != 0) stack.Push((h.RootOffset, 0, uint.MaxValue, 0, 0));
         while (stack.Count > 0 && problems.Count < MaxProblems)
         {
             cancel.ThrowIfCancellationRequested();
-            var (offset, min, max, depth) = stack.Pop();
+            var (offset, min, max, depth, parent) = stack.Pop();
             if (!visited.Add(offset))
             {
-                Add(null, offset, "directory node reached twice (the B-tree loops)");
+                Add(null, offset, $"directory node 0x{offset:X} is reached twice, from node 0x{parent:X} (the B-tree loops)");
                 continue;
             }
             if (depth >= DatFile.MaxTreeDepth)
             {
-                Add(null, offset, $"directory deeper than {DatFile.MaxTreeDepth} levels");
+                Add(null, offset, $"directory node 0x{offset:X}: deeper than {DatFile.MaxTreeDepth} levels");
                 continue;
             }
             WalkChain(offset, DirectoryNode.ByteSize, null, $"directory node 0x{offset:X}");
@@ -125,20 +127,23 @@ public static class DatVerifier
             }
             catch (DatFormatException ex)
             {
-                Add(ex.RecordId, ex.FileOffset ?? offset, ex.Expected);
+                Add(ex.RecordId, ex.FileOffset ?? offset, $"directory node 0x{offset:X}{(parent != 0 ? $" (child of node 0x{parent:X})" : "")} cannot be read: {ex.Expected}");
                 continue;
             }
+            if (node.Damage != null) Add(null, offset, $"directory node 0x{offset:X}: {node.Damage}");
             for (int i = 0; i < node.Ids.Length; i++)
             {
                 if (node.Ids[i] < min || node.Ids[i] > max)
-                    Add(node.Ids[i], offset, $"id is outside its subtree's range 0x{min:X8}..0x{max:X8}");
+                    Add(node.Ids[i], offset, $"directory node 0x{offset:X}: id is outside its subtree's range 0x{min:X8}..0x{max:X8}");
                 entries.Add(node.Entries[i]);
             }
             for (int c = node.Children.Length - 1; c >= 0; c--)
             {
-                ulong lo = c == 0 ? min : node.Ids[c - 1] + 1UL;
-                ulong hi = c == node.Ids.Length ? max : node.Ids[c] - 1UL;
-                stack.Push((node.Children[c], lo, hi, depth + 1));
+                if (node.Children[c] == 0) continue; // dangling: reported with the node's damage
+                // An unsorted node gives its children no key range to check against.
+                ulong lo = !node.IsSorted ? min : c == 0 ? min : node.Ids[c - 1] + 1UL;
+                ulong hi = !node.IsSorted ? max : c == node.Ids.Length ? max : node.Ids[c] - 1UL;
+                stack.Push((node.Children[c], lo, hi, depth + 1, offset));
             }
         }
 

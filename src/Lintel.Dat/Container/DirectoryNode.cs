@@ -19,18 +19,33 @@ internal sealed class DirectoryNode
     public required uint[] Ids { get; init; }
     public required DatEntry[] Entries { get; init; }
 
-    /// <summary>Child offsets: empty for a leaf, otherwise exactly <c>Entries.Length + 1</c>.</summary>
+    /// <summary>
+    /// Child offsets: empty for a leaf, otherwise exactly <c>Entries.Length + 1</c>; 0 for a child that points outside
+    /// the file (a dangling child: its subtree cannot be read).
+    /// </summary>
     public required uint[] Children { get; init; }
+
+    /// <summary>Whether the ids ascend, so a lookup can binary-search them and pick a child by them.</summary>
+    public bool IsSorted { get; init; } = true;
+
+    /// <summary>What is wrong with the node though it parses (ids out of order, dangling children), or null.</summary>
+    public string? Damage { get; init; }
 
     public bool IsLeaf => Children.Length == 0;
 
-    /// <summary>Parses a node, checking the count, the sort order and that every child lies inside the file.</summary>
+    /// <summary>
+    /// Parses a node, checking the count, the sort order and that every child lies inside the file. An entry count
+    /// out of range makes the node unreadable (<see cref="DatFormatException"/>); ids out of order or a child outside
+    /// the file are kept as <see cref="Damage"/>, so the rest of the node still serves a lookup.
+    /// </summary>
     public static DirectoryNode Parse(ReadOnlySpan<byte> b, uint offset, long fileLength, string? file)
     {
         int count = BinaryPrimitives.ReadInt32LittleEndian(b[(BranchSlots * 4)..]);
         if (count < 0 || count > MaxEntries)
             throw new DatFormatException($"a directory node entry count of 0..{MaxEntries}, found {count}", file, fileOffset: offset);
         var ids = new uint[count];
+        bool sorted = true;
+        var damage = new List<string>(0);
         var entries = new DatEntry[count];
         int e = BranchSlots * 4 + 4;
         for (int i = 0; i < count; i++, e += DatEntry.ByteSize)
@@ -44,8 +59,11 @@ internal sealed class DirectoryNode
                 BinaryPrimitives.ReadUInt32LittleEndian(s[12..]),
                 BinaryPrimitives.ReadUInt32LittleEndian(s[16..]),
                 BinaryPrimitives.ReadInt32LittleEndian(s[20..]));
-            if (i > 0 && entry.Id <= ids[i - 1])
-                throw new DatFormatException($"directory entries sorted by id, but 0x{entry.Id:X8} follows 0x{ids[i - 1]:X8}", file, entry.Id, offset);
+            if (i > 0 && entry.Id <= ids[i - 1] && sorted)
+            {
+                sorted = false;
+                damage.Add($"ids out of order: 0x{entry.Id:X8} follows 0x{ids[i - 1]:X8} (entry {i})");
+            }
             ids[i] = entry.Id;
             entries[i] = entry;
         }
@@ -58,11 +76,22 @@ internal sealed class DirectoryNode
             {
                 uint c = BinaryPrimitives.ReadUInt32LittleEndian(b[(i * 4)..]);
                 if (c < DatHeader.ByteSize || c + 4L > fileLength)
-                    throw new DatFormatException($"child {i} of {count + 1} inside the file, found offset 0x{c:X}", file, fileOffset: offset + i * 4L);
+                {
+                    damage.Add($"child {i} of {count + 1} points outside the file (0x{c:X})");
+                    c = 0;
+                }
                 children[i] = c;
             }
         }
-        return new DirectoryNode { Offset = offset, Ids = ids, Entries = entries, Children = children };
+        return new DirectoryNode
+        {
+            Offset = offset,
+            Ids = ids,
+            Entries = entries,
+            Children = children,
+            IsSorted = sorted,
+            Damage = damage.Count == 0 ? null : string.Join("; ", damage),
+        };
     }
 
     /// <summary>Serialises a node with zeroed unused slots, as the writer recommendations ask.</summary>
