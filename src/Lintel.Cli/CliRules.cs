@@ -70,6 +70,17 @@ internal static class CliRules
         return a;
     }
 
+    /// <summary>A file or folder: not empty, and no control characters (a NUL is no path at all; the others are mistakes, and they would garble the one-line messages that quote it).</summary>
+    public static Option<T> IsPath<T>(this Option<T> o) => o.Parses(text => CheckPath(text, o.Name));
+
+    public static Argument<T> IsPath<T>(this Argument<T> a) => a.Parses(text => CheckPath(text, a.Name));
+
+    public static void CheckPath(string text, string what)
+    {
+        if (text.Length == 0) throw new CliUsageException($"{what}: the path is empty");
+        if (text.Any(char.IsControl)) throw new CliUsageException($"{what} {Quote(text)}: a path cannot hold control characters");
+    }
+
     /// <summary>The one wait option of every dat writer: how long to wait for another writer of the same file.</summary>
     public static Option<double> WaitOption() =>
         new Option<double>("--wait") { Description = "Seconds to wait for another writer of the same dat to finish (0..3600, default 5).", DefaultValueFactory = _ => 5 }

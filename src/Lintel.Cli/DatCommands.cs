@@ -22,7 +22,7 @@ internal static class DatCommands
         return dat;
     }
 
-    private static Argument<string> FileArgument() => new("file") { Description = "Path of the .dat file." };
+    private static Argument<string> FileArgument() => new Argument<string>("file") { Description = "Path of the .dat file." }.IsPath();
 
     private static Argument<string> IdArgument(string description) =>
         new Argument<string>("id") { Description = description }.Parses(text => CliIds.Parse(text));
@@ -196,7 +196,7 @@ internal static class DatCommands
     {
         var file = FileArgument();
         var id = IdArgument("A RenderSurface (0x06…), SurfaceTexture (0x05…) or Surface (0x08…) id.");
-        var output = new Option<string>("--out") { Description = "PNG file to write.", Required = true };
+        var output = new Option<string>("--out") { Description = "PNG file to write.", Required = true }.IsPath();
         var paletteDat = new Option<string?>("--palette-dat") { Description = "Dat holding the palettes (default: the same file; use client_portal.dat for client_highres.dat textures)." };
         var cmd = new Command("texture", "Decode a texture to PNG.") { file, id, output, paletteDat };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
@@ -217,7 +217,7 @@ internal static class DatCommands
     {
         var file = FileArgument();
         var id = IdArgument("Entry id, hex or decimal.");
-        var from = new Option<string>("--from") { Description = "File whose bytes become the entry's payload.", Required = true };
+        var from = new Option<string>("--from") { Description = "File whose bytes become the entry's payload.", Required = true }.IsPath();
         var compress = new Option<bool>("--compress") { Description = "Store zlib-compressed (not understood by the retail client)." };
         var wait = CliRules.WaitOption();
         var cmd = new Command("put", "Insert or replace one entry. The dat is rewritten beside itself and renamed into place, so an interruption never damages it; one writer at a time (others wait up to --wait seconds).") { file, id, from, compress, wait };

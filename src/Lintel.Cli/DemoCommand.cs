@@ -56,7 +56,7 @@ internal static class DemoCommand
 
     public static Command Create(CliConsole console)
     {
-        var output = new Option<string>("--out") { Description = "Folder for tour.jsonl and the key-frame PNGs.", DefaultValueFactory = _ => "lintel-demo" };
+        var output = new Option<string>("--out") { Description = "Folder for tour.jsonl and the key-frame PNGs.", DefaultValueFactory = _ => "lintel-demo" }.IsPath();
         var world = WorldCommands.WorldOption();
         var size = ViewCommands.SizeOption("640x360");
         var cmd = new Command("demo", "The tour: walk the sample world with the physics body and a third-person camera, run PView every tick from the body's cell and from the camera's, render key frames.") { output, world, size };

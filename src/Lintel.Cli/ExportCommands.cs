@@ -13,7 +13,7 @@ internal static class ExportCommands
         var landblock = new Option<string?>("--landblock") { Description = "A landblock 0xXXYY: terrain, shells, outdoor statics and every EnvCell." }.Parses(text => Landblock(text));
         var cell = new Option<string?>("--cell") { Description = "One EnvCell (id or place) and its statics." };
         var building = new Option<string?>("--building") { Description = "A building as LANDBLOCK:INDEX (e.g. 0xA9B4:0, see `lintel world info`): its shell and interior." }.Parses(text => Building(text));
-        var output = new Option<string>("--out") { Description = "The .glb file to write.", Required = true };
+        var output = new Option<string>("--out") { Description = "The .glb file to write.", Required = true }.IsPath();
         var gltf = new Command("gltf", "Binary glTF 2.0 (.glb): one node per cell with its portals, stab list and seen_outside in extras; textures embedded.") { world, landblock, cell, building, output };
         gltf.SetAction(p => LintelCli.Guard(console, () =>
         {

@@ -18,8 +18,22 @@ public static class LintelCli
 
     public static int Run(string[] args, TextWriter output, TextWriter error)
     {
+        var root = Build(new CliConsole(output, error));
+        var parse = root.Parse(args);
+        if (parse.Errors.Count > 0)
+        {
+            // One line, whatever went wrong: the first error (the rest usually follow from it), and where help is.
+            var more = parse.Errors.Count > 1 ? $" (and {parse.Errors.Count - 1} more)" : "";
+            error.WriteLine($"lintel: {OneLine(parse.Errors[0].Message)}{more}; see lintel --help");
+            return Usage;
+        }
+        return parse.Invoke(new InvocationConfiguration { Output = output, Error = error, EnableDefaultExceptionHandler = false });
+    }
+
+    /// <summary>The whole command tree, writing to <paramref name="console"/> (the tests walk it to try every option).</summary>
+    internal static RootCommand Build(CliConsole console)
+    {
         var root = new RootCommand("Lintel: the Asheron's Call cell system — dat files, cells, physics and portal visibility.");
-        var console = new CliConsole(output, error);
         root.Subcommands.Add(DemoCommand.Create(console));
         root.Subcommands.Add(DatCommands.Create(console));
         foreach (var c in WorldCommands.Create(console)) root.Subcommands.Add(c);
@@ -39,15 +53,7 @@ public static class LintelCli
         bench.Subcommands.Add(ViewCommands.BenchPView(console));
         bench.Subcommands.Add(StreamBench.Create(console));
         root.Subcommands.Add(bench);
-        var parse = root.Parse(args);
-        if (parse.Errors.Count > 0)
-        {
-            // One line, whatever went wrong: the first error (the rest usually follow from it), and where help is.
-            var more = parse.Errors.Count > 1 ? $" (and {parse.Errors.Count - 1} more)" : "";
-            error.WriteLine($"lintel: {OneLine(parse.Errors[0].Message)}{more}; see lintel --help");
-            return Usage;
-        }
-        return parse.Invoke(new InvocationConfiguration { Output = output, Error = error, EnableDefaultExceptionHandler = false });
+        return root;
     }
 
     /// <summary>Runs a command body, mapping the errors a user can cause to a one-line message.</summary>

@@ -214,8 +214,8 @@ internal static class PvsCommands
     public static Command Import(CliConsole console)
     {
         var import = new Command("import", "Make a world from other tools' dumps.");
-        var dir = new Argument<string>("dir") { Description = "Folder of OpenAC cell dumps (searched recursively): 0xXXXXXXXX.json cells and *.gfxobj.json shells." };
-        var output = new Option<string>("--out") { Description = "World folder to write (client_cell_1.dat, client_portal.dat, manifest.json).", Required = true };
+        var dir = new Argument<string>("dir") { Description = "Folder of OpenAC cell dumps (searched recursively): 0xXXXXXXXX.json cells and *.gfxobj.json shells." }.IsPath();
+        var output = new Option<string>("--out") { Description = "World folder to write (client_cell_1.dat, client_portal.dat, manifest.json).", Required = true }.IsPath();
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };
         var wait = CliRules.WaitOption();
         var openac = new Command("openac", "Turn eriknihlen/OpenAC EnvCell dumps into a world every lintel command runs on.") { dir, output, json, wait };

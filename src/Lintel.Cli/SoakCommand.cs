@@ -12,7 +12,7 @@ internal static class SoakCommand
         var bodyTicks = new Option<long>("--body-ticks") { Description = "Body-ticks to run (bodies × ticks), 1..10000000000.", Required = true }.Within(1, 10_000_000_000);
         var bodies = new Option<int>("--bodies") { Description = "Bodies at once (in groups of 4 that meet each other), 1..10000.", DefaultValueFactory = _ => 16 }.Within(1, 10_000);
         var seed = new Option<int?>("--seed") { Description = "Seed of every random choice, 0 or more (default: a fresh one, printed)." }.Within(0, int.MaxValue);
-        var captures = new Option<string>("--captures") { Description = "Folder for the captures of violations.", DefaultValueFactory = _ => "soak-captures" };
+        var captures = new Option<string>("--captures") { Description = "Folder for the captures of violations.", DefaultValueFactory = _ => "soak-captures" }.IsPath();
         var json = new Option<bool>("--json") { Description = "Machine-readable result: bodyTicks, violations by kind, cellChanges, seconds." };
         var world = WorldCommands.WorldOption();
         var cmd = new Command("soak", "Walk many bodies at random across a world (goals, speeds, turns, jumps, shoves, into walls and each other) and check the invariants every tick; a violation writes a capture that `lintel walk --replay` re-runs.")

@@ -20,7 +20,7 @@ internal static class ViewCommands
 
         public Option<float> Yaw { get; } = new Option<float>("--yaw") { Description = "Heading in degrees, -360..360: 0 = north (+Y), 90 = east (+X)." }.Within(-360, 360);
         public Option<float> Pitch { get; } = new Option<float>("--pitch") { Description = "Degrees up, -90..90 (negative looks down)." }.Within(-90, 90);
-        public Option<float?> Fov { get; } = new Option<float?>("--fov") { Description = "Vertical field of view in degrees, in (0, 180) (default 70)." }.Within(0, 180, minExclusive: true, maxExclusive: true);
+        public Option<float?> Fov { get; } = new Option<float?>("--fov") { Description = "Vertical field of view in degrees, in (1, 179) (default 70)." }.Within(1, 179, minExclusive: true, maxExclusive: true);
         public Option<bool> List { get; } = new("--list") { Description = "List the named views." };
 
         public void AddTo(Command c)
@@ -107,7 +107,7 @@ internal static class ViewCommands
         var vp = new ViewpointOptions();
         var world = WorldCommands.WorldOption();
         var size = SizeOption("960x540");
-        var output = new Option<string>("--out") { Description = "PNG file to write.", Required = true };
+        var output = new Option<string>("--out") { Description = "PNG file to write.", Required = true }.IsPath();
         var overlay = new Option<bool>("--overlay") { Description = "Outline each cell's clip region and the outside view, and label cells." };
         var cmd = new Command("render", "Render a viewpoint with the headless renderer, executing PView's frame plan.") { world, size, output, overlay };
         vp.AddTo(cmd);

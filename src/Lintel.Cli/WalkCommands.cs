@@ -21,8 +21,8 @@ internal static class WalkCommands
         var speed = new Option<float>("--speed") { Description = "Walking speed for --to, m/s, in (0, 1000].", DefaultValueFactory = _ => 4f }.Within(0, 1000, minExclusive: true);
         var mode = new Option<string>("--mode") { Description = "swept (retail) or static (the re-derive bug, for comparison).", DefaultValueFactory = _ => "swept" };
         mode.AcceptOnlyFromAmong("swept", "static");
-        var record = new Option<string?>("--record") { Description = "Write every tick as JSON lines to this file." };
-        var replay = new Option<string?>("--replay") { Description = "Replay a recorded walk and report the first divergence." };
+        var record = new Option<string?>("--record") { Description = "Write every tick as JSON lines to this file." }.IsPath();
+        var replay = new Option<string?>("--replay") { Description = "Replay a recorded walk and report the first divergence." }.IsPath();
         var json = new Option<bool>("--json") { Description = "Machine-readable summary." };
         var world = WorldCommands.WorldOption();
         var cmd = new Command("walk", "Walk a physics body through a world and report every cell change.") { scenario, list, from, to, speed, mode, record, replay, world, json };

@@ -26,13 +26,14 @@ internal static class WorldCommands
         yield return Locate(console);
     }
 
-    internal static Option<string?> WorldOption() => new("--world") { Description = "World folder (client_cell_1.dat, client_portal.dat, manifest.json). Default: the sample world, built on first use." };
+    internal static Option<string?> WorldOption() =>
+        new Option<string?>("--world") { Description = "World folder (client_cell_1.dat, client_portal.dat, manifest.json). Default: the sample world, built on first use." }.IsPath();
 
     internal static Option<bool> JsonOption() => new("--json") { Description = "Machine-readable JSON output." };
 
     private static Command Build(CliConsole console)
     {
-        var output = new Option<string?>("--out") { Description = "Folder to write the world into (default: the sample-world cache)." };
+        var output = new Option<string?>("--out") { Description = "Folder to write the world into (default: the sample-world cache)." }.IsPath();
         var grid = new Option<int?>("--grid") { Description = "Also write an N×N grid dungeon of rooms joined by doorways, N in 1..128 (N = 32 gives 1,024 cells)." }.Within(1, 128);
         var corridor = new Option<int?>("--corridor") { Description = "Length of the benchmark corridor dungeon, 2..20000 (default 500 cells)." }.Within(2, 20_000);
         var wait = CliRules.WaitOption();
@@ -54,7 +55,7 @@ internal static class WorldCommands
     {
         var landblocks = new Option<int>("--landblocks") { Description = $"How many landblocks (1..{SyntheticWorld.MaxLandblocks}; 65025 is the retail map).", Required = true }.Within(1, SyntheticWorld.MaxLandblocks);
         var seed = new Option<ulong>("--seed") { Description = "Seed (default 1): the same seed and size give the same bytes.", DefaultValueFactory = _ => 1 };
-        var output = new Option<string>("--out") { Description = "Folder to write the world into.", Required = true };
+        var output = new Option<string>("--out") { Description = "Folder to write the world into.", Required = true }.IsPath();
         var buildingKinds = new Option<int>("--building-kinds") { Description = "Kinds of building, each its own Environment, 1..4096 (default 512).", DefaultValueFactory = _ => new SyntheticWorldOptions().BuildingKinds }.Within(1, 4096);
         var dungeonKinds = new Option<int>("--dungeon-kinds") { Description = "Kinds of dungeon, 30–200 rooms, each its own Environment, 1..1024 (default 96).", DefaultValueFactory = _ => new SyntheticWorldOptions().DungeonKinds }.Within(1, 1024);
         var wait = CliRules.WaitOption();

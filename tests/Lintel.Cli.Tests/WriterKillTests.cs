@@ -227,7 +227,7 @@ public class WriterKillTests(ITestOutputHelper output)
             Assert.Contains("space", err, StringComparison.OrdinalIgnoreCase);
             Assert.DoesNotContain("   at ", err);
             Assert.Equal(before, File.ReadAllBytes(path));
-            Assert.Equal([Path.GetFileName(path)], Directory.GetFiles(mount).Select(Path.GetFileName).Where(f => !f.EndsWith(".lock", StringComparison.Ordinal))); // no temporary file left behind (the lock file stays)
+            Assert.Equal([Path.GetFileName(path)], Directory.GetFiles(mount).Select(f => Path.GetFileName(f)).Where(f => !f.EndsWith(".lock", StringComparison.Ordinal))); // no temporary file left behind (the lock file stays)
         }
         finally
         {

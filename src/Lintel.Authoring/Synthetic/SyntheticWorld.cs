@@ -59,8 +59,7 @@ public static class SyntheticWorld
             throw new ArgumentOutOfRangeException(nameof(options), $"BuildingKinds {options.BuildingKinds}: use 1..{SynthTemplates.MaxBuildingKinds}");
         if (options.DungeonKinds is < 1 or > SynthTemplates.MaxDungeonKinds)
             throw new ArgumentOutOfRangeException(nameof(options), $"DungeonKinds {options.DungeonKinds}: use 1..{SynthTemplates.MaxDungeonKinds}");
-        var world = new SynthWorldWriter(options);
-        Directory.CreateDirectory(directory);
+        Directory.CreateDirectory(directory); // a folder that cannot be made fails before the templates are built
         // Both dats are written beside the world's (a world already there stays whole until they are complete), then
         // renamed into place; the manifest, which marks a complete world, goes last.
         var cellPath = Path.Combine(directory, DatWorldSource.CellDatName);
@@ -70,6 +69,7 @@ public static class SyntheticWorld
         // read-only dat is refused before anything is written.
         using var cellLock = Lintel.Dat.Container.DatWriteLock.Acquire(cellPath, options.LockWait);
         using var portalLock = Lintel.Dat.Container.DatWriteLock.Acquire(portalPath, options.LockWait);
+        var world = new SynthWorldWriter(options);
         string cellTemp = cellLock.TargetPath + ".synth.tmp", portalTemp = portalLock.TargetPath + ".synth.tmp";
         try
         {
