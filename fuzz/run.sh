@@ -14,7 +14,7 @@ command -v afl-fuzz >/dev/null || { echo "fuzz/run.sh: afl-fuzz not found (apt-g
 [ -x "$tool/sharpfuzz" ] || dotnet tool install --tool-path "$tool" SharpFuzz.CommandLine --version 2.3.0
 # The assemblies whose branches the fuzzer should see (not the harness, not the BCL). The build is reused until this
 # list changes; delete $build after changing Lintel's code.
-instrument="Lintel.Dat Lintel.World Lintel.Physics Lintel.Scenarios Lintel.Authoring Lintel.Viewer"
+instrument="Lintel.Dat Lintel.World Lintel.Physics Lintel.Scenarios Lintel.Authoring Lintel.Viewer lintel"
 if [ "$(cat "$build/.instrumented" 2>/dev/null)" != "$instrument" ]; then
   # A fresh folder: publishing over instrumented assemblies would keep them, and instrumenting twice fails.
   rm -rf "$build.new"

@@ -28,6 +28,7 @@ public static class FuzzTargets
         ["scenario"] = Scenario,
         ["capture"] = Capture,
         ["viewer-message"] = ViewerMessage,
+        ["cli-args"] = CliArguments,
     };
 
     /// <summary>The exceptions a reader may throw at bad input: Lintel's typed ones.</summary>
@@ -46,6 +47,25 @@ public static class FuzzTargets
         {
             return false;
         }
+    }
+
+    // ------------------------------------------------------------------ the command line
+
+    /// <summary>
+    /// A `lintel` command line, one argument per line of the input: parsed and validated exactly as the command does
+    /// before it runs anything (the commands themselves are not run: they write worlds and serve). It must never throw,
+    /// and a line it refuses must be refused in exactly one `lintel:` line; a refusal is no finding, a second line or an
+    /// exception is.
+    /// </summary>
+    public static void CliArguments(byte[] input)
+    {
+        var args = Encoding.UTF8.GetString(input).Split('\n');
+        if (args.Length > 64) return; // long, not wrong
+        var error = new StringWriter();
+        if (Lintel.Cli.LintelCli.Parse(args, new Lintel.Cli.CliConsole(TextWriter.Null, error)) != null) return;
+        var lines = error.ToString().Split('\n', StringSplitOptions.RemoveEmptyEntries);
+        if (lines.Length != 1 || !lines[0].StartsWith("lintel: ", StringComparison.Ordinal) || lines[0].Length > 1000)
+            throw new InvalidOperationException($"a refused command line must give one `lintel:` line of at most 1,000 characters, got {lines.Length}: {string.Join(" | ", lines.Take(2))}");
     }
 
     // ------------------------------------------------------------------ the dat container
@@ -214,7 +234,36 @@ public static class FuzzTargets
         foreach (var (name, json) in scenarios) yield return ("scenario", name, Encoding.UTF8.GetBytes(json));
         yield return ("capture", "flat-walk.jsonl", Encoding.UTF8.GetBytes(FlatCapture()));
         foreach (var (name, json) in ViewerMessages) yield return ("viewer-message", name, Encoding.UTF8.GetBytes(json));
+        foreach (var (name, line) in CommandLines) yield return ("cli-args", name, Encoding.UTF8.GetBytes(line));
     }
+
+    /// <summary>Command lines, one argument per line: good ones and the hostile values of issue 24.</summary>
+    private static readonly (string Name, string Args)[] CommandLines =
+    [
+        ("pview-view.txt", "pview\n--view\ncottage-door-from-inside"),
+        ("pview-adhoc.txt", "pview\n--cell\n0xA9B40100\n--eye\n30,98.6,28.3\n--yaw\n180\n--pitch\n-10\n--fov\n70"),
+        ("pview-yaw-nan.txt", "pview\n--cell\n0xA9B40100\n--eye\n30,98.6,28.3\n--yaw\nNaN"),
+        ("pview-pitch-huge.txt", "pview\n--cell\n0xA9B40100\n--eye\n30,98.6,28.3\n--pitch\n1e39"),
+        ("render-fov.txt", "render\n--view\ndungeon-hall\n--fov\n500\n--out\nx.png\n--size\n960x540"),
+        ("render-size.txt", "render\n--view\ndungeon-hall\n--out\nx.png\n--size\n99999x1"),
+        ("walk-to.txt", "walk\n--from\n0xA9B40014:70,84,26.7\n--to\n80,84,26.7\n--speed\n4"),
+        ("walk-speed-nan.txt", "walk\n--from\n0xA9B40014:70,84,26.7\n--to\n80,84,26.7\n--speed\nNaN"),
+        ("walk-speed-negative.txt", "walk\n--from\n0xA9B40014:70,84,26.7\n--to\n80,84,26.7\n--speed\n-4"),
+        ("walk-mode.txt", "walk\n--scenario\ncottage-door\n--mode\nsideways"),
+        ("shoot.txt", "shoot\n--cell\n0xA9B40100\n--from\n1,2,3\n--velocity\n0,10,0\n--radius\n0.1\n--seconds\n2"),
+        ("camera.txt", "camera\n--cell\n0xA9B40100\n--head\n1,2,3\n--eye\nInfinity,0,0"),
+        ("locate.txt", "locate\n1e39\n2\n3\n--landblock\n0xA9B4"),
+        ("dat-put.txt", "dat\nput\nx.dat\n0x01000001\n--from\np.bin\n--wait\n2.5"),
+        ("dat-put-wait.txt", "dat\nput\nx.dat\n0x01000001\n--from\np.bin\n--wait\n-1"),
+        ("dat-ls-range.txt", "dat\nls\nx.dat\n--range\n0x10-0x01"),
+        ("world-build.txt", "world\nbuild\n--out\n\n--grid\n0"),
+        ("world-synth.txt", "world\nsynth\n--landblocks\n65026\n--out\nw"),
+        ("soak.txt", "soak\n--body-ticks\n99999999999999999999\n--bodies\n16"),
+        ("serve.txt", "serve\n--port\n65536"),
+        ("bench-crowd.txt", "bench\ncrowd\n--bodies\n0\n--workers\n2"),
+        ("export.txt", "export\ngltf\n--building\n0xA9B4:x\n--out\nx.glb"),
+        ("unknown.txt", "frobnicate\n--json"),
+    ];
 
     /// <summary>The messages a page sends (docs/viewer-protocol.md), as seeds.</summary>
     private static readonly (string Name, string Json)[] ViewerMessages =

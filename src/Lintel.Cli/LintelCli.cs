@@ -18,16 +18,23 @@ public static class LintelCli
 
     public static int Run(string[] args, TextWriter output, TextWriter error)
     {
-        var root = Build(new CliConsole(output, error));
-        var parse = root.Parse(args);
-        if (parse.Errors.Count > 0)
-        {
-            // One line, whatever went wrong: the first error (the rest usually follow from it), and where help is.
-            var more = parse.Errors.Count > 1 ? $" (and {parse.Errors.Count - 1} more)" : "";
-            error.WriteLine($"lintel: {OneLine(parse.Errors[0].Message)}{more}; see lintel --help");
-            return Usage;
-        }
+        var parse = Parse(args, new CliConsole(output, error));
+        if (parse == null) return Usage;
         return parse.Invoke(new InvocationConfiguration { Output = output, Error = error, EnableDefaultExceptionHandler = false });
+    }
+
+    /// <summary>
+    /// Parses and validates a command line without running it: every option's range and every text option's form are
+    /// checked here. Null (and one line on the console's error writer) when it is wrong.
+    /// </summary>
+    internal static ParseResult? Parse(string[] args, CliConsole console)
+    {
+        var parse = Build(console).Parse(args);
+        if (parse.Errors.Count == 0) return parse;
+        // One line, whatever went wrong: the first error (the rest usually follow from it), and where help is.
+        var more = parse.Errors.Count > 1 ? $" (and {parse.Errors.Count - 1} more)" : "";
+        console.Error.WriteLine($"lintel: {OneLine(parse.Errors[0].Message)}{more}; see lintel --help");
+        return null;
     }
 
     /// <summary>The whole command tree, writing to <paramref name="console"/> (the tests walk it to try every option).</summary>
