@@ -168,7 +168,7 @@ public sealed unsafe class DatFile : IDisposable
         }
     }
 
-    private DirectorySalvage? _salvage;
+    private volatile DirectorySalvage? _salvage;
 
     /// <summary>Every entry reachable from the root, and what is damaged on the way: walked once, when damage is first met.</summary>
     private DirectorySalvage Salvaged()
@@ -224,9 +224,11 @@ public sealed unsafe class DatFile : IDisposable
                 catch (DatFormatException ex)
                 {
                     s.Damage.Add(new DatProblem(null, offset, $"directory node 0x{offset:X} (child of node 0x{parent:X}) cannot be read: {ex.Expected}; its entries are lost"));
+                    s.LostEntries = true;
                     continue;
                 }
                 if (node.Damage != null) s.Damage.Add(new DatProblem(null, offset, $"directory node 0x{offset:X}: {node.Damage}"));
+                if (Array.IndexOf(node.Children, 0u) >= 0) s.LostEntries = true; // a dangling child's subtree cannot be read
                 foreach (var e in node.Entries) s._entries.TryAdd(e.Id, e);
                 for (int c = node.Children.Length - 1; c >= 0; c--)
                     if (node.Children[c] != 0) stack.Push((node.Children[c], offset));
@@ -236,7 +238,7 @@ public sealed unsafe class DatFile : IDisposable
         }
 
         /// <summary>Whether the damage cost entries (an unreadable node or a dangling child), not only order.</summary>
-        public bool LostEntries => Damage.Exists(d => d.Message.Contains("cannot be read", StringComparison.Ordinal) || d.Message.Contains("points outside the file", StringComparison.Ordinal));
+        public bool LostEntries { get; private set; }
     }
 
     public bool Contains(uint id) => TryGetEntry(id, out _);
