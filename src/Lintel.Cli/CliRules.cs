@@ -100,6 +100,10 @@ internal static class CliRules
 
     public static string Quote(string? text) => WorldDataException.Quote(text);
 
+    /// <summary>A short plain token as typed (`--fov 500`), anything else quoted and cut (<see cref="Quote"/>).</summary>
+    public static string Show(string text) =>
+        text.Length is > 0 and <= 40 && text.All(c => !char.IsWhiteSpace(c) && !char.IsControl(c)) ? text : Quote(text);
+
     private static void Check(SymbolResult r, Action<string> parse)
     {
         foreach (var token in r.Tokens)
@@ -134,7 +138,7 @@ internal static class CliRules
         {
             return; // not a number at all: the parser has said so
         }
-        if (!ok(v)) r.AddError($"{name} {Quote(r.Tokens[^1].Value)}: {range}");
+        if (!ok(v)) r.AddError($"{name} {Show(r.Tokens[^1].Value)}: {range}");
     }
 
     private static bool InRange(float v, float min, float max, bool minExclusive, bool maxExclusive) =>
