@@ -18,8 +18,29 @@ public static class LintelCli
 
     public static int Run(string[] args, TextWriter output, TextWriter error)
     {
+        var parse = Parse(args, new CliConsole(output, error));
+        if (parse == null) return Usage;
+        return parse.Invoke(new InvocationConfiguration { Output = output, Error = error, EnableDefaultExceptionHandler = false });
+    }
+
+    /// <summary>
+    /// Parses and validates a command line without running it: every option's range and every text option's form are
+    /// checked here. Null (and one line on the console's error writer) when it is wrong.
+    /// </summary>
+    internal static ParseResult? Parse(string[] args, CliConsole console)
+    {
+        var parse = Build(console).Parse(args);
+        if (parse.Errors.Count == 0) return parse;
+        // One line, whatever went wrong: the first error (the rest usually follow from it), and where help is.
+        var more = parse.Errors.Count > 1 ? $" (and {parse.Errors.Count - 1} more)" : "";
+        console.Error.WriteLine($"lintel: {OneLine(parse.Errors[0].Message)}{more}; see lintel --help");
+        return null;
+    }
+
+    /// <summary>The whole command tree, writing to <paramref name="console"/> (the tests walk it to try every option).</summary>
+    internal static RootCommand Build(CliConsole console)
+    {
         var root = new RootCommand("Lintel: the Asheron's Call cell system — dat files, cells, physics and portal visibility.");
-        var console = new CliConsole(output, error);
         root.Subcommands.Add(DemoCommand.Create(console));
         root.Subcommands.Add(DatCommands.Create(console));
         foreach (var c in WorldCommands.Create(console)) root.Subcommands.Add(c);
@@ -40,14 +61,7 @@ public static class LintelCli
         bench.Subcommands.Add(StreamBench.Create(console));
         root.Subcommands.Add(bench);
         root.Subcommands.Add(ClusterCommands.Create(console));
-        var parse = root.Parse(args);
-        if (parse.Errors.Count > 0)
-        {
-            foreach (var e in parse.Errors) error.WriteLine($"lintel: {e.Message}");
-            error.WriteLine("Run 'lintel --help' for usage.");
-            return Usage;
-        }
-        return parse.Invoke(new InvocationConfiguration { Output = output, Error = error, EnableDefaultExceptionHandler = false });
+        return root;
     }
 
     /// <summary>Runs a command body, mapping the errors a user can cause to a one-line message.</summary>
@@ -59,15 +73,27 @@ public static class LintelCli
         }
         catch (CliUsageException ex)
         {
-            console.Error.WriteLine($"lintel: {ex.Message}");
+            console.Error.WriteLine($"lintel: {OneLine(ex.Message)}");
             return Usage;
+        }
+        catch (DatLockedException ex)
+        {
+            console.Error.WriteLine($"lintel: {OneLine(ex.Message)} (--wait SECONDS waits longer)");
+            return Failure;
         }
         catch (Exception ex) when (ex is DatFormatException or DatEntryNotFoundException or TextureDecodeException
             or WorldDataException or PlacementException or IOException or UnauthorizedAccessException or InvalidDataException)
         {
-            console.Error.WriteLine($"lintel: {ex.Message}");
+            console.Error.WriteLine($"lintel: {OneLine(ex.Message)}");
             return Failure;
         }
+    }
+
+    /// <summary>A message as one line of at most a few hundred characters (a parser error may repeat a huge argument).</summary>
+    internal static string OneLine(string message)
+    {
+        var line = message.ReplaceLineEndings(" ");
+        return line.Length <= 600 ? line : line[..600] + "…";
     }
 }
 
