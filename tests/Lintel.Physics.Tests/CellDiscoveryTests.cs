@@ -65,7 +65,7 @@ public class CellDiscoveryTests : IClassFixture<SampleWorldFixture>
             {
                 path.HitsInteriorCell = false;
                 var containing = discovery.FindCellList(reused, pos, spheres.Length, spheres, path, pick);
-                Assert.Equal(want, Ids(reused));
+                Assert.Equal(Sorted(want), Sorted(Ids(reused)));
                 Assert.Equal(pick ? wantContaining?.Id : null, containing?.Id);
                 Assert.Equal(wantInterior || (pick && wantContaining is EnvCell), path.HitsInteriorCell);
             }
@@ -92,7 +92,7 @@ public class CellDiscoveryTests : IClassFixture<SampleWorldFixture>
             var movedSpheres = SpheresAt(moved);
             var containing = discovery.FindCellList(array, moved, movedSpheres.Length, movedSpheres, path, pick: true);
             var want = Reference(moved, movedSpheres, out var wantContaining, out _);
-            Assert.Equal(want, Ids(array));
+            Assert.Equal(Sorted(want), Sorted(Ids(array)));
             Assert.Equal(wantContaining?.Id, containing?.Id);
         }
     }
@@ -125,6 +125,9 @@ public class CellDiscoveryTests : IClassFixture<SampleWorldFixture>
         Assert.True(links > 50, $"{links} portal links");
     }
 
+    /// <summary>The cells in id order: the reference adds the outdoor neighbourhood in its own order, the array in retail's.</summary>
+    private static List<CellId> Sorted(List<CellId> ids) => [.. ids.OrderBy(c => c.Value)];
+
     private static List<CellId> Ids(CellArray array) => [.. Enumerable.Range(0, array.Count).Select(i => array[i].Id)];
 
     /// <summary>
@@ -145,9 +148,8 @@ public class CellDiscoveryTests : IClassFixture<SampleWorldFixture>
         void AddOutside()
         {
             if (addedOutside) return;
-            var outdoor = new CellArray();
-            new CellDiscovery(graph).AddAllOutsideCells(outdoor, pos, spheres.Length, spheres);
-            for (int i = 0; i < outdoor.Count; i++) Add(outdoor[i]);
+            // The neighbourhood from geometry (OutdoorReach), not from the code under test.
+            foreach (var id in OutdoorReach.Cells(graph, pos, spheres).OrderBy(c => c.Value)) Add(graph.GetLandCell(id)!);
             addedOutside = true;
         }
         Vector3 Offset(ObjCell c) => LandDefs.GetBlockOffset(pos.Cell, c.Id);
