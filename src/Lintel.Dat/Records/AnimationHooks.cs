@@ -82,7 +82,7 @@ public enum AnimationHookDirection
 [JsonDerivedType(typeof(TextureVelocityPartHook), "TextureVelocityPart")]
 [JsonDerivedType(typeof(SetLightHook), "SetLight")]
 [JsonDerivedType(typeof(CreateBlockingParticleHook), "CreateBlockingParticle")]
-public abstract class AnimationHook
+public abstract class AnimationHook : IDatTransferable<AnimationHook>
 {
     /// <summary>Smallest possible hook on disk: type + direction.</summary>
     public const int MinSize = 8;
@@ -93,60 +93,72 @@ public abstract class AnimationHook
 
     public AnimationHookDirection Direction { get; set; }
 
-    /// <summary>Reads one hook. Throws <see cref="DatFormatException"/> for type 0 or a type above 0x1A.</summary>
+    /// <summary>Reads one hook: its type picks the payload.</summary>
     public static AnimationHook Read(ref DatReader reader)
     {
-        int start = reader.Position;
-        uint type = reader.ReadUInt32("animation hook type");
-        AnimationHook hook = type switch
-        {
-            0x01 => new SoundHook(),
-            0x02 => new SoundTableHook(),
-            0x03 => new AttackHook(),
-            0x04 => new AnimationDoneHook(),
-            0x05 => new ReplaceObjectHook(),
-            0x06 => new EtherealHook(),
-            0x07 => new TransparentPartHook(),
-            0x08 => new LuminousHook(),
-            0x09 => new LuminousPartHook(),
-            0x0A => new DiffuseHook(),
-            0x0B => new DiffusePartHook(),
-            0x0C => new ScaleHook(),
-            0x0D => new CreateParticleHook(),
-            0x0E => new DestroyParticleHook(),
-            0x0F => new StopParticleHook(),
-            0x10 => new NoDrawHook(),
-            0x11 => new DefaultScriptHook(),
-            0x12 => new DefaultScriptPartHook(),
-            0x13 => new CallPesHook(),
-            0x14 => new TransparentHook(),
-            0x15 => new SoundTweakedHook(),
-            0x16 => new SetOmegaHook(),
-            0x17 => new TextureVelocityHook(),
-            0x18 => new TextureVelocityPartHook(),
-            0x19 => new SetLightHook(),
-            0x1A => new CreateBlockingParticleHook(),
-            _ => throw new DatFormatException(
-                $"an animation hook type 0x01..0x1A, found unknown hook type 0x{type:X8} ({type}); its payload size is unknown, so the record cannot be read on",
-                recordId: reader.RecordId, payloadOffset: start),
-        };
-        hook.Direction = (AnimationHookDirection)reader.ReadInt32("animation hook direction");
-        hook.ReadPayload(ref reader);
+        var t = DatTransfer.Reading(reader);
+        var hook = Transfer(ref t, null);
+        reader = t.Reader;
         return hook;
     }
 
     public void Write(DatWriter writer)
     {
-        writer.WriteUInt32((uint)Type);
-        writer.WriteInt32((int)Direction);
-        WritePayload(writer);
+        var t = DatTransfer.Writing(writer);
+        Transfer(ref t, this);
     }
 
-    /// <summary>Reads the bytes after type and direction.</summary>
-    protected abstract void ReadPayload(ref DatReader reader);
+    /// <summary>
+    /// The layout: u32 hook type, i32 direction, then the type's payload. An unknown type stops the read: its payload's
+    /// size is not known, so nothing after it can be found.
+    /// </summary>
+    static AnimationHook IDatTransferable<AnimationHook>.Transfer(ref DatTransfer t, AnimationHook? value) => Transfer(ref t, value);
 
-    /// <summary>Writes the bytes after type and direction.</summary>
-    protected abstract void WritePayload(DatWriter writer);
+    private static AnimationHook Transfer(ref DatTransfer t, AnimationHook? value)
+    {
+        int start = t.Position;
+        uint type = t.U32((uint)(value?.Type ?? 0), "animation hook type");
+        var hook = value ?? Create(type) ?? throw new DatFormatException(
+            $"an animation hook type 0x01..0x1A, found unknown hook type 0x{type:X8} ({type}); its payload size is unknown, so the record cannot be read on",
+            recordId: t.RecordId, payloadOffset: start);
+        hook.Direction = (AnimationHookDirection)t.I32((int)hook.Direction, "animation hook direction");
+        hook.TransferPayload(ref t);
+        return hook;
+    }
+
+    private static AnimationHook? Create(uint type) => type switch
+    {
+        0x01 => new SoundHook(),
+        0x02 => new SoundTableHook(),
+        0x03 => new AttackHook(),
+        0x04 => new AnimationDoneHook(),
+        0x05 => new ReplaceObjectHook(),
+        0x06 => new EtherealHook(),
+        0x07 => new TransparentPartHook(),
+        0x08 => new LuminousHook(),
+        0x09 => new LuminousPartHook(),
+        0x0A => new DiffuseHook(),
+        0x0B => new DiffusePartHook(),
+        0x0C => new ScaleHook(),
+        0x0D => new CreateParticleHook(),
+        0x0E => new DestroyParticleHook(),
+        0x0F => new StopParticleHook(),
+        0x10 => new NoDrawHook(),
+        0x11 => new DefaultScriptHook(),
+        0x12 => new DefaultScriptPartHook(),
+        0x13 => new CallPesHook(),
+        0x14 => new TransparentHook(),
+        0x15 => new SoundTweakedHook(),
+        0x16 => new SetOmegaHook(),
+        0x17 => new TextureVelocityHook(),
+        0x18 => new TextureVelocityPartHook(),
+        0x19 => new SetLightHook(),
+        0x1A => new CreateBlockingParticleHook(),
+        _ => null,
+    };
+
+    /// <summary>The hook type's own fields, after type and direction.</summary>
+    private protected abstract void TransferPayload(ref DatTransfer t);
 }
 
 /// <summary>0x01: play a wave. Payload: u32 wave id (0x0A……).</summary>
@@ -154,8 +166,7 @@ public sealed class SoundHook : AnimationHook
 {
     public override AnimationHookType Type => AnimationHookType.Sound;
     public uint WaveId { get; set; }
-    protected override void ReadPayload(ref DatReader reader) => WaveId = reader.ReadUInt32("sound hook wave id");
-    protected override void WritePayload(DatWriter writer) => writer.WriteUInt32(WaveId);
+    private protected override void TransferPayload(ref DatTransfer t) => WaveId = t.U32(WaveId, "sound hook wave id");
 }
 
 /// <summary>0x02: play a sound from the object's sound table. Payload: u32 sound type.</summary>
@@ -163,8 +174,7 @@ public sealed class SoundTableHook : AnimationHook
 {
     public override AnimationHookType Type => AnimationHookType.SoundTable;
     public uint SoundType { get; set; }
-    protected override void ReadPayload(ref DatReader reader) => SoundType = reader.ReadUInt32("sound table hook sound type");
-    protected override void WritePayload(DatWriter writer) => writer.WriteUInt32(SoundType);
+    private protected override void TransferPayload(ref DatTransfer t) => SoundType = t.U32(SoundType, "sound table hook sound type");
 }
 
 /// <summary>0x03: an attack cone. Payload: u32 part, f32 left x/y, right x/y, radius, height (28 bytes).</summary>
@@ -179,26 +189,15 @@ public sealed class AttackHook : AnimationHook
     public float Radius { get; set; }
     public float Height { get; set; }
 
-    protected override void ReadPayload(ref DatReader reader)
+    private protected override void TransferPayload(ref DatTransfer t)
     {
-        PartIndex = reader.ReadUInt32("attack hook part");
-        LeftX = reader.ReadSingle("attack hook left x");
-        LeftY = reader.ReadSingle("attack hook left y");
-        RightX = reader.ReadSingle("attack hook right x");
-        RightY = reader.ReadSingle("attack hook right y");
-        Radius = reader.ReadSingle("attack hook radius");
-        Height = reader.ReadSingle("attack hook height");
-    }
-
-    protected override void WritePayload(DatWriter writer)
-    {
-        writer.WriteUInt32(PartIndex);
-        writer.WriteSingle(LeftX);
-        writer.WriteSingle(LeftY);
-        writer.WriteSingle(RightX);
-        writer.WriteSingle(RightY);
-        writer.WriteSingle(Radius);
-        writer.WriteSingle(Height);
+        PartIndex = t.U32(PartIndex, "attack hook part");
+        LeftX = t.F32(LeftX, "attack hook left x");
+        LeftY = t.F32(LeftY, "attack hook left y");
+        RightX = t.F32(RightX, "attack hook right x");
+        RightY = t.F32(RightY, "attack hook right y");
+        Radius = t.F32(Radius, "attack hook radius");
+        Height = t.F32(Height, "attack hook height");
     }
 }
 
@@ -206,8 +205,7 @@ public sealed class AttackHook : AnimationHook
 public sealed class AnimationDoneHook : AnimationHook
 {
     public override AnimationHookType Type => AnimationHookType.AnimationDone;
-    protected override void ReadPayload(ref DatReader reader) { }
-    protected override void WritePayload(DatWriter writer) { }
+    private protected override void TransferPayload(ref DatTransfer t) { }
 }
 
 /// <summary>
@@ -239,41 +237,32 @@ public sealed class ReplaceObjectHook : AnimationHook
     /// </summary>
     public bool LongFormBit14 { get; set; }
 
-    protected override void ReadPayload(ref DatReader reader)
+    /// <summary>
+    /// u16 part index, then the packed id: one u16 below 0x8000 (short form), or two (long form: bit 0x8000 set, bit
+    /// 0x4000 kept, 30 bits of offset from <see cref="GfxObjBase"/>, the high half first).
+    /// </summary>
+    private protected override void TransferPayload(ref DatTransfer t)
     {
-        PartIndex = reader.ReadUInt16("replace object hook part index");
-        ushort first = reader.ReadUInt16("replace object hook packed GfxObj id");
+        uint offset = 0;
+        ushort packed = 0;
+        if (t.IsWriting)
+        {
+            if (GfxObjId < GfxObjBase)
+                throw new InvalidOperationException($"ReplaceObject hook GfxObj id 0x{GfxObjId:X8} is below the GfxObj base 0x{GfxObjBase:X8} and cannot be packed");
+            offset = GfxObjId - GfxObjBase;
+            if (offset > 0x3FFFFFFF)
+                throw new InvalidOperationException($"ReplaceObject hook GfxObj id 0x{GfxObjId:X8} is too large for a packed data id (offset above 0x3FFFFFFF)");
+            packed = !LongForm && offset <= 0x7FFF ? (ushort)offset : (ushort)(0x8000u | (LongFormBit14 ? 0x4000u : 0u) | (offset >> 16));
+        }
+        PartIndex = t.U16(PartIndex, "replace object hook part index");
+        ushort first = t.U16(packed, "replace object hook packed GfxObj id");
         if ((first & 0x8000) == 0)
         {
-            LongForm = false;
-            LongFormBit14 = false;
-            GfxObjId = GfxObjBase + first;
-        }
-        else
-        {
-            ushort low = reader.ReadUInt16("replace object hook packed GfxObj id (low half)");
-            LongForm = true;
-            LongFormBit14 = (first & 0x4000) != 0;
-            GfxObjId = GfxObjBase + (((uint)(first & 0x3FFF) << 16) | low);
-        }
-    }
-
-    protected override void WritePayload(DatWriter writer)
-    {
-        if (GfxObjId < GfxObjBase)
-            throw new InvalidOperationException($"ReplaceObject hook GfxObj id 0x{GfxObjId:X8} is below the GfxObj base 0x{GfxObjBase:X8} and cannot be packed");
-        uint offset = GfxObjId - GfxObjBase;
-        if (offset > 0x3FFFFFFF)
-            throw new InvalidOperationException($"ReplaceObject hook GfxObj id 0x{GfxObjId:X8} is too large for a packed data id (offset above 0x3FFFFFFF)");
-        writer.WriteUInt16(PartIndex);
-        if (!LongForm && offset <= 0x7FFF)
-        {
-            writer.WriteUInt16((ushort)offset);
+            if (t.IsReading) (LongForm, LongFormBit14, GfxObjId) = (false, false, GfxObjBase + first);
             return;
         }
-        uint high = 0x8000u | (LongFormBit14 ? 0x4000u : 0u) | (offset >> 16);
-        writer.WriteUInt16((ushort)high);
-        writer.WriteUInt16((ushort)offset);
+        ushort low = t.U16((ushort)offset, "replace object hook packed GfxObj id (low half)");
+        if (t.IsReading) (LongForm, LongFormBit14, GfxObjId) = (true, (first & 0x4000) != 0, GfxObjBase + (((uint)(first & 0x3FFF) << 16) | low));
     }
 }
 
@@ -288,8 +277,7 @@ public sealed class EtherealHook : AnimationHook
     [JsonIgnore]
     public bool IsEthereal => Ethereal != 0;
 
-    protected override void ReadPayload(ref DatReader reader) => Ethereal = reader.ReadUInt32("ethereal hook flag");
-    protected override void WritePayload(DatWriter writer) => writer.WriteUInt32(Ethereal);
+    private protected override void TransferPayload(ref DatTransfer t) => Ethereal = t.U32(Ethereal, "ethereal hook flag");
 }
 
 /// <summary>Shared payload of the "fade" hooks: f32 start, f32 end, f32 time.</summary>
@@ -299,18 +287,11 @@ public abstract class FadeHook : AnimationHook
     public float End { get; set; }
     public float Time { get; set; }
 
-    protected override void ReadPayload(ref DatReader reader)
+    private protected override void TransferPayload(ref DatTransfer t)
     {
-        Start = reader.ReadSingle("hook start");
-        End = reader.ReadSingle("hook end");
-        Time = reader.ReadSingle("hook time");
-    }
-
-    protected override void WritePayload(DatWriter writer)
-    {
-        writer.WriteSingle(Start);
-        writer.WriteSingle(End);
-        writer.WriteSingle(Time);
+        Start = t.F32(Start, "hook start");
+        End = t.F32(End, "hook end");
+        Time = t.F32(Time, "hook time");
     }
 }
 
@@ -319,16 +300,10 @@ public abstract class PartFadeHook : FadeHook
 {
     public uint PartIndex { get; set; }
 
-    protected override void ReadPayload(ref DatReader reader)
+    private protected override void TransferPayload(ref DatTransfer t)
     {
-        PartIndex = reader.ReadUInt32("hook part");
-        base.ReadPayload(ref reader);
-    }
-
-    protected override void WritePayload(DatWriter writer)
-    {
-        writer.WriteUInt32(PartIndex);
-        base.WritePayload(writer);
+        PartIndex = t.U32(PartIndex, "hook part");
+        base.TransferPayload(ref t);
     }
 }
 
@@ -369,16 +344,10 @@ public sealed class ScaleHook : AnimationHook
     public float End { get; set; }
     public float Time { get; set; }
 
-    protected override void ReadPayload(ref DatReader reader)
+    private protected override void TransferPayload(ref DatTransfer t)
     {
-        End = reader.ReadSingle("scale hook end");
-        Time = reader.ReadSingle("scale hook time");
-    }
-
-    protected override void WritePayload(DatWriter writer)
-    {
-        writer.WriteSingle(End);
-        writer.WriteSingle(Time);
+        End = t.F32(End, "scale hook end");
+        Time = t.F32(Time, "scale hook time");
     }
 }
 
@@ -394,20 +363,12 @@ public class CreateParticleHook : AnimationHook
     public Frame Offset { get; set; } = Frame.Identity;
     public uint EmitterId { get; set; }
 
-    protected sealed override void ReadPayload(ref DatReader reader)
+    private protected sealed override void TransferPayload(ref DatTransfer t)
     {
-        EmitterInfoId = reader.ReadUInt32("particle hook emitter info id");
-        PartIndex = reader.ReadUInt32("particle hook part");
-        Offset = reader.ReadFrame();
-        EmitterId = reader.ReadUInt32("particle hook emitter id");
-    }
-
-    protected sealed override void WritePayload(DatWriter writer)
-    {
-        writer.WriteUInt32(EmitterInfoId);
-        writer.WriteUInt32(PartIndex);
-        writer.WriteFrame(Offset);
-        writer.WriteUInt32(EmitterId);
+        EmitterInfoId = t.U32(EmitterInfoId, "particle hook emitter info id");
+        PartIndex = t.U32(PartIndex, "particle hook part");
+        Offset = t.Frame(Offset, "particle hook offset");
+        EmitterId = t.U32(EmitterId, "particle hook emitter id");
     }
 }
 
@@ -427,8 +388,7 @@ public sealed class DestroyParticleHook : AnimationHook
 {
     public override AnimationHookType Type => AnimationHookType.DestroyParticle;
     public uint EmitterId { get; set; }
-    protected override void ReadPayload(ref DatReader reader) => EmitterId = reader.ReadUInt32("destroy particle hook emitter id");
-    protected override void WritePayload(DatWriter writer) => writer.WriteUInt32(EmitterId);
+    private protected override void TransferPayload(ref DatTransfer t) => EmitterId = t.U32(EmitterId, "destroy particle hook emitter id");
 }
 
 /// <summary>0x0F: stop a particle emitter. Payload: u32 emitter id.</summary>
@@ -436,8 +396,7 @@ public sealed class StopParticleHook : AnimationHook
 {
     public override AnimationHookType Type => AnimationHookType.StopParticle;
     public uint EmitterId { get; set; }
-    protected override void ReadPayload(ref DatReader reader) => EmitterId = reader.ReadUInt32("stop particle hook emitter id");
-    protected override void WritePayload(DatWriter writer) => writer.WriteUInt32(EmitterId);
+    private protected override void TransferPayload(ref DatTransfer t) => EmitterId = t.U32(EmitterId, "stop particle hook emitter id");
 }
 
 /// <summary>0x10: hide or show the object. Payload: u32 bool, kept raw.</summary>
@@ -451,16 +410,14 @@ public sealed class NoDrawHook : AnimationHook
     [JsonIgnore]
     public bool IsNoDraw => NoDraw != 0;
 
-    protected override void ReadPayload(ref DatReader reader) => NoDraw = reader.ReadUInt32("no-draw hook flag");
-    protected override void WritePayload(DatWriter writer) => writer.WriteUInt32(NoDraw);
+    private protected override void TransferPayload(ref DatTransfer t) => NoDraw = t.U32(NoDraw, "no-draw hook flag");
 }
 
 /// <summary>0x11: run the object's default script. No payload.</summary>
 public sealed class DefaultScriptHook : AnimationHook
 {
     public override AnimationHookType Type => AnimationHookType.DefaultScript;
-    protected override void ReadPayload(ref DatReader reader) { }
-    protected override void WritePayload(DatWriter writer) { }
+    private protected override void TransferPayload(ref DatTransfer t) { }
 }
 
 /// <summary>0x12: run the default script on one part. Payload: u32 part.</summary>
@@ -468,8 +425,7 @@ public sealed class DefaultScriptPartHook : AnimationHook
 {
     public override AnimationHookType Type => AnimationHookType.DefaultScriptPart;
     public uint PartIndex { get; set; }
-    protected override void ReadPayload(ref DatReader reader) => PartIndex = reader.ReadUInt32("default script part hook part");
-    protected override void WritePayload(DatWriter writer) => writer.WriteUInt32(PartIndex);
+    private protected override void TransferPayload(ref DatTransfer t) => PartIndex = t.U32(PartIndex, "default script part hook part");
 }
 
 /// <summary>0x13: call a physics effect script. Payload: u32 script id (0x33……), f32 pause.</summary>
@@ -479,16 +435,10 @@ public sealed class CallPesHook : AnimationHook
     public uint ScriptId { get; set; }
     public float Pause { get; set; }
 
-    protected override void ReadPayload(ref DatReader reader)
+    private protected override void TransferPayload(ref DatTransfer t)
     {
-        ScriptId = reader.ReadUInt32("call-PES hook script id");
-        Pause = reader.ReadSingle("call-PES hook pause");
-    }
-
-    protected override void WritePayload(DatWriter writer)
-    {
-        writer.WriteUInt32(ScriptId);
-        writer.WriteSingle(Pause);
+        ScriptId = t.U32(ScriptId, "call-PES hook script id");
+        Pause = t.F32(Pause, "call-PES hook pause");
     }
 }
 
@@ -507,20 +457,12 @@ public sealed class SoundTweakedHook : AnimationHook
     public float Probability { get; set; }
     public float Volume { get; set; }
 
-    protected override void ReadPayload(ref DatReader reader)
+    private protected override void TransferPayload(ref DatTransfer t)
     {
-        WaveId = reader.ReadUInt32("sound tweaked hook wave id");
-        Priority = reader.ReadSingle("sound tweaked hook priority");
-        Probability = reader.ReadSingle("sound tweaked hook probability");
-        Volume = reader.ReadSingle("sound tweaked hook volume");
-    }
-
-    protected override void WritePayload(DatWriter writer)
-    {
-        writer.WriteUInt32(WaveId);
-        writer.WriteSingle(Priority);
-        writer.WriteSingle(Probability);
-        writer.WriteSingle(Volume);
+        WaveId = t.U32(WaveId, "sound tweaked hook wave id");
+        Priority = t.F32(Priority, "sound tweaked hook priority");
+        Probability = t.F32(Probability, "sound tweaked hook probability");
+        Volume = t.F32(Volume, "sound tweaked hook volume");
     }
 }
 
@@ -529,8 +471,7 @@ public sealed class SetOmegaHook : AnimationHook
 {
     public override AnimationHookType Type => AnimationHookType.SetOmega;
     public Vector3 Axis { get; set; }
-    protected override void ReadPayload(ref DatReader reader) => Axis = reader.ReadVector3();
-    protected override void WritePayload(DatWriter writer) => writer.WriteVector3(Axis);
+    private protected override void TransferPayload(ref DatTransfer t) => Axis = t.Vector3(Axis, "set omega hook axis");
 }
 
 /// <summary>0x17: scroll the object's textures. Payload: f32 u speed, f32 v speed.</summary>
@@ -540,16 +481,10 @@ public sealed class TextureVelocityHook : AnimationHook
     public float USpeed { get; set; }
     public float VSpeed { get; set; }
 
-    protected override void ReadPayload(ref DatReader reader)
+    private protected override void TransferPayload(ref DatTransfer t)
     {
-        USpeed = reader.ReadSingle("texture velocity hook u speed");
-        VSpeed = reader.ReadSingle("texture velocity hook v speed");
-    }
-
-    protected override void WritePayload(DatWriter writer)
-    {
-        writer.WriteSingle(USpeed);
-        writer.WriteSingle(VSpeed);
+        USpeed = t.F32(USpeed, "texture velocity hook u speed");
+        VSpeed = t.F32(VSpeed, "texture velocity hook v speed");
     }
 }
 
@@ -561,18 +496,11 @@ public sealed class TextureVelocityPartHook : AnimationHook
     public float USpeed { get; set; }
     public float VSpeed { get; set; }
 
-    protected override void ReadPayload(ref DatReader reader)
+    private protected override void TransferPayload(ref DatTransfer t)
     {
-        PartIndex = reader.ReadUInt32("texture velocity part hook part");
-        USpeed = reader.ReadSingle("texture velocity part hook u speed");
-        VSpeed = reader.ReadSingle("texture velocity part hook v speed");
-    }
-
-    protected override void WritePayload(DatWriter writer)
-    {
-        writer.WriteUInt32(PartIndex);
-        writer.WriteSingle(USpeed);
-        writer.WriteSingle(VSpeed);
+        PartIndex = t.U32(PartIndex, "texture velocity part hook part");
+        USpeed = t.F32(USpeed, "texture velocity part hook u speed");
+        VSpeed = t.F32(VSpeed, "texture velocity part hook v speed");
     }
 }
 
@@ -587,8 +515,7 @@ public sealed class SetLightHook : AnimationHook
     [JsonIgnore]
     public bool IsLightsOn => LightsOn != 0;
 
-    protected override void ReadPayload(ref DatReader reader) => LightsOn = reader.ReadUInt32("set light hook flag");
-    protected override void WritePayload(DatWriter writer) => writer.WriteUInt32(LightsOn);
+    private protected override void TransferPayload(ref DatTransfer t) => LightsOn = t.U32(LightsOn, "set light hook flag");
 }
 
 /// <summary>
@@ -607,24 +534,26 @@ public sealed class AnimationFrame
 
     public static AnimationFrame Read(ref DatReader reader, int numParts)
     {
-        int n = reader.CheckCount(numParts, 28, "animation frame part frames");
-        var frames = new List<Frame>(n);
-        for (int i = 0; i < n; i++)
-            frames.Add(reader.ReadFrame());
-        int hookCount = reader.ReadCount32(AnimationHook.MinSize, "animation frame hook count");
-        var hooks = new List<AnimationHook>(hookCount);
-        for (int i = 0; i < hookCount; i++)
-            hooks.Add(AnimationHook.Read(ref reader));
-        return new AnimationFrame { Frames = frames, Hooks = hooks };
+        var t = DatTransfer.Reading(reader);
+        var frame = Transfer(ref t, null, numParts);
+        reader = t.Reader;
+        return frame;
     }
 
     /// <summary>Writes the frames and hooks. The caller checks that <see cref="Frames"/> matches its part count.</summary>
     public void Write(DatWriter writer)
     {
-        foreach (var f in Frames)
-            writer.WriteFrame(f);
-        writer.WriteUInt32((uint)Hooks.Count);
-        foreach (var h in Hooks)
-            h.Write(writer);
+        var t = DatTransfer.Writing(writer);
+        Transfer(ref t, this, Frames.Count);
+    }
+
+    /// <summary>The layout: one Frame per part (the count is the owner's), then u32-counted hooks.</summary>
+    internal static AnimationFrame Transfer(ref DatTransfer t, AnimationFrame? value, int numParts)
+    {
+        var f = value ?? new AnimationFrame();
+        f.Frames = t.Frames(f.Frames, numParts, "animation frame part frames");
+        int hooks = t.Count32(f.Hooks?.Count ?? 0, AnimationHook.MinSize, "animation frame hook count");
+        f.Hooks = t.List(f.Hooks, hooks);
+        return f;
     }
 }

@@ -18,7 +18,7 @@ public enum RegionParts : uint
 /// ambient sounds, scenery, terrain texturing. On disk the optional parts come in the order sky → sound → scene,
 /// then the terrain description (always), then RegionMisc.
 /// </summary>
-public sealed class Region : IDatRecord<Region>
+public sealed class Region : IDatRecord<Region>, IDatTransferable<Region>
 {
     /// <summary>The id of the (only) Region in the portal dat.</summary>
     public const uint DefaultId = 0x13000000;
@@ -59,50 +59,38 @@ public sealed class Region : IDatRecord<Region>
     /// <summary>Present iff <see cref="RegionParts.HasRegionMisc"/>.</summary>
     public RegionMisc? Misc { get; set; }
 
-    public static Region Read(ref DatReader reader)
+    public static Region Read(ref DatReader reader) => DatTransfer.Read<Region>(ref reader);
+
+    /// <summary>Writes the payload. Throws when an optional part is present without its PartsMask bit, or the reverse.</summary>
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>
+    /// The layout: u32 id, u32 region number, u32 version, PString name, LandDefs, GameTime, u32 parts mask, then the
+    /// sky (0x10), sound (0x01) and scene (0x02) parts the mask has, the terrain, and the misc part (0x200).
+    /// </summary>
+    static Region IDatTransferable<Region>.Transfer(ref DatTransfer t, Region? value)
     {
-        var r = new Region
+        var r = value ?? new Region();
+        if (t.IsWriting)
         {
-            Id = reader.ReadUInt32("Region id"),
-            RegionNumber = reader.ReadUInt32("Region number"),
-            Version = reader.ReadUInt32("Region version"),
-            Name = reader.ReadPString("Region name"),
-            LandDefs = LandDefs.Read(ref reader),
-            GameTime = GameTime.Read(ref reader),
-            PartsMask = (RegionParts)reader.ReadUInt32("Region parts mask"),
-        };
-        if ((r.PartsMask & RegionParts.HasSkyInfo) != 0)
-            r.Sky = SkyDesc.Read(ref reader);
-        if ((r.PartsMask & RegionParts.HasSoundInfo) != 0)
-            r.Sound = SoundDesc.Read(ref reader);
-        if ((r.PartsMask & RegionParts.HasSceneInfo) != 0)
-            r.Scene = SceneDesc.Read(ref reader);
-        r.Terrain = TerrainDesc.Read(ref reader);
-        if ((r.PartsMask & RegionParts.HasRegionMisc) != 0)
-            r.Misc = RegionMisc.Read(ref reader);
+            r.CheckPart(RegionParts.HasSkyInfo, r.Sky != null, nameof(Sky));
+            r.CheckPart(RegionParts.HasSoundInfo, r.Sound != null, nameof(Sound));
+            r.CheckPart(RegionParts.HasSceneInfo, r.Scene != null, nameof(Scene));
+            r.CheckPart(RegionParts.HasRegionMisc, r.Misc != null, nameof(Misc));
+        }
+        r.Id = t.U32(r.Id, "Region id");
+        r.RegionNumber = t.U32(r.RegionNumber, "Region number");
+        r.Version = t.U32(r.Version, "Region version");
+        r.Name = t.PString(r.Name, "Region name");
+        r.LandDefs = t.Item(r.LandDefs);
+        r.GameTime = t.Item(r.GameTime);
+        r.PartsMask = (RegionParts)t.U32((uint)r.PartsMask, "Region parts mask");
+        if ((r.PartsMask & RegionParts.HasSkyInfo) != 0) r.Sky = t.Item(r.Sky);
+        if ((r.PartsMask & RegionParts.HasSoundInfo) != 0) r.Sound = t.Item(r.Sound);
+        if ((r.PartsMask & RegionParts.HasSceneInfo) != 0) r.Scene = t.Item(r.Scene);
+        r.Terrain = t.Item(r.Terrain);
+        if ((r.PartsMask & RegionParts.HasRegionMisc) != 0) r.Misc = t.Item(r.Misc);
         return r;
-    }
-
-    /// <summary>Writes the record; throws <see cref="InvalidOperationException"/> if PartsMask and the optional parts disagree.</summary>
-    public void Write(DatWriter writer)
-    {
-        CheckPart(RegionParts.HasSkyInfo, Sky != null, nameof(Sky));
-        CheckPart(RegionParts.HasSoundInfo, Sound != null, nameof(Sound));
-        CheckPart(RegionParts.HasSceneInfo, Scene != null, nameof(Scene));
-        CheckPart(RegionParts.HasRegionMisc, Misc != null, nameof(Misc));
-
-        writer.WriteUInt32(Id);
-        writer.WriteUInt32(RegionNumber);
-        writer.WriteUInt32(Version);
-        writer.WritePString(Name);
-        LandDefs.Write(writer);
-        GameTime.Write(writer);
-        writer.WriteUInt32((uint)PartsMask);
-        Sky?.Write(writer);
-        Sound?.Write(writer);
-        Scene?.Write(writer);
-        Terrain.Write(writer);
-        Misc?.Write(writer);
     }
 
     private void CheckPart(RegionParts bit, bool present, string name)
@@ -122,7 +110,7 @@ public sealed class Region : IDatRecord<Region>
 /// i32 VertexPerCell, f32 MaxObjHeight, f32 SkyHeight, f32 RoadWidth, then the 256-float LandHeightTable that a
 /// LandBlock's height bytes index.
 /// </summary>
-public sealed class LandDefs
+public sealed class LandDefs : IDatTransferable<LandDefs>
 {
     public const int HeightTableLength = 256;
     public const int Size = 32 + (4 * HeightTableLength);
@@ -139,44 +127,31 @@ public sealed class LandDefs
     /// <summary>Height in metres for each LandBlock height byte. Exactly 256 entries.</summary>
     public float[] LandHeightTable { get; set; } = new float[HeightTableLength];
 
-    public static LandDefs Read(ref DatReader reader)
-    {
-        var d = new LandDefs
-        {
-            NumBlockLength = reader.ReadInt32("LandDefs NumBlockLength"),
-            NumBlockWidth = reader.ReadInt32("LandDefs NumBlockWidth"),
-            SquareLength = reader.ReadSingle("LandDefs SquareLength"),
-            LBlockLength = reader.ReadInt32("LandDefs LBlockLength"),
-            VertexPerCell = reader.ReadInt32("LandDefs VertexPerCell"),
-            MaxObjHeight = reader.ReadSingle("LandDefs MaxObjHeight"),
-            SkyHeight = reader.ReadSingle("LandDefs SkyHeight"),
-            RoadWidth = reader.ReadSingle("LandDefs RoadWidth"),
-        };
-        var table = d.LandHeightTable;
-        for (int i = 0; i < HeightTableLength; i++)
-            table[i] = reader.ReadSingle("LandDefs LandHeightTable entry");
-        return d;
-    }
+    public static LandDefs Read(ref DatReader reader) => DatTransfer.Read<LandDefs>(ref reader);
 
-    public void Write(DatWriter writer)
+    /// <summary>Writes the block. Throws unless the height table has exactly 256 entries.</summary>
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static LandDefs IDatTransferable<LandDefs>.Transfer(ref DatTransfer t, LandDefs? value)
     {
-        if (LandHeightTable is null || LandHeightTable.Length != HeightTableLength)
-            throw new InvalidOperationException($"LandDefs.LandHeightTable must have exactly {HeightTableLength} entries, has {LandHeightTable?.Length ?? 0}");
-        writer.WriteInt32(NumBlockLength);
-        writer.WriteInt32(NumBlockWidth);
-        writer.WriteSingle(SquareLength);
-        writer.WriteInt32(LBlockLength);
-        writer.WriteInt32(VertexPerCell);
-        writer.WriteSingle(MaxObjHeight);
-        writer.WriteSingle(SkyHeight);
-        writer.WriteSingle(RoadWidth);
-        foreach (var h in LandHeightTable)
-            writer.WriteSingle(h);
+        var d = value ?? new LandDefs();
+        if (t.IsWriting && (d.LandHeightTable is null || d.LandHeightTable.Length != HeightTableLength))
+            throw new InvalidOperationException($"LandDefs.LandHeightTable must have exactly {HeightTableLength} entries, has {d.LandHeightTable?.Length ?? 0}");
+        d.NumBlockLength = t.I32(d.NumBlockLength, "LandDefs NumBlockLength");
+        d.NumBlockWidth = t.I32(d.NumBlockWidth, "LandDefs NumBlockWidth");
+        d.SquareLength = t.F32(d.SquareLength, "LandDefs SquareLength");
+        d.LBlockLength = t.I32(d.LBlockLength, "LandDefs LBlockLength");
+        d.VertexPerCell = t.I32(d.VertexPerCell, "LandDefs VertexPerCell");
+        d.MaxObjHeight = t.F32(d.MaxObjHeight, "LandDefs MaxObjHeight");
+        d.SkyHeight = t.F32(d.SkyHeight, "LandDefs SkyHeight");
+        d.RoadWidth = t.F32(d.RoadWidth, "LandDefs RoadWidth");
+        t.FixedF32s(d.LandHeightTable!, "LandDefs LandHeightTable");
+        return d;
     }
 }
 
 /// <summary>RegionMisc (present iff PartsMask has 0x200): six u32s.</summary>
-public sealed class RegionMisc
+public sealed class RegionMisc : IDatTransferable<RegionMisc>
 {
     public const int Size = 24;
 
@@ -187,23 +162,19 @@ public sealed class RegionMisc
     public uint ClearCellId { get; set; }
     public uint ClearMonsterId { get; set; }
 
-    public static RegionMisc Read(ref DatReader reader) => new()
-    {
-        Version = reader.ReadUInt32("RegionMisc version"),
-        GameMapId = reader.ReadUInt32("RegionMisc game map id"),
-        AutotestMapId = reader.ReadUInt32("RegionMisc autotest map id"),
-        AutotestMapSize = reader.ReadUInt32("RegionMisc autotest map size"),
-        ClearCellId = reader.ReadUInt32("RegionMisc clear cell id"),
-        ClearMonsterId = reader.ReadUInt32("RegionMisc clear monster id"),
-    };
+    public static RegionMisc Read(ref DatReader reader) => DatTransfer.Read<RegionMisc>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static RegionMisc IDatTransferable<RegionMisc>.Transfer(ref DatTransfer t, RegionMisc? value)
     {
-        writer.WriteUInt32(Version);
-        writer.WriteUInt32(GameMapId);
-        writer.WriteUInt32(AutotestMapId);
-        writer.WriteUInt32(AutotestMapSize);
-        writer.WriteUInt32(ClearCellId);
-        writer.WriteUInt32(ClearMonsterId);
+        var m = value ?? new RegionMisc();
+        m.Version = t.U32(m.Version, "RegionMisc version");
+        m.GameMapId = t.U32(m.GameMapId, "RegionMisc game map id");
+        m.AutotestMapId = t.U32(m.AutotestMapId, "RegionMisc autotest map id");
+        m.AutotestMapSize = t.U32(m.AutotestMapSize, "RegionMisc autotest map size");
+        m.ClearCellId = t.U32(m.ClearCellId, "RegionMisc clear cell id");
+        m.ClearMonsterId = t.U32(m.ClearMonsterId, "RegionMisc clear monster id");
+        return m;
     }
 }

@@ -3,39 +3,29 @@ using Lintel.Dat.IO;
 namespace Lintel.Dat.Records;
 
 /// <summary>The sky (present iff PartsMask has 0x10): f64 TickSize, f64 LightTickSize, u32-counted day groups.</summary>
-public sealed class SkyDesc
+public sealed class SkyDesc : IDatTransferable<SkyDesc>
 {
     public double TickSize { get; set; }
     public double LightTickSize { get; set; }
     public List<DayGroup> DayGroups { get; set; } = [];
 
-    public static SkyDesc Read(ref DatReader reader)
-    {
-        var s = new SkyDesc
-        {
-            TickSize = reader.ReadDouble("SkyDesc tick size"),
-            LightTickSize = reader.ReadDouble("SkyDesc light tick size"),
-        };
-        int n = reader.ReadCount32(DayGroup.MinSize, "SkyDesc day group count");
-        var groups = new List<DayGroup>(n);
-        for (int i = 0; i < n; i++)
-            groups.Add(DayGroup.Read(ref reader));
-        s.DayGroups = groups;
-        return s;
-    }
+    public static SkyDesc Read(ref DatReader reader) => DatTransfer.Read<SkyDesc>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static SkyDesc IDatTransferable<SkyDesc>.Transfer(ref DatTransfer t, SkyDesc? value)
     {
-        writer.WriteDouble(TickSize);
-        writer.WriteDouble(LightTickSize);
-        writer.WriteUInt32((uint)DayGroups.Count);
-        foreach (var g in DayGroups)
-            g.Write(writer);
+        var s = value ?? new SkyDesc();
+        s.TickSize = t.F64(s.TickSize, "SkyDesc tick size");
+        s.LightTickSize = t.F64(s.LightTickSize, "SkyDesc light tick size");
+        int n = t.Count32(s.DayGroups?.Count ?? 0, DayGroup.MinSize, "SkyDesc day group count");
+        s.DayGroups = t.List(s.DayGroups, n);
+        return s;
     }
 }
 
 /// <summary>A kind of day (weather): f32 chance, PString name, u32-counted sky objects, u32-counted sky times of day.</summary>
-public sealed class DayGroup
+public sealed class DayGroup : IDatTransferable<DayGroup>
 {
     internal const int MinSize = 4 + GameTime.MinStringSize + 4 + 4;
 
@@ -44,42 +34,25 @@ public sealed class DayGroup
     public List<SkyObject> SkyObjects { get; set; } = [];
     public List<SkyTimeOfDay> SkyTimes { get; set; } = [];
 
-    public static DayGroup Read(ref DatReader reader)
-    {
-        var g = new DayGroup
-        {
-            ChanceOfOccur = reader.ReadSingle("DayGroup chance"),
-            DayName = reader.ReadPString("DayGroup name"),
-        };
-        int n = reader.ReadCount32(SkyObject.Size, "DayGroup sky object count");
-        var objects = new List<SkyObject>(n);
-        for (int i = 0; i < n; i++)
-            objects.Add(SkyObject.Read(ref reader));
-        g.SkyObjects = objects;
+    public static DayGroup Read(ref DatReader reader) => DatTransfer.Read<DayGroup>(ref reader);
 
-        n = reader.ReadCount32(SkyTimeOfDay.MinSize, "DayGroup sky time-of-day count");
-        var times = new List<SkyTimeOfDay>(n);
-        for (int i = 0; i < n; i++)
-            times.Add(SkyTimeOfDay.Read(ref reader));
-        g.SkyTimes = times;
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static DayGroup IDatTransferable<DayGroup>.Transfer(ref DatTransfer t, DayGroup? value)
+    {
+        var g = value ?? new DayGroup();
+        g.ChanceOfOccur = t.F32(g.ChanceOfOccur, "DayGroup chance");
+        g.DayName = t.PString(g.DayName, "DayGroup name");
+        int n = t.Count32(g.SkyObjects?.Count ?? 0, SkyObject.Size, "DayGroup sky object count");
+        g.SkyObjects = t.List(g.SkyObjects, n);
+        n = t.Count32(g.SkyTimes?.Count ?? 0, SkyTimeOfDay.MinSize, "DayGroup sky time-of-day count");
+        g.SkyTimes = t.List(g.SkyTimes, n);
         return g;
-    }
-
-    public void Write(DatWriter writer)
-    {
-        writer.WriteSingle(ChanceOfOccur);
-        writer.WritePString(DayName);
-        writer.WriteUInt32((uint)SkyObjects.Count);
-        foreach (var o in SkyObjects)
-            o.Write(writer);
-        writer.WriteUInt32((uint)SkyTimes.Count);
-        foreach (var t in SkyTimes)
-            t.Write(writer);
     }
 }
 
 /// <summary>A sky object (sun, moon, clouds...): six f32, u32 GfxObj, u32 PhysicsScript, u32 properties (36 bytes).</summary>
-public sealed class SkyObject
+public sealed class SkyObject : IDatTransferable<SkyObject>
 {
     public const int Size = 36;
 
@@ -98,30 +71,23 @@ public sealed class SkyObject
 
     public uint Properties { get; set; }
 
-    public static SkyObject Read(ref DatReader reader) => new()
-    {
-        BeginTime = reader.ReadSingle("SkyObject begin time"),
-        EndTime = reader.ReadSingle("SkyObject end time"),
-        BeginAngle = reader.ReadSingle("SkyObject begin angle"),
-        EndAngle = reader.ReadSingle("SkyObject end angle"),
-        TexVelocityX = reader.ReadSingle("SkyObject texture velocity x"),
-        TexVelocityY = reader.ReadSingle("SkyObject texture velocity y"),
-        DefaultGfxObjId = reader.ReadUInt32("SkyObject GfxObj id"),
-        DefaultPesObjectId = reader.ReadUInt32("SkyObject PhysicsScript id"),
-        Properties = reader.ReadUInt32("SkyObject properties"),
-    };
+    public static SkyObject Read(ref DatReader reader) => DatTransfer.Read<SkyObject>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static SkyObject IDatTransferable<SkyObject>.Transfer(ref DatTransfer t, SkyObject? value)
     {
-        writer.WriteSingle(BeginTime);
-        writer.WriteSingle(EndTime);
-        writer.WriteSingle(BeginAngle);
-        writer.WriteSingle(EndAngle);
-        writer.WriteSingle(TexVelocityX);
-        writer.WriteSingle(TexVelocityY);
-        writer.WriteUInt32(DefaultGfxObjId);
-        writer.WriteUInt32(DefaultPesObjectId);
-        writer.WriteUInt32(Properties);
+        var o = value ?? new SkyObject();
+        o.BeginTime = t.F32(o.BeginTime, "SkyObject begin time");
+        o.EndTime = t.F32(o.EndTime, "SkyObject end time");
+        o.BeginAngle = t.F32(o.BeginAngle, "SkyObject begin angle");
+        o.EndAngle = t.F32(o.EndAngle, "SkyObject end angle");
+        o.TexVelocityX = t.F32(o.TexVelocityX, "SkyObject texture velocity x");
+        o.TexVelocityY = t.F32(o.TexVelocityY, "SkyObject texture velocity y");
+        o.DefaultGfxObjId = t.U32(o.DefaultGfxObjId, "SkyObject GfxObj id");
+        o.DefaultPesObjectId = t.U32(o.DefaultPesObjectId, "SkyObject PhysicsScript id");
+        o.Properties = t.U32(o.Properties, "SkyObject properties");
+        return o;
     }
 }
 
@@ -130,7 +96,7 @@ public sealed class SkyObject
 /// f32 amb bright, ColorARGB amb colour, f32 min fog, max fog, ColorARGB fog colour, u32 fog mode, then u32-counted
 /// sky object replacements.
 /// </summary>
-public sealed class SkyTimeOfDay
+public sealed class SkyTimeOfDay : IDatTransferable<SkyTimeOfDay>
 {
     internal const int MinSize = 48;
 
@@ -150,51 +116,32 @@ public sealed class SkyTimeOfDay
 
     public List<SkyObjectReplace> SkyObjectReplaces { get; set; } = [];
 
-    public static SkyTimeOfDay Read(ref DatReader reader)
-    {
-        var t = new SkyTimeOfDay
-        {
-            Begin = reader.ReadSingle("SkyTimeOfDay begin"),
-            DirBright = reader.ReadSingle("SkyTimeOfDay dir bright"),
-            DirHeading = reader.ReadSingle("SkyTimeOfDay dir heading"),
-            DirPitch = reader.ReadSingle("SkyTimeOfDay dir pitch"),
-            DirColor = reader.ReadColor(),
-            AmbBright = reader.ReadSingle("SkyTimeOfDay amb bright"),
-            AmbColor = reader.ReadColor(),
-            MinWorldFog = reader.ReadSingle("SkyTimeOfDay min fog"),
-            MaxWorldFog = reader.ReadSingle("SkyTimeOfDay max fog"),
-            WorldFogColor = reader.ReadColor(),
-            WorldFog = reader.ReadUInt32("SkyTimeOfDay fog mode"),
-        };
-        int n = reader.ReadCount32(SkyObjectReplace.Size, "SkyTimeOfDay replacement count");
-        var list = new List<SkyObjectReplace>(n);
-        for (int i = 0; i < n; i++)
-            list.Add(SkyObjectReplace.Read(ref reader));
-        t.SkyObjectReplaces = list;
-        return t;
-    }
+    public static SkyTimeOfDay Read(ref DatReader reader) => DatTransfer.Read<SkyTimeOfDay>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static SkyTimeOfDay IDatTransferable<SkyTimeOfDay>.Transfer(ref DatTransfer t, SkyTimeOfDay? value)
     {
-        writer.WriteSingle(Begin);
-        writer.WriteSingle(DirBright);
-        writer.WriteSingle(DirHeading);
-        writer.WriteSingle(DirPitch);
-        writer.WriteColor(DirColor);
-        writer.WriteSingle(AmbBright);
-        writer.WriteColor(AmbColor);
-        writer.WriteSingle(MinWorldFog);
-        writer.WriteSingle(MaxWorldFog);
-        writer.WriteColor(WorldFogColor);
-        writer.WriteUInt32(WorldFog);
-        writer.WriteUInt32((uint)SkyObjectReplaces.Count);
-        foreach (var r in SkyObjectReplaces)
-            r.Write(writer);
+        var s = value ?? new SkyTimeOfDay();
+        s.Begin = t.F32(s.Begin, "SkyTimeOfDay begin");
+        s.DirBright = t.F32(s.DirBright, "SkyTimeOfDay dir bright");
+        s.DirHeading = t.F32(s.DirHeading, "SkyTimeOfDay dir heading");
+        s.DirPitch = t.F32(s.DirPitch, "SkyTimeOfDay dir pitch");
+        s.DirColor = t.Color(s.DirColor, "SkyTimeOfDay dir colour");
+        s.AmbBright = t.F32(s.AmbBright, "SkyTimeOfDay amb bright");
+        s.AmbColor = t.Color(s.AmbColor, "SkyTimeOfDay amb colour");
+        s.MinWorldFog = t.F32(s.MinWorldFog, "SkyTimeOfDay min fog");
+        s.MaxWorldFog = t.F32(s.MaxWorldFog, "SkyTimeOfDay max fog");
+        s.WorldFogColor = t.Color(s.WorldFogColor, "SkyTimeOfDay fog colour");
+        s.WorldFog = t.U32(s.WorldFog, "SkyTimeOfDay fog mode");
+        int n = t.Count32(s.SkyObjectReplaces?.Count ?? 0, SkyObjectReplace.Size, "SkyTimeOfDay replacement count");
+        s.SkyObjectReplaces = t.List(s.SkyObjectReplaces, n);
+        return s;
     }
 }
 
 /// <summary>Overrides a sky object for a time of day: u32 object index, u32 GfxObj, f32 rotate, transparent, luminosity, max bright (24 bytes).</summary>
-public sealed class SkyObjectReplace
+public sealed class SkyObjectReplace : IDatTransferable<SkyObjectReplace>
 {
     public const int Size = 24;
 
@@ -205,23 +152,19 @@ public sealed class SkyObjectReplace
     public float Luminosity { get; set; }
     public float MaxBright { get; set; }
 
-    public static SkyObjectReplace Read(ref DatReader reader) => new()
-    {
-        ObjectIndex = reader.ReadUInt32("SkyObjectReplace object index"),
-        GfxObjId = reader.ReadUInt32("SkyObjectReplace GfxObj id"),
-        Rotate = reader.ReadSingle("SkyObjectReplace rotate"),
-        Transparent = reader.ReadSingle("SkyObjectReplace transparent"),
-        Luminosity = reader.ReadSingle("SkyObjectReplace luminosity"),
-        MaxBright = reader.ReadSingle("SkyObjectReplace max bright"),
-    };
+    public static SkyObjectReplace Read(ref DatReader reader) => DatTransfer.Read<SkyObjectReplace>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static SkyObjectReplace IDatTransferable<SkyObjectReplace>.Transfer(ref DatTransfer t, SkyObjectReplace? value)
     {
-        writer.WriteUInt32(ObjectIndex);
-        writer.WriteUInt32(GfxObjId);
-        writer.WriteSingle(Rotate);
-        writer.WriteSingle(Transparent);
-        writer.WriteSingle(Luminosity);
-        writer.WriteSingle(MaxBright);
+        var r = value ?? new SkyObjectReplace();
+        r.ObjectIndex = t.U32(r.ObjectIndex, "SkyObjectReplace object index");
+        r.GfxObjId = t.U32(r.GfxObjId, "SkyObjectReplace GfxObj id");
+        r.Rotate = t.F32(r.Rotate, "SkyObjectReplace rotate");
+        r.Transparent = t.F32(r.Transparent, "SkyObjectReplace transparent");
+        r.Luminosity = t.F32(r.Luminosity, "SkyObjectReplace luminosity");
+        r.MaxBright = t.F32(r.MaxBright, "SkyObjectReplace max bright");
+        return r;
     }
 }

@@ -3,26 +3,22 @@ using Lintel.Dat.IO;
 namespace Lintel.Dat.Records;
 
 /// <summary>Terrain description (always present): u32-counted terrain types, then the land surface (texture merging).</summary>
-public sealed class TerrainDesc
+public sealed class TerrainDesc : IDatTransferable<TerrainDesc>
 {
     public List<TerrainTypeInfo> TerrainTypes { get; set; } = [];
     public LandSurf LandSurfaces { get; set; } = new();
 
-    public static TerrainDesc Read(ref DatReader reader)
-    {
-        int n = reader.ReadCount32(TerrainTypeInfo.MinSize, "TerrainDesc terrain type count");
-        var list = new List<TerrainTypeInfo>(n);
-        for (int i = 0; i < n; i++)
-            list.Add(TerrainTypeInfo.Read(ref reader));
-        return new TerrainDesc { TerrainTypes = list, LandSurfaces = LandSurf.Read(ref reader) };
-    }
+    public static TerrainDesc Read(ref DatReader reader) => DatTransfer.Read<TerrainDesc>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static TerrainDesc IDatTransferable<TerrainDesc>.Transfer(ref DatTransfer t, TerrainDesc? value)
     {
-        writer.WriteUInt32((uint)TerrainTypes.Count);
-        foreach (var t in TerrainTypes)
-            t.Write(writer);
-        LandSurfaces.Write(writer);
+        var d = value ?? new TerrainDesc();
+        int n = t.Count32(d.TerrainTypes?.Count ?? 0, TerrainTypeInfo.MinSize, "TerrainDesc terrain type count");
+        d.TerrainTypes = t.List(d.TerrainTypes, n);
+        d.LandSurfaces = t.Item(d.LandSurfaces);
+        return d;
     }
 }
 
@@ -30,7 +26,7 @@ public sealed class TerrainDesc
 /// One terrain type (indexed by the terrain bits of a LandBlock terrain word): PString name, ColorARGB map colour,
 /// u32-counted scene-type indices (into <see cref="SceneDesc.SceneTypes"/>).
 /// </summary>
-public sealed class TerrainTypeInfo
+public sealed class TerrainTypeInfo : IDatTransferable<TerrainTypeInfo>
 {
     internal const int MinSize = GameTime.MinStringSize + 4 + 4;
 
@@ -38,28 +34,18 @@ public sealed class TerrainTypeInfo
     public ColorArgb TerrainColor { get; set; }
     public List<uint> SceneTypes { get; set; } = [];
 
-    public static TerrainTypeInfo Read(ref DatReader reader)
-    {
-        var t = new TerrainTypeInfo
-        {
-            TerrainName = reader.ReadPString("TerrainType name"),
-            TerrainColor = reader.ReadColor(),
-        };
-        int n = reader.ReadCount32(4, "TerrainType scene type count");
-        var list = new List<uint>(n);
-        for (int i = 0; i < n; i++)
-            list.Add(reader.ReadUInt32("TerrainType scene type index"));
-        t.SceneTypes = list;
-        return t;
-    }
+    public static TerrainTypeInfo Read(ref DatReader reader) => DatTransfer.Read<TerrainTypeInfo>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static TerrainTypeInfo IDatTransferable<TerrainTypeInfo>.Transfer(ref DatTransfer t, TerrainTypeInfo? value)
     {
-        writer.WritePString(TerrainName);
-        writer.WriteColor(TerrainColor);
-        writer.WriteUInt32((uint)SceneTypes.Count);
-        foreach (var s in SceneTypes)
-            writer.WriteUInt32(s);
+        var i = value ?? new TerrainTypeInfo();
+        i.TerrainName = t.PString(i.TerrainName, "TerrainType name");
+        i.TerrainColor = t.Color(i.TerrainColor, "TerrainType colour");
+        int n = t.Count32(i.SceneTypes?.Count ?? 0, 4, "TerrainType scene type count");
+        i.SceneTypes = t.U32s(i.SceneTypes, n, "TerrainType scene type indices");
+        return i;
     }
 }
 
@@ -70,21 +56,21 @@ public sealed class TerrainTypeInfo
 /// ACE notes that type 1 would carry a palette-shift structure instead and throws on it; DRW always reads a
 /// TexMerge. Type is 0 in end-of-retail; we keep it raw and, like DRW and the spec, always read a TexMerge.
 /// </remarks>
-public sealed class LandSurf
+public sealed class LandSurf : IDatTransferable<LandSurf>
 {
     public uint Type { get; set; }
     public TexMerge TexMerge { get; set; } = new();
 
-    public static LandSurf Read(ref DatReader reader) => new()
-    {
-        Type = reader.ReadUInt32("LandSurf type"),
-        TexMerge = TexMerge.Read(ref reader),
-    };
+    public static LandSurf Read(ref DatReader reader) => DatTransfer.Read<LandSurf>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static LandSurf IDatTransferable<LandSurf>.Transfer(ref DatTransfer t, LandSurf? value)
     {
-        writer.WriteUInt32(Type);
-        TexMerge.Write(writer);
+        var s = value ?? new LandSurf();
+        s.Type = t.U32(s.Type, "LandSurf type");
+        s.TexMerge = t.Item(s.TexMerge);
+        return s;
     }
 }
 
@@ -92,7 +78,7 @@ public sealed class LandSurf
 /// Terrain texture merging: u32 base texture size, u32-counted corner alpha maps, side alpha maps, road alpha maps,
 /// then u32-counted per-terrain-type textures.
 /// </summary>
-public sealed class TexMerge
+public sealed class TexMerge : IDatTransferable<TexMerge>
 {
     public uint BaseTexSize { get; set; }
     public List<TerrainAlphaMap> CornerTerrainMaps { get; set; } = [];
@@ -100,113 +86,86 @@ public sealed class TexMerge
     public List<RoadAlphaMap> RoadMaps { get; set; } = [];
     public List<TerrainTextureDesc> TerrainDescs { get; set; } = [];
 
-    public static TexMerge Read(ref DatReader reader)
+    public static TexMerge Read(ref DatReader reader) => DatTransfer.Read<TexMerge>(ref reader);
+
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static TexMerge IDatTransferable<TexMerge>.Transfer(ref DatTransfer t, TexMerge? value)
     {
-        var m = new TexMerge { BaseTexSize = reader.ReadUInt32("TexMerge base texture size") };
-        m.CornerTerrainMaps = ReadAlphaMaps(ref reader, "TexMerge corner map count");
-        m.SideTerrainMaps = ReadAlphaMaps(ref reader, "TexMerge side map count");
-
-        int n = reader.ReadCount32(RoadAlphaMap.Size, "TexMerge road map count");
-        var roads = new List<RoadAlphaMap>(n);
-        for (int i = 0; i < n; i++)
-            roads.Add(RoadAlphaMap.Read(ref reader));
-        m.RoadMaps = roads;
-
-        n = reader.ReadCount32(TerrainTextureDesc.Size, "TexMerge terrain texture count");
-        var descs = new List<TerrainTextureDesc>(n);
-        for (int i = 0; i < n; i++)
-            descs.Add(TerrainTextureDesc.Read(ref reader));
-        m.TerrainDescs = descs;
+        var m = value ?? new TexMerge();
+        m.BaseTexSize = t.U32(m.BaseTexSize, "TexMerge base texture size");
+        int n = t.Count32(m.CornerTerrainMaps?.Count ?? 0, TerrainAlphaMap.Size, "TexMerge corner map count");
+        m.CornerTerrainMaps = t.List(m.CornerTerrainMaps, n);
+        n = t.Count32(m.SideTerrainMaps?.Count ?? 0, TerrainAlphaMap.Size, "TexMerge side map count");
+        m.SideTerrainMaps = t.List(m.SideTerrainMaps, n);
+        n = t.Count32(m.RoadMaps?.Count ?? 0, RoadAlphaMap.Size, "TexMerge road map count");
+        m.RoadMaps = t.List(m.RoadMaps, n);
+        n = t.Count32(m.TerrainDescs?.Count ?? 0, TerrainTextureDesc.Size, "TexMerge terrain texture count");
+        m.TerrainDescs = t.List(m.TerrainDescs, n);
         return m;
-    }
-
-    private static List<TerrainAlphaMap> ReadAlphaMaps(ref DatReader reader, string what)
-    {
-        int n = reader.ReadCount32(TerrainAlphaMap.Size, what);
-        var list = new List<TerrainAlphaMap>(n);
-        for (int i = 0; i < n; i++)
-            list.Add(TerrainAlphaMap.Read(ref reader));
-        return list;
-    }
-
-    public void Write(DatWriter writer)
-    {
-        writer.WriteUInt32(BaseTexSize);
-        writer.WriteUInt32((uint)CornerTerrainMaps.Count);
-        foreach (var a in CornerTerrainMaps)
-            a.Write(writer);
-        writer.WriteUInt32((uint)SideTerrainMaps.Count);
-        foreach (var a in SideTerrainMaps)
-            a.Write(writer);
-        writer.WriteUInt32((uint)RoadMaps.Count);
-        foreach (var r in RoadMaps)
-            r.Write(writer);
-        writer.WriteUInt32((uint)TerrainDescs.Count);
-        foreach (var d in TerrainDescs)
-            d.Write(writer);
     }
 }
 
 /// <summary>A terrain blend alpha map: u32 code, u32 SurfaceTexture id (0x05……).</summary>
-public sealed class TerrainAlphaMap
+public sealed class TerrainAlphaMap : IDatTransferable<TerrainAlphaMap>
 {
     public const int Size = 8;
 
     public uint TCode { get; set; }
     public uint TextureId { get; set; }
 
-    public static TerrainAlphaMap Read(ref DatReader reader) => new()
-    {
-        TCode = reader.ReadUInt32("terrain alpha map code"),
-        TextureId = reader.ReadUInt32("terrain alpha map texture id"),
-    };
+    public static TerrainAlphaMap Read(ref DatReader reader) => DatTransfer.Read<TerrainAlphaMap>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static TerrainAlphaMap IDatTransferable<TerrainAlphaMap>.Transfer(ref DatTransfer t, TerrainAlphaMap? value)
     {
-        writer.WriteUInt32(TCode);
-        writer.WriteUInt32(TextureId);
+        var a = value ?? new TerrainAlphaMap();
+        a.TCode = t.U32(a.TCode, "terrain alpha map code");
+        a.TextureId = t.U32(a.TextureId, "terrain alpha map texture id");
+        return a;
     }
 }
 
 /// <summary>A road alpha map: u32 road code, u32 SurfaceTexture id (0x05……).</summary>
-public sealed class RoadAlphaMap
+public sealed class RoadAlphaMap : IDatTransferable<RoadAlphaMap>
 {
     public const int Size = 8;
 
     public uint RCode { get; set; }
     public uint TextureId { get; set; }
 
-    public static RoadAlphaMap Read(ref DatReader reader) => new()
-    {
-        RCode = reader.ReadUInt32("road alpha map code"),
-        TextureId = reader.ReadUInt32("road alpha map texture id"),
-    };
+    public static RoadAlphaMap Read(ref DatReader reader) => DatTransfer.Read<RoadAlphaMap>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static RoadAlphaMap IDatTransferable<RoadAlphaMap>.Transfer(ref DatTransfer t, RoadAlphaMap? value)
     {
-        writer.WriteUInt32(RCode);
-        writer.WriteUInt32(TextureId);
+        var a = value ?? new RoadAlphaMap();
+        a.RCode = t.U32(a.RCode, "road alpha map code");
+        a.TextureId = t.U32(a.TextureId, "road alpha map texture id");
+        return a;
     }
 }
 
 /// <summary>The texture of one terrain type (DRW/ACE "TMTerrainDesc"): u32 terrain type, then a <see cref="TerrainTex"/> (44 bytes).</summary>
-public sealed class TerrainTextureDesc
+public sealed class TerrainTextureDesc : IDatTransferable<TerrainTextureDesc>
 {
     public const int Size = 4 + TerrainTex.Size;
 
     public uint TerrainType { get; set; }
     public TerrainTex TerrainTex { get; set; } = new();
 
-    public static TerrainTextureDesc Read(ref DatReader reader) => new()
-    {
-        TerrainType = reader.ReadUInt32("terrain texture terrain type"),
-        TerrainTex = TerrainTex.Read(ref reader),
-    };
+    public static TerrainTextureDesc Read(ref DatReader reader) => DatTransfer.Read<TerrainTextureDesc>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static TerrainTextureDesc IDatTransferable<TerrainTextureDesc>.Transfer(ref DatTransfer t, TerrainTextureDesc? value)
     {
-        writer.WriteUInt32(TerrainType);
-        TerrainTex.Write(writer);
+        var d = value ?? new TerrainTextureDesc();
+        d.TerrainType = t.U32(d.TerrainType, "terrain texture terrain type");
+        d.TerrainTex = t.Item(d.TerrainTex);
+        return d;
     }
 }
 
@@ -214,7 +173,7 @@ public sealed class TerrainTextureDesc
 /// Terrain texture parameters, ten u32: SurfaceTexture id, tiling, max/min vertex brightness, max/min vertex
 /// saturation, max/min vertex hue, detail tiling, detail SurfaceTexture id (40 bytes).
 /// </summary>
-public sealed class TerrainTex
+public sealed class TerrainTex : IDatTransferable<TerrainTex>
 {
     public const int Size = 40;
 
@@ -229,31 +188,23 @@ public sealed class TerrainTex
     public uint DetailTexTiling { get; set; }
     public uint DetailTextureId { get; set; }
 
-    public static TerrainTex Read(ref DatReader reader) => new()
-    {
-        TextureId = reader.ReadUInt32("TerrainTex texture id"),
-        TexTiling = reader.ReadUInt32("TerrainTex tiling"),
-        MaxVertBright = reader.ReadUInt32("TerrainTex max vertex brightness"),
-        MinVertBright = reader.ReadUInt32("TerrainTex min vertex brightness"),
-        MaxVertSaturate = reader.ReadUInt32("TerrainTex max vertex saturation"),
-        MinVertSaturate = reader.ReadUInt32("TerrainTex min vertex saturation"),
-        MaxVertHue = reader.ReadUInt32("TerrainTex max vertex hue"),
-        MinVertHue = reader.ReadUInt32("TerrainTex min vertex hue"),
-        DetailTexTiling = reader.ReadUInt32("TerrainTex detail tiling"),
-        DetailTextureId = reader.ReadUInt32("TerrainTex detail texture id"),
-    };
+    public static TerrainTex Read(ref DatReader reader) => DatTransfer.Read<TerrainTex>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static TerrainTex IDatTransferable<TerrainTex>.Transfer(ref DatTransfer t, TerrainTex? value)
     {
-        writer.WriteUInt32(TextureId);
-        writer.WriteUInt32(TexTiling);
-        writer.WriteUInt32(MaxVertBright);
-        writer.WriteUInt32(MinVertBright);
-        writer.WriteUInt32(MaxVertSaturate);
-        writer.WriteUInt32(MinVertSaturate);
-        writer.WriteUInt32(MaxVertHue);
-        writer.WriteUInt32(MinVertHue);
-        writer.WriteUInt32(DetailTexTiling);
-        writer.WriteUInt32(DetailTextureId);
+        var x = value ?? new TerrainTex();
+        x.TextureId = t.U32(x.TextureId, "TerrainTex texture id");
+        x.TexTiling = t.U32(x.TexTiling, "TerrainTex tiling");
+        x.MaxVertBright = t.U32(x.MaxVertBright, "TerrainTex max vertex brightness");
+        x.MinVertBright = t.U32(x.MinVertBright, "TerrainTex min vertex brightness");
+        x.MaxVertSaturate = t.U32(x.MaxVertSaturate, "TerrainTex max vertex saturation");
+        x.MinVertSaturate = t.U32(x.MinVertSaturate, "TerrainTex min vertex saturation");
+        x.MaxVertHue = t.U32(x.MaxVertHue, "TerrainTex max vertex hue");
+        x.MinVertHue = t.U32(x.MinVertHue, "TerrainTex min vertex hue");
+        x.DetailTexTiling = t.U32(x.DetailTexTiling, "TerrainTex detail tiling");
+        x.DetailTextureId = t.U32(x.DetailTextureId, "TerrainTex detail texture id");
+        return x;
     }
 }

@@ -10,7 +10,7 @@ namespace Lintel.Dat.Records;
 /// ACE reads ZeroTimeOfYear as a u64 and DayLength as a u32; DRW (and the spec) as f64 / f32. The bytes are the
 /// same either way; we follow the spec.
 /// </remarks>
-public sealed class GameTime
+public sealed class GameTime : IDatTransferable<GameTime>
 {
     /// <summary>A safe lower bound for a legacy string on disk (the u16 length alone), used to validate counts.</summary>
     internal const int MinStringSize = 2;
@@ -27,58 +27,30 @@ public sealed class GameTime
     public List<string> DaysOfWeek { get; set; } = [];
     public List<Season> Seasons { get; set; } = [];
 
-    public static GameTime Read(ref DatReader reader)
+    public static GameTime Read(ref DatReader reader) => DatTransfer.Read<GameTime>(ref reader);
+
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static GameTime IDatTransferable<GameTime>.Transfer(ref DatTransfer t, GameTime? value)
     {
-        var g = new GameTime
-        {
-            ZeroTimeOfYear = reader.ReadDouble("GameTime ZeroTimeOfYear"),
-            ZeroYear = reader.ReadUInt32("GameTime ZeroYear"),
-            DayLength = reader.ReadSingle("GameTime DayLength"),
-            DaysPerYear = reader.ReadUInt32("GameTime DaysPerYear"),
-            YearSpec = reader.ReadPString("GameTime YearSpec"),
-        };
-
-        int n = reader.ReadCount32(8 + MinStringSize, "GameTime times-of-day count");
-        var times = new List<TimeOfDay>(n);
-        for (int i = 0; i < n; i++)
-            times.Add(TimeOfDay.Read(ref reader));
-        g.TimesOfDay = times;
-
-        n = reader.ReadCount32(MinStringSize, "GameTime days-of-week count");
-        var days = new List<string>(n);
-        for (int i = 0; i < n; i++)
-            days.Add(reader.ReadPString("GameTime day-of-week name"));
-        g.DaysOfWeek = days;
-
-        n = reader.ReadCount32(4 + MinStringSize, "GameTime season count");
-        var seasons = new List<Season>(n);
-        for (int i = 0; i < n; i++)
-            seasons.Add(Season.Read(ref reader));
-        g.Seasons = seasons;
+        var g = value ?? new GameTime();
+        g.ZeroTimeOfYear = t.F64(g.ZeroTimeOfYear, "GameTime ZeroTimeOfYear");
+        g.ZeroYear = t.U32(g.ZeroYear, "GameTime ZeroYear");
+        g.DayLength = t.F32(g.DayLength, "GameTime DayLength");
+        g.DaysPerYear = t.U32(g.DaysPerYear, "GameTime DaysPerYear");
+        g.YearSpec = t.PString(g.YearSpec, "GameTime YearSpec");
+        int n = t.Count32(g.TimesOfDay?.Count ?? 0, 8 + MinStringSize, "GameTime times-of-day count");
+        g.TimesOfDay = t.List(g.TimesOfDay, n);
+        n = t.Count32(g.DaysOfWeek?.Count ?? 0, MinStringSize, "GameTime days-of-week count");
+        g.DaysOfWeek = t.PStrings(g.DaysOfWeek, n, "GameTime day-of-week name");
+        n = t.Count32(g.Seasons?.Count ?? 0, 4 + MinStringSize, "GameTime season count");
+        g.Seasons = t.List(g.Seasons, n);
         return g;
-    }
-
-    public void Write(DatWriter writer)
-    {
-        writer.WriteDouble(ZeroTimeOfYear);
-        writer.WriteUInt32(ZeroYear);
-        writer.WriteSingle(DayLength);
-        writer.WriteUInt32(DaysPerYear);
-        writer.WritePString(YearSpec);
-        writer.WriteUInt32((uint)TimesOfDay.Count);
-        foreach (var t in TimesOfDay)
-            t.Write(writer);
-        writer.WriteUInt32((uint)DaysOfWeek.Count);
-        foreach (var d in DaysOfWeek)
-            writer.WritePString(d);
-        writer.WriteUInt32((uint)Seasons.Count);
-        foreach (var s in Seasons)
-            s.Write(writer);
     }
 }
 
 /// <summary>One named part of the day: f32 Start (fraction of the day), u32 bool IsNight (kept raw), PString Name.</summary>
-public sealed class TimeOfDay
+public sealed class TimeOfDay : IDatTransferable<TimeOfDay>
 {
     public float Start { get; set; }
 
@@ -87,36 +59,35 @@ public sealed class TimeOfDay
 
     public string Name { get; set; } = "";
 
-    public static TimeOfDay Read(ref DatReader reader) => new()
-    {
-        Start = reader.ReadSingle("TimeOfDay start"),
-        IsNight = reader.ReadUInt32("TimeOfDay is-night flag"),
-        Name = reader.ReadPString("TimeOfDay name"),
-    };
+    public static TimeOfDay Read(ref DatReader reader) => DatTransfer.Read<TimeOfDay>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static TimeOfDay IDatTransferable<TimeOfDay>.Transfer(ref DatTransfer t, TimeOfDay? value)
     {
-        writer.WriteSingle(Start);
-        writer.WriteUInt32(IsNight);
-        writer.WritePString(Name);
+        var d = value ?? new TimeOfDay();
+        d.Start = t.F32(d.Start, "TimeOfDay start");
+        d.IsNight = t.U32(d.IsNight, "TimeOfDay is-night flag");
+        d.Name = t.PString(d.Name, "TimeOfDay name");
+        return d;
     }
 }
 
 /// <summary>A season: u32 start day, PString name.</summary>
-public sealed class Season
+public sealed class Season : IDatTransferable<Season>
 {
     public uint StartDate { get; set; }
     public string Name { get; set; } = "";
 
-    public static Season Read(ref DatReader reader) => new()
-    {
-        StartDate = reader.ReadUInt32("Season start date"),
-        Name = reader.ReadPString("Season name"),
-    };
+    public static Season Read(ref DatReader reader) => DatTransfer.Read<Season>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    static Season IDatTransferable<Season>.Transfer(ref DatTransfer t, Season? value)
     {
-        writer.WriteUInt32(StartDate);
-        writer.WritePString(Name);
+        var s = value ?? new Season();
+        s.StartDate = t.U32(s.StartDate, "Season start date");
+        s.Name = t.PString(s.Name, "Season name");
+        return s;
     }
 }

@@ -86,7 +86,7 @@ public enum PixelFormat : uint
 /// then a u32 DefaultPaletteId only for <see cref="PixelFormat.P8"/> and <see cref="PixelFormat.Index16"/>.
 /// Decode the pixels with <c>Lintel.Dat.Textures.TextureDecoder</c>.
 /// </summary>
-public sealed class RenderSurface : IDatRecord<RenderSurface>
+public sealed class RenderSurface : IDatRecord<RenderSurface>, IDatTransferable<RenderSurface>
 {
     /// <summary>The id stored at the start of the payload.</summary>
     public uint Id { get; set; }
@@ -119,33 +119,29 @@ public sealed class RenderSurface : IDatRecord<RenderSurface>
     /// <summary>Whether a RenderSurface of this format stores a DefaultPaletteId (P8 and INDEX16 only).</summary>
     public static bool StoresPaletteId(PixelFormat format) => format is PixelFormat.P8 or PixelFormat.Index16;
 
-    public static RenderSurface Read(ref DatReader reader)
-    {
-        var r = new RenderSurface
-        {
-            Id = reader.ReadUInt32("render surface id"),
-            DataCategory = reader.ReadUInt32("render surface data category"),
-            Width = reader.ReadInt32("render surface width"),
-            Height = reader.ReadInt32("render surface height"),
-            Format = (PixelFormat)reader.ReadUInt32("render surface pixel format"),
-        };
-        int length = reader.ReadCountSigned32(1, "render surface source length");
-        r.SourceData = reader.ReadBytes(length, "render surface source data").ToArray();
-        if (StoresPaletteId(r.Format))
-            r.DefaultPaletteId = reader.ReadUInt32("render surface default palette id");
-        return r;
-    }
+    public static RenderSurface Read(ref DatReader reader) => DatTransfer.Read<RenderSurface>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>
+    /// The layout: u32 id, u32 data category, i32 width, i32 height, u32 pixel format, i32-length source bytes, then
+    /// u32 default palette id for the paletted formats (P8, Index16).
+    /// </summary>
+    static RenderSurface IDatTransferable<RenderSurface>.Transfer(ref DatTransfer t, RenderSurface? value)
     {
-        writer.WriteUInt32(Id);
-        writer.WriteUInt32(DataCategory);
-        writer.WriteInt32(Width);
-        writer.WriteInt32(Height);
-        writer.WriteUInt32((uint)Format);
-        writer.WriteInt32(SourceData.Length);
-        writer.WriteBytes(SourceData);
-        if (StoresPaletteId(Format))
-            writer.WriteUInt32(DefaultPaletteId ?? 0);
+        var r = value ?? new RenderSurface();
+        r.Id = t.U32(r.Id, "render surface id");
+        r.DataCategory = t.U32(r.DataCategory, "render surface data category");
+        r.Width = t.I32(r.Width, "render surface width");
+        r.Height = t.I32(r.Height, "render surface height");
+        r.Format = (PixelFormat)t.U32((uint)r.Format, "render surface pixel format");
+        int length = t.CountSigned32(r.SourceData?.Length ?? 0, 1, "render surface source length");
+        r.SourceData = t.Bytes(r.SourceData, length, "render surface source data");
+        if (StoresPaletteId(r.Format))
+        {
+            uint palette = t.U32(r.DefaultPaletteId ?? 0, "render surface default palette id");
+            if (t.IsReading) r.DefaultPaletteId = palette;
+        }
+        return r;
     }
 }

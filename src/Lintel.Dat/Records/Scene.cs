@@ -7,7 +7,7 @@ namespace Lintel.Dat.Records;
 /// <c>CLandBlock::get_land_scenes</c> picks one Scene per terrain vertex through the Region's scene tables).
 /// On disk: u32 id, u32 object count, then that many 76-byte <see cref="ObjectDesc"/>s. No padding.
 /// </summary>
-public sealed class Scene : IDatRecord<Scene>
+public sealed class Scene : IDatRecord<Scene>, IDatTransferable<Scene>
 {
     /// <summary>The first id of the Scene range.</summary>
     public const uint IdPrefix = 0x12000000;
@@ -16,23 +16,18 @@ public sealed class Scene : IDatRecord<Scene>
 
     public List<ObjectDesc> Objects { get; set; } = [];
 
-    public static Scene Read(ref DatReader reader)
-    {
-        var s = new Scene { Id = reader.ReadUInt32("Scene id") };
-        int n = reader.ReadCount32(ObjectDesc.Size, "Scene object count");
-        var objects = new List<ObjectDesc>(n);
-        for (int i = 0; i < n; i++)
-            objects.Add(ObjectDesc.Read(ref reader));
-        s.Objects = objects;
-        return s;
-    }
+    public static Scene Read(ref DatReader reader) => DatTransfer.Read<Scene>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: u32 id, u32-counted object descriptions.</summary>
+    static Scene IDatTransferable<Scene>.Transfer(ref DatTransfer t, Scene? value)
     {
-        writer.WriteUInt32(Id);
-        writer.WriteUInt32((uint)Objects.Count);
-        foreach (var o in Objects)
-            o.Write(writer);
+        var s = value ?? new Scene();
+        s.Id = t.U32(s.Id, "Scene id");
+        int n = t.Count32(s.Objects?.Count ?? 0, ObjectDesc.Size, "Scene object count");
+        s.Objects = t.List(s.Objects, n);
+        return s;
     }
 }
 
@@ -40,7 +35,7 @@ public sealed class Scene : IDatRecord<Scene>
 /// One object of a <see cref="Scene"/> (76 bytes): the model, its base frame and the ranges the scenery generator
 /// draws from — frequency, displacement, scale, rotation, slope — plus the align/orient words and the weenie flag.
 /// </summary>
-public sealed class ObjectDesc
+public sealed class ObjectDesc : IDatTransferable<ObjectDesc>
 {
     public const int Size = 76;
 
@@ -80,37 +75,27 @@ public sealed class ObjectDesc
     /// <summary>Non-zero: a server-side placeholder the scenery generator never places.</summary>
     public uint WeenieObj { get; set; }
 
-    public static ObjectDesc Read(ref DatReader reader) => new()
-    {
-        ObjectId = reader.ReadUInt32("ObjectDesc object id"),
-        BaseLoc = reader.ReadFrame(),
-        Frequency = reader.ReadSingle("ObjectDesc frequency"),
-        DisplaceX = reader.ReadSingle("ObjectDesc displace x"),
-        DisplaceY = reader.ReadSingle("ObjectDesc displace y"),
-        MinScale = reader.ReadSingle("ObjectDesc min scale"),
-        MaxScale = reader.ReadSingle("ObjectDesc max scale"),
-        MaxRotation = reader.ReadSingle("ObjectDesc max rotation"),
-        MinSlope = reader.ReadSingle("ObjectDesc min slope"),
-        MaxSlope = reader.ReadSingle("ObjectDesc max slope"),
-        Align = reader.ReadUInt32("ObjectDesc align"),
-        Orient = reader.ReadUInt32("ObjectDesc orient"),
-        WeenieObj = reader.ReadUInt32("ObjectDesc weenie object"),
-    };
+    public static ObjectDesc Read(ref DatReader reader) => DatTransfer.Read<ObjectDesc>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: u32 object id, Frame, eight f32 (frequency … max slope), u32 align, orient, weenie (76 bytes).</summary>
+    static ObjectDesc IDatTransferable<ObjectDesc>.Transfer(ref DatTransfer t, ObjectDesc? value)
     {
-        writer.WriteUInt32(ObjectId);
-        writer.WriteFrame(BaseLoc);
-        writer.WriteSingle(Frequency);
-        writer.WriteSingle(DisplaceX);
-        writer.WriteSingle(DisplaceY);
-        writer.WriteSingle(MinScale);
-        writer.WriteSingle(MaxScale);
-        writer.WriteSingle(MaxRotation);
-        writer.WriteSingle(MinSlope);
-        writer.WriteSingle(MaxSlope);
-        writer.WriteUInt32(Align);
-        writer.WriteUInt32(Orient);
-        writer.WriteUInt32(WeenieObj);
+        var o = value ?? new ObjectDesc();
+        o.ObjectId = t.U32(o.ObjectId, "ObjectDesc object id");
+        o.BaseLoc = t.Frame(o.BaseLoc, "ObjectDesc base location");
+        o.Frequency = t.F32(o.Frequency, "ObjectDesc frequency");
+        o.DisplaceX = t.F32(o.DisplaceX, "ObjectDesc displace x");
+        o.DisplaceY = t.F32(o.DisplaceY, "ObjectDesc displace y");
+        o.MinScale = t.F32(o.MinScale, "ObjectDesc min scale");
+        o.MaxScale = t.F32(o.MaxScale, "ObjectDesc max scale");
+        o.MaxRotation = t.F32(o.MaxRotation, "ObjectDesc max rotation");
+        o.MinSlope = t.F32(o.MinSlope, "ObjectDesc min slope");
+        o.MaxSlope = t.F32(o.MaxSlope, "ObjectDesc max slope");
+        o.Align = t.U32(o.Align, "ObjectDesc align");
+        o.Orient = t.U32(o.Orient, "ObjectDesc orient");
+        o.WeenieObj = t.U32(o.WeenieObj, "ObjectDesc weenie object");
+        return o;
     }
 }

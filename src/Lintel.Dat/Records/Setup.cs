@@ -27,7 +27,7 @@ public enum SetupFlags : uint
 /// (cylspheres / spheres, Height, Radius, StepUp/StepDown heights), lights and default ids. Keyed tables are kept
 /// as lists in file order.
 /// </summary>
-public sealed class Setup : IDatRecord<Setup>
+public sealed class Setup : IDatRecord<Setup>, IDatTransferable<Setup>
 {
     public uint Id { get; set; }
 
@@ -83,97 +83,70 @@ public sealed class Setup : IDatRecord<Setup>
     /// <summary>PhysicsScriptTable id (0x34……).</summary>
     public uint DefaultScriptTable { get; set; }
 
-    public static Setup Read(ref DatReader reader)
+    public static Setup Read(ref DatReader reader) => DatTransfer.Read<Setup>(ref reader);
+
+    /// <summary>Writes the payload. Throws when the per-part lists do not match the part count and flags.</summary>
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>
+    /// The layout: u32 id, u32 flags, u32-counted u32 parts, one u32 parent index per part (HasParent), one Vector3
+    /// scale per part (HasDefaultScale), i32-counted holding locations, i32-counted connection points, i32-counted
+    /// (u32 key, animation frame) placements, u32-counted cylspheres, u32-counted spheres, f32 height, radius,
+    /// step-up, step-down, sorting and selection spheres, i32-counted lights, then five u32 default ids.
+    /// </summary>
+    static Setup IDatTransferable<Setup>.Transfer(ref DatTransfer t, Setup? value)
     {
-        var s = new Setup
-        {
-            Id = reader.ReadUInt32("Setup id"),
-            Flags = (SetupFlags)reader.ReadUInt32("Setup flags"),
-        };
-
-        int numParts = reader.ReadCount32(4, "Setup part count");
-        var parts = new List<uint>(numParts);
-        for (int i = 0; i < numParts; i++)
-            parts.Add(reader.ReadUInt32("Setup part GfxObj id"));
-        s.Parts = parts;
-
+        var s = value ?? new Setup();
+        if (t.IsWriting) s.CheckWritable();
+        s.Id = t.U32(s.Id, "Setup id");
+        s.Flags = (SetupFlags)t.U32((uint)s.Flags, "Setup flags");
+        int numParts = t.Count32(s.Parts?.Count ?? 0, 4, "Setup part count");
+        s.Parts = t.U32s(s.Parts, numParts, "Setup part GfxObj ids");
         if ((s.Flags & SetupFlags.HasParent) != 0)
-        {
-            reader.CheckCount(numParts, 4, "Setup parent indices");
-            var parents = new List<uint>(numParts);
-            for (int i = 0; i < numParts; i++)
-                parents.Add(reader.ReadUInt32("Setup parent index"));
-            s.ParentIndices = parents;
-        }
-
+            s.ParentIndices = t.U32s(s.ParentIndices, numParts, "Setup parent indices");
         if ((s.Flags & SetupFlags.HasDefaultScale) != 0)
-        {
-            reader.CheckCount(numParts, 12, "Setup default scales");
-            var scales = new List<Vector3>(numParts);
-            for (int i = 0; i < numParts; i++)
-                scales.Add(reader.ReadVector3());
-            s.DefaultScales = scales;
-        }
+            s.DefaultScales = t.Vector3s(s.DefaultScales, numParts, "Setup default scales");
 
-        s.HoldingLocations = ReadLocations(ref reader, "Setup holding location count");
-        s.ConnectionPoints = ReadLocations(ref reader, "Setup connection point count");
+        int n = t.CountSigned32(s.HoldingLocations?.Count ?? 0, SetupLocation.Size, "Setup holding location count");
+        s.HoldingLocations = t.List(s.HoldingLocations, n);
+        n = t.CountSigned32(s.ConnectionPoints?.Count ?? 0, SetupLocation.Size, "Setup connection point count");
+        s.ConnectionPoints = t.List(s.ConnectionPoints, n);
 
-        int numPlacements = reader.ReadCountSigned32(AnimationFrame.MinSize(numParts) + 4, "Setup placement frame count");
-        var placements = new List<PlacementFrame>(numPlacements);
-        for (int i = 0; i < numPlacements; i++)
+        n = t.CountSigned32(s.PlacementFrames?.Count ?? 0, AnimationFrame.MinSize(numParts) + 4, "Setup placement frame count");
+        var placements = t.IsReading ? new List<PlacementFrame>(n) : s.PlacementFrames!;
+        for (int i = 0; i < n; i++)
         {
-            uint key = reader.ReadUInt32("Setup placement key");
-            placements.Add(new PlacementFrame { Placement = key, AnimationFrame = AnimationFrame.Read(ref reader, numParts) });
+            var p = t.IsReading ? new PlacementFrame() : placements[i];
+            p.Placement = t.U32(p.Placement, "Setup placement key");
+            p.AnimationFrame = AnimationFrame.Transfer(ref t, t.IsReading ? null : p.AnimationFrame, numParts);
+            if (t.IsReading) placements.Add(p);
         }
         s.PlacementFrames = placements;
 
-        int numCyl = reader.ReadCount32(20, "Setup cylsphere count");
-        var cyl = new List<CylSphere>(numCyl);
-        for (int i = 0; i < numCyl; i++)
-            cyl.Add(reader.ReadCylSphere());
-        s.CylSpheres = cyl;
+        n = t.Count32(s.CylSpheres?.Count ?? 0, 20, "Setup cylsphere count");
+        s.CylSpheres = t.CylSpheres(s.CylSpheres, n, "Setup cylspheres");
+        n = t.Count32(s.Spheres?.Count ?? 0, 16, "Setup sphere count");
+        s.Spheres = t.Spheres(s.Spheres, n, "Setup spheres");
 
-        int numSpheres = reader.ReadCount32(16, "Setup sphere count");
-        var spheres = new List<DatSphere>(numSpheres);
-        for (int i = 0; i < numSpheres; i++)
-            spheres.Add(reader.ReadSphere());
-        s.Spheres = spheres;
+        s.Height = t.F32(s.Height, "Setup height");
+        s.Radius = t.F32(s.Radius, "Setup radius");
+        s.StepUpHeight = t.F32(s.StepUpHeight, "Setup step-up height");
+        s.StepDownHeight = t.F32(s.StepDownHeight, "Setup step-down height");
+        s.SortingSphere = t.Sphere(s.SortingSphere, "Setup sorting sphere");
+        s.SelectionSphere = t.Sphere(s.SelectionSphere, "Setup selection sphere");
 
-        s.Height = reader.ReadSingle("Setup height");
-        s.Radius = reader.ReadSingle("Setup radius");
-        s.StepUpHeight = reader.ReadSingle("Setup step-up height");
-        s.StepDownHeight = reader.ReadSingle("Setup step-down height");
-        s.SortingSphere = reader.ReadSphere();
-        s.SelectionSphere = reader.ReadSphere();
+        n = t.CountSigned32(s.Lights?.Count ?? 0, SetupLight.Size, "Setup light count");
+        s.Lights = t.List(s.Lights, n);
 
-        int numLights = reader.ReadCountSigned32(SetupLight.Size, "Setup light count");
-        var lights = new List<SetupLight>(numLights);
-        for (int i = 0; i < numLights; i++)
-            lights.Add(SetupLight.Read(ref reader));
-        s.Lights = lights;
-
-        s.DefaultAnimation = reader.ReadUInt32("Setup default animation");
-        s.DefaultScript = reader.ReadUInt32("Setup default script");
-        s.DefaultMotionTable = reader.ReadUInt32("Setup default motion table");
-        s.DefaultSoundTable = reader.ReadUInt32("Setup default sound table");
-        s.DefaultScriptTable = reader.ReadUInt32("Setup default script table");
+        s.DefaultAnimation = t.U32(s.DefaultAnimation, "Setup default animation");
+        s.DefaultScript = t.U32(s.DefaultScript, "Setup default script");
+        s.DefaultMotionTable = t.U32(s.DefaultMotionTable, "Setup default motion table");
+        s.DefaultSoundTable = t.U32(s.DefaultSoundTable, "Setup default sound table");
+        s.DefaultScriptTable = t.U32(s.DefaultScriptTable, "Setup default script table");
         return s;
     }
 
-    private static List<SetupLocation> ReadLocations(ref DatReader reader, string what)
-    {
-        int n = reader.ReadCountSigned32(SetupLocation.Size, what);
-        var list = new List<SetupLocation>(n);
-        for (int i = 0; i < n; i++)
-            list.Add(SetupLocation.Read(ref reader));
-        return list;
-    }
-
-    /// <summary>
-    /// Writes the record. Throws <see cref="InvalidOperationException"/> if the per-part lists do not match
-    /// <see cref="Parts"/> (parent indices / scales when their flag is set, every placement frame).
-    /// </summary>
-    public void Write(DatWriter writer)
+    private void CheckWritable()
     {
         int numParts = Parts.Count;
         bool hasParent = (Flags & SetupFlags.HasParent) != 0;
@@ -191,60 +164,6 @@ public sealed class Setup : IDatRecord<Setup>
             if (p.AnimationFrame.Frames.Count != numParts)
                 throw new InvalidOperationException($"Setup 0x{Id:X8}: placement 0x{p.Placement:X} has {p.AnimationFrame.Frames.Count} frames, needs one per part ({numParts})");
         }
-
-        writer.WriteUInt32(Id);
-        writer.WriteUInt32((uint)Flags);
-        writer.WriteUInt32((uint)numParts);
-        foreach (var id in Parts)
-            writer.WriteUInt32(id);
-        if (hasParent)
-        {
-            foreach (var p in ParentIndices)
-                writer.WriteUInt32(p);
-        }
-        if (hasScale)
-        {
-            foreach (var v in DefaultScales)
-                writer.WriteVector3(v);
-        }
-
-        writer.WriteInt32(HoldingLocations.Count);
-        foreach (var l in HoldingLocations)
-            l.Write(writer);
-        writer.WriteInt32(ConnectionPoints.Count);
-        foreach (var l in ConnectionPoints)
-            l.Write(writer);
-
-        writer.WriteInt32(PlacementFrames.Count);
-        foreach (var p in PlacementFrames)
-        {
-            writer.WriteUInt32(p.Placement);
-            p.AnimationFrame.Write(writer);
-        }
-
-        writer.WriteUInt32((uint)CylSpheres.Count);
-        foreach (var c in CylSpheres)
-            writer.WriteCylSphere(c);
-        writer.WriteUInt32((uint)Spheres.Count);
-        foreach (var sp in Spheres)
-            writer.WriteSphere(sp);
-
-        writer.WriteSingle(Height);
-        writer.WriteSingle(Radius);
-        writer.WriteSingle(StepUpHeight);
-        writer.WriteSingle(StepDownHeight);
-        writer.WriteSphere(SortingSphere);
-        writer.WriteSphere(SelectionSphere);
-
-        writer.WriteInt32(Lights.Count);
-        foreach (var l in Lights)
-            l.Write(writer);
-
-        writer.WriteUInt32(DefaultAnimation);
-        writer.WriteUInt32(DefaultScript);
-        writer.WriteUInt32(DefaultMotionTable);
-        writer.WriteUInt32(DefaultSoundTable);
-        writer.WriteUInt32(DefaultScriptTable);
     }
 }
 
@@ -252,7 +171,7 @@ public sealed class Setup : IDatRecord<Setup>
 /// One entry of a Setup's holding-location or connection-point table: i32 key (DRW "ParentLocation"), then the
 /// LocationType (i32 part id, Frame). 36 bytes on disk.
 /// </summary>
-public sealed class SetupLocation
+public sealed class SetupLocation : IDatTransferable<SetupLocation>
 {
     public const int Size = 36;
 
@@ -263,18 +182,18 @@ public sealed class SetupLocation
 
     public Frame Frame { get; set; } = Frame.Identity;
 
-    public static SetupLocation Read(ref DatReader reader) => new()
-    {
-        Key = reader.ReadInt32("location key"),
-        PartId = reader.ReadInt32("location part id"),
-        Frame = reader.ReadFrame(),
-    };
+    public static SetupLocation Read(ref DatReader reader) => DatTransfer.Read<SetupLocation>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: i32 key, i32 part id, Frame (36 bytes).</summary>
+    static SetupLocation IDatTransferable<SetupLocation>.Transfer(ref DatTransfer t, SetupLocation? value)
     {
-        writer.WriteInt32(Key);
-        writer.WriteInt32(PartId);
-        writer.WriteFrame(Frame);
+        var l = value ?? new SetupLocation();
+        l.Key = t.I32(l.Key, "location key");
+        l.PartId = t.I32(l.PartId, "location part id");
+        l.Frame = t.Frame(l.Frame, "location frame");
+        return l;
     }
 }
 
@@ -291,7 +210,7 @@ public sealed class PlacementFrame
 /// One entry of a Setup's light table: i32 key, then LightInfo (Frame, ColorARGB, f32 intensity, falloff, cone
 /// angle). 48 bytes on disk.
 /// </summary>
-public sealed class SetupLight
+public sealed class SetupLight : IDatTransferable<SetupLight>
 {
     public const int Size = 48;
 
@@ -307,23 +226,20 @@ public sealed class SetupLight
 
     public float ConeAngle { get; set; }
 
-    public static SetupLight Read(ref DatReader reader) => new()
-    {
-        Key = reader.ReadInt32("light key"),
-        ViewSpaceLocation = reader.ReadFrame(),
-        Color = reader.ReadColor(),
-        Intensity = reader.ReadSingle("light intensity"),
-        Falloff = reader.ReadSingle("light falloff"),
-        ConeAngle = reader.ReadSingle("light cone angle"),
-    };
+    public static SetupLight Read(ref DatReader reader) => DatTransfer.Read<SetupLight>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: i32 key, Frame, ColorARGB, f32 intensity, falloff, cone angle (48 bytes).</summary>
+    static SetupLight IDatTransferable<SetupLight>.Transfer(ref DatTransfer t, SetupLight? value)
     {
-        writer.WriteInt32(Key);
-        writer.WriteFrame(ViewSpaceLocation);
-        writer.WriteColor(Color);
-        writer.WriteSingle(Intensity);
-        writer.WriteSingle(Falloff);
-        writer.WriteSingle(ConeAngle);
+        var l = value ?? new SetupLight();
+        l.Key = t.I32(l.Key, "light key");
+        l.ViewSpaceLocation = t.Frame(l.ViewSpaceLocation, "light location");
+        l.Color = t.Color(l.Color, "light colour");
+        l.Intensity = t.F32(l.Intensity, "light intensity");
+        l.Falloff = t.F32(l.Falloff, "light falloff");
+        l.ConeAngle = t.F32(l.ConeAngle, "light cone angle");
+        return l;
     }
 }

@@ -29,7 +29,7 @@ public enum SurfaceType : uint
 /// <see cref="DatReader.RecordId"/>. Layout: u32 type flags; if flags &amp; (Base1Image | Base1ClipMap) the
 /// SurfaceTexture id and palette id, otherwise one ColorARGB; then three f32.
 /// </summary>
-public sealed class Surface : IDatRecord<Surface>
+public sealed class Surface : IDatRecord<Surface>, IDatTransferable<Surface>
 {
     /// <summary>Flags that mean the surface is textured rather than a solid colour.</summary>
     public const uint TextureFlagsMask = (uint)(SurfaceType.Base1Image | SurfaceType.Base1ClipMap);
@@ -69,38 +69,30 @@ public sealed class Surface : IDatRecord<Surface>
     public float Luminosity { get; set; }
     public float Diffuse { get; set; }
 
-    public static Surface Read(ref DatReader reader)
+    public static Surface Read(ref DatReader reader) => DatTransfer.Read<Surface>(ref reader);
+
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>
+    /// The layout (no id field: <see cref="Id"/> is the entry's): u32 type flags, then u32 texture id and u32 palette
+    /// id when a texture flag is set, else ColorARGB; then f32 translucency, luminosity, diffuse.
+    /// </summary>
+    static Surface IDatTransferable<Surface>.Transfer(ref DatTransfer t, Surface? value)
     {
-        var s = new Surface { Id = reader.RecordId, TypeFlags = reader.ReadUInt32("surface type flags") };
+        var s = value ?? new Surface { Id = t.RecordId };
+        s.TypeFlags = t.U32(s.TypeFlags, "surface type flags");
         if (s.HasTexture)
         {
-            s.OrigTextureId = reader.ReadUInt32("surface texture id");
-            s.OrigPaletteId = reader.ReadUInt32("surface palette id");
+            s.OrigTextureId = t.U32(s.OrigTextureId, "surface texture id");
+            s.OrigPaletteId = t.U32(s.OrigPaletteId, "surface palette id");
         }
         else
         {
-            s.Color = reader.ReadColor();
+            s.Color = t.Color(s.Color, "surface colour");
         }
-        s.Translucency = reader.ReadSingle("surface translucency");
-        s.Luminosity = reader.ReadSingle("surface luminosity");
-        s.Diffuse = reader.ReadSingle("surface diffuse");
+        s.Translucency = t.F32(s.Translucency, "surface translucency");
+        s.Luminosity = t.F32(s.Luminosity, "surface luminosity");
+        s.Diffuse = t.F32(s.Diffuse, "surface diffuse");
         return s;
-    }
-
-    public void Write(DatWriter writer)
-    {
-        writer.WriteUInt32(TypeFlags);
-        if (HasTexture)
-        {
-            writer.WriteUInt32(OrigTextureId);
-            writer.WriteUInt32(OrigPaletteId);
-        }
-        else
-        {
-            writer.WriteColor(Color);
-        }
-        writer.WriteSingle(Translucency);
-        writer.WriteSingle(Luminosity);
-        writer.WriteSingle(Diffuse);
     }
 }

@@ -18,7 +18,7 @@ public enum SurfaceTextureType : byte
 /// RenderTexture (0x15……) has the same shape and is read with this class too. Layout (spec §3.10): u32 id,
 /// u32 DataCategory, u8 texture type, then an <b>unaligned</b> u32 count and count × u32 ids; no padding.
 /// </summary>
-public sealed class SurfaceTexture : IDatRecord<SurfaceTexture>
+public sealed class SurfaceTexture : IDatRecord<SurfaceTexture>, IDatTransferable<SurfaceTexture>
 {
     /// <summary>The id stored at the start of the payload.</summary>
     public uint Id { get; set; }
@@ -36,29 +36,19 @@ public sealed class SurfaceTexture : IDatRecord<SurfaceTexture>
     [JsonIgnore]
     public bool IsRenderTexture => Id >> 24 == 0x15;
 
-    public static SurfaceTexture Read(ref DatReader reader)
-    {
-        var t = new SurfaceTexture
-        {
-            Id = reader.ReadUInt32("surface texture id"),
-            DataCategory = reader.ReadUInt32("surface texture data category"),
-            TextureType = (SurfaceTextureType)reader.ReadByte("surface texture type"),
-        };
-        int count = reader.ReadCount32(4, "surface texture render-surface count");
-        var ids = new List<uint>(count);
-        for (int i = 0; i < count; i++)
-            ids.Add(reader.ReadUInt32("surface texture render-surface id"));
-        t.RenderSurfaceIds = ids;
-        return t;
-    }
+    public static SurfaceTexture Read(ref DatReader reader) => DatTransfer.Read<SurfaceTexture>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: u32 id, u32 data category, u8 texture type, u32-counted u32 RenderSurface ids.</summary>
+    static SurfaceTexture IDatTransferable<SurfaceTexture>.Transfer(ref DatTransfer t, SurfaceTexture? value)
     {
-        writer.WriteUInt32(Id);
-        writer.WriteUInt32(DataCategory);
-        writer.WriteByte((byte)TextureType);
-        writer.WriteUInt32((uint)RenderSurfaceIds.Count);
-        foreach (var id in RenderSurfaceIds)
-            writer.WriteUInt32(id);
+        var s = value ?? new SurfaceTexture();
+        s.Id = t.U32(s.Id, "surface texture id");
+        s.DataCategory = t.U32(s.DataCategory, "surface texture data category");
+        s.TextureType = (SurfaceTextureType)t.U8((byte)s.TextureType, "surface texture type");
+        int count = t.Count32(s.RenderSurfaceIds?.Count ?? 0, 4, "surface texture render-surface count");
+        s.RenderSurfaceIds = t.U32s(s.RenderSurfaceIds, count, "surface texture render-surface ids");
+        return s;
     }
 }

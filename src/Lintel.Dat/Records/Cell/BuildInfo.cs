@@ -5,7 +5,7 @@ namespace Lintel.Dat.Records;
 /// <summary>
 /// A building in a <see cref="LandBlockInfo"/>: u32 model id, Frame, u32 NumLeaves, u32 portal count, portals.
 /// </summary>
-public sealed class BuildInfo
+public sealed class BuildInfo : IDatTransferable<BuildInfo>
 {
     /// <summary>Smallest serialised size (no portals).</summary>
     public const int MinSize = 40;
@@ -22,31 +22,19 @@ public sealed class BuildInfo
     /// <summary>Portals from the shell into the interior cells.</summary>
     public List<BuildingPortal> Portals { get; set; } = [];
 
-    public static BuildInfo Read(ref DatReader reader)
-    {
-        var info = new BuildInfo
-        {
-            ModelId = reader.ReadUInt32("building model id"),
-            Frame = reader.ReadFrame(),
-            NumLeaves = reader.ReadUInt32("building NumLeaves"),
-        };
-        int n = reader.ReadCount32(BuildingPortal.MinSize, "building portal count");
-        var portals = new List<BuildingPortal>(n);
-        for (int i = 0; i < n; i++)
-            portals.Add(BuildingPortal.Read(ref reader));
-        info.Portals = portals;
-        return info;
-    }
+    public static BuildInfo Read(ref DatReader reader) => DatTransfer.Read<BuildInfo>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: u32 model id, Frame, u32 NumLeaves, u32-counted building portals.</summary>
+    static BuildInfo IDatTransferable<BuildInfo>.Transfer(ref DatTransfer t, BuildInfo? value)
     {
-        ArgumentNullException.ThrowIfNull(writer);
-        var portals = Portals ?? [];
-        writer.WriteUInt32(ModelId);
-        writer.WriteFrame(Frame);
-        writer.WriteUInt32(NumLeaves);
-        writer.WriteUInt32((uint)portals.Count);
-        foreach (var p in portals)
-            p.Write(writer);
+        var b = value ?? new BuildInfo();
+        b.ModelId = t.U32(b.ModelId, "building model id");
+        b.Frame = t.Frame(b.Frame, "building frame");
+        b.NumLeaves = t.U32(b.NumLeaves, "building NumLeaves");
+        int n = t.Count32(b.Portals?.Count ?? 0, BuildingPortal.MinSize, "building portal count");
+        b.Portals = t.List(b.Portals, n);
+        return b;
     }
 }

@@ -7,7 +7,7 @@ namespace Lintel.Dat.Records;
 /// A portal of a building shell into its interior (ACE <c>CBldPortal</c>): u16 flags, u16 other cell,
 /// u16 other portal, u16 stab count, u16 stabs, then pad4 counted from the start of the record payload.
 /// </summary>
-public sealed class BuildingPortal
+public sealed class BuildingPortal : IDatTransferable<BuildingPortal>
 {
     /// <summary>Smallest serialised size (no stabs, before padding).</summary>
     public const int MinSize = 8;
@@ -49,37 +49,23 @@ public sealed class BuildingPortal
     /// <summary>Full id of <see cref="StabList"/>[index], widened with the landblock part of <paramref name="referringId"/>.</summary>
     public uint StabFullId(uint referringId, int index) => CellDatIds.CellId(referringId, StabList[index]);
 
-    /// <summary>Reads one portal and the padding after it (alignment is relative to the payload start).</summary>
-    public static BuildingPortal Read(ref DatReader reader)
-    {
-        var portal = new BuildingPortal
-        {
-            Flags = (PortalFlags)reader.ReadUInt16("building portal flags"),
-            OtherCellId = reader.ReadUInt16("building portal other cell id"),
-            OtherPortalId = reader.ReadUInt16("building portal other portal id"),
-        };
-        int n = reader.ReadCount16(2, "building portal stab count");
-        var stabs = new List<ushort>(n);
-        for (int i = 0; i < n; i++)
-            stabs.Add(reader.ReadUInt16("building portal stab"));
-        portal.StabList = stabs;
-        reader.Align4();
-        return portal;
-    }
+    public static BuildingPortal Read(ref DatReader reader) => DatTransfer.Read<BuildingPortal>(ref reader);
 
-    /// <summary>Writes the portal and its zero padding; the record must start at a writer position that is a multiple of 4.</summary>
-    public void Write(DatWriter writer)
+    /// <summary>Writes the portal. Throws <see cref="ArgumentException"/> when the stab list does not fit its u16 count.</summary>
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: u16 flags, u16 other cell id, u16 other portal id, u16-counted u16 stabs, pad to 4.</summary>
+    static BuildingPortal IDatTransferable<BuildingPortal>.Transfer(ref DatTransfer t, BuildingPortal? value)
     {
-        ArgumentNullException.ThrowIfNull(writer);
-        var stabs = StabList ?? [];
-        if (stabs.Count > ushort.MaxValue)
-            throw new ArgumentException($"building portal: {stabs.Count} stabs, the u16 count holds at most 65535");
-        writer.WriteUInt16((ushort)Flags);
-        writer.WriteUInt16(OtherCellId);
-        writer.WriteUInt16(OtherPortalId);
-        writer.WriteUInt16((ushort)stabs.Count);
-        foreach (var s in stabs)
-            writer.WriteUInt16(s);
-        writer.Align4();
+        var p = value ?? new BuildingPortal();
+        if (t.IsWriting && p.StabList?.Count > ushort.MaxValue)
+            throw new ArgumentException($"building portal: {p.StabList.Count} stabs, the u16 count holds at most 65535");
+        p.Flags = (PortalFlags)t.U16((ushort)p.Flags, "building portal flags");
+        p.OtherCellId = t.U16(p.OtherCellId, "building portal other cell id");
+        p.OtherPortalId = t.U16(p.OtherPortalId, "building portal other portal id");
+        int n = t.Count16(p.StabList?.Count ?? 0, 2, "building portal stab count");
+        p.StabList = t.U16s(p.StabList, n, "building portal stabs");
+        t.Align4();
+        return p;
     }
 }

@@ -6,7 +6,7 @@ namespace Lintel.Dat.Records;
 /// <summary>
 /// One portal of an <see cref="EnvCell"/> (8 bytes): u16 flags, u16 polygon id, u16 other cell, u16 other portal.
 /// </summary>
-public sealed class CellPortal
+public sealed class CellPortal : IDatTransferable<CellPortal>
 {
     /// <summary>Serialised size.</summary>
     public const int Size = 8;
@@ -53,20 +53,18 @@ public sealed class CellPortal
     public uint? OtherCellFullId(uint referringId) =>
         ExitsToOutside ? null : CellDatIds.CellId(referringId, OtherCellId);
 
-    public static CellPortal Read(ref DatReader reader) => new()
-    {
-        Flags = (PortalFlags)reader.ReadUInt16("cell portal flags"),
-        PolygonId = reader.ReadUInt16("cell portal polygon id"),
-        OtherCellId = reader.ReadUInt16("cell portal other cell id"),
-        OtherPortalId = reader.ReadUInt16("cell portal other portal id"),
-    };
+    public static CellPortal Read(ref DatReader reader) => DatTransfer.Read<CellPortal>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: u16 flags, u16 polygon id, u16 other cell id, u16 other portal id (8 bytes).</summary>
+    static CellPortal IDatTransferable<CellPortal>.Transfer(ref DatTransfer t, CellPortal? value)
     {
-        ArgumentNullException.ThrowIfNull(writer);
-        writer.WriteUInt16((ushort)Flags);
-        writer.WriteUInt16(PolygonId);
-        writer.WriteUInt16(OtherCellId);
-        writer.WriteUInt16(OtherPortalId);
+        var p = value ?? new CellPortal();
+        p.Flags = (PortalFlags)t.U16((ushort)p.Flags, "cell portal flags");
+        p.PolygonId = t.U16(p.PolygonId, "cell portal polygon id");
+        p.OtherCellId = t.U16(p.OtherCellId, "cell portal other cell id");
+        p.OtherPortalId = t.U16(p.OtherPortalId, "cell portal other portal id");
+        return p;
     }
 }

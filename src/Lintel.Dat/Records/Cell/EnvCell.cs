@@ -9,7 +9,7 @@ namespace Lintel.Dat.Records;
 /// u16 environment, u16 cell structure, Frame, portals, u16 visible cells, statics (flag 0x2), restriction
 /// object (flag 0x8). There is no padding anywhere in an EnvCell.
 /// </summary>
-public sealed class EnvCell : IDatRecord<EnvCell>
+public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
 {
     public uint Id { get; set; }
 
@@ -85,98 +85,57 @@ public sealed class EnvCell : IDatRecord<EnvCell>
 
     private void SetFlag(EnvCellFlags flag, bool on) => Flags = on ? Flags | flag : Flags & ~flag;
 
-    public static EnvCell Read(ref DatReader reader)
-    {
-        var cell = new EnvCell { Id = reader.ReadUInt32("EnvCell id") };
-        cell.Flags = (EnvCellFlags)reader.ReadUInt32("EnvCell flags");
-        uint second = reader.ReadUInt32("EnvCell repeated id");
-        cell.RepeatedId = second == cell.Id ? null : second;
-
-        int numSurfaces = reader.ReadByte("EnvCell surface count");
-        int numPortals = reader.ReadByte("EnvCell portal count");
-        int numVisible = reader.ReadUInt16("EnvCell visible-cell count");
-
-        reader.CheckCount(numSurfaces, 2, "EnvCell surfaces");
-        var surfaces = new List<ushort>(numSurfaces);
-        for (int i = 0; i < numSurfaces; i++)
-            surfaces.Add(reader.ReadUInt16("EnvCell surface id"));
-        cell.Surfaces = surfaces;
-
-        cell.EnvironmentId = reader.ReadUInt16("EnvCell environment id");
-        cell.CellStructure = reader.ReadUInt16("EnvCell cell structure");
-        cell.Position = reader.ReadFrame();
-
-        reader.CheckCount(numPortals, CellPortal.Size, "EnvCell portals");
-        var portals = new List<CellPortal>(numPortals);
-        for (int i = 0; i < numPortals; i++)
-            portals.Add(CellPortal.Read(ref reader));
-        cell.Portals = portals;
-
-        reader.CheckCount(numVisible, 2, "EnvCell visible cells");
-        var visible = new List<ushort>(numVisible);
-        for (int i = 0; i < numVisible; i++)
-            visible.Add(reader.ReadUInt16("EnvCell visible cell"));
-        cell.VisibleCells = visible;
-
-        if ((cell.Flags & EnvCellFlags.HasStaticObjs) != 0)
-        {
-            int n = reader.ReadCount32(Stab.Size, "EnvCell static-object count");
-            var statics = new List<Stab>(n);
-            for (int i = 0; i < n; i++)
-                statics.Add(Stab.Read(ref reader));
-            cell.StaticObjects = statics;
-        }
-
-        if ((cell.Flags & EnvCellFlags.HasRestrictionObj) != 0)
-            cell.RestrictionObj = reader.ReadUInt32("EnvCell restriction object");
-
-        return cell;
-    }
+    public static EnvCell Read(ref DatReader reader) => DatTransfer.Read<EnvCell>(ref reader);
 
     /// <summary>
     /// Writes the payload. Throws <see cref="ArgumentException"/> when a count does not fit its field or when
     /// optional data is present without its flag (it would be silently lost).
     /// </summary>
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout, in file order (see the type's summary).</summary>
+    static EnvCell IDatTransferable<EnvCell>.Transfer(ref DatTransfer t, EnvCell? value)
     {
-        ArgumentNullException.ThrowIfNull(writer);
-        var surfaces = Surfaces ?? [];
-        var portals = Portals ?? [];
-        var visible = VisibleCells ?? [];
-        var statics = StaticObjects ?? [];
-        if (surfaces.Count > byte.MaxValue)
-            throw new ArgumentException($"EnvCell 0x{Id:X8}: {surfaces.Count} surfaces, the u8 count holds at most 255");
-        if (portals.Count > byte.MaxValue)
-            throw new ArgumentException($"EnvCell 0x{Id:X8}: {portals.Count} portals, the u8 count holds at most 255");
-        if (visible.Count > ushort.MaxValue)
-            throw new ArgumentException($"EnvCell 0x{Id:X8}: {visible.Count} visible cells, the u16 count holds at most 65535");
-        if (!HasStaticObjs && statics.Count != 0)
-            throw new ArgumentException($"EnvCell 0x{Id:X8}: {statics.Count} static objects but flag HasStaticObjs (0x2) is clear");
+        var cell = value ?? new EnvCell();
+        if (t.IsWriting) cell.CheckWritable();
+        cell.Id = t.U32(cell.Id, "EnvCell id");
+        cell.Flags = (EnvCellFlags)t.U32((uint)cell.Flags, "EnvCell flags");
+        uint second = t.U32(cell.RepeatedId ?? cell.Id, "EnvCell repeated id");
+        if (t.IsReading) cell.RepeatedId = second == cell.Id ? null : second;
+
+        int numSurfaces = t.U8((byte)(cell.Surfaces?.Count ?? 0), "EnvCell surface count");
+        int numPortals = t.U8((byte)(cell.Portals?.Count ?? 0), "EnvCell portal count");
+        int numVisible = t.U16((ushort)(cell.VisibleCells?.Count ?? 0), "EnvCell visible-cell count");
+
+        cell.Surfaces = t.U16s(cell.Surfaces, numSurfaces, "EnvCell surfaces");
+        cell.EnvironmentId = t.U16(cell.EnvironmentId, "EnvCell environment id");
+        cell.CellStructure = t.U16(cell.CellStructure, "EnvCell cell structure");
+        cell.Position = t.Frame(cell.Position, "EnvCell position");
+        cell.Portals = t.List(cell.Portals, t.CheckCount(numPortals, CellPortal.Size, "EnvCell portals"));
+        cell.VisibleCells = t.U16s(cell.VisibleCells, numVisible, "EnvCell visible cells");
+
+        if (cell.HasStaticObjs)
+        {
+            int n = t.Count32(cell.StaticObjects?.Count ?? 0, Stab.Size, "EnvCell static-object count");
+            cell.StaticObjects = t.List(cell.StaticObjects, n);
+        }
+        if (cell.HasRestrictionObj)
+            cell.RestrictionObj = t.U32(cell.RestrictionObj, "EnvCell restriction object");
+        return cell;
+    }
+
+    private void CheckWritable()
+    {
+        int surfaces = Surfaces?.Count ?? 0, portals = Portals?.Count ?? 0, visible = VisibleCells?.Count ?? 0, statics = StaticObjects?.Count ?? 0;
+        if (surfaces > byte.MaxValue)
+            throw new ArgumentException($"EnvCell 0x{Id:X8}: {surfaces} surfaces, the u8 count holds at most 255");
+        if (portals > byte.MaxValue)
+            throw new ArgumentException($"EnvCell 0x{Id:X8}: {portals} portals, the u8 count holds at most 255");
+        if (visible > ushort.MaxValue)
+            throw new ArgumentException($"EnvCell 0x{Id:X8}: {visible} visible cells, the u16 count holds at most 65535");
+        if (!HasStaticObjs && statics != 0)
+            throw new ArgumentException($"EnvCell 0x{Id:X8}: {statics} static objects but flag HasStaticObjs (0x2) is clear");
         if (!HasRestrictionObj && RestrictionObj != 0)
             throw new ArgumentException($"EnvCell 0x{Id:X8}: RestrictionObj 0x{RestrictionObj:X8} but flag HasRestrictionObj (0x8) is clear");
-
-        writer.WriteUInt32(Id);
-        writer.WriteUInt32((uint)Flags);
-        writer.WriteUInt32(RepeatedId ?? Id);
-        writer.WriteByte((byte)surfaces.Count);
-        writer.WriteByte((byte)portals.Count);
-        writer.WriteUInt16((ushort)visible.Count);
-        foreach (var s in surfaces)
-            writer.WriteUInt16(s);
-        writer.WriteUInt16(EnvironmentId);
-        writer.WriteUInt16(CellStructure);
-        writer.WriteFrame(Position);
-        foreach (var p in portals)
-            p.Write(writer);
-        foreach (var v in visible)
-            writer.WriteUInt16(v);
-        if (HasStaticObjs)
-        {
-            writer.WriteUInt32((uint)statics.Count);
-            foreach (var s in statics)
-                s.Write(writer);
-        }
-        if (HasRestrictionObj)
-            writer.WriteUInt32(RestrictionObj);
     }
 }

@@ -8,7 +8,7 @@ namespace Lintel.Dat.Records;
 /// 81 terrain words, 81 height indices, one pad byte. Samples are on a 9×9 vertex grid indexed
 /// <c>9·x + y</c> (x east, y north, each 0..8).
 /// </summary>
-public sealed class LandBlock : IDatRecord<LandBlock>
+public sealed class LandBlock : IDatRecord<LandBlock>, IDatTransferable<LandBlock>
 {
     /// <summary>Vertices per side of the grid.</summary>
     public const int VerticesPerSide = 9;
@@ -63,34 +63,27 @@ public sealed class LandBlock : IDatRecord<LandBlock>
     public byte GetHeight(int x, int y) => Height[VertexIndex(x, y)];
     public void SetHeight(int x, int y, byte heightIndex) => Height[VertexIndex(x, y)] = heightIndex;
 
-    public static LandBlock Read(ref DatReader reader)
-    {
-        var block = new LandBlock
-        {
-            Id = reader.ReadUInt32("LandBlock id"),
-            HasObjects = reader.ReadUInt32("LandBlock HasObjects"),
-        };
-        var terrain = block.Terrain;
-        for (int i = 0; i < VertexCount; i++)
-            terrain[i] = reader.ReadUInt16("LandBlock terrain word");
-        reader.ReadBytes(VertexCount, "LandBlock height indices").CopyTo(block.Height);
-        reader.Align4();
-        return block;
-    }
+    public static LandBlock Read(ref DatReader reader) => DatTransfer.Read<LandBlock>(ref reader);
 
-    /// <summary>Writes the 252-byte payload. The writer must start at a multiple of 4 (a fresh writer does).</summary>
-    public void Write(DatWriter writer)
+    /// <summary>Writes the payload. Throws <see cref="ArgumentException"/> unless both arrays have 81 entries.</summary>
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: u32 id, u32 HasObjects, 81 u16 terrain words, 81 height bytes, pad to 4 (252 bytes).</summary>
+    static LandBlock IDatTransferable<LandBlock>.Transfer(ref DatTransfer t, LandBlock? value)
     {
-        ArgumentNullException.ThrowIfNull(writer);
-        if (Terrain is null || Terrain.Length != VertexCount)
-            throw new ArgumentException($"LandBlock.Terrain must have exactly {VertexCount} entries, has {Terrain?.Length ?? 0}", nameof(writer));
-        if (Height is null || Height.Length != VertexCount)
-            throw new ArgumentException($"LandBlock.Height must have exactly {VertexCount} entries, has {Height?.Length ?? 0}", nameof(writer));
-        writer.WriteUInt32(Id);
-        writer.WriteUInt32(HasObjects);
-        foreach (var word in Terrain)
-            writer.WriteUInt16(word);
-        writer.WriteBytes(Height);
-        writer.Align4();
+        var block = value ?? new LandBlock();
+        if (t.IsWriting)
+        {
+            if (block.Terrain is null || block.Terrain.Length != VertexCount)
+                throw new ArgumentException($"LandBlock.Terrain must have exactly {VertexCount} entries, has {block.Terrain?.Length ?? 0}", "writer");
+            if (block.Height is null || block.Height.Length != VertexCount)
+                throw new ArgumentException($"LandBlock.Height must have exactly {VertexCount} entries, has {block.Height?.Length ?? 0}", "writer");
+        }
+        block.Id = t.U32(block.Id, "LandBlock id");
+        block.HasObjects = t.U32(block.HasObjects, "LandBlock HasObjects");
+        t.FixedU16s(block.Terrain, "LandBlock terrain words");
+        t.FixedBytes(block.Height, "LandBlock height indices");
+        t.Align4();
+        return block;
     }
 }

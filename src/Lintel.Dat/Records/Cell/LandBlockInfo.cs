@@ -8,7 +8,7 @@ namespace Lintel.Dat.Records;
 /// static objects, u16 building count, u16 pack mask, buildings, then the restriction table iff pack-mask
 /// bit 0 is set (u16 count, u16 bucket count, count × (u32 key, u32 value)).
 /// </summary>
-public sealed class LandBlockInfo : IDatRecord<LandBlockInfo>
+public sealed class LandBlockInfo : IDatRecord<LandBlockInfo>, IDatTransferable<LandBlockInfo>
 {
     /// <summary>The bucket count the game (and DRW) uses for restriction tables.</summary>
     public const ushort DefaultRestrictionBucketCount = 8;
@@ -52,78 +52,48 @@ public sealed class LandBlockInfo : IDatRecord<LandBlockInfo>
         return CellDatIds.CellId(Id, (ushort)(CellDatIds.FirstEnvCellPart + index));
     }
 
-    public static LandBlockInfo Read(ref DatReader reader)
+    public static LandBlockInfo Read(ref DatReader reader) => DatTransfer.Read<LandBlockInfo>(ref reader);
+
+    /// <summary>
+    /// Writes the payload. Throws <see cref="ArgumentException"/> when a count does not fit its field or when
+    /// restriction entries are present without pack-mask bit 0 (they would be silently lost).
+    /// </summary>
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>
+    /// The layout: u32 id, u32 NumCells, u32-counted statics, u16 building count, u16 pack mask, the buildings, then
+    /// (pack-mask bit 0) the restriction table: u16 count, u16 bucket count, (u32 key, u32 value) pairs.
+    /// </summary>
+    static LandBlockInfo IDatTransferable<LandBlockInfo>.Transfer(ref DatTransfer t, LandBlockInfo? value)
     {
-        var info = new LandBlockInfo
+        var info = value ?? new LandBlockInfo();
+        if (t.IsWriting)
         {
-            Id = reader.ReadUInt32("LandBlockInfo id"),
-            NumCells = reader.ReadUInt32("LandBlockInfo NumCells"),
-        };
+            int buildings = info.Buildings?.Count ?? 0, restrictions = info.Restrictions?.Count ?? 0;
+            if (buildings > ushort.MaxValue)
+                throw new ArgumentException($"LandBlockInfo 0x{info.Id:X8}: {buildings} buildings, the u16 count holds at most 65535");
+            if (restrictions > ushort.MaxValue)
+                throw new ArgumentException($"LandBlockInfo 0x{info.Id:X8}: {restrictions} restriction entries, the u16 count holds at most 65535");
+            if (!info.HasRestrictionTable && restrictions != 0)
+                throw new ArgumentException($"LandBlockInfo 0x{info.Id:X8}: {restrictions} restriction entries but pack-mask bit 0 is clear");
+        }
+        info.Id = t.U32(info.Id, "LandBlockInfo id");
+        info.NumCells = t.U32(info.NumCells, "LandBlockInfo NumCells");
+        int numObjects = t.Count32(info.Objects?.Count ?? 0, Stab.Size, "LandBlockInfo static-object count");
+        info.Objects = t.List(info.Objects, numObjects);
 
-        int numObjects = reader.ReadCount32(Stab.Size, "LandBlockInfo static-object count");
-        var objects = new List<Stab>(numObjects);
-        for (int i = 0; i < numObjects; i++)
-            objects.Add(Stab.Read(ref reader));
-        info.Objects = objects;
-
-        int numBuildings = reader.ReadUInt16("LandBlockInfo building count");
-        info.PackMask = reader.ReadUInt16("LandBlockInfo pack mask");
-        reader.CheckCount(numBuildings, BuildInfo.MinSize, "LandBlockInfo buildings");
-        var buildings = new List<BuildInfo>(numBuildings);
-        for (int i = 0; i < numBuildings; i++)
-            buildings.Add(BuildInfo.Read(ref reader));
-        info.Buildings = buildings;
+        int numBuildings = t.U16((ushort)(info.Buildings?.Count ?? 0), "LandBlockInfo building count");
+        info.PackMask = t.U16(info.PackMask, "LandBlockInfo pack mask");
+        numBuildings = t.CheckCount(numBuildings, BuildInfo.MinSize, "LandBlockInfo buildings");
+        info.Buildings = t.List(info.Buildings, numBuildings);
 
         if (info.HasRestrictionTable)
         {
-            int n = reader.ReadUInt16("restriction table count");
-            info.RestrictionBucketCount = reader.ReadUInt16("restriction table bucket count");
-            reader.CheckCount(n, RestrictionEntry.Size, "restriction table entries");
-            var entries = new List<RestrictionEntry>(n);
-            for (int i = 0; i < n; i++)
-                entries.Add(new RestrictionEntry(reader.ReadUInt32("restriction key"), reader.ReadUInt32("restriction value")));
-            info.Restrictions = entries;
+            int n = t.U16((ushort)(info.Restrictions?.Count ?? 0), "restriction table count");
+            info.RestrictionBucketCount = t.U16(info.RestrictionBucketCount, "restriction table bucket count");
+            n = t.CheckCount(n, RestrictionEntry.Size, "restriction table entries");
+            info.Restrictions = t.List(info.Restrictions, n);
         }
-
         return info;
-    }
-
-    /// <summary>
-    /// Writes the payload; the writer must start at a multiple of 4 (a fresh writer does) because building
-    /// portals pad relative to the payload start. Throws <see cref="ArgumentException"/> when a count does not
-    /// fit its field or restriction entries exist while pack-mask bit 0 is clear.
-    /// </summary>
-    public void Write(DatWriter writer)
-    {
-        ArgumentNullException.ThrowIfNull(writer);
-        var objects = Objects ?? [];
-        var buildings = Buildings ?? [];
-        var restrictions = Restrictions ?? [];
-        if (buildings.Count > ushort.MaxValue)
-            throw new ArgumentException($"LandBlockInfo 0x{Id:X8}: {buildings.Count} buildings, the u16 count holds at most 65535");
-        if (restrictions.Count > ushort.MaxValue)
-            throw new ArgumentException($"LandBlockInfo 0x{Id:X8}: {restrictions.Count} restriction entries, the u16 count holds at most 65535");
-        if (!HasRestrictionTable && restrictions.Count != 0)
-            throw new ArgumentException($"LandBlockInfo 0x{Id:X8}: {restrictions.Count} restriction entries but pack-mask bit 0 is clear");
-
-        writer.WriteUInt32(Id);
-        writer.WriteUInt32(NumCells);
-        writer.WriteUInt32((uint)objects.Count);
-        foreach (var o in objects)
-            o.Write(writer);
-        writer.WriteUInt16((ushort)buildings.Count);
-        writer.WriteUInt16(PackMask);
-        foreach (var b in buildings)
-            b.Write(writer);
-        if (HasRestrictionTable)
-        {
-            writer.WriteUInt16((ushort)restrictions.Count);
-            writer.WriteUInt16(RestrictionBucketCount);
-            foreach (var r in restrictions)
-            {
-                writer.WriteUInt32(r.Key);
-                writer.WriteUInt32(r.Value);
-            }
-        }
     }
 }

@@ -6,7 +6,7 @@ namespace Lintel.Dat.Records;
 /// A static object placement (32 bytes): full model id (0x01…… GfxObj or 0x02…… Setup), then a Frame in
 /// landblock-local coordinates. Used by <see cref="LandBlockInfo"/> and <see cref="EnvCell"/>.
 /// </summary>
-public sealed class Stab
+public sealed class Stab : IDatTransferable<Stab>
 {
     /// <summary>Serialised size.</summary>
     public const int Size = 32;
@@ -25,12 +25,16 @@ public sealed class Stab
     /// <summary>Placement (landblock-local metres; quaternion stored W, X, Y, Z).</summary>
     public Frame Frame { get; set; } = Frame.Identity;
 
-    public static Stab Read(ref DatReader reader) => new(reader.ReadUInt32("stab id"), reader.ReadFrame());
+    public static Stab Read(ref DatReader reader) => DatTransfer.Read<Stab>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: u32 id, Frame (32 bytes).</summary>
+    static Stab IDatTransferable<Stab>.Transfer(ref DatTransfer t, Stab? value)
     {
-        ArgumentNullException.ThrowIfNull(writer);
-        writer.WriteUInt32(Id);
-        writer.WriteFrame(Frame);
+        var s = value ?? new Stab();
+        s.Id = t.U32(s.Id, "stab id");
+        s.Frame = t.Frame(s.Frame, "stab frame");
+        return s;
     }
 }

@@ -63,38 +63,72 @@ public sealed class BspNode
     /// <summary>Reads a whole tree of the given kind.</summary>
     public static BspNode Read(ref DatReader r, BspTreeKind kind)
     {
-        CheckKind(kind);
-        return ReadNode(ref r, kind, 1);
+        var t = DatTransfer.Reading(r);
+        var node = Transfer(ref t, null, kind);
+        r = t.Reader;
+        return node;
     }
 
-    private static BspNode ReadNode(ref DatReader r, BspTreeKind kind, int depth)
+    /// <summary>Writes this node and its subtree in the encoding of the given tree kind.</summary>
+    public void Write(DatWriter w, BspTreeKind kind)
+    {
+        var t = DatTransfer.Writing(w);
+        Transfer(ref t, this, kind);
+    }
+
+    /// <summary>A whole tree of the given kind: read (a new tree) or written (<paramref name="tree"/>).</summary>
+    internal static BspNode Transfer(ref DatTransfer t, BspNode? tree, BspTreeKind kind)
+    {
+        CheckKind(kind);
+        return TransferNode(ref t, tree, kind, 1);
+    }
+
+    /// <summary>
+    /// One node and its subtree. The layout: u32 tag; a leaf: i32 leaf index, and in a physics tree i32 solid, sphere,
+    /// u32-counted u16 polygon ids. An inner node: plane, the children its tag has (positive first); then nothing
+    /// in a cell tree; in a drawing tree a PORT node: sphere, u32 polygon count, u32 portal count, the polygon ids,
+    /// the (u16 polygon, u16 portal) refs; any other: sphere, and in a drawing tree u32-counted u16 polygon ids.
+    /// </summary>
+    private static BspNode TransferNode(ref DatTransfer t, BspNode? value, BspTreeKind kind, int depth)
     {
         if (depth > MaxDepth)
-            throw r.Error($"a BSP tree at most {MaxDepth} levels deep, but the nesting goes deeper");
-        int tagOffset = r.Position;
-        uint tag = r.ReadUInt32("BSP node tag");
-        var node = new BspNode { Tag = tag };
+        {
+            throw t.IsReading
+                ? t.Error($"a BSP tree at most {MaxDepth} levels deep, but the nesting goes deeper")
+                : new InvalidOperationException($"BSP tree deeper than {MaxDepth} levels (or cyclic)");
+        }
+        int tagOffset = t.Position;
+        var node = value ?? new BspNode();
+        uint tag = node.Tag = t.U32(node.Tag, "BSP node tag");
 
         if (tag == BspTag.LEAF)
         {
-            node.LeafIndex = r.ReadInt32("BSP leaf index");
+            node.LeafIndex = t.I32(node.LeafIndex, "BSP leaf index");
             if (kind == BspTreeKind.Physics)
             {
-                node.Solid = r.ReadInt32("BSP leaf solid");
-                node.BoundingSphere = GeometryIO.ReadSphere(ref r, "BSP bounding sphere");
-                node.PolygonIds = ReadPolygonIds(ref r);
+                node.Solid = t.I32(node.Solid, "BSP leaf solid");
+                node.BoundingSphere = t.Sphere(node.BoundingSphere, "BSP bounding sphere");
+                node.PolygonIds = TransferPolygonIds(ref t, node.PolygonIds);
             }
             return node;
         }
 
         if (!BspTag.IsKnown(tag))
+        {
+            if (t.IsWriting) throw new InvalidOperationException($"unknown BSP node tag 0x{tag:X8} (\"{BspTag.ToAscii(tag)}\")");
             throw new DatFormatException(
                 $"a BSP node tag (BPnn, BPIn, BpIN, BpnN, BPIN, BPnN, BPOL, BPFL, LEAF, PORT), found 0x{tag:X8} (\"{BspTag.ToAscii(tag)}\")",
-                recordId: r.RecordId, payloadOffset: tagOffset);
+                recordId: t.RecordId, payloadOffset: tagOffset);
+        }
+        if (t.IsWriting)
+        {
+            node.CheckChild(node.PositiveChild, BspTag.HasPositiveChild(tag), "positive");
+            node.CheckChild(node.NegativeChild, BspTag.HasNegativeChild(tag), "negative");
+        }
 
-        node.SplittingPlane = GeometryIO.ReadPlane(ref r, "BSP splitting plane");
-        if (BspTag.HasPositiveChild(tag)) node.PositiveChild = ReadNode(ref r, kind, depth + 1);
-        if (BspTag.HasNegativeChild(tag)) node.NegativeChild = ReadNode(ref r, kind, depth + 1);
+        node.SplittingPlane = t.Plane(node.SplittingPlane, "BSP splitting plane");
+        if (BspTag.HasPositiveChild(tag)) node.PositiveChild = TransferNode(ref t, node.PositiveChild, kind, depth + 1);
+        if (BspTag.HasNegativeChild(tag)) node.NegativeChild = TransferNode(ref t, node.NegativeChild, kind, depth + 1);
 
         if (kind == BspTreeKind.Cell) return node;
 
@@ -102,91 +136,25 @@ public sealed class BspNode
         {
             if (kind == BspTreeKind.Drawing)
             {
-                node.BoundingSphere = GeometryIO.ReadSphere(ref r, "BSP bounding sphere");
-                int numPolys = r.ReadCount32(2, "BSP portal polygon count");
-                int numPortals = r.ReadCount32(4, "BSP portal ref count");
-                node.PolygonIds = GeometryIO.ReadUInt16List(ref r, numPolys, "BSP portal polygon ids");
-                numPortals = r.CheckCount(numPortals, 4, "BSP portal refs");
-                var portals = new List<BspPortalRef>(numPortals);
-                for (int i = 0; i < numPortals; i++)
-                    portals.Add(new BspPortalRef(r.ReadUInt16("portal polygon id"), r.ReadUInt16("portal index")));
-                node.Portals = portals;
+                node.BoundingSphere = t.Sphere(node.BoundingSphere, "BSP bounding sphere");
+                int numPolys = t.Count32(node.PolygonIds?.Count ?? 0, 2, "BSP portal polygon count");
+                int numPortals = t.Count32(node.Portals?.Count ?? 0, 4, "BSP portal ref count");
+                node.PolygonIds = t.U16s(node.PolygonIds, numPolys, "BSP portal polygon ids");
+                node.Portals = t.List(node.Portals, t.CheckCount(numPortals, 4, "BSP portal refs"));
             }
             return node;
         }
 
-        node.BoundingSphere = GeometryIO.ReadSphere(ref r, "BSP bounding sphere");
+        node.BoundingSphere = t.Sphere(node.BoundingSphere, "BSP bounding sphere");
         if (kind == BspTreeKind.Drawing)
-            node.PolygonIds = ReadPolygonIds(ref r);
+            node.PolygonIds = TransferPolygonIds(ref t, node.PolygonIds);
         return node;
     }
 
-    private static List<ushort> ReadPolygonIds(ref DatReader r)
+    private static List<ushort> TransferPolygonIds(ref DatTransfer t, List<ushort>? ids)
     {
-        int n = r.ReadCount32(2, "BSP polygon count");
-        return GeometryIO.ReadUInt16List(ref r, n, "BSP polygon ids");
-    }
-
-    /// <summary>Writes this node and its subtree in the encoding of the given tree kind.</summary>
-    public void Write(DatWriter w, BspTreeKind kind)
-    {
-        CheckKind(kind);
-        WriteNode(w, kind, 1);
-    }
-
-    private void WriteNode(DatWriter w, BspTreeKind kind, int depth)
-    {
-        if (depth > MaxDepth)
-            throw new InvalidOperationException($"BSP tree deeper than {MaxDepth} levels (or cyclic)");
-        w.WriteUInt32(Tag);
-
-        if (Tag == BspTag.LEAF)
-        {
-            w.WriteInt32(LeafIndex);
-            if (kind == BspTreeKind.Physics)
-            {
-                w.WriteInt32(Solid);
-                w.WriteSphere(BoundingSphere);
-                w.WriteUInt32((uint)PolygonIds.Count);
-                GeometryIO.WriteUInt16List(w, PolygonIds);
-            }
-            return;
-        }
-
-        if (!BspTag.IsKnown(Tag))
-            throw new InvalidOperationException($"unknown BSP node tag 0x{Tag:X8} (\"{BspTag.ToAscii(Tag)}\")");
-        CheckChild(PositiveChild, BspTag.HasPositiveChild(Tag), "positive");
-        CheckChild(NegativeChild, BspTag.HasNegativeChild(Tag), "negative");
-
-        w.WritePlane(SplittingPlane);
-        PositiveChild?.WriteNode(w, kind, depth + 1);
-        NegativeChild?.WriteNode(w, kind, depth + 1);
-
-        if (kind == BspTreeKind.Cell) return;
-
-        if (Tag == BspTag.PORT)
-        {
-            if (kind == BspTreeKind.Drawing)
-            {
-                w.WriteSphere(BoundingSphere);
-                w.WriteUInt32((uint)PolygonIds.Count);
-                w.WriteUInt32((uint)Portals.Count);
-                GeometryIO.WriteUInt16List(w, PolygonIds);
-                foreach (var p in Portals)
-                {
-                    w.WriteUInt16(p.PolygonId);
-                    w.WriteUInt16(p.PortalIndex);
-                }
-            }
-            return;
-        }
-
-        w.WriteSphere(BoundingSphere);
-        if (kind == BspTreeKind.Drawing)
-        {
-            w.WriteUInt32((uint)PolygonIds.Count);
-            GeometryIO.WriteUInt16List(w, PolygonIds);
-        }
+        int n = t.Count32(ids?.Count ?? 0, 2, "BSP polygon count");
+        return t.U16s(ids, n, "BSP polygon ids");
     }
 
     private void CheckChild(BspNode? child, bool expected, string side)

@@ -9,7 +9,7 @@ namespace Lintel.Dat.Records;
 /// × (u16 id, Polygon), physics BSP, u32 hasDrawingBSP, the drawing BSP if that is non-zero, pad4.
 /// Padding is relative to the start of the record payload.
 /// </summary>
-public sealed class CellStruct
+public sealed class CellStruct : IDatTransferable<CellStruct>
 {
     /// <summary>Smallest encoding: counts, empty vertex array, minimal cell and physics trees, the flag.</summary>
     public static readonly int MinSize =
@@ -49,41 +49,55 @@ public sealed class CellStruct
     /// <summary>Reads a CellStruct body (without its key; <see cref="Id"/> is left 0).</summary>
     public static CellStruct Read(ref DatReader r)
     {
-        int numPolygons = r.ReadCount32(Polygon.MinKeyedSize, "CellStruct polygon count");
-        int numPhysics = r.ReadCount32(Polygon.MinKeyedSize, "CellStruct physics polygon count");
-        int numPortals = r.ReadCount32(2, "CellStruct portal count");
-        var c = new CellStruct { Vertices = VertexArray.Read(ref r) };
-        c.Polygons = Polygon.ReadKeyedList(ref r, numPolygons, "CellStruct polygons");
-        c.PortalPolygonIds = GeometryIO.ReadUInt16List(ref r, numPortals, "CellStruct portal polygon ids");
-        r.Align4();
-        c.CellBsp = BspNode.Read(ref r, BspTreeKind.Cell);
-        c.PhysicsPolygons = Polygon.ReadKeyedList(ref r, numPhysics, "CellStruct physics polygons");
-        c.PhysicsBsp = BspNode.Read(ref r, BspTreeKind.Physics);
-        c.DrawingBspFlag = r.ReadUInt32("CellStruct hasDrawingBSP");
-        if (c.DrawingBspFlag != 0)
-            c.DrawingBsp = BspNode.Read(ref r, BspTreeKind.Drawing);
-        r.Align4();
+        var t = DatTransfer.Reading(r);
+        var c = TransferBody(ref t, null);
+        r = t.Reader;
         return c;
     }
 
     /// <summary>Writes the CellStruct body (without its key), zero padding included.</summary>
     public void Write(DatWriter w)
     {
-        if ((DrawingBspFlag != 0) != (DrawingBsp != null))
+        var t = DatTransfer.Writing(w);
+        TransferBody(ref t, this);
+    }
+
+    /// <summary>
+    /// The layout: u32 polygon, physics polygon and portal counts, the vertex array, the keyed polygons, the u16 portal
+    /// polygon ids, pad to 4, the cell BSP, the keyed physics polygons, the physics BSP, u32 drawing-BSP flag, the
+    /// drawing BSP when the flag is non-zero, pad to 4.
+    /// </summary>
+    private static CellStruct TransferBody(ref DatTransfer t, CellStruct? value)
+    {
+        var c = value ?? new CellStruct();
+        if (t.IsWriting && (c.DrawingBspFlag != 0) != (c.DrawingBsp != null))
+        {
             throw new InvalidOperationException(
-                $"CellStruct {Id}: DrawingBspFlag is {DrawingBspFlag} but DrawingBsp is {(DrawingBsp == null ? "null" : "set")}");
-        w.WriteUInt32((uint)Polygons.Count);
-        w.WriteUInt32((uint)PhysicsPolygons.Count);
-        w.WriteUInt32((uint)PortalPolygonIds.Count);
-        Vertices.Write(w);
-        Polygon.WriteKeyedList(w, Polygons);
-        GeometryIO.WriteUInt16List(w, PortalPolygonIds);
-        w.Align4();
-        CellBsp.Write(w, BspTreeKind.Cell);
-        Polygon.WriteKeyedList(w, PhysicsPolygons);
-        PhysicsBsp.Write(w, BspTreeKind.Physics);
-        w.WriteUInt32(DrawingBspFlag);
-        DrawingBsp?.Write(w, BspTreeKind.Drawing);
-        w.Align4();
+                $"CellStruct {c.Id}: DrawingBspFlag is {c.DrawingBspFlag} but DrawingBsp is {(c.DrawingBsp == null ? "null" : "set")}");
+        }
+        int numPolygons = t.Count32(c.Polygons?.Count ?? 0, Polygon.MinKeyedSize, "CellStruct polygon count");
+        int numPhysics = t.Count32(c.PhysicsPolygons?.Count ?? 0, Polygon.MinKeyedSize, "CellStruct physics polygon count");
+        int numPortals = t.Count32(c.PortalPolygonIds?.Count ?? 0, 2, "CellStruct portal count");
+        c.Vertices = t.Item(c.Vertices);
+        c.Polygons = t.List(c.Polygons, t.CheckCount(numPolygons, Polygon.MinKeyedSize, "CellStruct polygons"));
+        c.PortalPolygonIds = t.U16s(c.PortalPolygonIds, numPortals, "CellStruct portal polygon ids");
+        t.Align4();
+        c.CellBsp = BspNode.Transfer(ref t, c.CellBsp, BspTreeKind.Cell);
+        c.PhysicsPolygons = t.List(c.PhysicsPolygons, t.CheckCount(numPhysics, Polygon.MinKeyedSize, "CellStruct physics polygons"));
+        c.PhysicsBsp = BspNode.Transfer(ref t, c.PhysicsBsp, BspTreeKind.Physics);
+        c.DrawingBspFlag = t.U32(c.DrawingBspFlag, "CellStruct hasDrawingBSP");
+        if (c.DrawingBspFlag != 0)
+            c.DrawingBsp = BspNode.Transfer(ref t, c.DrawingBsp, BspTreeKind.Drawing);
+        t.Align4();
+        return c;
+    }
+
+    /// <summary>A CellStruct as an Environment stores it: u32 key (<see cref="Id"/>), then the body.</summary>
+    static CellStruct IDatTransferable<CellStruct>.Transfer(ref DatTransfer t, CellStruct? value)
+    {
+        uint key = t.U32(value?.Id ?? 0, "cell struct key");
+        var c = TransferBody(ref t, value);
+        c.Id = key;
+        return c;
     }
 }

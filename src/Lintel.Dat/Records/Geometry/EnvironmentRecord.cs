@@ -8,7 +8,7 @@ namespace Lintel.Dat.Records;
 /// (EnvCell.EnvironmentId widened with 0x0D000000, EnvCell.CellStructure = the key). Named
 /// <c>EnvironmentRecord</c> to avoid clashing with <see cref="System.Environment"/>.
 /// </summary>
-public sealed class EnvironmentRecord : IDatRecord<EnvironmentRecord>
+public sealed class EnvironmentRecord : IDatRecord<EnvironmentRecord>, IDatTransferable<EnvironmentRecord>
 {
     /// <summary>The first id of the Environment range.</summary>
     public const uint IdPrefix = 0x0D000000;
@@ -21,30 +21,17 @@ public sealed class EnvironmentRecord : IDatRecord<EnvironmentRecord>
     /// <summary>The cell structure with the given key, or null.</summary>
     public CellStruct? FindCellStruct(uint key) => CellStructs.FindById(key);
 
-    public static EnvironmentRecord Read(ref DatReader reader)
-    {
-        var env = new EnvironmentRecord { Id = reader.ReadUInt32("Environment id") };
-        int count = reader.ReadCount32(4 + CellStruct.MinSize, "Environment cell struct count");
-        var list = new List<CellStruct>(count);
-        for (int i = 0; i < count; i++)
-        {
-            uint key = reader.ReadUInt32("cell struct key");
-            var c = CellStruct.Read(ref reader);
-            c.Id = key;
-            list.Add(c);
-        }
-        env.CellStructs = list;
-        return env;
-    }
+    public static EnvironmentRecord Read(ref DatReader reader) => DatTransfer.Read<EnvironmentRecord>(ref reader);
 
-    public void Write(DatWriter writer)
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>The layout: u32 id, u32 count, then each CellStruct keyed by its u32 key.</summary>
+    static EnvironmentRecord IDatTransferable<EnvironmentRecord>.Transfer(ref DatTransfer t, EnvironmentRecord? value)
     {
-        writer.WriteUInt32(Id);
-        writer.WriteUInt32((uint)CellStructs.Count);
-        foreach (var c in CellStructs)
-        {
-            writer.WriteUInt32(c.Id);
-            c.Write(writer);
-        }
+        var env = value ?? new EnvironmentRecord();
+        env.Id = t.U32(env.Id, "Environment id");
+        int count = t.Count32(env.CellStructs?.Count ?? 0, 4 + CellStruct.MinSize, "Environment cell struct count");
+        env.CellStructs = t.List(env.CellStructs, count);
+        return env;
     }
 }

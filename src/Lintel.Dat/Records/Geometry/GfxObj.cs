@@ -9,7 +9,7 @@ namespace Lintel.Dat.Records;
 /// if Flags &amp; 0x1: CompressedUInt m, m × (u16 id, Polygon), physics BSP; Vector3 sort center; if Flags &amp; 0x2:
 /// CompressedUInt k, k × (u16 id, Polygon), drawing BSP; if Flags &amp; 0x8: u32 DIDDegrade.
 /// </summary>
-public sealed class GfxObj : IDatRecord<GfxObj>
+public sealed class GfxObj : IDatRecord<GfxObj>, IDatTransferable<GfxObj>
 {
     /// <summary>The first id of the GfxObj range.</summary>
     public const uint IdPrefix = 0x01000000;
@@ -58,38 +58,44 @@ public sealed class GfxObj : IDatRecord<GfxObj>
 
     public Polygon? FindPhysicsPolygon(ushort id) => PhysicsPolygons.FindById(id);
 
-    public static GfxObj Read(ref DatReader reader)
+    public static GfxObj Read(ref DatReader reader) => DatTransfer.Read<GfxObj>(ref reader);
+
+    /// <summary>Writes the payload. Throws when the optional parts do not match their flags (they would be lost or invented).</summary>
+    public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
+
+    /// <summary>
+    /// The layout: u32 id, u32 flags, compressed-counted u32 surfaces, the vertex array; flag 0x1: compressed-counted
+    /// keyed physics polygons and the physics BSP; Vector3 sort centre; flag 0x2: compressed-counted keyed polygons and
+    /// the drawing BSP; flag 0x8: u32 DIDDegrade.
+    /// </summary>
+    static GfxObj IDatTransferable<GfxObj>.Transfer(ref DatTransfer t, GfxObj? value)
     {
-        var g = new GfxObj
-        {
-            Id = reader.ReadUInt32("GfxObj id"),
-            Flags = reader.ReadUInt32("GfxObj flags"),
-        };
-        int numSurfaces = reader.ReadCountCompressed(4, "GfxObj surface count");
-        var surfaces = new List<uint>(numSurfaces);
-        for (int i = 0; i < numSurfaces; i++)
-            surfaces.Add(reader.ReadUInt32("GfxObj surface id"));
-        g.Surfaces = surfaces;
-        g.Vertices = VertexArray.Read(ref reader);
+        var g = value ?? new GfxObj();
+        if (t.IsWriting) g.CheckWritable();
+        g.Id = t.U32(g.Id, "GfxObj id");
+        g.Flags = t.U32(g.Flags, "GfxObj flags");
+        int numSurfaces = t.CountCompressed(g.Surfaces?.Count ?? 0, 4, "GfxObj surface count");
+        g.Surfaces = t.U32s(g.Surfaces, numSurfaces, "GfxObj surface ids");
+        g.Vertices = t.Item(g.Vertices);
         if ((g.Flags & FlagHasPhysics) != 0)
         {
-            int n = reader.ReadCountCompressed(Polygon.MinKeyedSize, "GfxObj physics polygon count");
-            g.PhysicsPolygons = Polygon.ReadKeyedList(ref reader, n, "GfxObj physics polygons");
-            g.PhysicsBsp = BspNode.Read(ref reader, BspTreeKind.Physics);
+            int n = t.CountCompressed(g.PhysicsPolygons?.Count ?? 0, Polygon.MinKeyedSize, "GfxObj physics polygon count");
+            g.PhysicsPolygons = t.List(g.PhysicsPolygons, n);
+            g.PhysicsBsp = BspNode.Transfer(ref t, g.PhysicsBsp, BspTreeKind.Physics);
         }
-        g.SortCenter = reader.ReadVector3();
+        g.SortCenter = t.Vector3(g.SortCenter, "GfxObj sort centre");
         if ((g.Flags & FlagHasDrawing) != 0)
         {
-            int n = reader.ReadCountCompressed(Polygon.MinKeyedSize, "GfxObj polygon count");
-            g.Polygons = Polygon.ReadKeyedList(ref reader, n, "GfxObj polygons");
-            g.DrawingBsp = BspNode.Read(ref reader, BspTreeKind.Drawing);
+            int n = t.CountCompressed(g.Polygons?.Count ?? 0, Polygon.MinKeyedSize, "GfxObj polygon count");
+            g.Polygons = t.List(g.Polygons, n);
+            g.DrawingBsp = BspNode.Transfer(ref t, g.DrawingBsp, BspTreeKind.Drawing);
         }
         if ((g.Flags & FlagHasDidDegrade) != 0)
-            g.DidDegrade = reader.ReadUInt32("GfxObj DIDDegrade");
+            g.DidDegrade = t.U32(g.DidDegrade, "GfxObj DIDDegrade");
         return g;
     }
 
-    public void Write(DatWriter writer)
+    private void CheckWritable()
     {
         bool physics = (Flags & FlagHasPhysics) != 0, drawing = (Flags & FlagHasDrawing) != 0;
         if (physics != (PhysicsBsp != null) || (!physics && PhysicsPolygons.Count != 0))
@@ -98,27 +104,5 @@ public sealed class GfxObj : IDatRecord<GfxObj>
             throw new InvalidOperationException($"GfxObj 0x{Id:X8}: drawing data does not match flag 0x2 in flags 0x{Flags:X}");
         if ((Flags & FlagHasDidDegrade) == 0 && DidDegrade != 0)
             throw new InvalidOperationException($"GfxObj 0x{Id:X8}: DidDegrade is set but flag 0x8 is clear");
-
-        writer.WriteUInt32(Id);
-        writer.WriteUInt32(Flags);
-        writer.WriteCompressedUInt((uint)Surfaces.Count);
-        foreach (var s in Surfaces)
-            writer.WriteUInt32(s);
-        Vertices.Write(writer);
-        if (physics)
-        {
-            writer.WriteCompressedUInt((uint)PhysicsPolygons.Count);
-            Polygon.WriteKeyedList(writer, PhysicsPolygons);
-            PhysicsBsp!.Write(writer, BspTreeKind.Physics);
-        }
-        writer.WriteVector3(SortCenter);
-        if (drawing)
-        {
-            writer.WriteCompressedUInt((uint)Polygons.Count);
-            Polygon.WriteKeyedList(writer, Polygons);
-            DrawingBsp!.Write(writer, BspTreeKind.Drawing);
-        }
-        if ((Flags & FlagHasDidDegrade) != 0)
-            writer.WriteUInt32(DidDegrade);
     }
 }

@@ -1,4 +1,3 @@
-using System.Buffers.Binary;
 using System.Text.Json.Serialization;
 using Lintel.Dat.IO;
 
@@ -12,7 +11,7 @@ namespace Lintel.Dat.Records;
 /// <see cref="StipplingNoNeg"/>. Inside a polygon list each polygon is preceded by its u16 <see cref="Id"/>.
 /// The plane is not stored; compute it from the vertices.
 /// </summary>
-public sealed class Polygon
+public sealed class Polygon : IDatTransferable<Polygon>
 {
     /// <summary>Stippling bit: positive side stippled.</summary>
     public const byte StipplingPositive = 0x01;
@@ -80,46 +79,58 @@ public sealed class Polygon
 
     private static bool HasNeg(byte stippling, int sides) => sides == SidesClockwise && (stippling & StipplingNoNeg) == 0;
 
-    /// <summary>Reads a polygon body (without its key; <see cref="Id"/> is left 0).</summary>
+    /// <summary>Reads one polygon (without its u16 key).</summary>
     public static Polygon Read(ref DatReader r)
     {
-        var head = r.ReadBytes(MinSize, "polygon header");
-        int n = r.CheckCount(head[0], 2, "polygon vertex count");
-        byte stippling = head[1];
-        int sides = BinaryPrimitives.ReadInt32LittleEndian(head.Slice(2));
-        bool hasPos = HasPos(stippling), hasNeg = HasNeg(stippling, sides);
-        // Vertex ids and the UV index lists in one bounds-checked span.
-        int length = 2 * n + (hasPos ? n : 0) + (hasNeg ? n : 0);
-        var body = r.ReadBytes(length, "polygon vertex ids and UV indices");
-        var p = new Polygon
-        {
-            Stippling = stippling,
-            SidesType = sides,
-            PosSurface = BinaryPrimitives.ReadInt16LittleEndian(head.Slice(6)),
-            NegSurface = BinaryPrimitives.ReadInt16LittleEndian(head.Slice(8)),
-            VertexIds = GeometryIO.DecodeUInt16List(body.Slice(0, 2 * n)),
-            PosUVIndices = hasPos ? [.. body.Slice(2 * n, n)] : [],
-            NegUVIndices = hasNeg ? [.. body.Slice(hasPos ? 3 * n : 2 * n, n)] : [],
-        };
+        var t = DatTransfer.Reading(r);
+        var p = TransferBody(ref t, null);
+        r = t.Reader;
         return p;
     }
 
-    /// <summary>Writes the polygon body (without its key). Throws if the lists disagree with the flags.</summary>
+    /// <summary>Writes one polygon (without its u16 key). Throws when the counts or UV lists do not fit the polygon's stippling.</summary>
     public void Write(DatWriter w)
+    {
+        var t = DatTransfer.Writing(w);
+        TransferBody(ref t, this);
+    }
+
+    /// <summary>
+    /// The layout: u8 vertex count, u8 stippling, i32 sides type, i16 pos surface, i16 neg surface, the u16 vertex
+    /// ids, then one u8 UV index per vertex for the positive side (unless NoPos) and for the negative side (only
+    /// when the sides type is clockwise and not NoNeg). No padding.
+    /// </summary>
+    private static Polygon TransferBody(ref DatTransfer t, Polygon? value)
+    {
+        var p = value ?? new Polygon();
+        if (t.IsWriting) p.CheckWritable();
+        int n = t.U8((byte)(p.VertexIds?.Count ?? 0), "polygon vertex count");
+        p.Stippling = t.U8(p.Stippling, "polygon stippling");
+        p.SidesType = t.I32(p.SidesType, "polygon sides type");
+        p.PosSurface = t.I16(p.PosSurface, "polygon positive surface");
+        p.NegSurface = t.I16(p.NegSurface, "polygon negative surface");
+        p.VertexIds = t.U16s(p.VertexIds, n, "polygon vertex ids");
+        if (p.HasPosUVIndices) p.PosUVIndices = t.U8s(p.PosUVIndices, n, "polygon positive UV indices");
+        if (p.HasNegUVIndices) p.NegUVIndices = t.U8s(p.NegUVIndices, n, "polygon negative UV indices");
+        return p;
+    }
+
+    /// <summary>A polygon as lists store it: u16 key (<see cref="Id"/>), then the polygon.</summary>
+    static Polygon IDatTransferable<Polygon>.Transfer(ref DatTransfer t, Polygon? value)
+    {
+        ushort id = t.U16(value?.Id ?? 0, "polygon id");
+        var p = TransferBody(ref t, value);
+        p.Id = id;
+        return p;
+    }
+
+    private void CheckWritable()
     {
         int n = VertexIds.Count;
         if (n > byte.MaxValue)
             throw new InvalidOperationException($"polygon {Id} has {n} vertices; at most 255 fit the u8 count");
         CheckUVs(PosUVIndices, HasPosUVIndices, "positive");
         CheckUVs(NegUVIndices, HasNegUVIndices, "negative");
-        w.WriteByte((byte)n);
-        w.WriteByte(Stippling);
-        w.WriteInt32(SidesType);
-        w.WriteInt16(PosSurface);
-        w.WriteInt16(NegSurface);
-        GeometryIO.WriteUInt16List(w, VertexIds);
-        if (HasPosUVIndices) GeometryIO.WriteByteList(w, PosUVIndices);
-        if (HasNegUVIndices) GeometryIO.WriteByteList(w, NegUVIndices);
     }
 
     private void CheckUVs(List<byte> uvs, bool present, string side)
@@ -131,28 +142,19 @@ public sealed class Polygon
                 (present ? $"store one per vertex ({want})" : "store none"));
     }
 
-    /// <summary>Reads <paramref name="count"/> × (u16 id, polygon) into a list in file order.</summary>
+    /// <summary>Reads <paramref name="count"/> keyed polygons (u16 key, then the polygon), as GfxObj and CellStruct store them.</summary>
     public static List<Polygon> ReadKeyedList(ref DatReader r, int count, string what)
     {
-        count = r.CheckCount(count, MinKeyedSize, what);
-        var list = new List<Polygon>(count);
-        for (int i = 0; i < count; i++)
-        {
-            ushort id = r.ReadUInt16("polygon id");
-            var p = Read(ref r);
-            p.Id = id;
-            list.Add(p);
-        }
+        var t = DatTransfer.Reading(r);
+        var list = t.List<Polygon>(null, t.CheckCount(count, MinKeyedSize, what));
+        r = t.Reader;
         return list;
     }
 
-    /// <summary>Writes each polygon as (u16 id, polygon); the count is written by the caller.</summary>
+    /// <summary>Writes keyed polygons (u16 key, then the polygon); the count is written by the caller.</summary>
     public static void WriteKeyedList(DatWriter w, List<Polygon> polygons)
     {
-        foreach (var p in polygons)
-        {
-            w.WriteUInt16(p.Id);
-            p.Write(w);
-        }
+        var t = DatTransfer.Writing(w);
+        t.List(polygons, polygons.Count);
     }
 }

@@ -1,4 +1,3 @@
-using System.Buffers.Binary;
 using System.Numerics;
 using Lintel.Dat.IO;
 
@@ -9,7 +8,7 @@ namespace Lintel.Dat.Records;
 /// On disk: <c>u16 numUVs</c>, Vector3 position, Vector3 normal, numUVs × (f32 U, f32 V). The u16 id that
 /// precedes each vertex inside a <see cref="VertexArray"/> is kept in <see cref="Id"/>.
 /// </summary>
-public sealed class SWVertex
+public sealed class SWVertex : IDatTransferable<SWVertex>
 {
     /// <summary>Smallest encoding of a keyed vertex: u16 id, u16 UV count, two Vector3s.</summary>
     public const int MinKeyedSize = 2 + 2 + 24;
@@ -24,36 +23,41 @@ public sealed class SWVertex
     /// <summary>Texture coordinates; X is U, Y is V. Polygons select one per corner by index.</summary>
     public List<Vector2> UVs { get; set; } = [];
 
-    /// <summary>Reads the vertex body (without its key; <see cref="Id"/> is left 0).</summary>
+    /// <summary>Reads one vertex (without its u16 key).</summary>
     public static SWVertex Read(ref DatReader r)
     {
-        int numUVs = r.ReadCount16(8, "vertex UV count");
-        // Position, normal and the UVs in one bounds-checked span (24 + 8·numUVs bytes).
-        var body = r.ReadBytes(24 + 8 * numUVs, "vertex position, normal and UVs");
-        var uvs = new List<Vector2>(numUVs);
-        for (int i = 0, o = 24; i < numUVs; i++, o += 8)
-            uvs.Add(new Vector2(BinaryPrimitives.ReadSingleLittleEndian(body.Slice(o)), BinaryPrimitives.ReadSingleLittleEndian(body.Slice(o + 4))));
-        var v = new SWVertex
-        {
-            Position = GeometryIO.Vector3At(body),
-            Normal = GeometryIO.Vector3At(body.Slice(12)),
-            UVs = uvs,
-        };
+        var t = DatTransfer.Reading(r);
+        var v = TransferBody(ref t, null);
+        r = t.Reader;
         return v;
     }
 
-    /// <summary>Writes the vertex body (without its key).</summary>
+    /// <summary>Writes one vertex (without its u16 key). Throws when it has more UVs than the u16 count holds.</summary>
     public void Write(DatWriter w)
     {
-        if (UVs.Count > ushort.MaxValue)
-            throw new InvalidOperationException($"vertex {Id} has {UVs.Count} UVs; at most 65535 fit the u16 count");
-        w.WriteUInt16((ushort)UVs.Count);
-        w.WriteVector3(Position);
-        w.WriteVector3(Normal);
-        foreach (var uv in UVs)
-        {
-            w.WriteSingle(uv.X);
-            w.WriteSingle(uv.Y);
-        }
+        var t = DatTransfer.Writing(w);
+        TransferBody(ref t, this);
+    }
+
+    /// <summary>The layout: u16 UV count, Vector3 position, Vector3 normal, then (u, v) f32 pairs.</summary>
+    private static SWVertex TransferBody(ref DatTransfer t, SWVertex? value)
+    {
+        var v = value ?? new SWVertex();
+        if (t.IsWriting && v.UVs?.Count > ushort.MaxValue)
+            throw new InvalidOperationException($"vertex {v.Id} has {v.UVs.Count} UVs; at most 65535 fit the u16 count");
+        int numUVs = t.Count16(v.UVs?.Count ?? 0, 8, "vertex UV count");
+        v.Position = t.Vector3(v.Position, "vertex position");
+        v.Normal = t.Vector3(v.Normal, "vertex normal");
+        v.UVs = t.Vector2s(v.UVs, numUVs, "vertex UVs");
+        return v;
+    }
+
+    /// <summary>A vertex as a <see cref="VertexArray"/> stores it: u16 key (<see cref="Id"/>), then the vertex.</summary>
+    static SWVertex IDatTransferable<SWVertex>.Transfer(ref DatTransfer t, SWVertex? value)
+    {
+        ushort id = t.U16(value?.Id ?? 0, "vertex id");
+        var v = TransferBody(ref t, value);
+        v.Id = id;
+        return v;
     }
 }

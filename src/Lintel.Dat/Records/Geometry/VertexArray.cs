@@ -6,7 +6,7 @@ namespace Lintel.Dat.Records;
 /// The vertex pool shared by a GfxObj's or CellStruct's polygons: <c>i32 VertexType</c>, <c>u32 count</c>, then
 /// count × (u16 id, <see cref="SWVertex"/>). Vertices keep their ids and file order.
 /// </summary>
-public sealed class VertexArray
+public sealed class VertexArray : IDatTransferable<VertexArray>
 {
     /// <summary>The only vertex type seen in retail data (CSWVertexType).</summary>
     public const int SWVertexType = 1;
@@ -23,29 +23,17 @@ public sealed class VertexArray
     /// <summary>The vertex with the given id, or null.</summary>
     public SWVertex? Find(ushort id) => Vertices.FindById(id);
 
-    public static VertexArray Read(ref DatReader r)
-    {
-        int type = r.ReadInt32("vertex type");
-        int count = r.ReadCount32(SWVertex.MinKeyedSize, "vertex count");
-        var vertices = new List<SWVertex>(count);
-        for (int i = 0; i < count; i++)
-        {
-            ushort id = r.ReadUInt16("vertex id");
-            var v = SWVertex.Read(ref r);
-            v.Id = id;
-            vertices.Add(v);
-        }
-        return new VertexArray { VertexType = type, Vertices = vertices };
-    }
+    public static VertexArray Read(ref DatReader r) => DatTransfer.Read<VertexArray>(ref r);
 
-    public void Write(DatWriter w)
+    public void Write(DatWriter w) => DatTransfer.Write(w, this);
+
+    /// <summary>The layout: i32 vertex type, u32 vertex count, then each vertex keyed by its u16 id.</summary>
+    static VertexArray IDatTransferable<VertexArray>.Transfer(ref DatTransfer t, VertexArray? value)
     {
-        w.WriteInt32(VertexType);
-        w.WriteUInt32((uint)Vertices.Count);
-        foreach (var v in Vertices)
-        {
-            w.WriteUInt16(v.Id);
-            v.Write(w);
-        }
+        var a = value ?? new VertexArray();
+        a.VertexType = t.I32(a.VertexType, "vertex type");
+        int count = t.Count32(a.Vertices?.Count ?? 0, SWVertex.MinKeyedSize, "vertex count");
+        a.Vertices = t.List(a.Vertices, count);
+        return a;
     }
 }

@@ -1,0 +1,465 @@
+using System.Buffers.Binary;
+using System.Numerics;
+using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
+
+namespace Lintel.Dat.IO;
+
+/// <summary>
+/// A record's layout, described once and run both ways. Each record has one <c>Transfer</c> method that names its
+/// fields in file order; run over a <see cref="DatReader"/>, every call reads its field and returns it (the value
+/// passed in is ignored), run over a <see cref="DatWriter"/>, every call writes the value passed in and returns it
+/// unchanged. A record's <c>Read</c> and <c>Write</c> are that method driven each way, so a field cannot be read and
+/// not written, or written in another place. The reader's checks (bounds, hostile counts) and error messages are the
+/// reader's own: a transfer adds only the one well-predicted branch per field that picks the direction.
+/// </summary>
+internal ref struct DatTransfer
+{
+    private DatReader _reader;
+    private readonly DatWriter? _writer;
+
+    private DatTransfer(DatReader reader)
+    {
+        _reader = reader;
+        _writer = null;
+    }
+
+    private DatTransfer(DatWriter writer)
+    {
+        _reader = default;
+        _writer = writer;
+    }
+
+    /// <summary>Reads a <typeparamref name="T"/> with its transfer; the reader is left after what it read.</summary>
+    public static T Read<T>(ref DatReader reader)
+        where T : IDatTransferable<T>
+    {
+        var t = new DatTransfer(reader);
+        var value = T.Transfer(ref t, default);
+        reader = t._reader;
+        return value;
+    }
+
+    /// <summary>Writes <paramref name="value"/> with its transfer.</summary>
+    public static void Write<T>(DatWriter writer, T value)
+        where T : IDatTransferable<T>
+    {
+        ArgumentNullException.ThrowIfNull(writer);
+        var t = new DatTransfer(writer);
+        T.Transfer(ref t, value);
+    }
+
+    /// <summary>Reads with a transfer that is not a <see cref="IDatTransferable{TSelf}"/> (it takes arguments): the reader is left after it.</summary>
+    public static DatTransfer Reading(DatReader reader) => new(reader);
+
+    public static DatTransfer Writing(DatWriter writer)
+    {
+        ArgumentNullException.ThrowIfNull(writer);
+        return new(writer);
+    }
+
+    /// <summary>The reader as this transfer has left it (copy it back into the caller's after <see cref="Reading"/>).</summary>
+    public readonly DatReader Reader => _reader;
+
+    public readonly bool IsReading => _writer is null;
+
+    public readonly bool IsWriting => _writer is not null;
+
+    /// <summary>Payload offset: bytes read so far, or the writer's length.</summary>
+    public readonly int Position => _writer is null ? _reader.Position : _writer.Position;
+
+    /// <summary>A format error at the current read position (reading only; writing has no file to blame).</summary>
+    public readonly DatFormatException Error(string expected) => _reader.Error(expected);
+
+    /// <summary>The record id errors name (reading).</summary>
+    public readonly uint RecordId => _reader.RecordId;
+
+    // ---- scalars ----
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public byte U8(byte value, string what)
+    {
+        if (_writer is null) return _reader.ReadByte(what);
+        _writer.WriteByte(value);
+        return value;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public ushort U16(ushort value, string what)
+    {
+        if (_writer is null) return _reader.ReadUInt16(what);
+        _writer.WriteUInt16(value);
+        return value;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public short I16(short value, string what)
+    {
+        if (_writer is null) return _reader.ReadInt16(what);
+        _writer.WriteInt16(value);
+        return value;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public uint U32(uint value, string what)
+    {
+        if (_writer is null) return _reader.ReadUInt32(what);
+        _writer.WriteUInt32(value);
+        return value;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public int I32(int value, string what)
+    {
+        if (_writer is null) return _reader.ReadInt32(what);
+        _writer.WriteInt32(value);
+        return value;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public float F32(float value, string what)
+    {
+        if (_writer is null) return _reader.ReadSingle(what);
+        _writer.WriteSingle(value);
+        return value;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public double F64(double value, string what)
+    {
+        if (_writer is null) return _reader.ReadDouble(what);
+        _writer.WriteDouble(value);
+        return value;
+    }
+
+    public ColorArgb Color(ColorArgb value, string what) => new(U32(value.Value, what));
+
+    /// <summary>Three f32 (12 bytes, one bounds check when reading).</summary>
+    public Vector3 Vector3(Vector3 value, string what)
+    {
+        if (_writer is null) return Vector3At(_reader.ReadBytes(12, what));
+        _writer.WriteVector3(value);
+        return value;
+    }
+
+    /// <summary>Origin, then the quaternion W, X, Y, Z (28 bytes).</summary>
+    public Frame Frame(Frame value, string what)
+    {
+        if (_writer is null)
+        {
+            var s = _reader.ReadBytes(28, what);
+            return new Frame(Vector3At(s), new Quaternion(F32At(s, 16), F32At(s, 20), F32At(s, 24), F32At(s, 12)));
+        }
+        _writer.WriteFrame(value);
+        return value;
+    }
+
+    /// <summary>Normal, then D (16 bytes).</summary>
+    public DatPlane Plane(DatPlane value, string what)
+    {
+        if (_writer is null)
+        {
+            var s = _reader.ReadBytes(16, what);
+            return new DatPlane(Vector3At(s), F32At(s, 12));
+        }
+        _writer.WritePlane(value);
+        return value;
+    }
+
+    /// <summary>Centre, then radius (16 bytes).</summary>
+    public DatSphere Sphere(DatSphere value, string what)
+    {
+        if (_writer is null)
+        {
+            var s = _reader.ReadBytes(16, what);
+            return new DatSphere(Vector3At(s), F32At(s, 12));
+        }
+        _writer.WriteSphere(value);
+        return value;
+    }
+
+    /// <summary>Low point, radius, height (20 bytes).</summary>
+    public CylSphere CylSphere(CylSphere value, string what)
+    {
+        if (_writer is null)
+        {
+            var s = _reader.ReadBytes(20, what);
+            return new CylSphere(Vector3At(s), F32At(s, 12), F32At(s, 16));
+        }
+        _writer.WriteCylSphere(value);
+        return value;
+    }
+
+    public string PString(string? value, string what)
+    {
+        if (_writer is null) return _reader.ReadPString(what);
+        _writer.WritePString(value ?? "");
+        return value!;
+    }
+
+    public void Align4()
+    {
+        if (_writer is null) _reader.Align4();
+        else _writer.Align4();
+    }
+
+    // ---- counts ----
+    // Reading, a count is checked against the bytes left (each element at least minElementSize bytes) before anything
+    // is allocated; writing, the count passed (the list's) is written. Fields whose width the count may overflow are
+    // checked by the record before it writes.
+
+    public int Count32(int count, int minElementSize, string what)
+    {
+        if (_writer is null) return _reader.ReadCount32(minElementSize, what);
+        _writer.WriteUInt32((uint)count);
+        return count;
+    }
+
+    public int CountSigned32(int count, int minElementSize, string what)
+    {
+        if (_writer is null) return _reader.ReadCountSigned32(minElementSize, what);
+        _writer.WriteInt32(count);
+        return count;
+    }
+
+    public int Count16(int count, int minElementSize, string what)
+    {
+        if (_writer is null) return _reader.ReadCount16(minElementSize, what);
+        _writer.WriteUInt16((ushort)count);
+        return count;
+    }
+
+    public int CountCompressed(int count, int minElementSize, string what)
+    {
+        if (_writer is null) return _reader.ReadCountCompressed(minElementSize, what);
+        _writer.WriteCompressedUInt((uint)count);
+        return count;
+    }
+
+    /// <summary>A count stored apart from its elements (a u8 or u16 in a header): checked when reading, before the elements.</summary>
+    public readonly int CheckCount(int count, int minElementSize, string what) =>
+        _writer is null ? _reader.CheckCount(count, minElementSize, what) : count;
+
+    // ---- lists ----
+
+    /// <summary><paramref name="count"/> records of a transferable type.</summary>
+    public List<T> List<T>(List<T>? list, int count)
+        where T : IDatTransferable<T>
+    {
+        if (_writer is null)
+        {
+            var read = new List<T>(count);
+            for (int i = 0; i < count; i++) read.Add(T.Transfer(ref this, default));
+            return read;
+        }
+        if (list != null)
+            foreach (var item in CollectionsMarshal.AsSpan(list)) T.Transfer(ref this, item);
+        return list!;
+    }
+
+    /// <summary>One record of a transferable type (a new one when reading).</summary>
+    public T Item<T>(T? value)
+        where T : IDatTransferable<T> => T.Transfer(ref this, value);
+
+    /// <summary>u16 values, read in one bounds-checked block.</summary>
+    public List<ushort> U16s(List<ushort>? list, int count, string what)
+    {
+        if (_writer is null)
+        {
+            count = _reader.CheckCount(count, 2, what);
+            var s = _reader.ReadBytes(2 * count, what);
+            var read = new List<ushort>(count);
+            for (int i = 0; i < count; i++) read.Add(BinaryPrimitives.ReadUInt16LittleEndian(s.Slice(2 * i)));
+            return read;
+        }
+        if (list != null)
+            foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteUInt16(v);
+        return list!;
+    }
+
+    /// <summary>u32 values, read in one bounds-checked block.</summary>
+    public List<uint> U32s(List<uint>? list, int count, string what)
+    {
+        if (_writer is null)
+        {
+            count = _reader.CheckCount(count, 4, what);
+            var s = _reader.ReadBytes(4 * count, what);
+            var read = new List<uint>(count);
+            for (int i = 0; i < count; i++) read.Add(BinaryPrimitives.ReadUInt32LittleEndian(s.Slice(4 * i)));
+            return read;
+        }
+        if (list != null)
+            foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteUInt32(v);
+        return list!;
+    }
+
+    /// <summary>Bytes as a list, read in one block.</summary>
+    public List<byte> U8s(List<byte>? list, int count, string what)
+    {
+        if (_writer is null) return [.. _reader.ReadBytes(count, what)];
+        if (list != null) _writer.WriteBytes(CollectionsMarshal.AsSpan(list));
+        return list!;
+    }
+
+    public List<ColorArgb> Colors(List<ColorArgb>? list, int count, string what)
+    {
+        if (_writer is null)
+        {
+            count = _reader.CheckCount(count, 4, what);
+            var s = _reader.ReadBytes(4 * count, what);
+            var read = new List<ColorArgb>(count);
+            for (int i = 0; i < count; i++) read.Add(new ColorArgb(BinaryPrimitives.ReadUInt32LittleEndian(s.Slice(4 * i))));
+            return read;
+        }
+        if (list != null)
+            foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteColor(v);
+        return list!;
+    }
+
+    public List<Vector2> Vector2s(List<Vector2>? list, int count, string what)
+    {
+        if (_writer is null)
+        {
+            count = _reader.CheckCount(count, 8, what);
+            var s = _reader.ReadBytes(8 * count, what);
+            var read = new List<Vector2>(count);
+            for (int i = 0; i < count; i++) read.Add(new Vector2(F32At(s, 8 * i), F32At(s, 8 * i + 4)));
+            return read;
+        }
+        if (list != null)
+        {
+            foreach (var v in CollectionsMarshal.AsSpan(list))
+            {
+                _writer.WriteSingle(v.X);
+                _writer.WriteSingle(v.Y);
+            }
+        }
+        return list!;
+    }
+
+    public List<Vector3> Vector3s(List<Vector3>? list, int count, string what)
+    {
+        if (_writer is null)
+        {
+            count = _reader.CheckCount(count, 12, what);
+            var s = _reader.ReadBytes(12 * count, what);
+            var read = new List<Vector3>(count);
+            for (int i = 0; i < count; i++) read.Add(Vector3At(s.Slice(12 * i)));
+            return read;
+        }
+        if (list != null)
+            foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteVector3(v);
+        return list!;
+    }
+
+    public List<Frame> Frames(List<Frame>? list, int count, string what)
+    {
+        if (_writer is null)
+        {
+            count = _reader.CheckCount(count, 28, what);
+            var read = new List<Frame>(count);
+            for (int i = 0; i < count; i++) read.Add(Frame(default, what));
+            return read;
+        }
+        if (list != null)
+            foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteFrame(v);
+        return list!;
+    }
+
+    public List<DatSphere> Spheres(List<DatSphere>? list, int count, string what)
+    {
+        if (_writer is null)
+        {
+            count = _reader.CheckCount(count, 16, what);
+            var read = new List<DatSphere>(count);
+            for (int i = 0; i < count; i++) read.Add(Sphere(default, what));
+            return read;
+        }
+        if (list != null)
+            foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteSphere(v);
+        return list!;
+    }
+
+    public List<CylSphere> CylSpheres(List<CylSphere>? list, int count, string what)
+    {
+        if (_writer is null)
+        {
+            count = _reader.CheckCount(count, 20, what);
+            var read = new List<CylSphere>(count);
+            for (int i = 0; i < count; i++) read.Add(CylSphere(default, what));
+            return read;
+        }
+        if (list != null)
+            foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteCylSphere(v);
+        return list!;
+    }
+
+    public List<string> PStrings(List<string>? list, int count, string what)
+    {
+        if (_writer is null)
+        {
+            var read = new List<string>(count);
+            for (int i = 0; i < count; i++) read.Add(_reader.ReadPString(what));
+            return read;
+        }
+        if (list != null)
+            foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WritePString(v ?? "");
+        return list!;
+    }
+
+    // ---- fixed arrays and blobs ----
+
+    /// <summary><paramref name="count"/> bytes as a new array when reading; the array's bytes when writing.</summary>
+    public byte[] Bytes(byte[]? value, int count, string what)
+    {
+        if (_writer is null) return _reader.ReadBytes(count, what).ToArray();
+        _writer.WriteBytes(value);
+        return value!;
+    }
+
+    /// <summary>Exactly <paramref name="array"/>'s length in bytes, read into it or written from it.</summary>
+    public void FixedBytes(byte[] array, string what)
+    {
+        if (_writer is null) _reader.ReadBytes(array.Length, what).CopyTo(array);
+        else _writer.WriteBytes(array);
+    }
+
+    /// <summary>Exactly <paramref name="array"/>'s length in u16, read into it or written from it.</summary>
+    public void FixedU16s(ushort[] array, string what)
+    {
+        if (_writer is null)
+        {
+            var s = _reader.ReadBytes(2 * array.Length, what);
+            for (int i = 0; i < array.Length; i++) array[i] = BinaryPrimitives.ReadUInt16LittleEndian(s.Slice(2 * i));
+            return;
+        }
+        foreach (var v in array) _writer.WriteUInt16(v);
+    }
+
+    /// <summary>Exactly <paramref name="array"/>'s length in f32, read into it or written from it.</summary>
+    public void FixedF32s(float[] array, string what)
+    {
+        if (_writer is null)
+        {
+            var s = _reader.ReadBytes(4 * array.Length, what);
+            for (int i = 0; i < array.Length; i++) array[i] = F32At(s, 4 * i);
+            return;
+        }
+        foreach (var v in array) _writer.WriteSingle(v);
+    }
+
+    private static float F32At(ReadOnlySpan<byte> s, int offset) => BinaryPrimitives.ReadSingleLittleEndian(s.Slice(offset));
+
+    private static Vector3 Vector3At(ReadOnlySpan<byte> s) => new(F32At(s, 0), F32At(s, 4), F32At(s, 8));
+}
+
+/// <summary>A record (or part of one) whose layout is its <see cref="Transfer"/> method, run to read it and to write it.</summary>
+internal interface IDatTransferable<TSelf>
+    where TSelf : IDatTransferable<TSelf>
+{
+    /// <summary>
+    /// Transfers every field in file order. Reading, <paramref name="value"/> is default and a new value is returned;
+    /// writing, <paramref name="value"/> is written and returned.
+    /// </summary>
+    static abstract TSelf Transfer(ref DatTransfer t, TSelf? value);
+}
