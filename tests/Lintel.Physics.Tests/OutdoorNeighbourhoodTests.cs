@@ -278,4 +278,50 @@ public class OutdoorNeighbourhoodTests
         }
         Assert.True(diagonal > 300, $"{diagonal} spots near a corner");
     }
+
+    [Fact]
+    public void FindCellListKeepsAnInteriorHitTheCallerHadAndRemembersItsOwn()
+    {
+        var discovery = new CellDiscovery(Open);
+        var array = new CellArray();
+        var pos = At(0x80, 0x80, 84, 84);
+        Sphere[] spheres = [new(new Vector3(84, 84, 10.48f), 0.48f)];
+        // The caller's flag (set by an earlier build of the same sweep) survives an outdoor build that hits no interior ...
+        var path = new SpherePath { HitsInteriorCell = true };
+        Assert.NotNull(discovery.FindCellList(array, pos, 1, spheres, path, pick: true));
+        Assert.True(path.HitsInteriorCell);
+        // ... but the build remembers what it found itself: reused for a caller without the flag, it sets none.
+        var fresh = new SpherePath();
+        Assert.True(array.IsBuiltFor(pos, 1, spheres, pick: true));
+        discovery.FindCellList(array, pos, 1, spheres, fresh, pick: true);
+        Assert.False(fresh.HitsInteriorCell);
+        Assert.False(array.BuiltHitsInterior);
+        // Without a path at all, the same build.
+        Assert.Equal(OutdoorReach.IdOf(0x80 * 8 + 3, 0x80 * 8 + 3), discovery.FindCellList(new CellArray(), pos, 1, spheres, null, pick: true)?.Id);
+        Assert.Null(discovery.FindCellList(new CellArray(), pos, 1, spheres, null, pick: false));
+    }
+
+    [Fact]
+    public void FindCellListWithNoSphereListsTheCellUnderThePositionAndPicksNothing()
+    {
+        var discovery = new CellDiscovery(Open);
+        var array = new CellArray();
+        var pos = At(0x80, 0x80, 23.9f, 47.9f);
+        Assert.Null(discovery.FindCellList(array, pos, 0, [], new SpherePath(), pick: true));
+        Assert.Equal(1, array.Count);
+        Assert.Equal(0x80800002u, array[0].Id.Value);
+    }
+
+    [Fact]
+    public void FindCellListInAMissingLandblockListsTheNeighboursItReachesAndPicksNothing()
+    {
+        // The position's own landblock (0x8080) is missing; the sphere reaches across the seam into 0x8180, which exists.
+        var patch = new CellGraph(new PatchWorld(lb => lb == 0x8180));
+        var array = new CellArray();
+        var pos = At(0x80, 0x80, 191.8f, 84);
+        Sphere[] spheres = [new(new Vector3(191.8f, 84, 10.48f), 0.48f)];
+        Assert.Null(new CellDiscovery(patch).FindCellList(array, pos, 1, spheres, new SpherePath(), pick: true));
+        Assert.Equal(1, array.Count);
+        Assert.Equal(0x81800004u, array[0].Id.Value);
+    }
 }

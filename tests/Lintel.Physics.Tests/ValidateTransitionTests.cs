@@ -60,13 +60,16 @@ public class ValidateTransitionTests
     {
         var t = NewTransition();
         MoveCandidateEast(t);
+        t.SpherePath.HitsInteriorCell = true; // as the candidate's build left it
         Assert.Equal(TransitionState.OK, t.ValidateTransition(TransitionState.Collided)); // blocked: reset, then OK
         var path = t.SpherePath;
         Assert.Equal(Here, path.CurCell!.Id);
         Assert.Equal(Here, path.CheckCell!.Id);
         Assert.Equal(Start, path.CheckPos.Frame.Origin);
-        // The cell array is rebuilt at the accepted position: its neighbourhood, not the candidate's.
+        // The cell array is rebuilt at the accepted position: its neighbourhood, not the candidate's (retail
+        // build_cell_array: the interior flag is cleared first, and open ground sets none).
         Assert.True(path.CellArrayValid);
+        Assert.False(path.HitsInteriorCell);
         var ids = Enumerable.Range(0, t.CellArray.Count).Select(i => t.CellArray[i].Id).ToHashSet();
         Assert.True(OutdoorReach.Cells(Open, path.CurPos, path.GlobalSphere[..path.NumSphere]).SetEquals(ids));
         Assert.DoesNotContain(East, ids);
