@@ -238,11 +238,26 @@ internal static class ClusterCommands
     {
         int colon = text.LastIndexOf(':');
         if (colon <= 0 || !int.TryParse(text[(colon + 1)..], out int port) || port < 1 || port > 65535)
-            throw new CliUsageException($"{what} '{text}': use HOST:PORT");
+            throw new CliUsageException($"{what} {CliRules.Quote(text)}: use HOST:PORT");
         var host = text[..colon];
-        var address = IPAddress.TryParse(host, out var ip) ? ip : Dns.GetHostAddresses(host).FirstOrDefault(a => a.AddressFamily == AddressFamily.InterNetwork)
-            ?? throw new CliUsageException($"{what} '{text}': no IPv4 address for {host}");
+        var address = IPAddress.TryParse(host, out var ip) ? ip : Resolve(host, text, what);
         return new IPEndPoint(address, port);
+    }
+
+    /// <summary>A host name's first IPv4 address; a name that does not resolve is the user's mistake, said in one line.</summary>
+    private static IPAddress Resolve(string host, string text, string what)
+    {
+        IPAddress[] found;
+        try
+        {
+            found = Dns.GetHostAddresses(host);
+        }
+        catch (Exception ex) when (ex is SocketException or ArgumentException)
+        {
+            throw new CliUsageException($"{what} {CliRules.Quote(text)}: the host {CliRules.Quote(host)} does not resolve ({ex.Message})");
+        }
+        return found.FirstOrDefault(a => a.AddressFamily == AddressFamily.InterNetwork)
+            ?? throw new CliUsageException($"{what} {CliRules.Quote(text)}: no IPv4 address for {CliRules.Quote(host)}");
     }
 
     private static IPAddress FirstAddress() =>

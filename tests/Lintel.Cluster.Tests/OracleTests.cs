@@ -39,7 +39,10 @@ public class OracleTests
             Assert.True(handOffs > 10, $"only {handOffs} hand-offs: the run crossed too few region edges to prove them");
             Assert.True(mirrors > 20, $"at most {mirrors} mirrors: too few bodies near region edges");
             Assert.True(bytes > 0);
-            Assert.Equal(Math.Min(silos, run.Regions.Count), run.Silos);
+            // Orleans places the regions (ActivationCountBasedPlacement: the less busy of two silos drawn, by counts each
+            // silo publishes now and then), so on a loaded machine 9 regions may land on 3 of 4 silos. What the oracle
+            // needs is that the regions really ran apart: on more than one silo whenever there are several.
+            Assert.True(run.Silos >= Math.Min(Math.Min(silos, run.Regions.Count), 2) && run.Silos <= silos, $"the regions ran on {run.Silos} of {silos} silos");
         }
         finally
         {
