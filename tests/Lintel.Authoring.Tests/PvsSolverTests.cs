@@ -12,7 +12,14 @@ public class PvsSolverTests
 
     public PvsSolverTests(ITestOutputHelper output) => _out = output;
 
-    public static TheoryData<int> Seeds => new(1, 2, 3, 4, 5, 6);
+    public static TheoryData<int> Seeds => new(1, 2);
+
+    /// <summary>Four more dungeons (about 10 s each on 2 cores): CI's long step.</summary>
+    public static TheoryData<int> MoreSeeds => new(3, 4, 5, 6);
+
+    [LongTheory]
+    [MemberData(nameof(MoreSeeds))]
+    public void NoRayInMoreRandomConcaveDungeonsReachesACellTheSolverLeftOut(int seed) => NoRayInARandomConcaveDungeonReachesACellTheSolverLeftOut(seed);
 
     [Theory]
     [MemberData(nameof(Seeds))]
@@ -44,7 +51,7 @@ public class PvsSolverTests
         _out.WriteLine($"seed {seed}: {d.CellCount} cells, {Enumerable.Range(0, d.CellCount).Count(d.IsConcave)} concave, {visible:F1} visible on average, {hits} ray hits, {exits} exits");
     }
 
-    [Fact]
+    [LongFact]
     public void TheAnswerIsTheSameEveryTimeAndOnEveryThread()
     {
         var cells = GridDungeon.Random(11, 80).ToPvs();

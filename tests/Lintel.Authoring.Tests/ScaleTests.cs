@@ -4,7 +4,7 @@ namespace Lintel.Authoring.Tests;
 
 public class ScaleTests
 {
-    [Fact]
+    [LongFact]
     public void A_500_cell_straight_corridor_sees_end_to_end()
     {
         var s = Samples.Corridor(500);

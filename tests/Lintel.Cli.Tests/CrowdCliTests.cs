@@ -13,7 +13,7 @@ public class CrowdCliTests(BuiltWorld w) : IClassFixture<BuiltWorld>
         return JsonDocument.Parse(output).RootElement.Clone();
     }
 
-    [Fact]
+    [LongFact]
     public void ACrowdReportsItsTicksAndTwoWorkersGiveWhatOneGives()
     {
         var one = Crowd(1);
@@ -31,7 +31,7 @@ public class CrowdCliTests(BuiltWorld w) : IClassFixture<BuiltWorld>
         Assert.Equal(one.GetProperty("cellChanges").GetInt32(), two.GetProperty("cellChanges").GetInt32());
     }
 
-    [Fact]
+    [LongFact]
     public void TheJitWarmUpStepsAScratchCrowdAndLeavesTheMeasuredRunAsItWas()
     {
         var settled = Crowd(2, "--jit-settle", "5");

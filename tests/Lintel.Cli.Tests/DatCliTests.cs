@@ -131,7 +131,7 @@ public class DatCliTests
     }
 
     /// <summary>Kills a real `lintel dat put` process part-way through rewriting a large dat; the dat must stay readable.</summary>
-    [Fact]
+    [LongFact]
     public void KillingTheWriterMidWayNeverDamagesTheDat()
     {
         using var dir = new TempDir();

@@ -32,7 +32,7 @@ public class DatWriterSafetyTests(ITestOutputHelper output)
         return dir.File("client_cell_1.dat");
     }
 
-    [Fact]
+    [LongFact]
     public void TenConcurrentPutsOfDistinctEntriesAllLandAndTheDatVerifies()
     {
         using var dir = new TempDir();
@@ -74,7 +74,7 @@ public class DatWriterSafetyTests(ITestOutputHelper output)
         output.WriteLine($"{Rounds} rounds of 10 concurrent `dat put` in {clock.Elapsed.TotalSeconds:F1} s");
     }
 
-    [Fact]
+    [LongFact]
     public void ASecondWriterWaitsItsBoundThenFailsNamingTheHolderAndReadersAreNotBlocked()
     {
         using var dir = new TempDir();

@@ -119,7 +119,7 @@ public class WriterKillTests(ITestOutputHelper output)
         return (Snapshot(files), clock.Elapsed);
     }
 
-    [Fact]
+    [LongFact]
     public void DatPutKilledAnywhereLeavesTheOldDatOrTheNewOne()
     {
         using var dir = new TempDir();
@@ -133,7 +133,7 @@ public class WriterKillTests(ITestOutputHelper output)
         Assert.True(KillAtRandomPoints("dat put", args, old, @new, full) > 0, "every kill came after the writer finished: the test proved nothing");
     }
 
-    [Fact]
+    [LongFact]
     public void DatRmKilledAnywhereLeavesTheOldDatOrTheNewOne()
     {
         using var dir = new TempDir();
@@ -144,7 +144,7 @@ public class WriterKillTests(ITestOutputHelper output)
         Assert.True(KillAtRandomPoints("dat rm", args, old, @new, full) > 0, "every kill came after the writer finished: the test proved nothing");
     }
 
-    [Fact]
+    [LongFact]
     public void WorldBuildKilledAnywhereLeavesEachFileOldOrNew()
     {
         using var dir = new TempDir();
@@ -158,7 +158,7 @@ public class WriterKillTests(ITestOutputHelper output)
         Assert.True(KillAtRandomPoints("world build", args, old, @new, full) > 0, "every kill came after the writer finished: the test proved nothing");
     }
 
-    [Fact]
+    [LongFact]
     public void WalkRecordKilledAnywhereLeavesTheOldCaptureOrTheNewOne()
     {
         using var dir = new TempDir();
@@ -172,7 +172,7 @@ public class WriterKillTests(ITestOutputHelper output)
         Assert.True(KillAtRandomPoints("walk --record", args, old, @new, full) > 0, "every kill came after the writer finished: the test proved nothing");
     }
 
-    [Fact]
+    [LongFact]
     public void PvsWriteKilledAnywhereLeavesTheOldCellDatOrTheNewOne()
     {
         using var dir = new TempDir();

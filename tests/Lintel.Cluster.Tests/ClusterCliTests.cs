@@ -17,7 +17,7 @@ public class ClusterCliTests(ITestOutputHelper output)
     private static readonly Lazy<string> Expected = new(() =>
         Checksum(Lintel($"bench crowd {Crowd} --warmup 0 --jit-settle 0 --workers 1 --json")));
 
-    [Fact]
+    [LongFact]
     public void ThreeSilosGiveTheSingleProcessChecksum()
     {
         var json = Lintel($"cluster run --silos 3 --region-side 1 {Crowd} --json");
@@ -28,7 +28,7 @@ public class ClusterCliTests(ITestOutputHelper output)
         Assert.True(doc.RootElement.GetProperty("bytesPerTick").GetDouble() > 0);
     }
 
-    [RedisFact]
+    [LongRedisFact]
     public void ASiloProcessKilledOrHungOrSlowChangesNoResult()
     {
         using var redis = Redis.Start();

@@ -12,7 +12,7 @@ public class FaultTests(ITestOutputHelper output)
     /// <summary>Runs of the kill test: 1 by default (CI), LINTEL_CLUSTER_KILL_RUNS=10 for the full check.</summary>
     private static int KillRuns => int.TryParse(Environment.GetEnvironmentVariable("LINTEL_CLUSTER_KILL_RUNS"), out int n) && n > 0 ? n : 1;
 
-    [RedisFact]
+    [LongRedisFact]
     public async Task ASiloKilledMidTickLosesNoBodyAndChangesNoResult()
     {
         using var redis = Redis.Start();

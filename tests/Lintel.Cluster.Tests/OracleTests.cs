@@ -9,7 +9,7 @@ namespace Lintel.Cluster.Tests;
 /// </summary>
 public class OracleTests
 {
-    [Theory]
+    [LongTheory]
     [InlineData(1, 2)]
     [InlineData(2, 3)]
     [InlineData(4, 2)]

@@ -102,12 +102,19 @@ internal sealed class Redis : IDisposable
     }
 }
 
-/// <summary>A test that needs Redis: skipped (saying why) only when there is neither LINTEL_REDIS nor a redis-server to start.</summary>
-internal sealed class RedisFactAttribute : FactAttribute
+/// <summary>
+/// A long test (<see cref="LongTests"/>: skipped unless LINTEL_LONG_TESTS=1, trait Duration=Long) that needs Redis:
+/// skipped, saying why, also when there is neither LINTEL_REDIS nor a redis-server to start.
+/// </summary>
+[Xunit.Sdk.TraitDiscoverer("Xunit.Sdk.TraitDiscoverer", "xunit.core")]
+[AttributeUsage(AttributeTargets.Method, AllowMultiple = false)]
+internal sealed class LongRedisFactAttribute : FactAttribute, Xunit.Sdk.ITraitAttribute
 {
-    public RedisFactAttribute()
+    public LongRedisFactAttribute(string name = LongTests.TraitName, string value = LongTests.TraitValue)
     {
-        if (Redis.FromEnvironment == null && !Redis.ServerInstalled)
+        _ = (name, value);
+        Skip = LongTests.SkipReason;
+        if (Skip == null && Redis.FromEnvironment == null && !Redis.ServerInstalled)
             Skip = "needs Redis: set LINTEL_REDIS=HOST:PORT or install redis-server (apt-get install redis-server); .ci/run does both";
     }
 }

@@ -14,7 +14,7 @@ public class BodySnapshotTests
     private static Lintel.World.Cells.Landblock Rolling() =>
         new TerrainWorld((x, y) => 10 + 2 * MathF.Sin(x / 30) + MathF.Cos(y / 20)).LoadLandblock(0x4040)!;
 
-    [Fact]
+    [LongFact]
     public void EveryShadowListOfACrowdIsInShadowOrder()
     {
         using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 900, landblocks: 9, workers: 2, seed: 4);
@@ -40,7 +40,7 @@ public class BodySnapshotTests
     /// new crowd on a new world (inserted in a seeded random order, each at its place): the rest of the run is the same,
     /// every body's cell and position bits, and every cell's shadow list.
     /// </summary>
-    [Theory]
+    [LongTheory]
     [InlineData(1, 1)]
     [InlineData(2, 2)]
     [InlineData(1, 3)]

@@ -38,7 +38,7 @@ public class ConcurrencyTests(SampleWorldFixture w, ITestOutputHelper output) : 
         return r.Fingerprint;
     }
 
-    [Fact]
+    [LongFact]
     public void EightThreadsUnderAnUnloadingBudgetWalkExactlyAsOneThreadDoes()
     {
         var spawns = SoakRunner.SpawnPoints(w.Graph, w.Shape, w.Landblocks, w.Manifest);

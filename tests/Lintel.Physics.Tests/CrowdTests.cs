@@ -11,7 +11,7 @@ public class CrowdTests
     private static Lintel.World.Cells.Landblock Rolling() =>
         new TerrainWorld((x, y) => 10 + 2 * MathF.Sin(x / 30) + MathF.Cos(y / 20)).LoadLandblock(0x4040)!;
 
-    [Fact]
+    [LongFact]
     public void TwoWorkersGiveExactlyWhatOneGives()
     {
         ulong Run(int workers, int seed = 7)
@@ -43,7 +43,7 @@ public class CrowdTests
     /// The same run as main gave before the shadows were re-registered in parallel (computed on 61bc54b): every
     /// body's cell and position bits, and every cell's shadow list (which bodies, in which order), on one worker and two.
     /// </summary>
-    [Theory]
+    [LongTheory]
     [InlineData(1)]
     [InlineData(2)]
     public void ACrowdRunGivesWhatItGaveBeforeTheParallelReRegistration(int workers)
@@ -56,7 +56,7 @@ public class CrowdTests
 
     private const ulong PinnedChecksum = 13728377933864352502, PinnedShadows = 3920572381013077138;
 
-    [Fact]
+    [LongFact]
     public void EveryCellsShadowListIsTheSameOnTwoWorkersAsOnOne()
     {
         using var one = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 900, landblocks: 9, workers: 1, seed: 4);
@@ -220,7 +220,7 @@ public class CrowdTests
 /// <summary>A crowd at a building's door: bodies shadowed into its rooms (EnvCells) give the same on one worker and two.</summary>
 public class CrowdBuildingTests(BuildingWorld w) : IClassFixture<BuildingWorld>
 {
-    [Fact]
+    [LongFact]
     public void ACrowdThroughADoorGivesTheSameOnOneWorkerAndTwo()
     {
         (List<string> Bodies, int RoomEntries) Run(int workers)

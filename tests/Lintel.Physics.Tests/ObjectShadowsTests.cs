@@ -179,7 +179,7 @@ public class ObjectShadowsTests
     /// cells filling, emptying and crossing chunk ends, the registry growing as they go. Every list ends exactly as
     /// each thread's own model says.
     /// </summary>
-    [Fact]
+    [LongFact]
     public void TwoThreadsWritingDifferentCellsAtOnceLeaveExactlyTheirLists()
     {
         var shadows = new ObjectShadows();

@@ -31,7 +31,7 @@ public class SoakTests(SampleWorldFixture w, ITestOutputHelper output) : IClassF
     private static string Describe(SoakReport r) =>
         $"seed {r.Seed}: {r.TotalViolations} violations in {r.BodyTicks} body-ticks\n" + string.Join("\n", r.Details.Take(10).Select(d => $"  round {d.Round} group {d.Group} body {d.Body}: {d.Kind}: {d.Detail} ({d.Capture})"));
 
-    [Fact]
+    [LongFact]
     public void TheShortSoakWithTheFixedSeedHasNoViolation()
     {
         var captures = Path.Combine(Path.GetTempPath(), $"lintel-soak-{FixedSeed}");
@@ -42,7 +42,7 @@ public class SoakTests(SampleWorldFixture w, ITestOutputHelper output) : IClassF
         Assert.True(r.TotalViolations == 0, Describe(r));
     }
 
-    [Fact]
+    [LongFact]
     public void TheShortSoakWithAFreshSeedHasNoViolation()
     {
         int seed = int.TryParse(Environment.GetEnvironmentVariable("LINTEL_SOAK_SEED"), out var s) ? s : Random.Shared.Next(int.MaxValue);
@@ -96,7 +96,7 @@ public class SoakTests(SampleWorldFixture w, ITestOutputHelper output) : IClassF
         Assert.NotEqual(a.Fingerprint, c.Fingerprint);
     }
 
-    [Fact]
+    [LongFact]
     public void AViolationWritesACaptureThatReplaysExactly()
     {
         // A custom invariant that fails once a body has been inside for a while: the capture must hold the group's

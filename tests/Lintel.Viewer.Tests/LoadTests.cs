@@ -17,7 +17,7 @@ public class LoadTests : IClassFixture<ViewerFixture>
         _out = output;
     }
 
-    [Fact]
+    [LongFact]
     public async Task FiftySessionsForThirtySecondsRunWithoutErrors()
     {
         double seconds = double.TryParse(Environment.GetEnvironmentVariable("LINTEL_LOAD_SECONDS"), out var s) ? s : 30;

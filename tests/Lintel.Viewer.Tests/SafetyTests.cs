@@ -129,7 +129,7 @@ public class SafetyTests : IClassFixture<ViewerFixture>
     /// frames), and then it is dropped. Proven by counts, not wall clock: the test ends as soon as the server drops it
     /// (LINTEL_SLOW_READER_SECONDS bounds the wait, 60 s by default).
     /// </summary>
-    [Fact]
+    [LongFact]
     public async Task AClientThatNeverReadsIsDroppedWithItsQueuesBounded()
     {
         double limit = double.TryParse(Environment.GetEnvironmentVariable("LINTEL_SLOW_READER_SECONDS"), out var s) ? s : 60;
@@ -172,7 +172,7 @@ public class SafetyTests : IClassFixture<ViewerFixture>
     /// 404 and is not cached, so the cache and the heap stay where they were; and the cache never holds more than
     /// its byte bound however many real ids are asked for.
     /// </summary>
-    [Fact]
+    [LongFact]
     public async Task RandomIdsAre404sAndTheCacheStaysWithinItsBytes()
     {
         int count = int.TryParse(Environment.GetEnvironmentVariable("LINTEL_RANDOM_IDS"), out var n) ? n : 20_000;
