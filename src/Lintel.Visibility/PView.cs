@@ -451,31 +451,42 @@ public sealed class PView
     }
 
     /// <summary>
-    /// Retail InitCell's portal test plus projection: the portal can be looked through when the eye is on the cell's
-    /// side of the portal plane (portal_side), or in the plane itself. Returns the projected, near-clipped polygon.
+    /// Retail <c>PView::InitCell</c>'s per-portal test from the viewer's side, then <c>GetClip</c>'s projection: the screen
+    /// region whose rays pass through the portal into what lies behind it. The study (C9) has InitCell set each portal's
+    /// <c>inflag</c>/<c>seen</c> from the side of its plane the viewpoint is on (<c>portal_side</c>); a viewpoint in the plane
+    /// (within <see cref="Geometry.Epsilon"/>, retail's on-plane band) counts as looking through, not as facing it.
+    /// <list type="bullet">
+    /// <item>The eye on the near side, off the plane: the exact region (<see cref="ScreenClip.ProjectThrough"/>: clipped
+    /// to the view pyramid's sides, no near plane), so a portal millimetres away keeps every ray through it.</item>
+    /// <item>The eye in the plane, over the polygon: every ray into the far side passes through it — the half of the
+    /// screen facing that side. In the plane beside the polygon it is seen edge-on: nothing.</item>
+    /// <item>The eye just past the plane (by less than the near plane's distance), over the polygon: the root lags the
+    /// eye by a hair, and all the eye sees lies behind the portal — the whole parent view goes on, unclipped.</item>
+    /// </list>
+    /// <paramref name="requireEyeOutside"/> turns it round for a building's door seen from the street: the eye is on the
+    /// outside and the region leads into <paramref name="cell"/>. Returns the vertex count written to <paramref name="output"/>.
     /// </summary>
     private int ProjectPortalInto(EnvCell cell, EnvCellPortal portal, Span<Vector2> output, bool requireEyeOutside)
     {
         var poly = cell.Structure.PortalPolygons[portal.PolygonIndex];
         var toCamera = LandDefs.GetBlockOffset(cell.Id.LandBlockId, CameraBlock);
         var eyeLocal = cell.Frame.GlobalToLocal(_camera.Eye + toCamera);
-        float d = poly.Plane.Distance(eyeLocal);
-        bool eyeInside = EyeOnCellSide(portal.PortalSide, d);
-        if (eyeInside == requireEyeOutside && MathF.Abs(d) > Geometry.Epsilon) return 0;
-        Span<Vector3> world = stackalloc Vector3[poly.Vertices.Length];
-        for (int i = 0; i < world.Length; i++) world[i] = cell.Frame.LocalToGlobal(poly.Vertices[i]) - toCamera;
-        int n = ScreenClip.Project(_basis, world, output);
-        if (n == 0 && MathF.Abs(d) < Camera.NearPlane * 2 && InsidePolygon(poly, eyeLocal))
+        // The eye's height above the plane on the side the view comes from (the cell's side, portal_side clear = the
+        // normal's side; for a door seen from the street, the outside): positive = looking through from the right side.
+        float sign = (portal.PortalSide ? -1 : 1) * (requireEyeOutside ? -1 : 1);
+        float s = sign * poly.Plane.Distance(eyeLocal);
+        if (s > Geometry.Epsilon)
         {
-            // The eye stands in the doorway: the portal covers the whole view.
-            ScreenPolygonFull.CopyTo(output);
-            return ScreenPolygonFull.Length;
+            Span<Vector3> world = stackalloc Vector3[poly.Vertices.Length];
+            for (int i = 0; i < world.Length; i++) world[i] = cell.Frame.LocalToGlobal(poly.Vertices[i]) - toCamera;
+            return ScreenClip.ProjectThrough(_basis, world, output);
         }
-        return n;
+        if (s < -Camera.NearPlane || !InsidePolygon(poly, eyeLocal)) return 0;
+        if (s >= -Geometry.Epsilon)
+            return ScreenClip.HalfScreen(_basis, cell.Frame.LocalToGlobalVector(poly.Plane.Normal * -sign), output);
+        ScreenPolygonFull.CopyTo(output);
+        return ScreenPolygonFull.Length;
     }
-
-    /// <summary>Which side of a portal plane the cell lies on: portal_side true = behind the plane (the neighbour is in front).</summary>
-    private static bool EyeOnCellSide(bool portalSide, float distance) => portalSide ? distance <= Geometry.Epsilon : distance >= -Geometry.Epsilon;
 
     private static bool InsidePolygon(PortalPolygon poly, Vector3 p)
     {
@@ -486,15 +497,12 @@ public sealed class PView
         return true;
     }
 
-    /// <summary>A building door seen from outside, clipped to the screen; the polygon handle, or −1.</summary>
+    /// <summary>A building door seen from outside (retail <c>ConstructView(CBldPortal*)</c>'s sidedness test and clip); the polygon handle, or −1.</summary>
     private int ProjectDoor(EnvCell interior, EnvCellPortal exit)
     {
         Span<Vector2> buf = stackalloc Vector2[ScreenClip.MaxVertices];
-        Span<Vector2> clipped = stackalloc Vector2[ScreenClip.MaxVertices];
         int n = ProjectPortalInto(interior, exit, buf, requireEyeOutside: true);
-        if (n == 0) return -1;
-        int m = ScreenClip.ClipConvex(buf[..n], ScreenPolygonFull, clipped);
-        return m == 0 ? -1 : AddPolygon(clipped[..m]);
+        return n == 0 ? -1 : AddPolygon(buf[..n]);
     }
 
     private static readonly Vector2[] ScreenPolygonFull = [new(-1, -1), new(1, -1), new(1, 1), new(-1, 1)];
