@@ -1,0 +1,83 @@
+using Lintel.Authoring.Sample;
+using Lintel.Samples;
+using Xunit;
+using Xunit.Abstractions;
+
+namespace Lintel.Conformance.Tests.Holes;
+
+/// <summary>
+/// Issue 22 item 3: on every world the project builds, seeded random eye poses in every cell, rendered, and not one pixel
+/// left at the clear colour where the oracle's ray meets geometry or the landscape. LINTEL_HOLE_POSES=N runs N poses
+/// per cell (default 200) and LINTEL_HOLE_FULL=1 the full-size corridor and grid; a failure prints the seed and writes
+/// the failing poses (as `lintel render` command lines) and their frames to the test's output folder.
+/// </summary>
+public class HoleOracleTests
+{
+    private const int W = 96, H = 54;
+
+    /// <summary>The sample world's grid dungeon landblock (SampleIds.Grid).</summary>
+    private const ushort GridLandblock = 0x20F0;
+    private readonly ITestOutputHelper _out;
+
+    public HoleOracleTests(ITestOutputHelper output) => _out = output;
+
+    private static int PosesPerCell => int.TryParse(Environment.GetEnvironmentVariable("LINTEL_HOLE_POSES"), out int n) && n > 0 ? n : 200;
+
+    private static bool Full => Environment.GetEnvironmentVariable("LINTEL_HOLE_FULL") == "1";
+
+    /// <summary>The worlds the oracle runs on. A new world is one line here (the hostile world: <c>HostileWorld</c>'s folder).</summary>
+    public static TheoryData<string> Worlds => new("sample", "grid", "holtburg");
+
+    [Theory]
+    [MemberData(nameof(Worlds))]
+    public void NoPoseLeavesAPixelAtTheClearColourWhereARayMeetsSomething(string world)
+    {
+        int seed = 22_000 + world.Length; // fixed per world, printed
+        using var opened = OpenWorld(world, out var keep);
+        var save = Path.Combine(AppContext.BaseDirectory, "holes", world);
+        if (Directory.Exists(save)) Directory.Delete(save, true);
+        var report = opened.Oracle.Run(seed, PosesPerCell, W, H, keep, save);
+        _out.WriteLine(report.ToString());
+        foreach (var (pose, holes) in report.Failures.Take(10)) _out.WriteLine($"  {holes.Holes} px, {pose.Kind}: {pose.Command(world)}");
+        Assert.True(report.Poses >= report.Cells * Math.Min(PosesPerCell, 50), $"too few poses: {report}");
+        Assert.True(report.Pixels.Holes == 0, $"{report} — poses saved in {save}");
+        Assert.True(report.Pixels.Nothing == 0 && report.Pixels.Unlocated == 0, $"the oracle could not judge some pixels: {report}");
+    }
+
+    internal sealed class OpenedWorld(HoleOracle oracle, IDisposable? owner) : IDisposable
+    {
+        public HoleOracle Oracle { get; } = oracle;
+
+        public void Dispose()
+        {
+            Oracle.Dispose();
+            owner?.Dispose();
+        }
+    }
+
+    internal static OpenedWorld OpenWorld(string world, out Func<Lintel.World.Cells.EnvCell, bool>? keep)
+    {
+        keep = null;
+        switch (world)
+        {
+            case "sample":
+            {
+                var host = new SampleWorldHost(new SampleWorldOptions { CorridorLength = Full ? 500 : 12 });
+                return new OpenedWorld(new HoleOracle(host.Source, host.Graph, host.Directory), host);
+            }
+            case "grid":
+            {
+                var host = new SampleWorldHost(new SampleWorldOptions { GridSize = Full ? 32 : 5, CorridorLength = 2 });
+                keep = c => c.Id.Landblock == GridLandblock;
+                return new OpenedWorld(new HoleOracle(host.Source, host.Graph, host.Directory), host);
+            }
+            case "holtburg":
+            {
+                var holtburg = new HoltburgWorld();
+                return new OpenedWorld(HoleOracle.Open(holtburg.Directory), holtburg);
+            }
+            default:
+                throw new ArgumentException($"no world '{world}'");
+        }
+    }
+}
