@@ -4,15 +4,24 @@ namespace Lintel.Render;
 
 /// <summary>
 /// The pixels of a <see cref="ScreenRegion"/>: a pixel is covered when its centre lies in one of the region's
-/// convex polygons, boundary included (as <see cref="ScreenPolygon.Contains"/>). Built by exact scanline spans
-/// per polygon; each row also keeps the bounds of its covered pixels so that drawing skips empty parts.
-/// Reused between steps: rebuilding clears only the rows the previous region touched.
+/// convex polygons, boundary included (as <see cref="ScreenPolygon.Contains"/>), or within <see cref="Slack"/> of it.
+/// Built by exact scanline spans per polygon; each row also keeps the bounds of its covered pixels so that drawing
+/// skips empty parts. Reused between steps: rebuilding clears only the rows the previous region touched.
 /// </summary>
 public sealed class CoverageMask
 {
     private readonly byte[] _mask;
     private readonly int[] _rowMin;
     private readonly int[] _rowMax;
+
+    /// <summary>
+    /// How far outside its polygons (in pixels) a region still covers a pixel centre. A portal's region and the walls
+    /// round its opening come from the same vertices by two float paths (PView's projection, the rasterizer's snapped
+    /// one) that differ by far less than this; without it a pixel centre between the two would belong to neither and stay
+    /// at the clear colour. Too small to show: what a region over-covers by it is drawn again by depth, or hidden by the
+    /// walls that surround every opening.
+    /// </summary>
+    public const double Slack = 1.0 / 256;
 
     public CoverageMask(int width, int height)
     {
@@ -100,8 +109,11 @@ public sealed class CoverageMask
         double sign = area > 0 ? 1 : -1;
 
         // NDC y of row j's centre is 1 − (j + ½)·2/H.
-        int j0 = Math.Max(0, (int)Math.Ceiling((1 - yHi) * Height / 2 - 0.5));
-        int j1 = Math.Min(Height - 1, (int)Math.Floor((1 - yLo) * Height / 2 - 0.5));
+        int j0 = Math.Max(0, (int)Math.Ceiling((1 - yHi) * Height / 2 - 0.5 - Slack));
+        int j1 = Math.Min(Height - 1, (int)Math.Floor((1 - yLo) * Height / 2 - 0.5 + Slack));
+        // An NDC unit is W/2 pixels across and H/2 down: an edge a→b admits centres within Slack pixels of its line when
+        // its cross product, an NDC quantity, is ≥ −Slack·√(dx²·sy² + dy²·sx²).
+        double sx = 2.0 / Width, sy = 2.0 / Height;
         for (int j = j0; j <= j1; j++)
         {
             double y = 1 - (j + 0.5) * 2 / Height;
@@ -111,9 +123,9 @@ public sealed class CoverageMask
             {
                 var a = v[i];
                 var b = v[(i + 1) % n];
-                // Inside: sign·((b − a) × (p − a)) ≥ 0, linear in p.x: c − dy·x ≥ 0.
+                // Inside: sign·((b − a) × (p − a)) ≥ −slack, linear in p.x: c − dy·x ≥ 0.
                 double dx = sign * ((double)b.X - a.X), dy = sign * ((double)b.Y - a.Y);
-                double c = dx * (y - a.Y) + dy * a.X;
+                double c = dx * (y - a.Y) + dy * a.X + Slack * Math.Sqrt(dx * dx * sy * sy + dy * dy * sx * sx);
                 if (dy > 0) hi = Math.Min(hi, c / dy);
                 else if (dy < 0) lo = Math.Max(lo, c / dy);
                 else if (c < 0) empty = true;

@@ -83,27 +83,34 @@ public sealed class FrameRenderer
 
     /// <summary>
     /// Model space → camera space for geometry of <paramref name="landblock"/> placed by <paramref name="frame"/>:
-    /// rotate and place in its landblock, shift into the camera's landblock frame, then view.
+    /// rotate, place relative to the eye (the model's origin minus the eye, taken in double: a dungeon wing a kilometre
+    /// from its landblock's origin would otherwise lose a tenth of a millimetre to float rounding, enough to shift an
+    /// edge off its portal's region), then view.
     /// </summary>
     public static Matrix4x4 ModelToCamera(Camera camera, ushort landblock, AFrame frame)
     {
         var from = CellId.FromParts((byte)(camera.Landblock >> 8), (byte)camera.Landblock, CellId.LandBlockPart);
         var to = CellId.FromParts((byte)(landblock >> 8), (byte)landblock, CellId.LandBlockPart);
         var shift = LandDefs.GetBlockOffset(from, to); // (to − from)·192: a point of `to` in `from`'s frame is p + shift
-        var model = Matrix4x4.CreateFromQuaternion(frame.Orientation) * Matrix4x4.CreateTranslation(frame.Origin + shift);
-        return model * View(camera);
+        var o = frame.Origin;
+        var e = camera.Eye;
+        var fromEye = new Vector3((float)((double)o.X + shift.X - e.X), (float)((double)o.Y + shift.Y - e.Y), (float)((double)o.Z + shift.Z - e.Z));
+        var model = Matrix4x4.CreateFromQuaternion(frame.Orientation) * Matrix4x4.CreateTranslation(fromEye);
+        return model * Basis(camera);
     }
 
     /// <summary>Camera landblock frame → camera space (x right, y up, z forward), as <see cref="Camera.ToCamera"/>.</summary>
-    public static Matrix4x4 View(Camera camera)
+    public static Matrix4x4 View(Camera camera) => Matrix4x4.CreateTranslation(-camera.Eye) * Basis(camera);
+
+    /// <summary>Eye-relative landblock directions → camera space.</summary>
+    private static Matrix4x4 Basis(Camera camera)
     {
         Vector3 r = camera.Right, u = camera.Up, f = camera.Forward;
-        var basis = new Matrix4x4(
+        return new Matrix4x4(
             r.X, u.X, f.X, 0,
             r.Y, u.Y, f.Y, 0,
             r.Z, u.Z, f.Z, 0,
             0, 0, 0, 1);
-        return Matrix4x4.CreateTranslation(-camera.Eye) * basis;
     }
 
     private SoftwareRasterizer Buffers(int width, int height)
@@ -160,7 +167,7 @@ public sealed class FrameRenderer
         var raster = _raster!;
         raster.SetWriter(PixelSource.Terrain);
         var terrain = _meshes.For(landblock.Terrain, f.Options.Terrain);
-        _meshRenderer!.Draw(terrain, ModelToCamera(f.Camera, landblock.Id, AFrame.Identity), null, f.Materials, f.Shading);
+        _meshRenderer!.Draw(terrain, new MeshPlacement(f.Camera, landblock.Id, AFrame.Identity, Vector3.One), null, f.Materials, f.Shading);
         raster.SetWriter(PixelSource.BuildingExterior);
         foreach (var building in landblock.Buildings)
         {
@@ -179,7 +186,7 @@ public sealed class FrameRenderer
         }
         _raster!.SetWriter(PixelSource.Cell, id.Value);
         var mesh = _meshes.For(cell.Structure.Source);
-        _meshRenderer!.Draw(mesh, ModelToCamera(f.Camera, id.Landblock, cell.Frame), cell.SurfaceIds, f.Materials, f.Shading);
+        _meshRenderer!.Draw(mesh, new MeshPlacement(f.Camera, id.Landblock, cell.Frame, Vector3.One), cell.SurfaceIds, f.Materials, f.Shading);
         return true;
     }
 
@@ -200,8 +207,8 @@ public sealed class FrameRenderer
                 DrawModel(f, o.Landblock, part.GfxObj, o.Frame.Combine(part.Frame with { Origin = part.Frame.Origin * o.Scale }), part.Scale * o.Scale);
             if (parts.Count == 0 && o.Kind == CellObjectKind.Body && o.Radius > 0 && o.Height > 0)
             {
-                var toCamera = Matrix4x4.CreateScale(o.Radius, o.Radius, o.Height) * ModelToCamera(f.Camera, o.Landblock, o.Frame);
-                _meshRenderer!.Draw(BodyStandIn.Mesh, toCamera, null, BodyStandIn.Materials, f.Shading);
+                var placement = new MeshPlacement(f.Camera, o.Landblock, o.Frame, new Vector3(o.Radius, o.Radius, o.Height));
+                _meshRenderer!.Draw(BodyStandIn.Mesh, placement, null, BodyStandIn.Materials, f.Shading);
             }
         }
     }
@@ -209,9 +216,7 @@ public sealed class FrameRenderer
     /// <summary>A GfxObj placed by <paramref name="frame"/> in <paramref name="landblock"/>'s frame, uniformly scaled.</summary>
     private void DrawModel(FrameContext f, ushort landblock, Lintel.Dat.Records.GfxObj gfx, AFrame frame, float scale)
     {
-        var toCamera = ModelToCamera(f.Camera, landblock, frame);
-        if (scale != 1) toCamera = Matrix4x4.CreateScale(scale) * toCamera;
-        _meshRenderer!.Draw(_meshes.For(gfx), toCamera, gfx.Surfaces, f.Materials, f.Shading);
+        _meshRenderer!.Draw(_meshes.For(gfx), new MeshPlacement(f.Camera, landblock, frame, new Vector3(scale)), gfx.Surfaces, f.Materials, f.Shading);
     }
 
     private sealed record FrameContext(Camera Camera, CellGraph Graph, IMaterialSource Materials, RenderOptions Options, Shading Shading, List<string> Problems);

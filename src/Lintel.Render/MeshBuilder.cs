@@ -6,7 +6,8 @@ using Lintel.World.Terrain;
 namespace Lintel.Render;
 
 /// <summary>
-/// Turns dat drawing polygons and terrain into <see cref="Mesh"/>es. Polygons are fan-triangulated; sides follow
+/// Turns dat drawing polygons and terrain into <see cref="Mesh"/>es. Polygons are fan-triangulated, with any vertex of
+/// the model that lies on an edge added to it first (no T-junction, so no crack between polygons); sides follow
 /// SidesType: 1 = two-sided with the positive surface, 2 = the negative side as its own reversed polygon with
 /// NegSurface, anything else one-sided. Portal polygons are openings and are never drawn. Bad references (a
 /// missing vertex) drop that polygon rather than the mesh.
@@ -63,28 +64,96 @@ public static class MeshBuilder
     {
         var vertices = new Dictionary<ushort, SWVertex>(vertexArray.Vertices.Count);
         foreach (var v in vertexArray.Vertices) vertices.TryAdd(v.Id, v);
+        var junctions = new EdgeJunctions(vertices.Values.Select(v => v.Position));
         var b = new Accumulator(withColors: false);
         var corners = new List<Corner>(8);
         var positions = new List<Vector3>(8);
+        var outline = new List<(int Corner, float T, Vector3 At)>(8);
         foreach (var polygon in polygons)
         {
             if (skip.Contains(polygon.Id) || polygon.VertexIds.Count < 3) continue;
             if (!Resolve(polygon, vertices, positions)) continue;
             var normal = World.Plane.FromPolygon(CollectionsMarshal.AsSpan(positions)).Normal;
+            junctions.Outline(positions, outline);
             bool drawPositive = polygon.HasPosUVIndices; // ACViewer skips NoPos (0x04) polygons too
             if (drawPositive)
             {
-                Corners(polygon, vertices, positions, polygon.PosUVIndices, corners);
-                b.AddPolygon(CollectionsMarshal.AsSpan(corners), normal, polygon.PosSurface, polygon.SidesType == Polygon.SidesNone);
+                Corners(polygon, vertices, positions, polygon.PosUVIndices, outline, corners);
+                b.AddPolygon(CollectionsMarshal.AsSpan(corners), normal, polygon.PosSurface, polygon.SidesType == Polygon.SidesNone, fromCentre: outline.Count > positions.Count);
             }
             if (polygon.SidesType == Polygon.SidesClockwise)
             {
-                Corners(polygon, vertices, positions, polygon.NegUVIndices.Count > 0 ? polygon.NegUVIndices : polygon.PosUVIndices, corners);
+                Corners(polygon, vertices, positions, polygon.NegUVIndices.Count > 0 ? polygon.NegUVIndices : polygon.PosUVIndices, outline, corners);
                 corners.Reverse();
-                b.AddPolygon(CollectionsMarshal.AsSpan(corners), -normal, polygon.NegSurface, twoSided: false);
+                b.AddPolygon(CollectionsMarshal.AsSpan(corners), -normal, polygon.NegSurface, twoSided: false, fromCentre: outline.Count > positions.Count);
             }
         }
         return b.Build();
+    }
+
+    /// <summary>
+    /// T-junction repair: a vertex of the model lying on another polygon's edge (a wall's door jamb on the floor's long
+    /// edge) is added to that edge, so the two polygons meet at the same vertices and the rasterizer's shared-edge rule
+    /// leaves no crack between them. The vertices are sorted by x to find those near an edge quickly.
+    /// </summary>
+    private sealed class EdgeJunctions
+    {
+        private const float Tolerance = 1e-4f; // metres off the edge's line, and of its length at each end
+
+        private readonly Vector3[] _byX;
+
+        public EdgeJunctions(IEnumerable<Vector3> points)
+        {
+            _byX = [.. points.Distinct()];
+            Array.Sort(_byX, (p, q) => p.X.CompareTo(q.X));
+        }
+
+        /// <summary>
+        /// The polygon's outline with every junction: each entry is a corner, how far along its edge to the next corner, and
+        /// the point itself — the junction vertex's own position, not the nearest point of the edge, so that the polygons
+        /// meeting there (in this model, or a neighbouring cell through a portal whose corner it is) share it exactly.
+        /// </summary>
+        public void Outline(List<Vector3> corners, List<(int Corner, float T, Vector3 At)> into)
+        {
+            into.Clear();
+            Span<float> found = stackalloc float[16];
+            Span<int> which = stackalloc int[16];
+            for (int i = 0; i < corners.Count; i++)
+            {
+                into.Add((i, 0, corners[i]));
+                var a = corners[i];
+                var e = corners[(i + 1) % corners.Count] - a;
+                float len2 = e.LengthSquared();
+                if (len2 < 1e-12f) continue;
+                int count = 0;
+                float x0 = MathF.Min(a.X, a.X + e.X) - Tolerance, x1 = MathF.Max(a.X, a.X + e.X) + Tolerance;
+                for (int k = LowerBound(x0); k < _byX.Length && _byX[k].X <= x1 && count < found.Length; k++)
+                {
+                    var p = _byX[k];
+                    float t = Vector3.Dot(p - a, e) / len2;
+                    float along = t * MathF.Sqrt(len2);
+                    if (along < Tolerance || (1 - t) * MathF.Sqrt(len2) < Tolerance) continue; // an end, not a junction
+                    if (Vector3.DistanceSquared(a + e * t, p) > Tolerance * Tolerance) continue;
+                    which[count] = k;
+                    found[count++] = t;
+                }
+                if (count == 0) continue;
+                found[..count].Sort(which[..count]);
+                for (int k = 0; k < count; k++) into.Add((i, found[k], _byX[which[k]]));
+            }
+        }
+
+        private int LowerBound(float x)
+        {
+            int lo = 0, hi = _byX.Length;
+            while (lo < hi)
+            {
+                int mid = (lo + hi) >>> 1;
+                if (_byX[mid].X < x) lo = mid + 1;
+                else hi = mid;
+            }
+            return lo;
+        }
     }
 
     private static bool Resolve(Polygon polygon, Dictionary<ushort, SWVertex> vertices, List<Vector3> positions)
@@ -98,15 +167,28 @@ public static class MeshBuilder
         return true;
     }
 
-    private static void Corners(Polygon polygon, Dictionary<ushort, SWVertex> vertices, List<Vector3> positions, List<byte> uvIndices, List<Corner> corners)
+    private static void Corners(Polygon polygon, Dictionary<ushort, SWVertex> vertices, List<Vector3> positions, List<byte> uvIndices, List<(int Corner, float T, Vector3 At)> outline, List<Corner> corners)
     {
         corners.Clear();
-        for (int i = 0; i < positions.Count; i++)
+        foreach (var (i, t, at) in outline)
         {
-            var uvs = vertices[polygon.VertexIds[i]].UVs;
-            int k = i < uvIndices.Count ? uvIndices[i] : 0;
-            corners.Add(new Corner(positions[i], k < uvs.Count ? uvs[k] : Vector2.Zero, Rgba.White));
+            var here = CornerAt(polygon, vertices, positions, uvIndices, i);
+            if (t == 0)
+            {
+                corners.Add(here);
+                continue;
+            }
+            // A junction on the edge to the next corner: its UV is linear along the edge (the mapping is affine on a plane).
+            var next = CornerAt(polygon, vertices, positions, uvIndices, (i + 1) % positions.Count);
+            corners.Add(new Corner(at, Vector2.Lerp(here.UV, next.UV, t), Rgba.White));
         }
+    }
+
+    private static Corner CornerAt(Polygon polygon, Dictionary<ushort, SWVertex> vertices, List<Vector3> positions, List<byte> uvIndices, int i)
+    {
+        var uvs = vertices[polygon.VertexIds[i]].UVs;
+        int k = i < uvIndices.Count ? uvIndices[i] : 0;
+        return new Corner(positions[i], k < uvs.Count ? uvs[k] : Vector2.Zero, Rgba.White);
     }
 
     private static void CollectPortalPolygons(BspNode node, HashSet<ushort> into)
@@ -132,7 +214,11 @@ public static class MeshBuilder
         private readonly List<Rgba> _colors = [];
         private readonly Dictionary<(int Surface, bool TwoSided), List<(int A, int B, int C, Vector3 Normal)>> _groups = [];
 
-        public void AddPolygon(ReadOnlySpan<Corner> corners, Vector3 normal, int surfaceIndex, bool twoSided)
+        /// <param name="fromCentre">
+        /// Fan from the corners' centroid rather than the first corner: a polygon whose edges carry added junctions has
+        /// corners in a line, and a corner's fan would put a long diagonal along that line, past the junctions.
+        /// </param>
+        public void AddPolygon(ReadOnlySpan<Corner> corners, Vector3 normal, int surfaceIndex, bool twoSided, bool fromCentre = false)
         {
             int first = _positions.Count;
             foreach (var c in corners)
@@ -143,8 +229,25 @@ public static class MeshBuilder
             }
             if (!_groups.TryGetValue((surfaceIndex, twoSided), out var tris))
                 _groups[(surfaceIndex, twoSided)] = tris = [];
-            for (int i = 1; i + 1 < corners.Length; i++)
-                tris.Add((first, first + i, first + i + 1, normal));
+            if (!fromCentre)
+            {
+                for (int i = 1; i + 1 < corners.Length; i++)
+                    tris.Add((first, first + i, first + i + 1, normal));
+                return;
+            }
+            var centre = Vector3.Zero;
+            var uv = Vector2.Zero;
+            foreach (var c in corners)
+            {
+                centre += c.Position;
+                uv += c.UV;
+            }
+            int middle = _positions.Count;
+            _positions.Add(centre / corners.Length);
+            _uvs.Add(uv / corners.Length);
+            _colors.Add(corners[0].Color);
+            for (int i = 0; i < corners.Length; i++)
+                tris.Add((middle, first + i, first + (i + 1) % corners.Length, normal));
         }
 
         public Mesh Build()

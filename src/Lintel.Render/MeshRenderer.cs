@@ -38,6 +38,20 @@ public sealed class MeshRenderer
         if (mesh.TriangleCount == 0) return;
         if (_camera.Length < mesh.Positions.Length) _camera = new Vector3[Math.Max(mesh.Positions.Length, _camera.Length * 2)];
         for (int i = 0; i < mesh.Positions.Length; i++) _camera[i] = Vector3.Transform(mesh.Positions[i], modelToCamera);
+        DrawParts(mesh, modelToCamera, surfaceIds, materials, shading);
+    }
+
+    /// <summary>As <see cref="Draw(Mesh, Matrix4x4, IReadOnlyList{uint}?, IMaterialSource, Shading)"/>, with each vertex placed relative to the eye in double (seams between meshes close).</summary>
+    internal void Draw(Mesh mesh, in MeshPlacement placement, IReadOnlyList<uint>? surfaceIds, IMaterialSource materials, Shading shading)
+    {
+        if (mesh.TriangleCount == 0) return;
+        if (_camera.Length < mesh.Positions.Length) _camera = new Vector3[Math.Max(mesh.Positions.Length, _camera.Length * 2)];
+        for (int i = 0; i < mesh.Positions.Length; i++) _camera[i] = placement.ToCamera(mesh.Positions[i]);
+        DrawParts(mesh, placement.Matrix, surfaceIds, materials, shading);
+    }
+
+    private void DrawParts(Mesh mesh, Matrix4x4 modelToCamera, IReadOnlyList<uint>? surfaceIds, IMaterialSource materials, Shading shading)
+    {
 
         // Two passes so that translucent parts blend over this mesh's opaque ones.
         for (int pass = 0; pass < 2; pass++)

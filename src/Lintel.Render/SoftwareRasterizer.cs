@@ -162,7 +162,11 @@ public sealed class SoftwareRasterizer
         };
     }
 
-    /// <summary>Sutherland–Hodgman against one plane, _clipIn → _clipIn (via _clipOut).</summary>
+    /// <summary>
+    /// Sutherland–Hodgman against one plane, _clipIn → _clipIn (via _clipOut). A crossing point is always interpolated
+    /// from the edge's inside vertex to its outside one, so the two triangles sharing an edge cut it at the same point
+    /// bit for bit, whichever way each walks it (no crack along a clipped shared edge).
+    /// </summary>
     private int ClipAgainst(int plane, int n)
     {
         bool allInside = true;
@@ -175,7 +179,8 @@ public sealed class SoftwareRasterizer
             ref readonly var next = ref _clipIn[(i + 1) % n];
             float dc = PlaneDistance(plane, cur), dn = PlaneDistance(plane, next);
             if (dc >= 0 && m < MaxClipVertices) _clipOut[m++] = cur;
-            if ((dc >= 0) != (dn >= 0) && m < MaxClipVertices) _clipOut[m++] = RasterVertex.Lerp(cur, next, dc / (dc - dn));
+            if ((dc >= 0) != (dn >= 0) && m < MaxClipVertices)
+                _clipOut[m++] = dc >= 0 ? RasterVertex.Lerp(cur, next, dc / (dc - dn)) : RasterVertex.Lerp(next, cur, dn / (dn - dc));
         }
         Array.Copy(_clipOut, _clipIn, m);
         return m;
@@ -185,27 +190,48 @@ public sealed class SoftwareRasterizer
     {
         float iz = 1f / v.Position.Z;
         float ndcX = v.Position.X * iz / (_tanHalfFov * _aspect), ndcY = v.Position.Y * iz / _tanHalfFov;
-        return new ScreenVertex((ndcX + 1) * 0.5f * Width, (1 - ndcY) * 0.5f * Height, iz, v.UV * iz, v.Color * iz);
+        // Snapped to the subpixel grid here, so the triangles that share a vertex share its exact position.
+        float x = Snap((ndcX + 1) * 0.5f * Width), y = Snap((1 - ndcY) * 0.5f * Height);
+        return new ScreenVertex(x, y, iz, v.UV * iz, v.Color * iz);
     }
 
+    /// <summary>Subpixel precision of the fill: 1/1024 pixel. The guard band keeps |coordinate| ≤ 3·size ≤ 24,576 pixels, so fixed-point values fit 25 bits and edge functions 51.</summary>
+    private const int SubpixelBits = 10;
+    private const float SubpixelScale = 1 << SubpixelBits;
+
+    private static float Snap(float pixels) => MathF.Round(pixels * SubpixelScale) / SubpixelScale;
+
+    private static long Fixed(float snapped) => (long)(snapped * SubpixelScale);
+
+    /// <summary>
+    /// Fills a triangle by the rule every triangle shares: a pixel is covered when its centre is strictly inside, or on
+    /// an edge that is a left edge or a flat top edge (the top-left rule), with edge functions evaluated exactly in
+    /// integers on the snapped vertices. Two triangles sharing an edge see it as exact opposites, so each pixel centre on
+    /// or near it is filled by exactly one of them: no crack, no pixel drawn twice.
+    /// </summary>
     private void Rasterize(ScreenVertex v0, ScreenVertex v1, ScreenVertex v2, Material material)
     {
-        float area = (v1.X - v0.X) * (v2.Y - v0.Y) - (v2.X - v0.X) * (v1.Y - v0.Y);
-        if (!(MathF.Abs(area) > 1e-9f)) return; // degenerate or NaN
-        if (area < 0)
+        if (!float.IsFinite(v0.X + v0.Y + v1.X + v1.Y + v2.X + v2.Y)) return;
+        long x0 = Fixed(v0.X), y0 = Fixed(v0.Y), x1 = Fixed(v1.X), y1 = Fixed(v1.Y), x2 = Fixed(v2.X), y2 = Fixed(v2.Y);
+        long area2 = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+        if (area2 == 0) return; // degenerate
+        if (area2 < 0)
         {
             (v1, v2) = (v2, v1);
-            area = -area;
+            (x1, x2) = (x2, x1);
+            (y1, y2) = (y2, y1);
+            area2 = -area2;
         }
-        var e0 = new Edge(v1, v2);
-        var e1 = new Edge(v2, v0);
-        var e2 = new Edge(v0, v1);
+        var e0 = new FixedEdge(x1, y1, x2, y2);
+        var e1 = new FixedEdge(x2, y2, x0, y0);
+        var e2 = new FixedEdge(x0, y0, x1, y1);
 
-        int yMin = Math.Max(_mask.YMin, (int)MathF.Floor(MathF.Min(v0.Y, MathF.Min(v1.Y, v2.Y))));
-        int yMax = Math.Min(_mask.YMax, (int)MathF.Ceiling(MathF.Max(v0.Y, MathF.Max(v1.Y, v2.Y))));
-        int xMinTri = Math.Max(0, (int)MathF.Floor(MathF.Min(v0.X, MathF.Min(v1.X, v2.X))));
-        int xMaxTri = Math.Min(Width - 1, (int)MathF.Ceiling(MathF.Max(v0.X, MathF.Max(v1.X, v2.X))));
-        var g = new Gradients(v0, v1, v2, area);
+        // Rows whose centre (j + ½) lies within the triangle's vertical extent.
+        const long half = 1L << (SubpixelBits - 1);
+        long top = Math.Min(y0, Math.Min(y1, y2)), bottom = Math.Max(y0, Math.Max(y1, y2));
+        int yMin = (int)Math.Max(_mask.YMin, CeilDiv(top - half, 1L << SubpixelBits));
+        int yMax = (int)Math.Min(_mask.YMax, FloorDiv(bottom - half, 1L << SubpixelBits));
+        var g = new Gradients(v0, v1, v2, area2 / (SubpixelScale * SubpixelScale));
         var blend = material.Blend;
         float opacity = material.Opacity;
         var filter = Filter;
@@ -214,20 +240,17 @@ public sealed class SoftwareRasterizer
 
         for (int y = yMin; y <= yMax; y++)
         {
-            if (!_mask.RowBounds(y, out int x0, out int x1)) continue;
-            float py = y + 0.5f;
-            x0 = Math.Max(x0, xMinTri);
-            x1 = Math.Min(x1, xMaxTri);
-            if (!e0.NarrowSpan(py, ref x0, ref x1) || !e1.NarrowSpan(py, ref x0, ref x1) || !e2.NarrowSpan(py, ref x0, ref x1)) continue;
-            float r0 = e0.Row(py), r1 = e1.Row(py), r2 = e2.Row(py);
-            var row = g.Row(py);
+            if (!_mask.RowBounds(y, out int xs, out int xe)) continue;
+            long py = ((long)y << SubpixelBits) + half;
+            if (!e0.NarrowSpan(py, ref xs, ref xe) || !e1.NarrowSpan(py, ref xs, ref xe) || !e2.NarrowSpan(py, ref xs, ref xe)) continue;
+            float fy = y + 0.5f;
+            var row = g.Row(fy);
             int rowStart = y * Width;
-            for (int x = x0; x <= x1; x++)
+            for (int x = xs; x <= xe; x++)
             {
                 int i = rowStart + x;
                 if (!_mask.CoversIndex(i)) continue;
                 float px = x + 0.5f;
-                if (!e0.Inside(r0 + e0.A * px) || !e1.Inside(r1 + e1.A * px) || !e2.Inside(r2 + e2.A * px)) continue;
                 float iz = row.Iz + g.Dx.Iz * px;
                 if (!(iz > 0)) continue;
                 float z = 1f / iz;
@@ -253,6 +276,10 @@ public sealed class SoftwareRasterizer
             }
         }
     }
+
+    private static long FloorDiv(long a, long b) => a >= 0 ? a / b : -((-a + b - 1) / b);
+
+    private static long CeilDiv(long a, long b) => -FloorDiv(-a, b);
 
     private static uint Modulate(uint texel, float r, float g, float b) =>
         Scale(texel, r) | (Scale(texel >> 8, g) << 8) | (Scale(texel >> 16, b) << 16) | 0xFF000000u;
@@ -312,43 +339,36 @@ public sealed class SoftwareRasterizer
     }
 
     /// <summary>
-    /// Edge a→b of a positively oriented triangle: E(p) = A·x + B·y + C ≥ 0 inside. A tie-break makes a pixel
-    /// centre exactly on an edge shared by two triangles belong to one of them only.
+    /// Edge a→b of a positively oriented triangle in fixed point: E(p) = (b − a) × (p − a), positive inside. A pixel
+    /// centre exactly on the edge is inside only for a left edge or a flat top edge (the top-left rule), so of two
+    /// triangles sharing the edge (which see it as a→b and b→a, E and −E exactly) just one covers it.
     /// </summary>
-    private readonly struct Edge
+    private readonly struct FixedEdge
     {
-        private readonly bool _inclusive;
+        private readonly long _ax, _ay, _dx, _dy, _bias;
 
-        public Edge(in ScreenVertex a, in ScreenVertex b)
+        public FixedEdge(long ax, long ay, long bx, long by)
         {
-            float dx = b.X - a.X, dy = b.Y - a.Y;
-            A = -dy;
-            B = dx;
-            C = dy * a.X - dx * a.Y;
-            _inclusive = dy > 0 || (dy == 0 && dx < 0);
+            _ax = ax;
+            _ay = ay;
+            _dx = bx - ax;
+            _dy = by - ay;
+            _bias = _dy > 0 || (_dy == 0 && _dx < 0) ? 0 : 1; // inside when E ≥ bias
         }
 
-        public float A { get; }
-        public float B { get; }
-        public float C { get; }
-
-        public float Row(float y) => B * y + C;
-
-        public bool Inside(float e) => e > 0 || (e == 0 && _inclusive);
-
-        /// <summary>Shrinks [x0, x1] to the pixels of row y that can be inside, one pixel of slack each side.</summary>
-        public bool NarrowSpan(float y, ref int x0, ref int x1)
+        /// <summary>Shrinks [x0, x1] to the columns of the row at fixed-point centre y whose centres are inside (exact).</summary>
+        public bool NarrowSpan(long py, ref int x0, ref int x1)
         {
-            float r = Row(y);
-            if (A == 0) return r >= 0 && x0 <= x1;
-            // Inside where A·(x + ½) + r ≥ 0.
-            float bound = -r / A - 0.5f;
-            if (A > 0) x0 = Math.Max(x0, (int)Math.Clamp(MathF.Floor(bound), -1, Limit));
-            else x1 = Math.Min(x1, (int)Math.Clamp(MathF.Ceiling(bound), -1, Limit));
+            // E(x) = dx·(py − ay) − dy·(px − ax), px = (x << bits) + half: E(x) = c − a·x with a = dy << bits.
+            const long half = 1L << (SubpixelBits - 1);
+            long c = _dx * (py - _ay) - _dy * (half - _ax);
+            long a = _dy << SubpixelBits;
+            if (a == 0) return c >= _bias && x0 <= x1;
+            // c − a·x ≥ bias: for a > 0, x ≤ (c − bias) / a; for a < 0, x ≥ (c − bias) / a.
+            long n = c - _bias;
+            if (a > 0) x1 = (int)Math.Min(x1, Math.Max(FloorDiv(n, a), -1));
+            else x0 = (int)Math.Max(x0, Math.Min(CeilDiv(-n, -a), int.MaxValue / 2));
             return x0 <= x1;
         }
-
-        // Beyond any screen; keeps the float → int conversion in range.
-        private const float Limit = 1 << 20;
     }
 }

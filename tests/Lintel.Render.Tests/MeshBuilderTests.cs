@@ -72,8 +72,10 @@ public class MeshBuilderTests
     {
         var room = Scenes.BoxRoom();
         var mesh = MeshBuilder.FromCellStruct(room);
-        // Eight wall/floor/ceiling quads, no door.
-        Assert.Equal(16, mesh.TriangleCount);
+        // Eight wall/floor/ceiling quads, no door. Four quads have door corners on an edge (two on the floor's, two on the
+        // ceiling's, one on each jamb quad's inner edge) and are fanned from their centre, one triangle per outline edge:
+        // 6 + 6 + 5 + 5; the other four are two triangles each.
+        Assert.Equal(6 + 6 + 5 + 5 + 4 * 2, mesh.TriangleCount);
         Assert.Equal(0, MeshBuilder.FromCellStruct(OnePolygon(0, Polygon.StipplingNoPos)).TriangleCount);
     }
 
@@ -91,7 +93,29 @@ public class MeshBuilderTests
     {
         var cs = Scenes.BoxRoom();
         cs.Polygons[0].VertexIds[0] = 60000;
-        Assert.Equal(14, MeshBuilder.FromCellStruct(cs).TriangleCount);
+        Assert.Equal(30 - 6, MeshBuilder.FromCellStruct(cs).TriangleCount); // the floor (six triangles round its centre) goes
+    }
+
+    /// <summary>No vertex of a cell's mesh lies inside another triangle's edge: polygons meet at shared vertices, so the rasterizer leaves no crack.</summary>
+    [Fact]
+    public void NoMeshVertexLiesInsideAnotherTrianglesEdge()
+    {
+        var mesh = MeshBuilder.FromCellStruct(Scenes.BoxRoom());
+        var points = mesh.Positions.Distinct().ToArray();
+        for (int t = 0; t < mesh.TriangleCount; t++)
+        {
+            for (int k = 0; k < 3; k++)
+            {
+                var a = mesh.Positions[mesh.Indices[3 * t + k]];
+                var b = mesh.Positions[mesh.Indices[3 * t + (k + 1) % 3]];
+                foreach (var p in points)
+                {
+                    float u = Vector3.Dot(p - a, b - a) / Vector3.DistanceSquared(a, b);
+                    if (u is <= 1e-3f or >= 1 - 1e-3f) continue;
+                    Assert.True(Vector3.Distance(a + (b - a) * u, p) > 1e-3f, $"vertex {p} lies inside the edge {a}–{b}: a T-junction");
+                }
+            }
+        }
     }
 
     [Fact]
