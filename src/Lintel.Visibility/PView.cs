@@ -47,6 +47,10 @@ public sealed class PView
     private Camera _camera;
     private ViewBasis _basis;
     private EnvCell? _stabRoot;
+
+    /// <summary>Cells whose portal the eye has just crossed (by less than the near distance): their stab lists count too.</summary>
+    private readonly EnvCell?[] _crossedInto = new EnvCell?[4];
+    private int _crossedCount;
     private bool _drawLandscape;
     private int _portalsTested, _clips, _reprocessed;
 
@@ -283,6 +287,7 @@ public sealed class PView
         _basis = new ViewBasis(camera);
         _drawLandscape = drawLandscape;
         _stabRoot = stabRoot;
+        _crossedCount = 0;
         _todo.Clear();
         _drawList.Clear();
         _outside.Clear();
@@ -377,13 +382,14 @@ public sealed class PView
                     if (PortalInView(state, cp, from, to)) throw _graph.PortalError(cell.Id, p, cp.OtherCell); // used: seen through
                     continue;
                 }
-                if (_stabRoot != null && other.Id != _stabRoot.Id && !_stabRoot.StabListContains(other.Id)) continue; // DrawInside seeds from the stab list
+                if (!InStabList(other.Id)) continue; // DrawInside seeds from the stab list
                 target = InitCellIfNew(other);
                 if (target == null) continue; // re-entered too often
             }
             else if (!_drawLandscape) continue;
-            int n = ProjectPortalInto(cell, cp, portal, requireEyeOutside: false);
+            int n = ProjectPortalInto(cell, cp, portal, requireEyeOutside: false, out bool crossed);
             if (n == 0) continue;
+            if (crossed && target != null) NoteCrossed(target.Cell);
             for (int k = from; k < to; k++)
             {
                 var (start, count) = _polygons[state.Polygons[k]];
@@ -402,13 +408,33 @@ public sealed class PView
     {
         Span<Vector2> portal = stackalloc Vector2[ScreenClip.MaxVertices];
         Span<Vector2> clipped = stackalloc Vector2[ScreenClip.MaxVertices];
-        int n = ProjectPortalInto(state.Cell, cp, portal, requireEyeOutside: false);
+        int n = ProjectPortalInto(state.Cell, cp, portal, requireEyeOutside: false, out _);
         for (int k = from; k < to && n > 0; k++)
         {
             var (start, count) = _polygons[state.Polygons[k]];
             if (ScreenClip.ClipConvex(portal[..n], System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count), clipped) > 0) return true;
         }
         return false;
+    }
+
+    /// <summary>
+    /// Whether the traversal may enter <paramref name="id"/>: DrawInside keeps to the root's stab list — and, once the eye
+    /// is found just past one of its portals (the root lagging the eye by less than the near distance), to that cell's
+    /// too, since what the eye sees is what that cell sees.
+    /// </summary>
+    private bool InStabList(CellId id)
+    {
+        if (_stabRoot == null || id == _stabRoot.Id || _stabRoot.StabListContains(id)) return true;
+        for (int i = 0; i < _crossedCount; i++)
+            if (_crossedInto[i]!.Id == id || _crossedInto[i]!.StabListContains(id)) return true;
+        return false;
+    }
+
+    private void NoteCrossed(EnvCell cell)
+    {
+        for (int i = 0; i < _crossedCount; i++)
+            if (ReferenceEquals(_crossedInto[i], cell)) return;
+        if (_crossedCount < _crossedInto.Length) _crossedInto[_crossedCount++] = cell;
     }
 
     private CellState? InitCellIfNew(EnvCell other)
@@ -458,16 +484,19 @@ public sealed class PView
     /// <list type="bullet">
     /// <item>The eye on the near side, off the plane: the exact region (<see cref="ScreenClip.ProjectThrough"/>: clipped
     /// to the view pyramid's sides, no near plane), so a portal millimetres away keeps every ray through it.</item>
-    /// <item>The eye in the plane, over the polygon: every ray into the far side passes through it — the half of the
-    /// screen facing that side. In the plane beside the polygon it is seen edge-on: nothing.</item>
-    /// <item>The eye just past the plane (by less than the near plane's distance), over the polygon: the root lags the
-    /// eye by a hair, and all the eye sees lies behind the portal — the whole parent view goes on, unclipped.</item>
+    /// <item>The eye in the plane (or within the band on the near side), over the polygon: every ray into the far side
+    /// passes through it — the half of the screen facing that side. Beside the polygon it is seen edge-on: nothing.</item>
+    /// <item>The eye past the plane by less than the near plane's distance (by a hair included), over the polygon: the
+    /// root lags the eye, and all the eye sees — the far cell's own walls round the opening too, at any grazing angle —
+    /// lies behind the portal: the whole parent view goes on, unclipped.</item>
     /// </list>
     /// <paramref name="requireEyeOutside"/> turns it round for a building's door seen from the street: the eye is on the
-    /// outside and the region leads into <paramref name="cell"/>. Returns the vertex count written to <paramref name="output"/>.
+    /// outside and the region leads into <paramref name="cell"/>. Returns the vertex count written to <paramref name="output"/>;
+    /// <paramref name="crossed"/> says the eye was just past the plane.
     /// </summary>
-    private int ProjectPortalInto(EnvCell cell, EnvCellPortal portal, Span<Vector2> output, bool requireEyeOutside)
+    private int ProjectPortalInto(EnvCell cell, EnvCellPortal portal, Span<Vector2> output, bool requireEyeOutside, out bool crossed)
     {
+        crossed = false;
         var poly = cell.Structure.PortalPolygons[portal.PolygonIndex];
         var toCamera = LandDefs.GetBlockOffset(cell.Id.LandBlockId, CameraBlock);
         var eyeLocal = cell.Frame.GlobalToLocal(_camera.Eye + toCamera);
@@ -477,13 +506,18 @@ public sealed class PView
         float s = sign * poly.Plane.Distance(eyeLocal);
         if (s > Geometry.Epsilon)
         {
-            Span<Vector3> world = stackalloc Vector3[poly.Vertices.Length];
-            for (int i = 0; i < world.Length; i++) world[i] = cell.Frame.LocalToGlobal(poly.Vertices[i]) - toCamera;
-            return ScreenClip.ProjectThrough(_basis, world, output);
+            // Relative to the eye, the cell's origin offset taken in double (a far dungeon wing's coordinates are large).
+            var o = cell.Frame.Origin;
+            var e = _camera.Eye;
+            var origin = new Vector3((float)((double)o.X - toCamera.X - e.X), (float)((double)o.Y - toCamera.Y - e.Y), (float)((double)o.Z - toCamera.Z - e.Z));
+            Span<Vector3> fromEye = stackalloc Vector3[poly.Vertices.Length];
+            for (int i = 0; i < fromEye.Length; i++) fromEye[i] = cell.Frame.LocalToGlobalVector(poly.Vertices[i]) + origin;
+            return ScreenClip.ProjectThrough(_basis, fromEye, output);
         }
         if (s < -Camera.NearPlane || !InsidePolygon(poly, eyeLocal)) return 0;
-        if (s >= -Geometry.Epsilon)
+        if (s >= 0)
             return ScreenClip.HalfScreen(_basis, cell.Frame.LocalToGlobalVector(poly.Plane.Normal * -sign), output);
+        crossed = true;
         ScreenPolygonFull.CopyTo(output);
         return ScreenPolygonFull.Length;
     }
@@ -501,7 +535,7 @@ public sealed class PView
     private int ProjectDoor(EnvCell interior, EnvCellPortal exit)
     {
         Span<Vector2> buf = stackalloc Vector2[ScreenClip.MaxVertices];
-        int n = ProjectPortalInto(interior, exit, buf, requireEyeOutside: true);
+        int n = ProjectPortalInto(interior, exit, buf, requireEyeOutside: true, out _);
         return n == 0 ? -1 : AddPolygon(buf[..n]);
     }
 

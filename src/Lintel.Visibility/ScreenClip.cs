@@ -79,18 +79,19 @@ internal static class ScreenClip
     /// through the eye — here the four side planes of the view pyramid (their intersection already keeps depth ≥ 0) —
     /// with no near plane, then divided and oriented counter-clockwise. A portal a few millimetres from the eye keeps
     /// every ray through it, however oblique. The eye must not lie in the polygon's plane (callers handle that band):
-    /// then every kept point has depth bounded away from zero, and each lands inside the screen square.
+    /// then every kept point has depth bounded away from zero, and each lands inside the screen square. The polygon is
+    /// given relative to the eye (<paramref name="fromEye"/>), so no large landblock coordinate rounds it.
     /// Returns the vertex count (0 when no view ray passes through the polygon).
     /// </summary>
-    public static int ProjectThrough(in ViewBasis camera, ReadOnlySpan<Vector3> world, Span<Vector2> output)
+    public static int ProjectThrough(in ViewBasis camera, ReadOnlySpan<Vector3> fromEye, Span<Vector2> output)
     {
         Span<Vector3> a = stackalloc Vector3[MaxVertices];
         Span<Vector3> b = stackalloc Vector3[MaxVertices];
-        int n = Math.Min(world.Length, MaxVertices / 2);
+        int n = Math.Min(fromEye.Length, MaxVertices / 2);
         int any = 0, all = 0b1111;
         for (int i = 0; i < n; i++)
         {
-            var c = camera.ToClip(world[i]);
+            var c = camera.FromEyeToClip(fromEye[i]);
             a[i] = c;
             int code = Outcode(c);
             any |= code;

@@ -32,14 +32,10 @@ internal readonly struct ViewBasis
     public Vector2 ToScreen(Vector3 c) => new(c.X * InvX / c.Z, c.Y * InvY / c.Z);
 
     /// <summary>
-    /// A point into homogeneous clip space (x·InvX, y·InvY, depth): the view pyramid is |x| ≤ w, |y| ≤ w, and the
+    /// A point given relative to the eye into homogeneous clip space (x·InvX, y·InvY, depth): the view pyramid is |x| ≤ w, |y| ≤ w, and the
     /// screen point is (x, y) / w.
     /// </summary>
-    public Vector3 ToClip(Vector3 point)
-    {
-        var d = point - Eye;
-        return new Vector3(Vector3.Dot(d, Right) * InvX, Vector3.Dot(d, Up) * InvY, Vector3.Dot(d, Forward));
-    }
+    public Vector3 FromEyeToClip(Vector3 d) => new(Vector3.Dot(d, Right) * InvX, Vector3.Dot(d, Up) * InvY, Vector3.Dot(d, Forward));
 
     /// <summary>The dot of a direction with the view ray through NDC (x, y), as a + b·x + c·y.</summary>
     public (float A, float B, float C) RayDot(Vector3 direction) =>

@@ -111,7 +111,7 @@ public class NearPortalTests : IClassFixture<LineWorld>
         var pv = new PView(_w.Graph);
         foreach (float yaw in new[] { 0f, 45, 90, 135, 170, 270 })
         {
-            foreach (float dy in new[] { 0f, 1e-4f, -1e-4f }) // within retail's on-plane band either side
+            foreach (float dy in new[] { 0f, -1e-4f }) // in the plane, and within retail's on-plane band on a's side
             {
                 var cam = LineWorld.Cam(99.2f, 103 + dy, 1.1f, yaw, 10);
                 var plan = pv.BuildFrame(cam, _w.A);
@@ -123,6 +123,9 @@ public class NearPortalTests : IClassFixture<LineWorld>
                     else if (towardsB < -1e-3f) Assert.False(region.Contains(s), $"yaw {yaw}, dy {dy}: {s} looks back into a but is in b's region");
                 }
             }
+            // A hair past the plane, b's own walls round the opening are in view at grazing angles on a's side: b gets it all.
+            var past = RegionOf(pv.BuildFrame(LineWorld.Cam(99.2f, 103 + 1e-4f, 1.1f, yaw, 10), _w.A), _w.B);
+            Assert.All(ScreenSamples(9), s => Assert.True(past.Contains(s), $"yaw {yaw}: 0.1 mm past the plane, {s} is not in b's region"));
         }
     }
 
