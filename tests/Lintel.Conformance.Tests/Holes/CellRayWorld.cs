@@ -42,6 +42,9 @@ public sealed class CellRayWorld
 
     private const int Outside = -1, Wall = -2, Open = -3;
 
+    /// <summary>How far past a portal, along the ray, its copy in the cell entered is ignored (a glancing ray meets it up to millimetres on).</summary>
+    private const double BackPortalSlack = 2e-3;
+
     private readonly List<EnvCell> _cells = [];
     private readonly Dictionary<CellId, int> _index = [];
     private readonly List<Face[]> _faces = [];
@@ -101,6 +104,8 @@ public sealed class CellRayWorld
 
     public IReadOnlyList<EnvCell> Cells => _cells;
 
+    public Action<string>? Trace { get; set; }
+
     public int IndexOf(CellId id) => _index.TryGetValue(id, out int i) ? i : throw new ArgumentException($"{id} is not in this ray world");
 
     /// <summary>The exit and cell-to-cell portal polygons of a cell, in landblock space, with the cell behind (−1 = outside).</summary>
@@ -141,6 +146,7 @@ public sealed class CellRayWorld
         if (length < 1e-12) return cell;
         var d = delta / length;
         double travelled = 0;
+        int cameFrom = Wall;
         for (int hop = 0; hop < 256; hop++)
         {
             if (cell < 0)
@@ -150,31 +156,43 @@ public sealed class CellRayWorld
                 if (door == null || travelled + td > length) return -1;
                 travelled += td;
                 o += d * td;
+                cameFrom = Outside;
                 cell = into;
                 continue;
             }
-            var f = Nearest(cell, o, d, hop == 0 ? 0 : 1e-7, out double t, drawnWallsOnly: false);
+            var f = Nearest(cell, o, d, hop == 0 ? 0 : 1e-7, out double t, drawnWallsOnly: false, cameFrom);
             if (f == null || travelled + t > length) return cell;
             if (f.Behind == Wall || f.Behind == Open) return null;
             travelled += t;
             o += d * t;
+            cameFrom = cell;
             cell = f.Behind; // Outside is −1
         }
         return null;
     }
 
-    /// <summary>What a ray from <paramref name="eye"/> in cell <paramref name="cell"/> (−1: outside) meets first.</summary>
-    public RayHit Cast(int cell, Vector3 eye, Vector3 direction, out CellId hitCell, out double distance)
+    /// <summary>What a ray from <paramref name="eye"/> in cell <paramref name="cell"/> (−1: outside) meets first; the cells it passes through are added to <paramref name="path"/> when given.</summary>
+    public RayHit Cast(int cell, Vector3 eye, Vector3 direction, out CellId hitCell, out double distance, List<CellId>? path = null)
     {
+        _path = path;
         hitCell = CellId.None;
         distance = 0;
         var o = Vector3d.From(eye);
         var d = Vector3d.From(direction);
         d /= d.Length();
         if (cell < 0) return FromOutside(o, d, ref hitCell, ref distance);
+        return CastFrom(cell, o, d, Wall, ref hitCell, ref distance);
+    }
+
+    private List<CellId>? _path;
+
+    private RayHit CastFrom(int cell, Vector3d o, Vector3d d, int cameFrom, ref CellId hitCell, ref double distance)
+    {
         for (int hop = 0; hop < 512; hop++)
         {
-            var f = Nearest(cell, o, d, hop == 0 ? 0 : 1e-7, out double t, drawnWallsOnly: true);
+            _path?.Add(_cells[cell].Id);
+            var f = Nearest(cell, o, d, hop == 0 ? 0 : 1e-7, out double t, drawnWallsOnly: true, cameFrom);
+            Trace?.Invoke($"hop {hop} in {_cells[cell].Id} from {o.ToVector3()}: {(f == null ? "none" : $"behind {f.Behind} at t {t}, face {string.Join(" ", f.V.Select(v => v.ToVector3()))}")}");
             if (f == null) return RayHit.Nothing;
             distance += t;
             o += d * t;
@@ -188,6 +206,7 @@ public sealed class CellRayWorld
                 case Open:
                     return RayHit.Nothing;
                 default:
+                    cameFrom = cell;
                     cell = f.Behind;
                     break;
             }
@@ -199,9 +218,8 @@ public sealed class CellRayWorld
     private RayHit FromOutside(Vector3d o, Vector3d d, ref CellId hitCell, ref double distance)
     {
         if (NearestDoor(o, d, 0, out double best, out int into) == null) return RayHit.Landscape;
-        var hit = Cast(into, (o + d * best).ToVector3(), d.ToVector3(), out hitCell, out double rest);
-        distance = best + rest;
-        return hit;
+        distance = best;
+        return CastFrom(into, o + d * best, d, Outside, ref hitCell, ref distance);
     }
 
     /// <summary>The nearest exit portal (a door, seen from outside) the ray meets beyond <paramref name="tMin"/>, and the cell behind it.</summary>
@@ -222,13 +240,16 @@ public sealed class CellRayWorld
     }
 
     /// <summary>The nearest polygon of the cell the ray meets beyond <paramref name="tMin"/>; walls whose seen side is not drawn are passed when asked.</summary>
-    private Face? Nearest(int cell, Vector3d o, Vector3d d, double tMin, out double tBest, bool drawnWallsOnly)
+    private Face? Nearest(int cell, Vector3d o, Vector3d d, double tMin, out double tBest, bool drawnWallsOnly, int cameFrom = Wall)
     {
         tBest = double.PositiveInfinity;
         Face? best = null;
         foreach (var f in _faces[cell])
         {
             if (!Intersect(f, o, d, tMin, out double t) || t >= tBest) continue;
+            // The two cells' copies of a portal need not coincide exactly (each is rounded in its own cell's frame): just
+            // through one, the other — leading straight back — is not a crossing.
+            if (f.Behind == cameFrom && t < BackPortalSlack) continue;
             if (drawnWallsOnly && f.Behind == Wall)
             {
                 bool front = Vector3d.Dot(f.N, d) < 0; // the ray looks at the front side

@@ -19,20 +19,28 @@ public sealed record EyePose(CellId Root, Vector3 Anchor, Vector3 Eye, float Yaw
     public string Command(string world) =>
         $"lintel render --world {world} --cell {Root} --eye {R(Eye.X)},{R(Eye.Y)},{R(Eye.Z)} --yaw {R(Yaw)} --pitch {R(Pitch)} --fov {R(Fov)} --out hole.png";
 
+    /// <summary>The anchor (with the command line, all the oracle needs to judge the pose again).</summary>
+    public string AnchorText => $"{R(Anchor.X)},{R(Anchor.Y)},{R(Anchor.Z)}";
+
     private static string R(float v) => v.ToString("R", CultureInfo.InvariantCulture);
 }
 
 /// <summary>One rendered frame's pixels left at the clear colour, by what the oracle's ray through them meets.</summary>
-public readonly record struct FrameHoles(int Geometry, int Landscape, int LandscapeUnlit, int Nothing, int Unlocated)
+/// <param name="StaleStabList">Clear pixels whose ray passes through a cell the root's stored stab list lacks but the stab list computed from
+/// the portals has: a fault of the world's data (<c>lintel pvs --check</c> reports it), not of the traversal, which retail keeps within the stab list.</param>
+public readonly record struct FrameHoles(int Geometry, int Landscape, int LandscapeUnlit, int Nothing, int Unlocated, int StaleStabList = 0)
 {
     /// <summary>Clear pixels whose ray meets something PView should have drawn.</summary>
     public int Holes => Geometry + Landscape;
 
+    /// <summary>Clear pixels the oracle could not judge (should be none).</summary>
+    public int Unjudged => Nothing + Unlocated;
+
     public static FrameHoles operator +(FrameHoles a, FrameHoles b) =>
-        new(a.Geometry + b.Geometry, a.Landscape + b.Landscape, a.LandscapeUnlit + b.LandscapeUnlit, a.Nothing + b.Nothing, a.Unlocated + b.Unlocated);
+        new(a.Geometry + b.Geometry, a.Landscape + b.Landscape, a.LandscapeUnlit + b.LandscapeUnlit, a.Nothing + b.Nothing, a.Unlocated + b.Unlocated, a.StaleStabList + b.StaleStabList);
 
     public override string ToString() =>
-        $"{Holes} hole pixels ({Geometry} on cell geometry, {Landscape} on the landscape); {LandscapeUnlit} on the landscape of a cell without seen_outside, {Nothing} rays meeting nothing, {Unlocated} eyes behind a wall";
+        $"{Holes} hole pixels ({Geometry} on cell geometry, {Landscape} on the landscape); {StaleStabList} through a cell missing from the root's stored stab list (pvs --check), {LandscapeUnlit} on the landscape of a cell without seen_outside, {Nothing} rays meeting nothing, {Unlocated} eyes behind a wall";
 }
 
 /// <summary>The result of a run of poses over a world.</summary>
@@ -137,6 +145,7 @@ public sealed class HoleOracle : IDisposable
                 kind = "in the cell";
             }
             if (rays.WallDistance(eye, WallClearance + 0.01) < WallClearance) continue;
+            if (!Enclosed(rays, index, anchor, eye)) continue;
             float yaw, pitch;
             if (nearPortal && rng.Next(2) == 0)
             {
@@ -160,13 +169,41 @@ public sealed class HoleOracle : IDisposable
         return poses;
     }
 
+    private static readonly Vector3[] Probes = [.. ProbeDirections()];
+
+    private static IEnumerable<Vector3> ProbeDirections()
+    {
+        for (int x = -1; x <= 1; x++)
+            for (int y = -1; y <= 1; y++)
+                for (int z = -1; z <= 1; z++)
+                    if (x != 0 || y != 0 || z != 0) yield return Vector3.Normalize(new Vector3(x, y + 0.013f, z + 0.007f)); // off the axes: no ray along a seam
+    }
+
+    /// <summary>
+    /// The eye sees drawn geometry (or the landscape) every way it looks: a point a cell's containment tree accepts but
+    /// its drawn polygons do not close round (under a ramp's one-sided floor) is no place for an eye.
+    /// </summary>
+    private static bool Enclosed(CellRayWorld rays, int index, Vector3 anchor, Vector3 eye)
+    {
+        if (rays.Locate(index, anchor, eye) is not int cell) return false;
+        foreach (var d in Probes)
+            if (rays.Cast(cell, eye, d, out _, out _) == RayHit.Nothing) return false;
+        return true;
+    }
+
+    /// <summary>
+    /// Objects are left out of the oracle's frames: they cover pixels a hole would otherwise show (the oracle is stricter
+    /// without them), and the landscape's thousands of scenery objects would dominate its cost.
+    /// </summary>
+    public static RenderOptions Options { get; } = new() { CellStatics = false };
+
     /// <summary>Renders one pose and counts its clear pixels by what their rays meet.</summary>
     public FrameHoles Check(PView pview, FrameRenderer renderer, EyePose pose, int width, int height, out RenderedFrame frame)
     {
         var camera = pose.Camera((float)width / height);
         long t0 = System.Diagnostics.Stopwatch.GetTimestamp();
         var plan = pview.BuildFrame(camera, pose.Root);
-        frame = renderer.Render(plan, width, height);
+        frame = renderer.Render(plan, width, height, Options);
         long t1 = System.Diagnostics.Stopwatch.GetTimestamp();
         var holes = Count(frame, camera, pose.Root, pose.Anchor);
         RenderTicks += t1 - t0;
@@ -186,9 +223,11 @@ public sealed class HoleOracle : IDisposable
     /// </summary>
     public FrameHoles Count(RenderedFrame frame, Camera camera, CellId root, Vector3 anchor)
     {
-        int geometry = 0, landscape = 0, unlit = 0, nothing = 0, unlocated = 0;
+        int geometry = 0, landscape = 0, unlit = 0, nothing = 0, unlocated = 0, stale = 0;
         var rays = root.IsEnvCell ? RaysFor(root.Landblock) : null;
-        bool seenOutside = Graph.GetEnvCell(root)?.SeenOutside ?? true;
+        var rootCell = Graph.GetEnvCell(root);
+        bool seenOutside = rootCell?.SeenOutside ?? true;
+        var path = new List<CellId>();
         float t = camera.TanHalfFov;
         var (f, r, u) = (camera.Forward, camera.Right, camera.Up);
         for (int y = 0; y < frame.Height; y++)
@@ -211,7 +250,14 @@ public sealed class HoleOracle : IDisposable
                     unlocated++;
                     continue;
                 }
-                switch (rays.Cast(cell, start, dir, out _, out _))
+                path.Clear();
+                var hit = rays.Cast(cell, start, dir, out _, out _, path);
+                if (hit != RayHit.Nothing && rootCell != null && path.Any(c => c != root && !rootCell.StabListContains(c) && ComputedStabList(root).Contains(c)))
+                {
+                    stale++;
+                    continue;
+                }
+                switch (hit)
                 {
                     case RayHit.Geometry: geometry++; break;
                     case RayHit.Landscape when seenOutside: landscape++; break;
@@ -220,7 +266,17 @@ public sealed class HoleOracle : IDisposable
                 }
             }
         }
-        return new FrameHoles(geometry, landscape, unlit, nothing, unlocated);
+        return new FrameHoles(geometry, landscape, unlit, nothing, unlocated, stale);
+    }
+
+    private readonly Dictionary<ushort, Dictionary<CellId, HashSet<CellId>>> _computed = [];
+
+    /// <summary>The stab list the PVS solver computes for a cell from its landblock's portals (what <c>lintel pvs --check</c> compares with).</summary>
+    private HashSet<CellId> ComputedStabList(CellId cell)
+    {
+        if (!_computed.TryGetValue(cell.Landblock, out var block))
+            _computed[cell.Landblock] = block = Lintel.Authoring.LandblockPvs.Solve(Graph.GetLandblock(cell.Landblock)!).Cells.ToDictionary(c => c.Cell, c => c.StabList.ToHashSet());
+        return block.TryGetValue(cell, out var list) ? list : [];
     }
 
     /// <summary>
@@ -253,7 +309,7 @@ public sealed class HoleOracle : IDisposable
                     poses++;
                     var holes = Check(pview, renderer, pose, width, height, out var frame);
                     total += holes;
-                    if (holes.Holes == 0 && holes.Nothing == 0 && holes.Unlocated == 0) continue;
+                    if (holes.Holes == 0 && holes.Unjudged == 0 && holes.StaleStabList == 0) continue;
                     failed++;
                     if (failures.Count < 200) failures.Add((pose, holes));
                     if (saveFolder != null && failures.Count <= 20) Save(saveFolder, failures.Count, frame);
@@ -261,7 +317,7 @@ public sealed class HoleOracle : IDisposable
             }
         }
         if (saveFolder != null && failures.Count > 0)
-            File.WriteAllLines(Path.Combine(saveFolder, "hole-poses.txt"), failures.Select(f => $"{f.Item2.Holes,6} px ({f.Item2.Nothing} unjudged)  {f.Item1.Kind,-32} {f.Item1.Command(Name)}"));
+            File.WriteAllLines(Path.Combine(saveFolder, "hole-poses.txt"), failures.Select(f => $"{f.Item2.Holes,6} px ({f.Item2.Unjudged} unjudged, {f.Item2.StaleStabList} stale stab list)  {f.Item1.Kind,-32} {f.Item1.Command(Name)}  # anchor {f.Item1.AnchorText}"));
         double S(long ticks) => (double)ticks / System.Diagnostics.Stopwatch.Frequency;
         return new HoleReport(Name, seed, cells, poses, failed, total, failures, thin) { Timing = $"poses {S(poseTicks):F1} s, render {S(RenderTicks):F1} s, rays {S(RayTicks):F1} s" };
     }

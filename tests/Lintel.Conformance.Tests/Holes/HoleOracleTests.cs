@@ -39,9 +39,12 @@ public class HoleOracleTests
         var report = opened.Oracle.Run(seed, PosesPerCell, W, H, keep, save);
         _out.WriteLine(report.ToString());
         foreach (var (pose, holes) in report.Failures.Take(10)) _out.WriteLine($"  {holes.Holes} px, {pose.Kind}: {pose.Command(world)}");
-        Assert.True(report.Poses >= report.Cells * Math.Min(PosesPerCell, 50), $"too few poses: {report}");
+        Assert.True(report.ThinCells.Count * 4 <= report.Cells, $"too many cells without room for the eye: {report}");
+        Assert.True(report.Poses >= (report.Cells - report.ThinCells.Count) * PosesPerCell, $"too few poses: {report}");
         Assert.True(report.Pixels.Holes == 0, $"{report} — poses saved in {save}");
-        Assert.True(report.Pixels.Nothing == 0 && report.Pixels.Unlocated == 0, $"the oracle could not judge some pixels: {report}");
+        Assert.True(report.Pixels.Unjudged == 0, $"the oracle could not judge some pixels: {report}");
+        // report.Pixels.StaleStabList is printed, not failed: it counts only cells the computed stab list has and the
+        // stored one lacks — the world's data, which `lintel pvs --check` reports (issue 22 item 6), not PView.
     }
 
     internal sealed class OpenedWorld(HoleOracle oracle, IDisposable? owner) : IDisposable
