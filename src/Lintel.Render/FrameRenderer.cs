@@ -185,7 +185,7 @@ public sealed class FrameRenderer
             return false;
         }
         _raster!.SetWriter(PixelSource.Cell, id.Value);
-        var mesh = _meshes.For(cell.Structure.Source);
+        var mesh = _meshes.For(cell, f.Graph);
         _meshRenderer!.Draw(mesh, new MeshPlacement(f.Camera, id.Landblock, cell.Frame, Vector3.One), cell.SurfaceIds, f.Materials, f.Shading);
         return true;
     }

@@ -21,6 +21,13 @@ public static class MeshBuilder
         return FromPolygons(cellStruct.Polygons, cellStruct.Vertices, [.. cellStruct.PortalPolygonIds]);
     }
 
+    /// <summary>
+    /// A CellStruct's mesh with extra junction points (cell space) added to the edges they lie on: the vertices of the
+    /// cells beyond its portals that lie on a portal's boundary, so its walls meet theirs at the same points.
+    /// </summary>
+    internal static Mesh FromCellStruct(CellStruct cellStruct, IReadOnlyList<Vector3> junctions) =>
+        FromPolygons(cellStruct.Polygons, cellStruct.Vertices, [.. cellStruct.PortalPolygonIds], junctions);
+
     /// <summary>A GfxObj's drawing polygons in model space; surface indices refer to GfxObj.Surfaces.</summary>
     public static Mesh FromGfxObj(GfxObj gfxObj)
     {
@@ -60,11 +67,11 @@ public static class MeshBuilder
         }
     }
 
-    private static Mesh FromPolygons(List<Polygon> polygons, VertexArray vertexArray, HashSet<ushort> skip)
+    private static Mesh FromPolygons(List<Polygon> polygons, VertexArray vertexArray, HashSet<ushort> skip, IReadOnlyList<Vector3>? extraJunctions = null)
     {
         var vertices = new Dictionary<ushort, SWVertex>(vertexArray.Vertices.Count);
         foreach (var v in vertexArray.Vertices) vertices.TryAdd(v.Id, v);
-        var junctions = new EdgeJunctions(vertices.Values.Select(v => v.Position));
+        var junctions = new EdgeJunctions(vertices.Values.Select(v => v.Position).Concat(extraJunctions ?? []));
         var b = new Accumulator(withColors: false);
         var corners = new List<Corner>(8);
         var positions = new List<Vector3>(8);

@@ -13,7 +13,7 @@ namespace Lintel.Render;
 /// </summary>
 internal readonly struct MeshPlacement
 {
-    private readonly double _r00, _r01, _r02, _r10, _r11, _r12, _r20, _r21, _r22; // rotation, row-major (v' = R·v)
+    private readonly DoubleRotation _r;
     private readonly double _ox, _oy, _oz; // origin − eye, camera landblock frame
     private readonly Vector3 _scale, _right, _up, _forward;
 
@@ -26,18 +26,7 @@ internal readonly struct MeshPlacement
         _ox = (double)frame.Origin.X + shift.X - camera.Eye.X;
         _oy = (double)frame.Origin.Y + shift.Y - camera.Eye.Y;
         _oz = (double)frame.Origin.Z + shift.Z - camera.Eye.Z;
-        double x = frame.Orientation.X, y = frame.Orientation.Y, z = frame.Orientation.Z, w = frame.Orientation.W;
-        double n = x * x + y * y + z * z + w * w;
-        double s = n > 0 ? 2 / n : 0;
-        _r00 = 1 - s * (y * y + z * z);
-        _r01 = s * (x * y - z * w);
-        _r02 = s * (x * z + y * w);
-        _r10 = s * (x * y + z * w);
-        _r11 = 1 - s * (x * x + z * z);
-        _r12 = s * (y * z - x * w);
-        _r20 = s * (x * z - y * w);
-        _r21 = s * (y * z + x * w);
-        _r22 = 1 - s * (x * x + y * y);
+        _r = new DoubleRotation(frame.Orientation);
         _scale = scale;
         _right = camera.Right;
         _up = camera.Up;
@@ -51,11 +40,36 @@ internal readonly struct MeshPlacement
     /// <summary>A model-space point into camera space (x right, y up, z forward).</summary>
     public Vector3 ToCamera(Vector3 model)
     {
-        double mx = model.X * _scale.X, my = model.Y * _scale.Y, mz = model.Z * _scale.Z;
-        var d = new Vector3(
-            (float)(_r00 * mx + _r01 * my + _r02 * mz + _ox),
-            (float)(_r10 * mx + _r11 * my + _r12 * mz + _oy),
-            (float)(_r20 * mx + _r21 * my + _r22 * mz + _oz));
+        var (x, y, z) = _r.Rotate(model.X * (double)_scale.X, model.Y * (double)_scale.Y, model.Z * (double)_scale.Z);
+        var d = new Vector3((float)(x + _ox), (float)(y + _oy), (float)(z + _oz));
         return new Vector3(Vector3.Dot(d, _right), Vector3.Dot(d, _up), Vector3.Dot(d, _forward));
     }
+}
+
+/// <summary>A unit quaternion's rotation as a double-precision matrix (v' = R·v), with its inverse (the transpose).</summary>
+internal readonly struct DoubleRotation
+{
+    private readonly double _r00, _r01, _r02, _r10, _r11, _r12, _r20, _r21, _r22;
+
+    public DoubleRotation(Quaternion q)
+    {
+        double x = q.X, y = q.Y, z = q.Z, w = q.W;
+        double n = x * x + y * y + z * z + w * w;
+        double s = n > 0 ? 2 / n : 0;
+        _r00 = 1 - s * (y * y + z * z);
+        _r01 = s * (x * y - z * w);
+        _r02 = s * (x * z + y * w);
+        _r10 = s * (x * y + z * w);
+        _r11 = 1 - s * (x * x + z * z);
+        _r12 = s * (y * z - x * w);
+        _r20 = s * (x * z - y * w);
+        _r21 = s * (y * z + x * w);
+        _r22 = 1 - s * (x * x + y * y);
+    }
+
+    public (double X, double Y, double Z) Rotate(double x, double y, double z) =>
+        (_r00 * x + _r01 * y + _r02 * z, _r10 * x + _r11 * y + _r12 * z, _r20 * x + _r21 * y + _r22 * z);
+
+    public (double X, double Y, double Z) Unrotate(double x, double y, double z) =>
+        (_r00 * x + _r10 * y + _r20 * z, _r01 * x + _r11 * y + _r21 * z, _r02 * x + _r12 * y + _r22 * z);
 }
