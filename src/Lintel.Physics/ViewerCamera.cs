@@ -9,8 +9,9 @@ namespace Lintel.Physics;
 /// the body's head to where the camera wants to be, with the viewer branches of the sweep (path-clipped, perfect
 /// clip), so the camera stops short of walls, terrain and objects — it never shows the inside of a wall — and its
 /// cell is carried through the sweep from the body's cell, crossing only the portals the boom really crosses.
-/// That cell, not one re-derived from the eye, is what PView should be rooted at. The camera passes through
-/// creatures. One camera per thread: it reuses one transition, so an update allocates nothing once warm.
+/// That cell, not one re-derived from the eye, is what PView should be rooted at — in first person too
+/// (<see cref="UpdateFirstPerson"/>): the eye's cell, carried from the body's up to the head, not the body's. The camera
+/// passes through creatures. One camera per thread: it reuses one transition, so an update allocates nothing once warm.
 /// </summary>
 public sealed class ViewerCamera
 {
@@ -58,8 +59,13 @@ public sealed class ViewerCamera
 
     /// <summary>
     /// Retail <c>SmartBox::update_viewer</c>: sweeps the camera from <paramref name="body"/>'s head (its origin plus
-    /// <see cref="PivotOffset"/>) towards <paramref name="sought"/> (any landblock's frame). The sweep starts in the
-    /// body's cell — indoors, the one of it and its stab list holding the head. The camera passes through the body.
+    /// <see cref="PivotOffset"/>) towards <paramref name="sought"/> (any landblock's frame). The cell is carried all the
+    /// way from the body's: the viewer sphere first rises from the centre of the body's foot sphere — the point the body's
+    /// latch keeps inside the body's cell, and the sphere lies within it, so the start is always clear — to the head,
+    /// crossing whatever portal lies between (a doorway leaning over the body, a hatch overhead), then goes on to the
+    /// sought eye. Nothing is re-derived from the position. For a first-person eye, seek the eye itself (the head plus the
+    /// eye's offset): <see cref="CellId"/> is then the cell holding the eye — PView's root — while the body's cell stays
+    /// the body's. The camera passes through the body.
     /// </summary>
     /// <exception cref="InvalidOperationException">The body has not been placed.</exception>
     /// <exception cref="ArgumentException"><paramref name="sought"/> is not finite or not a valid cell id.</exception>
@@ -69,15 +75,33 @@ public sealed class ViewerCamera
         if (body.Cell is not { } bodyCell) throw new InvalidOperationException("the body has not been placed");
         Validate(sought, nameof(sought));
         var frame = body.Position.Frame;
+        var foot = new Position(body.Position.Cell, new AFrame(frame.LocalToGlobal(body.Shape.Foot.Center), frame.Orientation));
         var head = new Position(body.Position.Cell, new AFrame(frame.Origin + Vector3.Transform(PivotOffset, frame.Orientation), frame.Orientation));
-        ObjCell start = bodyCell;
-        var begin = head;
-        if (bodyCell.Id.IsEnvCell && PlacementStart.Find(_graph, ViewerShape, head) is { } inside)
+        // Foot to head, then head to the eye: the boom starts where the head really is, in the cell that really holds it.
+        if (!TrySweep(bodyCell, foot, head, body, out var atHead, out var headCell))
         {
-            start = inside.Cell;
-            begin = inside.Position;
+            Commit(foot, bodyCell, clipped: true, null); // cannot happen for a placed body: the sphere starts inside its foot sphere
+            return;
         }
-        Sweep(start, begin, sought, body);
+        if (!TrySweep(headCell, atHead, sought, body, out var at, out var cell))
+        {
+            Commit(atHead, headCell, clipped: true, null);
+            return;
+        }
+        var ci = _t.CollisionInfo;
+        Commit(at, cell, at.OffsetTo(sought).LengthSquared() > 1e-6f, ci.CollisionNormalValid ? ci.CollisionNormal : null);
+    }
+
+    /// <summary>
+    /// The first-person eye: <see cref="Update(PhysicsBody, Position)"/> seeking the point <paramref name="eyeOffset"/>
+    /// above the body's origin (in its frame), so <see cref="Position"/> is the eye and <see cref="CellId"/> its cell.
+    /// </summary>
+    public void UpdateFirstPerson(PhysicsBody body, Vector3 eyeOffset)
+    {
+        ArgumentNullException.ThrowIfNull(body);
+        if (body.Cell == null) throw new InvalidOperationException("the body has not been placed");
+        var frame = body.Position.Frame;
+        Update(body, new Position(body.Position.Cell, new AFrame(frame.Origin + Vector3.Transform(eyeOffset, frame.Orientation), frame.Orientation)));
     }
 
     /// <summary>
@@ -101,6 +125,18 @@ public sealed class ViewerCamera
 
     private void Sweep(ObjCell start, Position begin, Position sought, PhysicsBody? body)
     {
+        if (TrySweep(start, begin, sought, body, out var at, out var cell))
+        {
+            var ci = _t.CollisionInfo;
+            Commit(at, cell, at.OffsetTo(sought).LengthSquared() > 1e-6f, ci.CollisionNormalValid ? ci.CollisionNormal : null);
+        }
+        else if (PlacementStart.Find(_graph, ViewerShape, sought) is { } there) Commit(there.Position, there.Cell, clipped: false, null);
+        else Commit(begin, null, clipped: true, null); // retail: the viewer at the player, with no cell (nothing is drawn)
+    }
+
+    /// <summary>One viewer-sphere sweep from <paramref name="begin"/> in <paramref name="start"/> towards <paramref name="sought"/>: where it stopped and the cell it carried there.</summary>
+    private bool TrySweep(ObjCell start, Position begin, Position sought, PhysicsBody? body, out Position at, [System.Diagnostics.CodeAnalysis.NotNullWhen(true)] out ObjCell? cell)
+    {
         var t = _t;
         var state = ObjectInfoState.IsViewer | ObjectInfoState.PathClipped | ObjectInfoState.FreeRotate | ObjectInfoState.PerfectClip;
         if (body != null && (body.Kind & ObjectKind.Player) != 0) state |= ObjectInfoState.IsPlayer;
@@ -111,14 +147,15 @@ public sealed class ViewerCamera
         // The sought point, re-expressed in the start's landblock; its orientation is kept.
         var end = new Position(begin.Cell, new AFrame(sought.Frame.Origin + LandDefs.GetBlockOffset(begin.Cell, sought.Cell), sought.Frame.Orientation));
         t.SpherePath.InitPath(start, begin, end);
-        if (t.FindValidPosition() && t.SpherePath.CurCell is { } cell)
+        if (t.FindValidPosition() && t.SpherePath.CurCell is { } c)
         {
-            var at = t.SpherePath.CurPos with { Cell = cell.Id };
-            var ci = t.CollisionInfo;
-            Commit(at, cell, at.OffsetTo(sought).LengthSquared() > 1e-6f, ci.CollisionNormalValid ? ci.CollisionNormal : null);
+            at = t.SpherePath.CurPos with { Cell = c.Id };
+            cell = c;
+            return true;
         }
-        else if (PlacementStart.Find(_graph, ViewerShape, sought) is { } there) Commit(there.Position, there.Cell, clipped: false, null);
-        else Commit(begin, null, clipped: true, null); // retail: the viewer at the player, with no cell (nothing is drawn)
+        at = begin;
+        cell = null;
+        return false;
     }
 
     private void Commit(Position at, ObjCell? cell, bool clipped, Vector3? normal)

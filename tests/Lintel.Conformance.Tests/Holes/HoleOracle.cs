@@ -91,6 +91,7 @@ public sealed class HoleOracle : IDisposable
     public static HoleOracle Open(string folder) => new(DatWorldSource.Open(folder), folder);
 
     public CellGraph Graph { get; }
+    public DatWorldSource Source => _source;
     public IAssetSource Assets { get; }
     public string Name { get; }
 
@@ -205,7 +206,7 @@ public sealed class HoleOracle : IDisposable
         var plan = pview.BuildFrame(camera, pose.Root);
         frame = renderer.Render(plan, width, height, Options);
         long t1 = System.Diagnostics.Stopwatch.GetTimestamp();
-        var holes = Count(frame, camera, pose.Root, pose.Anchor);
+        var holes = Count(frame, camera, pose.Root, pose.Root, pose.Anchor);
         RenderTicks += t1 - t0;
         RayTicks += System.Diagnostics.Stopwatch.GetTimestamp() - t1;
         return holes;
@@ -218,13 +219,16 @@ public sealed class HoleOracle : IDisposable
 
     /// <summary>
     /// The clear pixels of a frame rendered from <paramref name="camera"/> rooted at <paramref name="root"/>, by what
-    /// the oracle's ray through each pixel centre meets; <paramref name="anchor"/> is a point in <paramref name="root"/>
-    /// from which the eye is reached in a straight line (the eye's own cell is found by walking that segment).
+    /// the oracle's ray through each pixel centre meets. <paramref name="anchor"/> (in the camera's landblock frame) is a
+    /// point in <paramref name="anchorCell"/> from which the eye is reached in a straight line — the root's own point for a
+    /// pose, the centre of a body's foot sphere for a first-person frame: the eye's cell is found by walking that segment
+    /// through the cells' polygons, not taken from the code under test.
     /// </summary>
-    public FrameHoles Count(RenderedFrame frame, Camera camera, CellId root, Vector3 anchor)
+    public FrameHoles Count(RenderedFrame frame, Camera camera, CellId root, CellId anchorCell, Vector3 anchor)
     {
         int geometry = 0, landscape = 0, unlit = 0, nothing = 0, unlocated = 0, stale = 0;
         var rays = root.IsEnvCell ? RaysFor(root.Landblock) : null;
+        int anchorIndex = rays == null ? -1 : anchorCell.IsEnvCell && anchorCell.Landblock == root.Landblock ? rays.IndexOf(anchorCell) : -1;
         var rootCell = Graph.GetEnvCell(root);
         bool seenOutside = rootCell?.SeenOutside ?? true;
         var path = new List<CellId>();
@@ -245,7 +249,7 @@ public sealed class HoleOracle : IDisposable
                 // The ray's own cell: the straight segment from the anchor (in the root) to just past the eye along the
                 // ray, through portals only (an eye in a portal's plane belongs to the cell the ray goes into).
                 var start = camera.Eye + dir * 1e-4f;
-                if (rays.Locate(rays.IndexOf(root), anchor, start) is not int cell)
+                if (rays.Locate(anchorIndex, anchor, start) is not int cell)
                 {
                     unlocated++;
                     continue;

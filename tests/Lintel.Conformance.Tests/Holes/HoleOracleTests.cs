@@ -47,6 +47,19 @@ public class HoleOracleTests
         // stored one lacks — the world's data, which `lintel pvs --check` reports (issue 22 item 6), not PView.
     }
 
+    [Theory]
+    [MemberData(nameof(Worlds))]
+    public void WalkingThroughEveryDoorwayInFirstPersonNoFrameHasAHole(string world)
+    {
+        using var opened = OpenWorld(world, out var keep);
+        var shape = Lintel.Physics.BodyShape.FromSetup(opened.Oracle.Source.Portal.ReadRecord<Lintel.Dat.Records.Setup>(0x02000001));
+        var report = FirstPersonWalks.Run(opened.Oracle, shape, 64, 36, keep, compareBodyRoot: world == "holtburg");
+        _out.WriteLine(report.ToString());
+        foreach (var f in report.Failures) _out.WriteLine("  " + f);
+        Assert.True(report.Walks >= 6 && report.Crossings * 2 >= report.Walks, $"the walks prove little: {report}");
+        Assert.True(report.FramesWithHoles == 0, report + Environment.NewLine + string.Join(Environment.NewLine, report.Failures));
+    }
+
     internal sealed class OpenedWorld(HoleOracle oracle, IDisposable? owner) : IDisposable
     {
         public HoleOracle Oracle { get; } = oracle;
