@@ -1,5 +1,6 @@
 // Walks a body from one named place of a world's manifest.json to another, printing each cell change, then renders
-// what the body sees at the end (PView rooted at its physics cell) into a PNG.
+// what the body sees at the end into a PNG: PView rooted at the eye's cell, which a ViewerCamera carries every tick
+// from the body's cell up to the eye (not the body's cell: the eye can be past a doorway the feet have not crossed).
 // Usage: WalkAndRender <world folder> <from place> <to place> <out.png>
 using System.Numerics;
 using Lintel.Authoring;
@@ -29,22 +30,25 @@ try
     body.CellChanged += (_, e) => Console.WriteLine($"tick {tick,5}: {e.OldCell} → {e.NewCell}");
     body.Place(new Position(from.CellId, from.Point));
 
+    var eye = new ViewerCamera(graph);
+    var eyeOffset = new Vector3(0, 0, 1.6f);
+    eye.UpdateFirstPerson(body, eyeOffset);
     var route = new RouteFollower(RoutePlanner.Route(graph, body.Position, to.CellId, to.Point), body.Position.Cell);
     var heading = Vector3.UnitY;
     for (; tick < 30 * 120 && route.TryNextVelocity(body, 3, out var walk); tick++)
     {
         if (walk.LengthSquared() > 0) heading = Vector3.Normalize(walk);
         body.Tick(1.0 / 30, walk);
+        eye.UpdateFirstPerson(body, eyeOffset); // the eye's cell, carried from the body's every tick
     }
     Console.WriteLine(route.Arrived ? $"arrived in {body.CellId} after {tick} ticks" : $"stopped in {body.CellId} after {tick} ticks");
 
-    var eye = body.Position.Origin + new Vector3(0, 0, 1.6f);
     float yaw = MathF.Atan2(heading.X, heading.Y) * 180 / MathF.PI;
-    var camera = new Camera(body.Position.Cell.Landblock, eye, yaw, 0, 70, 4 / 3f);
-    var plan = new PView(graph).BuildFrame(camera, body.CellId);
+    var camera = new Camera(eye.Position.Cell.Landblock, eye.Position.Origin, yaw, 0, 70, 4 / 3f);
+    var plan = new PView(graph).BuildFrame(camera, eye.CellId);
     var frame = new FrameRenderer(graph, new DatAssetSource(source.Portal)).Render(plan, 640, 480);
     PngFile.Write(args[3], frame.Color);
-    Console.WriteLine($"{plan.VisibleCells.Count()} cells visible, landscape {(plan.LandscapeDrawn ? "drawn" : "not drawn")}; wrote {args[3]}");
+    Console.WriteLine($"eye in {eye.CellId}: {plan.VisibleCells.Count()} cells visible, landscape {(plan.LandscapeDrawn ? "drawn" : "not drawn")}; wrote {args[3]}");
     return 0;
 }
 catch (Exception e) when (e is Lintel.Dat.DatFormatException or WorldDataException or PlacementException or IOException)

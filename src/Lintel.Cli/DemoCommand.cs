@@ -15,11 +15,12 @@ namespace Lintel.Cli;
 /// <summary>
 /// `lintel demo`: the newcomer's tour. Builds the sample world if needed, then walks a physics body from the
 /// street into the cottage, through the main room, down the cellar stairs and back out, and then through the
-/// dungeon. A third-person camera follows the body: every tick its viewer sphere is swept from the body's head to
-/// a boom behind and above it (<see cref="ViewerCamera"/>), so it stops short of walls and carries its own cell.
-/// Every tick PView runs twice — rooted at the body's physics cell (the first-person eye) and rooted at the
-/// camera's cell (the third-person eye); each cell change of the body, each crossing of the camera into a cell
-/// other than the body's, and each stop is a key frame, rendered to two PNGs, one per root. Writes tour.jsonl and
+/// dungeon. Two viewer spheres follow the body (<see cref="ViewerCamera"/>): the first-person eye, carried every tick
+/// from the body's cell up to its head and eye, and a third-person camera swept on from the head to a boom behind and
+/// above it, which stops short of walls; each carries its own cell. Every tick PView runs twice — rooted at the eye's
+/// cell (the first-person view; the body's physics cell is the body's, and differs where the eye has crossed a portal
+/// the foot has not) and rooted at the camera's cell; each cell change of the body, each crossing of the camera into a
+/// cell other than the body's, and each stop is a key frame, rendered to two PNGs, one per root. Writes tour.jsonl and
 /// prints a table of cell changes and visible-cell counts.
 /// </summary>
 internal static class DemoCommand
@@ -74,19 +75,20 @@ internal static class DemoCommand
         var shadows = new ObjectShadows();
         var body = new PhysicsBody(world.Graph, WalkCommands.BodyShapeFor(world), shadows);
         var viewer = new ViewerCamera(world.Graph, shadows);
+        var eye = new ViewerCamera(world.Graph, shadows); // the first-person eye, its cell carried up from the body's
         var bodyView = new PView(world.Graph); // the first-person eye is inside the body: it is not drawn
         var cameraView = new PView(world.Graph, shadows);
         var o = console.Out;
         o.WriteLine($"Lintel tour of {world.Directory}");
         o.WriteLine("Membership is carried through the sweep: the cell changes only when an accepted sub-step crosses into another cell.");
         o.WriteLine("The third-person camera is swept from the body's head to its boom and carries its own cell the same way.");
-        o.WriteLine("Every tick, PView runs from the body's physics cell (first-person eye) and from the camera's cell (third-person eye).");
+        o.WriteLine("Every tick, PView runs from the eye's cell (first person, carried up from the body's) and from the camera's cell (third person).");
         o.WriteLine();
         o.WriteLine($"{"tick",6}  {"event",-34} {"physics cell",-12} {"kind",-8} {"visible",7}  {"landscape",-9}  {"camera cell",-12} {"visible",7}  {"landscape",-9}  frame");
 
         using var log = new StreamWriter(Path.Combine(dir, "tour.jsonl"));
         int tick = 0, frames = 0, changes = 0, cameraChanges = 0, splitTicks = 0;
-        int rootMismatches = 0, cameraRootMismatches = 0, cameraInSolid = 0, cameraWithoutCell = 0;
+        int rootMismatches = 0, cameraRootMismatches = 0, cameraInSolid = 0, cameraWithoutCell = 0, eyeApart = 0;
         var heading = Vector3.UnitY;
         string? pendingEvent = null;
         bool placing = false;
@@ -110,8 +112,10 @@ internal static class DemoCommand
             var flat = new Vector3(heading.X, heading.Y, 0);
             var back = flat.LengthSquared() > 1e-6f ? Vector3.Normalize(flat) : Vector3.UnitY; // level, even on the stairs
             viewer.Update(body, new Position(body.Position.Cell, head - back * BoomBack + new Vector3(0, 0, BoomUp)));
-            var bodyPlan = bodyView.BuildFrame(FirstPerson(body, heading, 16f / 9), body.Cell!.Id);
-            if (bodyPlan.Root != body.Cell!.Id) rootMismatches++;
+            eye.UpdateFirstPerson(body, EyeHeight);
+            var bodyPlan = bodyView.BuildFrame(FirstPerson(eye, heading, 16f / 9), EyeCell(eye));
+            if (bodyPlan.Root != eye.CellId) rootMismatches++;
+            if (eye.CellId != body.CellId) eyeApart++;
             FramePlan? cameraPlan = null;
             if (viewer.Cell is { } cameraCell)
             {
@@ -128,7 +132,7 @@ internal static class DemoCommand
         {
             var name = $"frame-{++frames:D2}";
             var bodyCell = body.Cell!.Id;
-            var bodyPlan = bodyView.BuildFrame(FirstPerson(body, heading, (float)width / height), bodyCell);
+            var bodyPlan = bodyView.BuildFrame(FirstPerson(eye, heading, (float)width / height), EyeCell(eye));
             Write(bodyPlan, $"{name}-body.png", BodyRootColor);
             string cameraColumns = $"{"-",-12} {"",7}  {"",-9}";
             if (viewer.Cell is { } cameraCell)
@@ -153,6 +157,8 @@ internal static class DemoCommand
             {
                 tick,
                 physicsCell = body.Cell!.Id.ToString(),
+                eyeCell = eye.CellId.ToString(),
+                eyePosition = WorldCommands.Vec(eye.Position.Origin), // in the eye cell's landblock frame
                 bodyRoot = plans.Body.Root.ToString(),
                 position = WorldCommands.Vec(body.Position.Origin),
                 visibleCells = plans.Body.VisibleCells.Select(c => c.ToString()),
@@ -200,7 +206,9 @@ internal static class DemoCommand
         }
         o.WriteLine();
         o.WriteLine($"{tick} ticks, {changes} body cell changes, {cameraChanges} camera cell changes, {frames} key frames (each frame-NN-body.png and frame-NN-camera.png) in {Path.GetFullPath(dir)}.");
-        o.WriteLine(rootMismatches == 0 ? "On every tick the body-rooted PView root was the body's physics cell (see tour.jsonl)." : $"The body-rooted PView root differed from the physics cell on {rootMismatches} ticks.");
+        o.WriteLine(rootMismatches == 0
+            ? $"On every tick the first-person PView root was the eye's cell (see tour.jsonl); it was not the body's physics cell on {eyeApart} ticks."
+            : $"The first-person PView root differed from the eye's cell on {rootMismatches} ticks.");
         o.WriteLine(cameraRootMismatches == 0 && cameraWithoutCell == 0
             ? $"On every tick the camera-rooted PView root was the camera's cell; it was not the body's on {splitTicks} ticks."
             : $"The camera-rooted PView root differed from the camera's cell on {cameraRootMismatches} ticks, and the camera had no cell on {cameraWithoutCell}.");
@@ -208,9 +216,12 @@ internal static class DemoCommand
         return rootMismatches == 0 && cameraRootMismatches == 0 && cameraWithoutCell == 0 && cameraInSolid == 0 ? 0 : LintelCli.Failure;
     }
 
-    /// <summary>The first-person eye: at the body's head, looking along its heading.</summary>
-    private static Camera FirstPerson(PhysicsBody body, Vector3 heading, float aspect) =>
-        new(body.Position.Cell.Landblock, body.Position.Origin + EyeHeight, MathF.Atan2(heading.X, heading.Y) * 180 / MathF.PI, -8, 70, aspect);
+    /// <summary>The first-person eye: where the eye's sweep put it (in its cell's landblock), looking along the body's heading.</summary>
+    private static Camera FirstPerson(ViewerCamera eye, Vector3 heading, float aspect) =>
+        new(eye.Position.Cell.Landblock, eye.Position.Origin, MathF.Atan2(heading.X, heading.Y) * 180 / MathF.PI, -8, 70, aspect);
+
+    /// <summary>The first-person root: the eye's carried cell (a placed body's eye always has one: its sweep starts inside the body).</summary>
+    private static CellId EyeCell(ViewerCamera eye) => eye.Cell?.Id ?? throw new InvalidOperationException($"the first-person eye at {eye.Position.Origin} has no cell");
 
     /// <summary>The third-person eye: where the swept camera ended (in its cell's landblock), looking at the body's head.</summary>
     private static Camera ThirdPerson(ViewerCamera viewer, PhysicsBody body, Vector3 heading, float aspect)

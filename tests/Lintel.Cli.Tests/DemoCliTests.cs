@@ -54,18 +54,21 @@ public class DemoCliTests : IClassFixture<DemoTour>
     }
 
     [Fact]
-    public void TheDemoTourKeepsThePViewRootOnThePhysicsCell()
+    public void TheDemoTourRootsTheFirstPersonViewAtTheEyesCell()
     {
         Assert.True(_tour.Ticks.Count > 1000);
         var cells = new HashSet<string>();
         foreach (var e in _tour.Ticks)
         {
-            Assert.Equal(Str(e, "physicsCell"), Str(e, "bodyRoot"));
+            Assert.Equal(Str(e, "eyeCell"), Str(e, "bodyRoot")); // the first-person root is the eye's carried cell …
             cells.Add(Str(e, "physicsCell"));
+            // … 1.6 m above the body (in the eye cell's landblock; the tour never straddles landblocks).
+            if (Str(e, "eyeCell")[..6] == Str(e, "physicsCell")[..6])
+                Assert.True(Vector3.Distance(Vec(e, "eyePosition"), Vec(e, "position") + new Vector3(0, 0, 1.6f)) < 0.2f, $"tick {e.GetProperty("tick")}: the eye is not at the head");
         }
         Assert.Contains("0xA9B40103", cells); // the cellar
         Assert.Contains("0x01F00127", cells); // the dungeon's far wing
-        Assert.Contains("On every tick the body-rooted PView root was the body's physics cell", _tour.Output);
+        Assert.Contains("On every tick the first-person PView root was the eye's cell", _tour.Output);
     }
 
     [Fact]

@@ -15,7 +15,7 @@ internal static class VisibilitySample
         var graph = new CellGraph(source);
         var pview = new PView(graph); // one per thread; allocates nothing per traversal once warm
 
-        // Standing in the vestibule (the viewer's physics cell is PView's root), looking south out of the door.
+        // The eye in the vestibule (the cell holding the eye is PView's root), looking south out of the door.
         var camera = new Camera(Landblock: 0xA9B4, Eye: new Vector3(30, 98.6f, 28.3f), YawDegrees: 180, PitchDegrees: -5, FovYDegrees: 70, Aspect: 4 / 3f);
         var plan = pview.BuildFrame(camera, root: new CellId(0xA9B40100));
         Console.WriteLine($"visible cells: {string.Join(", ", plan.VisibleCells)}");
