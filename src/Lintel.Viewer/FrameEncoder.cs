@@ -7,7 +7,7 @@ using Lintel.World.Cells;
 namespace Lintel.Viewer;
 
 /// <summary>What a frame says about the session's own body, beside the plan (for the HUD and the camera).</summary>
-internal readonly record struct FrameBody(uint Tick, CellId Cell, Vector3 Position, float Yaw, bool OnWalkable, bool InContact, uint PViewNanoseconds);
+internal readonly record struct FrameBody(uint Tick, CellId Cell, CellId EyeCell, Vector3 Position, float Yaw, bool OnWalkable, bool InContact, uint PViewNanoseconds);
 
 /// <summary>Names the bodies of a frame: the wire id of the session owning a body, and its heading.</summary>
 internal interface IBodyDirectory
@@ -24,7 +24,7 @@ internal interface IBodyDirectory
 internal sealed class FrameEncoder
 {
     public const byte FrameMessage = 1;
-    public const byte FormatVersion = 1;
+    public const byte FormatVersion = 2;
     public const float NdcScale = 32767f;
 
     /// <summary>Step kinds on the wire.</summary>
@@ -48,6 +48,7 @@ internal sealed class FrameEncoder
         U16(flags);
         U32(body.Tick);
         U32(body.Cell.Value);
+        U32(body.EyeCell.Value);
         V3(body.Position);
         F32(body.Yaw);
         U32(body.PViewNanoseconds);

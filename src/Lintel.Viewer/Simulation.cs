@@ -83,7 +83,7 @@ internal sealed class Simulation : IBodyDirectory, IDisposable
         ushort id = _nextId++;
         if (_nextId == 0) _nextId = 1;
         float eye = _world.BodyShape.Height > 0.5f ? _world.BodyShape.Height * 0.9f : 1.6f;
-        var session = new ViewerSession(id, body, new PView(_world.Graph, _shadows), eye);
+        var session = new ViewerSession(id, body, new PView(_world.Graph, _shadows), new ViewerCamera(_world.Graph, _shadows), eye);
         PlaceAtStart(session, place);
         body.CellChanged += (_, e) => session.Post(JsonSerializer.Serialize(new { type = "cell", from = e.OldCell.ToString(), to = e.NewCell.ToString(), tick = _tick }));
         _sessions.Add(session);

@@ -31,17 +31,22 @@ internal sealed class ViewerSession
     private int _frameReady;
     private bool _jumpHeld;
 
-    public ViewerSession(ushort id, PhysicsBody body, PView pview, float eyeHeight)
+    public ViewerSession(ushort id, PhysicsBody body, PView pview, ViewerCamera eye, float eyeHeight)
     {
         Id = id;
         Body = body;
         _pview = pview;
+        Eye = eye;
         EyeHeight = eyeHeight;
         _sendBuffer = new byte[64 * 1024];
     }
 
     public ushort Id { get; }
     public PhysicsBody Body { get; }
+
+    /// <summary>The first-person eye: its viewer sphere swept every frame from the body's cell up to the eye, carrying the eye's cell (PView's root).</summary>
+    public ViewerCamera Eye { get; }
+
     public float EyeHeight { get; }
     public InputState Input { get; set; }
     public float Aspect { get; set; } = 16f / 9;
@@ -60,15 +65,18 @@ internal sealed class ViewerSession
 
     public bool Closed { get; set; }
 
-    /// <summary>The camera: first person at the body's eye, in the body's landblock frame.</summary>
+    /// <summary>The camera: first person at the eye (as last swept), in the eye cell's landblock frame.</summary>
     public Camera Camera
     {
         get
         {
-            var p = Body.Position;
-            return new Camera(p.Cell.Landblock, p.Frame.Origin + new Vector3(0, 0, EyeHeight), Input.Yaw, Input.Pitch, Fov, Aspect);
+            var e = Eye.Position;
+            return new Camera(e.Cell.Landblock, e.Frame.Origin, Input.Yaw, Input.Pitch, Fov, Aspect);
         }
     }
+
+    /// <summary>PView's root: the eye's cell (the body's only before the eye has ever been swept, which a placed body's never fails).</summary>
+    public Lintel.World.CellId Root => Eye.Cell?.Id ?? Body.CellId;
 
     /// <summary>The walk velocity the input asks for (horizontal, from the heading) and a jump when on the ground.</summary>
     public void Advance(double seconds)
@@ -85,14 +93,18 @@ internal sealed class ViewerSession
         Body.Tick(seconds, move * speed);
     }
 
-    /// <summary>PView from the body's physics cell, then the frame message; returns the frame's server cost in ticks.</summary>
+    /// <summary>
+    /// The eye swept up from the body (its cell carried from the body's), PView from the eye's cell, then the frame
+    /// message; returns the frame's server cost in ticks.
+    /// </summary>
     public ReadOnlySpan<byte> BuildFrame(uint tick, IBodyDirectory bodies, out long pviewTicks)
     {
+        Eye.UpdateFirstPerson(Body, new Vector3(0, 0, EyeHeight));
         long t0 = Stopwatch.GetTimestamp();
-        _pview.BuildFrame(Camera, Body.CellId, _plan);
+        _pview.BuildFrame(Camera, Root, _plan);
         pviewTicks = Stopwatch.GetTimestamp() - t0;
         var p = Body.Position;
-        var state = new FrameBody(tick, Body.CellId, p.Frame.Origin, Input.Yaw, Body.OnWalkable, Body.InContact, (uint)Math.Min(uint.MaxValue, pviewTicks * 1_000_000_000L / Stopwatch.Frequency));
+        var state = new FrameBody(tick, Body.CellId, Root, p.Frame.Origin, Input.Yaw, Body.OnWalkable, Body.InContact, (uint)Math.Min(uint.MaxValue, pviewTicks * 1_000_000_000L / Stopwatch.Frequency));
         _encoder.Encode(_plan, state, bodies);
         return _encoder.Frame;
     }

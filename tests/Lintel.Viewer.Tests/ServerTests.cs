@@ -12,7 +12,7 @@ using Xunit;
 namespace Lintel.Viewer.Tests;
 
 /// <summary>A decoded frame message (an independent reader of docs/viewer-protocol.md).</summary>
-internal sealed record WireFrame(uint Tick, uint Cell, Vector3 Position, bool Landscape, ushort CameraLandblock, Vector3 Eye, float Yaw, List<WireStep> Steps, int Bytes)
+internal sealed record WireFrame(uint Tick, uint Cell, uint EyeCell, Vector3 Position, bool Landscape, ushort CameraLandblock, Vector3 Eye, float Yaw, List<WireStep> Steps, int Bytes)
 {
     public static WireFrame Decode(ReadOnlySpan<byte> b)
     {
@@ -23,9 +23,9 @@ internal sealed record WireFrame(uint Tick, uint Cell, Vector3 Position, bool La
         uint U32(ReadOnlySpan<byte> s) { var v = BinaryPrimitives.ReadUInt32LittleEndian(s[o..]); o += 4; return v; }
         float F32(ReadOnlySpan<byte> s) { var v = BinaryPrimitives.ReadSingleLittleEndian(s[o..]); o += 4; return v; }
         Assert.Equal(1, U8(b));
-        Assert.Equal(1, U8(b));
+        Assert.Equal(2, U8(b));
         ushort flags = U16(b);
-        uint tick = U32(b), cell = U32(b);
+        uint tick = U32(b), cell = U32(b), eyeCell = U32(b);
         var pos = new Vector3(F32(b), F32(b), F32(b));
         F32(b);
         U32(b);
@@ -74,7 +74,7 @@ internal sealed record WireFrame(uint Tick, uint Cell, Vector3 Position, bool La
             steps.Add(new WireStep(kind, stepCell, polys, statics, bodies));
         }
         Assert.Equal(b.Length, o);
-        return new WireFrame(tick, cell, pos, (flags & 1) != 0, lb, eye, yaw, steps, b.Length);
+        return new WireFrame(tick, cell, eyeCell, pos, (flags & 1) != 0, lb, eye, yaw, steps, b.Length);
     }
 }
 
@@ -215,18 +215,19 @@ public class ServerTests : IClassFixture<ViewerFixture>
     }
 
     [Fact]
-    public async Task EachFrameIsThePlanOfPViewRootedAtTheBodysCellInAFewHundredBytes()
+    public async Task EachFrameIsThePlanOfPViewRootedAtTheEyesCellInAFewHundredBytes()
     {
         await using var c = await TestClient.ConnectAsync(_f.Url, "place=cottage.door-inside");
         await c.SendAsync("{\"type\":\"input\",\"yaw\":180,\"pitch\":0}");
         await c.WaitAsync(() => c.FrameCount > 5 && Math.Abs(c.LastFrame.Yaw - 180) < 0.01f);
         var f = c.LastFrame;
         Assert.Equal(0xA9B40100u, f.Cell);
+        Assert.Equal(0xA9B40100u, f.EyeCell); // the eye, 1.6 m up, is in the vestibule too
         Assert.True(f.Landscape);
         Assert.True(f.Bytes < 600, $"a cottage frame is a few hundred bytes ({f.Bytes})");
         // The same plan, rebuilt here from the same camera and root, matches step for step (regions to 1/32767 of the screen).
         var camera = new Camera(f.CameraLandblock, f.Eye, f.Yaw, 0, 70, 16f / 9);
-        var plan = new PView(_f.World.Graph).BuildFrame(camera, new CellId(f.Cell));
+        var plan = new PView(_f.World.Graph).BuildFrame(camera, new CellId(f.EyeCell));
         Assert.Equal(plan.Steps.Count, f.Steps.Count);
         for (int i = 0; i < plan.Steps.Count; i++)
         {

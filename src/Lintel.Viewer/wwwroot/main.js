@@ -167,6 +167,8 @@ function hud(renderer) {
   const f = state.frame;
   if (!f) return;
   const env = (f.cell & 0xffff) >= 0x100;
+  setText('hud-eye', hex(f.eyeCell)); // PView's root: the eye's cell, carried up from the body's
+  setText('hud-eye-note', f.eyeCell === f.cell ? '(the body\'s)' : '(not the body\'s)');
   setText('hud-visible', String(f.steps.filter(s => s.kind === STEP_CELL).length));
   setText('hud-outside', f.landscapeDrawn ? 'yes' : 'no');
   setText('hud-pview', (f.pviewNs / 1000).toFixed(1));

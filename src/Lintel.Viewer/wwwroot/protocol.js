@@ -17,11 +17,11 @@ export function decodeFrame(buffer) {
   const v3 = () => [f32(), f32(), f32()];
   if (u8() !== 1) throw new Error('not a frame message');
   const version = u8();
-  if (version !== 1) throw new Error(`frame format ${version}; this page reads 1`);
+  if (version !== 2) throw new Error(`frame format ${version}; this page reads 2`);
   const flags = u16();
   const f = {
     landscapeDrawn: (flags & 1) !== 0, onWalkable: (flags & 2) !== 0, inContact: (flags & 4) !== 0,
-    tick: u32(), cell: u32(), position: v3(), yaw: f32(), pviewNs: u32(),
+    tick: u32(), cell: u32(), eyeCell: u32(), position: v3(), yaw: f32(), pviewNs: u32(),
     camera: { landblock: u16(), eye: v3(), yaw: f32(), pitch: f32(), fov: f32() },
     cellsVisited: u16(), portalsTested: u16(), steps: [],
   };
