@@ -54,6 +54,21 @@ internal static class ViewCommands
             return (new Camera(root.Landblock, eye, p.GetValue(Yaw), p.GetValue(Pitch), fov, aspect), root, "ad-hoc");
         }
 
+        /// <summary>
+        /// Whether the eye is in the root cell (PView's root should be the cell holding the eye), and if not, where it
+        /// is: the cells whose containment holds it and retail's pick among them (an interior cell wins), in one line.
+        /// </summary>
+        public static EyeCheck CheckEye(OpenedWorld world, Camera camera, CellId root)
+        {
+            var at = CellLocator.Locate(world.Graph, root.Landblock, camera.Eye);
+            bool contained = at.Containing.Any(c => c.Id == root);
+            bool interior = root.IsLandCell && at.Containing.Any(c => c.Id.IsEnvCell);
+            string? note = contained && !interior ? null
+                : interior ? $"note: the eye ({F(camera.Eye.X)}, {F(camera.Eye.Y)}, {F(camera.Eye.Z)}) is not outdoors in {root}: it is inside {at.Picked!.Id}; PView's root should be the cell holding the eye"
+                : $"note: the eye ({F(camera.Eye.X)}, {F(camera.Eye.Y)}, {F(camera.Eye.Z)}) is not in {root}: {(at.Picked is { } p ? $"it is in {p.Id}" : "no cell holds it")}; PView's root should be the cell holding the eye";
+            return new EyeCheck(note == null, at.Picked?.Id, [.. at.Containing.Select(c => c.Id)], note);
+        }
+
         public bool ListViews(ParseResult p, OpenedWorld world, CliConsole console)
         {
             if (!p.GetValue(List)) return false;
@@ -75,6 +90,7 @@ internal static class ViewCommands
             if (vp.ListViews(p, opened, console)) return 0;
             var (camera, root, name) = vp.Resolve(p, opened, 16f / 9);
             var plan = new Lintel.Visibility.PView(opened.Graph).BuildFrame(camera, root);
+            var eye = ViewpointOptions.CheckEye(opened, camera, root);
             if (p.GetValue(json))
             {
                 CliJson.Write(console.Out, new
@@ -82,6 +98,9 @@ internal static class ViewCommands
                     view = name,
                     root = plan.Root.ToString(),
                     rootKind = plan.Root.IsEnvCell ? "EnvCell" : "LandCell",
+                    eyeInRoot = eye.InRoot,
+                    eyeCell = eye.Cell?.ToString(),
+                    eyeCells = eye.Containing.Select(c => c.ToString()),
                     landscapeDrawn = plan.LandscapeDrawn,
                     outsideView = Polys(plan.OutsideView),
                     cells = plan.Steps.Where(s => s.Kind == PlanStepKind.Cell).Select(s => new { id = s.Cell.ToString(), view = Polys(s.Region) }),
@@ -94,6 +113,7 @@ internal static class ViewCommands
             }
             var o = console.Out;
             o.WriteLine($"view {name}: root {plan.Root} ({(plan.Root.IsEnvCell ? "EnvCell → DrawInside" : "land cell → landscape pass")}), eye ({F(camera.Eye.X)}, {F(camera.Eye.Y)}, {F(camera.Eye.Z)}) yaw {F(camera.YawDegrees)} pitch {F(camera.PitchDegrees)}");
+            if (eye.Note != null) o.WriteLine(eye.Note);
             o.WriteLine($"landscape drawn: {(plan.LandscapeDrawn ? "yes" : "no")}{(plan.Root.IsEnvCell && plan.LandscapeDrawn ? $", through {plan.OutsideView.Polygons.Count} exit-portal region(s) covering {Cover(plan.OutsideView):P1} of the screen" : "")}");
             int i = 0;
             foreach (var step in plan.Steps.Where(s => s.Kind == PlanStepKind.Cell))
@@ -123,6 +143,7 @@ internal static class ViewCommands
             var path = p.GetValue(output)!;
             Lintel.Render.PngFile.Write(path, frame.Color);
             console.Out.WriteLine($"wrote {path} ({w}×{h}): view {name}, root {plan.Root}, {plan.VisibleCells.Count()} cells, landscape {(plan.LandscapeDrawn ? "drawn" : "not drawn")}");
+            if (ViewpointOptions.CheckEye(opened, camera, root).Note is string note) console.Out.WriteLine(note);
             return 0;
         }));
         return cmd;
@@ -201,6 +222,9 @@ internal static class ViewCommands
         }));
         return cmd;
     }
+
+    /// <summary>Whether a viewpoint's eye lies in its root cell; where it is; the one-line note when it does not.</summary>
+    internal sealed record EyeCheck(bool InRoot, CellId? Cell, IReadOnlyList<CellId> Containing, string? Note);
 
     private static IEnumerable<float[][]> Polys(ScreenRegion r) =>
         r.Polygons.Select(p => p.Vertices.Select(v => new[] { MathF.Round(v.X, 4), MathF.Round(v.Y, 4) }).ToArray());

@@ -242,6 +242,35 @@ public class WorldCliTests : IClassFixture<BuiltWorld>
         Assert.Equal("0xA9B40100", adHoc.GetProperty("root").GetString());
     }
 
+    /// <summary>Issue 22 item 7: an ad-hoc eye that is not in the named root cell is said so, in one line and in the JSON.</summary>
+    [Fact]
+    public void AnEyeOutsideTheRootCellIsNamedInOneLine()
+    {
+        // In the vestibule, rooted there: nothing to say.
+        var fine = Json("pview", "--cell", "0xA9B40100", "--eye", "30,98.6,28.3", "--yaw", "180");
+        Assert.True(fine.GetProperty("eyeInRoot").GetBoolean());
+        Assert.Equal("0xA9B40100", fine.GetProperty("eyeCell").GetString());
+        var (code, text, _) = Run("pview", "--world", _world, "--cell", "0xA9B40100", "--eye", "30,98.6,28.3", "--yaw", "180");
+        Assert.Equal(0, code);
+        Assert.DoesNotContain("note:", text);
+        // The same eye rooted at the street's land cell: it is inside the vestibule.
+        var street = Json("pview", "--cell", "0xA9B4000C", "--eye", "30,98.6,28.3", "--yaw", "180");
+        Assert.False(street.GetProperty("eyeInRoot").GetBoolean());
+        Assert.Equal("0xA9B40100", street.GetProperty("eyeCell").GetString());
+        (code, text, _) = Run("pview", "--world", _world, "--cell", "0xA9B4000C", "--eye", "30,98.6,28.3", "--yaw", "180");
+        Assert.Equal(0, code);
+        var notes = text.Split('\n').Where(l => l.StartsWith("note:", StringComparison.Ordinal)).ToList();
+        Assert.Equal("note: the eye (30, 98.6, 28.3) is not outdoors in 0xA9B4000C: it is inside 0xA9B40100; PView's root should be the cell holding the eye", Assert.Single(notes).TrimEnd());
+        // Rooted in the vestibule with the eye out on the street: not in the root, and where it is.
+        var png = Path.Combine(_world, "eye-outside.png");
+        (code, text, _) = Run("render", "--world", _world, "--cell", "0xA9B40100", "--eye", "30,92,28.3", "--yaw", "0", "--size", "64x36", "--out", png);
+        Assert.Equal(0, code);
+        Assert.Single(text.Split('\n'), l => l.StartsWith("note: the eye (30, 92, 28.3) is not in 0xA9B40100: it is in 0xA9B4", StringComparison.Ordinal));
+        var json = Json("pview", "--cell", "0xA9B40100", "--eye", "30,92,28.3", "--yaw", "0");
+        Assert.False(json.GetProperty("eyeInRoot").GetBoolean());
+        Assert.StartsWith("0xA9B400", json.GetProperty("eyeCell").GetString()); // a land cell of the street
+    }
+
     [Fact]
     public void BadArgumentsAreOneLineErrors()
     {
