@@ -48,7 +48,7 @@ public sealed class PView
     private ViewBasis _basis;
     private EnvCell? _stabRoot;
 
-    /// <summary>Cells whose portal the eye has just crossed (by less than the near distance): their stab lists count too.</summary>
+    /// <summary>Cells whose portal the eye has just crossed (by up to <see cref="JustCrossed"/>): their stab lists count too.</summary>
     private readonly EnvCell?[] _crossedInto = new EnvCell?[4];
     private int _crossedCount;
     private bool _drawLandscape;
@@ -419,7 +419,7 @@ public sealed class PView
 
     /// <summary>
     /// Whether the traversal may enter <paramref name="id"/>: DrawInside keeps to the root's stab list — and, once the eye
-    /// is found just past one of its portals (the root lagging the eye by less than the near distance), to that cell's
+    /// is found just past one of its portals (the root lagging the eye by a few centimetres), to that cell's
     /// too, since what the eye sees is what that cell sees.
     /// </summary>
     private bool InStabList(CellId id)
@@ -486,7 +486,7 @@ public sealed class PView
     /// to the view pyramid's sides, no near plane), so a portal millimetres away keeps every ray through it.</item>
     /// <item>The eye in the plane (or within the band on the near side), over the polygon: every ray into the far side
     /// passes through it — the half of the screen facing that side. Beside the polygon it is seen edge-on: nothing.</item>
-    /// <item>The eye past the plane by less than the near plane's distance (by a hair included), over the polygon: the
+    /// <item>The eye just past the plane (by a hair, up to <see cref="JustCrossed"/>), over the polygon: the
     /// root lags the eye, and all the eye sees — the far cell's own walls round the opening too, at any grazing angle —
     /// lies behind the portal: the whole parent view goes on, unclipped.</item>
     /// </list>
@@ -514,13 +514,20 @@ public sealed class PView
             for (int i = 0; i < fromEye.Length; i++) fromEye[i] = cell.Frame.LocalToGlobalVector(poly.Vertices[i]) + origin;
             return ScreenClip.ProjectThrough(_basis, fromEye, output);
         }
-        if (s < -Camera.NearPlane || !InsidePolygon(poly, eyeLocal)) return 0;
+        if (s < -JustCrossed || !InsidePolygon(poly, eyeLocal)) return 0;
         if (s >= 0)
             return ScreenClip.HalfScreen(_basis, cell.Frame.LocalToGlobalVector(poly.Plane.Normal * -sign), output);
         crossed = true;
         ScreenPolygonFull.CopyTo(output);
         return ScreenPolygonFull.Length;
     }
+
+    /// <summary>
+    /// How far past a portal's plane the eye may be and still count as just through it (the whole view handed on). The
+    /// promise is the near plane's distance; twice it keeps an eye rounded to just beyond it on the safe side (a superset
+    /// of the view costs nothing visible: depth sorts it).
+    /// </summary>
+    private const float JustCrossed = 2 * Camera.NearPlane;
 
     private static bool InsidePolygon(PortalPolygon poly, Vector3 p)
     {
