@@ -1,7 +1,7 @@
 using System.Numerics;
-using Polygon = Lintel.Dat.Records.Polygon;
 using Lintel.World;
 using Lintel.World.Cells;
+using Polygon = Lintel.Dat.Records.Polygon;
 
 namespace Lintel.Conformance.Tests.Holes;
 

@@ -77,21 +77,21 @@ public class HoleOracleTests
         switch (world)
         {
             case "sample":
-            {
-                var host = new SampleWorldHost(new SampleWorldOptions { CorridorLength = Full ? 500 : 12 });
-                return new OpenedWorld(new HoleOracle(host.Source, host.Graph, host.Directory), host);
-            }
+                {
+                    var host = new SampleWorldHost(new SampleWorldOptions { CorridorLength = Full ? 500 : 12 });
+                    return new OpenedWorld(new HoleOracle(host.Source, host.Graph, host.Directory), host);
+                }
             case "grid":
-            {
-                var host = new SampleWorldHost(new SampleWorldOptions { GridSize = Full ? 32 : 5, CorridorLength = 2 });
-                keep = c => c.Id.Landblock == GridLandblock;
-                return new OpenedWorld(new HoleOracle(host.Source, host.Graph, host.Directory), host);
-            }
+                {
+                    var host = new SampleWorldHost(new SampleWorldOptions { GridSize = Full ? 32 : 5, CorridorLength = 2 });
+                    keep = c => c.Id.Landblock == GridLandblock;
+                    return new OpenedWorld(new HoleOracle(host.Source, host.Graph, host.Directory), host);
+                }
             case "holtburg":
-            {
-                var holtburg = new HoltburgWorld();
-                return new OpenedWorld(HoleOracle.Open(holtburg.Directory), holtburg);
-            }
+                {
+                    var holtburg = new HoltburgWorld();
+                    return new OpenedWorld(HoleOracle.Open(holtburg.Directory), holtburg);
+                }
             default:
                 throw new ArgumentException($"no world '{world}'");
         }
