@@ -31,16 +31,17 @@ layout(location = 2) in vec3 aColor;
 layout(location = 3) in uvec4 aLayers;
 layout(location = 4) in uvec4 aAlphas;
 layout(location = 5) in uvec4 aRots;
+layout(location = 6) in vec3 aNormal;
 uniform mat4 uModel, uViewProj;
-out vec2 vUv; out vec3 vColor; out vec3 vWorld;
+out vec2 vUv; out vec3 vColor; out vec3 vWorld; out vec3 vNormal;
 flat out uvec4 vLayers; flat out uvec4 vAlphas; flat out uvec4 vRots;
-void main() { vec4 w = uModel * vec4(aPos, 1.0); vWorld = w.xyz; vUv = aUv; vColor = aColor; vLayers = aLayers; vAlphas = aAlphas; vRots = aRots; gl_Position = uViewProj * w; }`;
+void main() { vec4 w = uModel * vec4(aPos, 1.0); vWorld = w.xyz; vUv = aUv; vColor = aColor; vNormal = aNormal; vLayers = aLayers; vAlphas = aAlphas; vRots = aRots; gl_Position = uViewProj * w; }`;
 // Retail TexMerge, per pixel: the base texture, then each overlay through its rotated alpha map keeping
 // W(a) = (a + (a > 128)) / 256 of what lies under it; then the road overlays. 255 marks an unused slot.
 const TERRAIN_FS = `#version 300 es
 precision highp float;
 precision highp sampler2DArray;
-in vec2 vUv; in vec3 vColor; in vec3 vWorld;
+in vec2 vUv; in vec3 vColor; in vec3 vWorld; in vec3 vNormal;
 flat in uvec4 vLayers; flat in uvec4 vAlphas; flat in uvec4 vRots;
 uniform bool uTextured; uniform sampler2DArray uTerrain; uniform sampler2DArray uAlpha; uniform float uTiling[33]; uniform vec3 uLight; uniform vec4 uSource;
 out vec4 outColor;
@@ -63,7 +64,8 @@ void main() {
       c = mix(layer(32u), c, keep(a, (vRots.y >> (2 * j)) & 3u));
     }
   }
-  vec3 n = normalize(cross(dFdx(vWorld), dFdy(vWorld)));
+  // The vertex normals are the heightfield's, shared by every triangle round a vertex (and across landblocks): no seams.
+  vec3 n = normalize(vNormal);
   outColor = vec4(c * (0.55 + 0.45 * max(0.0, dot(n, uLight))), 1.0);
 }`;
 const FLAT_VS = `#version 300 es
@@ -79,10 +81,11 @@ void main() { outColor = uColor; }`;
 const SKY_FS = `#version 300 es
 precision highp float;
 in vec2 vNdc;
-uniform vec3 uF, uR, uU; uniform vec2 uHalf; uniform vec4 uSource;
+uniform vec3 uF, uR, uU; uniform vec2 uHalf; uniform vec4 uSource; uniform vec4 uSkyColor;
 out vec4 outColor;
 void main() {
   if (uSource.a > 0.0) { outColor = uSource; return; }
+  if (uSkyColor.a > 0.0) { outColor = vec4(uSkyColor.rgb, 1.0); return; } // the Region's sky colour at this time of day
   vec3 d = normalize(uF + vNdc.x * uHalf.x * uR + vNdc.y * uHalf.y * uU);
   float t = clamp(d.z * 1.6 + 0.15, 0.0, 1.0);
   outColor = vec4(mix(vec3(0.80, 0.86, 0.92), vec3(0.33, 0.55, 0.86), t), 1.0);
@@ -94,6 +97,8 @@ void main() { gl_Position = uViewProj * uModel * vec4(aPos, 1.0); }`;
 
 const LIGHT = (() => { const l = [0.35, 0.55, 0.76]; const n = Math.hypot(...l); return l.map(x => x / n); })();
 const BODY_COLOR = [0.9, 0.24, 0.78, 1];
+// The wireframe's lines, on black (no sky): terrain and models apart.
+const WIRE_TERRAIN = [0.45, 1, 0.45, 1], WIRE_MODEL = [0.85, 0.95, 0.85, 1];
 
 /**
  * The "sources" view (opts.sources) draws every pixel in one flat colour telling what drew it, as the software
@@ -162,7 +167,9 @@ export class Renderer {
     const s = this.get(`/api/surface/${surfaceId}`);
     if (!s) return null;
     const gl = this.gl;
-    m = { color: [s.color[0] / 255, s.color[1] / 255, s.color[2] / 255, s.blend === 'translucent' ? s.opacity : 1], blend: s.blend, luminous: s.luminous, tex: null };
+    // A textured surface is drawn in its texture's mean colour until the texture arrives (never black).
+    const c = s.texture && s.average ? s.average : s.color;
+    m = { color: [c[0] / 255, c[1] / 255, c[2] / 255, s.blend === 'translucent' ? s.opacity : 1], blend: s.blend, luminous: s.luminous, tex: null };
     this.materials.set(surfaceId, m);
     if (s.texture) {
       this.api(`/api/texture/${surfaceId}`, 'image').then(img => {
@@ -173,6 +180,7 @@ export class Renderer {
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
         m.tex = tex;
+        m.color = [1, 1, 1, m.color[3]];
         this.onChange();
       }, () => {});
     }
@@ -228,7 +236,8 @@ export class Renderer {
     const gl = this.gl;
     const H = (vx, vy) => json.heights[vx * 9 + vy];
     const C = (vx, vy) => json.colors[vx * 9 + vy];
-    const pos = [], uv = [], col = [], layers = [], alphas = [], rots = [];
+    const N = (vx, vy) => json.normals.slice((vx * 9 + vy) * 3, (vx * 9 + vy) * 3 + 3);
+    const pos = [], uv = [], col = [], layers = [], alphas = [], rots = [], normals = [];
     for (let cx = 0; cx < 8; cx++) {
       for (let cy = 0; cy < 8; cy++) {
         const cell = json.cells[cx * 8 + cy];
@@ -242,6 +251,7 @@ export class Renderer {
           (rd[0] ? rd[0][2] : 0) | (rd[1] ? rd[1][2] : 0) << 2, rd[1] ? rd[1][1] : 255, 0];
         for (const [vx, vy, u, v] of tris) {
           pos.push(vx * 24, vy * 24, H(vx, vy));
+          normals.push(...N(vx, vy));
           uv.push(u, v);
           const c = C(vx, vy);
           col.push(c[0] / 255, c[1] / 255, c[2] / 255);
@@ -267,8 +277,15 @@ export class Renderer {
     attr(3, new Uint8Array(layers), 4, gl.UNSIGNED_BYTE);
     attr(4, new Uint8Array(alphas), 4, gl.UNSIGNED_BYTE);
     attr(5, new Uint8Array(rots), 4, gl.UNSIGNED_BYTE);
+    attr(6, new Float32Array(normals), 3, gl.FLOAT);
+    // Every side of every triangle, for the wireframe (LINES over the triangle list itself would skip a third of them).
+    const edges = new Uint32Array(pos.length / 3 * 2);
+    for (let t = 0; t < pos.length / 3; t += 3) edges.set([t, t + 1, t + 1, t + 2, t + 2, t], t * 2);
+    const eb = gl.createBuffer();
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, eb);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, edges, gl.STATIC_DRAW);
     gl.bindVertexArray(null);
-    m = { vao, count: pos.length / 3 };
+    m = { vao, count: pos.length / 3, edgeCount: edges.length };
     this.meshes.set(key, m);
     return m;
   }
@@ -284,23 +301,25 @@ export class Renderer {
       ctx.drawImage(img, 0, 0, size, size);
       return ctx.getImageData(0, 0, size, size).data;
     };
-    const make = async (ids) => {
+    const make = async (ids, mipmapped) => {
       const tex = gl.createTexture();
       gl.bindTexture(gl.TEXTURE_2D_ARRAY, tex);
-      gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA8, size, size, Math.max(1, ids.length));
+      gl.texStorage3D(gl.TEXTURE_2D_ARRAY, mipmapped ? Math.log2(size) + 1 : 1, gl.RGBA8, size, size, Math.max(1, ids.length));
       for (let i = 0; i < ids.length; i++) {
         if (!ids[i]) continue;
         try { gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, i, size, size, 1, gl.RGBA, gl.UNSIGNED_BYTE, await pixels(ids[i])); } catch { /* a missing texture stays black */ }
       }
-      gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+      // Terrain textures repeat many times across a landblock: without mipmaps the distance speckles.
+      if (mipmapped) gl.generateMipmap(gl.TEXTURE_2D_ARRAY);
+      gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, mipmapped ? gl.LINEAR_MIPMAP_LINEAR : gl.LINEAR);
       gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
       return tex;
     };
     const types = terrain.types.map(t => t ? t.texture : null);
     const tiling = new Float32Array(33);
     terrain.types.forEach((t, i) => { tiling[i] = t ? t.tiling : 1; });
-    const layersTex = await make(types);
-    const alphaTex = await make(terrain.alphaMaps);
+    const layersTex = await make(types, true);
+    const alphaTex = await make(terrain.alphaMaps, false);
     gl.bindTexture(gl.TEXTURE_2D_ARRAY, alphaTex);
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
@@ -408,6 +427,7 @@ export class Renderer {
     // The sky, behind everything.
     const { f, r, u } = basis(this.cam.yaw, this.cam.pitch);
     const t = Math.tan(this.cam.fov * Math.PI / 360);
+    if (this.opts.wireframe) { this.drawLandscapeContents(step); return; }
     gl.depthMask(false);
     gl.useProgram(this.sky.p);
     gl.uniform1f(this.sky.u.uDepth, 1);
@@ -416,10 +436,48 @@ export class Renderer {
     gl.uniform3fv(this.sky.u.uU, u);
     gl.uniform2f(this.sky.u.uHalf, t * this.aspect, t);
     gl.uniform4fv(this.sky.u.uSource, this.source('sky'));
+    const sky = this.world.sky ? skyAt(this.world.sky, this.timeOfDay()) : null;
+    gl.uniform4fv(this.sky.u.uSkyColor, sky ? [sky.color[0] / 255, sky.color[1] / 255, sky.color[2] / 255, 1] : [0, 0, 0, 0]);
     gl.bindVertexArray(this.quad.vao);
     gl.drawArrays(gl.TRIANGLES, 0, this.quad.count);
     this.drawCalls++;
+    if (sky) this.drawSkyObjects(sky.objects);
     gl.depthMask(true);
+    this.drawLandscapeContents(step);
+  }
+
+  /** The time of day, 0…1: the page's `?time=`, else the Region's day turning with the clock. */
+  timeOfDay() {
+    const t = this.opts.timeOfDay;
+    if (Number.isFinite(t)) return ((t % 1) + 1) % 1;
+    const day = this.world.sky && this.world.sky.dayLength;
+    return day > 0 ? (Date.now() / 1000 % day) / day : 0.5;
+  }
+
+  /**
+   * The sky objects (sun, moon, clouds, the dome) round the eye, unlit, behind everything: each turned by its heading
+   * about z, then along its arc about y (retail SkyDesc's frame of a sky object, as ACViewer and WorldBuilder read it).
+   */
+  drawSkyObjects(objects) {
+    const gl = this.gl;
+    const saved = this.viewProj, kind = this.kind;
+    this.viewProj = multiply(perspective(this.cam.fov, this.aspect, 0.1, 1e6), viewMatrix(this.cam.eye, this.cam.yaw, this.cam.pitch));
+    this.kind = 'sky';
+    this.unlit = true;
+    gl.disable(gl.DEPTH_TEST);
+    for (const o of objects) {
+      const model = this.model(o.gfx);
+      if (!model || model.kind !== 'gfx') continue;
+      const mesh = this.meshOf('gfx' + o.gfx, model.mesh);
+      this.drawMesh(mesh, model.surfaces, skyMatrix(this.cam.eye, o.heading, o.rotation), undefined, true);
+    }
+    gl.enable(gl.DEPTH_TEST);
+    this.unlit = false;
+    this.kind = kind;
+    this.viewProj = saved;
+  }
+
+  drawLandscapeContents(step) {
     // Terrain and building shells of the 3×3 landblocks round the camera (PView.LandscapeRadius).
     const blocks = new Set(this.world.landblocks.map(x => parseInt(x, 16)));
     for (let dx = -1; dx <= 1; dx++) {
@@ -473,7 +531,11 @@ export class Renderer {
     gl.enable(gl.CULL_FACE);
     gl.bindVertexArray(m.vao);
     if (this.opts.wireframe) {
-      gl.drawArrays(gl.LINES, 0, m.count);
+      gl.useProgram(this.line.p);
+      gl.uniformMatrix4fv(this.line.u.uModel, false, modelMatrix([0, 0, 0], [0, 0, 0, 1], 1, offset));
+      gl.uniformMatrix4fv(this.line.u.uViewProj, false, this.viewProj);
+      gl.uniform4fv(this.line.u.uColor, WIRE_TERRAIN);
+      gl.drawElements(gl.LINES, m.edgeCount, gl.UNSIGNED_INT, 0);
     } else gl.drawArrays(gl.TRIANGLES, 0, m.count);
     this.drawCalls++;
     gl.disable(gl.CULL_FACE);
@@ -527,7 +589,7 @@ export class Renderer {
     return true;
   }
 
-  drawMesh(mesh, surfaces, model, solid) {
+  drawMesh(mesh, surfaces, model, solid, twoSided = false) {
     const gl = this.gl;
     const p = this.mesh;
     gl.useProgram(p.p);
@@ -540,7 +602,7 @@ export class Renderer {
       gl.useProgram(this.line.p);
       gl.uniformMatrix4fv(this.line.u.uModel, false, model);
       gl.uniformMatrix4fv(this.line.u.uViewProj, false, this.viewProj);
-      gl.uniform4f(this.line.u.uColor, 0.85, 0.95, 0.85, 1);
+      gl.uniform4fv(this.line.u.uColor, WIRE_MODEL);
       gl.bindVertexArray(mesh.lineVao);
       gl.drawElements(gl.LINES, mesh.edgeCount, gl.UNSIGNED_INT, 0);
       this.drawCalls++;
@@ -553,7 +615,7 @@ export class Renderer {
         if (!solid && part.surface >= 0 && surfaces) {
           const m = this.material(surfaces[part.surface]);
           if (!m) continue;
-          color = m.color; tex = m.tex; blend = m.blend; lit = !m.luminous;
+          color = m.color; tex = m.tex; blend = m.blend; lit = !m.luminous && !this.unlit;
         }
         if ((blend === 'translucent') !== (pass === 1)) continue;
         gl.uniform4fv(p.u.uColor, color);
@@ -561,11 +623,12 @@ export class Renderer {
         gl.uniform1i(p.u.uAlphaTest, blend === 'alphatest' ? 1 : 0);
         gl.uniform1i(p.u.uLit, lit ? 1 : 0);
         if (tex) gl.bindTexture(gl.TEXTURE_2D, tex);
-        if (part.twoSided) gl.disable(gl.CULL_FACE); else gl.enable(gl.CULL_FACE);
+        if (part.twoSided || twoSided) gl.disable(gl.CULL_FACE); else gl.enable(gl.CULL_FACE);
         if (pass === 1) { gl.enable(gl.BLEND); gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA); gl.depthMask(false); }
+        else if (this.kind === 'sky') gl.depthMask(false);
         gl.drawElements(gl.TRIANGLES, part.count * 3, gl.UNSIGNED_INT, part.first * 12);
         this.drawCalls++;
-        if (pass === 1) { gl.disable(gl.BLEND); gl.depthMask(true); }
+        if (pass === 1 || this.kind === 'sky') { gl.disable(gl.BLEND); gl.depthMask(this.kind !== 'sky'); }
       }
     }
     gl.disable(gl.CULL_FACE);
@@ -634,6 +697,54 @@ export class Renderer {
     gl.drawArrays(gl.LINES, 0, points.length / 3);
     this.drawCalls++;
   }
+}
+
+/**
+ * The sky at time of day `t` (0…1): the colour between the two keyframes round it (the last that began at or before
+ * `t`, and the next, wrapping past midnight), and the sky objects shown then — an object is shown all day when its
+ * window is empty, else inside its window (which may wrap) — with their arc angle across the window and their
+ * GfxObj and heading as the current keyframe replaces them.
+ */
+export function skyAt(sky, t) {
+  const times = sky.times;
+  let k = times.length - 1;
+  for (let i = 0; i < times.length; i++) if (times[i].begin <= t) k = i;
+  const a = times[k], b = times[(k + 1) % times.length];
+  let span = b.begin - a.begin, into = t - a.begin;
+  if (span <= 0) span += 1;
+  if (into < 0) into += 1;
+  const f = times.length > 1 ? Math.min(1, into / span) : 0;
+  const color = a.fog.map((c, i) => Math.round(c + (b.fog[i] - c) * f));
+  const objects = [];
+  sky.objects.forEach((o, index) => {
+    let progress;
+    if (o.beginTime === o.endTime) progress = 0;
+    else if (o.beginTime < o.endTime) {
+      if (t < o.beginTime || t > o.endTime) return;
+      progress = (t - o.beginTime) / (o.endTime - o.beginTime);
+    } else {
+      if (t < o.beginTime && t > o.endTime) return;
+      progress = (t >= o.beginTime ? t - o.beginTime : t + 1 - o.beginTime) / (1 - o.beginTime + o.endTime);
+    }
+    const replace = a.replaces.find(r => r.index === index);
+    const gfx = replace && replace.gfx ? replace.gfx : o.gfx;
+    if (!gfx) return;
+    objects.push({ gfx, heading: replace ? replace.rotate : 0, rotation: o.beginAngle + (o.endAngle - o.beginAngle) * progress });
+  });
+  return { color, objects };
+}
+
+/** A sky object's matrix: at the eye, turned by `heading` about z, then by `rotation` about y (degrees, negated as retail's frame). */
+function skyMatrix(eye, heading, rotation) {
+  const h = -heading * Math.PI / 180, r = -rotation * Math.PI / 180;
+  const ch = Math.cos(h), sh = Math.sin(h), cr = Math.cos(r), sr = Math.sin(r);
+  // Ry(r) · Rz(h), column-major.
+  return new Float32Array([
+    cr * ch, sh, -sr * ch, 0,
+    -cr * sh, ch, sr * sh, 0,
+    sr, 0, cr, 0,
+    eye[0], eye[1], eye[2], 1,
+  ]);
 }
 
 function loop(vs) {
