@@ -106,7 +106,7 @@ public sealed class PView
     private void DrawInside(Camera camera, EnvCell root, FramePlanBuffer into)
     {
         BeginFrame(camera);
-        _fullScreenHandle[0] = AddPolygon(ScreenPolygonFull);
+        _fullScreenHandle[0] = _screenHandle = AddPolygon(ScreenPolygonFull);
         ConstructView(camera, root, _fullScreenHandle, drawLandscape: root.SeenOutside, stabRoot: root);
         if (_outside.Count > 0)
         {
@@ -268,7 +268,7 @@ public sealed class PView
     public void ConstructView(Camera camera, EnvCell root)
     {
         BeginFrame(camera);
-        _fullScreenHandle[0] = AddPolygon(ScreenPolygonFull);
+        _fullScreenHandle[0] = _screenHandle = AddPolygon(ScreenPolygonFull);
         ConstructView(camera, root, _fullScreenHandle, drawLandscape: root.SeenOutside, stabRoot: root);
     }
 
@@ -392,11 +392,16 @@ public sealed class PView
             if (crossed && target != null) NoteCrossed(target.Cell);
             for (int k = from; k < to; k++)
             {
-                var (start, count) = _polygons[state.Polygons[k]];
-                _clips++;
-                int m = ScreenClip.ClipConvex(portal[..n], System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count), clipped);
-                if (m == 0) continue;
-                int handle = AddPolygon(clipped[..m]);
+                int handle;
+                if (state.Polygons[k] == _screenHandle) handle = AddPolygon(portal[..n]); // the region already lies in the screen
+                else
+                {
+                    var (start, count) = _polygons[state.Polygons[k]];
+                    _clips++;
+                    int m = ScreenClip.ClipConvex(portal[..n], System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count), clipped);
+                    if (m == 0) continue;
+                    handle = AddPolygon(clipped[..m]);
+                }
                 if (target == null) _outside.Add(handle);
                 else AddView(target, handle);
             }
@@ -550,9 +555,13 @@ public sealed class PView
 
     private readonly int[] _fullScreenHandle = new int[1];
 
+    /// <summary>This frame's handle of the whole screen as a view piece (−1 when none): a portal region needs no clip against it.</summary>
+    private int _screenHandle = -1;
+
     /// <summary>Starts a frame: the screen-polygon store is reused, not reallocated.</summary>
     private void BeginFrame(Camera camera)
     {
+        _screenHandle = -1;
         _camera = camera;
         _basis = new ViewBasis(camera);
         _vertices.Clear();

@@ -102,7 +102,9 @@ internal static class ScreenClip
         {
             if ((any & (1 << plane)) == 0) continue;
             n = ClipAgainstSide(a[..n], plane, b);
-            b[..n].CopyTo(a);
+            var swap = a;
+            a = b;
+            b = swap;
         }
         if (n < 3) return 0;
         for (int i = 0; i < n; i++)
