@@ -1,5 +1,3 @@
-using Lintel.Authoring.Sample;
-using Lintel.Samples;
 using Xunit;
 using Xunit.Abstractions;
 
@@ -15,18 +13,14 @@ public class HoleOracleTests
 {
     private const int W = 96, H = 54;
 
-    /// <summary>The sample world's grid dungeon landblock (SampleIds.Grid).</summary>
-    private const ushort GridLandblock = 0x20F0;
     private readonly ITestOutputHelper _out;
 
     public HoleOracleTests(ITestOutputHelper output) => _out = output;
 
     private static int PosesPerCell => int.TryParse(Environment.GetEnvironmentVariable("LINTEL_HOLE_POSES"), out int n) && n > 0 ? n : 200;
 
-    private static bool Full => Environment.GetEnvironmentVariable("LINTEL_HOLE_FULL") == "1";
-
-    /// <summary>The worlds the oracle runs on. A new world is one line here (the hostile world: <c>HostileWorld</c>'s folder).</summary>
-    public static TheoryData<string> Worlds => new("sample", "grid", "holtburg");
+    /// <summary>The worlds the oracle runs on: <see cref="OracleWorlds.All"/> (another world is one line there).</summary>
+    public static TheoryData<string> Worlds => OracleWorlds.Names;
 
     [Theory]
     [MemberData(nameof(Worlds))]
@@ -60,40 +54,11 @@ public class HoleOracleTests
         Assert.True(report.FramesWithHoles == 0, report + Environment.NewLine + string.Join(Environment.NewLine, report.Failures));
     }
 
-    internal sealed class OpenedWorld(HoleOracle oracle, IDisposable? owner) : IDisposable
-    {
-        public HoleOracle Oracle { get; } = oracle;
-
-        public void Dispose()
-        {
-            Oracle.Dispose();
-            owner?.Dispose();
-        }
-    }
-
+    /// <summary>Opens a world of <see cref="OracleWorlds"/> by name, with the cells to judge.</summary>
     internal static OpenedWorld OpenWorld(string world, out Func<Lintel.World.Cells.EnvCell, bool>? keep)
     {
-        keep = null;
-        switch (world)
-        {
-            case "sample":
-                {
-                    var host = new SampleWorldHost(new SampleWorldOptions { CorridorLength = Full ? 500 : 12 });
-                    return new OpenedWorld(new HoleOracle(host.Source, host.Graph, host.Directory), host);
-                }
-            case "grid":
-                {
-                    var host = new SampleWorldHost(new SampleWorldOptions { GridSize = Full ? 32 : 5, CorridorLength = 2 });
-                    keep = c => c.Id.Landblock == GridLandblock;
-                    return new OpenedWorld(new HoleOracle(host.Source, host.Graph, host.Directory), host);
-                }
-            case "holtburg":
-                {
-                    var holtburg = new HoltburgWorld();
-                    return new OpenedWorld(HoleOracle.Open(holtburg.Directory), holtburg);
-                }
-            default:
-                throw new ArgumentException($"no world '{world}'");
-        }
+        var opened = OracleWorlds.Open(world);
+        keep = opened.Keep;
+        return opened;
     }
 }

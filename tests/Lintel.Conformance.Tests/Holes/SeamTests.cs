@@ -13,8 +13,7 @@ namespace Lintel.Conformance.Tests.Holes;
 public class SeamTests
 {
     [Theory]
-    [InlineData("holtburg")]
-    [InlineData("sample")]
+    [MemberData(nameof(OracleWorlds.Names), MemberType = typeof(OracleWorlds))]
     public void CellsMeetAtTheSameVerticesAlongEveryPortal(string world)
     {
         using var opened = HoleOracleTests.OpenWorld(world, out _);
