@@ -4,7 +4,8 @@
 # (the other from `git archive`, so no git worktree is made), then runs ROUNDS rounds; in each round every view is
 # measured by the base and by this checkout one right after the other, the order swapped every round, so a shared VM's
 # drift reaches both alike. Prints every run, then per view the median over the rounds of each build's median and
-# p99 (µs), its bytes per traversal, and head/base. Reports the load average before and after.
+# p99 (µs), its bytes per traversal, head/base of those medians, and the median of the rounds' own head/base ratios
+# (each round's two runs are seconds apart, so that one is the steadier). Reports the load average before and after.
 #
 #   bench/pview-vs.sh [BASE_COMMIT] [ROUNDS]
 #
@@ -55,11 +56,12 @@ done
 cat "$work/runs"
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo
-printf '%-26s %12s %12s %12s %12s %10s %7s\n' view "base median" "head median" "base p99" "head p99" "bytes b/h" "ratio"
+printf '%-26s %12s %12s %12s %12s %10s %7s %11s\n' view "base median" "head median" "base p99" "head p99" "bytes b/h" "ratio" "pair ratio"
 for v in $views; do
   awk -v v="$v" '
     function med(a, n,   i, j, t) { for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }
       return (n % 2) ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2 }
-    NR > 1 && $2 == v { if ($3 == "base") { bm[++nb] = $4; bp[nb] = $5; bb = $6 } else { hm[++nh] = $4; hp[nh] = $5; hb = $6 } }
-    END { b = med(bm, nb); h = med(hm, nh); printf "%-26s %12.2f %12.2f %12.2f %12.2f %5s/%-4s %7.2f\n", v, b, h, med(bp, nb), med(hp, nh), bb, hb, h / b }' "$work/runs"
+    NR > 1 && $2 == v { if ($3 == "base") { bm[++nb] = $4; bp[nb] = $5; bb = $6; br[$1] = $4 } else { hm[++nh] = $4; hp[nh] = $5; hb = $6; hr[$1] = $4 } }
+    END { for (r in br) pr[++np] = hr[r] / br[r]
+      b = med(bm, nb); h = med(hm, nh); printf "%-26s %12.2f %12.2f %12.2f %12.2f %5s/%-4s %7.2f %11.2f\n", v, b, h, med(bp, nb), med(hp, nh), bb, hb, h / b, med(pr, np) }' "$work/runs"
 done

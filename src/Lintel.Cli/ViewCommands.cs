@@ -212,7 +212,7 @@ internal static class ViewCommands
                     long before = GC.GetAllocatedBytesForCurrentThread();
                     long t0 = Stopwatch.GetTimestamp();
                     Once(c);
-                    samples.Add(Stopwatch.GetElapsedTime(t0).TotalMicroseconds);
+                    samples.Add((Stopwatch.GetTimestamp() - t0) * 1e6 / Stopwatch.Frequency); // raw ticks: a TimeSpan would round to 0.1 µs
                     bytes += GC.GetAllocatedBytesForCurrentThread() - before;
                     traversals++;
                 }
