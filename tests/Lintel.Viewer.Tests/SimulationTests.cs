@@ -167,8 +167,8 @@ public class SimulationTests : IClassFixture<ViewerFixture>
 
     /// <summary>
     /// First person roots PView at the eye's cell (carried by ViewerCamera from the body's), not at the body's: for
-    /// seeded random poses round the cottage, its cellar stairs and the dungeon, the eye point lies in the frame's
-    /// root cell, whichever cell the feet are in.
+    /// seeded random poses round the cottage, its cellar stairs and the dungeon, the eye the frame projects from lies in
+    /// the frame's root cell, whichever cell the feet are in (the eye is the body's, or below it where a ceiling is lower).
     /// </summary>
     [Fact]
     public async Task PViewIsRootedAtTheCellThatHoldsTheEye()
@@ -189,7 +189,13 @@ public class SimulationTests : IClassFixture<ViewerFixture>
                 if (!s.Body.OnWalkable) for (int i = 0; i < 20 && !s.Body.OnWalkable; i++) sim.Step();
                 var frame = WireFrame.Decode(s.BuildFrame(sim.Ticks, sim, out _));
                 var eyeCell = _f.World.Graph.GetVisible(new CellId(frame.EyeCell))!;
-                var eye = s.Body.Position.Frame.Origin + new Vector3(0, 0, s.EyeHeight) + LandDefs.GetBlockOffset(eyeCell.Id, s.Body.CellId);
+                // The eye the frame projects from: the viewer sphere's centre, swept up from the body to its eye height
+                // and stopped short only by what is over the body (a ceiling lower than the eye).
+                var cameraBlock = new CellId((uint)frame.CameraLandblock << 16 | 0xFFFF);
+                var eye = frame.Eye + LandDefs.GetBlockOffset(eyeCell.Id, cameraBlock);
+                var head = s.Body.Position.Frame.Origin + new Vector3(0, 0, s.EyeHeight) + LandDefs.GetBlockOffset(cameraBlock, s.Body.CellId);
+                Assert.True(Vector2.Distance(new Vector2(frame.Eye.X, frame.Eye.Y), new Vector2(head.X, head.Y)) < 1e-3f && frame.Eye.Z <= head.Z + 1e-3f && frame.Eye.Z > head.Z - s.EyeHeight,
+                    $"{place} #{k}: the camera's eye {frame.Eye} is not on the way up to the body's eye {head}");
                 Assert.True(eyeCell.PointInCell(eye), $"{place} #{k}: the eye {eye} is not in the root {eyeCell.Id} (body in {s.Body.CellId})");
                 checkedPoses++;
                 if (frame.EyeCell != frame.Cell) apart++;
