@@ -47,6 +47,10 @@ public sealed class PView
     private Camera _camera;
     private ViewBasis _basis;
     private EnvCell? _stabRoot;
+
+    /// <summary>Cells whose portal the eye has just crossed (by up to <see cref="JustCrossed"/>): their stab lists count too.</summary>
+    private readonly EnvCell?[] _crossedInto = new EnvCell?[4];
+    private int _crossedCount;
     private bool _drawLandscape;
     private int _portalsTested, _clips, _reprocessed;
 
@@ -102,7 +106,7 @@ public sealed class PView
     private void DrawInside(Camera camera, EnvCell root, FramePlanBuffer into)
     {
         BeginFrame(camera);
-        _fullScreenHandle[0] = AddPolygon(ScreenPolygonFull);
+        _fullScreenHandle[0] = _screenHandle = AddPolygon(ScreenPolygonFull);
         ConstructView(camera, root, _fullScreenHandle, drawLandscape: root.SeenOutside, stabRoot: root);
         if (_outside.Count > 0)
         {
@@ -264,7 +268,7 @@ public sealed class PView
     public void ConstructView(Camera camera, EnvCell root)
     {
         BeginFrame(camera);
-        _fullScreenHandle[0] = AddPolygon(ScreenPolygonFull);
+        _fullScreenHandle[0] = _screenHandle = AddPolygon(ScreenPolygonFull);
         ConstructView(camera, root, _fullScreenHandle, drawLandscape: root.SeenOutside, stabRoot: root);
     }
 
@@ -283,6 +287,7 @@ public sealed class PView
         _basis = new ViewBasis(camera);
         _drawLandscape = drawLandscape;
         _stabRoot = stabRoot;
+        _crossedCount = 0;
         _todo.Clear();
         _drawList.Clear();
         _outside.Clear();
@@ -377,20 +382,26 @@ public sealed class PView
                     if (PortalInView(state, cp, from, to)) throw _graph.PortalError(cell.Id, p, cp.OtherCell); // used: seen through
                     continue;
                 }
-                if (_stabRoot != null && other.Id != _stabRoot.Id && !_stabRoot.StabListContains(other.Id)) continue; // DrawInside seeds from the stab list
+                if (!InStabList(other.Id)) continue; // DrawInside seeds from the stab list
                 target = InitCellIfNew(other);
                 if (target == null) continue; // re-entered too often
             }
             else if (!_drawLandscape) continue;
-            int n = ProjectPortalInto(cell, cp, portal, requireEyeOutside: false);
+            int n = ProjectPortalInto(cell, cp, portal, requireEyeOutside: false, out bool crossed);
             if (n == 0) continue;
+            if (crossed && target != null) NoteCrossed(target.Cell);
             for (int k = from; k < to; k++)
             {
-                var (start, count) = _polygons[state.Polygons[k]];
-                _clips++;
-                int m = ScreenClip.ClipConvex(portal[..n], System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count), clipped);
-                if (m == 0) continue;
-                int handle = AddPolygon(clipped[..m]);
+                int handle;
+                if (state.Polygons[k] == _screenHandle) handle = AddPolygon(portal[..n]); // the region already lies in the screen
+                else
+                {
+                    var (start, count) = _polygons[state.Polygons[k]];
+                    _clips++;
+                    int m = ScreenClip.ClipConvex(portal[..n], System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count), clipped);
+                    if (m == 0) continue;
+                    handle = AddPolygon(clipped[..m]);
+                }
                 if (target == null) _outside.Add(handle);
                 else AddView(target, handle);
             }
@@ -402,13 +413,33 @@ public sealed class PView
     {
         Span<Vector2> portal = stackalloc Vector2[ScreenClip.MaxVertices];
         Span<Vector2> clipped = stackalloc Vector2[ScreenClip.MaxVertices];
-        int n = ProjectPortalInto(state.Cell, cp, portal, requireEyeOutside: false);
+        int n = ProjectPortalInto(state.Cell, cp, portal, requireEyeOutside: false, out _);
         for (int k = from; k < to && n > 0; k++)
         {
             var (start, count) = _polygons[state.Polygons[k]];
             if (ScreenClip.ClipConvex(portal[..n], System.Runtime.InteropServices.CollectionsMarshal.AsSpan(_vertices).Slice(start, count), clipped) > 0) return true;
         }
         return false;
+    }
+
+    /// <summary>
+    /// Whether the traversal may enter <paramref name="id"/>: DrawInside keeps to the root's stab list — and, once the eye
+    /// is found just past one of its portals (the root lagging the eye by a few centimetres), to that cell's
+    /// too, since what the eye sees is what that cell sees.
+    /// </summary>
+    private bool InStabList(CellId id)
+    {
+        if (_stabRoot == null || id == _stabRoot.Id || _stabRoot.StabListContains(id)) return true;
+        for (int i = 0; i < _crossedCount; i++)
+            if (_crossedInto[i]!.Id == id || _crossedInto[i]!.StabListContains(id)) return true;
+        return false;
+    }
+
+    private void NoteCrossed(EnvCell cell)
+    {
+        for (int i = 0; i < _crossedCount; i++)
+            if (ReferenceEquals(_crossedInto[i], cell)) return;
+        if (_crossedCount < _crossedInto.Length) _crossedInto[_crossedCount++] = cell;
     }
 
     private CellState? InitCellIfNew(EnvCell other)
@@ -451,31 +482,57 @@ public sealed class PView
     }
 
     /// <summary>
-    /// Retail InitCell's portal test plus projection: the portal can be looked through when the eye is on the cell's
-    /// side of the portal plane (portal_side), or in the plane itself. Returns the projected, near-clipped polygon.
+    /// Retail <c>PView::InitCell</c>'s per-portal test from the viewer's side, then <c>GetClip</c>'s projection: the screen
+    /// region whose rays pass through the portal into what lies behind it. The study (C9) has InitCell set each portal's
+    /// <c>inflag</c>/<c>seen</c> from the side of its plane the viewpoint is on (<c>portal_side</c>); a viewpoint in the plane
+    /// (within <see cref="Geometry.Epsilon"/>, retail's on-plane band) counts as looking through, not as facing it.
+    /// <list type="bullet">
+    /// <item>The eye on the near side, off the plane: the exact region (<see cref="ScreenClip.ProjectThrough"/>: clipped
+    /// to the view pyramid's sides, no near plane), so a portal millimetres away keeps every ray through it.</item>
+    /// <item>The eye in the plane (or within the band on the near side), over the polygon: every ray into the far side
+    /// passes through it — the half of the screen facing that side. Beside the polygon it is seen edge-on: nothing.</item>
+    /// <item>The eye just past the plane (by a hair, up to <see cref="JustCrossed"/>), over the polygon: the
+    /// root lags the eye, and all the eye sees — the far cell's own walls round the opening too, at any grazing angle —
+    /// lies behind the portal: the whole parent view goes on, unclipped.</item>
+    /// </list>
+    /// <paramref name="requireEyeOutside"/> turns it round for a building's door seen from the street: the eye is on the
+    /// outside and the region leads into <paramref name="cell"/>. Returns the vertex count written to <paramref name="output"/>;
+    /// <paramref name="crossed"/> says the eye was just past the plane.
     /// </summary>
-    private int ProjectPortalInto(EnvCell cell, EnvCellPortal portal, Span<Vector2> output, bool requireEyeOutside)
+    private int ProjectPortalInto(EnvCell cell, EnvCellPortal portal, Span<Vector2> output, bool requireEyeOutside, out bool crossed)
     {
+        crossed = false;
         var poly = cell.Structure.PortalPolygons[portal.PolygonIndex];
         var toCamera = LandDefs.GetBlockOffset(cell.Id.LandBlockId, CameraBlock);
         var eyeLocal = cell.Frame.GlobalToLocal(_camera.Eye + toCamera);
-        float d = poly.Plane.Distance(eyeLocal);
-        bool eyeInside = EyeOnCellSide(portal.PortalSide, d);
-        if (eyeInside == requireEyeOutside && MathF.Abs(d) > Geometry.Epsilon) return 0;
-        Span<Vector3> world = stackalloc Vector3[poly.Vertices.Length];
-        for (int i = 0; i < world.Length; i++) world[i] = cell.Frame.LocalToGlobal(poly.Vertices[i]) - toCamera;
-        int n = ScreenClip.Project(_basis, world, output);
-        if (n == 0 && MathF.Abs(d) < Camera.NearPlane * 2 && InsidePolygon(poly, eyeLocal))
+        // The eye's height above the plane on the side the view comes from (the cell's side, portal_side clear = the
+        // normal's side; for a door seen from the street, the outside): positive = looking through from the right side.
+        float sign = (portal.PortalSide ? -1 : 1) * (requireEyeOutside ? -1 : 1);
+        float s = sign * poly.Plane.Distance(eyeLocal);
+        if (s > Geometry.Epsilon)
         {
-            // The eye stands in the doorway: the portal covers the whole view.
-            ScreenPolygonFull.CopyTo(output);
-            return ScreenPolygonFull.Length;
+            // Relative to the eye, the cell's origin offset taken in double (a far dungeon wing's coordinates are large).
+            var o = cell.Frame.Origin;
+            var e = _camera.Eye;
+            var origin = new Vector3((float)((double)o.X - toCamera.X - e.X), (float)((double)o.Y - toCamera.Y - e.Y), (float)((double)o.Z - toCamera.Z - e.Z));
+            Span<Vector3> fromEye = stackalloc Vector3[poly.Vertices.Length];
+            for (int i = 0; i < fromEye.Length; i++) fromEye[i] = cell.Frame.LocalToGlobalVector(poly.Vertices[i]) + origin;
+            return ScreenClip.ProjectThrough(_basis, fromEye, output);
         }
-        return n;
+        if (s < -JustCrossed || !InsidePolygon(poly, eyeLocal)) return 0;
+        if (s >= 0)
+            return ScreenClip.HalfScreen(_basis, cell.Frame.LocalToGlobalVector(poly.Plane.Normal * -sign), output);
+        crossed = true;
+        ScreenPolygonFull.CopyTo(output);
+        return ScreenPolygonFull.Length;
     }
 
-    /// <summary>Which side of a portal plane the cell lies on: portal_side true = behind the plane (the neighbour is in front).</summary>
-    private static bool EyeOnCellSide(bool portalSide, float distance) => portalSide ? distance <= Geometry.Epsilon : distance >= -Geometry.Epsilon;
+    /// <summary>
+    /// How far past a portal's plane the eye may be and still count as just through it (the whole view handed on). The
+    /// promise is the near plane's distance; twice it keeps an eye rounded to just beyond it on the safe side (a superset
+    /// of the view costs nothing visible: depth sorts it).
+    /// </summary>
+    private const float JustCrossed = 2 * Camera.NearPlane;
 
     private static bool InsidePolygon(PortalPolygon poly, Vector3 p)
     {
@@ -486,24 +543,25 @@ public sealed class PView
         return true;
     }
 
-    /// <summary>A building door seen from outside, clipped to the screen; the polygon handle, or −1.</summary>
+    /// <summary>A building door seen from outside (retail <c>ConstructView(CBldPortal*)</c>'s sidedness test and clip); the polygon handle, or −1.</summary>
     private int ProjectDoor(EnvCell interior, EnvCellPortal exit)
     {
         Span<Vector2> buf = stackalloc Vector2[ScreenClip.MaxVertices];
-        Span<Vector2> clipped = stackalloc Vector2[ScreenClip.MaxVertices];
-        int n = ProjectPortalInto(interior, exit, buf, requireEyeOutside: true);
-        if (n == 0) return -1;
-        int m = ScreenClip.ClipConvex(buf[..n], ScreenPolygonFull, clipped);
-        return m == 0 ? -1 : AddPolygon(clipped[..m]);
+        int n = ProjectPortalInto(interior, exit, buf, requireEyeOutside: true, out _);
+        return n == 0 ? -1 : AddPolygon(buf[..n]);
     }
 
     private static readonly Vector2[] ScreenPolygonFull = [new(-1, -1), new(1, -1), new(1, 1), new(-1, 1)];
 
     private readonly int[] _fullScreenHandle = new int[1];
 
+    /// <summary>This frame's handle of the whole screen as a view piece (−1 when none): a portal region needs no clip against it.</summary>
+    private int _screenHandle = -1;
+
     /// <summary>Starts a frame: the screen-polygon store is reused, not reallocated.</summary>
     private void BeginFrame(Camera camera)
     {
+        _screenHandle = -1;
         _camera = camera;
         _basis = new ViewBasis(camera);
         _vertices.Clear();
