@@ -99,6 +99,48 @@ public class PvsSolverTests
         Assert.Equal([1, 2, 3], w.Visible);
     }
 
+    public static TheoryData<int> TurnSeeds => new(1, 2, 3);
+
+    [Theory]
+    [MemberData(nameof(TurnSeeds))]
+    public void DoorsInOneWallStayUnseenFromEachOtherWhenTheBuildingIsTurnedAndMovedInFloats(int seed)
+    {
+        // Issue 22 item 6: the sample mansion (turned 195°, at x ≈ 60 m) failed its own pvs --check: in the landblock's
+        // float coordinates its stairs' and dining room's doors into the back hall — one wall, one plane when authored —
+        // disagree by 15 µm, and the flow took the sliver between them for a line of sight. A hall with three doors in its
+        // south wall (rooms a, b, c behind them) turned to random yaws and moved to random places up to 190 m out: from a
+        // room behind one door the others can only be seen by lines crossing that wall twice, which no line does.
+        var rng = new Random(seed);
+        _out.WriteLine($"seed {seed}");
+        for (int round = 0; round < 12; round++)
+        {
+            float yaw = rng.NextSingle() * 360;
+            var origin = new Vector3(10 + rng.NextSingle() * 180, 10 + rng.NextSingle() * 180, rng.NextSingle() * 60);
+            var s = new StructureBuilder("hall", 0xA9B4, placement: Placement.At(origin, yaw));
+            var hall = s.AddRoom("hall", new Box3(new(-6, 4, 0), new(6, 8, 3)));
+            var rooms = new[] { -6f, -2f, 2f }.Select((x, i) => s.AddRoom($"r{i}", new Box3(new(x, 0, 0), new(x + 4, 4, 3)))).ToList();
+            foreach (var r in rooms) s.Connect(r, hall, Opening.Door(1.1f, 2.2f, offset: rng.NextSingle() - 0.5f));
+            s.AddExit(hall, Face.North, Opening.Door());
+            var built = s.Build();
+
+            // The cells as a loaded landblock holds them: each cell's local portal vertices through its own float frame.
+            var index = built.Cells.Select((c, i) => (c.Id, i)).ToDictionary(x => (ushort)x.Id, x => x.i);
+            var cells = built.Cells.Select(c => new PvsCell([.. c.Portals.Select((p, i) =>
+            {
+                var polygon = Evaluators.PortalPolygon(built, c, i);
+                if (!p.PortalSide) Array.Reverse(polygon);
+                return p.OtherCellId == Lintel.Dat.Records.CellDatIds.OutsideCell ? new PvsPortal(polygon, -1) : new PvsPortal(polygon, index[p.OtherCellId], p.OtherPortalId);
+            })])).ToList();
+            var solved = new PvsSolver(cells).FromEveryCell();
+            for (int c = 0; c < built.Cells.Count; c++)
+                Assert.True(built.Cells[c].VisibleCells.Select(v => index[v]).Order().SequenceEqual(solved[c].Visible),
+                    $"seed {seed} round {round} (yaw {yaw}, origin {origin}): cell {c} authored [{string.Join(" ", built.Cells[c].VisibleCells.Select(v => index[v]))}], in floats [{string.Join(" ", solved[c].Visible)}]");
+            // And what that is: each side room sees the hall only; the hall sees all three.
+            Assert.Equal([0], solved[1].Visible);
+            Assert.Equal([1, 2, 3], solved[0].Visible);
+        }
+    }
+
     [Fact]
     public void BadCellsAreRejectedWithTheCellAndPortalNamed()
     {

@@ -47,27 +47,7 @@ public sealed class HoltburgWorld : IDisposable
     public IReadOnlyList<EnvCell> Cells => [.. Block.EnvCells.OrderBy(c => c.Id)];
 
     /// <summary>Every EnvCell as drawing polygons in landblock space: walls stop rays, portals hand them on.</summary>
-    internal (PolygonRays Rays, List<EnvCell> Order) RayWorld()
-    {
-        var cells = Cells.ToList();
-        var index = cells.Select((c, i) => (c.Id, i)).ToDictionary(x => x.Id, x => x.i);
-        var faces = new List<IReadOnlyList<PolygonRays.Face>>();
-        foreach (var cell in cells)
-        {
-            var cs = cell.Structure.Source;
-            var portalBehind = new Dictionary<ushort, int>();
-            foreach (var p in cell.Portals)
-                portalBehind[cell.Structure.PortalPolygons[p.PolygonIndex].PolygonId] = p.ExitsToOutside ? PolygonRays.Outside : index[p.OtherCell];
-            var list = new List<PolygonRays.Face>();
-            foreach (var poly in cs.Polygons)
-            {
-                var v = poly.VertexIds.Select(id => cell.Frame.LocalToGlobal(cs.Vertices.Find(id)!.Position)).ToArray();
-                list.Add(new PolygonRays.Face(v, portalBehind.TryGetValue(poly.Id, out var behind) ? behind : PolygonRays.Wall));
-            }
-            faces.Add(list);
-        }
-        return (new PolygonRays(faces), cells);
-    }
+    internal (PolygonRays Rays, List<EnvCell> Order) RayWorld() => LandblockRays.Of(Block);
 
     public (Camera Camera, CellId Root) View(string name, float aspect = 16f / 9)
     {

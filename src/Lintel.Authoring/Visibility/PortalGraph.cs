@@ -66,6 +66,9 @@ internal sealed record GraphPortal(D3[] Polygon, DPlane Forward, int Neighbour, 
 
     public double Radius { get; } = Polygon.Max(v => (v - Average(Polygon)).Length) + 1e-9;
 
+    /// <summary>The largest absolute coordinate of the polygon: what the float roundoff of its vertices scales with.</summary>
+    public double Magnitude { get; } = Polygon.Max(v => Math.Max(Math.Abs(v.X), Math.Max(Math.Abs(v.Y), Math.Abs(v.Z))));
+
     private static D3 Average(D3[] p)
     {
         var c = new D3(0, 0, 0);

@@ -35,6 +35,12 @@ public sealed class PvsSolver
     /// <summary>How many of the most recent crossed planes are re-tested (plus the first); the separators do the rest.</summary>
     private const int RecentPlanes = 8;
 
+    /// <summary>
+    /// A portal within this many float unit roundoffs (2⁻²⁴) of its coordinates' magnitude of a crossed portal's plane
+    /// lies in that plane (see <see cref="Flow.CoplanarTolerance"/>).
+    /// </summary>
+    private const double CoplanarRoundoffs = 64;
+
     private readonly PortalGraph _graph;
     private readonly int _budget;
     private readonly int _maxDepth;
@@ -71,7 +77,7 @@ public sealed class PvsSolver
         {
             var p = portals[i];
             if (p.IsExit) flow.SeesOutside = true;
-            else flow.Enter(p.Neighbour, p.NeighbourPortal, p.Polygon, p.Polygon, p.Forward, _might.Cells(source, i), _might.Exit(source, i));
+            else flow.Enter(p.Neighbour, p.NeighbourPortal, p.Polygon, p.Polygon, p.Forward, p.Magnitude, _might.Cells(source, i), _might.Exit(source, i));
         }
         return flow.Finish();
     }
@@ -84,7 +90,7 @@ public sealed class PvsSolver
         var exit = _graph.Cells[cell][exitIndex];
         if (!exit.IsExit) throw new ArgumentException($"cell {cell} portal {exitIndex} is not an exit", nameof(exitIndex));
         var flow = new Flow(this, -1);
-        flow.Enter(cell, exitIndex, exit.Polygon, exit.Polygon, exit.Forward.Flip(), CellBits.All(_graph.Count), true);
+        flow.Enter(cell, exitIndex, exit.Polygon, exit.Polygon, exit.Forward.Flip(), exit.Magnitude, CellBits.All(_graph.Count), true);
         return flow.Finish();
     }
 
@@ -96,6 +102,7 @@ public sealed class PvsSolver
         private readonly bool[] _onPath;
         private readonly CellBits _seen;
         private readonly List<DPlane> _planes = [];
+        private readonly List<double> _planeTolerances = [];
         private int _steps;
 
         public Flow(PvsSolver solver, int source)
@@ -126,7 +133,7 @@ public sealed class PvsSolver
         /// Marks <paramref name="cell"/> visible and follows the chain on through its other portals.
         /// <paramref name="might"/> / <paramref name="mightExit"/>: what the chain so far can still reveal.
         /// </summary>
-        public void Enter(int cell, int enteredBy, D3[] source, D3[] pass, DPlane crossed, CellBits might, bool mightExit)
+        public void Enter(int cell, int enteredBy, D3[] source, D3[] pass, DPlane crossed, double crossedMagnitude, CellBits might, bool mightExit)
         {
             if (Exhausted) return;
             See(cell);
@@ -143,6 +150,7 @@ public sealed class PvsSolver
             }
             _onPath[cell] = true;
             _planes.Add(crossed);
+            _planeTolerances.Add(CoplanarTolerance(crossedMagnitude));
             var portals = _solver._graph.Cells[cell];
             var separators = ReferenceEquals(source, pass) ? [] : Winding.Separators(source, pass, Slack);
             for (int i = 0; i < portals.Count && !Exhausted; i++)
@@ -172,18 +180,29 @@ public sealed class PvsSolver
                     narrowed = n;
                 }
                 var m = _solver._might;
-                Enter(q.Neighbour, q.NeighbourPortal, narrowed, target, q.Forward, next ?? might.And(m.Cells(cell, i)), mightExit && m.Exit(cell, i));
+                Enter(q.Neighbour, q.NeighbourPortal, narrowed, target, q.Forward, q.Magnitude, next ?? might.And(m.Cells(cell, i)), mightExit && m.Exit(cell, i));
             }
             _planes.RemoveAt(_planes.Count - 1);
+            _planeTolerances.RemoveAt(_planeTolerances.Count - 1);
             _onPath[cell] = false;
         }
+
+        /// <summary>
+        /// How far in front of a crossed portal's plane a portal may reach and still lie in it. A line crosses a plane
+        /// once, so a portal in the plane of one it already crossed cannot be reached (the walls around both block the
+        /// lines lying in it). Portal vertices are floats in the cells' shared space — each cell's own local vertices
+        /// moved by its own frame — so two polygons of one authored plane (two doors in one wall) disagree by a few
+        /// roundoffs of their coordinates' magnitude, tilted further by the plane's normal estimated from short edges:
+        /// 15 µm at 60 m in the sample mansion, turned 195°. Without this tolerance those slivers passed as lines of sight.
+        /// </summary>
+        internal static double CoplanarTolerance(double magnitude) => Slack + CoplanarRoundoffs * Math.ScaleB(1, -24) * magnitude;
 
         private D3[] ClipToChain(GraphPortal portal, List<DPlane> separators)
         {
             // Most candidates lie wholly behind some plane: the portal's bounding sphere says so without clipping.
-            if (Behind(portal, _planes[0])) return [];
+            if (InPlaneOrBehind(portal, 0)) return [];
             for (int k = Math.Max(1, _planes.Count - RecentPlanes); k < _planes.Count; k++)
-                if (Behind(portal, _planes[k])) return [];
+                if (InPlaneOrBehind(portal, k)) return [];
             foreach (var s in separators)
                 if (Behind(portal, s)) return [];
             var polygon = portal.Polygon;
@@ -200,6 +219,18 @@ public sealed class PvsSolver
 
         // Nothing of the portal lies more than the slack in front of the plane (ClipFront would return nothing).
         private static bool Behind(GraphPortal portal, DPlane plane) => plane.Distance(portal.Center) + portal.Radius <= Slack;
+
+        // The portal lies behind crossed plane k, or in it (within the coplanar tolerance of the larger magnitude).
+        private bool InPlaneOrBehind(GraphPortal portal, int k)
+        {
+            var plane = _planes[k];
+            if (Behind(portal, plane)) return true;
+            double tolerance = Math.Max(_planeTolerances[k], CoplanarTolerance(portal.Magnitude));
+            if (plane.Distance(portal.Center) - portal.Radius > tolerance) return false;
+            foreach (var v in portal.Polygon)
+                if (plane.Distance(v) > tolerance) return false;
+            return true;
+        }
 
         public PvsResult Finish()
         {
