@@ -35,9 +35,19 @@ internal static class WorldCommands
         var output = new Option<string?>("--out") { Description = "Folder to write the world into (default: the sample-world cache)." };
         var grid = new Option<int?>("--grid") { Description = "Also write an N×N grid dungeon of rooms joined by doorways (N = 32 gives 1,024 cells)." };
         var corridor = new Option<int?>("--corridor") { Description = "Length of the benchmark corridor dungeon (default 500 cells)." };
-        var cmd = new Command("build", "Write the deterministic sample world as real dats, with manifest.json.") { output, grid, corridor };
+        var hostile = new Option<bool>("--hostile") { Description = "Write the hostile world instead (needs --out): the cell shapes real data has — leaning, sloped and 3–12-sided portals, doorway slabs, hatches over lip cells, concave rooms, window panes, rooms stacked three high." };
+        var cmd = new Command("build", "Write the deterministic sample world (or, with --hostile, the hostile world) as real dats, with manifest.json.") { output, grid, corridor, hostile };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
+            if (p.GetValue(hostile))
+            {
+                if (p.GetValue(grid) != null || p.GetValue(corridor) != null) throw new CliUsageException("--hostile takes no --grid or --corridor");
+                var into = p.GetValue(output) ?? throw new CliUsageException("--hostile needs --out DIR");
+                var clock = System.Diagnostics.Stopwatch.StartNew();
+                var m = Lintel.Authoring.Hostile.HostileWorld.Build(into);
+                console.Out.WriteLine($"wrote {into} in {clock.Elapsed.TotalSeconds:F1} s (hostile world v{Lintel.Authoring.Hostile.HostileWorld.Version}): {m.Places.Count} places, {m.Views.Count} views");
+                return 0;
+            }
             int? n = p.GetValue(grid);
             if (n is < 1 or > 128) throw new CliUsageException($"--grid {n}: use 1..128");
             int? c = p.GetValue(corridor);

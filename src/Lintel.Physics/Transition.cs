@@ -365,6 +365,7 @@ internal sealed class Transition
         path.CellArrayValid = true;
         path.HitsInteriorCell = false;
         var containing = Discovery.FindCellList(CellArray, path.CheckPos, path.NumSphere, path.GlobalSphere, path, pick: true);
+        var picked = path.CheckPos;
         for (int i = 0; i < CellArray.Count; i++)
         {
             var cell = CellArray[i];
@@ -380,6 +381,11 @@ internal sealed class Transition
                     return result;
             }
         }
+        // Lintel (issue 22, found by the soak on the hostile world): a step up onto another cell's polygon (its
+        // step_sphere_up, inside that cell's find_collisions above) moves the candidate and has already retargeted it in
+        // its own transitional insert. Retail (and ACE) then overwrite that cell with the pick made before the step: a
+        // body stepping sideways off the cellar ramp onto the floor above the hatch stood on that floor in the cellar.
+        if (path.CheckPos != picked) return TransitionState.OK;
         path.CheckCell = containing;
         if (containing != null)
         {

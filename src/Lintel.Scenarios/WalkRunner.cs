@@ -72,7 +72,9 @@ public sealed class WalkRunner
         {
             foreach (var leg in scenario.Legs)
             {
-                RouteFollower? route = leg.ToPlace != null ? new RouteFollower(PlanRoute(body, leg.ToPlace), body.Position.Cell) : null;
+                RouteFollower? route = leg.ToPlace == null ? null
+                    : leg.Straight ? StraightTo(leg.ToPlace)
+                    : new RouteFollower(PlanRoute(body, leg.ToPlace), body.Position.Cell);
                 for (int i = 0; i < leg.Ticks; i++)
                 {
                     Vector3 walk;
@@ -96,6 +98,12 @@ public sealed class WalkRunner
         }
         return new WalkResult(scenario.Name, mode, tick, changes, CountSpurious(changes, _shape.Foot.Radius), body.Cell!.Id,
             body.Position.Origin, maxPenetration, body.OnWalkable, visited, body.TransitionCount, start, placed);
+    }
+
+    private RouteFollower StraightTo(string placeName)
+    {
+        var place = _manifest?.FindPlace(placeName) ?? throw new WorldDataException($"the world has no place '{placeName}'");
+        return new RouteFollower([place.Point], place.CellId, arriveDistance: 0.05f);
     }
 
     private List<Vector3> PlanRoute(PhysicsBody body, string placeName)

@@ -83,6 +83,7 @@ public sealed class WalkScenario
             if (leg.Velocity is { } v && !v.All(float.IsFinite) || leg.Towards is { } t && !t.All(float.IsFinite))
                 throw new WorldDataException($"{path}: leg {i}: velocity and towards must be finite numbers");
             if (!(leg.Speed >= 0 && leg.Speed <= 1000)) throw new WorldDataException($"{path}: leg {i}: speed must be in [0, 1000] m/s");
+            if (leg.Straight && leg.ToPlace == null) throw new WorldDataException($"{path}: leg {i}: straight needs toPlace");
         }
         if (Expect is { } e && (e.MinFinalZ is { } lo && !float.IsFinite(lo) || e.MaxFinalZ is { } hi && !float.IsFinite(hi)))
             throw new WorldDataException($"{path}: expect.minFinalZ and maxFinalZ must be finite numbers");
@@ -109,6 +110,9 @@ public sealed class WalkLeg
 
     /// <summary>Walk to a manifest place along a route through the doors and portals (see <see cref="RoutePlanner"/>).</summary>
     public string? ToPlace { get; set; }
+
+    /// <summary>With <see cref="ToPlace"/>: walk straight at the place instead (through whatever lies between, a doorway cell or a hatch's lip).</summary>
+    public bool Straight { get; set; }
     public float[]? Velocity { get; set; }
     public float[]? Towards { get; set; }
     public float Speed { get; set; } = 4;
