@@ -78,3 +78,48 @@ public class SampleStabListTests(SampleWorldFixture w, ITestOutputHelper output)
             $"{c.Cell}: stored [{string.Join(" ", c.Stored)}], computed [{string.Join(" ", c.Computed)}]"));
     }
 }
+
+/// <summary>The hostile world's stab lists against rays through its real polygons, walls and panes occluding nothing a pane does not (issue 22 item 4).</summary>
+public sealed class HostileStabListTests : IDisposable
+{
+    private readonly HostileWorldHost _w = new();
+    private readonly ITestOutputHelper _out;
+
+    public HostileStabListTests(ITestOutputHelper output) => _out = output;
+
+    public void Dispose() => _w.Dispose();
+
+    [Fact]
+    public void NoRayThroughTheHostilePortalsReachesACellItsStabListLacks()
+    {
+        // Leaning, sloped and 3–12-sided portals, a concave hall, a lip cell: every cell's stored list (from PvsSolver)
+        // holds every cell a ray from it reaches, and seen_outside holds where a ray leaves through an exit.
+        var block = _w.Graph.GetLandblock(Lintel.Authoring.Hostile.HostileWorld.Landblock)!;
+        var (rays, order) = LandblockRays.Of(block);
+        var portals = order.SelectMany(LandblockRays.PortalPolygons).ToList();
+        var rng = new Random(22_4);
+        int hits = 0, exits = 0;
+        for (int c = 0; c < order.Count; c++)
+        {
+            var cell = order[c];
+            var allowed = cell.StabList.Select(id => order.FindIndex(o => o.Id == id)).ToHashSet();
+            for (int i = 0; i < 1500; i++)
+            {
+                if (LandblockRays.RandomEye(cell, order, rng) is not { } eye) continue;
+                var dir = PolygonRays.PointOn(portals[rng.Next(portals.Count)], rng) - eye;
+                if (dir.LengthSquared() < 1e-6f) continue;
+                var (reached, outside) = rays.Cast(c, eye, Vector3.Normalize(dir));
+                foreach (var r in reached)
+                    Assert.True(allowed.Contains(r), $"a ray from {eye} in {cell.Id} reaches {order[r].Id}, which its stab list lacks");
+                if (outside)
+                {
+                    Assert.True(cell.SeenOutside, $"a ray from {eye} in {cell.Id} leaves through an exit but seen_outside is false");
+                    exits++;
+                }
+                hits += reached.Count;
+            }
+        }
+        Assert.True(hits > 7000 && exits > 700, $"{hits} cell hits, {exits} exits");
+        _out.WriteLine($"{order.Count} cells, {hits} cell hits, {exits} rays out through exits");
+    }
+}

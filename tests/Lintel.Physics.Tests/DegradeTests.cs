@@ -168,7 +168,7 @@ public sealed class DegradedBuildingTests : IDisposable
         var line = Lintel.Samples.AuthoredWorlds.RoomLine(Block);
         line.Building!.ModelId = 0x01000AFF; // no such shell in the portal dat
         line.Cell("c").EnvironmentId = 0x0999; // no such Environment
-        _world = new Lintel.Samples.TempWorld(Block, (_, _) => 0, line);
+        _world = new Lintel.Samples.TempWorld(Block, (_, _) => 0, [], [], audit: false, line); // damaged on purpose
         _a = new CellId(line.CellId("a"));
         _c = new CellId(line.CellId("c"));
     }

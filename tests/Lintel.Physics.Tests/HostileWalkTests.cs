@@ -88,6 +88,66 @@ public class HostileWalkTests(HostileWorldFixture w, ITestOutputHelper output) :
     }
 
     [Fact]
+    public void RandomCrossingsOfEveryDoorChangeCellExactlyAtItsPlane()
+    {
+        // Each door crossed 8 times from a random spot on one side to a random spot on the other and back, at a random
+        // angle (up to ±0.4 m off its axis at either end) and speed (1.5–7 m/s); seeded, printed, LINTEL_HOSTILE_SEED to rerun.
+        int seed = int.TryParse(Environment.GetEnvironmentVariable("LINTEL_HOSTILE_SEED"), out var s) ? s : 22_4;
+        output.WriteLine($"seed {seed} (LINTEL_HOSTILE_SEED={seed} to rerun)");
+        var rng = new Random(seed);
+        int crossings = 0;
+        foreach (var (portal, a, b) in w.Host.PortalSides())
+        {
+            if (a.Description!.Contains("pane", StringComparison.Ordinal)) continue;
+            var (plane, _) = PortalBetween(a, b);
+            // Sideways along the portal's plane (so a spot inside a doorway slab stays between its two portals); across the
+            // walk for a hatch.
+            var along = Vector3.Cross(plane.Normal, Vector3.UnitZ);
+            var across = Vector3.Normalize(along.LengthSquared() > 1e-4f ? along : Vector3.Cross((b.Point - a.Point) with { Z = 0 }, Vector3.UnitZ));
+            for (int k = 0; k < 8; k++)
+            {
+                Vector3 Jitter(Vector3 p) => p + across * ((rng.NextSingle() * 2 - 1) * 0.4f);
+                var from = Jitter(a.Point);
+                var to = Jitter(b.Point);
+                float speed = 1.5f + rng.NextSingle() * 5.5f;
+                var body = new PhysicsBody(w.Graph, w.Shape);
+                try
+                {
+                    body.Place(new Position(a.CellId, from));
+                }
+                catch (PlacementException)
+                {
+                    continue; // a jittered start inside a jamb
+                }
+                if (body.CellId != a.CellId || Vector3.Distance(body.Position.Origin, from) > 0.01f) continue;
+                int sideB = 0;
+                foreach (var goal in new[] { to, from })
+                {
+                    var follow = new RouteFollower([goal], a.CellId, 0.05f);
+                    for (int tick = 0; tick < 150 && follow.TryNextVelocity(body, speed, out var walk); tick++)
+                    {
+                        body.Tick(1 / 30.0, walk);
+                        var foot = body.Position.Frame.LocalToGlobal(w.Shape.Foot.Center);
+                        float d = plane.Distance(foot);
+                        string at = $"{portal} (seed {seed}, walk {k}, {speed:F1} m/s, {from} → {to})";
+                        if (d < -Band) Assert.True(body.CellId == a.CellId, $"{at}: foot {foot} {-d * 1000:F1} mm on {a.Name}'s side, body in {body.CellId}");
+                        if (d > Band)
+                        {
+                            Assert.True(b.CellId.IsLandCell ? body.CellId.IsLandCell : body.CellId == b.CellId, $"{at}: foot {foot} {d * 1000:F1} mm on {b.Name}'s side, body in {body.CellId}");
+                            sideB++;
+                        }
+                        float pen = Penetration.Measure(w.Graph, body);
+                        Assert.True(pen <= 0.001f, $"{at}: {pen * 1000:F2} mm into geometry at {body.Position.Origin}");
+                    }
+                }
+                if (sideB > 0) crossings++;
+            }
+        }
+        output.WriteLine($"{crossings} random walks crossed their door");
+        Assert.True(crossings > 100, $"only {crossings} random walks crossed");
+    }
+
+    [Fact]
     public void EveryDoorHasItsWalkAndEveryPaneStopsTheBody()
     {
         var names = Directory.GetFiles(Path.Combine(AppContext.BaseDirectory, "scenarios"), "hostile-*.json").Select(Path.GetFileNameWithoutExtension).ToHashSet();

@@ -283,7 +283,7 @@ public sealed class ShapeStaticTests
         var s = new StructureBuilder("hall", Block, environmentId: 0x0D000300, placement: Placement.At(Origin));
         s.AddStatic(s.AddRoom("hall", new Box3(new(-5, 0, 0), new(5, 10, 3))), bad.Id, new Vector3(0, 5, 0));
         var built = s.Build();
-        using var world = new TempWorld(Block, (_, _) => 0, [bad], built);
+        using var world = new TempWorld(Block, (_, _) => 0, [bad], [], audit: false, built); // damaged on purpose
         var id = new CellId(built.CellId("hall"));
         Assert.Empty(world.Graph.GetEnvCell(id)!.StaticShapes);
         var fault = Assert.Single(world.Graph.GetLandblock(Block)!.Faults);

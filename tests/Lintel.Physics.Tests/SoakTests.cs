@@ -296,3 +296,38 @@ public class WorldEdgeTests(SampleWorldFixture w) : IClassFixture<SampleWorldFix
         Assert.True(worst <= SoakInvariants.Tolerance, $"{worst * 1000:F1} mm under the terrain");
     }
 }
+
+/// <summary>
+/// The soak on the hostile world (issue 22 item 4): spawns at every place of its buildings' landblock — both sides of
+/// every portal, every room — so the bodies run through leaning, sloped and 3–12-sided portals, doorway slabs, the
+/// hatch's lip cell and the ramps, into panes and each other; no violation with the fixed seed and with CI's fresh one.
+/// </summary>
+public class HostileSoakTests(HostileWorldFixture w, ITestOutputHelper output) : IClassFixture<HostileWorldFixture>
+{
+    private SoakReport Soak(int seed, long bodyTicks)
+    {
+        var spawns = SoakRunner.SpawnPoints(w.Graph, w.Shape, [Lintel.Authoring.Hostile.HostileWorld.Landblock], w.Manifest);
+        var r = new SoakRunner(w.Graph, w.Shape, spawns, new SoakOptions { BodyTicks = bodyTicks, Seed = seed, CaptureDirectory = Path.Combine(Path.GetTempPath(), $"lintel-hostile-soak-{seed}") }).Run();
+        output.WriteLine($"seed {seed}: {r.BodyTicks} body-ticks over {spawns.Count} spawns, {r.CellChanges} cell changes, {r.Placements} placements, {r.Seconds:F1} s");
+        return r;
+    }
+
+    private static string Describe(SoakReport r) =>
+        $"seed {r.Seed}: {r.TotalViolations} violations in {r.BodyTicks} body-ticks\n" + string.Join("\n", r.Details.Take(10).Select(d => $"  round {d.Round} group {d.Group} body {d.Body}: {d.Kind}: {d.Detail} ({d.Capture})"));
+
+    [Fact]
+    public void TheHostileSoakWithTheFixedSeedHasNoViolation()
+    {
+        var r = Soak(SoakTests.FixedSeed, 100_000);
+        Assert.True(r.CellChanges > 400, $"only {r.CellChanges} cell changes: the soak is not crossing the hostile portals");
+        Assert.True(r.TotalViolations == 0, Describe(r));
+    }
+
+    [Fact]
+    public void TheHostileSoakWithAFreshSeedHasNoViolation()
+    {
+        int seed = int.TryParse(Environment.GetEnvironmentVariable("LINTEL_SOAK_SEED"), out var s) ? s : Random.Shared.Next(int.MaxValue);
+        var r = Soak(seed, 50_000);
+        Assert.True(r.TotalViolations == 0, Describe(r));
+    }
+}

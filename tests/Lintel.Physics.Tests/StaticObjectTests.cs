@@ -126,7 +126,7 @@ public sealed class StaticObjectTests : IDisposable
         var built = s.Build();
         built.Cells[0].StaticObjects[0].Frame = new Frame(new Vector3(float.NaN, 0, 0), Quaternion.Identity);
         var pillar = Props.Box(Pillar, new Box3(new(-0.3f, -0.3f, 0), new(0.3f, 0.3f, 2.5f)), 0x08000100);
-        using var world = new TempWorld(Block, (x, y) => 0, [pillar], built);
+        using var world = new TempWorld(Block, (x, y) => 0, [pillar], [], audit: false, built); // damaged on purpose
         var id = new CellId(built.CellId("hall"));
         // Only the object is unusable: the cell loads without it, and the landblock says why.
         var hall = world.Graph.GetEnvCell(id)!;
@@ -145,7 +145,7 @@ public sealed class StaticObjectTests : IDisposable
         var s = new StructureBuilder("hall", Block, environmentId: 0x0D000300, placement: Placement.At(Origin));
         s.AddStatic(s.AddRoom("hall", new Box3(new(-5, 0, 0), new(5, 10, 3))), 0x01000BFF, new Vector3(0, 5, 0));
         var built = s.Build();
-        using var world = new TempWorld(Block, (x, y) => 0, built);
+        using var world = new TempWorld(Block, (x, y) => 0, [], [], audit: false, built); // damaged on purpose
         var id = new CellId(built.CellId("hall"));
         Assert.Empty(world.Graph.GetEnvCell(id)!.StaticParts);
         var fault = Assert.Single(world.Graph.GetLandblock(Block)!.Faults);

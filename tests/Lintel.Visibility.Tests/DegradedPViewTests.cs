@@ -21,7 +21,7 @@ public sealed class DegradedPViewTests : IDisposable
     {
         var line = AuthoredWorlds.RoomLine(Block);
         line.Cell("b").Position = new Frame(new Vector3(99, float.NaN, 0), Quaternion.Identity);
-        _world = new TempWorld(Block, (x, y) => 0, line);
+        _world = new TempWorld(Block, (x, y) => 0, [], [], audit: false, line); // damaged on purpose
         _a = new CellId(line.CellId("a"));
         _b = new CellId(line.CellId("b"));
     }

@@ -47,15 +47,19 @@ internal static class AuthoredWorlds
         {
             portal.FixedDate = 1_700_000_000;
             portal.Put(region);
-            portal.Put(new Setup
+            // The sample world's materials and human parts, with this world's own (rounder, shorter) body spheres.
+            foreach (var r in Lintel.Authoring.Sample.SampleWorld.SharedPortalRecords())
             {
-                Id = 0x02000001,
-                Spheres = [new DatSphere(new Vector3(0, 0, 0.48f), 0.48f), new DatSphere(new Vector3(0, 0, 1.2f), 0.48f)],
-                Height = 1.8f,
-                Radius = 0.48f,
-                StepUpHeight = 0.6f,
-                StepDownHeight = 1.5f,
-            });
+                if (r is Setup human)
+                {
+                    human.Spheres = [new DatSphere(new Vector3(0, 0, 0.48f), 0.48f), new DatSphere(new Vector3(0, 0, 1.2f), 0.48f)];
+                    human.Height = 1.8f;
+                    human.Radius = 0.48f;
+                    human.StepUpHeight = 0.6f;
+                    human.StepDownHeight = 1.5f;
+                }
+                if (!portalRecords.Any(p => p.Id == r.Id)) portal.Put(r);
+            }
             foreach (var s in structures)
                 foreach (var r in s.PortalDatRecords) portal.Put(r);
             foreach (var r in portalRecords) portal.Put(r);
@@ -142,9 +146,19 @@ internal sealed class TempWorld : IDisposable
 
     /// <summary>With the landblock's own static objects (LandBlockInfo objects) as well.</summary>
     public TempWorld(ushort landblock, Func<float, float, float> height, IReadOnlyList<IDatRecord> portalRecords, IReadOnlyList<Stab> objects, params BuiltStructure[] structures)
+        : this(landblock, height, portalRecords, objects, audit: true, structures)
+    {
+    }
+
+    /// <summary>
+    /// As above; <paramref name="audit"/> false for a world a test damages on purpose. Otherwise the world must be clean
+    /// for `world check` and `pvs --check` (<see cref="WorldAudit"/>): every world the tests build is checked.
+    /// </summary>
+    public TempWorld(ushort landblock, Func<float, float, float> height, IReadOnlyList<IDatRecord> portalRecords, IReadOnlyList<Stab> objects, bool audit, params BuiltStructure[] structures)
     {
         Directory = Path.Combine(Path.GetTempPath(), "lintel-world-" + Guid.NewGuid().ToString("N"));
         AuthoredWorlds.Write(Directory, landblock, height, portalRecords, objects, structures);
+        if (audit) WorldAudit.AssertClean(Directory);
         Source = Lintel.World.Sources.DatWorldSource.Open(Directory);
         Graph = new Lintel.World.CellGraph(Source);
     }

@@ -37,6 +37,19 @@ public static class SampleWorld
     public static WorldManifest Build(string directory, SampleWorldOptions? options = null) =>
         BuildContent(directory, options ?? new SampleWorldOptions()).Manifest;
 
+    /// <summary>
+    /// The sample world's shared portal-dat records, for an authored world of one's own: the retail-shaped human (Setup
+    /// 0x02000001 and its 15 part GfxObjs) and every Surface with its SurfaceTexture, RenderSurface and Palette — the
+    /// default room surfaces (<see cref="RoomSurfaces.Default"/>) and shell surfaces (<see cref="ShellSurfaces.Default"/>)
+    /// among them. With them, a world whose structures use the defaults is complete for `world check`.
+    /// </summary>
+    public static IEnumerable<IDatRecord> SharedPortalRecords()
+    {
+        yield return SampleBody.Setup();
+        foreach (var part in SampleBody.Parts()) yield return part;
+        foreach (var r in SampleAssets.MaterialRecords()) yield return r;
+    }
+
     /// <summary>Writes the world and returns everything it holds (for tests).</summary>
     internal static SampleWorldContent BuildContent(string directory, SampleWorldOptions options)
     {
