@@ -233,8 +233,11 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
         var missing = Assert.Single(findings, f => f.Kind == FindingKind.MissingCell);
         Assert.Equal(Stairs, missing.RecordId);
         Assert.Contains("0xA9B40103", missing.Message);
-        // The cottage's other rooms still list the cellar in their stab lists: that is reported too, and nothing else.
-        Assert.All(findings, f => Assert.True(f.Kind is FindingKind.MissingCell or FindingKind.StabMissing && f.Message.Contains("0xA9B40103"), f.ToString()));
+        // The landblock's count no longer matches the cells held (issue 25), and the cottage's other rooms still list the
+        // cellar in their stab lists: both are reported too, and nothing else.
+        var count = Assert.Single(findings, f => f.Kind == FindingKind.CellCount);
+        Assert.Equal(0xA9B4FFFEu, count.RecordId);
+        Assert.All(findings.Where(f => f != count), f => Assert.True(f.Kind is FindingKind.MissingCell or FindingKind.StabMissing && f.Message.Contains("0xA9B40103"), f.ToString()));
     }
 
     [Fact]

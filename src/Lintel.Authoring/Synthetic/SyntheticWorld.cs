@@ -236,8 +236,8 @@ internal sealed class SynthWorldWriter
 
     /// <summary>
     /// A vertex's scene slot. Every terrain type of the Region lists the scene types none, woodland, rocky (slots 0–2,
-    /// <see cref="SampleScenery"/>): woods on the forest floor, copses on the grass, boulders on rock and snow. A few
-    /// vertices carry a slot past the list, which retail reads as no scenery (real terrain words have such bits too).
+    /// <see cref="SampleScenery"/>): woods on the forest floor, copses on the grass, boulders on rock and snow. Only
+    /// slots the Region lists: a slot past a terrain type's list crashes readers that index it (issue 25).
     /// </summary>
     internal static int SceneSlot(int terrainType, ulong hash)
     {
@@ -252,7 +252,7 @@ internal sealed class SynthWorldWriter
         };
         if (draw < woods) return SampleScenery.Woodland;
         if (draw < woods + rocks) return SampleScenery.Rocky;
-        return draw >= 0.97f ? 3 + (int)(hash % 29) : SampleScenery.NoScenery; // 3 … 31: past the list
+        return SampleScenery.NoScenery;
     }
 
     private float GroundUnder(ushort id, Vector2 at, float radius)

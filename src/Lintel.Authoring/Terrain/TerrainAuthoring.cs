@@ -17,8 +17,10 @@ public static class TerrainAuthoring
 
     /// <summary>
     /// A Region with the retail landscape constants (255 × 255 blocks of 8 × 8 cells of 24 m) and the given height
-    /// table (default <see cref="LandHeightTables.RetailLike"/>), a one-day calendar, the 32 terrain types and no
-    /// optional parts (no sky, sound or scenery).
+    /// table (default <see cref="LandHeightTables.RetailLike"/>), a one-day calendar, the 32 terrain types and no sky or
+    /// sound. Its scene table is one empty scene type, which every terrain type lists as slot 0: terrain words with
+    /// scene slot 0 (the default) grow nothing, and readers that index a terrain type's scene list (retail
+    /// <c>get_land_scenes</c>) find it.
     /// </summary>
     public static Region CreateRegion(string name = "Lintel", float[]? heightTable = null)
     {
@@ -53,7 +55,9 @@ public static class TerrainAuthoring
                 Seasons = [new Season { StartDate = 0, Name = "Summer" }],
             },
         };
-        region.Terrain.TerrainTypes = [.. TerrainTypeNames.Select((n, i) => new TerrainTypeInfo { TerrainName = n, TerrainColor = new ColorArgb(0xFF000000u | (uint)(i * 0x070503)) })];
+        region.Terrain.TerrainTypes = [.. TerrainTypeNames.Select((n, i) => new TerrainTypeInfo { TerrainName = n, TerrainColor = new ColorArgb(0xFF000000u | (uint)(i * 0x070503)), SceneTypes = [0] })];
+        region.PartsMask |= RegionParts.HasSceneInfo;
+        region.Scene = new SceneDesc { SceneTypes = [new SceneType { StbIndex = 0, Scenes = [] }] };
         return region;
     }
 

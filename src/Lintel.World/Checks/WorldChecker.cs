@@ -42,12 +42,30 @@ public enum FindingKind
 
     /// <summary>The Region is missing, or its tables index past their ends.</summary>
     Region,
+
+    /// <summary>A LandBlock's <c>HasObjects</c> flag disagrees with whether its LandBlockInfo exists (readers skip its buildings and objects).</summary>
+    HasObjects,
+
+    /// <summary>A terrain word names a terrain type, or a scene slot of its type, the Region does not list (readers index those lists).</summary>
+    TerrainScene,
+
+    /// <summary>A LandBlockInfo's NumCells disagrees with the EnvCells the dat holds for its landblock (readers size their cell lists by it).</summary>
+    CellCount,
+
+    /// <summary>
+    /// A note, not a defect (<see cref="WorldFinding.IsNote"/>): an import's stab list names a cell the import does not
+    /// hold — retail's lists name every cell of the building, and an import holds some of them.
+    /// </summary>
+    StabOutsideImport,
 }
 
 /// <summary>One problem a reader of retail data would trip on: the record it is in, its kind and what is wrong.</summary>
 public sealed record WorldFinding(uint RecordId, FindingKind Kind, string Message)
 {
-    public override string ToString() => $"0x{RecordId:X8}: {Kind}: {Message}";
+    /// <summary>A note about an import (<see cref="FindingKind.StabOutsideImport"/>): reported, but the world is still clean.</summary>
+    public bool IsNote => Kind == FindingKind.StabOutsideImport;
+
+    public override string ToString() => $"0x{RecordId:X8}: {Kind}{(IsNote ? " (note)" : "")}: {Message}";
 }
 
 /// <summary>Options of <see cref="WorldChecker"/>.</summary>
@@ -61,6 +79,13 @@ public sealed record WorldCheckOptions
 
     /// <summary>Gets (done, total) in records as the check goes (portal dat, then cell dat).</summary>
     public IProgress<(int Done, int Total)>? Progress { get; init; }
+
+    /// <summary>
+    /// The world is an import of some of retail's cells under their retail ids (its manifest says so,
+    /// <c>WorldManifest.Import</c>): a stab-list id of a cell it does not hold is a <see cref="FindingKind.StabOutsideImport"/>
+    /// note, not a <see cref="FindingKind.StabMissing"/> defect.
+    /// </summary>
+    public bool Import { get; init; }
 }
 
 /// <summary>
@@ -94,7 +119,16 @@ public static class WorldChecker
         ArgumentNullException.ThrowIfNull(portal);
         options ??= new WorldCheckOptions();
         var environments = new ConcurrentDictionary<uint, EnvironmentRecord?>();
-        Run NewRun() => new(cell, portal, highres, options, environments);
+        Region? region = null;
+        try
+        {
+            if (portal.Contains(Region.DefaultId)) region = portal.ReadRecord<Region>(Region.DefaultId);
+        }
+        catch (DatFormatException)
+        {
+            // Reported as Unreadable by the portal pass; terrain words cannot be checked against it.
+        }
+        Run NewRun() => new(cell, portal, highres, options, environments, region);
         var findings = new List<WorldFinding>();
         int total = portal.Count + cell.Count, done = 0;
         void Step(int n)
@@ -168,7 +202,7 @@ public static class WorldChecker
     }
 
     /// <summary>One piece of the check: its findings, and the portal dat's Environments shared by every piece.</summary>
-    private sealed class Run(DatFile cell, DatFile portal, DatFile? highres, WorldCheckOptions options, ConcurrentDictionary<uint, EnvironmentRecord?> environments)
+    private sealed class Run(DatFile cell, DatFile portal, DatFile? highres, WorldCheckOptions options, ConcurrentDictionary<uint, EnvironmentRecord?> environments, Region? region)
     {
         public List<WorldFinding> Findings { get; } = [];
 
@@ -353,25 +387,83 @@ public static class WorldChecker
         public void CheckLandblock(List<DatEntry> records)
         {
             var cells = new Dictionary<uint, DatEnvCell>();
+            LandBlock? block = null;
+            LandBlockInfo? info = null;
+            bool hasInfo = false;
+            int envCells = 0;
             foreach (var entry in records)
             {
                 uint id = entry.Id;
                 Records++;
                 switch (DatRecordTypes.Classify(DatKind.Cell, id))
                 {
-                    case DatRecordType.EnvCell when Read<DatEnvCell>(cell, id) is { } c:
-                        cells[id] = c;
-                        EnvCell(c);
+                    case DatRecordType.EnvCell:
+                        envCells++;
+                        if (Read<DatEnvCell>(cell, id) is { } c)
+                        {
+                            cells[id] = c;
+                            EnvCell(c);
+                        }
                         break;
-                    case DatRecordType.LandBlockInfo when Read<LandBlockInfo>(cell, id) is { } info:
-                        LandBlockInfo(info);
+                    case DatRecordType.LandBlockInfo:
+                        hasInfo = true;
+                        if ((info = Read<LandBlockInfo>(cell, id)) != null) LandBlockInfo(info);
                         break;
                     case DatRecordType.LandBlock:
-                        Read<LandBlock>(cell, id);
+                        block = Read<LandBlock>(cell, id);
                         break;
                 }
             }
+            if (block != null)
+            {
+                if ((block.HasObjects != 0) != hasInfo)
+                    Add(block.Id, FindingKind.HasObjects, hasInfo
+                        ? "HasObjects is 0 but the landblock has a LandBlockInfo: readers that trust the flag never load its buildings and objects"
+                        : $"HasObjects is {block.HasObjects} but the landblock has no LandBlockInfo");
+                TerrainScenes(block);
+            }
+            if (info != null && info.NumCells != envCells)
+                Add(info.Id, FindingKind.CellCount, $"NumCells is {info.NumCells} but the dat holds {envCells} EnvCells of the landblock: readers size and walk its cell list by the count");
+            else if (!hasInfo && envCells > 0)
+                Add(records[0].Id & 0xFFFF0000 | 0xFFFF, FindingKind.CellCount, $"the dat holds {envCells} EnvCells of the landblock but no LandBlockInfo counts them");
             Portals(cells);
+        }
+
+        /// <summary>
+        /// Every terrain word's terrain type must be one the Region lists, and its scene slot one of that type's scene
+        /// types: readers (retail <c>get_land_scenes</c>) index both lists, slot 0 included. One finding per problem and
+        /// landblock, counting the vertices and naming the first.
+        /// </summary>
+        private void TerrainScenes(LandBlock block)
+        {
+            if (region == null) return;
+            var types = region.Terrain.TerrainTypes;
+            int badType = 0, empty = 0, pastList = 0, firstBadType = -1, firstEmpty = -1, firstPast = -1;
+            int side = LandBlock.VerticesPerSide;
+            for (int i = 0; i < block.Terrain.Length; i++)
+            {
+                ushort word = block.Terrain[i];
+                int type = TerrainWord.Type(word), slot = TerrainWord.Scenery(word);
+                if (type >= types.Count)
+                {
+                    if (badType++ == 0) firstBadType = i;
+                }
+                else if (types[type].SceneTypes.Count == 0)
+                {
+                    if (empty++ == 0) firstEmpty = i;
+                }
+                else if (slot >= types[type].SceneTypes.Count)
+                {
+                    if (pastList++ == 0) firstPast = i;
+                }
+            }
+            string At(int i) => $"vertex ({i / side}, {i % side}), word 0x{block.Terrain[i]:X4}";
+            if (badType > 0)
+                Add(block.Id, FindingKind.TerrainScene, $"{badType} terrain word(s) name a terrain type the Region's {types.Count} do not include (first {At(firstBadType)})");
+            if (empty > 0)
+                Add(block.Id, FindingKind.TerrainScene, $"{empty} terrain word(s) of a terrain type whose scene list is empty (first {At(firstEmpty)}, terrain type {TerrainWord.Type(block.Terrain[firstEmpty])}): its scene slot indexes an empty list");
+            if (pastList > 0)
+                Add(block.Id, FindingKind.TerrainScene, $"{pastList} terrain word(s) carry a scene slot past their terrain type's list (first {At(firstPast)}, slot {TerrainWord.Scenery(block.Terrain[firstPast])} of terrain type {TerrainWord.Type(block.Terrain[firstPast])}, which lists {types[TerrainWord.Type(block.Terrain[firstPast])].SceneTypes.Count})");
         }
 
         private void EnvCell(DatEnvCell c)
@@ -421,9 +513,15 @@ public static class WorldChecker
                     else if (Read<DatEnvCell>(cell, inside) is { } c && (p.OtherPortalId >= c.Portals.Count || !c.Portals[p.OtherPortalId].ExitsToOutside))
                         Add(info.Id, FindingKind.PortalMismatch, $"building {b} door {i} names portal {p.OtherPortalId} of 0x{inside:X8}, which is not an exit");
                     for (int k = 0; k < p.StabList.Count; k++)
-                        if (!cell.Contains(p.StabFullId(info.Id, k))) Add(info.Id, FindingKind.StabMissing, $"building {b} door {i}'s stab list names 0x{p.StabFullId(info.Id, k):X8}, which does not exist");
+                        if (!cell.Contains(p.StabFullId(info.Id, k))) StabAbsent(info.Id, $"building {b} door {i}'s stab list names 0x{p.StabFullId(info.Id, k):X8}");
                 }
             }
+        }
+
+        private void StabAbsent(uint owner, string what)
+        {
+            if (options.Import) Add(owner, FindingKind.StabOutsideImport, $"{what}, which the import does not hold (kept from retail's list)");
+            else Add(owner, FindingKind.StabMissing, $"{what}, which does not exist");
         }
 
         /// <summary>One landblock's EnvCells: portals resolve and agree both ways; stab lists name cells that exist.</summary>
@@ -434,7 +532,7 @@ public static class WorldChecker
                 foreach (var s in c.VisibleCells)
                 {
                     uint other = CellDatIds.CellId(c.Id, s);
-                    if (!cells.ContainsKey(other)) Add(c.Id, FindingKind.StabMissing, $"the stab list names 0x{other:X8}, which does not exist");
+                    if (!cells.ContainsKey(other)) StabAbsent(c.Id, $"the stab list names 0x{other:X8}");
                 }
                 for (int i = 0; i < c.Portals.Count; i++)
                 {

@@ -102,6 +102,14 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
     }
 
     /// <summary>
+    /// Whether a landblock's EnvCells are numbered as retail numbers them, 0x0100 … 0x0100 + NumCells − 1, so an id of that
+    /// range the dat lacks is a missing cell. An import keeps its cells' retail ids, a subset numbered past that range (its
+    /// NumCells counts the cells it holds); then only the count can be compared.
+    /// </summary>
+    internal static bool NumberedFrom0100(int records, ushort highestCellPart, uint numCells) =>
+        records == 0 || highestCellPart < CellId.FirstEnvCell + numCells;
+
+    /// <summary>
     /// Builds the landblock 0xXXYY (null if the cell dat has no LandBlock for it). Its own LandBlock and
     /// LandBlockInfo records must be readable; anything else that cannot be built — an EnvCell (its record, frame or
     /// structure), a listed EnvCell that is absent, a static object or building whose model or frame is unusable, a
@@ -121,9 +129,13 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
         // a bigger one) is a cell nobody can reach, recorded as a fault, not a reason to lose the block.
         var envCells = new List<Cells.EnvCell>((int)Math.Min(info?.NumCells ?? 0, 0xFEFE));
         var colliders = new Dictionary<CellId, (List<StaticPart> Parts, List<StaticShape> Shapes)>();
+        int records = 0;
+        ushort highest = 0;
         foreach (var entry in Cell.Entries(blockId.WithCellPart(CellId.FirstEnvCell), blockId.WithCellPart(CellId.LastEnvCell)))
         {
             var id = new CellId(entry.Id);
+            records++;
+            highest = Math.Max(highest, id.CellPart);
             try
             {
                 envCells.Add(BuildEnvCell(id, Cell.ParseRecord<DatEnvCell>(entry), colliders, load));
@@ -138,12 +150,17 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
             uint count = Math.Min(info.NumCells, (uint)(CellId.LastEnvCell - CellId.FirstEnvCell + 1));
             if (count < info.NumCells)
                 load.Fault(LandblockFaultKind.MissingCell, infoId, $"landblock info {infoId} claims {info.NumCells} EnvCells; at most {count} ids exist");
-            for (uint n = 0; n < count; n++)
+            if (NumberedFrom0100(records, highest, count))
             {
-                var id = blockId.WithCellPart((ushort)(CellId.FirstEnvCell + n));
-                if (!Cell.Contains(id))
-                    load.Fault(LandblockFaultKind.MissingCell, id, $"landblock info {infoId} lists {info.NumCells} EnvCells but {id} is not in {Cell.Path}");
+                for (uint n = 0; n < count; n++)
+                {
+                    var id = blockId.WithCellPart((ushort)(CellId.FirstEnvCell + n));
+                    if (!Cell.Contains(id))
+                        load.Fault(LandblockFaultKind.MissingCell, id, $"landblock info {infoId} lists {info.NumCells} EnvCells but {id} is not in {Cell.Path}");
+                }
             }
+            else if (records < count)
+                load.Fault(LandblockFaultKind.MissingCell, infoId, $"landblock info {infoId} lists {info.NumCells} EnvCells but {Cell.Path} holds {records} of its cells (numbered past 0x0100 + NumCells − 1, so which are missing is unknown)");
         }
 
         ShadowEnvCellStatics(envCells, colliders);

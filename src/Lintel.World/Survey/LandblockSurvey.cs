@@ -23,10 +23,13 @@ public sealed class LandblockSurvey
     /// <summary>The LandBlockInfo's NumCells.</summary>
     public int ListedCells { get; init; }
 
-    /// <summary>Listed EnvCells present and readable.</summary>
+    /// <summary>The landblock's EnvCells present and readable.</summary>
     public int EnvCells { get; init; }
 
-    /// <summary>Listed EnvCells absent from the dat.</summary>
+    /// <summary>
+    /// EnvCells the count lists and the dat lacks: the ids of 0x0100 … 0x0100 + NumCells − 1 it does not hold, or — for
+    /// cells numbered past that range, as an import keeps retail's ids — how many fewer it holds than NumCells.
+    /// </summary>
     public int MissingCells { get; init; }
 
     /// <summary>Records of this landblock (LandBlock, LandBlockInfo, EnvCells) that are present but cannot be parsed.</summary>
@@ -95,17 +98,16 @@ public sealed class LandblockSurvey
             }
         }
         int listed = info == null ? 0 : (int)Math.Min(info.NumCells, CellId.LastEnvCell - CellId.FirstEnvCell + 1u);
-        int present = 0, missing = 0, seen = 0, far = 0, portals = 0, exits = 0, objects = 0;
+        int present = 0, missing = 0, seen = 0, far = 0, portals = 0, exits = 0, objects = 0, records = 0, inRange = 0;
+        ushort highest = 0;
         var stabs = new List<int>(listed);
         var environments = new List<uint>(4);
-        for (int n = 0; n < listed; n++)
+        foreach (var e in cell.Entries(blockId.WithCellPart(CellId.FirstEnvCell), blockId.WithCellPart(CellId.LastEnvCell)))
         {
-            var id = blockId.WithCellPart((ushort)(CellId.FirstEnvCell + n));
-            if (!cell.TryGetEntry(id, out var e))
-            {
-                missing++;
-                continue;
-            }
+            var id = new CellId(e.Id);
+            records++;
+            highest = Math.Max(highest, id.CellPart);
+            if (id.CellPart < CellId.FirstEnvCell + listed) inRange++;
             bytes += e.Size;
             DatEnvCell rec;
             try
@@ -128,6 +130,8 @@ public sealed class LandblockSurvey
             stabs.Add(rec.VisibleCells.Count);
             if (!environments.Contains(rec.EnvironmentFullId)) environments.Add(rec.EnvironmentFullId);
         }
+        // Numbered from 0x0100 (retail): the ids of the count's range the dat lacks; else (an import's retail ids) the shortfall.
+        missing = DatWorldSource.NumberedFrom0100(records, highest, (uint)listed) ? listed - inRange : Math.Max(0, listed - records);
         return new LandblockSurvey
         {
             Id = landblock,
