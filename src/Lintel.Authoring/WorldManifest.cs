@@ -26,6 +26,13 @@ public sealed class WorldManifest
     /// <summary>The Setup (0x02……) whose spheres and step heights a walking body uses; retail's human is 0x02000001.</summary>
     public string BodySetup { get; set; } = "0x02000001";
 
+    /// <summary>
+    /// What the world was imported from (<c>"openac"</c> for <c>lintel import openac</c>), or null for a world written
+    /// whole. An import holds some of retail's cells under their retail ids, so `world check` reads the ids in their stab
+    /// lists of cells it does not hold as notes, not defects.
+    /// </summary>
+    public string? Import { get; set; }
+
     public List<ManifestPlace> Places { get; set; } = [];
     public List<ManifestView> Views { get; set; } = [];
     public List<ManifestScenario> Scenarios { get; set; } = [];

@@ -213,13 +213,22 @@ internal static class PvsCommands
     public static Command Import(CliConsole console)
     {
         var import = new Command("import", "Make a world from other tools' dumps.");
-        var dir = new Argument<string>("dir") { Description = "Folder of OpenAC cell dumps (searched recursively): 0xXXXXXXXX.json cells and *.gfxobj.json shells." };
+        var dirs = new Argument<string[]>("dir") { Description = "Folders of OpenAC cell dumps, imported together (each searched recursively): 0xXXXXXXXX.json cells and *.gfxobj.json shells.", Arity = ArgumentArity.OneOrMore };
         var output = new Option<string>("--out") { Description = "World folder to write (client_cell_1.dat, client_portal.dat, manifest.json).", Required = true };
+        var region = new Option<string?>("--region") { Description = "A world whose Region to use (with its scene tables, textures and height table, and every record they name). Default: the sample world's Region shape." };
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };
-        var openac = new Command("openac", "Turn eriknihlen/OpenAC EnvCell dumps into a world every lintel command runs on.") { dir, output, json };
+        var openac = new Command("openac", "Turn eriknihlen/OpenAC EnvCell dumps into a world every lintel command runs on: every building of every landblock.") { dirs, output, region, json };
         openac.SetAction(p => LintelCli.Guard(console, () =>
         {
-            var imported = OpenAcImport.FromFolder(p.GetValue(dir)!);
+            var options = new OpenAcImportOptions();
+            if (p.GetValue(region) is string regionWorld)
+            {
+                using var source = Lintel.World.Sources.DatWorldSource.Open(regionWorld);
+                if (!source.Portal.Contains(Lintel.Dat.Records.Region.DefaultId))
+                    throw new CliUsageException($"--region {regionWorld}: its client_portal.dat holds no Region 0x{Lintel.Dat.Records.Region.DefaultId:X8}");
+                options = options with { Region = Lintel.Authoring.DatClosure.Of(source.Portal, Lintel.Dat.Records.Region.DefaultId) };
+            }
+            var imported = OpenAcImport.FromFolders(p.GetValue(dirs)!, options);
             var outDir = p.GetValue(output)!;
             imported.Write(outDir);
             var cells = imported.CellRecords.OfType<Lintel.Dat.Records.EnvCell>().ToList();

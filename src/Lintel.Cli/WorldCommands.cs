@@ -92,15 +92,19 @@ internal static class WorldCommands
     {
         var world = WorldOption();
         var json = JsonOption();
-        var cmd = new Command("check", "Lint a world for what readers of retail data trip on: leaf BSP roots, dangling ids, portals that disagree, missing cells, bad frames, creatures without parts. Exit 0 only when clean.") { world, json };
+        var cmd = new Command("check", "Lint a world for what readers of retail data trip on: leaf BSP roots, dangling ids, portals that disagree, missing cells, bad frames, creatures without parts, HasObjects flags, terrain scene slots, cell counts. Exit 0 only when clean (an import's notes do not count).") { world, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
             var creatures = new List<uint> { 0x02000001 };
-            if (WorldManifest.TryLoadFrom(dir)?.BodySetup is { } body && CliIds.TryParse(body, out uint bodyId) && !creatures.Contains(bodyId)) creatures.Add(bodyId);
+            var manifest = WorldManifest.TryLoadFrom(dir);
+            if (manifest?.BodySetup is { } body && CliIds.TryParse(body, out uint bodyId) && !creatures.Contains(bodyId)) creatures.Add(bodyId);
+            bool import = manifest?.Import != null;
             var clock = System.Diagnostics.Stopwatch.StartNew();
-            var findings = CliProgress.Run(console, true, "checking", progress => WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures, Progress = progress }));
+            var all = CliProgress.Run(console, true, "checking", progress => WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures, Progress = progress, Import = import }));
             double seconds = Math.Round(clock.Elapsed.TotalSeconds, 3);
+            var findings = all.Where(f => !f.IsNote).ToList();
+            var notes = all.Where(f => f.IsNote).ToList();
             if (p.GetValue(json))
             {
                 CliJson.Write(console.Out, new
@@ -108,16 +112,20 @@ internal static class WorldCommands
                     world = dir,
                     clean = findings.Count == 0,
                     count = findings.Count,
+                    notes = notes.Count,
+                    import = manifest?.Import,
                     seconds,
-                    findings = findings.Select(f => new { record = $"0x{f.RecordId:X8}", kind = f.Kind.ToString(), message = f.Message }),
+                    findings = all.Select(f => new { record = $"0x{f.RecordId:X8}", kind = f.Kind.ToString(), note = f.IsNote, message = f.Message }),
                 });
             }
             else
             {
-                foreach (var f in findings) console.Out.WriteLine(f.ToString());
+                foreach (var f in all) console.Out.WriteLine(f.ToString());
+                string noted = notes.Count == 0 ? ""
+                    : $"; {notes.Count} note(s): stab-list ids of cells this {manifest!.Import} import does not hold, kept from retail's lists (not defects)";
                 console.Out.WriteLine((findings.Count == 0
                     ? $"{dir}: clean"
-                    : $"{dir}: {findings.Count} finding(s) in {findings.Select(f => f.RecordId).Distinct().Count()} record(s)") + $" (checked in {seconds:F1} s)");
+                    : $"{dir}: {findings.Count} finding(s) in {findings.Select(f => f.RecordId).Distinct().Count()} record(s)") + noted + $" (checked in {seconds:F1} s)");
             }
             return findings.Count == 0 ? 0 : LintelCli.Failure;
         }));
