@@ -60,7 +60,7 @@ internal static class WalkCommands
             using var recorder = p.GetValue(record) is string path ? WalkRecorder.ToFile(path) : null;
             var result = runner.Run(sc, m, c =>
             {
-                if (!quiet) console.Out.WriteLine($"tick {c.Tick,5}: {c.From} → {c.To}  at ({F(c.Position.X)}, {F(c.Position.Y)}, {F(c.Position.Z)})");
+                if (!quiet) console.Out.WriteLine($"tick {c.Tick,5}: {c.From} → {c.To}  at ({F(c.Position.X)}, {F(c.Position.Y)}, {F(c.Position.Z)}){(c.Spurious ? "  spurious: no portal or land-cell edge between the two positions" : "")}");
             }, recorder);
             if (quiet)
             {

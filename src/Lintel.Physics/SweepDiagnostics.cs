@@ -40,9 +40,12 @@ public sealed class SweepDiagnostics
     /// <summary>The cell the sweep carried to its end (retail <c>sphere_path.curr_cell</c>).</summary>
     public CellId SweptCell => _t.SpherePath.CurCell?.Id ?? CellId.None;
 
-    /// <summary>Cells in the sweep's final cell array (what the body is shadowed into).</summary>
-    public int CellArrayCount => _t.CellArray.Count;
+    /// <summary>
+    /// Cells in the cell array the sweep used (what the body is shadowed into), blocked or not: a sweep that could not
+    /// move at all reports the cells round the position it kept, its own cell among them.
+    /// </summary>
+    public int CellArrayCount => _t.CellArrayUsed().Count;
 
-    /// <summary>One cell of the final cell array.</summary>
-    public CellId CellArrayAt(int index) => _t.CellArray[index].Id;
+    /// <summary>One cell of that cell array.</summary>
+    public CellId CellArrayAt(int index) => _t.CellArrayUsed()[index].Id;
 }

@@ -507,6 +507,18 @@ internal sealed class Transition
         return MathF.Abs(d.X) < PhysicsGlobals.Epsilon && MathF.Abs(d.Y) < PhysicsGlobals.Epsilon && MathF.Abs(d.Z) < PhysicsGlobals.Epsilon;
     }
 
+    /// <summary>
+    /// The cell array the sweep ended with, for <see cref="SweepDiagnostics"/>. A sweep blocked before its first sub-step
+    /// collided anything (the remembered wall turns its whole offset away) built none — retail's stays empty too — so the
+    /// array at the position it kept is built then: the cells that sweep would have collided with.
+    /// </summary>
+    internal CellArray CellArrayUsed()
+    {
+        if (CellArray.Count == 0 && SpherePath.CurCell != null && SpherePath.NumSphere > 0)
+            Discovery.FindCellList(CellArray, SpherePath.CurPos, SpherePath.NumSphere, SpherePath.GlobalSphere, null, pick: false);
+        return CellArray;
+    }
+
     /// <summary>Retail <c>build_cell_array</c> at the candidate, without a pick.</summary>
     public void BuildCellArray()
     {

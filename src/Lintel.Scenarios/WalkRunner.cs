@@ -5,7 +5,14 @@ using Lintel.World;
 namespace Lintel.Scenarios;
 
 /// <summary>A committed cell change during a walk.</summary>
-public sealed record CellChange(int Tick, CellId From, CellId To, Vector3 Position);
+public sealed record CellChange(int Tick, CellId From, CellId To, Vector3 Position)
+{
+    /// <summary>
+    /// No portal or land-cell edge lies between where the body was before the tick and where it is after it (the
+    /// soak's invariant, <see cref="Soak.CellCrossing.Explains"/>): a membership change the geometry does not explain.
+    /// </summary>
+    public bool Spurious { get; init; }
+}
 
 /// <summary>The outcome of a walk.</summary>
 public sealed record WalkResult(
@@ -59,9 +66,15 @@ public sealed class WalkRunner
         var changes = new List<CellChange>();
         var visited = new List<CellId> { body.Cell!.Id };
         int tick = 0;
+        Position before = body.Position;
+        float requested = 0;
         body.CellChanged += (_, e) =>
         {
-            var c = new CellChange(tick, e.OldCell, e.NewCell, e.Position.Origin);
+            var c = new CellChange(tick, e.OldCell, e.NewCell, e.Position.Origin)
+            {
+                Spurious = tick > 0 && IsSpurious(_graph, _shape, e.OldCell, before.Frame, e.NewCell, e.Position.Frame,
+                    MathF.Max(requested, body.LastSweep.Ran ? body.LastSweep.RequestedOffset.Length() : 0)),
+            };
             changes.Add(c);
             if (!visited.Contains(e.NewCell)) visited.Add(e.NewCell);
             onChange?.Invoke(c);
@@ -85,7 +98,8 @@ public sealed class WalkRunner
                     }
                     else walk = WalkVelocity(leg, body, start.Cell);
                     tick++;
-                    var before = body.Position;
+                    before = body.Position;
+                    requested = (body.Velocity * (float)scenario.TickSeconds + walk * (float)scenario.TickSeconds).Length();
                     var velocity = body.Velocity;
                     long transitions = body.TransitionCount;
                     body.Tick(scenario.TickSeconds, walk);
@@ -96,7 +110,7 @@ public sealed class WalkRunner
                 }
             }
         }
-        return new WalkResult(scenario.Name, mode, tick, changes, CountSpurious(changes, _shape.Foot.Radius), body.Cell!.Id,
+        return new WalkResult(scenario.Name, mode, tick, changes, changes.Count(c => c.Spurious), body.Cell!.Id,
             body.Position.Origin, maxPenetration, body.OnWalkable, visited, body.TransitionCount, start, placed);
     }
 
@@ -121,19 +135,19 @@ public sealed class WalkRunner
     }
 
     /// <summary>
-    /// A spurious change is an A→B→A within 10 ticks whose net displacement (from the first change to the
-    /// return) is under one sphere radius: flicker, not a real crossing and return.
+    /// Whether a committed change from <paramref name="from"/> to <paramref name="to"/> is spurious: the foot centre's
+    /// path from the body's frame before the tick to its frame after it crosses no portal or land-cell edge leading
+    /// from the one cell to the other, within the length of the move requested plus 2 cm (the sweep's real path
+    /// bends) — as the soak's invariant decides (<see cref="Soak.CellCrossing.Explains"/>). A quick return across a
+    /// real portal is two real crossings, however short.
     /// </summary>
-    public static int CountSpurious(IReadOnlyList<CellChange> changes, float radius)
+    public static bool IsSpurious(CellGraph graph, BodyShape shape, CellId from, AFrame before, CellId to, AFrame after, float requested)
     {
-        int count = 0;
-        for (int i = 0; i + 1 < changes.Count; i++)
-        {
-            var a = changes[i];
-            var b = changes[i + 1];
-            if (b.To == a.From && b.Tick - a.Tick <= 10 && Vector3.Distance(a.Position, b.Position) < radius + 192 * (a.To.Landblock != a.From.Landblock ? 1 : 0))
-                count++;
-        }
-        return count;
+        ArgumentNullException.ThrowIfNull(graph);
+        ArgumentNullException.ThrowIfNull(shape);
+        if (from == to || from == CellId.None) return false;
+        var footBefore = before.LocalToGlobal(shape.Foot.Center);
+        var footAfter = after.LocalToGlobal(shape.Foot.Center);
+        return !Soak.CellCrossing.Explains(graph, from, footBefore, to, footAfter, requested + 0.02f);
     }
 }

@@ -120,3 +120,29 @@ public class BodyApiTests
         Assert.DoesNotContain(typeof(PhysicsBody).GetMethods(), m => m.IsPublic && m.Name is "SetPositionInternal" or "UpdateObjectInternal");
     }
 }
+
+/// <summary>Issue 25 item 5: the last sweep's cell array is reported whether the sweep moved or was fully blocked.</summary>
+public class BlockedSweepDiagnosticsTests(SampleWorldFixture w) : IClassFixture<SampleWorldFixture>
+{
+    [Fact]
+    public void AFullyBlockedSweepReportsTheCellArrayItUsedWithTheBodysOwnCell()
+    {
+        // Into the vestibule's west wall (x 28.5) until the sweep cannot move at all.
+        var vestibule = new CellId(0xA9B40100);
+        var body = new PhysicsBody(w.Graph, w.Shape);
+        body.Place(new Position(vestibule, new Vector3(29.2f, 97.75f, 26.705f)));
+        int blocked = 0;
+        for (int tick = 0; tick < 30; tick++)
+        {
+            var before = body.Position.Origin;
+            body.Tick(1.0 / 30, new Vector3(-3, 0, 0));
+            Assert.True(body.LastSweep.Ran);
+            var cells = Enumerable.Range(0, body.LastSweep.CellArrayCount).Select(body.LastSweep.CellArrayAt).ToList();
+            Assert.Contains(body.CellId, cells);
+            Assert.Equal(vestibule, body.LastSweep.SweptCell);
+            if (Vector3.Distance(before, body.Position.Origin) < 1e-5f) blocked++;
+        }
+        Assert.True(blocked > 10, $"only {blocked} fully blocked ticks");
+        Assert.Equal(vestibule, body.CellId);
+    }
+}

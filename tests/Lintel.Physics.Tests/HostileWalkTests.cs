@@ -78,6 +78,7 @@ public class HostileWalkTests(HostileWorldFixture w, ITestOutputHelper output) :
         }
         Assert.True(sideA >= scenario.Repeat && sideB >= scenario.Repeat, $"{name}: {sideA} ticks on one side, {sideB} on the other: the walk does not cross");
         Assert.True(result.MaxPenetration <= 0.001f, $"{name}: penetration {result.MaxPenetration * 1000:F2} mm");
+        Assert.Equal(0, result.SpuriousChanges); // every change crosses the portal (the old quick-return rule flagged the slab's)
         var e = scenario.Expect!;
         Assert.Equal(e.FinalCell, result.FinalCell.ToString());
         Assert.InRange(result.CellChanges.Count, e.MinCellChanges ?? 0, e.MaxCellChanges ?? int.MaxValue);

@@ -60,7 +60,8 @@ public class StaticBaselineTests
         }
     }
 
-    private static (int Changes, int Spurious, int Overrides) Weave(MembershipMode mode)
+    /// <summary>Cell changes, those at the edge of the overlap (x = 55, where B's portal is) and the baseline's overrides of the sweep.</summary>
+    private static (int Changes, int AtTheEdge, int Overrides) Weave(MembershipMode mode)
     {
         var graph = new CellGraph(new OverlapWorld());
         var body = new PhysicsBody(graph, TerrainWorld.Person) { HasGravity = false };
@@ -77,7 +78,7 @@ public class StaticBaselineTests
             body.Tick(1 / 30.0, Vector3.Zero);
             baseline?.AfterTick();
         }
-        return (changes.Count, WalkRunner.CountSpurious(changes, TerrainWorld.Person.Foot.Radius), baseline?.Overrides ?? 0);
+        return (changes.Count, changes.Count(c => Math.Abs(c.Position.X - 55) < 0.5f), baseline?.Overrides ?? 0);
     }
 
     [Fact]
@@ -85,8 +86,9 @@ public class StaticBaselineTests
     {
         var latch = Weave(MembershipMode.Swept);
         var baseline = Weave(MembershipMode.StaticRederive);
-        Assert.Equal((0, 0), (latch.Changes, latch.Spurious)); // it never leaves A: A holds the whole weave
+        Assert.Equal(0, latch.Changes); // it never leaves A: A holds the whole weave
         Assert.True(baseline.Overrides >= 20, $"the baseline overrode the sweep {baseline.Overrides} times");
-        Assert.True(baseline.Spurious >= 20, $"{baseline.Spurious} spurious changes of {baseline.Changes}");
+        // Every one at the overlap's edge, flip and flop while the body never leaves A.
+        Assert.True(baseline.AtTheEdge >= 20 && baseline.AtTheEdge == baseline.Changes, $"{baseline.AtTheEdge} of {baseline.Changes} changes at the overlap's edge");
     }
 }

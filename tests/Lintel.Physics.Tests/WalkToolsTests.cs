@@ -43,18 +43,6 @@ public class WalkToolsTests
     }
 
     [Fact]
-    public void SpuriousChangesAreQuickReturnsWithoutDisplacement()
-    {
-        CellId a = new(0xA9B40170), b = new(0xA9B40031);
-        var flicker = new List<CellChange> { new(5, a, b, new Vector3(10, 10, 0)), new(7, b, a, new Vector3(10.05f, 10, 0)) };
-        Assert.Equal(1, WalkRunner.CountSpurious(flicker, 0.48f));
-        var realReturn = new List<CellChange> { new(5, a, b, new Vector3(10, 10, 0)), new(9, b, a, new Vector3(11, 10, 0)) };
-        Assert.Equal(0, WalkRunner.CountSpurious(realReturn, 0.48f));
-        var slowReturn = new List<CellChange> { new(5, a, b, new Vector3(10, 10, 0)), new(30, b, a, new Vector3(10, 10, 0)) };
-        Assert.Equal(0, WalkRunner.CountSpurious(slowReturn, 0.48f));
-    }
-
-    [Fact]
     public void TerrainWalksNeverSinkIntoTheGround()
     {
         var graph = new CellGraph(new TerrainWorld((x, y) => 10 + 8 * MathF.Sin(x / 40) * MathF.Cos(y / 30)));
@@ -77,5 +65,46 @@ public class ScenarioFileTests
         var ex = Assert.Throws<WorldDataException>(() => WalkScenario.Parse(json, "bad.json"));
         Assert.Contains(field, ex.Message);
         Assert.StartsWith("bad.json: ", ex.Message);
+    }
+}
+
+/// <summary>
+/// Issue 25 item 4: a change is spurious only when no portal or land-cell edge lies between the two positions — a
+/// quick back-and-forth over a real portal is real crossings, however short; a change through a wall is not.
+/// </summary>
+public class SpuriousChangeTests(SampleWorldFixture w) : IClassFixture<SampleWorldFixture>
+{
+    private static readonly CellId Vestibule = new(0xA9B40100), Main = new(0xA9B40101);
+
+    private static AFrame At(float x, float y) => new(new Vector3(x, y, 26.705f), Quaternion.Identity);
+
+    [Fact]
+    public void AChangeThroughADoorIsRealAndOneThroughAWallIsSpurious()
+    {
+        // The vestibule's door to the main room is at y = 99, x 29.4..30.6.
+        Assert.False(WalkRunner.IsSpurious(w.Graph, w.Shape, Vestibule, At(30, 98.99f), Main, At(30, 99.01f), 0.02f));
+        Assert.False(WalkRunner.IsSpurious(w.Graph, w.Shape, Main, At(30, 99.01f), Vestibule, At(30, 98.99f), 0.02f));
+        Assert.True(WalkRunner.IsSpurious(w.Graph, w.Shape, Vestibule, At(28.8f, 98.99f), Main, At(28.8f, 99.01f), 0.02f)); // 0.6 m beside it
+        Assert.True(WalkRunner.IsSpurious(w.Graph, w.Shape, Vestibule, At(30, 97.5f), Main, At(30, 97.6f), 0.02f)); // 1.5 m short of it
+        Assert.False(WalkRunner.IsSpurious(w.Graph, w.Shape, Vestibule, At(30, 97.5f), Vestibule, At(30, 97.6f), 0.02f)); // no change
+    }
+
+    [Fact]
+    public void BackAndForthOverARealPortalByMillimetresIsNotSpurious()
+    {
+        // The walk of the issue: every change crossed the plane by 13–20 mm and came straight back. Rock across the
+        // vestibule's door 15 mm either side, 40 times.
+        var scenario = new WalkScenario
+        {
+            Name = "rock",
+            StartCell = "0xA9B40100",
+            StartPosition = [30, 98.985f, 26.705f],
+            Repeat = 40,
+            Legs = [new WalkLeg { Ticks = 1, Velocity = [0, 0.9f, 0] }, new WalkLeg { Ticks = 1, Velocity = [0, -0.9f, 0] }],
+        };
+        var r = new WalkRunner(w.Graph, w.Manifest, w.Shape).Run(scenario, MembershipMode.Swept);
+        Assert.True(r.CellChanges.Count >= 40, $"{r.CellChanges.Count} changes");
+        Assert.All(r.CellChanges, c => Assert.True(Math.Abs(c.Position.Y - 99) < 0.03f, $"a change at {c.Position}"));
+        Assert.Equal(0, r.SpuriousChanges);
     }
 }
