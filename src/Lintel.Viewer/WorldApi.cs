@@ -1,10 +1,10 @@
-using System.Collections.Concurrent;
 using System.Numerics;
 using System.Text.Json;
 using Lintel.Dat.Records;
 using Lintel.Dat.Textures;
 using Lintel.Render;
 using Lintel.World;
+using Microsoft.Extensions.Caching.Memory;
 using LandDefs = Lintel.World.LandDefs;
 
 namespace Lintel.Viewer;
@@ -16,7 +16,8 @@ internal sealed class ApiException(int status, string message) : Exception(messa
 }
 
 /// <summary>
-/// The world as the page needs it, one JSON document (or PNG) per id, built once and cached: the manifest's places
+/// The world as the page needs it, one JSON document (or PNG) per id the world holds (404 for any other, never
+/// cached), kept in a cache bounded in bytes (the least recently used answer goes first): the manifest's places
 /// and views, landblocks (terrain, retail texture merging per land cell, building shells, outdoor statics, the map),
 /// EnvCells (geometry as the software renderer meshes it, portals, stab list, statics), models, surfaces and textures.
 /// Positions are in each record's own frame, as the dats give them; the page places them.
@@ -25,10 +26,21 @@ internal sealed class WorldApi
 {
     private static readonly JsonSerializerOptions Json = new() { PropertyNamingPolicy = JsonNamingPolicy.CamelCase };
     private readonly ViewerWorld _world;
-    private readonly ConcurrentDictionary<string, byte[]> _cache = new();
+    private readonly MemoryCache _cache;
     private readonly MeshCache _meshes = new();
 
-    public WorldApi(ViewerWorld world) => _world = world;
+    /// <param name="cacheBytes">The most bytes of answers kept.</param>
+    public WorldApi(ViewerWorld world, long cacheBytes = 64L << 20)
+    {
+        _world = world;
+        _cache = new MemoryCache(new MemoryCacheOptions { SizeLimit = cacheBytes, TrackStatistics = true, CompactionPercentage = 0.25 });
+    }
+
+    /// <summary>Bytes of answers held in the cache now.</summary>
+    public long CachedBytes => _cache.GetCurrentStatistics()?.CurrentEstimatedSize ?? 0;
+
+    /// <summary>Answers held in the cache now.</summary>
+    public long CachedEntries => _cache.GetCurrentStatistics()?.CurrentEntryCount ?? 0;
 
     public byte[] Health(int sessions) => Serialize(new
     {
@@ -54,7 +66,49 @@ internal sealed class WorldApi
         places = (_world.Manifest?.Places ?? []).Select(p => new { name = p.Name, cell = p.Cell, position = p.Position, description = p.Description }),
         views = (_world.Manifest?.Views ?? []).Select(v => new { name = v.Name, cell = v.Cell, eye = v.Eye, yaw = v.Yaw, pitch = v.Pitch, fov = v.Fov, description = v.Description }),
         terrain = TerrainInfo(),
+        sky = SkyInfo(),
     });
+
+    /// <summary>
+    /// The Region's sky (its first day group, as retail picks one a day by chance and the viewer takes the first): the
+    /// time-of-day keyframes (fog, ambient and directional colours, the light's heading and pitch, sky object
+    /// replacements) and the sky objects with their time windows and arcs; null when the Region has none. Times are
+    /// fractions of the day, whose length in seconds is the Region's GameTime.
+    /// </summary>
+    private object? SkyInfo()
+    {
+        var region = _world.Source.Region;
+        if (region.Sky is not { DayGroups.Count: > 0 } sky || sky.DayGroups[0].SkyTimes.Count == 0) return null;
+        var group = sky.DayGroups[0];
+        static int[] Rgb(Lintel.Dat.ColorArgb c) => [c.R, c.G, c.B];
+        return new
+        {
+            dayLength = region.GameTime.DayLength,
+            dayGroup = group.DayName,
+            times = group.SkyTimes.OrderBy(t => t.Begin).Select(t => new
+            {
+                begin = t.Begin,
+                fog = Rgb(t.WorldFogColor),
+                fogMin = t.MinWorldFog,
+                fogMax = t.MaxWorldFog,
+                ambient = Rgb(t.AmbColor),
+                ambientBright = t.AmbBright,
+                light = Rgb(t.DirColor),
+                lightBright = t.DirBright,
+                lightHeading = t.DirHeading,
+                lightPitch = t.DirPitch,
+                replaces = t.SkyObjectReplaces.Select(r => new { index = r.ObjectIndex, gfx = r.GfxObjId == 0 ? null : Hex(r.GfxObjId), rotate = r.Rotate, transparent = r.Transparent, luminosity = r.Luminosity }),
+            }),
+            objects = group.SkyObjects.Select(o => new
+            {
+                beginTime = o.BeginTime,
+                endTime = o.EndTime,
+                beginAngle = o.BeginAngle,
+                endAngle = o.EndAngle,
+                gfx = o.DefaultGfxObjId == 0 ? null : Hex(o.DefaultGfxObjId),
+            }),
+        };
+    }
 
     /// <summary>The Region's terrain textures and alpha maps (surface-texture ids the page fetches as PNG), or null when it has none.</summary>
     private object? TerrainInfo()
@@ -104,6 +158,7 @@ internal sealed class WorldApi
             {
                 id = Hex16(id),
                 heights = t.Heights.ToArray().Select(h => MathF.Round(h, 3)),
+                normals = Normals(id),
                 colors,
                 cells,
                 flatDungeon = t.AllHeightsZero && block.Buildings.Count == 0 && block.EnvCells.Count > 0,
@@ -119,6 +174,44 @@ internal sealed class WorldApi
                 envCells = block.EnvCells.OrderBy(c => c.Id.Value).Select(c => new { id = c.Id.ToString(), bounds = Bounds(c), seenOutside = c.SeenOutside }),
             };
         });
+    }
+
+    /// <summary>
+    /// The terrain's vertex normals (9×9 × xyz, index <c>vx·9 + vy</c>): the heightfield's gradient by central
+    /// differences over 24 m, reaching into the neighbouring landblocks where the world has them, so a vertex on a cell
+    /// or landblock edge has one normal for every triangle round it (lit without seams).
+    /// </summary>
+    private float[] Normals(ushort id)
+    {
+        int bx = id >> 8, by = id & 0xFF;
+        var blocks = new Lintel.World.Terrain.LandblockTerrain?[3, 3];
+        for (int dx = -1; dx <= 1; dx++)
+            for (int dy = -1; dy <= 1; dy++)
+            {
+                int x = bx + dx, y = by + dy;
+                if (x is >= 0 and <= 0xFE && y is >= 0 and <= 0xFE) blocks[dx + 1, dy + 1] = _world.Graph.GetLandblock((ushort)(x << 8 | y))?.Terrain;
+            }
+        // The height at vertex (vx, vy) of this landblock's grid, vx and vy in -1..9; null where no landblock has it.
+        float? H(int vx, int vy)
+        {
+            int dx = vx < 0 ? -1 : vx > 8 ? 1 : 0, dy = vy < 0 ? -1 : vy > 8 ? 1 : 0;
+            var t = blocks[dx + 1, dy + 1];
+            if (t == null) return null;
+            return t.Heights[(vx - dx * 8) * 9 + (vy - dy * 8)];
+        }
+        var normals = new float[81 * 3];
+        for (int vx = 0; vx <= 8; vx++)
+            for (int vy = 0; vy <= 8; vy++)
+            {
+                float h = H(vx, vy)!.Value;
+                float Slope(float? before, float? after) =>
+                    before is { } b && after is { } a ? (a - b) / (2 * LandDefs.CellLength) : after is { } a1 ? (a1 - h) / LandDefs.CellLength : before is { } b1 ? (h - b1) / LandDefs.CellLength : 0;
+                var n = Vector3.Normalize(new Vector3(-Slope(H(vx - 1, vy), H(vx + 1, vy)), -Slope(H(vx, vy - 1), H(vx, vy + 1)), 1));
+                normals[(vx * 9 + vy) * 3] = R(n.X);
+                normals[(vx * 9 + vy) * 3 + 1] = R(n.Y);
+                normals[(vx * 9 + vy) * 3 + 2] = R(n.Z);
+            }
+        return normals;
     }
 
     public byte[] CellJson(string idText)
@@ -166,16 +259,21 @@ internal sealed class WorldApi
     public byte[] SurfaceJson(string idText)
     {
         uint id = ParseId(idText, "surface");
+        if (id >> 24 != 0x08) throw new ApiException(400, $"0x{id:X8} is not a Surface id (0x08……)");
+        if (!_world.Source.Portal.Contains(id)) throw new ApiException(404, $"Surface 0x{id:X8} is not in this world");
         return Cached("surface" + id, () =>
         {
-            var m = _world.Assets.GetMaterial(id);
+            var m = Uncached().GetMaterial(id);
             return new
             {
-                color = new[] { m.Color.R, m.Color.G, m.Color.B },
+                // Numbers, not a byte array (which JSON would carry as base64).
+                color = new int[] { m.Color.R, m.Color.G, m.Color.B },
                 blend = m.Blend switch { MaterialBlend.AlphaTest => "alphatest", MaterialBlend.Translucent => "translucent", _ => "opaque" },
                 opacity = m.Opacity,
                 luminous = m.Luminous,
                 texture = m.HasTexture,
+                // The texture's mean colour: what a page draws while the texture is on its way.
+                average = m.HasTexture && m.ToImage() is { } image ? Average(image) : null,
                 fallback = m.IsFallback,
             };
         });
@@ -185,17 +283,35 @@ internal sealed class WorldApi
     public byte[] TexturePng(string idText)
     {
         uint id = ParseId(idText, "texture");
-        return _cache.GetOrAdd("tex" + id, _ =>
+        uint kind = id >> 24;
+        if (kind is not (0x08 or 0x05)) throw new ApiException(400, $"0x{id:X8} is neither a Surface (0x08……) nor a SurfaceTexture (0x05……)");
+        if (!_world.Source.Portal.Contains(id)) throw new ApiException(404, $"0x{id:X8} is not in this world");
+        return CachedBytesFor("tex" + id, () =>
         {
-            uint kind = id >> 24;
-            RgbaImage? image = kind switch
-            {
-                0x08 => _world.Assets.GetMaterial(id).ToImage(),
-                0x05 => DecodeSurfaceTexture(id),
-                _ => throw new ApiException(400, $"0x{id:X8} is neither a Surface (0x08……) nor a SurfaceTexture (0x05……)"),
-            };
+            RgbaImage? image = kind == 0x08 ? Uncached().GetMaterial(id).ToImage() : DecodeSurfaceTexture(id);
             return PngFile.Encode(image ?? throw new ApiException(404, $"0x{id:X8} has no texture"));
         });
+    }
+
+    /// <summary>
+    /// A material source of its own for one answer: <see cref="ViewerWorld.Assets"/> keeps every material it decodes,
+    /// which would hold every texture ever asked for; the answer itself is what the bounded cache keeps.
+    /// </summary>
+    private DatAssetSource Uncached() => new(_world.Source.Portal);
+
+    private static int[] Average(RgbaImage image)
+    {
+        long r = 0, g = 0, b = 0, n = 0;
+        var px = image.Pixels;
+        for (int i = 0; i + 3 < px.Length; i += 4)
+        {
+            if (px[i + 3] < 128) continue; // holes of a clip map are not its colour
+            r += px[i];
+            g += px[i + 1];
+            b += px[i + 2];
+            n++;
+        }
+        return n == 0 ? [255, 255, 255] : [(int)(r / n), (int)(g / n), (int)(b / n)];
     }
 
     private RgbaImage DecodeSurfaceTexture(uint id)
@@ -238,7 +354,16 @@ internal sealed class WorldApi
         return new { min = V(min), max = V(max) };
     }
 
-    private byte[] Cached(string key, Func<object> build) => _cache.GetOrAdd(key, _ => Serialize(build()));
+    private byte[] Cached(string key, Func<object> build) => CachedBytesFor(key, () => Serialize(build()));
+
+    /// <summary>The cached answer for <paramref name="key"/>, else built and cached with its size (an ApiException is not cached).</summary>
+    private byte[] CachedBytesFor(string key, Func<byte[]> build)
+    {
+        if (_cache.TryGetValue(key, out byte[]? hit) && hit != null) return hit;
+        var bytes = build();
+        _cache.Set(key, bytes, new MemoryCacheEntryOptions { Size = bytes.Length + key.Length * 2 + 64 });
+        return bytes;
+    }
 
     private static byte[] Serialize(object value) => JsonSerializer.SerializeToUtf8Bytes(value, Json);
 
@@ -258,7 +383,14 @@ internal sealed class WorldApi
     private static CellId ParseCell(string text) =>
         CellId.TryParse(text, out var id) && id.IsEnvCell ? id : throw new ApiException(400, $"'{text}' is not an EnvCell id (0xXXYY0100–0xXXYYFFFD)");
 
-    private static ushort ParseLandblock(string text) =>
-        CellIdLike.TryParseHex(text, out uint v) && v <= 0xFFFF && (v >> 8) <= 0xFE && (v & 0xFF) <= 0xFE ? (ushort)v
-        : CellId.TryParse(text, out var c) ? c.Landblock : throw new ApiException(400, $"'{text}' is not a landblock id (0xXXYY)");
+    /// <summary>A landblock id 0xXXYY (each part 0x00–0xFE), or a cell id naming one; anything else is a 400 naming the text.</summary>
+    private static ushort ParseLandblock(string text)
+    {
+        if (CellIdLike.TryParseHex(text, out uint v) && v <= 0xFFFF)
+        {
+            if ((v >> 8) <= 0xFE && (v & 0xFF) <= 0xFE) return (ushort)v;
+            throw new ApiException(400, $"'{text}' is not a landblock id: 0x{v:X4} has a part past 0xFE");
+        }
+        return CellId.TryParse(text, out var c) && c.IsInRange ? c.Landblock : throw new ApiException(400, $"'{text}' is not a landblock id (0xXXYY)");
+    }
 }

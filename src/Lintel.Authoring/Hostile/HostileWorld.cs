@@ -43,11 +43,14 @@ public static class HostileWorld
     private const uint HouseEnvironment = 0x0D000301, TowerEnvironment = 0x0D000302;
     private const uint HouseShell = 0x01000A31, TowerShell = 0x01000A32;
 
-    /// <summary>Writes the world into <paramref name="directory"/> (created if needed) and returns its manifest.</summary>
-    public static WorldManifest Build(string directory)
+    /// <summary>
+    /// Writes the world into <paramref name="directory"/> (created if needed) and returns its manifest; waits up to
+    /// <paramref name="lockWait"/> for another writer of the same dats (<see cref="WorldFolder.Write"/>).
+    /// </summary>
+    public static WorldManifest Build(string directory, TimeSpan? lockWait = null)
     {
         var w = Author();
-        WorldFolder.Write(directory, w.CellRecords, w.PortalRecords, w.Manifest);
+        WorldFolder.Write(directory, w.CellRecords, w.PortalRecords, w.Manifest, lockWait);
         return w.Manifest;
     }
 
