@@ -318,4 +318,101 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
         var f = Assert.Single(findings);
         Assert.Equal((WellHead, FindingKind.Unreadable), (f.RecordId, f.Kind));
     }
+
+    // ---- issue 25 item 3: what other readers trip on ----
+
+    private const uint Block = 0xA9B4FFFF, Info = 0xA9B4FFFE;
+
+    [Fact]
+    public void HasObjectsDisagreeingWithTheLandBlockInfoIsReportedBothWays()
+    {
+        var cleared = Planted(Cell, e =>
+        {
+            var lb = Get<LandBlock>(e, Block);
+            lb.HasObjects = 0;
+            e.Put(lb);
+        });
+        var f = Assert.Single(cleared);
+        Assert.Equal((Block, FindingKind.HasObjects), (f.RecordId, f.Kind));
+        Assert.Contains("never load its buildings", f.Message);
+        // A landblock without a LandBlockInfo (the sample's neighbours are terrain only) that claims objects.
+        uint bare = 0;
+        var set = Planted(Cell, e =>
+        {
+            bare = e.Ids().First(id => (id & 0xFFFF) == 0xFFFF && id != 0xFFFFFFFF && !e.Contains((id & 0xFFFF0000) | 0xFFFE));
+            var lb = Get<LandBlock>(e, bare);
+            lb.HasObjects = 1;
+            e.Put(lb);
+        });
+        f = Assert.Single(set);
+        Assert.Equal((bare, FindingKind.HasObjects), (f.RecordId, f.Kind));
+        Assert.Contains("no LandBlockInfo", f.Message);
+    }
+
+    [Fact]
+    public void ASceneSlotPastItsTerrainTypesListIsReportedWithTheVertex()
+    {
+        var findings = Planted(Cell, e =>
+        {
+            var lb = Get<LandBlock>(e, Block);
+            lb.Terrain[10] = TerrainWord.Make(0, 1, 7); // grass lists 3 scene types (none, woodland, rocky)
+            lb.Terrain[11] = TerrainWord.Make(0, 1, 31);
+            e.Put(lb);
+        });
+        var f = Assert.Single(findings);
+        Assert.Equal((Block, FindingKind.TerrainScene), (f.RecordId, f.Kind));
+        Assert.Contains("2 terrain word(s) carry a scene slot past their terrain type's list", f.Message);
+        Assert.Contains("vertex (1, 1)", f.Message);
+        Assert.Contains("slot 7 of terrain type 1, which lists 3", f.Message);
+    }
+
+    [Fact]
+    public void SceneryBitsOverAnEmptySceneListAreReportedOnEveryLandblockThatHasThem()
+    {
+        // The Region an older import wrote: terrain types with no scene types at all, while terrain words carry slot 0.
+        var findings = Planted(Portal, e =>
+        {
+            var r = Get<Region>(e, Region.DefaultId);
+            foreach (var t in r.Terrain.TerrainTypes) t.SceneTypes.Clear();
+            e.Put(r);
+        });
+        Assert.NotEmpty(findings);
+        Assert.All(findings, f => Assert.Equal(FindingKind.TerrainScene, f.Kind));
+        Assert.All(findings, f => Assert.Contains("scene list is empty", f.Message));
+        Assert.Contains(findings, f => f.RecordId == Block);
+    }
+
+    [Fact]
+    public void NumCellsDisagreeingWithTheEnvCellsHeldIsReported()
+    {
+        uint count = 0;
+        var findings = Planted(Cell, e =>
+        {
+            var info = Get<LandBlockInfo>(e, Info);
+            count = info.NumCells;
+            info.NumCells += 3;
+            e.Put(info);
+        });
+        var f = Assert.Single(findings);
+        Assert.Equal((Info, FindingKind.CellCount), (f.RecordId, f.Kind));
+        Assert.Contains($"NumCells is {count + 3} but the dat holds {count} EnvCells", f.Message);
+    }
+
+    [Fact]
+    public void InAnImportAStabIdOfACellItDoesNotHoldIsANoteNotADefect()
+    {
+        var dir = PlantedCopy(Cell, e =>
+        {
+            var c = Get<Lintel.Dat.Records.EnvCell>(e, Vestibule);
+            c.VisibleCells = [.. c.VisibleCells, 0x0177];
+            e.Put(c);
+        });
+        var f = Assert.Single(WorldChecker.Check(dir, new WorldCheckOptions { Import = true }));
+        Assert.Equal((Vestibule, FindingKind.StabOutsideImport), (f.RecordId, f.Kind));
+        Assert.True(f.IsNote);
+        Assert.Contains("0xA9B40177, which the import does not hold", f.Message);
+        Assert.Contains("(note)", f.ToString());
+        // The same world not marked as an import: a defect.
+        Assert.False(Assert.Single(WorldChecker.Check(dir)).IsNote);
+    }
 }

@@ -87,3 +87,59 @@ public class PvsCliTests
         Assert.Single(err.Split('\n', StringSplitOptions.RemoveEmptyEntries));
     }
 }
+
+/// <summary>
+/// Issue 25 items 2–3 through the CLI: an import is retail-shaped (every cell counted, HasObjects set, its terrain's
+/// scene slots listed by its Region, the sample world's or --region's) and `world check` calls it clean, stating its
+/// notes (stab ids of cells the dumps lack) as notes.
+/// </summary>
+public class ImportShapeCliTests(BuiltWorld sample) : IClassFixture<BuiltWorld>
+{
+    private static readonly string Fixture = Path.Combine(AppContext.BaseDirectory, "fixtures", "openac-holtburg");
+
+    [Fact]
+    public void AnImportIsCleanForWorldCheckWithItsNotesStatedAndWorldInfoCountsNoMissingCell()
+    {
+        using var dir = new TempDir();
+        var world = dir.File("holtburg");
+        Assert.Equal(0, WorldCliTests.Run("import", "openac", Fixture, "--out", world).Code);
+        var (code, output, err) = WorldCliTests.Run("world", "check", "--world", world);
+        Assert.True(code == 0, output + err);
+        Assert.Contains(": clean; ", output);
+        Assert.Contains("note(s): stab-list ids of cells this openac import does not hold", output);
+        Assert.Contains("StabOutsideImport (note)", output);
+        (code, output, _) = WorldCliTests.Run("world", "check", "--world", world, "--json");
+        Assert.Equal(0, code);
+        using (var check = JsonDocument.Parse(output))
+        {
+            Assert.True(check.RootElement.GetProperty("clean").GetBoolean());
+            Assert.Equal("openac", check.RootElement.GetProperty("import").GetString());
+            Assert.True(check.RootElement.GetProperty("notes").GetInt32() > 0);
+        }
+        (code, output, _) = WorldCliTests.Run("world", "info", "--world", world, "--json");
+        Assert.Equal(0, code);
+        using var info = JsonDocument.Parse(output);
+        var block = info.RootElement.GetProperty("landblocks").EnumerateArray().Single(b => b.GetProperty("landblock").GetString() == "0xA9B4");
+        Assert.Equal(16, block.GetProperty("envCells").GetInt32());
+        Assert.Equal(0, block.GetProperty("missingCells").GetInt32()); // was 112: NumCells from the highest id
+    }
+
+    [Fact]
+    public void RegionTakesAnotherWorldsRegionWithWhatItNamesAndTheImportStaysClean()
+    {
+        using var dir = new TempDir();
+        var world = dir.File("holtburg");
+        var (code, _, err) = WorldCliTests.Run("import", "openac", Fixture, "--out", world, "--region", sample.Directory);
+        Assert.True(code == 0, err);
+        (code, var output, err) = WorldCliTests.Run("world", "check", "--world", world);
+        Assert.True(code == 0, output + err);
+        using var mine = Lintel.Dat.Container.DatFile.Open(Path.Combine(world, "client_portal.dat"));
+        using var theirs = Lintel.Dat.Container.DatFile.Open(Path.Combine(sample.Directory, "client_portal.dat"));
+        Assert.Equal(theirs.ReadBytes(Lintel.Dat.Records.Region.DefaultId), mine.ReadBytes(Lintel.Dat.Records.Region.DefaultId));
+        // A folder with no world: one line, exit 1 (not a crash).
+        (code, _, err) = WorldCliTests.Run("import", "openac", Fixture, "--out", dir.File("other"), "--region", dir.File("nowhere"));
+        Assert.NotEqual(0, code);
+        Assert.StartsWith("lintel: ", err);
+        Assert.Single(err.Split('\n', StringSplitOptions.RemoveEmptyEntries));
+    }
+}

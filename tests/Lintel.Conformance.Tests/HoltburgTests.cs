@@ -48,6 +48,20 @@ public class HoltburgTests : IClassFixture<HoltburgWorld>
     }
 
     [Fact]
+    public void TheImportIsRetailShapedAndCleanForWorldCheckAndPvsCheck()
+    {
+        // Issue 25 item 2: HasObjects set, NumCells the cells written (16, not the highest id's 0x50), every terrain word's
+        // scene slot listed by the Region; world check (its notes aside) and pvs --check clean; nothing a load leaves out.
+        var problems = Lintel.Samples.WorldAudit.Problems(_w.Directory);
+        foreach (var p in problems.Take(20)) _out.WriteLine(p);
+        Assert.Empty(problems);
+        using var dat = Lintel.Dat.Container.DatFile.Open(Path.Combine(_w.Directory, "client_cell_1.dat"));
+        Assert.Equal(16u, dat.ReadRecord<Lintel.Dat.Records.LandBlockInfo>(0xA9B4FFFE).NumCells);
+        Assert.Equal(1u, dat.ReadRecord<Lintel.Dat.Records.LandBlock>(0xA9B4FFFF).HasObjects);
+        Assert.Empty(_w.Block.Faults);
+    }
+
+    [Fact]
     public void TheStreetDoorPlaceStandsOnTheGroundTwoAndAHalfMetresOutsideTheExitOf0145()
     {
         var place = _w.Manifest.FindPlace("street.door")!;

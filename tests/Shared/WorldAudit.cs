@@ -8,13 +8,15 @@ namespace Lintel.Samples;
 /// <summary>
 /// What `lintel world check` and `lintel pvs --check` say of a world folder, for the worlds tests build: world-check
 /// findings, visibility holes (stored stab lists or seen_outside missing what the solver computes), and what a load had
-/// to leave out. Empty when the world is clean.
+/// to leave out. Empty when the world is clean. An import (its manifest says so) is checked as `world check` checks it:
+/// stab-list ids of cells it does not hold are notes, not problems.
 /// </summary>
 internal static class WorldAudit
 {
     public static List<string> Problems(string directory)
     {
-        var problems = WorldChecker.Check(directory).Select(f => $"world check: {f}").ToList();
+        bool import = WorldManifest.TryLoadFrom(directory)?.Import != null;
+        var problems = WorldChecker.Check(directory, new WorldCheckOptions { Import = import }).Where(f => !f.IsNote).Select(f => $"world check: {f}").ToList();
         using var source = DatWorldSource.Open(directory);
         var graph = new CellGraph(source);
         foreach (var id in source.LandblockIds())
