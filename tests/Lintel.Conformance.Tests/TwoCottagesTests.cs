@@ -85,13 +85,13 @@ public sealed class TwoCottagesWorld : IDisposable
         }
     }
 
-    private static JsonObject Json(Matrix4x4 m) => new()
+    private static JsonObject Json(Matrix4x4 m)
     {
-        ["M11"] = m.M11, ["M12"] = m.M12, ["M13"] = m.M13, ["M14"] = m.M14,
-        ["M21"] = m.M21, ["M22"] = m.M22, ["M23"] = m.M23, ["M24"] = m.M24,
-        ["M31"] = m.M31, ["M32"] = m.M32, ["M33"] = m.M33, ["M34"] = m.M34,
-        ["M41"] = m.M41, ["M42"] = m.M42, ["M43"] = m.M43, ["M44"] = m.M44,
-    };
+        var o = new JsonObject();
+        for (int r = 0; r < 4; r++)
+            for (int c = 0; c < 4; c++) o[$"M{r + 1}{c + 1}"] = m[r, c];
+        return o;
+    }
 
     public void Dispose()
     {
