@@ -214,7 +214,13 @@ internal static class PvsCommands
     public static Command Import(CliConsole console)
     {
         var import = new Command("import", "Make a world from other tools' dumps.");
-        var dirs = new Argument<string[]>("dir") { Description = "Folders of OpenAC cell dumps, imported together (each searched recursively): 0xXXXXXXXX.json cells and *.gfxobj.json shells.", Arity = ArgumentArity.OneOrMore }.IsPath();
+        var dirs = new Argument<string[]>("dir") { Description = "Folders of OpenAC cell dumps, imported together (each searched recursively): 0xXXXXXXXX.json cells and *.gfxobj.json shells.", Arity = ArgumentArity.OneOrMore };
+        // Several folders, so a stray word would be read as one: each must be a folder that exists (a usage error, exit 2).
+        dirs.Parses(text =>
+        {
+            CliRules.CheckPath(text, dirs.Name);
+            if (!Directory.Exists(text)) throw new CliUsageException($"{dirs.Name} {CliRules.Quote(text)}: no such folder");
+        });
         var output = new Option<string>("--out") { Description = "World folder to write (client_cell_1.dat, client_portal.dat, manifest.json).", Required = true }.IsPath();
         var region = new Option<string?>("--region") { Description = "A world whose Region to use (with its scene tables, textures and height table, and every record they name). Default: the sample world's Region shape." }.IsPath();
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };

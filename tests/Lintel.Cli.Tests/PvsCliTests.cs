@@ -85,6 +85,11 @@ public class PvsCliTests
         Assert.StartsWith("lintel: ", err);
         Assert.Contains("0xA9B40140.json: not valid JSON", err);
         Assert.Single(err.Split('\n', StringSplitOptions.RemoveEmptyEntries));
+        // Several folders are taken together, so each must exist: a stray word is a usage error, not a folder to search.
+        (code, _, err) = WorldCliTests.Run("import", "openac", Fixture, "stray-word", "--out", dir.File("out2"));
+        Assert.Equal(2, code);
+        Assert.Contains("'stray-word': no such folder", err);
+        Assert.False(Directory.Exists(dir.File("out2")));
     }
 }
 

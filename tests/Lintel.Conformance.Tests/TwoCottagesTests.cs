@@ -22,21 +22,30 @@ namespace Lintel.Conformance.Tests;
 /// a second folder holding a copy of its cells renumbered 0x0160–0x016F (ids +0x20, in portals and stab lists too) and
 /// turned to stand elsewhere in the landblock, as a second real building of the landblock would be dumped.
 /// </summary>
-public sealed class TwoCottagesWorld : IDisposable
+public class TwoCottagesWorld : IDisposable
 {
     public const ushort Landblock = 0xA9B4;
     public const uint Shift = 0x20;
+
+    /// <summary>The landblock the second cottage is dumped in.</summary>
+    public ushort SecondLandblock { get; }
 
     /// <summary>The second cottage's frame: turned 90° about z (the first stands at 180°) at (62, 130, 94): its doors in the land cell of its origin, which holds the building (retail CSortCell).</summary>
     public static readonly Vector3 SecondOrigin = new(62, 130, 94);
 
     public TwoCottagesWorld()
+        : this(Landblock)
     {
+    }
+
+    protected TwoCottagesWorld(ushort secondLandblock)
+    {
+        SecondLandblock = secondLandblock;
         var fixture = Path.Combine(AppContext.BaseDirectory, "fixtures", "openac-holtburg");
         Root = Path.Combine(Path.GetTempPath(), "lintel-two-cottages-" + Guid.NewGuid().ToString("N"));
         CopyFolder = Path.Combine(Root, "second");
         Directory = Path.Combine(Root, "world");
-        WriteSecondCopy(fixture, CopyFolder);
+        WriteSecondCopy(fixture, CopyFolder, secondLandblock);
         Imported = OpenAcImport.FromFolders([fixture, CopyFolder]);
         Imported.Write(Directory);
         Source = DatWorldSource.Open(Directory);
@@ -57,10 +66,13 @@ public sealed class TwoCottagesWorld : IDisposable
     public Lintel.World.Cells.Landblock Block => Graph.GetLandblock(Landblock)!;
 
     /// <summary>Cell <paramref name="part"/> of cottage <paramref name="cottage"/> (1: as dumped, 2: the copy).</summary>
-    public static CellId Cell(int cottage, uint part) => new(((uint)Landblock << 16) | (part + (cottage == 2 ? Shift : 0)));
+    public CellId Cell(int cottage, uint part) => new(((uint)(cottage == 2 ? SecondLandblock : Landblock) << 16) | (part + (cottage == 2 ? Shift : 0)));
+
+    /// <summary>The manifest's place on the floor of <paramref name="cell"/>: cell.NNNN, or cell.XXYYNNNN when the import spans landblocks.</summary>
+    public string CellPlace(CellId cell) => SecondLandblock == Landblock ? $"cell.{cell.CellPart:X4}" : $"cell.{cell.Value:X8}";
 
     /// <summary>Every cell dump of <paramref name="fixture"/> as OpenAC would dump the same cells renumbered and turned (the shell dump is not copied: the fixture's fits both).</summary>
-    private static void WriteSecondCopy(string fixture, string into)
+    private static void WriteSecondCopy(string fixture, string into, ushort landblock)
     {
         System.IO.Directory.CreateDirectory(into);
         var world = new Matrix4x4(0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, SecondOrigin.X, SecondOrigin.Y, SecondOrigin.Z, 1); // row vectors: x → y
@@ -70,7 +82,7 @@ public sealed class TwoCottagesWorld : IDisposable
         {
             var root = JsonNode.Parse(File.ReadAllText(file))!.AsObject();
             uint id = root["CellId"]!.GetValue<uint>();
-            uint renumbered = (id & 0xFFFF0000) | Renumber(id & 0xFFFF);
+            uint renumbered = ((uint)landblock << 16) | Renumber(id & 0xFFFF);
             root["CellId"] = renumbered;
             root["WorldTransform"] = Json(world);
             root["InverseWorldTransform"] = Json(inverse);
@@ -79,7 +91,7 @@ public sealed class TwoCottagesWorld : IDisposable
             for (int i = 0; i < stabs.Count; i++)
             {
                 uint s = stabs[i]!.GetValue<uint>();
-                stabs[i] = (s & 0xFFFF0000) | Renumber(s & 0xFFFF);
+                stabs[i] = ((uint)landblock << 16) | Renumber(s & 0xFFFF);
             }
             File.WriteAllText(Path.Combine(into, $"0x{renumbered:X8}.json"), root.ToJsonString());
         }
@@ -95,6 +107,7 @@ public sealed class TwoCottagesWorld : IDisposable
 
     public void Dispose()
     {
+        GC.SuppressFinalize(this);
         Source.Dispose();
         try
         {
@@ -120,7 +133,7 @@ public class TwoCottagesTests(TwoCottagesWorld w, ITestOutputHelper output) : IC
         {
             var building = w.Block.Buildings[cottage - 1];
             Assert.Equal(0x01000A2Bu, building.ModelId);
-            Assert.Equal(ExitParts.Select(p => TwoCottagesWorld.Cell(cottage, p)), building.Portals.Select(p => p.OtherCell));
+            Assert.Equal(ExitParts.Select(p => w.Cell(cottage, p)), building.Portals.Select(p => p.OtherCell));
             foreach (var door in building.Portals)
                 Assert.True(w.Block.GetEnvCell(door.OtherCell)!.Portals[door.OtherPortalIndex].ExitsToOutside);
         }
@@ -156,20 +169,21 @@ public class TwoCottagesTests(TwoCottagesWorld w, ITestOutputHelper output) : IC
     public void ABodyWalksInThroughEachStreetDoorAndBackOut(int cottage)
     {
         string suffix = cottage == 1 ? "" : ".2";
-        var room = TwoCottagesWorld.Cell(cottage, 0x0143);
+        var room = w.Cell(cottage, 0x0143);
         var scenario = new WalkScenario
         {
             Name = $"cottage-{cottage}-door",
             StartPlace = "street.door" + suffix,
-            Legs = [new WalkLeg { ToPlace = $"cell.{room.CellPart:X4}", Ticks = 600 }, new WalkLeg { ToPlace = "street.door" + suffix, Ticks = 600 }],
+            Legs = [new WalkLeg { ToPlace = w.CellPlace(room), Ticks = 600 }, new WalkLeg { ToPlace = "street.door" + suffix, Ticks = 600 }],
         };
         var shape = BodyShape.FromSetup(w.Source.Portal.ReadRecord<Setup>(0x02000001));
         var result = new WalkRunner(w.Graph, w.Manifest, shape).Run(scenario, MembershipMode.Swept);
         output.WriteLine(string.Join(", ", result.CellChanges.Select(c => $"{c.Tick}: {c.From}→{c.To}")));
         Assert.Equal(4, result.CellChanges.Count);
-        Assert.Contains(TwoCottagesWorld.Cell(cottage, 0x0145), result.VisitedCells);
+        Assert.Contains(w.Cell(cottage, 0x0145), result.VisitedCells);
         Assert.Contains(room, result.VisitedCells);
         Assert.All(result.VisitedCells.Where(c => c.IsEnvCell), c => Assert.Equal(cottage == 2, c.CellPart >= 0x0160));
+        Assert.Equal(cottage == 2 ? w.SecondLandblock : TwoCottagesWorld.Landblock, result.FinalCell.Landblock);
         Assert.True(result.FinalCell.IsLandCell, $"ends in {result.FinalCell}");
         Assert.Equal(0, result.SpuriousChanges);
         Assert.True(result.MaxPenetration <= 0.001f, $"penetration {result.MaxPenetration * 1000:F2} mm");
@@ -185,8 +199,8 @@ public class TwoCottagesTests(TwoCottagesWorld w, ITestOutputHelper output) : IC
         var plan = new PView(w.Graph).BuildFrame(camera, v.CellId);
         Assert.True(plan.Root.IsLandCell);
         var drawn = plan.VisibleCells.Where(c => c.IsEnvCell).ToList();
-        Assert.Contains(TwoCottagesWorld.Cell(cottage, 0x0145), drawn);
-        Assert.Contains(TwoCottagesWorld.Cell(cottage, 0x0143), drawn);
+        Assert.Contains(w.Cell(cottage, 0x0145), drawn);
+        Assert.Contains(w.Cell(cottage, 0x0143), drawn);
         output.WriteLine($"drawn: {string.Join(" ", drawn)}");
         var frame = new FrameRenderer(w.Graph, w.Assets).Render(plan, 192, 108);
         int own = 0, other = 0, clear = frame.Count(PixelSource.Clear);
@@ -204,4 +218,38 @@ public class TwoCottagesTests(TwoCottagesWorld w, ITestOutputHelper output) : IC
         Assert.True(other <= 10, $"{other} pixels of the other cottage's interior");
         Assert.Equal(0, clear);
     }
+}
+
+/// <summary>The same pair with the second cottage dumped in the next landblock north, 0xA9B5: several landblocks in one run.</summary>
+public sealed class CottagesInTwoLandblocksWorld : TwoCottagesWorld
+{
+    public CottagesInTwoLandblocksWorld()
+        : base(0xA9B5)
+    {
+    }
+}
+
+/// <summary>Issue 25 item 1 across landblocks: each landblock gets its building, and both walk and check clean.</summary>
+public class CottagesInTwoLandblocksTests(CottagesInTwoLandblocksWorld w, ITestOutputHelper output) : IClassFixture<CottagesInTwoLandblocksWorld>
+{
+    [Fact]
+    public void EachLandblockHoldsItsCottageAndTheWorldIsClean()
+    {
+        foreach (var (block, first) in new[] { (TwoCottagesWorld.Landblock, 0x0140u), (w.SecondLandblock, 0x0160u) })
+        {
+            var b = w.Graph.GetLandblock(block)!;
+            Assert.Equal(16, b.EnvCells.Count);
+            Assert.Equal(Enumerable.Range((int)first, 16).Select(p => (ushort)p), b.EnvCells.Select(c => c.Id.CellPart).Order());
+            Assert.Single(b.Buildings);
+        }
+        Assert.NotNull(w.Manifest.FindPlace("cell.A9B50163"));
+        var problems = WorldAudit.Problems(w.Directory);
+        foreach (var p in problems.Take(20)) output.WriteLine(p);
+        Assert.Empty(problems);
+    }
+
+    [Theory]
+    [InlineData(1)]
+    [InlineData(2)]
+    public void ABodyWalksInThroughEachStreetDoorAndBackOut(int cottage) => new TwoCottagesTests(w, output).ABodyWalksInThroughEachStreetDoorAndBackOut(cottage);
 }
