@@ -31,7 +31,7 @@ internal static class AuthoredWorlds
         using (var cell = DatEditor.Create(Path.Combine(directory, "client_cell_1.dat"), DatKind.Cell, 256, overwrite: true))
         {
             cell.FixedDate = 1_700_000_000;
-            cell.Put(TerrainAuthoring.LandBlock(landblock, table, height));
+            cell.Put(TerrainAuthoring.LandBlock(landblock, table, height, hasObjects: true)); // a LandBlockInfo is always written
             var info = new LandBlockInfoBuilder(landblock);
             foreach (var s in structures)
             {
