@@ -301,6 +301,7 @@ public class WorldEdgeTests(SampleWorldFixture w) : IClassFixture<SampleWorldFix
 /// The soak on the hostile world (issue 22 item 4): spawns at every place of its buildings' landblock — both sides of
 /// every portal, every room — so the bodies run through leaning, sloped and 3–12-sided portals, doorway slabs, the
 /// hatch's lip cell and the ramps, into panes and each other; no violation with the fixed seed and with CI's fresh one.
+/// Long tests, as the sample world's soaks: CI runs them in its long step (LINTEL_LONG_TESTS=1).
 /// </summary>
 public class HostileSoakTests(HostileWorldFixture w, ITestOutputHelper output) : IClassFixture<HostileWorldFixture>
 {
@@ -315,7 +316,7 @@ public class HostileSoakTests(HostileWorldFixture w, ITestOutputHelper output) :
     private static string Describe(SoakReport r) =>
         $"seed {r.Seed}: {r.TotalViolations} violations in {r.BodyTicks} body-ticks\n" + string.Join("\n", r.Details.Take(10).Select(d => $"  round {d.Round} group {d.Group} body {d.Body}: {d.Kind}: {d.Detail} ({d.Capture})"));
 
-    [Fact]
+    [LongFact]
     public void TheHostileSoakWithTheFixedSeedHasNoViolation()
     {
         var r = Soak(SoakTests.FixedSeed, 100_000);
@@ -323,7 +324,7 @@ public class HostileSoakTests(HostileWorldFixture w, ITestOutputHelper output) :
         Assert.True(r.TotalViolations == 0, Describe(r));
     }
 
-    [Fact]
+    [LongFact]
     public void TheHostileSoakWithAFreshSeedHasNoViolation()
     {
         int seed = int.TryParse(Environment.GetEnvironmentVariable("LINTEL_SOAK_SEED"), out var s) ? s : Random.Shared.Next(int.MaxValue);
