@@ -36,10 +36,20 @@ internal static class WorldCommands
         var output = new Option<string?>("--out") { Description = "Folder to write the world into (default: the sample-world cache)." }.IsPath();
         var grid = new Option<int?>("--grid") { Description = "Also write an N×N grid dungeon of rooms joined by doorways, N in 1..128 (N = 32 gives 1,024 cells)." }.Within(1, 128);
         var corridor = new Option<int?>("--corridor") { Description = "Length of the benchmark corridor dungeon, 2..20000 (default 500 cells)." }.Within(2, 20_000);
+        var hostile = new Option<bool>("--hostile") { Description = "Write the hostile world instead (needs --out): the cell shapes real data has — leaning, sloped and 3–12-sided portals, doorway slabs, hatches over lip cells, concave rooms, window panes, rooms stacked three high." };
         var wait = CliRules.WaitOption();
-        var cmd = new Command("build", "Write the deterministic sample world as real dats, with manifest.json.") { output, grid, corridor, wait };
+        var cmd = new Command("build", "Write the deterministic sample world (or, with --hostile, the hostile world) as real dats, with manifest.json.") { output, grid, corridor, hostile, wait };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
+            if (p.GetValue(hostile))
+            {
+                if (p.GetValue(grid) != null || p.GetValue(corridor) != null) throw new CliUsageException("--hostile takes no --grid or --corridor");
+                var into = p.GetValue(output) ?? throw new CliUsageException("--hostile needs --out DIR");
+                var clock = System.Diagnostics.Stopwatch.StartNew();
+                var m = Lintel.Authoring.Hostile.HostileWorld.Build(into, CliRules.Wait(p, wait));
+                console.Out.WriteLine($"wrote {into} in {clock.Elapsed.TotalSeconds:F1} s (hostile world v{Lintel.Authoring.Hostile.HostileWorld.Version}): {m.Places.Count} places, {m.Views.Count} views");
+                return 0;
+            }
             int? n = p.GetValue(grid);
             int? c = p.GetValue(corridor);
             var dir = p.GetValue(output) ?? SampleWorldCache.DefaultDirectory;
@@ -80,15 +90,19 @@ internal static class WorldCommands
     {
         var world = WorldOption();
         var json = JsonOption();
-        var cmd = new Command("check", "Lint a world for what readers of retail data trip on: leaf BSP roots, dangling ids, portals that disagree, missing cells, bad frames, creatures without parts. Exit 0 only when clean.") { world, json };
+        var cmd = new Command("check", "Lint a world for what readers of retail data trip on: leaf BSP roots, dangling ids, portals that disagree, missing cells, bad frames, creatures without parts, HasObjects flags, terrain scene slots, cell counts. Exit 0 only when clean (an import's notes do not count).") { world, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
             var creatures = new List<uint> { 0x02000001 };
-            if (WorldManifest.TryLoadFrom(dir)?.BodySetup is { } body && CliIds.TryParse(body, out uint bodyId) && !creatures.Contains(bodyId)) creatures.Add(bodyId);
+            var manifest = WorldManifest.TryLoadFrom(dir);
+            if (manifest?.BodySetup is { } body && CliIds.TryParse(body, out uint bodyId) && !creatures.Contains(bodyId)) creatures.Add(bodyId);
+            bool import = manifest?.Import != null;
             var clock = System.Diagnostics.Stopwatch.StartNew();
-            var findings = CliProgress.Run(console, true, "checking", progress => WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures, Progress = progress }));
+            var all = CliProgress.Run(console, true, "checking", progress => WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures, Progress = progress, Import = import }));
             double seconds = Math.Round(clock.Elapsed.TotalSeconds, 3);
+            var findings = all.Where(f => !f.IsNote).ToList();
+            var notes = all.Where(f => f.IsNote).ToList();
             if (p.GetValue(json))
             {
                 CliJson.Write(console.Out, new
@@ -96,16 +110,20 @@ internal static class WorldCommands
                     world = dir,
                     clean = findings.Count == 0,
                     count = findings.Count,
+                    notes = notes.Count,
+                    import = manifest?.Import,
                     seconds,
-                    findings = findings.Select(f => new { record = $"0x{f.RecordId:X8}", kind = f.Kind.ToString(), message = f.Message }),
+                    findings = all.Select(f => new { record = $"0x{f.RecordId:X8}", kind = f.Kind.ToString(), note = f.IsNote, message = f.Message }),
                 });
             }
             else
             {
-                foreach (var f in findings) console.Out.WriteLine(f.ToString());
+                foreach (var f in all) console.Out.WriteLine(f.ToString());
+                string noted = notes.Count == 0 ? ""
+                    : $"; {notes.Count} note(s): stab-list ids of cells this {manifest!.Import} import does not hold, kept from retail's lists (not defects)";
                 console.Out.WriteLine((findings.Count == 0
                     ? $"{dir}: clean"
-                    : $"{dir}: {findings.Count} finding(s) in {findings.Select(f => f.RecordId).Distinct().Count()} record(s)") + $" (checked in {seconds:F1} s)");
+                    : $"{dir}: {findings.Count} finding(s) in {findings.Select(f => f.RecordId).Distinct().Count()} record(s)") + noted + $" (checked in {seconds:F1} s)");
             }
             return findings.Count == 0 ? 0 : LintelCli.Failure;
         }));

@@ -365,6 +365,7 @@ internal sealed class Transition
         path.CellArrayValid = true;
         path.HitsInteriorCell = false;
         var containing = Discovery.FindCellList(CellArray, path.CheckPos, path.NumSphere, path.GlobalSphere, path, pick: true);
+        var picked = path.CheckPos;
         for (int i = 0; i < CellArray.Count; i++)
         {
             var cell = CellArray[i];
@@ -380,6 +381,11 @@ internal sealed class Transition
                     return result;
             }
         }
+        // Lintel (issue 22, found by the soak on the hostile world): a step up onto another cell's polygon (its
+        // step_sphere_up, inside that cell's find_collisions above) moves the candidate and has already retargeted it in
+        // its own transitional insert. Retail (and ACE) then overwrite that cell with the pick made before the step: a
+        // body stepping sideways off the cellar ramp onto the floor above the hatch stood on that floor in the cellar.
+        if (path.CheckPos != picked) return TransitionState.OK;
         path.CheckCell = containing;
         if (containing != null)
         {
@@ -499,6 +505,18 @@ internal sealed class Transition
         if (a.Cell != b.Cell) return false;
         var d = a.Frame.Origin - b.Frame.Origin;
         return MathF.Abs(d.X) < PhysicsGlobals.Epsilon && MathF.Abs(d.Y) < PhysicsGlobals.Epsilon && MathF.Abs(d.Z) < PhysicsGlobals.Epsilon;
+    }
+
+    /// <summary>
+    /// The cell array the sweep ended with, for <see cref="SweepDiagnostics"/>. A sweep blocked before its first sub-step
+    /// collided anything (the remembered wall turns its whole offset away) built none — retail's stays empty too — so the
+    /// array at the position it kept is built then: the cells that sweep would have collided with.
+    /// </summary>
+    internal CellArray CellArrayUsed()
+    {
+        if (CellArray.Count == 0 && SpherePath.CurCell != null && SpherePath.NumSphere > 0)
+            Discovery.FindCellList(CellArray, SpherePath.CurPos, SpherePath.NumSphere, SpherePath.GlobalSphere, null, pick: false);
+        return CellArray;
     }
 
     /// <summary>Retail <c>build_cell_array</c> at the candidate, without a pick.</summary>
