@@ -40,7 +40,7 @@ public class ToolBenchmarks
     private FramePlan Plan(PView pview, string view)
     {
         var v = _host.Manifest.FindView(view)!;
-        return pview.BuildFrame(new Camera(v.CellId.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, v.Fov, 960f / 540), v.CellId);
+        return pview.BuildFrame(new Camera(v.CellId.Landblock, v.Eye.Origin, v.Yaw, v.Pitch, v.Fov, 960f / 540), v.CellId);
     }
 
     [GlobalCleanup]

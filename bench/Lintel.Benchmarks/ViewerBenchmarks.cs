@@ -104,7 +104,7 @@ public class OutdoorPViewBenchmarks
         var v = _host.Manifest.FindView("cottage-door-from-street")!;
         _root = v.CellId;
         var rng = new Random(7);
-        _poses = [.. Enumerable.Range(0, 256).Select(_ => new Camera(_root.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw + rng.NextSingle() * 40 - 20, v.Pitch + rng.NextSingle() * 20 - 10, v.Fov, 16f / 9))];
+        _poses = [.. Enumerable.Range(0, 256).Select(_ => new Camera(_root.Landblock, v.Eye.Origin, v.Yaw + rng.NextSingle() * 40 - 20, v.Pitch + rng.NextSingle() * 20 - 10, v.Fov, 16f / 9))];
         for (int i = 0; i < 1000; i++) Street();
     }
 

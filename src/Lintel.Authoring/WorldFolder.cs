@@ -1,5 +1,6 @@
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
+using Lintel.World;
 using Lintel.World.Sources;
 
 namespace Lintel.Authoring;

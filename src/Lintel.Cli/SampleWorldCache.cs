@@ -1,5 +1,5 @@
-using Lintel.Authoring;
 using Lintel.Authoring.Sample;
+using Lintel.World;
 
 namespace Lintel.Cli;
 

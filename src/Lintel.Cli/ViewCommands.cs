@@ -1,7 +1,6 @@
 using System.CommandLine;
 using System.Diagnostics;
 using System.Globalization;
-using System.Numerics;
 using Lintel.Visibility;
 using Lintel.World;
 
@@ -41,7 +40,7 @@ internal static class ViewCommands
             {
                 var v = world.Manifest?.FindView(name) ?? throw new CliUsageException($"no view {CliRules.Quote(name)} in this world (try --list)");
                 var cell = v.CellId;
-                return (new Camera(cell.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, p.GetValue(Fov) ?? v.Fov, aspect), cell, v.Name);
+                return (new Camera(cell.Landblock, v.Eye.Origin, v.Yaw, v.Pitch, p.GetValue(Fov) ?? v.Fov, aspect), cell, v.Name);
             }
             if (p.GetValue(Cell) is not string cellText || p.GetValue(Eye) is not string eyeText)
                 throw new CliUsageException("give --view NAME, or --cell ID --eye X,Y,Z [--yaw D --pitch D]");
@@ -55,7 +54,7 @@ internal static class ViewCommands
         public bool ListViews(ParseResult p, OpenedWorld world, CliConsole console)
         {
             if (!p.GetValue(List)) return false;
-            foreach (var v in world.Manifest?.Views ?? []) console.Out.WriteLine($"{v.Name,-28} {v.Cell}  {v.Description}");
+            foreach (var v in world.Manifest?.Views ?? []) console.Out.WriteLine($"{v.Name,-28} {v.CellId}  {v.Description}");
             return true;
         }
     }
@@ -171,7 +170,7 @@ internal static class ViewCommands
             long bytes = 0, traversals = 0;
             foreach (var v in views)
             {
-                var cam = new Camera(v.CellId.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, v.Fov, 16f / 9);
+                var cam = new Camera(v.CellId.Landblock, v.Eye.Origin, v.Yaw, v.Pitch, v.Fov, 16f / 9);
                 if (opened.Graph.GetVisible(v.CellId) == null) throw new CliUsageException($"view '{v.Name}': cell {v.CellId} is not in this world");
                 // From an EnvCell: ConstructView (DrawInside's traversal). From a land cell: the landscape pass's frame,
                 // each building interior traversed through its doors (DrawOutside), into a reusable plan.

@@ -199,8 +199,7 @@ internal static class WalkCommands
 
     internal static BodyShape BodyShapeFor(OpenedWorld world)
     {
-        var setupText = world.Manifest?.BodySetup ?? "0x02000001";
-        if (!CellId.TryParse(setupText, out var setupId)) throw new CliUsageException($"manifest bodySetup {CliRules.Quote(setupText)} is not an id");
+        var setupId = new CellId(world.Manifest?.BodySetup ?? WorldManifest.DefaultBodySetup);
         if (!world.Source.Portal.Contains(setupId.Value))
             throw new CliUsageException($"the world has no body Setup 0x{setupId.Value:X8} in client_portal.dat");
         return BodyShape.FromSetup(world.Source.Portal.ReadRecord<Setup>(setupId.Value));

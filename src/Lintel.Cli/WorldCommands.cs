@@ -1,7 +1,6 @@
 using System.CommandLine;
 using System.Globalization;
 using System.Numerics;
-using Lintel.Authoring;
 using Lintel.Authoring.Synthetic;
 using Lintel.World;
 using Lintel.World.Cells;
@@ -85,7 +84,7 @@ internal static class WorldCommands
         {
             var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
             var creatures = new List<uint> { 0x02000001 };
-            if (WorldManifest.TryLoadFrom(dir)?.BodySetup is { } body && CliIds.TryParse(body, out uint bodyId) && !creatures.Contains(bodyId)) creatures.Add(bodyId);
+            if (WorldManifest.TryLoadFrom(dir)?.BodySetup is { } bodyId && !creatures.Contains(bodyId)) creatures.Add(bodyId);
             var clock = System.Diagnostics.Stopwatch.StartNew();
             var findings = CliProgress.Run(console, true, "checking", progress => WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures, Progress = progress }));
             double seconds = Math.Round(clock.Elapsed.TotalSeconds, 3);

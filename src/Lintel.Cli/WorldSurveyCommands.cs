@@ -44,7 +44,7 @@ internal static class WorldSurveyCommands
         if (opened.Manifest is { } m)
         {
             o.WriteLine($"{m.Places.Count} places:");
-            foreach (var place in m.Places) o.WriteLine($"  {place.Name,-28} {place.Cell}  ({string.Join(", ", place.Position.Select(WorldCommands.F))}){(place.Description != null ? "  " + place.Description : "")}");
+            foreach (var place in m.Places) o.WriteLine($"  {place.Name,-28} {place.CellId}  ({WorldCommands.F(place.Point.X)}, {WorldCommands.F(place.Point.Y)}, {WorldCommands.F(place.Point.Z)}){(place.Description != null ? "  " + place.Description : "")}");
             o.WriteLine($"{m.Views.Count} views: {string.Join(", ", m.Views.Select(v => v.Name))}");
         }
     }
@@ -93,7 +93,7 @@ internal static class WorldSurveyCommands
         w.WriteNumber("envCells", cells);
         w.WriteNumber("buildings", buildings);
         w.WritePropertyName("places");
-        JsonSerializer.Serialize(w, opened.Manifest?.Places.Select(x => new { name = x.Name, cell = x.Cell, position = x.Position, description = x.Description }), CliJson.Options);
+        JsonSerializer.Serialize(w, opened.Manifest?.Places.Select(x => new { name = x.Name, cell = x.CellId.ToString(), position = new[] { x.Point.X, x.Point.Y, x.Point.Z }, description = x.Description }), CliJson.Options);
         w.WritePropertyName("views");
         JsonSerializer.Serialize(w, opened.Manifest?.Views.Select(v => v.Name), CliJson.Options);
         w.WriteEndObject();

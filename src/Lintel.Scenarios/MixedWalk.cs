@@ -1,5 +1,4 @@
 using System.Numerics;
-using Lintel.Authoring;
 using Lintel.World;
 
 namespace Lintel.Scenarios;

@@ -2,7 +2,6 @@ using System.Collections.Concurrent;
 using System.Diagnostics;
 using System.Numerics;
 using System.Text.Json;
-using Lintel.Authoring;
 using Lintel.Physics;
 using Lintel.Visibility;
 using Lintel.World;
@@ -156,7 +155,7 @@ internal sealed class Simulation : IBodyDirectory, IDisposable
         if (t.Place != null)
         {
             var place = _world.Manifest?.FindPlace(t.Place) ?? throw new ClientMessageException($"no place \"{ClientMessage.Shorten(t.Place)}\" in this world");
-            session.Body.Place(new Position(place.CellId, new AFrame(place.Point, Quaternion.Identity)));
+            session.Body.Place(place.Position);
         }
         else
         {
@@ -177,7 +176,7 @@ internal sealed class Simulation : IBodyDirectory, IDisposable
         {
             try
             {
-                session.Body.Place(new Position(p.CellId, new AFrame(p.Point, Quaternion.Identity)));
+                session.Body.Place(p.Position);
                 return;
             }
             catch (PlacementException) when (p != order[^1])

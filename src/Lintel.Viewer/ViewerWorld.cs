@@ -1,4 +1,3 @@
-using Lintel.Authoring;
 using Lintel.Dat.Records;
 using Lintel.Physics;
 using Lintel.Render;
@@ -38,9 +37,9 @@ public sealed class ViewerWorld : IDisposable
         try
         {
             var manifest = WorldManifest.TryLoadFrom(directory);
-            string setupText = manifest?.BodySetup ?? "0x02000001";
-            if (!CellIdLike.TryParseHex(setupText, out uint setupId) || setupId >> 24 != 0x02)
-                throw new WorldDataException($"{directory}: body Setup '{setupText}' is not a Setup id (0x02……)");
+            uint setupId = manifest?.BodySetup ?? WorldManifest.DefaultBodySetup;
+            if (setupId >> 24 != 0x02)
+                throw new WorldDataException($"{directory}: body Setup 0x{setupId:X8} is not a Setup id (0x02……)");
             if (!source.Portal.Contains(setupId)) throw new WorldDataException($"{source.Portal.Path}: no body Setup 0x{setupId:X8}");
             return new ViewerWorld(directory, source, manifest, source.Portal.ReadRecord<Setup>(setupId));
         }

@@ -63,8 +63,8 @@ internal sealed class WorldApi
             radius = _world.BodyShape.Radius,
         },
         tickRate = (int)Math.Round(1 / Simulation.TickSeconds),
-        places = (_world.Manifest?.Places ?? []).Select(p => new { name = p.Name, cell = p.Cell, position = p.Position, description = p.Description }),
-        views = (_world.Manifest?.Views ?? []).Select(v => new { name = v.Name, cell = v.Cell, eye = v.Eye, yaw = v.Yaw, pitch = v.Pitch, fov = v.Fov, description = v.Description }),
+        places = (_world.Manifest?.Places ?? []).Select(p => new { name = p.Name, cell = p.CellId.ToString(), position = new[] { p.Point.X, p.Point.Y, p.Point.Z }, description = p.Description }),
+        views = (_world.Manifest?.Views ?? []).Select(v => new { name = v.Name, cell = v.CellId.ToString(), eye = new[] { v.Eye.Origin.X, v.Eye.Origin.Y, v.Eye.Origin.Z }, yaw = v.Yaw, pitch = v.Pitch, fov = v.Fov, description = v.Description }),
         terrain = TerrainInfo(),
         sky = SkyInfo(),
     });

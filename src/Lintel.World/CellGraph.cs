@@ -140,6 +140,43 @@ public sealed class CellGraph
         return new WorldDataException($"EnvCell {from}: portal {portal} leads to {to}, which cannot be used: {why}");
     }
 
+    /// <summary>
+    /// The place <paramref name="name"/> of <paramref name="manifest"/> (case-insensitive) found in this world: its cell
+    /// and its position, for <c>body.Place(graph.ResolvePlace(manifest, "street.cottage-door").Position)</c>.
+    /// </summary>
+    /// <exception cref="WorldDataException">
+    /// The manifest has no such place; the world has no such cell; or the place names a land cell whose 24 m square
+    /// does not hold its point (the message names the place, the cell and the point).
+    /// </exception>
+    public ResolvedPlace ResolvePlace(WorldManifest manifest, string name)
+    {
+        ArgumentNullException.ThrowIfNull(manifest);
+        ArgumentNullException.ThrowIfNull(name);
+        return ResolvePlace(manifest.GetPlace(name));
+    }
+
+    /// <summary>A manifest's place found in this world: its cell and its position.</summary>
+    /// <exception cref="WorldDataException">The world has no such cell, or a land cell's square does not hold the point.</exception>
+    public ResolvedPlace ResolvePlace(ManifestPlace place)
+    {
+        ArgumentNullException.ThrowIfNull(place);
+        var id = place.CellId;
+        string what = $"place {WorldDataException.Quote(place.Name)}";
+        if (!id.IsLandCell && !id.IsEnvCell) throw new WorldDataException($"{what}: {id} is neither a land cell nor an EnvCell");
+        var cell = GetVisible(id) ?? throw new WorldDataException($"{what}: the world has no cell {id}" + (GetLandblock(id.Landblock) == null ? $" (no landblock 0x{id.Landblock:X4})" : ""));
+        if (id.IsLandCell)
+        {
+            // A land cell is the 24 m square of its id (retail Position::get_outside_cell_id); a small tolerance lets a
+            // place sit on the square's edge.
+            const float Edge = 0.01f;
+            var p = place.Point;
+            float x0 = id.LandCellX * LandDefs.CellLength, y0 = id.LandCellY * LandDefs.CellLength;
+            if (p.X < x0 - Edge || p.X > x0 + LandDefs.CellLength + Edge || p.Y < y0 - Edge || p.Y > y0 + LandDefs.CellLength + Edge)
+                throw new WorldDataException($"{what}: the point ({p.X}, {p.Y}) is not in land cell {id}'s square ({x0}..{x0 + LandDefs.CellLength}, {y0}..{y0 + LandDefs.CellLength}); it is in {LandDefs.GetOutsideCellId(id, p)}");
+        }
+        return new ResolvedPlace(place.Name, cell, place.Position);
+    }
+
     public LandCell? GetLandCell(CellId id) => id.IsLandCell ? GetLandblock(id.Landblock)?.GetLandCell(id) : null;
 
     public bool IsLoaded(ushort landblock) =>

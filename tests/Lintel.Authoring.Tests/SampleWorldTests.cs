@@ -175,7 +175,7 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
             AssertContains(place.Name, place.CellId, place.Point);
         foreach (var view in _w.Manifest.Views)
         {
-            AssertContains($"view {view.Name}", view.CellId, new Vector3(view.Eye[0], view.Eye[1], view.Eye[2] - 1.6f));
+            AssertContains($"view {view.Name}", view.CellId, view.Eye.Origin - new Vector3(0, 0, 1.6f));
             Assert.Equal(70, view.Fov);
         }
     }
@@ -202,7 +202,7 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
         Assert.Equal(["doorway-pushback", "stand-on-threshold", "cottage-door", "cellar-stairs", "dungeon-walk", "landblock-seam", "wall-slide", "ledge-drop", "street-well", "pond-wade", "crypt-pillar", "grove-tree"], _w.Manifest.Scenarios.Select(s => s.Name));
         Assert.All(_w.Manifest.Scenarios, s => Assert.Equal("", s.File));
         Assert.Equal("Lintel sample world", _w.Manifest.Name);
-        Assert.Equal("0x02000001", _w.Manifest.BodySetup);
+        Assert.Equal(0x02000001u, _w.Manifest.BodySetup);
 
         var lower = _w.Manifest.FindPlace("dungeon.lower-room")!.Point;
         var upper = _w.Manifest.FindPlace("dungeon.upper-room")!.Point;
@@ -291,7 +291,7 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
 
         // The view from room-1 runs through two doorways into room-3.
         var view = _w.Manifest.FindView("inn-two-doorways")!;
-        var eye = new Vector3(view.Eye[0], view.Eye[1], view.Eye[2]);
+        var eye = view.Eye.Origin;
         float yaw = view.Yaw * MathF.PI / 180;
         var dir = new Vector3(MathF.Sin(yaw), MathF.Cos(yaw), 0);
         var path = new List<CellId>();

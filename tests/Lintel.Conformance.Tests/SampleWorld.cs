@@ -1,5 +1,3 @@
-using System.Numerics;
-using Lintel.Authoring;
 using Lintel.Render;
 using Lintel.Samples;
 using Lintel.Visibility;
@@ -22,7 +20,7 @@ public sealed class SampleWorldFixture : IDisposable
     public (Camera Camera, CellId Root) View(string name, float aspect = 16f / 9)
     {
         var v = Manifest.FindView(name) ?? throw new ArgumentException($"no view {name}");
-        return (new Camera(v.CellId.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, v.Fov, aspect), v.CellId);
+        return (new Camera(v.CellId.Landblock, v.Eye.Origin, v.Yaw, v.Pitch, v.Fov, aspect), v.CellId);
     }
 
     public (FramePlan Plan, RenderedFrame Frame) Render(string view, int width, int height)

@@ -1,4 +1,3 @@
-using Lintel.Authoring;
 using Lintel.Samples;
 using Lintel.World;
 using Setup = Lintel.Dat.Records.Setup;

@@ -1,4 +1,3 @@
-using Lintel.Authoring;
 using Lintel.Authoring.Sample;
 using Lintel.World;
 using Lintel.World.Sources;

@@ -388,7 +388,7 @@ public static class OpenAcImport
                 var spot = StandingSpots.Find(_physics[c], solids, p => Claims(c, p) && Enumerable.Range(0, _cells.Count).All(o => o == c || !Claims(o, p)));
                 string placeName = $"cell.{(ushort)_cells[c].CellId:X4}";
                 if (spot is Vector3 foot)
-                    manifest.Places.Add(new ManifestPlace { Name = placeName, Cell = $"0x{_cells[c].CellId:X8}", Position = [Round(foot.X), Round(foot.Y), Round(foot.Z)], Description = "on the floor of the cell (found by the import)" });
+                    manifest.Places.Add(new ManifestPlace { Name = placeName, Position = new Position(new CellId(_cells[c].CellId), new Vector3(Round(foot.X), Round(foot.Y), Round(foot.Z))), Description = "on the floor of the cell (found by the import)" });
                 else
                     notes.Add($"cell 0x{_cells[c].CellId:X8}: no floor a body fits on; no {placeName} place");
             }
@@ -407,13 +407,13 @@ public static class OpenAcImport
             var blockId = new CellId(((uint)Landblock << 16) | CellId.LandBlockPart);
             var streetCell = DatLandDefs.GetOutsideCellId(blockId, street);
             if (streetCell.Landblock != Landblock) street -= DatLandDefs.GetBlockOffset(blockId, streetCell);
-            manifest.Places.Add(new ManifestPlace { Name = "street.door", Cell = streetCell.ToString(), Position = [Round(street.X), Round(street.Y), Round(street.Z)], Description = $"on the ground {StreetDistance} m outside the exit portal of 0x{_cells[dc].CellId:X8}" });
+            manifest.Places.Add(new ManifestPlace { Name = "street.door", Position = new Position(streetCell, new Vector3(Round(street.X), Round(street.Y), Round(street.Z))), Description = $"on the ground {StreetDistance} m outside the exit portal of 0x{_cells[dc].CellId:X8}" });
             float yawIn = Yaw(-outward), yawOut = Yaw(outward);
-            manifest.Views.Add(new ManifestView { Name = "door-from-street", Cell = streetCell.ToString(), Eye = [Round(street.X), Round(street.Y), Round(street.Z + 1.6f)], Yaw = yawIn, Pitch = -3, Description = "the street door, from street.door" });
+            manifest.Views.Add(new ManifestView { Name = "door-from-street", Eye = new Position(streetCell, new Vector3(Round(street.X), Round(street.Y), Round(street.Z + 1.6f))), Yaw = yawIn, Pitch = -3, Description = "the street door, from street.door" });
             var inside = bottom - outward * StreetDistance + new Vector3(0, 0, 1.6f);
             int holder = Enumerable.Range(0, _cells.Count).FirstOrDefault(c => Claims(c, inside), -1);
             if (holder >= 0)
-                manifest.Views.Add(new ManifestView { Name = "door-from-inside", Cell = $"0x{_cells[holder].CellId:X8}", Eye = [Round(inside.X), Round(inside.Y), Round(inside.Z)], Yaw = yawOut, Pitch = -3, Description = $"the street door from {StreetDistance} m inside" });
+                manifest.Views.Add(new ManifestView { Name = "door-from-inside", Eye = new Position(new CellId(_cells[holder].CellId), new Vector3(Round(inside.X), Round(inside.Y), Round(inside.Z))), Yaw = yawOut, Pitch = -3, Description = $"the street door from {StreetDistance} m inside" });
         }
 
         private static float Round(float v) => MathF.Round(v, 3);

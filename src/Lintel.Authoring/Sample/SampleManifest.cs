@@ -10,7 +10,7 @@ internal sealed class SampleManifest
     /// <summary>Eye height above the foot for views.</summary>
     public const float EyeHeight = 1.6f;
 
-    private readonly WorldManifest _manifest = new() { Name = "Lintel sample world", BodySetup = $"0x{SampleIds.BodySetup:X8}" };
+    private readonly WorldManifest _manifest = new() { Name = "Lintel sample world", BodySetup = SampleIds.BodySetup };
 
     public WorldManifest Manifest => _manifest;
 
@@ -18,7 +18,7 @@ internal sealed class SampleManifest
     public void Place(string name, uint cell, Vector3 foot, string description)
     {
         if (_manifest.FindPlace(name) != null) throw new InvalidOperationException($"place '{name}' is defined twice");
-        _manifest.Places.Add(new ManifestPlace { Name = name, Cell = Hex(cell), Position = Round(foot), Description = description });
+        _manifest.Places.Add(new ManifestPlace { Name = name, Position = new Position(new CellId(cell), Round(foot)), Description = description });
     }
 
     /// <summary>A named place on a level floor or level ground: the foot where the human rests on it (0.005 m above it).</summary>
@@ -32,8 +32,7 @@ internal sealed class SampleManifest
         _manifest.Views.Add(new ManifestView
         {
             Name = name,
-            Cell = Hex(cell),
-            Eye = Round(foot + new Vector3(0, 0, EyeHeight)),
+            Eye = new Position(new CellId(cell), Round(foot + new Vector3(0, 0, EyeHeight))),
             Yaw = MathF.Round(Normalize(yaw), 2),
             Pitch = pitch,
             Fov = fov,
@@ -63,5 +62,5 @@ internal sealed class SampleManifest
         return MathF.Abs(d - 360) < 1e-3f ? 0 : d;
     }
 
-    private static float[] Round(Vector3 v) => [MathF.Round(v.X, 3), MathF.Round(v.Y, 3), MathF.Round(v.Z, 3)];
+    private static Vector3 Round(Vector3 v) => new(MathF.Round(v.X, 3), MathF.Round(v.Y, 3), MathF.Round(v.Z, 3));
 }

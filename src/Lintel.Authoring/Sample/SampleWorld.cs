@@ -1,4 +1,5 @@
 using Lintel.Dat.Records;
+using Lintel.World;
 
 namespace Lintel.Authoring.Sample;
 

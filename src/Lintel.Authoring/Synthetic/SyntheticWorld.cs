@@ -4,6 +4,7 @@ using Lintel.Authoring.Sample;
 using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
+using Lintel.World;
 using Lintel.World.Sources;
 
 namespace Lintel.Authoring.Synthetic;
@@ -148,7 +149,7 @@ internal sealed class SynthWorldWriter
                 else if (Manifest.FindPlace("synth.open") == null)
                 {
                     float z = Height((id >> 8) * 192f + 84, (id & 0xFF) * 192f + 84);
-                    Manifest.Places.Add(new ManifestPlace { Name = "synth.open", Cell = Hex(CellDatIds.CellId((uint)id << 16, 0x001C)), Position = [84, 84, z], Description = "open land in the first open landblock (land cell (3, 3))" });
+                    Manifest.Places.Add(new ManifestPlace { Name = "synth.open", Position = new Position(new CellId(CellDatIds.CellId((uint)id << 16, 0x001C)), new Vector3(84, 84, z)), Description = "open land in the first open landblock (land cell (3, 3))" });
                 }
                 Objects(info, id, ref rng, footprints);
             }
@@ -276,7 +277,7 @@ internal sealed class SynthWorldWriter
     }
 
     private void Place(string name, EnvCell cell, string description) =>
-        Manifest.Places.Add(new ManifestPlace { Name = name, Cell = Hex(cell.Id), Position = [cell.Position.Origin.X, cell.Position.Origin.Y, cell.Position.Origin.Z], Description = description });
+        Manifest.Places.Add(new ManifestPlace { Name = name, Position = new Position(new CellId(cell.Id), cell.Position.Origin), Description = description });
 
     private static string Hex(uint id) => "0x" + id.ToString("X8", CultureInfo.InvariantCulture);
 }

@@ -1,6 +1,5 @@
 using System.Diagnostics;
 using System.Numerics;
-using Lintel.Authoring;
 using Lintel.World;
 
 namespace Lintel.Scenarios.Soak;

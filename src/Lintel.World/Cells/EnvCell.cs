@@ -46,6 +46,16 @@ public sealed class EnvCell : ObjCell
     /// <summary>Full Environment id (0x0D……).</summary>
     public uint EnvironmentId { get; }
 
+    /// <summary>"EnvCell 0xA9B40100 (environment 0x0D000001, 3 portals, 1 to the outside, seen outside)": ids in hex.</summary>
+    public override string ToString()
+    {
+        int exits = 0;
+        for (int i = 0; i < Portals.Count; i++)
+            if (Portals[i].ExitsToOutside) exits++;
+        return $"EnvCell {Id} (environment 0x{EnvironmentId:X8}, {Portals.Count} portal{(Portals.Count == 1 ? "" : "s")}"
+            + (exits > 0 ? $", {exits} to the outside" : "") + (SeenOutside ? ", seen outside" : "") + ")";
+    }
+
     /// <summary>True when some portal opens to the outside.</summary>
     public bool HasExitPortal
     {

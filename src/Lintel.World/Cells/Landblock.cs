@@ -69,6 +69,13 @@ public sealed class Landblock
     /// <summary>Shared geometry the load read but does not keep (neighbours' outdoor colliders): marked recently used.</summary>
     internal IReadOnlyList<Resident> Consulted { get; init; } = [];
 
+    /// <summary>"Landblock 0xA9B4: 3 EnvCells, 1 building, 12 statics, 40 scenery" (ids in hex, as everywhere), with the faults when there are any.</summary>
+    public override string ToString() =>
+        $"Landblock 0x{Id:X4}: {Count(_envCells.Count, "EnvCell")}, {Count(Buildings.Count, "building")}, {Count(Statics.Count, "static")}, {Scenery.Count} scenery"
+        + (Faults.Count > 0 ? $", {Count(Faults.Count, "fault")}" : "");
+
+    private static string Count(int n, string what) => n == 1 ? $"1 {what}" : $"{n} {what}s";
+
     /// <summary>Land cell (cx, cy), each 0..7.</summary>
     public LandCell GetLandCell(int cx, int cy) => _landCells[cx * LandDefs.CellsPerBlock + cy];
 

@@ -1,4 +1,3 @@
-using Lintel.Authoring;
 using Lintel.Dat.Records;
 using Lintel.Physics;
 using Lintel.Scenarios;
