@@ -15,8 +15,21 @@ public sealed record BodyShape(Sphere[] Spheres, float StepUpHeight, float StepD
     /// <summary>The Setup (0x02……) the shape was read from, which is also what draws the body; 0 when made by hand.</summary>
     public uint SetupId { get; init; }
 
+    /// <summary>
+    /// The shape of the body a Setup record describes: its first two spheres (retail's foot and head; a Setup with none
+    /// gets <see cref="DummySphere"/>), its step-up and step-down heights, height and radius. Retail's human is Setup
+    /// 0x02000001 in client_portal.dat:
+    /// <code>
+    /// var human = BodyShape.FromSetup(source.Portal.ReadRecord&lt;Setup&gt;(0x02000001));
+    /// var body = new PhysicsBody(graph, human);
+    /// </code>
+    /// <c>ReadRecord&lt;Setup&gt;</c> of an id that is not a Setup (0x02……) is an <see cref="ArgumentException"/> naming
+    /// what the id is; one that is not in the dat is a <see cref="Lintel.Dat.Container.DatEntryNotFoundException"/>.
+    /// </summary>
+    /// <exception cref="ArgumentException">A sphere's radius is not positive and finite, or its centre is not finite.</exception>
     public static BodyShape FromSetup(Setup setup)
     {
+        ArgumentNullException.ThrowIfNull(setup);
         var spheres = setup.Spheres.Count == 0
             ? new[] { DummySphere }
             : setup.Spheres.Take(2).Select(s => new Sphere(s.Center, s.Radius)).ToArray();

@@ -5,16 +5,52 @@ using Lintel.World.Cells;
 namespace Lintel.Physics;
 
 /// <summary>A body's committed cell changed: the cell it left, the cell it entered and where it now is.</summary>
-public sealed class CellChangedEventArgs(CellId oldCell, CellId newCell, Position position) : EventArgs
+public sealed class CellChangedEventArgs : EventArgs
 {
-    /// <summary>The cell the body was in (<see cref="CellId.None"/> when it was first placed).</summary>
-    public CellId OldCell { get; } = oldCell;
+    /// <summary>A change the sweep made (a crossing).</summary>
+    public CellChangedEventArgs(CellId oldCell, CellId newCell, Position position)
+        : this(oldCell, newCell, position, CellChangeReason.Crossing)
+    {
+    }
+
+    public CellChangedEventArgs(CellId oldCell, CellId newCell, Position position, CellChangeReason reason)
+    {
+        OldCell = oldCell;
+        NewCell = newCell;
+        Position = position;
+        Reason = reason;
+    }
+
+    /// <summary>The cell the body was in (<see cref="CellId.None"/>, 0x00000000, when it was first placed).</summary>
+    public CellId OldCell { get; }
 
     /// <summary>The cell the body is in now.</summary>
-    public CellId NewCell { get; } = newCell;
+    public CellId NewCell { get; }
 
     /// <summary>The body's committed position, in the new cell's landblock frame.</summary>
-    public Position Position { get; } = position;
+    public Position Position { get; }
+
+    /// <summary>
+    /// What changed the cell: a crossing in the sweep (<see cref="PhysicsBody.Tick"/>), a placement
+    /// (<see cref="PhysicsBody.Place"/>: the first, from <see cref="CellId.None"/>, or a teleport) or a restore.
+    /// A tool that counts crossings counts <see cref="CellChangeReason.Crossing"/> only.
+    /// </summary>
+    public CellChangeReason Reason { get; }
+
+    public override string ToString() => $"{OldCell} → {NewCell} ({Reason.ToString().ToLowerInvariant()})";
+}
+
+/// <summary>Why a body's (or a camera's) cell changed.</summary>
+public enum CellChangeReason
+{
+    /// <summary>The sweep carried it across a portal or a land cell's edge.</summary>
+    Crossing,
+
+    /// <summary><see cref="PhysicsBody.Place"/> resolved it from scratch: a spawn (from <see cref="CellId.None"/>) or a teleport.</summary>
+    Placement,
+
+    /// <summary><see cref="PhysicsBody.Restore"/> set it from a snapshot.</summary>
+    Restore,
 }
 
 /// <summary>Why a placement failed.</summary>
@@ -121,7 +157,11 @@ public sealed class PhysicsBody
     /// <summary>The collision normal of the last tick, if it hit something.</summary>
     public Vector3? LastCollisionNormal { get; private set; }
 
-    /// <summary>Raised when the committed cell changes (and on the first placement, from <see cref="CellId.None"/>).</summary>
+    /// <summary>
+    /// Raised when the committed cell changes: on the first placement too, from <see cref="CellId.None"/>
+    /// (0x00000000) to the body's cell, and on every later placement that lands in another cell.
+    /// <see cref="CellChangedEventArgs.Reason"/> tells a crossing from a placement or a restore.
+    /// </summary>
     public event EventHandler<CellChangedEventArgs>? CellChanged;
 
     /// <summary>Transitions run since creation (one per quantum that moved, plus placements).</summary>
@@ -197,7 +237,7 @@ public sealed class PhysicsBody
             _shadowCells.Add(shadow);
             Shadows?.InsertInOrder(shadow, this);
         }
-        if (old != cell.Id) CellChanged?.Invoke(this, new CellChangedEventArgs(old, cell.Id, Position));
+        if (old != cell.Id) CellChanged?.Invoke(this, new CellChangedEventArgs(old, cell.Id, Position, CellChangeReason.Restore));
     }
 
     private static bool Finite(Vector3 v) => float.IsFinite(v.X) && float.IsFinite(v.Y) && float.IsFinite(v.Z);
@@ -231,7 +271,7 @@ public sealed class PhysicsBody
         if (!t.FindValidPosition() || t.SpherePath.CurCell == null)
             throw new PlacementException($"cannot place a body at {o} in {start.Cell.Id}: the spot is blocked");
         if (!keepVelocity) Velocity = Vector3.Zero;
-        SetPositionInternal(t);
+        SetPositionInternal(t, CellChangeReason.Placement);
     }
 
     /// <summary>
@@ -454,7 +494,7 @@ public sealed class PhysicsBody
     /// the sweep (<c>sphere_path.curr_cell</c>) and is changed only when it differs from the held one. The one
     /// writer of <see cref="Cell"/>.
     /// </summary>
-    internal void SetPositionInternal(Transition t)
+    internal void SetPositionInternal(Transition t, CellChangeReason reason = CellChangeReason.Crossing)
     {
         var path = t.SpherePath;
         var newCell = path.CurCell!;
@@ -476,7 +516,7 @@ public sealed class PhysicsBody
         if (_shadowsDeferred) CapturePendingShadows(t);
         else UpdateShadows(t);
         // Last, once the body's state and shadows are whole: a handler may move other bodies or despawn this one.
-        if (old != newCell.Id) CellChanged?.Invoke(this, new CellChangedEventArgs(old, newCell.Id, Position));
+        if (old != newCell.Id) CellChanged?.Invoke(this, new CellChangedEventArgs(old, newCell.Id, Position, reason));
     }
 
     /// <summary>

@@ -181,6 +181,17 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
     }
 
     [Fact]
+    public void Every_place_resolves_in_the_world_to_its_cell_and_position()
+    {
+        foreach (var place in _w.Manifest.Places)
+        {
+            var resolved = _w.Graph.ResolvePlace(_w.Manifest, place.Name);
+            Assert.Equal(place.CellId, resolved.Cell.Id);
+            Assert.Equal(place.Position, resolved.Position);
+        }
+    }
+
+    [Fact]
     public void The_manifest_names_the_required_places_views_and_scenarios()
     {
         string[] places =

@@ -66,6 +66,14 @@ public class HoltburgTests : IClassFixture<HoltburgWorld>
     }
 
     [Fact]
+    public void EveryImportedPlaceResolvesInTheWorld()
+    {
+        Assert.NotEmpty(_w.Manifest.Places);
+        foreach (var place in _w.Manifest.Places)
+            Assert.Equal(place.CellId, _w.Graph.ResolvePlace(place).Cell.Id);
+    }
+
+    [Fact]
     public void ExactlyOneCellClaimsEachPointExceptWithinThePlaneTolerance()
     {
         var cells = _w.Cells;

@@ -13,7 +13,7 @@ public class LandblockEnvCellLookupTests
 {
     private const ushort Block = 0xA9B4;
 
-    private static EnvCell Cell(uint id)
+    internal static EnvCell Cell(uint id)
     {
         var structure = new CellStructure(0x0D000001, 0, CellBsp.FromDat(new BspNode()), PhysicsBsp.FromDat(new BspNode(), [], new VertexArray()), [], new CellStruct());
         return new EnvCell(new CellId(id), new AFrame(Vector3.Zero, Quaternion.Identity), [], seenOutside: false, structure, [], [], [], 0x0D000001);

@@ -497,11 +497,24 @@ public sealed unsafe class DatFile : IDisposable
     public byte[] ReadBytes(uint id) => ReadBytes(GetEntry(id));
 
     /// <summary>Parses an entry as a typed record; format errors carry this file and the record's file offset.</summary>
+    /// <exception cref="ArgumentException">
+    /// The id names another kind of record in this dat (<c>ReadRecord&lt;Setup&gt;(0x01000001)</c>: a GfxObj, not a Setup),
+    /// so its bytes would be read as the wrong layout.
+    /// </exception>
     public T ReadRecord<T>(uint id)
         where T : IDatRecord<T>
     {
+        var expected = RecordTypeOf<T>.Type;
+        if (expected != DatRecordType.Unknown && DatRecordTypes.Classify(Kind, id) is var actual && actual != expected && actual != DatRecordType.Unknown)
+            throw new ArgumentException($"{Path}: 0x{id:X8} is a {actual} record, not a {expected}", nameof(id));
         var e = GetEntry(id);
         return ParseRecord<T>(e);
+    }
+
+    /// <summary>The record type a typed reader reads, by its name (<see cref="DatRecordType.Unknown"/> for one the classifier has no range for).</summary>
+    private static class RecordTypeOf<T>
+    {
+        public static readonly DatRecordType Type = Enum.TryParse<DatRecordType>(typeof(T).Name, out var type) ? type : DatRecordType.Unknown;
     }
 
     public T ParseRecord<T>(in DatEntry e)

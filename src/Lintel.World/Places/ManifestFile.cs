@@ -12,9 +12,14 @@ internal sealed partial class ManifestFile
     public List<ViewFile> Views { get; set; } = [];
     public List<ManifestScenario> Scenarios { get; set; } = [];
 
-    /// <summary>Names are looked up case-insensitively: two that differ only in case would make one unreachable.</summary>
-    private void CheckUniqueNames(string path)
+    /// <summary>
+    /// Names are looked up case-insensitively: two that differ only in case would make one unreachable. The body's
+    /// Setup must be a Setup id (0x02……): another record read as a Setup is garbage.
+    /// </summary>
+    private void CheckNamesAndSetup(string path)
     {
+        if (CellId.TryParse(BodySetup, out var setup) && setup.Value >> 24 != 0x02)
+            throw new WorldDataException($"{path}: bodySetup {setup} is not a Setup id (0x02……)");
         Check(Places.Select(p => p.Name), "places");
         Check(Views.Select(v => v.Name), "views");
 

@@ -192,7 +192,7 @@ internal sealed partial class ManifestFile
             var sc = Scenarios[i] ?? throw Bad($"scenarios[{i}]", "is null");
             if (string.IsNullOrEmpty(sc.Name)) throw Bad($"scenarios[{i}].name", "is empty");
         }
-        CheckUniqueNames(path);
+        CheckNamesAndSetup(path);
 
         void CheckPoint(float[]? point, string field)
         {
