@@ -133,6 +133,41 @@ public sealed partial class ReadmeTests : IClassFixture<ReadmeWorld>
         Assert.Contains("0 spurious changes", text);
     }
 
+    /// <summary>The README's "Use it as a library" program, word for word: Library/Program.cs, this assembly's entry point.</summary>
+    [Fact]
+    public void TheRootReadmesLibraryExampleIsTheCompiledProgram()
+    {
+        var readme = File.ReadAllText(Path.Combine(AppContext.BaseDirectory, "readmes", "root", "README.md")).Replace("\r\n", "\n");
+        var program = File.ReadAllText(Path.Combine(AppContext.BaseDirectory, "Library", "Program.cs")).Replace("\r\n", "\n").TrimEnd();
+        var blocks = CodeBlock().Matches(readme).Select(m => m.Groups[1].Value.TrimEnd()).ToList();
+        Assert.True(blocks.Contains(program), $"README.md does not show Library/Program.cs word for word:\n{program}");
+        Assert.StartsWith("Program", typeof(ReadmeTests).Assembly.EntryPoint!.DeclaringType!.Name, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void TheLibraryExampleWalksThroughTheCottageDoorAndSeesOutFromTheEyesCell()
+    {
+        var main = typeof(ReadmeTests).Assembly.EntryPoint!;
+        var text = Run(() => main.Invoke(null, [new[] { _w.Host.Directory }]));
+        var lines = text.Split('\n', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries);
+        var door = _w.Host.Manifest.GetPlace("street.cottage-door").CellId;
+        Assert.Equal($"tick 0: 0x00000000 → {door} (Placement)", lines[0]);
+        // Along the street into the next land cell, then through the door: vestibule, main room; each once, by the sweep.
+        var crossings = lines[1..4].Select(l => l[(l.IndexOf(':') + 2)..]).ToArray();
+        Assert.Equal([$"{door} → 0xA9B4000D (Crossing)", "0xA9B4000D → 0xA9B40100 (Crossing)", "0xA9B40100 → 0xA9B40101 (Crossing)"], crossings);
+        Assert.StartsWith("in 0xA9B40101 at", lines[4]);
+        Assert.EndsWith("on the ground: True", lines[4]);
+        // PView from the eye's cell (the main room: the eye, 1.6 m above the foot, is still in it) sees the vestibule
+        // and, through both doors, the landscape.
+        Assert.Equal("from 0xA9B40101: cells 0xA9B40101, 0xA9B40100; landscape drawn through the door", lines[5]);
+        Assert.Equal(6, lines.Length);
+        // What the README says it prints is what it prints (the position line up to its numbers' formatting).
+        var readme = File.ReadAllText(Path.Combine(AppContext.BaseDirectory, "readmes", "root", "README.md"));
+        foreach (var line in lines.Where(l => !l.StartsWith("in ", StringComparison.Ordinal)))
+            Assert.Contains(line + "\n", readme);
+        Assert.Contains("\nin 0xA9B40101 at <", readme);
+    }
+
     private static string Dedent(string block)
     {
         var lines = block.Replace("\r\n", "\n").Split('\n').Where((l, i) => i > 0 || l.Trim().Length > 0).ToList();
