@@ -1,8 +1,7 @@
 // Walks a body from one named place of a world's manifest.json to another, printing each cell change, then renders
-// what the body sees at the end (PView rooted at its physics cell) into a PNG.
+// what the body's eye sees at the end (PView rooted at the eye's cell, carried from the body's) into a PNG.
 // Usage: WalkAndRender <world folder> <from place> <to place> <out.png>
 using System.Numerics;
-using Lintel.Authoring;
 using Lintel.Dat.Records;
 using Lintel.Physics;
 using Lintel.Render;
@@ -21,15 +20,15 @@ try
     using var source = DatWorldSource.Open(args[0]);
     var graph = new CellGraph(source);
     var manifest = WorldManifest.TryLoadFrom(args[0]) ?? throw new WorldDataException($"{args[0]} has no {WorldManifest.FileName}");
-    var from = manifest.FindPlace(args[1]) ?? throw new WorldDataException($"the world has no place '{args[1]}'");
-    var to = manifest.FindPlace(args[2]) ?? throw new WorldDataException($"the world has no place '{args[2]}'");
+    var from = graph.ResolvePlace(manifest, args[1]);
+    var to = graph.ResolvePlace(manifest, args[2]);
 
-    var body = new PhysicsBody(graph, BodyShape.FromSetup(source.Portal.ReadRecord<Setup>(0x02000001)));
+    var body = new PhysicsBody(graph, BodyShape.FromSetup(source.Portal.ReadRecord<Setup>(manifest.BodySetup)));
     int tick = 0;
     body.CellChanged += (_, e) => Console.WriteLine($"tick {tick,5}: {e.OldCell} → {e.NewCell}");
-    body.Place(new Position(from.CellId, from.Point));
+    body.Place(from.Position);
 
-    var route = new RouteFollower(RoutePlanner.Route(graph, body.Position, to.CellId, to.Point), body.Position.Cell);
+    var route = new RouteFollower(RoutePlanner.Route(graph, body.Position, to.Position.Cell, to.Position.Origin), body.Position.Cell);
     var heading = Vector3.UnitY;
     for (; tick < 30 * 120 && route.TryNextVelocity(body, 3, out var walk); tick++)
     {
@@ -38,10 +37,11 @@ try
     }
     Console.WriteLine(route.Arrived ? $"arrived in {body.CellId} after {tick} ticks" : $"stopped in {body.CellId} after {tick} ticks");
 
-    var eye = body.Position.Origin + new Vector3(0, 0, 1.6f);
+    var eye = new ViewerCamera(graph) { PivotOffset = new Vector3(0, 0, 1.6f) };
+    eye.Update(body, new Position(body.Position.Cell, body.Position.Origin + eye.PivotOffset));
     float yaw = MathF.Atan2(heading.X, heading.Y) * 180 / MathF.PI;
-    var camera = new Camera(body.Position.Cell.Landblock, eye, yaw, 0, 70, 4 / 3f);
-    var plan = new PView(graph).BuildFrame(camera, body.CellId);
+    var camera = new Camera(eye.Position.Cell.Landblock, eye.Position.Origin, yaw, 0, 70, 4 / 3f);
+    var plan = new PView(graph).BuildFrame(camera, eye.CellId);
     var frame = new FrameRenderer(graph, new DatAssetSource(source.Portal)).Render(plan, 640, 480);
     PngFile.Write(args[3], frame.Color);
     Console.WriteLine($"{plan.VisibleCells.Count()} cells visible, landscape {(plan.LandscapeDrawn ? "drawn" : "not drawn")}; wrote {args[3]}");

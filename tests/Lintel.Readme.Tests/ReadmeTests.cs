@@ -83,6 +83,7 @@ public sealed partial class ReadmeTests : IClassFixture<ReadmeWorld>
         Assert.Contains("exit to the outside", text);
         Assert.Contains("portal to 0xA9B40101", text);
         Assert.Contains("is in the vestibule: True", text);
+        Assert.Contains("street.cottage-door: LandCell 0xA9B4000C at <", text);
     }
 
     [Fact]

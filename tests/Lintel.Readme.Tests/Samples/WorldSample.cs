@@ -17,6 +17,13 @@ internal static class WorldSample
         Console.WriteLine($"stab list: {string.Join(", ", vestibule.StabList)}; seen outside: {vestibule.SeenOutside}");
         var foot = new System.Numerics.Vector3(30, 97.75f, 27.2f);
         Console.WriteLine($"(30, 97.75, 27.2) is in the vestibule: {vestibule.PointInCell(foot)}");
+
+        var world = WorldManifest.TryLoadFrom(worldDirectory);   // manifest.json: named places, views and scenarios
+        if (world != null)
+        {
+            var door = graph.ResolvePlace(world, "street.cottage-door"); // a WorldDataException if the world lacks it
+            Console.WriteLine($"{door.Name}: {door.Cell} at {door.Position.Origin}");
+        }
         // README:end
     }
 }
