@@ -1,5 +1,4 @@
 using System.Buffers.Binary;
-using System.Numerics;
 using BenchmarkDotNet.Attributes;
 using Lintel.Authoring.Sample;
 using Lintel.Dat.Container;

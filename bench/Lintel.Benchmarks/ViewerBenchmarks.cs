@@ -1,4 +1,3 @@
-using System.Numerics;
 using BenchmarkDotNet.Attributes;
 using Lintel.Samples;
 using Lintel.Viewer;
