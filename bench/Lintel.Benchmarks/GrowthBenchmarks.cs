@@ -5,9 +5,9 @@ using BenchmarkDotNet.Jobs;
 using BenchmarkDotNet.Toolchains.InProcess.Emit;
 using Lintel.Authoring.Synthetic;
 using Lintel.Dat.Container;
+using Lintel.Tools.Survey;
 using Lintel.World;
 using Lintel.World.Sources;
-using Lintel.World.Survey;
 
 namespace Lintel.Benchmarks;
 

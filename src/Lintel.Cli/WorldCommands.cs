@@ -2,9 +2,9 @@ using System.CommandLine;
 using System.Globalization;
 using System.Numerics;
 using Lintel.Authoring.Synthetic;
+using Lintel.Tools.Checks;
 using Lintel.World;
 using Lintel.World.Cells;
-using Lintel.World.Checks;
 using Lintel.World.Sources;
 
 namespace Lintel.Cli;

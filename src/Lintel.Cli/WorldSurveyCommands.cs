@@ -1,7 +1,7 @@
 using System.CommandLine;
 using System.Text;
 using System.Text.Json;
-using Lintel.World.Survey;
+using Lintel.Tools.Survey;
 
 namespace Lintel.Cli;
 

@@ -1,6 +1,6 @@
+using Lintel.Tools.Survey;
 using Lintel.World;
 using Lintel.World.Sources;
-using Lintel.World.Survey;
 using Xunit;
 
 namespace Lintel.Authoring.Tests;

@@ -2,7 +2,7 @@ using System.Numerics;
 using Lintel.Authoring.Sample;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
-using Lintel.World.Checks;
+using Lintel.Tools.Checks;
 using Xunit;
 
 namespace Lintel.Authoring.Tests;

@@ -34,6 +34,7 @@ public sealed partial class ReadmeTests : IClassFixture<ReadmeWorld>
         { "Lintel.Render", "RenderSample.cs" },
         { "Lintel.Authoring", "AuthoringSample.cs" },
         { "Lintel.Scenarios", "ScenariosSample.cs" },
+        { "Lintel.Tools", "ToolsSample.cs" },
     };
 
     [Theory]
@@ -168,6 +169,45 @@ public sealed partial class ReadmeTests : IClassFixture<ReadmeWorld>
             Assert.Contains(line + "\n", readme);
         Assert.Contains("\nin 0xA9B40101 at <", readme);
     }
+
+    [Fact]
+    public void ToolsExampleChecksAndCountsTheSampleWorld()
+    {
+        int findings = -1;
+        var text = Run(() => findings = ToolsSample.Run(_w.Host.Directory));
+        Assert.Equal(0, findings); // the sample world is clean
+        Assert.Contains("0 findings", text);
+        Assert.Matches(@"\d+ landblocks, \d+ EnvCells", text);
+    }
+
+    /// <summary>
+    /// The README's project graph is the projects' references, edge for edge; and no library but the CLI references
+    /// Lintel.Authoring (a viewer or a scenario runner reads a manifest through Lintel.World).
+    /// </summary>
+    [Fact]
+    public void TheReadmesProjectGraphIsTheProjectReferences()
+    {
+        var actual = new SortedSet<string>(StringComparer.Ordinal);
+        foreach (var project in Directory.GetFiles(Path.Combine(AppContext.BaseDirectory, "projects"), "*.csproj", SearchOption.AllDirectories))
+        {
+            string from = Path.GetFileNameWithoutExtension(project).Replace("Lintel.", "", StringComparison.Ordinal);
+            var xml = System.Xml.Linq.XDocument.Load(project);
+            foreach (var reference in xml.Descendants("ProjectReference"))
+            {
+                string to = Path.GetFileNameWithoutExtension(reference.Attribute("Include")!.Value.Replace('\\', '/')).Replace("Lintel.", "", StringComparison.Ordinal);
+                actual.Add($"{from} --> {to}");
+            }
+        }
+        Assert.Contains("Cli --> Authoring", actual);
+        Assert.Equal(["Cli --> Authoring"], actual.Where(e => e.EndsWith("--> Authoring", StringComparison.Ordinal)));
+        var readme = File.ReadAllText(Path.Combine(AppContext.BaseDirectory, "readmes", "root", "README.md")).Replace("\r\n", "\n");
+        var graph = Assert.Single(MermaidBlock().Matches(readme)).Groups[1].Value;
+        var drawn = new SortedSet<string>(graph.Split('\n').Select(l => l.Trim()).Where(l => l.Contains("-->", StringComparison.Ordinal)), StringComparer.Ordinal);
+        Assert.Equal(actual, drawn);
+    }
+
+    [GeneratedRegex(@"```mermaid\n(.*?)```", RegexOptions.Singleline)]
+    private static partial Regex MermaidBlock();
 
     private static string Dedent(string block)
     {

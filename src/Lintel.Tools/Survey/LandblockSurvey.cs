@@ -1,9 +1,11 @@
 using Lintel.Dat;
 using Lintel.Dat.Records;
+using Lintel.World;
 using Lintel.World.Sources;
 using DatEnvCell = Lintel.Dat.Records.EnvCell;
+using LandDefs = Lintel.World.LandDefs;
 
-namespace Lintel.World.Survey;
+namespace Lintel.Tools.Survey;
 
 /// <summary>
 /// What one landblock's records hold, read straight from the cell dat (no geometry is built): its terrain, its

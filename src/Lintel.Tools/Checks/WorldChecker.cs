@@ -3,9 +3,11 @@ using System.Numerics;
 using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
+using Lintel.World.Sources;
 using DatEnvCell = Lintel.Dat.Records.EnvCell;
+using Plane = Lintel.World.Plane;
 
-namespace Lintel.World.Checks;
+namespace Lintel.Tools.Checks;
 
 /// <summary>What kind of problem a <see cref="WorldFinding"/> is.</summary>
 public enum FindingKind
@@ -80,8 +82,8 @@ public static class WorldChecker
             System.IO.Directory.EnumerateFiles(directory).FirstOrDefault(f => string.Equals(Path.GetFileName(f), name, StringComparison.OrdinalIgnoreCase))
             ?? throw new FileNotFoundException($"{directory}: no {name}");
         if (!System.IO.Directory.Exists(directory)) throw new DirectoryNotFoundException($"{directory}: no such folder");
-        using var cell = DatFile.Open(Find(Sources.DatWorldSource.CellDatName));
-        using var portal = DatFile.Open(Find(Sources.DatWorldSource.PortalDatName));
+        using var cell = DatFile.Open(Find(DatWorldSource.CellDatName));
+        using var portal = DatFile.Open(Find(DatWorldSource.PortalDatName));
         var highresPath = System.IO.Directory.EnumerateFiles(directory).FirstOrDefault(f => string.Equals(Path.GetFileName(f), "client_highres.dat", StringComparison.OrdinalIgnoreCase));
         using var highres = highresPath != null ? DatFile.Open(highresPath) : null;
         return Check(cell, portal, highres, options);

@@ -2,8 +2,9 @@ using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
 using Lintel.World.Sources;
+using LandDefs = Lintel.World.LandDefs;
 
-namespace Lintel.World.Survey;
+namespace Lintel.Tools.Survey;
 
 /// <summary>A distribution of counts: total, how many, mean, max, and a histogram in power-of-two buckets.</summary>
 /// <param name="Buckets">Bucket k counts values in [2^(k−1), 2^k) (bucket 0 counts zeros), up to the largest value seen.</param>
