@@ -13,6 +13,13 @@ public readonly record struct Camera(ushort Landblock, Vector3 Eye, float YawDeg
     public const float NearPlane = 0.05f;
     public const float FarPlane = 2000f;
 
+    /// <summary>"Camera { Landblock = 0xA9B4, Eye = …, … }": the landblock in hex, as every id Lintel prints.</summary>
+    private bool PrintMembers(System.Text.StringBuilder builder)
+    {
+        builder.Append(System.Globalization.CultureInfo.InvariantCulture, $"Landblock = 0x{Landblock:X4}, Eye = {Eye}, YawDegrees = {YawDegrees}, PitchDegrees = {PitchDegrees}, FovYDegrees = {FovYDegrees}, Aspect = {Aspect}");
+        return true;
+    }
+
     /// <summary>Unit view direction in the landblock frame.</summary>
     public Vector3 Forward
     {
