@@ -3,7 +3,6 @@
 // from the body's cell up to the eye (not the body's cell: the eye can be past a doorway the feet have not crossed).
 // Usage: WalkAndRender <world folder> <from place> <to place> <out.png>
 using System.Numerics;
-using Lintel.Authoring;
 using Lintel.Dat.Records;
 using Lintel.Physics;
 using Lintel.Render;
@@ -22,18 +21,18 @@ try
     using var source = DatWorldSource.Open(args[0]);
     var graph = new CellGraph(source);
     var manifest = WorldManifest.TryLoadFrom(args[0]) ?? throw new WorldDataException($"{args[0]} has no {WorldManifest.FileName}");
-    var from = manifest.FindPlace(args[1]) ?? throw new WorldDataException($"the world has no place '{args[1]}'");
-    var to = manifest.FindPlace(args[2]) ?? throw new WorldDataException($"the world has no place '{args[2]}'");
+    var from = graph.ResolvePlace(manifest, args[1]);
+    var to = graph.ResolvePlace(manifest, args[2]);
 
-    var body = new PhysicsBody(graph, BodyShape.FromSetup(source.Portal.ReadRecord<Setup>(0x02000001)));
+    var body = new PhysicsBody(graph, BodyShape.FromSetup(source.Portal.ReadRecord<Setup>(manifest.BodySetup)));
     int tick = 0;
     body.CellChanged += (_, e) => Console.WriteLine($"tick {tick,5}: {e.OldCell} → {e.NewCell}");
-    body.Place(new Position(from.CellId, from.Point));
+    body.Place(from.Position);
 
     var eye = new ViewerCamera(graph);
     var eyeOffset = new Vector3(0, 0, 1.6f);
     eye.UpdateFirstPerson(body, eyeOffset);
-    var route = new RouteFollower(RoutePlanner.Route(graph, body.Position, to.CellId, to.Point), body.Position.Cell);
+    var route = new RouteFollower(RoutePlanner.Route(graph, body.Position, to.Position.Cell, to.Position.Origin), body.Position.Cell);
     var heading = Vector3.UnitY;
     for (; tick < 30 * 120 && route.TryNextVelocity(body, 3, out var walk); tick++)
     {

@@ -1,11 +1,10 @@
 using System.CommandLine;
 using System.Globalization;
 using System.Numerics;
-using Lintel.Authoring;
 using Lintel.Authoring.Synthetic;
+using Lintel.Tools.Checks;
 using Lintel.World;
 using Lintel.World.Cells;
-using Lintel.World.Checks;
 using Lintel.World.Sources;
 
 namespace Lintel.Cli;
@@ -96,7 +95,7 @@ internal static class WorldCommands
             var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
             var creatures = new List<uint> { 0x02000001 };
             var manifest = WorldManifest.TryLoadFrom(dir);
-            if (manifest?.BodySetup is { } body && CliIds.TryParse(body, out uint bodyId) && !creatures.Contains(bodyId)) creatures.Add(bodyId);
+            if (manifest?.BodySetup is { } bodyId && !creatures.Contains(bodyId)) creatures.Add(bodyId);
             bool import = manifest?.Import != null;
             var clock = System.Diagnostics.Stopwatch.StartNew();
             var all = CliProgress.Run(console, true, "checking", progress => WorldChecker.Check(dir, new WorldCheckOptions { CreatureSetups = creatures, Progress = progress, Import = import }));

@@ -1,6 +1,5 @@
 using System.Numerics;
 using System.Text.Json.Nodes;
-using Lintel.Authoring;
 using Lintel.Authoring.Import;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
@@ -8,9 +7,9 @@ using Lintel.Physics;
 using Lintel.Render;
 using Lintel.Samples;
 using Lintel.Scenarios;
+using Lintel.Tools.Checks;
 using Lintel.Visibility;
 using Lintel.World;
-using Lintel.World.Checks;
 using Lintel.World.Sources;
 using Xunit;
 using Xunit.Abstractions;
@@ -195,7 +194,7 @@ public class TwoCottagesTests(TwoCottagesWorld w, ITestOutputHelper output) : IC
     public void FromEachStreetTheCottagesInteriorIsDrawnThroughItsOwnDoor(int cottage)
     {
         var v = w.Manifest.FindView("door-from-street" + (cottage == 1 ? "" : ".2"))!;
-        var camera = new Camera(v.CellId.Landblock, new Vector3(v.Eye[0], v.Eye[1], v.Eye[2]), v.Yaw, v.Pitch, v.Fov, 16f / 9);
+        var camera = new Camera(v.CellId.Landblock, v.Eye.Origin, v.Yaw, v.Pitch, v.Fov, 16f / 9);
         var plan = new PView(w.Graph).BuildFrame(camera, v.CellId);
         Assert.True(plan.Root.IsLandCell);
         var drawn = plan.VisibleCells.Where(c => c.IsEnvCell).ToList();

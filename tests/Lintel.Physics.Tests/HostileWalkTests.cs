@@ -1,6 +1,5 @@
 using System.Numerics;
 using System.Text.Json;
-using Lintel.Authoring;
 using Lintel.Samples;
 using Lintel.Scenarios;
 using Lintel.World;

@@ -34,6 +34,7 @@ public sealed partial class ReadmeTests : IClassFixture<ReadmeWorld>
         { "Lintel.Render", "RenderSample.cs" },
         { "Lintel.Authoring", "AuthoringSample.cs" },
         { "Lintel.Scenarios", "ScenariosSample.cs" },
+        { "Lintel.Tools", "ToolsSample.cs" },
     };
 
     [Theory]
@@ -83,6 +84,7 @@ public sealed partial class ReadmeTests : IClassFixture<ReadmeWorld>
         Assert.Contains("exit to the outside", text);
         Assert.Contains("portal to 0xA9B40101", text);
         Assert.Contains("is in the vestibule: True", text);
+        Assert.Contains("street.cottage-door: LandCell 0xA9B4000C at <", text);
     }
 
     [Fact]
@@ -132,6 +134,80 @@ public sealed partial class ReadmeTests : IClassFixture<ReadmeWorld>
         Assert.Contains("→ 0xA9B40100", text);
         Assert.Contains("0 spurious changes", text);
     }
+
+    /// <summary>The README's "Use it as a library" program, word for word: Library/Program.cs, this assembly's entry point.</summary>
+    [Fact]
+    public void TheRootReadmesLibraryExampleIsTheCompiledProgram()
+    {
+        var readme = File.ReadAllText(Path.Combine(AppContext.BaseDirectory, "readmes", "root", "README.md")).Replace("\r\n", "\n");
+        var program = File.ReadAllText(Path.Combine(AppContext.BaseDirectory, "Library", "Program.cs")).Replace("\r\n", "\n").TrimEnd();
+        var blocks = CodeBlock().Matches(readme).Select(m => m.Groups[1].Value.TrimEnd()).ToList();
+        Assert.True(blocks.Contains(program), $"README.md does not show Library/Program.cs word for word:\n{program}");
+        Assert.StartsWith("Program", typeof(ReadmeTests).Assembly.EntryPoint!.DeclaringType!.Name, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void TheLibraryExampleWalksThroughTheCottageDoorAndSeesOutFromTheEyesCell()
+    {
+        var main = typeof(ReadmeTests).Assembly.EntryPoint!;
+        var text = Run(() => main.Invoke(null, [new[] { _w.Host.Directory }]));
+        var lines = text.Split('\n', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries);
+        var door = _w.Host.Manifest.GetPlace("street.cottage-door").CellId;
+        Assert.Equal($"tick 0: 0x00000000 → {door} (Placement)", lines[0]);
+        // Along the street into the next land cell, then through the door: vestibule, main room; each once, by the sweep.
+        var crossings = lines[1..4].Select(l => l[(l.IndexOf(':') + 2)..]).ToArray();
+        Assert.Equal([$"{door} → 0xA9B4000D (Crossing)", "0xA9B4000D → 0xA9B40100 (Crossing)", "0xA9B40100 → 0xA9B40101 (Crossing)"], crossings);
+        Assert.StartsWith("in 0xA9B40101 at", lines[4]);
+        Assert.EndsWith("on the ground: True", lines[4]);
+        // PView from the eye's cell (the main room: the eye, 1.6 m above the foot, is still in it) sees the vestibule
+        // and, through both doors, the landscape.
+        Assert.Equal("from 0xA9B40101: cells 0xA9B40101, 0xA9B40100; landscape drawn through the door", lines[5]);
+        Assert.Equal(6, lines.Length);
+        // What the README says it prints is what it prints (the position line up to its numbers' formatting).
+        var readme = File.ReadAllText(Path.Combine(AppContext.BaseDirectory, "readmes", "root", "README.md"));
+        foreach (var line in lines.Where(l => !l.StartsWith("in ", StringComparison.Ordinal)))
+            Assert.Contains(line + "\n", readme);
+        Assert.Contains("\nin 0xA9B40101 at <", readme);
+    }
+
+    [Fact]
+    public void ToolsExampleChecksAndCountsTheSampleWorld()
+    {
+        int findings = -1;
+        var text = Run(() => findings = ToolsSample.Run(_w.Host.Directory));
+        Assert.Equal(0, findings); // the sample world is clean
+        Assert.Contains("0 findings", text);
+        Assert.Matches(@"\d+ landblocks, \d+ EnvCells", text);
+    }
+
+    /// <summary>
+    /// The README's project graph is the projects' references, edge for edge; and no library but the CLI references
+    /// Lintel.Authoring (a viewer or a scenario runner reads a manifest through Lintel.World).
+    /// </summary>
+    [Fact]
+    public void TheReadmesProjectGraphIsTheProjectReferences()
+    {
+        var actual = new SortedSet<string>(StringComparer.Ordinal);
+        foreach (var project in Directory.GetFiles(Path.Combine(AppContext.BaseDirectory, "projects"), "*.csproj", SearchOption.AllDirectories))
+        {
+            string from = Path.GetFileNameWithoutExtension(project).Replace("Lintel.", "", StringComparison.Ordinal);
+            var xml = System.Xml.Linq.XDocument.Load(project);
+            foreach (var reference in xml.Descendants("ProjectReference"))
+            {
+                string to = Path.GetFileNameWithoutExtension(reference.Attribute("Include")!.Value.Replace('\\', '/')).Replace("Lintel.", "", StringComparison.Ordinal);
+                actual.Add($"{from} --> {to}");
+            }
+        }
+        Assert.Contains("Cli --> Authoring", actual);
+        Assert.Equal(["Cli --> Authoring"], actual.Where(e => e.EndsWith("--> Authoring", StringComparison.Ordinal)));
+        var readme = File.ReadAllText(Path.Combine(AppContext.BaseDirectory, "readmes", "root", "README.md")).Replace("\r\n", "\n");
+        var graph = Assert.Single(MermaidBlock().Matches(readme)).Groups[1].Value;
+        var drawn = new SortedSet<string>(graph.Split('\n').Select(l => l.Trim()).Where(l => l.Contains("-->", StringComparison.Ordinal)), StringComparer.Ordinal);
+        Assert.Equal(actual, drawn);
+    }
+
+    [GeneratedRegex(@"```mermaid\n(.*?)```", RegexOptions.Singleline)]
+    private static partial Regex MermaidBlock();
 
     private static string Dedent(string block)
     {

@@ -1,6 +1,6 @@
 using Lintel.Authoring;
+using Lintel.Tools.Checks;
 using Lintel.World;
-using Lintel.World.Checks;
 using Lintel.World.Sources;
 
 namespace Lintel.Samples;

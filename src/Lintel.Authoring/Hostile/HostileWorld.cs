@@ -90,7 +90,7 @@ public static class HostileWorld
         portal.AddRange(SampleScenery.Records());
         foreach (var b in buildings) portal.AddRange(b.PortalRecords);
 
-        var manifest = new WorldManifest { Name = "Lintel hostile world", BodySetup = $"0x{SampleIds.BodySetup:X8}" };
+        var manifest = new WorldManifest { Name = "Lintel hostile world", BodySetup = SampleIds.BodySetup };
         foreach (var b in buildings) Places(manifest, b);
         Views(manifest, houseBuilt, towerBuilt);
         return new Content(cellRecords, portal, manifest, buildings);
@@ -371,7 +371,7 @@ public static class HostileWorld
             var eye = frame.LocalToGlobal(local + new Vector3(0, 0, 1.6f));
             float yaw = Normalize(yawLocal - Yaw(b.Design.Frame));
             uint id = cell == "street" ? LandCell(eye) : b.Design.CellId(b.Design.Cell(cell));
-            m.Views.Add(new ManifestView { Name = name, Cell = Hex(id), Eye = Round(eye), Yaw = MathF.Round(yaw, 2), Pitch = pitch, Fov = 70, Description = description });
+            m.Views.Add(new ManifestView { Name = name, Eye = new Position(new CellId(id), Round(eye)), Yaw = MathF.Round(yaw, 2), Pitch = pitch, Fov = 70, Description = description });
         }
         View("house-south-door-from-street", house, "street", new Vector3(4, -4, 0), 0, -4, "on the street looking north at the house's leaning pointed-arch door and into the hall");
         View("house-hall-to-slab", house, "hall", new Vector3(1.4f, 3, 0), 0, 0, "in the hall looking north through the 0.2 m doorway slab into the back room");
@@ -444,13 +444,13 @@ public static class HostileWorld
 
     // Heights round up to the millimetre: a foot rounded down would start its sphere inside the floor or ramp under it.
     private static ManifestPlace Place(string name, uint cell, Vector3 foot, string description) =>
-        new() { Name = name, Cell = Hex(cell), Position = [MathF.Round(foot.X, 3), MathF.Round(foot.Y, 3), MathF.Ceiling(foot.Z * 1000) / 1000], Description = description };
+        new() { Name = name, Position = new Position(new CellId(cell), new Vector3(MathF.Round(foot.X, 3), MathF.Round(foot.Y, 3), MathF.Ceiling(foot.Z * 1000) / 1000)), Description = description };
 
     private static uint LandCell(Vector3 p) => CellId.LandCell(Landblock >> 8, Landblock & 0xFF, (int)(p.X / 24), (int)(p.Y / 24)).Value;
 
     private static string Hex(uint id) => $"0x{id:X8}";
 
-    private static float[] Round(Vector3 v) => [MathF.Round(v.X, 3), MathF.Round(v.Y, 3), MathF.Round(v.Z, 3)];
+    private static Vector3 Round(Vector3 v) => new(MathF.Round(v.X, 3), MathF.Round(v.Y, 3), MathF.Round(v.Z, 3));
 
     private static float Yaw(Frame f)
     {
