@@ -59,6 +59,7 @@ public static class LintelCli
         bench.Subcommands.Add(WalkCommands.BenchCrowd(console));
         bench.Subcommands.Add(ViewCommands.BenchPView(console));
         bench.Subcommands.Add(StreamBench.Create(console));
+        bench.Subcommands.Add(DatBench.Create(console));
         root.Subcommands.Add(bench);
         root.Subcommands.Add(ClusterCommands.Create(console));
         return root;

@@ -83,6 +83,14 @@ public sealed unsafe class DatFile : IDisposable
         return new ReadOnlySpan<byte>(_base + offset, length);
     }
 
+    /// <summary>The little-endian u32 at an offset the caller has checked is inside the file, read under a lease it holds.</summary>
+    internal uint UInt32Leased(long offset)
+    {
+        if (offset < 0 || offset + 4 > Length)
+            throw new DatFormatException($"4 bytes at offset 0x{offset:X} inside a file of {Length} bytes", Path, fileOffset: offset);
+        return BinaryPrimitives.ReadUInt32LittleEndian(new ReadOnlySpan<byte>(_base + offset, 4));
+    }
+
     /// <summary>
     /// A reference on the map for the length of a read: throws <see cref="ObjectDisposedException"/> once the file is
     /// disposed, and keeps the view mapped while held, however another thread disposes it meanwhile.
@@ -363,34 +371,86 @@ public sealed unsafe class DatFile : IDisposable
     }
 
     // ---- payloads ----
+    // A read never copies what it can read in place: a payload stored uncompressed in one block is parsed straight from
+    // the map; one spread over several blocks is gathered into a pooled buffer (its blocks are not adjacent in the file,
+    // each starts with the next block's offset); a compressed one is inflated into a pooled buffer, from the map when its
+    // stored bytes sit in one block. Every read holds one lease on the map from start to end.
 
     /// <summary>Copies a stored chain of <paramref name="size"/> bytes starting at <paramref name="offset"/>.</summary>
     internal void ReadChain(uint offset, int size, Span<byte> destination, uint? id)
     {
         using var map = Map();
-        int bs = Header.BlockSize, payload = bs - 4, copied = 0;
+        ReadChainLeased(offset, size, destination, id);
+    }
+
+    /// <summary>The longest chain whose blocks are checked for a loop on the stack; longer ones use a pooled list.</summary>
+    private const int StackChainBlocks = 64;
+
+    /// <summary><see cref="ReadChain"/> for a caller that holds the lease. Allocates nothing, whatever the chain's length.</summary>
+    private void ReadChainLeased(uint offset, int size, Span<byte> destination, uint? id)
+    {
+        int payload = Header.BlockSize - 4, copied = 0;
         long pos = offset;
-        // A chain that revisits a block loops. Short chains (the common case) check a stack list; long ones a set.
+        // A chain that revisits a block loops. A short chain (the common case) checks each block against those before it;
+        // a long one lists its blocks in a pooled array and looks for a repeat once, sorted, at the end.
         int blocks = Math.Max(1, (size + payload - 1) / payload);
-        Span<uint> seenSmall = stackalloc uint[Math.Min(blocks, 32)];
-        HashSet<long>? seenLarge = blocks > 32 ? new HashSet<long>() : null;
-        for (int index = 0; ; index++)
+        bool small = blocks <= StackChainBlocks;
+        Span<uint> seenSmall = stackalloc uint[small ? blocks : 0];
+        uint[]? rented = small ? null : ArrayPool<uint>.Shared.Rent(blocks);
+        try
         {
-            if (seenLarge != null ? !seenLarge.Add(pos) : seenSmall[..index].Contains((uint)pos))
-                throw new DatFormatException($"a block chain that ends, but block 0x{pos:X} is visited twice (the chain loops)", Path, id, pos);
-            if (seenLarge == null) seenSmall[index] = (uint)pos;
-            if (pos < DatHeader.ByteSize || pos + 4 > Length)
-                throw new DatFormatException($"a block inside the file after {copied} of {size} bytes, found offset 0x{pos:X}", Path, id, pos);
-            int take = Math.Min(payload, size - copied);
-            if (pos + 4 + take > Length)
-                throw new DatFormatException($"{take} bytes of block data at 0x{pos + 4:X}, past the end of the file ({Length} bytes)", Path, id, pos);
-            new ReadOnlySpan<byte>(_base + pos + 4, take).CopyTo(destination[copied..]);
-            copied += take;
-            if (copied >= size) return;
-            uint next = BinaryPrimitives.ReadUInt32LittleEndian(new ReadOnlySpan<byte>(_base + pos, 4));
-            if (next == 0)
-                throw new DatFormatException($"a next block after {copied} of {size} bytes, but the chain ends (next = 0)", Path, id, pos);
-            pos = next;
+            for (int index = 0; ; index++)
+            {
+                if (small && seenSmall[..index].Contains((uint)pos))
+                    throw new DatFormatException($"a block chain that ends, but block 0x{pos:X} is visited twice (the chain loops)", Path, id, pos);
+                if (pos < DatHeader.ByteSize || pos + 4 > Length)
+                    throw new DatFormatException($"a block inside the file after {copied} of {size} bytes, found offset 0x{pos:X}", Path, id, pos);
+                if (small) seenSmall[index] = (uint)pos;
+                else rented![index] = (uint)pos;
+                int take = Math.Min(payload, size - copied);
+                if (pos + 4 + take > Length)
+                    throw new DatFormatException($"{take} bytes of block data at 0x{pos + 4:X}, past the end of the file ({Length} bytes)", Path, id, pos);
+                new ReadOnlySpan<byte>(_base + pos + 4, take).CopyTo(destination[copied..]);
+                copied += take;
+                if (copied >= size)
+                {
+                    if (!small) CheckNoRepeat(rented.AsSpan(0, index + 1), id);
+                    return;
+                }
+                uint next = BinaryPrimitives.ReadUInt32LittleEndian(new ReadOnlySpan<byte>(_base + pos, 4));
+                if (next == 0)
+                    throw new DatFormatException($"a next block after {copied} of {size} bytes, but the chain ends (next = 0)", Path, id, pos);
+                pos = next;
+            }
+        }
+        finally
+        {
+            if (rented != null) ArrayPool<uint>.Shared.Return(rented);
+        }
+    }
+
+    /// <summary>A long chain's blocks, in chain order: throws naming the first block visited twice, if any.</summary>
+    private void CheckNoRepeat(Span<uint> chain, uint? id)
+    {
+        var sorted = ArrayPool<uint>.Shared.Rent(chain.Length);
+        try
+        {
+            chain.CopyTo(sorted);
+            var s = sorted.AsSpan(0, chain.Length);
+            s.Sort();
+            for (int i = 1; i < s.Length; i++)
+            {
+                if (s[i] != s[i - 1]) continue;
+                // A repeat (rare: a damaged file): name the first block the walk came back to, as a short chain does.
+                var seen = new HashSet<uint>();
+                foreach (uint pos in chain)
+                    if (!seen.Add(pos))
+                        throw new DatFormatException($"a block chain that ends, but block 0x{pos:X} is visited twice (the chain loops)", Path, id, pos);
+            }
+        }
+        finally
+        {
+            ArrayPool<uint>.Shared.Return(sorted);
         }
     }
 
@@ -404,17 +464,27 @@ public sealed unsafe class DatFile : IDisposable
     /// <summary>The payload length after decompression.</summary>
     public int GetPayloadLength(in DatEntry e)
     {
+        using var map = Map();
+        return PayloadLengthLeased(e);
+    }
+
+    private int PayloadLengthLeased(in DatEntry e)
+    {
         CheckStoredSize(e);
         if (!e.IsCompressed) return (int)e.Size;
         if (e.Size < 4)
             throw new DatFormatException($"a compressed entry of at least 4 bytes, found {e.Size}", Path, e.Id, e.Offset);
         Span<byte> len = stackalloc byte[4];
-        ReadChain(e.Offset, 4, len, e.Id);
+        ReadChainLeased(e.Offset, 4, len, e.Id);
         uint n = BinaryPrimitives.ReadUInt32LittleEndian(len);
         if (n > MaxUncompressedSize || n > (e.Size - 4L) * 1032 + 64)
             throw new DatFormatException($"a plausible uncompressed length for {e.Size} compressed bytes, found {n}", Path, e.Id, e.Offset + 4);
         return (int)n;
     }
+
+    /// <summary>Whether the entry's stored bytes (compressed or not) sit in its first block, so they can be read in place.</summary>
+    private bool StoredInOneBlock(in DatEntry e) =>
+        e.Size <= Header.BlockPayload && e.Offset >= DatHeader.ByteSize && e.Offset + 4L + e.Size <= Length;
 
     /// <summary>
     /// The payload as a span into the map, without copying, when it is stored uncompressed in a single block.
@@ -423,7 +493,7 @@ public sealed unsafe class DatFile : IDisposable
     {
         using var map = Map();
         CheckStoredSize(e);
-        if (!e.IsCompressed && e.Size <= Header.BlockPayload && e.Offset >= DatHeader.ByteSize && e.Offset + 4L + e.Size <= Length)
+        if (!e.IsCompressed && StoredInOneBlock(e))
         {
             payload = new ReadOnlySpan<byte>(_base + e.Offset + 4, (int)e.Size);
             return true;
@@ -435,24 +505,62 @@ public sealed unsafe class DatFile : IDisposable
     /// <summary>Copies (and inflates) an entry's payload into <paramref name="destination"/>; returns its length.</summary>
     public int ReadPayload(in DatEntry e, Span<byte> destination)
     {
-        int length = GetPayloadLength(e);
+        using var map = Map();
+        int length = PayloadLengthLeased(e);
         if (destination.Length < length)
             throw new ArgumentException($"destination holds {destination.Length} bytes; the payload of 0x{e.Id:X8} needs {length}", nameof(destination));
+        CopyPayloadLeased(e, destination[..length]);
+        return length;
+    }
+
+    /// <summary>Gathers or inflates the payload into <paramref name="destination"/>, exactly its length (lease held).</summary>
+    private void CopyPayloadLeased(in DatEntry e, Span<byte> destination)
+    {
         if (!e.IsCompressed)
         {
-            ReadChain(e.Offset, length, destination, e.Id);
-            return length;
+            ReadChainLeased(e.Offset, destination.Length, destination, e.Id);
+            return;
+        }
+        if (StoredInOneBlock(e))
+        {
+            Inflate(new ReadOnlySpan<byte>(_base + e.Offset + 8, (int)e.Size - 4), destination, e);
+            return;
         }
         byte[] stored = ArrayPool<byte>.Shared.Rent((int)e.Size);
         try
         {
-            ReadChain(e.Offset, (int)e.Size, stored, e.Id);
-            Inflate(stored.AsSpan(4, (int)e.Size - 4), destination[..length], e);
-            return length;
+            ReadChainLeased(e.Offset, (int)e.Size, stored, e.Id);
+            Inflate(stored.AsSpan(4, (int)e.Size - 4), destination, e);
         }
         finally
         {
             ArrayPool<byte>.Shared.Return(stored);
+        }
+    }
+
+    /// <summary>
+    /// Runs <paramref name="read"/> over the entry's payload without copying it to the managed heap: the mapped bytes
+    /// when it is stored uncompressed in one block, else a pooled buffer the chain is gathered (or inflated) into. The
+    /// span is valid only during the call (the map is held for its length, the buffer returned after it); what
+    /// <paramref name="read"/> returns must not hold it. Allocates nothing but what <paramref name="read"/> does.
+    /// </summary>
+    public TResult ReadPayload<TState, TResult>(in DatEntry e, TState state, DatPayloadReader<TState, TResult> read)
+    {
+        ArgumentNullException.ThrowIfNull(read);
+        using var map = Map();
+        CheckStoredSize(e);
+        if (!e.IsCompressed && StoredInOneBlock(e))
+            return read(new ReadOnlySpan<byte>(_base + e.Offset + 4, (int)e.Size), state, e);
+        int length = PayloadLengthLeased(e);
+        byte[] rented = ArrayPool<byte>.Shared.Rent(length);
+        try
+        {
+            CopyPayloadLeased(e, rented.AsSpan(0, length));
+            return read(rented.AsSpan(0, length), state, e);
+        }
+        finally
+        {
+            ArrayPool<byte>.Shared.Return(rented);
         }
     }
 
@@ -489,8 +597,9 @@ public sealed unsafe class DatFile : IDisposable
     /// <summary>The payload of an entry as a new array (inflated if compressed).</summary>
     public byte[] ReadBytes(in DatEntry e)
     {
-        var buffer = new byte[GetPayloadLength(e)];
-        ReadPayload(e, buffer);
+        using var map = Map();
+        var buffer = new byte[PayloadLengthLeased(e)];
+        CopyPayloadLeased(e, buffer);
         return buffer;
     }
 
@@ -504,23 +613,9 @@ public sealed unsafe class DatFile : IDisposable
         return ParseRecord<T>(e);
     }
 
+    /// <summary>Parses an entry as a typed record, from the mapped bytes (or a pooled buffer: see <see cref="ReadPayload{TState, TResult}"/>).</summary>
     public T ParseRecord<T>(in DatEntry e)
-        where T : IDatRecord<T>
-    {
-        using (var map = Map()) // the span is read inside the lease
-            if (TryGetContiguousPayload(e, out var span)) return Parse<T>(span, e);
-        int length = GetPayloadLength(e);
-        byte[] rented = ArrayPool<byte>.Shared.Rent(length);
-        try
-        {
-            ReadPayload(e, rented);
-            return Parse<T>(rented.AsSpan(0, length), e);
-        }
-        finally
-        {
-            ArrayPool<byte>.Shared.Return(rented);
-        }
-    }
+        where T : IDatRecord<T> => ReadPayload(e, this, static (payload, dat, in entry) => dat.Parse<T>(payload, entry));
 
     private T Parse<T>(ReadOnlySpan<byte> payload, in DatEntry e)
         where T : IDatRecord<T>
@@ -570,3 +665,8 @@ public sealed unsafe class DatFile : IDisposable
         _map.Dispose();
     }
 }
+
+/// <summary>
+/// Reads an entry's payload, handed over as a span that is valid only during the call (<see cref="DatFile.ReadPayload{TState, TResult}"/>).
+/// </summary>
+public delegate TResult DatPayloadReader<in TState, out TResult>(ReadOnlySpan<byte> payload, TState state, in DatEntry entry);

@@ -1,4 +1,3 @@
-using System.Buffers.Binary;
 using Lintel.Dat.Records;
 
 namespace Lintel.Dat.Container;
@@ -50,49 +49,52 @@ public static class DatVerifier
         int bs = h.BlockSize;
         long blockCount = (dat.Length + bs - 1) / bs;
         var owner = new int[blockCount]; // 0 = free, otherwise 1 + index of the chain that uses the block
-        var chainNames = new List<string>();
+        // Each chain is named (for a message) only when a problem names it: an entry's id or a directory node's offset.
+        var chains = new List<(bool Node, uint Key)>();
+        static string ChainName((bool Node, uint Key) c) => c.Node ? $"directory node 0x{c.Key:X}" : $"entry 0x{c.Key:X8}";
         var entries = new List<DatEntry>();
 
-        void WalkChain(uint offset, long size, uint? id, string name)
+        void WalkChain(uint offset, long size, uint? id)
         {
-            int chain = chainNames.Count + 1;
-            chainNames.Add(name);
+            int chain = chains.Count + 1;
+            var self = id is uint entryId ? (false, entryId) : (true, offset);
+            chains.Add(self);
             long pos = offset, left = size;
             int per = bs - 4;
             while (true)
             {
                 if (pos < DatHeader.ByteSize || pos + 4 > dat.Length)
                 {
-                    Add(id, pos, $"{name}: block offset 0x{pos:X} is outside the file");
+                    Add(id, pos, $"{ChainName(self)}: block offset 0x{pos:X} is outside the file");
                     return;
                 }
                 long block = pos / bs;
                 if (pos % bs != h.FirstBlockOffset % bs)
-                    Add(id, pos, $"{name}: block offset 0x{pos:X} is not on a block boundary");
+                    Add(id, pos, $"{ChainName(self)}: block offset 0x{pos:X} is not on a block boundary");
                 if (owner[block] == chain)
                 {
-                    Add(id, pos, $"{name}: chain loops back to block 0x{pos:X}");
+                    Add(id, pos, $"{ChainName(self)}: chain loops back to block 0x{pos:X}");
                     return;
                 }
                 if (owner[block] != 0)
-                    Add(id, pos, $"{name}: block 0x{pos:X} is also used by {chainNames[owner[block] - 1]}");
+                    Add(id, pos, $"{ChainName(self)}: block 0x{pos:X} is also used by {ChainName(chains[owner[block] - 1])}");
                 owner[block] = chain;
-                uint next = BinaryPrimitives.ReadUInt32LittleEndian(dat.RawSpan(pos, 4));
+                uint next = dat.UInt32Leased(pos); // inside the file: checked above
                 long take = Math.Min(per, left);
                 if (pos + 4 + take > dat.Length)
                 {
-                    Add(id, pos, $"{name}: block data runs past the end of the file");
+                    Add(id, pos, $"{ChainName(self)}: block data runs past the end of the file");
                     return;
                 }
                 left -= take;
                 if (left <= 0)
                 {
-                    if (next != 0) Add(id, pos, $"{name}: last block has next = 0x{next:X}, expected 0");
+                    if (next != 0) Add(id, pos, $"{ChainName(self)}: last block has next = 0x{next:X}, expected 0");
                     return;
                 }
                 if (next == 0)
                 {
-                    Add(id, pos, $"{name}: chain ends with {left} of {size} bytes unread");
+                    Add(id, pos, $"{ChainName(self)}: chain ends with {left} of {size} bytes unread");
                     return;
                 }
                 pos = next;
@@ -119,7 +121,7 @@ public static class DatVerifier
                 Add(null, offset, $"directory node 0x{offset:X}: deeper than {DatFile.MaxTreeDepth} levels");
                 continue;
             }
-            WalkChain(offset, DirectoryNode.ByteSize, null, $"directory node 0x{offset:X}");
+            WalkChain(offset, DirectoryNode.ByteSize, null);
             DirectoryNode node;
             try
             {
@@ -160,7 +162,7 @@ public static class DatVerifier
                 Add(e.Id, e.Offset, $"entry size {e.Size} is larger than the file");
                 continue;
             }
-            WalkChain(e.Offset, e.Size, e.Id, $"entry 0x{e.Id:X8}");
+            WalkChain(e.Offset, e.Size, e.Id);
             var type = DatRecordTypes.Classify(dat.Kind, e.Id);
             if (!DatRecordTypes.IsTyped(type))
             {

@@ -104,21 +104,25 @@ public static class DatRecordTypes
     /// <summary>Reads and parses an entry of a dat, with file context on errors; null for untyped records.</summary>
     public static IDatRecord? Read(DatFile dat, uint id) => Read(dat, dat.GetEntry(id));
 
-    /// <summary>Parses the entry's payload as its typed record (no directory lookup); null for untyped records.</summary>
+    /// <summary>
+    /// Parses the entry's payload as its typed record (no directory lookup), from the mapped bytes or a pooled buffer,
+    /// never a copy of its own; null for untyped records.
+    /// </summary>
     public static IDatRecord? Read(DatFile dat, DatEntry entry)
     {
-        uint id = entry.Id;
-        var type = Classify(dat.Kind, id);
+        var type = Classify(dat.Kind, entry.Id);
         if (!IsTyped(type)) return null;
-        var payload = dat.ReadBytes(entry);
-        try
+        return dat.ReadPayload(entry, (dat, type), static (payload, state, in entry) =>
         {
-            return Parse(type, payload, id);
-        }
-        catch (DatFormatException ex)
-        {
-            throw dat.InContext(ex, entry);
-        }
+            try
+            {
+                return Parse(state.type, payload, entry.Id);
+            }
+            catch (DatFormatException ex)
+            {
+                throw state.dat.InContext(ex, entry);
+            }
+        });
     }
 
     /// <summary>Parses a record type name ("GfxObj", "envcell", case-insensitive).</summary>

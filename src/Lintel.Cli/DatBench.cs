@@ -1,0 +1,136 @@
+using System.CommandLine;
+using System.Diagnostics;
+using Lintel.Dat.Container;
+using Lintel.Dat.Records;
+
+namespace Lintel.Cli;
+
+/// <summary>
+/// `lintel bench dat`: every typed record of a world's cell and portal dats read, pass after pass, the way a loader reads
+/// them — through <see cref="DatFile.ParseRecord{T}"/> for its type ("typed"), and through
+/// <see cref="DatRecordTypes.Read(DatFile, DatEntry)"/>, the reader `dat verify` and `dat show` use ("generic").
+/// Records per second (wall and CPU), payload MB per second and bytes allocated per record (exact, whatever the load).
+/// </summary>
+internal static class DatBench
+{
+    public static Command Create(CliConsole console)
+    {
+        var world = WorldCommands.WorldOption();
+        var passes = new Option<int>("--passes") { Description = "Measured passes over each dat and mode, 1..1000, after one warm-up pass (default 5; the median is reported).", DefaultValueFactory = _ => 5 }.Within(1, 1000);
+        var json = WorldCommands.JsonOption();
+        var cmd = new Command("dat", "Read every typed record of the world's cell and portal dats: records per second and bytes allocated per record, typed and through the generic reader.") { world, passes, json };
+        cmd.SetAction(p => LintelCli.Guard(console, () =>
+        {
+            var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
+            int n = p.GetValue(passes);
+            var results = new List<DatResult>();
+            foreach (var name in new[] { "client_cell_1.dat", "client_portal.dat" })
+            {
+                var path = Path.Combine(dir, name);
+                if (!File.Exists(path)) throw new FileNotFoundException($"{CliRules.Quote(path)}: no such file (a world folder holds {name})");
+                using var dat = DatFile.Open(path);
+                results.Add(Measure(dat, n));
+            }
+            var report = new Report(dir, n, Environment.ProcessorCount, Environment.Version.ToString(), results);
+            if (p.GetValue(json)) CliJson.Write(console.Out, report);
+            else
+            {
+                var o = console.Out;
+                o.WriteLine($"{dir}: typed read-all, median of {n} pass{(n == 1 ? "" : "es")} after a warm-up (.NET {report.Runtime}, {report.Cores} cores)");
+                foreach (var d in results)
+                {
+                    o.WriteLine($"{d.File,-18} {d.Records:N0} typed records, {d.PayloadBytes / 1e6:F1} MB of payload ({d.Entries:N0} entries)");
+                    foreach (var m in d.Modes)
+                        o.WriteLine($"  {m.Mode,-8} {m.RecordsPerSecond,12:N0} records/s ({m.RecordsPerCpuSecond:N0} per CPU second), {m.MegabytesPerSecond,7:F1} MB/s, {m.BytesPerRecord,9:N1} B allocated per record");
+                }
+            }
+            return 0;
+        }));
+        return cmd;
+    }
+
+    internal sealed record Report(string World, int Passes, int Cores, string Runtime, IReadOnlyList<DatResult> Dats);
+
+    internal sealed record DatResult(string File, string Kind, int Entries, int Records, long PayloadBytes, IReadOnlyList<ModeResult> Modes);
+
+    /// <summary>One way of reading: the median pass (wall and CPU), and the allocation of all measured passes per record.</summary>
+    internal sealed record ModeResult(string Mode, double MedianSeconds, double MedianCpuSeconds, double RecordsPerSecond, double RecordsPerCpuSecond, double MegabytesPerSecond, double BytesPerRecord, long Checksum);
+
+    private static DatResult Measure(DatFile dat, int passes)
+    {
+        // The entries are listed once: the passes measure the reads, not the directory walk.
+        var entries = dat.Entries().Where(e => DatRecordTypes.IsTyped(DatRecordTypes.Classify(dat.Kind, e.Id))).ToArray();
+        long payload = 0;
+        foreach (var e in entries) payload += dat.GetPayloadLength(e);
+        var modes = new List<ModeResult>
+        {
+            Run("typed", dat, entries, payload, passes, ReadTyped),
+            Run("generic", dat, entries, payload, passes, ReadGeneric),
+        };
+        return new DatResult(Path.GetFileName(dat.Path), dat.Kind.ToString(), dat.Count, entries.Length, payload, modes);
+    }
+
+    private static ModeResult Run(string mode, DatFile dat, DatEntry[] entries, long payload, int passes, Func<DatFile, DatEntry[], long> pass)
+    {
+        long checksum = pass(dat, entries); // warm-up: the JIT, the page cache and the mapped pages
+        var seconds = new double[passes];
+        var cpu = new double[passes];
+        long allocated = 0;
+        for (int i = 0; i < passes; i++)
+        {
+            var cpu0 = Process.GetCurrentProcess().TotalProcessorTime;
+            long bytes0 = GC.GetAllocatedBytesForCurrentThread();
+            long t0 = Stopwatch.GetTimestamp();
+            long sum = pass(dat, entries);
+            seconds[i] = Stopwatch.GetElapsedTime(t0).TotalSeconds;
+            allocated += GC.GetAllocatedBytesForCurrentThread() - bytes0;
+            cpu[i] = (Process.GetCurrentProcess().TotalProcessorTime - cpu0).TotalSeconds;
+            if (sum != checksum) throw new InvalidOperationException($"{dat.Path}: pass {i + 1} read different records ({sum} against {checksum})");
+        }
+        double wall = Median(seconds), cpuMedian = Median(cpu);
+        int records = Math.Max(1, entries.Length);
+        return new ModeResult(mode, wall, cpuMedian, records / wall, cpuMedian > 0 ? records / cpuMedian : double.PositiveInfinity, payload / 1e6 / wall,
+            allocated / (double)records / passes, checksum);
+    }
+
+    private static double Median(double[] values)
+    {
+        var sorted = values.Order().ToArray();
+        return sorted.Length % 2 == 1 ? sorted[sorted.Length / 2] : (sorted[sorted.Length / 2 - 1] + sorted[sorted.Length / 2]) / 2;
+    }
+
+    /// <summary>Every record through its own type's reader; the checksum sums the records' ids (so no read is skipped).</summary>
+    private static long ReadTyped(DatFile dat, DatEntry[] entries)
+    {
+        long sum = 0;
+        foreach (var e in entries)
+        {
+            IDatRecord record = DatRecordTypes.Classify(dat.Kind, e.Id) switch
+            {
+                DatRecordType.Iteration => dat.ParseRecord<DatIteration>(e),
+                DatRecordType.LandBlock => dat.ParseRecord<LandBlock>(e),
+                DatRecordType.LandBlockInfo => dat.ParseRecord<LandBlockInfo>(e),
+                DatRecordType.EnvCell => dat.ParseRecord<EnvCell>(e),
+                DatRecordType.GfxObj => dat.ParseRecord<GfxObj>(e),
+                DatRecordType.Setup => dat.ParseRecord<Setup>(e),
+                DatRecordType.Palette => dat.ParseRecord<Palette>(e),
+                DatRecordType.SurfaceTexture or DatRecordType.RenderTexture => dat.ParseRecord<SurfaceTexture>(e),
+                DatRecordType.RenderSurface => dat.ParseRecord<RenderSurface>(e),
+                DatRecordType.Surface => dat.ParseRecord<Surface>(e),
+                DatRecordType.Environment => dat.ParseRecord<EnvironmentRecord>(e),
+                DatRecordType.Scene => dat.ParseRecord<Scene>(e),
+                DatRecordType.Region => dat.ParseRecord<Region>(e),
+                var t => throw new InvalidOperationException($"0x{e.Id:X8}: no typed reader for {t}"),
+            };
+            sum += record.Id;
+        }
+        return sum;
+    }
+
+    private static long ReadGeneric(DatFile dat, DatEntry[] entries)
+    {
+        long sum = 0;
+        foreach (var e in entries) sum += DatRecordTypes.Read(dat, e)!.Id;
+        return sum;
+    }
+}
