@@ -267,9 +267,9 @@ internal ref struct DatTransfer
         if (_writer is null)
         {
             count = _reader.CheckCount(count, 2, what);
-            var s = _reader.ReadBytes(2 * count, what);
             var read = new List<ushort>(count);
-            for (int i = 0; i < count; i++) read.Add(BinaryPrimitives.ReadUInt16LittleEndian(s.Slice(2 * i)));
+            CollectionsMarshal.SetCount(read, count);
+            ReadLittleEndian(_reader.ReadBytes(2 * count, what), CollectionsMarshal.AsSpan(read));
             return read;
         }
         if (list != null)
@@ -283,9 +283,9 @@ internal ref struct DatTransfer
         if (_writer is null)
         {
             count = _reader.CheckCount(count, 4, what);
-            var s = _reader.ReadBytes(4 * count, what);
             var read = new List<uint>(count);
-            for (int i = 0; i < count; i++) read.Add(BinaryPrimitives.ReadUInt32LittleEndian(s.Slice(4 * i)));
+            CollectionsMarshal.SetCount(read, count);
+            ReadLittleEndian(_reader.ReadBytes(4 * count, what), CollectionsMarshal.AsSpan(read));
             return read;
         }
         if (list != null)
@@ -296,7 +296,14 @@ internal ref struct DatTransfer
     /// <summary>Bytes as a list, read in one block.</summary>
     public List<byte> U8s(List<byte>? list, int count, string what)
     {
-        if (_writer is null) return [.. _reader.ReadBytes(count, what)];
+        if (_writer is null)
+        {
+            var bytes = _reader.ReadBytes(count, what);
+            var read = new List<byte>(bytes.Length);
+            CollectionsMarshal.SetCount(read, bytes.Length);
+            bytes.CopyTo(CollectionsMarshal.AsSpan(read));
+            return read;
+        }
         if (list != null) _writer.WriteBytes(CollectionsMarshal.AsSpan(list));
         return list!;
     }
@@ -323,7 +330,10 @@ internal ref struct DatTransfer
             count = _reader.CheckCount(count, 8, what);
             var s = _reader.ReadBytes(8 * count, what);
             var read = new List<Vector2>(count);
-            for (int i = 0; i < count; i++) read.Add(new Vector2(F32At(s, 8 * i), F32At(s, 8 * i + 4)));
+            CollectionsMarshal.SetCount(read, count);
+            var into = CollectionsMarshal.AsSpan(read);
+            if (BitConverter.IsLittleEndian) s.CopyTo(MemoryMarshal.AsBytes(into));
+            else for (int i = 0; i < count; i++) into[i] = new Vector2(F32At(s, 8 * i), F32At(s, 8 * i + 4));
             return read;
         }
         if (list != null)
@@ -344,7 +354,10 @@ internal ref struct DatTransfer
             count = _reader.CheckCount(count, 12, what);
             var s = _reader.ReadBytes(12 * count, what);
             var read = new List<Vector3>(count);
-            for (int i = 0; i < count; i++) read.Add(Vector3At(s.Slice(12 * i)));
+            CollectionsMarshal.SetCount(read, count);
+            var into = CollectionsMarshal.AsSpan(read);
+            if (BitConverter.IsLittleEndian) s.CopyTo(MemoryMarshal.AsBytes(into));
+            else for (int i = 0; i < count; i++) into[i] = Vector3At(s.Slice(12 * i));
             return read;
         }
         if (list != null)
@@ -429,8 +442,7 @@ internal ref struct DatTransfer
     {
         if (_writer is null)
         {
-            var s = _reader.ReadBytes(2 * array.Length, what);
-            for (int i = 0; i < array.Length; i++) array[i] = BinaryPrimitives.ReadUInt16LittleEndian(s.Slice(2 * i));
+            ReadLittleEndian(_reader.ReadBytes(2 * array.Length, what), array);
             return;
         }
         foreach (var v in array) _writer.WriteUInt16(v);
@@ -442,10 +454,24 @@ internal ref struct DatTransfer
         if (_writer is null)
         {
             var s = _reader.ReadBytes(4 * array.Length, what);
-            for (int i = 0; i < array.Length; i++) array[i] = F32At(s, 4 * i);
+            if (BitConverter.IsLittleEndian) s.CopyTo(MemoryMarshal.AsBytes(array.AsSpan()));
+            else for (int i = 0; i < array.Length; i++) array[i] = F32At(s, 4 * i);
             return;
         }
         foreach (var v in array) _writer.WriteSingle(v);
+    }
+
+    // Bulk reads: the file is little-endian, so on a little-endian machine a run of values is one copy.
+    private static void ReadLittleEndian(ReadOnlySpan<byte> s, Span<ushort> into)
+    {
+        if (BitConverter.IsLittleEndian) s.CopyTo(MemoryMarshal.AsBytes(into));
+        else BinaryPrimitives.ReverseEndianness(MemoryMarshal.Cast<byte, ushort>(s), into);
+    }
+
+    private static void ReadLittleEndian(ReadOnlySpan<byte> s, Span<uint> into)
+    {
+        if (BitConverter.IsLittleEndian) s.CopyTo(MemoryMarshal.AsBytes(into));
+        else BinaryPrimitives.ReverseEndianness(MemoryMarshal.Cast<byte, uint>(s), into);
     }
 
     private static float F32At(ReadOnlySpan<byte> s, int offset) => BinaryPrimitives.ReadSingleLittleEndian(s.Slice(offset));
@@ -463,3 +489,9 @@ internal interface IDatTransferable<TSelf>
     /// </summary>
     static abstract TSelf Transfer(ref DatTransfer t, TSelf? value);
 }
+
+/// <summary>
+/// Picks a record's reading constructor: one that leaves the lists a read assigns unset, so a read allocates only the
+/// lists it returns, not empty ones it then replaces.
+/// </summary>
+internal readonly struct Unread;

@@ -32,7 +32,7 @@ public static class DatRecord
     {
         var reader = new DatReader(payload, id);
         var record = T.Read(ref reader);
-        reader.ExpectEnd(typeof(T).Name);
+        if (!reader.AtEnd) reader.ExpectEnd(typeof(T).Name); // the name only for the message
         return record;
     }
 

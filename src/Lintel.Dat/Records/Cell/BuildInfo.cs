@@ -7,6 +7,18 @@ namespace Lintel.Dat.Records;
 /// </summary>
 public sealed class BuildInfo : IDatTransferable<BuildInfo>
 {
+    /// <summary>A building with no portals.</summary>
+    public BuildInfo()
+    {
+        Portals = [];
+    }
+
+#pragma warning disable CS8618 // the reading constructor: the transfer assigns every list before the record is returned
+    private BuildInfo(Unread _)
+    {
+    }
+#pragma warning restore CS8618
+
     /// <summary>Smallest serialised size (no portals).</summary>
     public const int MinSize = 40;
 
@@ -20,7 +32,7 @@ public sealed class BuildInfo : IDatTransferable<BuildInfo>
     public uint NumLeaves { get; set; }
 
     /// <summary>Portals from the shell into the interior cells.</summary>
-    public List<BuildingPortal> Portals { get; set; } = [];
+    public List<BuildingPortal> Portals { get; set; }
 
     public static BuildInfo Read(ref DatReader reader) => DatTransfer.Read<BuildInfo>(ref reader);
 
@@ -29,7 +41,7 @@ public sealed class BuildInfo : IDatTransferable<BuildInfo>
     /// <summary>The layout: u32 model id, Frame, u32 NumLeaves, u32-counted building portals.</summary>
     static BuildInfo IDatTransferable<BuildInfo>.Transfer(ref DatTransfer t, BuildInfo? value)
     {
-        var b = value ?? new BuildInfo();
+        var b = value ?? new BuildInfo(default(Unread));
         b.ModelId = t.U32(b.ModelId, "building model id");
         b.Frame = t.Frame(b.Frame, "building frame");
         b.NumLeaves = t.U32(b.NumLeaves, "building NumLeaves");

@@ -9,6 +9,18 @@ namespace Lintel.Dat.Records;
 /// </summary>
 public sealed class BuildingPortal : IDatTransferable<BuildingPortal>
 {
+    /// <summary>A building portal with an empty stab list.</summary>
+    public BuildingPortal()
+    {
+        StabList = [];
+    }
+
+#pragma warning disable CS8618 // the reading constructor: the transfer assigns every list before the record is returned
+    private BuildingPortal(Unread _)
+    {
+    }
+#pragma warning restore CS8618
+
     /// <summary>Smallest serialised size (no stabs, before padding).</summary>
     public const int MinSize = 8;
 
@@ -22,7 +34,7 @@ public sealed class BuildingPortal : IDatTransferable<BuildingPortal>
     public ushort OtherPortalId { get; set; }
 
     /// <summary>Low 16 bits of the building's cells (e.g. 0x100–0x104). At most 65535.</summary>
-    public List<ushort> StabList { get; set; } = [];
+    public List<ushort> StabList { get; set; }
 
     /// <summary>Flag bit 0.</summary>
     [JsonIgnore]
@@ -57,7 +69,7 @@ public sealed class BuildingPortal : IDatTransferable<BuildingPortal>
     /// <summary>The layout: u16 flags, u16 other cell id, u16 other portal id, u16-counted u16 stabs, pad to 4.</summary>
     static BuildingPortal IDatTransferable<BuildingPortal>.Transfer(ref DatTransfer t, BuildingPortal? value)
     {
-        var p = value ?? new BuildingPortal();
+        var p = value ?? new BuildingPortal(default(Unread));
         if (t.IsWriting && p.StabList?.Count > ushort.MaxValue)
             throw new ArgumentException($"building portal: {p.StabList.Count} stabs, the u16 count holds at most 65535");
         p.Flags = (PortalFlags)t.U16((ushort)p.Flags, "building portal flags");

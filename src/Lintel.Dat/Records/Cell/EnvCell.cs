@@ -11,6 +11,21 @@ namespace Lintel.Dat.Records;
 /// </summary>
 public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
 {
+    /// <summary>An empty cell: no surfaces, portals, visible cells or static objects.</summary>
+    public EnvCell()
+    {
+        Surfaces = [];
+        Portals = [];
+        VisibleCells = [];
+        StaticObjects = [];
+    }
+
+#pragma warning disable CS8618 // the reading constructor: the transfer assigns every list before the record is returned
+    private EnvCell(Unread _)
+    {
+    }
+#pragma warning restore CS8618
+
     public uint Id { get; set; }
 
     /// <summary>Raw flags; unknown bits are kept. Bits 0x2 and 0x8 decide which optional tails are present.</summary>
@@ -23,7 +38,7 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
     public uint? RepeatedId { get; set; }
 
     /// <summary>Surface ids, low 16 bits (full id = 0x08000000 | v); the CellStruct's polygons index this list. At most 255.</summary>
-    public List<ushort> Surfaces { get; set; } = [];
+    public List<ushort> Surfaces { get; set; }
 
     /// <summary>Environment id, low 16 bits (full id = 0x0D000000 | v).</summary>
     public ushort EnvironmentId { get; set; }
@@ -35,13 +50,13 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
     public Frame Position { get; set; } = Frame.Identity;
 
     /// <summary>Portals to neighbouring cells or the outside. At most 255.</summary>
-    public List<CellPortal> Portals { get; set; } = [];
+    public List<CellPortal> Portals { get; set; }
 
     /// <summary>Low 16 bits of the same-landblock cells visible from this one (the client's stab_list). At most 65535.</summary>
-    public List<ushort> VisibleCells { get; set; } = [];
+    public List<ushort> VisibleCells { get; set; }
 
     /// <summary>Static objects; written only when <see cref="EnvCellFlags.HasStaticObjs"/> is set.</summary>
-    public List<Stab> StaticObjects { get; set; } = [];
+    public List<Stab> StaticObjects { get; set; }
 
     /// <summary>Restriction object id; written only when <see cref="EnvCellFlags.HasRestrictionObj"/> is set.</summary>
     public uint RestrictionObj { get; set; }
@@ -96,7 +111,7 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
     /// <summary>The layout, in file order (see the type's summary).</summary>
     static EnvCell IDatTransferable<EnvCell>.Transfer(ref DatTransfer t, EnvCell? value)
     {
-        var cell = value ?? new EnvCell();
+        var cell = value ?? new EnvCell(default(Unread));
         if (t.IsWriting) cell.CheckWritable();
         cell.Id = t.U32(cell.Id, "EnvCell id");
         cell.Flags = (EnvCellFlags)t.U32((uint)cell.Flags, "EnvCell flags");
@@ -119,6 +134,7 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
             int n = t.Count32(cell.StaticObjects?.Count ?? 0, Stab.Size, "EnvCell static-object count");
             cell.StaticObjects = t.List(cell.StaticObjects, n);
         }
+        else if (t.IsReading) cell.StaticObjects = [];
         if (cell.HasRestrictionObj)
             cell.RestrictionObj = t.U32(cell.RestrictionObj, "EnvCell restriction object");
         return cell;

@@ -10,6 +10,20 @@ namespace Lintel.Dat.Records;
 /// </summary>
 public sealed class LandBlockInfo : IDatRecord<LandBlockInfo>, IDatTransferable<LandBlockInfo>
 {
+    /// <summary>An empty landblock info: no objects, buildings or restrictions.</summary>
+    public LandBlockInfo()
+    {
+        Objects = [];
+        Buildings = [];
+        Restrictions = [];
+    }
+
+#pragma warning disable CS8618 // the reading constructor: the transfer assigns every list before the record is returned
+    private LandBlockInfo(Unread _)
+    {
+    }
+#pragma warning restore CS8618
+
     /// <summary>The bucket count the game (and DRW) uses for restriction tables.</summary>
     public const ushort DefaultRestrictionBucketCount = 8;
 
@@ -19,10 +33,10 @@ public sealed class LandBlockInfo : IDatRecord<LandBlockInfo>, IDatTransferable<
     public uint NumCells { get; set; }
 
     /// <summary>Static objects (landblock-local frames).</summary>
-    public List<Stab> Objects { get; set; } = [];
+    public List<Stab> Objects { get; set; }
 
     /// <summary>Buildings. At most 65535.</summary>
-    public List<BuildInfo> Buildings { get; set; } = [];
+    public List<BuildInfo> Buildings { get; set; }
 
     /// <summary>
     /// Raw u16 pack mask (ACE "PackMask"). The restriction table is present iff bit 0 is set (ACE's rule;
@@ -34,7 +48,7 @@ public sealed class LandBlockInfo : IDatRecord<LandBlockInfo>, IDatTransferable<
     public ushort RestrictionBucketCount { get; set; } = DefaultRestrictionBucketCount;
 
     /// <summary>Restriction table entries in file order; written only when <see cref="HasRestrictionTable"/>. At most 65535.</summary>
-    public List<RestrictionEntry> Restrictions { get; set; } = [];
+    public List<RestrictionEntry> Restrictions { get; set; }
 
     /// <summary>Pack-mask bit 0: the restriction table is present.</summary>
     [JsonIgnore]
@@ -66,7 +80,7 @@ public sealed class LandBlockInfo : IDatRecord<LandBlockInfo>, IDatTransferable<
     /// </summary>
     static LandBlockInfo IDatTransferable<LandBlockInfo>.Transfer(ref DatTransfer t, LandBlockInfo? value)
     {
-        var info = value ?? new LandBlockInfo();
+        var info = value ?? new LandBlockInfo(default(Unread));
         if (t.IsWriting)
         {
             int buildings = info.Buildings?.Count ?? 0, restrictions = info.Restrictions?.Count ?? 0;
@@ -94,6 +108,7 @@ public sealed class LandBlockInfo : IDatRecord<LandBlockInfo>, IDatTransferable<
             n = t.CheckCount(n, RestrictionEntry.Size, "restriction table entries");
             info.Restrictions = t.List(info.Restrictions, n);
         }
+        else if (t.IsReading) info.Restrictions = [];
         return info;
     }
 }

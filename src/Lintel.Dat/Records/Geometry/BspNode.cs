@@ -18,6 +18,19 @@ namespace Lintel.Dat.Records;
 /// </summary>
 public sealed class BspNode
 {
+    /// <summary>A leaf with no polygons or portals.</summary>
+    public BspNode()
+    {
+        PolygonIds = [];
+        Portals = [];
+    }
+
+#pragma warning disable CS8618 // the reading constructor: the transfer assigns every list before the record is returned
+    private BspNode(Unread _)
+    {
+    }
+#pragma warning restore CS8618
+
     /// <summary>Deepest nesting accepted (the root is level 1); deeper input is rejected rather than overflowing the stack.</summary>
     public const int MaxDepth = 256;
 
@@ -40,7 +53,7 @@ public sealed class BspNode
     public DatSphere BoundingSphere { get; set; }
 
     /// <summary>Polygon ids (drawing internal and portal nodes, physics leaves), keys into the same tree kind's polygons.</summary>
-    public List<ushort> PolygonIds { get; set; } = [];
+    public List<ushort> PolygonIds { get; set; }
 
     /// <summary>Leaf index (leaves).</summary>
     public int LeafIndex { get; set; }
@@ -49,7 +62,7 @@ public sealed class BspNode
     public int Solid { get; set; }
 
     /// <summary>Portal references (drawing-tree portal nodes).</summary>
-    public List<BspPortalRef> Portals { get; set; } = [];
+    public List<BspPortalRef> Portals { get; set; }
 
     /// <summary>The tag as its four letters ("BPnN", "LEAF"), for people reading a dump.</summary>
     public string TagName => BspTag.ToAscii(Tag);
@@ -91,6 +104,18 @@ public sealed class BspNode
     /// </summary>
     private static BspNode TransferNode(ref DatTransfer t, BspNode? value, BspTreeKind kind, int depth)
     {
+        var node = TransferNodeFields(ref t, value, kind, depth);
+        if (t.IsReading)
+        {
+            // The lists this node's tag and tree kind do not store (the reading constructor leaves them unset).
+            node.PolygonIds ??= [];
+            node.Portals ??= [];
+        }
+        return node;
+    }
+
+    private static BspNode TransferNodeFields(ref DatTransfer t, BspNode? value, BspTreeKind kind, int depth)
+    {
         if (depth > MaxDepth)
         {
             throw t.IsReading
@@ -98,7 +123,7 @@ public sealed class BspNode
                 : new InvalidOperationException($"BSP tree deeper than {MaxDepth} levels (or cyclic)");
         }
         int tagOffset = t.Position;
-        var node = value ?? new BspNode();
+        var node = value ?? new BspNode(default(Unread));
         uint tag = node.Tag = t.U32(node.Tag, "BSP node tag");
 
         if (tag == BspTag.LEAF)

@@ -13,6 +13,20 @@ namespace Lintel.Dat.Records;
 /// </summary>
 public sealed class Polygon : IDatTransferable<Polygon>
 {
+    /// <summary>A polygon with no vertices.</summary>
+    public Polygon()
+    {
+        VertexIds = [];
+        PosUVIndices = [];
+        NegUVIndices = [];
+    }
+
+#pragma warning disable CS8618 // the reading constructor: the transfer assigns every list before the record is returned
+    private Polygon(Unread _)
+    {
+    }
+#pragma warning restore CS8618
+
     /// <summary>Stippling bit: positive side stippled.</summary>
     public const byte StipplingPositive = 0x01;
 
@@ -59,13 +73,13 @@ public sealed class Polygon : IDatTransferable<Polygon>
     public short NegSurface { get; set; }
 
     /// <summary>Vertex ids (keys into the owner's <see cref="VertexArray"/>); stored as i16 on disk, same bits.</summary>
-    public List<ushort> VertexIds { get; set; } = [];
+    public List<ushort> VertexIds { get; set; }
 
     /// <summary>Per-corner UV index into that vertex's UV list (positive side); empty when not stored.</summary>
-    public List<byte> PosUVIndices { get; set; } = [];
+    public List<byte> PosUVIndices { get; set; }
 
     /// <summary>Per-corner UV index (negative side); empty when not stored.</summary>
-    public List<byte> NegUVIndices { get; set; } = [];
+    public List<byte> NegUVIndices { get; set; }
 
     /// <summary>Whether a positive UV list is stored: stippling bit 0x04 clear.</summary>
     [JsonIgnore]
@@ -102,7 +116,7 @@ public sealed class Polygon : IDatTransferable<Polygon>
     /// </summary>
     private static Polygon TransferBody(ref DatTransfer t, Polygon? value)
     {
-        var p = value ?? new Polygon();
+        var p = value ?? new Polygon(default(Unread));
         if (t.IsWriting) p.CheckWritable();
         int n = t.U8((byte)(p.VertexIds?.Count ?? 0), "polygon vertex count");
         p.Stippling = t.U8(p.Stippling, "polygon stippling");
@@ -111,7 +125,9 @@ public sealed class Polygon : IDatTransferable<Polygon>
         p.NegSurface = t.I16(p.NegSurface, "polygon negative surface");
         p.VertexIds = t.U16s(p.VertexIds, n, "polygon vertex ids");
         if (p.HasPosUVIndices) p.PosUVIndices = t.U8s(p.PosUVIndices, n, "polygon positive UV indices");
+        else if (t.IsReading) p.PosUVIndices = [];
         if (p.HasNegUVIndices) p.NegUVIndices = t.U8s(p.NegUVIndices, n, "polygon negative UV indices");
+        else if (t.IsReading) p.NegUVIndices = [];
         return p;
     }
 

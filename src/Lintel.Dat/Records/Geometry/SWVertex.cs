@@ -10,6 +10,18 @@ namespace Lintel.Dat.Records;
 /// </summary>
 public sealed class SWVertex : IDatTransferable<SWVertex>
 {
+    /// <summary>A vertex with no UVs.</summary>
+    public SWVertex()
+    {
+        UVs = [];
+    }
+
+#pragma warning disable CS8618 // the reading constructor: the transfer assigns every list before the record is returned
+    private SWVertex(Unread _)
+    {
+    }
+#pragma warning restore CS8618
+
     /// <summary>Smallest encoding of a keyed vertex: u16 id, u16 UV count, two Vector3s.</summary>
     public const int MinKeyedSize = 2 + 2 + 24;
 
@@ -21,7 +33,7 @@ public sealed class SWVertex : IDatTransferable<SWVertex>
     public Vector3 Normal { get; set; }
 
     /// <summary>Texture coordinates; X is U, Y is V. Polygons select one per corner by index.</summary>
-    public List<Vector2> UVs { get; set; } = [];
+    public List<Vector2> UVs { get; set; }
 
     /// <summary>Reads one vertex (without its u16 key).</summary>
     public static SWVertex Read(ref DatReader r)
@@ -42,7 +54,7 @@ public sealed class SWVertex : IDatTransferable<SWVertex>
     /// <summary>The layout: u16 UV count, Vector3 position, Vector3 normal, then (u, v) f32 pairs.</summary>
     private static SWVertex TransferBody(ref DatTransfer t, SWVertex? value)
     {
-        var v = value ?? new SWVertex();
+        var v = value ?? new SWVertex(default(Unread));
         if (t.IsWriting && v.UVs?.Count > ushort.MaxValue)
             throw new InvalidOperationException($"vertex {v.Id} has {v.UVs.Count} UVs; at most 65535 fit the u16 count");
         int numUVs = t.Count16(v.UVs?.Count ?? 0, 8, "vertex UV count");
