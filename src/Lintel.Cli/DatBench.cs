@@ -16,7 +16,7 @@ internal static class DatBench
     public static Command Create(CliConsole console)
     {
         var world = WorldCommands.WorldOption();
-        var passes = new Option<int>("--passes") { Description = "Measured passes over each dat and mode, 1..1000, after one warm-up pass (default 5; the median is reported).", DefaultValueFactory = _ => 5 }.Within(1, 1000);
+        var passes = new Option<int>("--passes") { Description = "Measured passes over each dat and mode, 1..1000, after the warm-up (at least two passes and a second; default 5, the median is reported).", DefaultValueFactory = _ => 5 }.Within(1, 1000);
         var json = WorldCommands.JsonOption();
         var cmd = new Command("dat", "Read every typed record of the world's cell and portal dats: records per second and bytes allocated per record, typed and through the generic reader.") { world, passes, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
@@ -72,7 +72,12 @@ internal static class DatBench
 
     private static ModeResult Run(string mode, DatFile dat, DatEntry[] entries, long payload, int passes, Func<DatFile, DatEntry[], long> pass)
     {
-        long checksum = pass(dat, entries); // warm-up: the JIT, the page cache and the mapped pages
+        // Warm-up: the JIT's tiers (a record type's optimised code arrives after it has been read a while), the page cache
+        // and the mapped pages. At least two passes and a second, so a small dat is not measured on first-tier code.
+        long checksum = pass(dat, entries);
+        var warm = Stopwatch.StartNew();
+        for (int i = 1; i < 2 || warm.Elapsed.TotalSeconds < 1; i++)
+            if (pass(dat, entries) != checksum) throw new InvalidOperationException($"{dat.Path}: a warm-up pass read different records");
         var seconds = new double[passes];
         var cpu = new double[passes];
         long allocated = 0;
