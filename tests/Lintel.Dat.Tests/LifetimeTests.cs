@@ -22,7 +22,7 @@ public class LifetimeTests
 
     public static TheoryData<string> Members => new(
         "TryGetEntry", "Contains", "GetEntry", "Entries", "Count", "ReadBytes(id)", "ReadBytes(entry)", "ReadRecord", "ParseRecord",
-        "GetPayloadLength", "ReadPayload", "TryGetContiguousPayload", "RawSpan", "PayloadToFileOffset", "InContext", "Verify");
+        "GetPayloadLength", "ReadPayload", "ReadPayload(reader)", "DatRecordTypes.Read", "TryGetContiguousPayload", "RawSpan", "PayloadToFileOffset", "InContext", "Verify");
 
     [Theory]
     [MemberData(nameof(Members))]
@@ -48,6 +48,8 @@ public class LifetimeTests
             "ParseRecord" => () => dat.ParseRecord<Palette>(palette),
             "GetPayloadLength" => () => dat.GetPayloadLength(entry),
             "ReadPayload" => () => dat.ReadPayload(entry, buffer),
+            "ReadPayload(reader)" => () => dat.ReadPayload(entry, 0, static (payload, _, in _) => payload.Length),
+            "DatRecordTypes.Read" => () => DatRecordTypes.Read(dat, palette),
             "TryGetContiguousPayload" => () => dat.TryGetContiguousPayload(palette, out _),
             "RawSpan" => () => dat.RawSpan(0, 4),
             "PayloadToFileOffset" => () => dat.PayloadToFileOffset(entry, 500),
