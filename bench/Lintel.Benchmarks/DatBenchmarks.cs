@@ -4,7 +4,7 @@ using Lintel.Dat.Records;
 
 namespace Lintel.Benchmarks;
 
-/// <summary>Issue 2 targets: open + 800 lookups; full typed unpack of ≥ 20,000 records; cached raw lookup ≤ 1 µs, 0 B.</summary>
+/// <summary>Issue 2 targets: open + 800 lookups; full typed unpack of ≥ 20,000 records; cached raw lookup ≤ 1 µs, 0 B. Issue 27: the generic and typed read-all.</summary>
 [MemoryDiagnoser]
 public class DatBenchmarks
 {
@@ -65,6 +65,43 @@ public class DatBenchmarks
                 int n = _dat.ReadPayload(e, _buffer);
                 parsed += DatRecordTypes.Parse(type, _buffer.AsSpan(0, n), e.Id) != null ? 1 : 0;
             }
+        }
+        return parsed;
+    }
+
+    /// <summary>
+    /// (b') The same through <see cref="DatRecordTypes.Read(DatFile, DatEntry)"/>, the reader `dat verify` and `dat show`
+    /// use (issue 27: it copied every payload into a new array; now it parses from the map or a pooled buffer).
+    /// </summary>
+    [Benchmark]
+    public int GenericReadAll()
+    {
+        int parsed = 0;
+        foreach (var e in _dat.Entries())
+            parsed += DatRecordTypes.Read(_dat, e) != null ? 1 : 0;
+        return parsed;
+    }
+
+    /// <summary>(b'') Every typed record through <see cref="DatFile.ParseRecord{T}"/>, as loaders read them.</summary>
+    [Benchmark]
+    public int TypedReadAll()
+    {
+        int parsed = 0;
+        foreach (var e in _dat.Entries())
+        {
+            IDatRecord? record = DatRecordTypes.Classify(_dat.Kind, e.Id) switch
+            {
+                DatRecordType.GfxObj => _dat.ParseRecord<GfxObj>(e),
+                DatRecordType.Setup => _dat.ParseRecord<Setup>(e),
+                DatRecordType.Surface => _dat.ParseRecord<Surface>(e),
+                DatRecordType.SurfaceTexture => _dat.ParseRecord<SurfaceTexture>(e),
+                DatRecordType.RenderSurface => _dat.ParseRecord<RenderSurface>(e),
+                DatRecordType.Palette => _dat.ParseRecord<Palette>(e),
+                DatRecordType.Environment => _dat.ParseRecord<EnvironmentRecord>(e),
+                DatRecordType.Iteration => _dat.ParseRecord<DatIteration>(e),
+                _ => DatRecordTypes.Read(_dat, e),
+            };
+            parsed += record != null ? 1 : 0;
         }
         return parsed;
     }
