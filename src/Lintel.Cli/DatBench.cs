@@ -16,7 +16,7 @@ internal static class DatBench
     public static Command Create(CliConsole console)
     {
         var world = WorldCommands.WorldOption();
-        var passes = new Option<int>("--passes") { Description = "Measured passes over each dat and mode, 1..1000, after the warm-up (at least two passes and a second; default 5, the median is reported).", DefaultValueFactory = _ => 5 }.Within(1, 1000);
+        var passes = new Option<int>("--passes") { Description = "Measured passes over each dat and mode, 1..1000 (default 5; the modes take turns, the median is reported), after a warm-up of at least two passes each and a second.", DefaultValueFactory = _ => 5 }.Within(1, 1000);
         var json = WorldCommands.JsonOption();
         var cmd = new Command("dat", "Read every typed record of the world's cell and portal dats: records per second and bytes allocated per record, typed and through the generic reader.") { world, passes, json };
         cmd.SetAction(p => LintelCli.Guard(console, () =>
@@ -62,40 +62,53 @@ internal static class DatBench
         var entries = dat.Entries().Where(e => DatRecordTypes.IsTyped(DatRecordTypes.Classify(dat.Kind, e.Id))).ToArray();
         long payload = 0;
         foreach (var e in entries) payload += dat.GetPayloadLength(e);
-        var modes = new List<ModeResult>
-        {
-            Run("typed", dat, entries, payload, passes, ReadTyped),
-            Run("generic", dat, entries, payload, passes, ReadGeneric),
-        };
-        return new DatResult(Path.GetFileName(dat.Path), dat.Kind.ToString(), dat.Count, entries.Length, payload, modes);
+        var modes = new[] { new Mode("typed", ReadTyped, passes), new Mode("generic", ReadGeneric, passes) };
+        // Warm-up: the JIT's tiers (a record type's optimised code arrives after it has been read a while), the page cache
+        // and the mapped pages: at least two passes of each mode and a second.
+        var warm = Stopwatch.StartNew();
+        for (int i = 0; i < 2 || warm.Elapsed.TotalSeconds < 1; i++)
+            foreach (var m in modes) m.Warm(dat, entries);
+        // The modes take turns, pass by pass, so neither is measured at a quieter moment of the machine than the other.
+        for (int i = 0; i < passes; i++)
+            foreach (var m in modes) m.Pass(dat, entries, i);
+        return new DatResult(Path.GetFileName(dat.Path), dat.Kind.ToString(), dat.Count, entries.Length, payload, [.. modes.Select(m => m.Result(entries.Length, payload))]);
     }
 
-    private static ModeResult Run(string mode, DatFile dat, DatEntry[] entries, long payload, int passes, Func<DatFile, DatEntry[], long> pass)
+    /// <summary>One way of reading, and its measured passes.</summary>
+    private sealed class Mode(string name, Func<DatFile, DatEntry[], long> pass, int passes)
     {
-        // Warm-up: the JIT's tiers (a record type's optimised code arrives after it has been read a while), the page cache
-        // and the mapped pages. At least two passes and a second, so a small dat is not measured on first-tier code.
-        long checksum = pass(dat, entries);
-        var warm = Stopwatch.StartNew();
-        for (int i = 1; i < 2 || warm.Elapsed.TotalSeconds < 1; i++)
-            if (pass(dat, entries) != checksum) throw new InvalidOperationException($"{dat.Path}: a warm-up pass read different records");
-        var seconds = new double[passes];
-        var cpu = new double[passes];
-        long allocated = 0;
-        for (int i = 0; i < passes; i++)
+        private readonly double[] _seconds = new double[passes];
+        private readonly double[] _cpu = new double[passes];
+        private long _allocated;
+        private long? _checksum;
+
+        public void Warm(DatFile dat, DatEntry[] entries) => Check(dat, pass(dat, entries));
+
+        public void Pass(DatFile dat, DatEntry[] entries, int i)
         {
             var cpu0 = Process.GetCurrentProcess().TotalProcessorTime;
             long bytes0 = GC.GetAllocatedBytesForCurrentThread();
             long t0 = Stopwatch.GetTimestamp();
             long sum = pass(dat, entries);
-            seconds[i] = Stopwatch.GetElapsedTime(t0).TotalSeconds;
-            allocated += GC.GetAllocatedBytesForCurrentThread() - bytes0;
-            cpu[i] = (Process.GetCurrentProcess().TotalProcessorTime - cpu0).TotalSeconds;
-            if (sum != checksum) throw new InvalidOperationException($"{dat.Path}: pass {i + 1} read different records ({sum} against {checksum})");
+            _seconds[i] = Stopwatch.GetElapsedTime(t0).TotalSeconds;
+            _allocated += GC.GetAllocatedBytesForCurrentThread() - bytes0;
+            _cpu[i] = (Process.GetCurrentProcess().TotalProcessorTime - cpu0).TotalSeconds;
+            Check(dat, sum);
         }
-        double wall = Median(seconds), cpuMedian = Median(cpu);
-        int records = Math.Max(1, entries.Length);
-        return new ModeResult(mode, wall, cpuMedian, records / wall, cpuMedian > 0 ? records / cpuMedian : double.PositiveInfinity, payload / 1e6 / wall,
-            allocated / (double)records / passes, checksum);
+
+        private void Check(DatFile dat, long sum)
+        {
+            _checksum ??= sum;
+            if (sum != _checksum) throw new InvalidOperationException($"{dat.Path}: a {name} pass read different records ({sum} against {_checksum})");
+        }
+
+        public ModeResult Result(int entries, long payload)
+        {
+            double wall = Median(_seconds), cpu = Median(_cpu);
+            int records = Math.Max(1, entries);
+            return new ModeResult(name, wall, cpu, records / wall, cpu > 0 ? records / cpu : double.PositiveInfinity, payload / 1e6 / wall,
+                _allocated / (double)records / passes, _checksum ?? 0);
+        }
     }
 
     private static double Median(double[] values)
