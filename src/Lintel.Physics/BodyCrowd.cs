@@ -64,7 +64,7 @@ public sealed class BodyCrowd : IDisposable
         };
         Workers = workers == 0 ? Environment.ProcessorCount : workers;
         _transitions = new Transition[Workers];
-        for (int i = 0; i < Workers; i++) _transitions[i] = new Transition(graph) { CrowdCheck = true };
+        for (int i = 0; i < Workers; i++) _transitions[i] = new Transition(graph) { Crowd = new CrowdWorker() };
         _threads = new Thread[Workers - 1];
         if (Workers > 1)
         {
@@ -260,7 +260,7 @@ public sealed class BodyCrowd : IDisposable
         _bodies.RemoveAt(index);
         body.RemoveShadows();
         body.ShadowsDeferred = false;
-        body.CrowdPhase = 0;
+        body.Crowd = default;
         return body;
     }
 
@@ -369,8 +369,7 @@ public sealed class BodyCrowd : IDisposable
             var body = _bodies[i];
             ushort lb = body.Position.Cell.Landblock;
             _landblockOf[i] = lb;
-            body.CrowdBucket = lb;
-            body.CrowdPhase = _tickStamp + Bucket.PhaseOf(lb);
+            body.Crowd = new CrowdSlot(_tickStamp + Bucket.PhaseOf(lb), lb);
         }
     }
 
@@ -382,14 +381,11 @@ public sealed class BodyCrowd : IDisposable
             int i = _order[j];
             var body = _bodies[i];
             PrefetchNext(bucket, j);
-            t.CrowdPhase = _phaseStamp;
-            t.CrowdBucket = body.CrowdBucket;
+            var worker = t.Crowd!;
+            worker.Begin(new CrowdSlot(_phaseStamp, body.Crowd.Bucket));
             body.TickWith(t, _seconds, walk[i]);
-            if (t.CrowdConflict)
-            {
-                t.CrowdConflict = false;
-                throw new InvalidOperationException($"body {i} in landblock 0x{body.CrowdBucket:X4} met a body moving at the same time from another landblock");
-            }
+            if (worker.TakeConflict())
+                throw new InvalidOperationException($"body {i} in landblock 0x{body.Crowd.Bucket:X4} met a body moving at the same time from another landblock");
         }
     }
 

@@ -35,7 +35,7 @@ internal static class CellCollisions
         {
             var other = bodies[i];
             if (ReferenceEquals(other, t.Mover) || other.Cell == null) continue;
-            if (t.CrowdCheck && other.CrowdPhase == t.CrowdPhase && other.CrowdBucket != t.CrowdBucket) t.CrowdConflict = true;
+            t.Crowd?.Meet(other);
             var state = FindObjCollisions(t, other);
             if (state != TransitionState.OK) return state;
         }

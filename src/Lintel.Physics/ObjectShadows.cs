@@ -229,11 +229,12 @@ public sealed class ObjectShadows : IShadowObjectSource
     /// </summary>
     private static void Stamp(ShadowList list, PhysicsBody body)
     {
-        if (body.CrowdPhase == 0) return; // not in a crowd
-        if (list.WriterPhase == body.CrowdPhase && list.WriterBucket != body.CrowdBucket)
-            throw new InvalidOperationException($"bodies of landblocks 0x{list.WriterBucket:X4} and 0x{body.CrowdBucket:X4} entered cell {list.Cell} in the same crowd phase");
-        list.WriterPhase = body.CrowdPhase;
-        list.WriterBucket = body.CrowdBucket;
+        var slot = body.Crowd;
+        if (!slot.InCrowd) return;
+        if (list.WriterPhase == slot.Phase && list.WriterBucket != slot.Bucket)
+            throw new InvalidOperationException($"bodies of landblocks 0x{list.WriterBucket:X4} and 0x{slot.Bucket:X4} entered cell {list.Cell} in the same crowd phase");
+        list.WriterPhase = slot.Phase;
+        list.WriterBucket = slot.Bucket;
     }
 
     private int Bucket(CellId cell) => (int)((cell.Value * HashFactor) >> _shift);

@@ -374,9 +374,8 @@ public sealed class PhysicsBody
 
     private bool _shadowsDeferred;
 
-    /// <summary>The crowd phase this body steps in, and the landblock it was bucketed by (see <see cref="BodyCrowd"/>).</summary>
-    internal int CrowdPhase;
-    internal ushort CrowdBucket;
+    /// <summary>Where a <see cref="BodyCrowd"/> has scheduled this body this tick (written by the crowd alone).</summary>
+    internal CrowdSlot Crowd;
 
     private void CapturePendingShadows(Transition t)
     {

@@ -29,13 +29,11 @@ internal sealed class Transition
     /// <summary>The body being moved, skipped among the shadows (retail: the object itself).</summary>
     public PhysicsBody? Mover { get; set; }
 
-    /// <summary>A crowd worker's transition: check that the bodies met are not moving at the same time elsewhere (<see cref="BodyCrowd"/>).</summary>
-    public bool CrowdCheck;
-
-    /// <summary>The crowd phase and landblock bucket the mover steps in; set when a body met another stepping in the same phase from another landblock.</summary>
-    public int CrowdPhase;
-    public ushort CrowdBucket;
-    public bool CrowdConflict;
+    /// <summary>
+    /// The crowd worker this transition steps bodies for, or null outside a crowd: the sweep only reports to it the
+    /// bodies it meets (<see cref="CrowdWorker.Meet"/>); what that means for the schedule is the crowd's business.
+    /// </summary>
+    internal CrowdWorker? Crowd;
 
     /// <summary>Number of sub-steps the last <see cref="FindTransitionalPosition"/> ran (for diagnostics and benchmarks).</summary>
     public int StepsTaken { get; private set; }

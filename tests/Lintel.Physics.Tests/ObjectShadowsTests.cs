@@ -155,11 +155,9 @@ public class ObjectShadowsTests
         var shadows = new ObjectShadows();
         var b = Bodies(shadows, 4);
         var room = CellId.FromParts(0x41, 0x40, 0x0105);
-        b[0].CrowdPhase = b[1].CrowdPhase = b[2].CrowdPhase = 9;
-        b[0].CrowdBucket = b[1].CrowdBucket = 0x4040;
-        b[2].CrowdBucket = 0x4240;
-        b[3].CrowdPhase = 10;
-        b[3].CrowdBucket = 0x4240;
+        b[0].Crowd = b[1].Crowd = new CrowdSlot(9, 0x4040);
+        b[2].Crowd = new CrowdSlot(9, 0x4240);
+        b[3].Crowd = new CrowdSlot(10, 0x4240);
         shadows.BeginConcurrentWrites();
         shadows.Add(room, b[0]);
         shadows.Add(room, b[1]);

@@ -33,6 +33,19 @@ public sealed class ManifestTests : IDisposable
     };
 
     [Fact]
+    public void AnImportSaysSoAndKeepsSayingSoThroughASaveAndALoad()
+    {
+        // `world check` reads stab ids outside an import's cells as notes only when the manifest says "import".
+        var path = Path.Combine(_dir, WorldManifest.FileName);
+        var m = Sample();
+        m.Import = "openac";
+        m.Save(path);
+        Assert.Equal("openac", WorldManifest.TryLoadFrom(_dir)!.Import);
+        Sample().Save(path);
+        Assert.Null(WorldManifest.TryLoadFrom(_dir)!.Import);
+    }
+
+    [Fact]
     public void WhatIsSavedLoadsBackTypedAndTheFileKeepsItsForm()
     {
         var path = Path.Combine(_dir, WorldManifest.FileName);

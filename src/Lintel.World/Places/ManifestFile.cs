@@ -8,6 +8,7 @@ internal sealed partial class ManifestFile
     public int Version { get; set; } = 1;
     public string Name { get; set; } = "";
     public string BodySetup { get; set; } = "0x02000001";
+    public string? Import { get; set; }
     public List<PlaceFile> Places { get; set; } = [];
     public List<ViewFile> Views { get; set; } = [];
     public List<ManifestScenario> Scenarios { get; set; } = [];
@@ -48,6 +49,7 @@ internal sealed partial class ManifestFile
         Version = Version,
         Name = Name,
         BodySetup = CellId.TryParse(BodySetup, out var setup) ? setup.Value : WorldManifest.DefaultBodySetup,
+        Import = Import,
         Places = Places.ConvertAll(p => new ManifestPlace { Name = p.Name, Position = new Position(Id(p.Cell), Point(p.Position)), Description = p.Description }),
         Views = Views.ConvertAll(v => new ManifestView { Name = v.Name, Eye = new Position(Id(v.Cell), Point(v.Eye)), Yaw = v.Yaw, Pitch = v.Pitch, Fov = v.Fov, Description = v.Description }),
         Scenarios = Scenarios,
@@ -58,6 +60,7 @@ internal sealed partial class ManifestFile
         Version = m.Version,
         Name = m.Name,
         BodySetup = $"0x{m.BodySetup:X8}",
+        Import = m.Import,
         Places = m.Places?.ConvertAll(p => p == null ? null! : new PlaceFile { Name = p.Name, Cell = p.CellId.ToString(), Position = Array(p.Point), Description = p.Description })!,
         Views = m.Views?.ConvertAll(v => v == null ? null! : new ViewFile { Name = v.Name, Cell = v.CellId.ToString(), Eye = Array(v.Eye.Origin), Yaw = v.Yaw, Pitch = v.Pitch, Fov = v.Fov, Description = v.Description })!,
         Scenarios = m.Scenarios!,
