@@ -81,6 +81,20 @@ internal static class CliRules
         if (text.Any(char.IsControl)) throw new CliUsageException($"{what} {Quote(text)}: a path cannot hold control characters");
     }
 
+    /// <summary>
+    /// Rejects, while parsing, <paramref name="option"/> given with any of <paramref name="others"/> (which it would
+    /// silently override): one line naming both and <paramref name="why"/>.
+    /// </summary>
+    public static void Conflicts(this Command command, Option option, string why, params Option[] others) =>
+        command.Validators.Add(r =>
+        {
+            if (!Given(r, option)) return;
+            if (others.FirstOrDefault(o => Given(r, o)) is Option other)
+                r.AddError($"{option.Name} and {other.Name} cannot be used together: {why}");
+        });
+
+    private static bool Given(CommandResult r, Option o) => r.GetResult(o) is OptionResult { Implicit: false };
+
     /// <summary>The one wait option of every dat writer: how long to wait for another writer of the same file.</summary>
     public static Option<double> WaitOption() =>
         new Option<double>("--wait") { Description = "Seconds to wait for another writer of the same dat to finish (0..3600, default 5).", DefaultValueFactory = _ => 5 }

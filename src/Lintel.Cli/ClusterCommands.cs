@@ -21,6 +21,7 @@ internal static class ClusterCommands
     public static Command Create(CliConsole console)
     {
         var cluster = new Command("cluster", "Run the crowd sharded by landblock over an Orleans cluster: silos on this machine, or on several (see the README).");
+        cluster.WithExamples("lintel cluster run --silos 2 --bodies 10000");
         cluster.Subcommands.Add(Run(console));
         cluster.Subcommands.Add(Silo(console));
         return cluster;
@@ -48,6 +49,7 @@ internal static class ClusterCommands
         {
             silos, bodies, landblocks, ticks, seed, side, every, source, redis, clusterId, kill, hang, delay, timeout, world, json,
         };
+        cmd.WithExamples("lintel cluster run", "lintel cluster run --silos 2 --bodies 10000 --ticks 300 --json", "lintel cluster run --silos 3 --redis 127.0.0.1:6379 --kill-silo-at-tick 100");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             int n = p.GetValue(silos), b = p.GetValue(bodies), m = p.GetValue(landblocks), t = p.GetValue(ticks);
@@ -176,6 +178,7 @@ internal static class ClusterCommands
         {
             redis, primary, port, gateway, advertise, clusterId, source, delay, world,
         };
+        cmd.WithExamples("lintel cluster silo --primary self", "lintel cluster silo --redis 127.0.0.1:6379 --port 11112 --gateway 30001");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             string? redisAt = p.GetValue(redis), primaryAt = p.GetValue(primary);

@@ -12,6 +12,7 @@ internal static class DatCommands
     public static Command Create(CliConsole console)
     {
         var dat = new Command("dat", "Inspect and check .dat files (client_cell_1.dat, client_portal.dat, client_highres.dat).");
+        dat.WithExamples("lintel dat info client_cell_1.dat", "lintel dat verify client_portal.dat");
         dat.Subcommands.Add(Info(console));
         dat.Subcommands.Add(List(console));
         dat.Subcommands.Add(Show(console));
@@ -39,6 +40,7 @@ internal static class DatCommands
         var file = FileArgument();
         var json = JsonOption();
         var cmd = new Command("info", "Header, kind, block size, entry count and iteration.") { file, json };
+        cmd.WithExamples("lintel dat info client_cell_1.dat", "lintel dat info client_portal.dat --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var d = OpenDat(p.GetValue(file)!);
@@ -87,6 +89,7 @@ internal static class DatCommands
         var type = new Option<string?>("--type") { Description = "Only records of this type (e.g. EnvCell, GfxObj, Setup) or with this id prefix (e.g. 0x0D)." };
         var range = new Option<string?>("--range") { Description = "Only ids in A-B (inclusive, hex or decimal)." }.Parses(text => CliIds.ParseRange(text));
         var cmd = new Command("ls", "List entries in id order.") { file, type, range, json };
+        cmd.WithExamples("lintel dat ls client_cell_1.dat --type EnvCell", "lintel dat ls client_portal.dat --range 0x0D000000-0x0D0000FF --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var d = OpenDat(p.GetValue(file)!);
@@ -133,6 +136,7 @@ internal static class DatCommands
         var file = FileArgument();
         var id = IdArgument("Entry id, hex (0x0D00012A) or decimal.");
         var cmd = new Command("show", "Print one record as JSON (typed when Lintel knows the type, else its entry and the first bytes).") { file, id };
+        cmd.WithExamples("lintel dat show client_cell_1.dat 0xA9B40100", "lintel dat show client_portal.dat 0x02000001");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var d = OpenDat(p.GetValue(file)!);
@@ -161,6 +165,7 @@ internal static class DatCommands
         var file = FileArgument();
         var json = JsonOption();
         var cmd = new Command("verify", "Walk the directory and every block chain, parse every known record, report each problem with id and byte offset. Exit 0 only when clean.") { file, json };
+        cmd.WithExamples("lintel dat verify client_cell_1.dat", "lintel dat verify client_portal.dat --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var d = OpenDat(p.GetValue(file)!);
@@ -199,6 +204,7 @@ internal static class DatCommands
         var output = new Option<string>("--out") { Description = "PNG file to write.", Required = true }.IsPath();
         var paletteDat = new Option<string?>("--palette-dat") { Description = "Dat holding the palettes (default: the same file; use client_portal.dat for client_highres.dat textures)." };
         var cmd = new Command("texture", "Decode a texture to PNG.") { file, id, output, paletteDat };
+        cmd.WithExamples("lintel dat texture client_portal.dat 0x06000100 --out texture.png", "lintel dat texture client_highres.dat 0x06000100 --out hi.png --palette-dat client_portal.dat");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var d = OpenDat(p.GetValue(file)!);
@@ -221,6 +227,7 @@ internal static class DatCommands
         var compress = new Option<bool>("--compress") { Description = "Store zlib-compressed (not understood by the retail client)." };
         var wait = CliRules.WaitOption();
         var cmd = new Command("put", "Insert or replace one entry. The dat is rewritten beside itself and renamed into place, so an interruption never damages it; one writer at a time (others wait up to --wait seconds).") { file, id, from, compress, wait };
+        cmd.WithExamples("lintel dat put client_cell_1.dat 0xA9B40100 --from cell.bin", "lintel dat put client_portal.dat 0x0D000001 --from env.bin --wait 30");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             uint key = CliIds.Parse(p.GetValue(id)!);
@@ -242,6 +249,7 @@ internal static class DatCommands
         var id = IdArgument("Entry id, hex or decimal.");
         var wait = CliRules.WaitOption();
         var cmd = new Command("rm", "Delete one entry (crash-safe and one writer at a time, like put).") { file, id, wait };
+        cmd.WithExamples("lintel dat rm client_cell_1.dat 0xA9B40100", "lintel dat rm client_portal.dat 0x0D000001 --wait 30");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             uint key = CliIds.Parse(p.GetValue(id)!);

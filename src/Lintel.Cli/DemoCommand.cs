@@ -60,6 +60,7 @@ internal static class DemoCommand
         var world = WorldCommands.WorldOption();
         var size = ViewCommands.SizeOption("640x360");
         var cmd = new Command("demo", "The tour: walk the sample world with the physics body and a third-person camera, run PView every tick from the body's cell and from the camera's, render key frames.") { output, world, size };
+        cmd.WithExamples("lintel demo", "lintel demo --out tour --size 1280x720");
         cmd.SetAction(p => LintelCli.Guard(console, () => Run(console, p.GetValue(output)!, p.GetValue(world), p.GetValue(size)!)));
         return cmd;
     }

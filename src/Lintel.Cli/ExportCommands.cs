@@ -9,12 +9,14 @@ internal static class ExportCommands
     public static Command Create(CliConsole console)
     {
         var export = new Command("export", "Write part of a world in another format.");
+        export.WithExamples("lintel export gltf --landblock 0xA9B4 --out a9b4.glb");
         var world = WorldCommands.WorldOption();
         var landblock = new Option<string?>("--landblock") { Description = "A landblock 0xXXYY: terrain, shells, outdoor statics and every EnvCell." }.Parses(text => Landblock(text));
         var cell = new Option<string?>("--cell") { Description = "One EnvCell (id or place) and its statics." };
         var building = new Option<string?>("--building") { Description = "A building as LANDBLOCK:INDEX (e.g. 0xA9B4:0, see `lintel world info`): its shell and interior." }.Parses(text => Building(text));
         var output = new Option<string>("--out") { Description = "The .glb file to write.", Required = true }.IsPath();
         var gltf = new Command("gltf", "Binary glTF 2.0 (.glb): one node per cell with its portals, stab list and seen_outside in extras; textures embedded.") { world, landblock, cell, building, output };
+        gltf.WithExamples("lintel export gltf --landblock 0xA9B4 --out a9b4.glb", "lintel export gltf --cell cottage.cellar --out cellar.glb", "lintel export gltf --building 0xA9B4:0 --world ./world --out cottage.glb");
         gltf.SetAction(p => LintelCli.Guard(console, () =>
         {
             var given = new[] { p.GetValue(landblock), p.GetValue(cell), p.GetValue(building) }.Count(x => x != null);

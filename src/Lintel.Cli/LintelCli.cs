@@ -41,6 +41,7 @@ public static class LintelCli
     internal static RootCommand Build(CliConsole console)
     {
         var root = new RootCommand("Lintel: the Asheron's Call cell system — dat files, cells, physics and portal visibility.");
+        root.WithExamples("lintel demo", "lintel walk --scenario cottage-door", "lintel pview --view cottage-door-from-street");
         root.Subcommands.Add(DemoCommand.Create(console));
         root.Subcommands.Add(DatCommands.Create(console));
         foreach (var c in WorldCommands.Create(console)) root.Subcommands.Add(c);
@@ -55,6 +56,7 @@ public static class LintelCli
         root.Subcommands.Add(ServeCommand.Create(console));
         root.Subcommands.Add(ExportCommands.Create(console));
         var bench = new Command("bench", "Measure Lintel's hot paths on this machine and world.");
+        bench.WithExamples("lintel bench walk", "lintel bench crowd --bodies 1000");
         bench.Subcommands.Add(WalkCommands.BenchWalk(console));
         bench.Subcommands.Add(WalkCommands.BenchCrowd(console));
         bench.Subcommands.Add(ViewCommands.BenchPView(console));

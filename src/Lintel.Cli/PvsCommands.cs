@@ -19,6 +19,7 @@ internal static class PvsCommands
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };
         var wait = CliRules.WaitOption();
         var cmd = new Command("pvs", "Compute every EnvCell's stab list (potentially visible set) and seen_outside from the portal geometry.") { world, landblock, check, write, json, wait };
+        cmd.WithExamples("lintel pvs --check", "lintel pvs --world ./world --landblock 0xA9B4 --write");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             bool doCheck = p.GetValue(check), doWrite = p.GetValue(write);
@@ -214,11 +215,13 @@ internal static class PvsCommands
     public static Command Import(CliConsole console)
     {
         var import = new Command("import", "Make a world from other tools' dumps.");
+        import.WithExamples("lintel import openac tests/fixtures/openac-holtburg --out ./holtburg");
         var dir = new Argument<string>("dir") { Description = "Folder of OpenAC cell dumps (searched recursively): 0xXXXXXXXX.json cells and *.gfxobj.json shells." }.IsPath();
         var output = new Option<string>("--out") { Description = "World folder to write (client_cell_1.dat, client_portal.dat, manifest.json).", Required = true }.IsPath();
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };
         var wait = CliRules.WaitOption();
         var openac = new Command("openac", "Turn eriknihlen/OpenAC EnvCell dumps into a world every lintel command runs on.") { dir, output, json, wait };
+        openac.WithExamples("lintel import openac tests/fixtures/openac-holtburg --out ./holtburg", "lintel import openac ./dumps --out ./imported --json");
         openac.SetAction(p => LintelCli.Guard(console, () =>
         {
             var imported = OpenAcImport.FromFolder(p.GetValue(dir)!);

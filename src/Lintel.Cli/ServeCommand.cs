@@ -14,6 +14,7 @@ internal static class ServeCommand
         var open = new Option<bool>("--open-to-network") { Description = "Listen on every interface, not only 127.0.0.1; every request then needs the token printed at start-up." };
         var place = new Option<string?>("--place") { Description = "Where new sessions start (a place of the manifest)." };
         var cmd = new Command("serve", "Walk through the world in a browser: serves the WebGL2 viewer and a WebSocket per session; the server steps every body and runs PView from its physics cell each frame.") { world, port, open, place };
+        cmd.WithExamples("lintel serve", "lintel serve --port 8080 --place cottage.main", "lintel serve --world ./holtburg --open-to-network --port 0");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             int n = p.GetValue(port);

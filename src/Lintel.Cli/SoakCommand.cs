@@ -19,6 +19,7 @@ internal static class SoakCommand
         {
             bodyTicks, bodies, seed, captures, world, json,
         };
+        cmd.WithExamples("lintel soak --body-ticks 1000000", "lintel soak --body-ticks 100000 --bodies 64 --seed 42 --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             long n = p.GetValue(bodyTicks);

@@ -16,6 +16,7 @@ internal static class StreamBench
         var budget = new Option<long>("--budget") { Description = "The graph's memory budget in MiB, 1..1048576 (default: CellGraph's, 512).", DefaultValueFactory = _ => new CellGraphOptions().MemoryBudgetBytes >> 20 }.Within(1, 1 << 20);
         var json = WorldCommands.JsonOption();
         var cmd = new Command("stream", "Load every landblock through one CellGraph: per-load cost at the start and the end, evictions, trimming cost and the live heap against the budget.") { world, budget, json };
+        cmd.WithExamples("lintel bench stream", "lintel bench stream --world ./synth --budget 256 --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             long mib = p.GetValue(budget);

@@ -17,6 +17,7 @@ internal static class SweepCommands
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var world = WorldCommands.WorldOption();
         var cmd = new Command("camera", "Sweep the camera's viewer sphere from a head to an eye: where it stops and which cell it is in.") { cell, head, eye, world, json };
+        cmd.WithExamples("lintel camera --cell 0xA9B40100 --head 30,97.2,28.3 --eye 30,93,29.5", "lintel camera --cell 0x01F00100 --head 13,16,1.6 --eye 13,12,2.5 --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             var id = new CellId(CliIds.Parse(p.GetValue(cell)!, "--cell"));
@@ -48,6 +49,7 @@ internal static class SweepCommands
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var world = WorldCommands.WorldOption();
         var cmd = new Command("shoot", "Fire a projectile (retail's path-clipped missile sweep) and report what it hits, where and when.") { cell, from, velocity, radius, seconds, gravity, world, json };
+        cmd.WithExamples("lintel shoot --cell 0xA9B40101 --from 30,102,28 --velocity 0,-20,0", "lintel shoot --cell 0xA9B40014 --from 60,74,28 --velocity 15,0,10 --gravity --seconds 5 --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             var id = new CellId(CliIds.Parse(p.GetValue(cell)!, "--cell"));

@@ -32,6 +32,8 @@ internal static class ViewCommands
             c.Options.Add(Pitch);
             c.Options.Add(Fov);
             c.Options.Add(List);
+            c.Conflicts(List, "--list only lists the named views", View, Cell, Eye, Yaw, Pitch, Fov);
+            c.Conflicts(View, "a named view sets its own cell, eye, yaw and pitch (--fov may override its field of view)", Cell, Eye, Yaw, Pitch);
         }
 
         /// <summary>The camera and root cell named by the options.</summary>
@@ -66,6 +68,7 @@ internal static class ViewCommands
         var world = WorldCommands.WorldOption();
         var json = new Option<bool>("--json") { Description = "Machine-readable output." };
         var cmd = new Command("pview", "Portal visibility (PView) from a viewpoint: visible cells in draw order with their exact view polygons, the outside view, whether the landscape is drawn.") { world, json };
+        cmd.WithExamples("lintel pview --list", "lintel pview --view cottage-door-from-street", "lintel pview --cell 0xA9B40103 --eye 41,101,24.3 --yaw 270 --pitch 20 --json");
         vp.AddTo(cmd);
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
@@ -110,6 +113,7 @@ internal static class ViewCommands
         var output = new Option<string>("--out") { Description = "PNG file to write.", Required = true }.IsPath();
         var overlay = new Option<bool>("--overlay") { Description = "Outline each cell's clip region and the outside view, and label cells." };
         var cmd = new Command("render", "Render a viewpoint with the headless renderer, executing PView's frame plan.") { world, size, output, overlay };
+        cmd.WithExamples("lintel render --view cellar-up-stairs --out cellar.png", "lintel render --cell 0xA9B4000C --eye 30,91.2,28.305 --out door.png --overlay --size 1280x720");
         vp.AddTo(cmd);
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
@@ -159,6 +163,7 @@ internal static class ViewCommands
         var world = WorldCommands.WorldOption();
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var cmd = new Command("pview", "PView time and bytes allocated per frame (ConstructView from an EnvCell, the landscape pass with its door traversals from a land cell), on this machine and world.") { view, world, json };
+        cmd.WithExamples("lintel bench pview", "lintel bench pview --view inn-two-doorways --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var opened = OpenedWorld.Open(p.GetValue(world), console);

@@ -26,6 +26,10 @@ internal static class WalkCommands
         var json = new Option<bool>("--json") { Description = "Machine-readable summary." };
         var world = WorldCommands.WorldOption();
         var cmd = new Command("walk", "Walk a physics body through a world and report every cell change.") { scenario, list, from, to, speed, mode, record, replay, world, json };
+        cmd.Conflicts(list, "--list only lists the scenarios", scenario, from, to, speed, mode, record, replay);
+        cmd.Conflicts(replay, "a replay re-runs the capture's own start, route and mode", scenario, from, to, speed, mode, record);
+        cmd.Conflicts(scenario, "a scenario has its own start, route and speed", from, to, speed);
+        cmd.WithExamples("lintel walk --list", "lintel walk --scenario cottage-door", "lintel walk --from 0xA9B4000C:30,93.7,26.705 --to 30,102,26.705", "lintel walk --scenario cottage-door --mode static", "lintel walk --scenario cellar-stairs --record cellar.jsonl", "lintel walk --replay cellar.jsonl");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             if (p.GetValue(list))
@@ -127,6 +131,7 @@ internal static class WalkCommands
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var world = WorldCommands.WorldOption();
         var cmd = new Command("walk", "Transitions per second and bytes allocated per transition, on this machine and world.") { seconds, world, json };
+        cmd.WithExamples("lintel bench walk", "lintel bench walk --seconds 10 --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             double s = p.GetValue(seconds);
@@ -168,6 +173,7 @@ internal static class WalkCommands
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var world = WorldCommands.WorldOption();
         var cmd = new Command("crowd", "A server's worth of bodies stepped every 1/30 s tick on every core: tick time and bytes allocated per tick.") { bodies, landblocks, source, workers, ticks, warmup, jitSettle, seed, world, json };
+        cmd.WithExamples("lintel bench crowd", "lintel bench crowd --bodies 100000 --landblocks 1000 --workers 2 --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             int n = p.GetValue(bodies), m = p.GetValue(landblocks), w = p.GetValue(workers), t = p.GetValue(ticks);

@@ -16,6 +16,7 @@ internal static class WorldCommands
     public static IEnumerable<Command> Create(CliConsole console)
     {
         var world = new Command("world", "Build the sample world or describe a world (a folder with client_cell_1.dat and client_portal.dat).");
+        world.WithExamples("lintel world build --out ./world", "lintel world info --world ./world");
         world.Subcommands.Add(Build(console));
         world.Subcommands.Add(Synth(console));
         world.Subcommands.Add(WorldSurveyCommands.Info(console));
@@ -38,6 +39,7 @@ internal static class WorldCommands
         var corridor = new Option<int?>("--corridor") { Description = "Length of the benchmark corridor dungeon, 2..20000 (default 500 cells)." }.Within(2, 20_000);
         var wait = CliRules.WaitOption();
         var cmd = new Command("build", "Write the deterministic sample world as real dats, with manifest.json.") { output, grid, corridor, wait };
+        cmd.WithExamples("lintel world build", "lintel world build --out ./world", "lintel world build --out ./grid-world --grid 32");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             int? n = p.GetValue(grid);
@@ -60,6 +62,7 @@ internal static class WorldCommands
         var dungeonKinds = new Option<int>("--dungeon-kinds") { Description = "Kinds of dungeon, 30–200 rooms, each its own Environment, 1..1024 (default 96).", DefaultValueFactory = _ => new SyntheticWorldOptions().DungeonKinds }.Within(1, 1024);
         var wait = CliRules.WaitOption();
         var cmd = new Command("synth", "Write a deterministic synthetic world of retail size and shape (generated, not retail data) for benchmarks and scale tests.") { landblocks, seed, output, buildingKinds, dungeonKinds, wait };
+        cmd.WithExamples("lintel world synth --landblocks 1024 --out ./synth", "lintel world synth --landblocks 65025 --seed 7 --out ./retail-size");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             int n = p.GetValue(landblocks);
@@ -81,6 +84,7 @@ internal static class WorldCommands
         var world = WorldOption();
         var json = JsonOption();
         var cmd = new Command("check", "Lint a world for what readers of retail data trip on: leaf BSP roots, dangling ids, portals that disagree, missing cells, bad frames, creatures without parts. Exit 0 only when clean.") { world, json };
+        cmd.WithExamples("lintel world check", "lintel world check --world ./holtburg --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);
@@ -118,6 +122,7 @@ internal static class WorldCommands
         var world = WorldOption();
         var json = JsonOption();
         var cmd = new Command("cell", "One cell: portals, stab list, seen_outside, a geometry summary, its colliders and what the load left out.") { id, world, json };
+        cmd.WithExamples("lintel cell 0xA9B40100", "lintel cell cottage.cellar --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
@@ -232,13 +237,14 @@ internal static class WorldCommands
 
     private static Command Locate(CliConsole console)
     {
-        var x = new Argument<float>("x").Within(-1e6f, 1e6f);
-        var y = new Argument<float>("y").Within(-1e6f, 1e6f);
-        var z = new Argument<float>("z").Within(-1e6f, 1e6f);
+        var x = new Argument<float>("x") { Description = "East, metres from the landblock's south-west corner (0..192 inside it), finite within ±1e6." }.Within(-1e6f, 1e6f);
+        var y = new Argument<float>("y") { Description = "North, metres from the landblock's south-west corner (0..192 inside it), finite within ±1e6." }.Within(-1e6f, 1e6f);
+        var z = new Argument<float>("z") { Description = "Height in metres (the terrain is near 0..200; a dungeon's floors are near 0), finite within ±1e6." }.Within(-1e6f, 1e6f);
         var landblock = new Option<string>("--landblock") { Description = "Landblock (0xA9B4, or any cell id in it).", Required = true }.Parses(text => CliIds.Parse(text, "landblock"));
         var world = WorldOption();
         var json = JsonOption();
         var cmd = new Command("locate", "Which cells contain a landblock-local point, and which one the retail pick chooses (an interior cell wins).") { x, y, z, landblock, world, json };
+        cmd.WithExamples("lintel locate 30 97.2 26.7 --landblock 0xA9B4", "lintel locate 13 16 0.5 --landblock 0x01F0 --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             var point = new Vector3(p.GetValue(x), p.GetValue(y), p.GetValue(z));

@@ -13,6 +13,7 @@ internal static class WorldSurveyCommands
         var world = WorldCommands.WorldOption();
         var json = WorldCommands.JsonOption();
         var cmd = new Command("info", "Landblocks, cells, buildings and named places of a world (streams: one line per landblock as it is read).") { world, json };
+        cmd.WithExamples("lintel world info", "lintel world info --world ./world --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
@@ -107,6 +108,7 @@ internal static class WorldSurveyCommands
         var json = WorldCommands.JsonOption();
         var cmd = new Command("census", "Count a whole world: landblocks, land and EnvCells, buildings, portals, exits, stab-list sizes, seen_outside, dungeons, "
             + "cells outside their block's square, BSP depths and node counts, record types and bytes. Each landblock is read once, in parallel, in bounded memory.") { world, json };
+        cmd.WithExamples("lintel world census", "lintel world census --world ./synth --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
