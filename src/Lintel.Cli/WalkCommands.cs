@@ -130,14 +130,23 @@ internal static class WalkCommands
         var seconds = new Option<double>("--seconds") { Description = "How long to measure, in (0, 3600].", DefaultValueFactory = _ => 3.0 }.Within(0, 3600, minExclusive: true);
         var json = new Option<bool>("--json") { Description = "Machine-readable result." };
         var world = WorldCommands.WorldOption();
-        var cmd = new Command("walk", "Transitions per second and bytes allocated per transition, on this machine and world.") { seconds, world, json };
-        cmd.WithExamples("lintel bench walk", "lintel bench walk --seconds 10 --json");
+        var cold = new Option<bool>("--cold") { Description = "Time this process's start instead: from process start to the first 1,000 and 100,000 transitions, against the steady-state time of 100,000 (run it as a fresh process)." };
+        var cmd = new Command("walk", "Transitions per second and bytes allocated per transition, on this machine and world.") { seconds, cold, world, json };
+        cmd.Conflicts(cold, "a cold run measures fixed counts of transitions, not a time", seconds);
+        cmd.WithExamples("lintel bench walk", "lintel bench walk --seconds 10 --json", "lintel bench walk --cold");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             double s = p.GetValue(seconds);
+            var sinceStart = ColdStart.Clock();
+            var commandAt = sinceStart();
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var manifest = opened.Manifest ?? throw new CliUsageException($"{opened.Directory} has no manifest.json naming the places of the benchmark walk");
             var walk = new MixedWalk(opened.Graph, manifest, BodyShapeFor(opened), MixedWalk.SampleLegs);
+            if (p.GetValue(cold))
+            {
+                ColdStart.Report(console, p.GetValue(json), ColdStart.Measure(walk, sinceStart, commandAt));
+                return 0;
+            }
             walk.Run(); // warm up: landblocks loaded, JIT
             long transitions = 0, bytes = 0;
             var sw = Stopwatch.StartNew();

@@ -37,7 +37,14 @@ public sealed class MixedWalk
     }
 
     /// <summary>Walks every leg once; returns the transitions run.</summary>
-    public long Run()
+    public long Run() => Run(long.MaxValue);
+
+    /// <summary>
+    /// Walks the legs in order, from the first, and stops after the tick that brings the transitions run to at least
+    /// <paramref name="atLeast"/> (or after every leg once); returns the transitions run. For timing a process's
+    /// first N transitions (`lintel bench walk --cold`).
+    /// </summary>
+    public long Run(long atLeast)
     {
         long before = _body.TransitionCount;
         foreach (var (start, route) in _legs)
@@ -45,7 +52,10 @@ public sealed class MixedWalk
             _body.Place(start);
             var follower = new RouteFollower(route, start.Cell);
             for (int i = 0; i < 3000 && follower.TryNextVelocity(_body, 4, out var walk); i++)
+            {
                 _body.Tick(1.0 / 30, walk);
+                if (_body.TransitionCount - before >= atLeast) return _body.TransitionCount - before;
+            }
         }
         return _body.TransitionCount - before;
     }
