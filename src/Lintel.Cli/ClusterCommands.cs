@@ -178,6 +178,7 @@ internal static class ClusterCommands
         {
             redis, primary, port, gateway, advertise, clusterId, source, delay, world,
         };
+        cmd.Conflicts(redis, "a silo finds its cluster through Redis or through the primary silo, not both", primary);
         cmd.WithExamples("lintel cluster silo --primary self", "lintel cluster silo --redis 127.0.0.1:6379 --port 11112 --gateway 30001");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {

@@ -16,6 +16,8 @@ internal static class ExportCommands
         var building = new Option<string?>("--building") { Description = "A building as LANDBLOCK:INDEX (e.g. 0xA9B4:0, see `lintel world info`): its shell and interior." }.Parses(text => Building(text));
         var output = new Option<string>("--out") { Description = "The .glb file to write.", Required = true }.IsPath();
         var gltf = new Command("gltf", "Binary glTF 2.0 (.glb): one node per cell with its portals, stab list and seen_outside in extras; textures embedded.") { world, landblock, cell, building, output };
+        gltf.Conflicts(landblock, "the export is one landblock, one cell or one building", cell, building);
+        gltf.Conflicts(cell, "the export is one landblock, one cell or one building", building);
         gltf.WithExamples("lintel export gltf --landblock 0xA9B4 --out a9b4.glb", "lintel export gltf --cell cottage.cellar --out cellar.glb", "lintel export gltf --building 0xA9B4:0 --world ./world --out cottage.glb");
         gltf.SetAction(p => LintelCli.Guard(console, () =>
         {

@@ -19,6 +19,7 @@ internal static class PvsCommands
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };
         var wait = CliRules.WaitOption();
         var cmd = new Command("pvs", "Compute every EnvCell's stab list (potentially visible set) and seen_outside from the portal geometry.") { world, landblock, check, write, json, wait };
+        cmd.Conflicts(check, "--check compares and changes nothing; --write replaces", write);
         cmd.WithExamples("lintel pvs --check", "lintel pvs --world ./world --landblock 0xA9B4 --write");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {

@@ -94,6 +94,12 @@ public class HelpTests(ITestOutputHelper output)
     [InlineData("--replay and --record", "walk", "--record", "y.jsonl", "--replay", "x.jsonl")]
     [InlineData("--scenario and --from", "walk", "--scenario", "cottage-door", "--from", "0xA9B4000C:30,93.7,26.705", "--to", "30,102,26.705")]
     [InlineData("--scenario and --speed", "walk", "--scenario", "cottage-door", "--speed", "2")]
+    [InlineData("--cold and --seconds", "bench", "walk", "--cold", "--seconds", "2")]
+    [InlineData("--check and --write", "pvs", "--check", "--write")]
+    [InlineData("--redis and --primary", "cluster", "silo", "--redis", "127.0.0.1:6379", "--primary", "self")]
+    [InlineData("--landblock and --cell", "export", "gltf", "--landblock", "0xA9B4", "--cell", "0xA9B40100", "--out", "x.glb")]
+    [InlineData("--landblock and --building", "export", "gltf", "--building", "0xA9B4:0", "--landblock", "0xA9B4", "--out", "x.glb")]
+    [InlineData("--cell and --building", "export", "gltf", "--cell", "0xA9B40100", "--building", "0xA9B4:0", "--out", "x.glb")]
     public void ConflictingOptionsAreOneLine(string named, params string[] args)
     {
         var stdout = new StringWriter();
