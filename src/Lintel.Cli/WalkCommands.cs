@@ -137,12 +137,12 @@ internal static class WalkCommands
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             double s = p.GetValue(seconds);
-            var sinceStart = ColdStart.Clock();
-            var commandAt = sinceStart();
+            var sinceStart = p.GetValue(cold) ? ColdStart.Clock() : null;
+            var commandAt = sinceStart?.Invoke() ?? TimeSpan.Zero;
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var manifest = opened.Manifest ?? throw new CliUsageException($"{opened.Directory} has no manifest.json naming the places of the benchmark walk");
             var walk = new MixedWalk(opened.Graph, manifest, BodyShapeFor(opened), MixedWalk.SampleLegs);
-            if (p.GetValue(cold))
+            if (sinceStart != null)
             {
                 ColdStart.Report(console, p.GetValue(json), ColdStart.Measure(walk, sinceStart, commandAt));
                 return 0;
