@@ -244,9 +244,22 @@ internal static class ClusterCommands
         if (colon <= 0 || !int.TryParse(text[(colon + 1)..], out int port) || port < 1 || port > 65535)
             throw new CliUsageException($"{what} '{text}': use HOST:PORT");
         var host = text[..colon];
-        var address = IPAddress.TryParse(host, out var ip) ? ip : Dns.GetHostAddresses(host).FirstOrDefault(a => a.AddressFamily == AddressFamily.InterNetwork)
+        var address = IPAddress.TryParse(host, out var ip) ? ip : Resolve(host, text, what).FirstOrDefault(a => a.AddressFamily == AddressFamily.InterNetwork)
             ?? throw new CliUsageException($"{what} '{text}': no IPv4 address for {host}");
         return new IPEndPoint(address, port);
+    }
+
+    /// <summary>A host name's addresses; a name that does not resolve (or cannot be a name, as `1:2`) is one line, not a SocketException.</summary>
+    private static IPAddress[] Resolve(string host, string text, string what)
+    {
+        try
+        {
+            return Dns.GetHostAddresses(host);
+        }
+        catch (Exception e) when (e is SocketException or ArgumentException)
+        {
+            throw new CliUsageException($"{what} '{text}': {host} does not resolve ({e.Message})");
+        }
     }
 
     private static IPAddress FirstAddress() =>
