@@ -19,6 +19,8 @@ internal static class PvsCommands
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };
         var wait = CliRules.WaitOption();
         var cmd = new Command("pvs", "Compute every EnvCell's stab list (potentially visible set) and seen_outside from the portal geometry.") { world, landblock, check, write, json, wait };
+        cmd.Conflicts(check, "--check compares and changes nothing; --write replaces", write);
+        cmd.WithExamples("lintel pvs --check", "lintel pvs --world ./world --landblock 0xA9B4 --write");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             bool doCheck = p.GetValue(check), doWrite = p.GetValue(write);
@@ -214,6 +216,7 @@ internal static class PvsCommands
     public static Command Import(CliConsole console)
     {
         var import = new Command("import", "Make a world from other tools' dumps.");
+        import.WithExamples("lintel import openac tests/fixtures/openac-holtburg --out ./holtburg");
         var dirs = new Argument<string[]>("dir") { Description = "Folders of OpenAC cell dumps, imported together (each searched recursively): 0xXXXXXXXX.json cells and *.gfxobj.json shells.", Arity = ArgumentArity.OneOrMore };
         // Several folders, so a stray word would be read as one: each must be a folder that exists (a usage error, exit 2).
         dirs.Parses(text =>
@@ -226,6 +229,7 @@ internal static class PvsCommands
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };
         var wait = CliRules.WaitOption();
         var openac = new Command("openac", "Turn eriknihlen/OpenAC EnvCell dumps into a world every lintel command runs on: every building of every landblock.") { dirs, output, region, json, wait };
+        openac.WithExamples("lintel import openac tests/fixtures/openac-holtburg --out ./holtburg", "lintel import openac ./dumps/a ./dumps/b --out ./imported --region ./world --json");
         openac.SetAction(p => LintelCli.Guard(console, () =>
         {
             var options = new OpenAcImportOptions();
