@@ -240,8 +240,16 @@ internal static class ClusterCommands
         if (colon <= 0 || !int.TryParse(text[(colon + 1)..], out int port) || port < 1 || port > 65535)
             throw new CliUsageException($"{what} '{text}': use HOST:PORT");
         var host = text[..colon];
-        var address = IPAddress.TryParse(host, out var ip) ? ip : Dns.GetHostAddresses(host).FirstOrDefault(a => a.AddressFamily == AddressFamily.InterNetwork)
-            ?? throw new CliUsageException($"{what} '{text}': no IPv4 address for {host}");
+        IPAddress? address;
+        try
+        {
+            address = IPAddress.TryParse(host, out var ip) ? ip : Dns.GetHostAddresses(host).FirstOrDefault(a => a.AddressFamily == AddressFamily.InterNetwork);
+        }
+        catch (SocketException ex)
+        {
+            throw new CliUsageException($"{what} '{text}': {host} does not resolve ({ex.Message})");
+        }
+        if (address == null) throw new CliUsageException($"{what} '{text}': no IPv4 address for {host}");
         return new IPEndPoint(address, port);
     }
 

@@ -21,7 +21,10 @@ public readonly record struct CellId(uint Value) : IComparable<CellId>
     public byte LandblockX => (byte)(Value >> 24);
     public byte LandblockY => (byte)(Value >> 16);
 
-    /// <summary>The landblock part 0xXXYY.</summary>
+    /// <summary>
+    /// The landblock part 0xXXYY, a <see cref="ushort"/> (what <see cref="CellGraph.GetLandblock"/> takes): print it
+    /// as hex, <c>$"0x{id.Landblock:X4}"</c>, as Lintel prints every id, or print <see cref="LandBlockId"/>.
+    /// </summary>
     public ushort Landblock => (ushort)(Value >> 16);
 
     /// <summary>The cell part (low 16 bits).</summary>
