@@ -19,6 +19,7 @@ internal static class DatBench
         var passes = new Option<int>("--passes") { Description = "Measured passes over each dat and mode, 1..1000 (default 5; the modes take turns, the median is reported), after a warm-up of at least two passes each and a second.", DefaultValueFactory = _ => 5 }.Within(1, 1000);
         var json = WorldCommands.JsonOption();
         var cmd = new Command("dat", "Read every typed record of the world's cell and portal dats: records per second and bytes allocated per record, typed and through the generic reader.") { world, passes, json };
+        cmd.WithExamples("lintel bench dat", "lintel bench dat --world ./synth --passes 5 --json");
         cmd.SetAction(p => LintelCli.Guard(console, () =>
         {
             var dir = p.GetValue(world) ?? SampleWorldCache.GetOrBuild(console);

@@ -218,12 +218,7 @@ internal static class PvsCommands
         var import = new Command("import", "Make a world from other tools' dumps.");
         import.WithExamples("lintel import openac tests/fixtures/openac-holtburg --out ./holtburg");
         var dirs = new Argument<string[]>("dir") { Description = "Folders of OpenAC cell dumps, imported together (each searched recursively): 0xXXXXXXXX.json cells and *.gfxobj.json shells.", Arity = ArgumentArity.OneOrMore };
-        // Several folders, so a stray word would be read as one: each must be a folder that exists (a usage error, exit 2).
-        dirs.Parses(text =>
-        {
-            CliRules.CheckPath(text, dirs.Name);
-            if (!Directory.Exists(text)) throw new CliUsageException($"{dirs.Name} {CliRules.Quote(text)}: no such folder");
-        });
+        dirs.Parses(text => CliRules.CheckPath(text, dirs.Name));
         var output = new Option<string>("--out") { Description = "World folder to write (client_cell_1.dat, client_portal.dat, manifest.json).", Required = true }.IsPath();
         var region = new Option<string?>("--region") { Description = "A world whose Region to use (with its scene tables, textures and height table, and every record they name). Default: the sample world's Region shape." }.IsPath();
         var json = new Option<bool>("--json") { Description = "Machine-readable JSON output." };
@@ -232,6 +227,10 @@ internal static class PvsCommands
         openac.WithExamples("lintel import openac tests/fixtures/openac-holtburg --out ./holtburg", "lintel import openac ./dumps/a ./dumps/b --out ./imported --region ./world --json");
         openac.SetAction(p => LintelCli.Guard(console, () =>
         {
+            // Several folders, so a stray word would be read as one: each must be a folder that exists (a usage error, exit
+            // 2; checked when run, not when parsed, so that help's examples parse wherever they are read).
+            foreach (var d in p.GetValue(dirs)!)
+                if (!Directory.Exists(d)) throw new CliUsageException($"{dirs.Name} {CliRules.Quote(d)}: no such folder");
             var options = new OpenAcImportOptions();
             if (p.GetValue(region) is string regionWorld)
             {

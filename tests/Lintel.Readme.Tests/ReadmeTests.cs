@@ -192,7 +192,7 @@ public sealed partial class ReadmeTests : IClassFixture<ReadmeWorld>
         {
             string from = Path.GetFileNameWithoutExtension(project).Replace("Lintel.", "", StringComparison.Ordinal);
             var xml = System.Xml.Linq.XDocument.Load(project);
-            foreach (var reference in xml.Descendants("ProjectReference"))
+            foreach (var reference in xml.Descendants("ProjectReference").Where(r => r.Attribute("Include") != null)) // not an ItemDefinitionGroup's defaults
             {
                 string to = Path.GetFileNameWithoutExtension(reference.Attribute("Include")!.Value.Replace('\\', '/')).Replace("Lintel.", "", StringComparison.Ordinal);
                 actual.Add($"{from} --> {to}");
