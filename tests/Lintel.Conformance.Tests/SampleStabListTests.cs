@@ -2,6 +2,7 @@ using System.Numerics;
 using Lintel.Authoring;
 using Lintel.Samples;
 using Lintel.World;
+using Lintel.World.Cells;
 using Xunit;
 using Xunit.Abstractions;
 
@@ -20,28 +21,9 @@ public class SampleStabListTests(SampleWorldFixture w, ITestOutputHelper output)
     public void NoRayFromACellReachesACellItsStoredStabListLacks(int landblock)
     {
         var block = w.Graph.GetLandblock((ushort)landblock)!;
-        var (rays, order) = LandblockRays.Of(block);
-        var portals = order.SelectMany(LandblockRays.PortalPolygons).ToList();
-        var rng = new Random(landblock);
-        int hits = 0;
-        for (int c = 0; c < order.Count; c++)
-        {
-            var cell = order[c];
-            var allowed = cell.StabList.Select(id => order.FindIndex(o => o.Id == id)).ToHashSet();
-            for (int i = 0; i < 1500; i++)
-            {
-                if (LandblockRays.RandomEye(cell, order, rng) is not { } eye) continue;
-                var dir = PolygonRays.PointOn(portals[rng.Next(portals.Count)], rng) - eye;
-                if (dir.LengthSquared() < 1e-6f) continue;
-                var (reached, outside) = rays.Cast(c, eye, Vector3.Normalize(dir));
-                foreach (var r in reached)
-                    Assert.True(allowed.Contains(r), $"a ray from {eye} in {cell.Id} reaches {order[r].Id}, which its stored stab list lacks");
-                if (outside) Assert.True(cell.SeenOutside, $"a ray from {eye} in {cell.Id} leaves through an exit but seen_outside is false");
-                hits += reached.Count;
-            }
-        }
-        Assert.True(hits > 1000 * order.Count / 10, $"only {hits} cell hits");
-        output.WriteLine($"0x{landblock:X4}: {order.Count} cells, {hits} cell hits, none outside the stored lists");
+        var (hits, _, cells) = StabListRays.CastFromEveryCell(block, new Random(landblock));
+        Assert.True(hits > 1000 * cells / 10, $"only {hits} cell hits");
+        output.WriteLine($"0x{landblock:X4}: {cells} cells, {hits} cell hits, none outside the stored lists");
     }
 
     [Fact]
@@ -95,9 +77,24 @@ public sealed class HostileStabListTests : IDisposable
         // Leaning, sloped and 3–12-sided portals, a concave hall, a lip cell: every cell's stored list (from PvsSolver)
         // holds every cell a ray from it reaches, and seen_outside holds where a ray leaves through an exit.
         var block = _w.Graph.GetLandblock(Lintel.Authoring.Hostile.HostileWorld.Landblock)!;
+        var (hits, exits, cells) = StabListRays.CastFromEveryCell(block, new Random(22_4));
+        Assert.True(hits > 7000 && exits > 700, $"{hits} cell hits, {exits} exits");
+        _out.WriteLine($"{cells} cells, {hits} cell hits, {exits} rays out through exits");
+    }
+}
+
+/// <summary>Rays through a landblock's real polygons against its cells' stored stab lists.</summary>
+internal static class StabListRays
+{
+    /// <summary>
+    /// From 1,500 random eyes in each cell, a ray towards a random point of a random portal: every cell it reaches must
+    /// be in the start cell's stored stab list, and a ray out through an exit needs seen_outside. Returns the cells
+    /// reached in all, the rays that left through an exit, and the landblock's cell count.
+    /// </summary>
+    public static (int Hits, int Exits, int Cells) CastFromEveryCell(Landblock block, Random rng)
+    {
         var (rays, order) = LandblockRays.Of(block);
         var portals = order.SelectMany(LandblockRays.PortalPolygons).ToList();
-        var rng = new Random(22_4);
         int hits = 0, exits = 0;
         for (int c = 0; c < order.Count; c++)
         {
@@ -110,7 +107,7 @@ public sealed class HostileStabListTests : IDisposable
                 if (dir.LengthSquared() < 1e-6f) continue;
                 var (reached, outside) = rays.Cast(c, eye, Vector3.Normalize(dir));
                 foreach (var r in reached)
-                    Assert.True(allowed.Contains(r), $"a ray from {eye} in {cell.Id} reaches {order[r].Id}, which its stab list lacks");
+                    Assert.True(allowed.Contains(r), $"a ray from {eye} in {cell.Id} reaches {order[r].Id}, which its stored stab list lacks");
                 if (outside)
                 {
                     Assert.True(cell.SeenOutside, $"a ray from {eye} in {cell.Id} leaves through an exit but seen_outside is false");
@@ -119,7 +116,6 @@ public sealed class HostileStabListTests : IDisposable
                 hits += reached.Count;
             }
         }
-        Assert.True(hits > 7000 && exits > 700, $"{hits} cell hits, {exits} exits");
-        _out.WriteLine($"{order.Count} cells, {hits} cell hits, {exits} rays out through exits");
+        return (hits, exits, order.Count);
     }
 }

@@ -5,6 +5,8 @@ using Xunit.Abstractions;
 namespace Lintel.Viewer.Tests;
 
 /// <summary>A bounded load test on loopback: 50 sessions walking for 30 s against one server.</summary>
+// One collection: the memory bounds read the process's managed heap, which 50 load-test sessions beside them would grow.
+[Collection("process memory")]
 public class LoadTests : IClassFixture<ViewerFixture>
 {
     private const int Sessions = 50;

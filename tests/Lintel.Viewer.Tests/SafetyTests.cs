@@ -10,6 +10,8 @@ using Xunit.Abstractions;
 namespace Lintel.Viewer.Tests;
 
 /// <summary>What a hostile page or client tries against the server: other origins and hosts, bad text, slow reading, random ids, shutdown.</summary>
+// One collection: the memory bounds read the process's managed heap, which 50 load-test sessions beside them would grow.
+[Collection("process memory")]
 public class SafetyTests : IClassFixture<ViewerFixture>
 {
     private static readonly HttpClient Http = new(new HttpClientHandler { UseCookies = false }); // each test says which cookie it sends
