@@ -25,6 +25,15 @@ public sealed class Mesh
 
     public static Mesh Empty { get; } = new([], [], null, [], [], []);
 
+    /// <summary>
+    /// Vertices an EnvCell shares with a neighbour whose own copy of the point is the one both draw (see
+    /// <see cref="MeshCache.For(Lintel.World.Cells.EnvCell, Lintel.World.CellGraph)"/>); empty for every other mesh.
+    /// </summary>
+    internal MeshAnchor[] Anchors { get; init; } = [];
+
+    /// <summary>The same triangles with <paramref name="anchors"/> (the arrays are shared, not copied).</summary>
+    internal Mesh WithAnchors(MeshAnchor[] anchors) => new(Positions, UVs, Colors, Indices, TriangleNormals, Parts) { Anchors = anchors };
+
     public Vector3[] Positions { get; }
     public Vector2[] UVs { get; }
 
@@ -47,3 +56,10 @@ public sealed class Mesh
 /// back-face culled.
 /// </summary>
 public readonly record struct MeshPart(int SurfaceIndex, int FirstTriangle, int TriangleCount, bool TwoSided);
+
+/// <summary>
+/// A mesh vertex drawn where another cell puts the same point: <paramref name="Local"/> in the owner's cell space,
+/// placed by the owner's frame exactly as the owner's own draw places it, so both cells' edges meet bit for bit.
+/// </summary>
+internal readonly record struct MeshAnchor(int Index, Vector3 Local, Lintel.World.AFrame OwnerFrame, ushort OwnerLandblock);
+

@@ -16,6 +16,7 @@ internal readonly struct MeshPlacement
     private readonly DoubleRotation _r;
     private readonly double _ox, _oy, _oz; // origin − eye, camera landblock frame
     private readonly Vector3 _scale, _right, _up, _forward;
+    private readonly Camera _camera;
 
     /// <summary>A mesh of <paramref name="landblock"/> placed by <paramref name="frame"/> and scaled per axis in model space first.</summary>
     public MeshPlacement(Camera camera, ushort landblock, AFrame frame, Vector3 scale)
@@ -31,11 +32,15 @@ internal readonly struct MeshPlacement
         _right = camera.Right;
         _up = camera.Up;
         _forward = camera.Forward;
+        _camera = camera;
         Matrix = Matrix4x4.CreateScale(scale) * FrameRenderer.ModelToCamera(camera, landblock, frame);
     }
 
     /// <summary>The same transform as a float matrix (for normals).</summary>
     public Matrix4x4 Matrix { get; }
+
+    /// <summary>A point of another mesh placed by <paramref name="frame"/> into camera space, bit for bit as that mesh's own placement puts it.</summary>
+    public Vector3 ToCameraAs(AFrame frame, ushort landblock, Vector3 model) => new MeshPlacement(_camera, landblock, frame, Vector3.One).ToCamera(model);
 
     /// <summary>A model-space point into camera space (x right, y up, z forward).</summary>
     public Vector3 ToCamera(Vector3 model)

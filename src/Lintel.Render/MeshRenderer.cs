@@ -47,6 +47,7 @@ public sealed class MeshRenderer
         if (mesh.TriangleCount == 0) return;
         if (_camera.Length < mesh.Positions.Length) _camera = new Vector3[Math.Max(mesh.Positions.Length, _camera.Length * 2)];
         for (int i = 0; i < mesh.Positions.Length; i++) _camera[i] = placement.ToCamera(mesh.Positions[i]);
+        foreach (var a in mesh.Anchors) _camera[a.Index] = placement.ToCameraAs(a.OwnerFrame, a.OwnerLandblock, a.Local);
         DrawParts(mesh, placement.Matrix, surfaceIds, materials, shading);
     }
 

@@ -324,17 +324,39 @@ public class HostileSoakTests(HostileWorldFixture w, ITestOutputHelper output) :
         Assert.True(r.TotalViolations == 0, Describe(r));
     }
 
-    // Known violation (issues 22 and 25): seed 203255078, round 2502, a body sliding along the outside of the tower's
-    // east wall at ground level (land cell 0xB0B0002D, foot centre (133.481, 105.004, 37.28)) already has its foot
-    // inside the volume of the ramp cell 0xB0B0010D ("tower.east-ramp-low"), and the next tick's find_cell_list picks
-    // that interior (interior wins) and lifts the body 0.5 m onto the ramp: a change through a wall. Either the hostile
-    // tower's ramp cell reaches outside its walls or the outdoor candidates take a building cell they should not; until
-    // that is found, a fresh seed may fail here, so CI runs the fixed seed (above) and this one on request.
-    [Fact(Skip = "known violation on the hostile tower's east ramp (seed 203255078): run with LINTEL_LONG_TESTS=1 after removing this Skip")]
+    // Seed 203255078 once failed here: a teleport put a body under the tower's east ramp, inside the shell but in no
+    // cell, and it rose into the ramp cell from below (ChangeWithoutCrossing). The soak no longer places bodies inside a
+    // shell solid (SoakRunner.InTheOpen); HostileSoakSpawnTests pins the spot.
+    [LongFact]
     public void TheHostileSoakWithAFreshSeedHasNoViolation()
     {
         int seed = int.TryParse(Environment.GetEnvironmentVariable("LINTEL_SOAK_SEED"), out var s) ? s : Random.Shared.Next(int.MaxValue);
         var r = Soak(seed, 50_000);
         Assert.True(r.TotalViolations == 0, Describe(r));
+    }
+}
+
+/// <summary>The soak's placements on the hostile world: none inside a building's shell solid.</summary>
+public class HostileSoakSpawnTests(HostileWorldFixture w) : IClassFixture<HostileWorldFixture>
+{
+    [Fact]
+    public void ASpotUnderTheTowersRampIsNoPlaceToSpawn()
+    {
+        // Hostile soak seed 203255078, round 2401: a teleport placed body 0 here, under the tower's east upper landing,
+        // inside the shell and in no cell; placement resolved it to the land cell 0xB0B0002D, and 100 ticks later it
+        // walked under the ramp into the ramp cell's volume from below. The soak must refuse such a spot.
+        var street = w.Manifest.Places.First(p => p.CellId.IsOutdoor && p.Name.StartsWith("tower", StringComparison.Ordinal));
+        var outside = new Position(street.CellId, street.Point);
+        var runner = new SoakRunner(w.Graph, w.Shape, [outside], new SoakOptions { BodyTicks = 1, Seed = 1 });
+        var under = new Position(new CellId(0xB0B0002D), new Vector3(136.47878f, 108.72222f, 36.855f));
+        var body = new PhysicsBody(w.Graph, w.Shape);
+        body.Place(under, keepVelocity: false);
+        Assert.Equal(new CellId(0xB0B0002D), body.CellId); // placement puts it in the land cell: the spot is in no interior
+        Assert.False(runner.InTheOpen(body, under, mustStand: false), "a spot inside the tower's shell solid was taken as in the open");
+
+        // The street just outside the tower's door is in the open.
+        var walker = new PhysicsBody(w.Graph, w.Shape);
+        walker.Place(outside, keepVelocity: false);
+        Assert.True(runner.InTheOpen(walker, outside, mustStand: true), $"the street place {street.Name} is not in the open");
     }
 }

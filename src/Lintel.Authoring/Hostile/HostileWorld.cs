@@ -47,22 +47,31 @@ public static class HostileWorld
     /// Writes the world into <paramref name="directory"/> (created if needed) and returns its manifest; waits up to
     /// <paramref name="lockWait"/> for another writer of the same dats (<see cref="WorldFolder.Write"/>).
     /// </summary>
-    public static WorldManifest Build(string directory, TimeSpan? lockWait = null)
+    public static WorldManifest Build(string directory, TimeSpan? lockWait = null) => Build(directory, lockWait, weldSharedVertices: true);
+
+    /// <summary>
+    /// As <see cref="Build(string, TimeSpan?)"/>; without <paramref name="weldSharedVertices"/> each cell keeps the corners
+    /// its own planes give (a few ulps from its neighbour's, as cells of real data often are): the renderer's test world
+    /// for seams between cells that do not share their points exactly.
+    /// </summary>
+    internal static WorldManifest Build(string directory, TimeSpan? lockWait, bool weldSharedVertices)
     {
-        var w = Author();
+        var w = Author(weldSharedVertices);
         WorldFolder.Write(directory, w.CellRecords, w.PortalRecords, w.Manifest, lockWait);
         return w.Manifest;
     }
 
     internal sealed record Content(List<IDatRecord> CellRecords, List<IDatRecord> PortalRecords, WorldManifest Manifest, IReadOnlyList<BuiltSoupBuilding> Buildings);
 
-    internal static Content Author()
+    internal static Content Author(bool weldSharedVertices = true)
     {
         float floor = Ground + FloorLift;
         var house = House(Placement.At(new Vector3(60, 60, floor) - Vector3.Transform(new Vector3(6.5f, 6.2f, 0), Quaternion.CreateFromAxisAngle(Vector3.UnitZ, 23 * MathF.PI / 180)), 23));
+        house.WeldSharedVertices = weldSharedVertices;
         var houseBuilt = house.Build();
         var tower = Tower(Placement.At(new Vector3(132, 108, floor) - Vector3.Transform(new Vector3(2.5f, 3.5f, 0), Quaternion.CreateFromAxisAngle(Vector3.UnitZ, -37 * MathF.PI / 180)), -37),
             (ushort)(CellDatIds.FirstEnvCellPart + house.Cells.Count));
+        tower.WeldSharedVertices = weldSharedVertices;
         var towerBuilt = tower.Build();
         var buildings = new[] { houseBuilt, towerBuilt };
 

@@ -185,9 +185,10 @@ internal sealed class SoupBuilding
         var environment = new EnvironmentRecord { Id = EnvironmentId };
         var exits = _cells.SelectMany(c => c.Portals.Where(p => p.IsExit).Select(p => (Cell: c, Portal: p))).ToList();
         var built = new List<BuiltCell>();
+        var weld = new VertexWeld(WeldSharedVertices ? WeldTolerance : 0);
         foreach (var cell in _cells)
         {
-            var soup = Soup(cell, exits);
+            var soup = Soup(cell, exits, weld);
             BuiltCell b;
             try
             {
@@ -253,7 +254,13 @@ internal sealed class SoupBuilding
     // Portals face their own cell, as the wall they are cut from (the neighbour lies behind: portal_side false).
     private static PortalFlags Flags => PortalFlags.ExactMatch | PortalFlags.PortalSideBit;
 
-    private CellSoup Soup(SoupCell cell, List<(SoupCell Cell, SoupOpening Portal)> exits)
+    /// <summary>How close two cells' vertices must be to be one point (far below any real gap; far above float rounding).</summary>
+    private const float WeldTolerance = 1e-4f;
+
+    /// <summary>Whether the cells' shared corners are made one point (<see cref="VertexWeld"/>); off only for the renderer's seam tests.</summary>
+    internal bool WeldSharedVertices { get; set; } = true;
+
+    private CellSoup Soup(SoupCell cell, List<(SoupCell Cell, SoupOpening Portal)> exits, VertexWeld weld)
     {
         var drawing = new List<SoupPolygon>();
         var physics = new List<SoupPolygon>();
@@ -271,13 +278,14 @@ internal sealed class SoupBuilding
             }
             foreach (var p in pieces)
             {
-                var v = p.Select(f2.To3).ToArray();
+                var v = weld.All(p.Select(f2.To3));
                 drawing.Add(new SoupPolygon(v, face.Surface));
                 physics.Add(new SoupPolygon(v, face.Surface));
             }
         }
-        foreach (var (poly, surface) in cell.Inside)
+        foreach (var (inside, surface) in cell.Inside)
         {
+            var poly = weld.All(inside);
             drawing.Add(new SoupPolygon(poly, surface));
             physics.Add(new SoupPolygon(poly, surface));
         }
@@ -285,7 +293,7 @@ internal sealed class SoupBuilding
         foreach (var o in cell.Portals)
         {
             var face = cell.Faces.First(f => f.Openings.Contains(o));
-            var v = Facing(o.Polygon, face.Plane.Normal);
+            var v = weld.All(Facing(o.Polygon, face.Plane.Normal));
             if (!o.Passable) physics.Add(new SoupPolygon(v, RoomSurfaces.WallIndex));
             var other = o.A == cell ? o.B : o.A;
             portals.Add(other == null

@@ -329,7 +329,35 @@ public sealed class SoakRunner
         if (block == null) return false;
         foreach (var env in block.EnvCells)
             if (env.SphereIntersectsCell(new Sphere(foot, body.Shape.Foot.Radius)) != Lintel.World.BoundingType.Outside) return false;
+        foreach (var building in block.Buildings)
+            if (InsideShell(building, foot)) return false;
         return true;
+    }
+
+    /// <summary>
+    /// Whether a landblock point lies inside a building's shell solid but in none of its cells (under a ramp, between a
+    /// wall's faces): straight up from it, the nearest shell polygon is met from behind. A body placed there is in the
+    /// land cell with the building's walls all round it — a placement into a wall, not a walk (hostile soak seed
+    /// 203255078 placed one under the tower's ramp, whose cell it then rose into from below).
+    /// </summary>
+    private static bool InsideShell(Lintel.World.Cells.Building building, Vector3 point)
+    {
+        if (building.Model.PhysicsBsp is not { } bsp) return false;
+        var frame = building.ShellFrame;
+        var origin = frame.GlobalToLocal(point) / building.Model.Scale;
+        var up = frame.GlobalToLocalVector(Vector3.UnitZ);
+        float nearest = float.MaxValue;
+        bool fromBehind = false;
+        foreach (var poly in bsp.Polygons)
+        {
+            float along = Vector3.Dot(up, poly.Plane.Normal);
+            if (MathF.Abs(along) < 1e-6f) continue;
+            float t = -poly.Plane.Distance(origin) / along;
+            if (t < 0 || t >= nearest || !poly.PointInPolygon(origin + up * t)) continue;
+            nearest = t;
+            fromBehind = along > 0;
+        }
+        return fromBehind;
     }
 
     /// <summary>The walk for this tick: the body's current intent, a new one when it runs out; sometimes a jump or a shove.</summary>

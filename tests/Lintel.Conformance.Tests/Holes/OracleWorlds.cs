@@ -74,6 +74,9 @@ public static class OracleWorlds
     /// <summary>LINTEL_HOLE_FULL=1: the full-size corridor (500 cells) and grid (32×32) instead of CI's small ones.</summary>
     public static bool Full => Environment.GetEnvironmentVariable("LINTEL_HOLE_FULL") == "1";
 
+    /// <summary>The hostile world without its shared corners welded.</summary>
+    public const string UnweldedHostile = "hostile-unwelded";
+
     public static IReadOnlyList<OracleWorld> All { get; } =
     [
         new("sample", () => Host(new SampleWorldOptions { CorridorLength = Full ? 500 : 12 }, null)),
@@ -83,6 +86,10 @@ public static class OracleWorlds
             var holtburg = new HoltburgWorld();
             return new OpenedWorld(HoleOracle.Open(holtburg.Directory), null, holtburg);
         }),
+        OracleWorld.Built("hostile", dir => Lintel.Authoring.Hostile.HostileWorld.Build(dir)),
+        // The same, each cell keeping its own float corners (a few ulps from its neighbour's, as real cells often are):
+        // seams must close where cells do not share their points exactly.
+        OracleWorld.Built(UnweldedHostile, dir => Lintel.Authoring.Hostile.HostileWorld.Build(dir, null, weldSharedVertices: false)),
         .. FromEnvironment(),
     ];
 
