@@ -28,7 +28,11 @@ public sealed record EyePose(CellId Root, Vector3 Anchor, Vector3 Eye, float Yaw
 /// <summary>One rendered frame's pixels left at the clear colour, by what the oracle's ray through them meets.</summary>
 /// <param name="StaleStabList">Clear pixels whose ray passes through a cell the root's stored stab list lacks but the stab list computed from
 /// the portals has: a fault of the world's data (<c>lintel pvs --check</c> reports it), not of the traversal, which retail keeps within the stab list.</param>
-public readonly record struct FrameHoles(int Geometry, int Landscape, int LandscapeUnlit, int Nothing, int Unlocated, int StaleStabList = 0)
+/// <param name="Grazing">Clear pixels whose ray runs along the plane of a portal the eye stands in (within <see cref="HoleOracle.InPlane"/>,
+/// the ray within <see cref="HoleOracle.GrazingSubpixels"/> of the plane): every edge in that plane projects onto that one screen
+/// line, and which side's geometry covers a pixel centre on it is decided below the rasterizer's 1/1024-pixel vertex grid.
+/// Reported, not failed.</param>
+public readonly record struct FrameHoles(int Geometry, int Landscape, int LandscapeUnlit, int Nothing, int Unlocated, int StaleStabList = 0, int Grazing = 0)
 {
     /// <summary>Clear pixels whose ray meets something PView should have drawn.</summary>
     public int Holes => Geometry + Landscape;
@@ -37,10 +41,10 @@ public readonly record struct FrameHoles(int Geometry, int Landscape, int Landsc
     public int Unjudged => Nothing + Unlocated;
 
     public static FrameHoles operator +(FrameHoles a, FrameHoles b) =>
-        new(a.Geometry + b.Geometry, a.Landscape + b.Landscape, a.LandscapeUnlit + b.LandscapeUnlit, a.Nothing + b.Nothing, a.Unlocated + b.Unlocated, a.StaleStabList + b.StaleStabList);
+        new(a.Geometry + b.Geometry, a.Landscape + b.Landscape, a.LandscapeUnlit + b.LandscapeUnlit, a.Nothing + b.Nothing, a.Unlocated + b.Unlocated, a.StaleStabList + b.StaleStabList, a.Grazing + b.Grazing);
 
     public override string ToString() =>
-        $"{Holes} hole pixels ({Geometry} on cell geometry, {Landscape} on the landscape); {StaleStabList} through a cell missing from the root's stored stab list (pvs --check), {LandscapeUnlit} on the landscape of a cell without seen_outside, {Nothing} rays meeting nothing, {Unlocated} eyes behind a wall";
+        $"{Holes} hole pixels ({Geometry} on cell geometry, {Landscape} on the landscape); {StaleStabList} through a cell missing from the root's stored stab list (pvs --check), {LandscapeUnlit} on the landscape of a cell without seen_outside, {Nothing} rays meeting nothing, {Unlocated} eyes behind a wall, {Grazing} along the plane of a portal the eye is in";
 }
 
 /// <summary>The result of a run of poses over a world.</summary>
@@ -68,6 +72,12 @@ public sealed class HoleOracle : IDisposable
 
     /// <summary>How far either side of a portal's plane the near-portal poses go: the near plane's distance.</summary>
     public const float PortalBand = Camera.NearPlane;
+
+    /// <summary>How near a portal's plane the eye must be for a ray along it to be below the rasterizer's precision: a few float ulps of a landblock coordinate.</summary>
+    public const float InPlane = 1e-5f;
+
+    /// <summary>How close to a plane the eye is in a ray must run, in pixels of angle, to be judged below precision: two steps of the 1/1024-pixel grid.</summary>
+    public const float GrazingSubpixels = 2f / 1024;
 
     private readonly DatWorldSource _source;
     private readonly bool _owned;
@@ -232,6 +242,19 @@ public sealed class HoleOracle : IDisposable
         var rootCell = Graph.GetEnvCell(root);
         bool seenOutside = rootCell?.SeenOutside ?? true;
         var path = new List<CellId>();
+        // The planes of the root's portals the eye stands in: a ray along one is below the rasterizer's precision.
+        var planesAtEye = new List<Vector3>();
+        if (rootCell != null)
+            foreach (var portal in rootCell.Portals)
+            {
+                var v = rootCell.Structure.PortalPolygons[portal.PolygonIndex].Vertices.Select(rootCell.Frame.LocalToGlobal).ToArray();
+                var n = Vector3.Cross(v[1] - v[0], v[2] - v[0]);
+                if (n.LengthSquared() < 1e-12f) continue;
+                n = Vector3.Normalize(n);
+                if (MathF.Abs(Vector3.Dot(n, camera.Eye - v[0])) < InPlane) planesAtEye.Add(n);
+            }
+        float grazing = GrazingSubpixels * 2 * camera.TanHalfFov / frame.Height;
+        int along = 0;
         float t = camera.TanHalfFov;
         var (f, r, u) = (camera.Forward, camera.Right, camera.Up);
         for (int y = 0; y < frame.Height; y++)
@@ -246,6 +269,11 @@ public sealed class HoleOracle : IDisposable
                 }
                 float nx = ((x + 0.5f) * 2 / frame.Width - 1) * t * camera.Aspect, ny = (1 - (y + 0.5f) * 2 / frame.Height) * t;
                 var dir = Vector3.Normalize(f + r * nx + u * ny);
+                if (planesAtEye.Exists(n => MathF.Abs(Vector3.Dot(n, dir)) < grazing))
+                {
+                    along++;
+                    continue;
+                }
                 // The ray's own cell: the straight segment from the anchor (in the root) to just past the eye along the
                 // ray, through portals only (an eye in a portal's plane belongs to the cell the ray goes into).
                 var start = camera.Eye + dir * 1e-4f;
@@ -270,7 +298,7 @@ public sealed class HoleOracle : IDisposable
                 }
             }
         }
-        return new FrameHoles(geometry, landscape, unlit, nothing, unlocated, stale);
+        return new FrameHoles(geometry, landscape, unlit, nothing, unlocated, stale, along);
     }
 
     private readonly Dictionary<ushort, Dictionary<CellId, HashSet<CellId>>> _computed = [];
