@@ -31,7 +31,8 @@ public class UnweldedSeamTests
                 if (!portal.ExitsToOutside && o.Graph.GetEnvCell(portal.OtherCell) is { } other)
                     differing += other.Structure.Source.Vertices.Vertices.Count(v => mine.Any(m => m != other.Frame.LocalToGlobal(v.Position) && m != v.Position && Vector3.Distance(m, other.Frame.LocalToGlobal(v.Position)) < 1e-4f) && !cell.Structure.Source.Vertices.Vertices.Any(w => w.Position == v.Position));
         }
-        Assert.True(differing > 20, $"only {differing} shared corners differ between cells: the unwelded world does not test the seams");
+        // (How many depends on the runtime's float arithmetic: dozens on .NET 10, a few on .NET 8.)
+        Assert.True(differing > 0, "no shared corner differs between cells: the unwelded world does not test the seams");
 
         var holes = o.Check(new PView(o.Graph), new FrameRenderer(o.Graph, o.Assets), pose, 96, 54, out _);
         Assert.True(holes.Holes == 0, $"{holes}: {pose.Command("hostile-unwelded")}");
