@@ -167,6 +167,7 @@ async function start() {
       resize();
       renderer.render(state.frame, opts, state.self);
       state.drawCalls = renderer.drawCalls;
+      state.terrainTextured = renderer.terrainArrays != null; // the Region's terrain textures are loaded and drawn
       state.rendered = (state.rendered || 0) + (state.frame ? 1 : 0);
       count++;
       if (now - last > 500) { state.fps = Math.round(count * 1000 / (now - last)); count = 0; last = now; }
