@@ -84,8 +84,9 @@ public class MipmapTests : IClassFixture<CheckerTerrainFixture>, IClassFixture<B
     }
 
     /// <summary>
-    /// Looking east over open rolling ground just below the horizon (2° down, eye 1.7 m up, so the ground a few
-    /// rows under the horizon lies 100 m and more away, 4 texels and more to a pixel): the terrain there is the
+    /// Looking east over open rolling ground just below the horizon (2° down, first person): the ground in the 40 rows
+    /// under the horizon lies far off at a grazing angle (one texture repeat per 24 m cell, 256 texels across it), many
+    /// texels to a pixel, and the terrain there is the
     /// checkerboard's mid grey, smooth from pixel to pixel. Without mipmaps each pixel samples a single texel, black
     /// or white, and the far ground speckles (measured on SwiftShader: neighbouring pixels differ by 43 of 255 on average
     /// with mipmapping turned off, by 0.02 with it).
