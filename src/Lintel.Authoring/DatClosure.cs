@@ -4,7 +4,7 @@ using Lintel.Dat.Records;
 namespace Lintel.Authoring;
 
 /// <summary>
-/// A portal-dat record and every record it names, transitively: a Region's Scenes and terrain textures, a Scene's
+/// A portal-dat record and every record it names, transitively: a Region's Scenes, terrain textures and sky objects, a Scene's
 /// models, a Setup's parts, a GfxObj's surfaces and degrade info, a Surface's texture and palette, a texture's render
 /// surfaces, a render surface's default palette. What another world needs to carry the record whole (for instance
 /// <c>lintel import openac --region WORLD</c> takes that world's Region with everything it names).
@@ -48,6 +48,13 @@ public static class DatClosure
                 {
                     yield return d.TerrainTex.TextureId;
                     yield return d.TerrainTex.DetailTextureId;
+                }
+                // The sky's objects (sun, moon, clouds) and the models a time of day replaces them with.
+                foreach (var g in r.Sky?.DayGroups ?? [])
+                {
+                    foreach (var o in g.SkyObjects) yield return o.DefaultGfxObjId;
+                    foreach (var t in g.SkyTimes)
+                        foreach (var x in t.SkyObjectReplaces) yield return x.GfxObjId;
                 }
                 break;
             case Scene s:

@@ -489,6 +489,34 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
     }
 
     [Fact]
+    public void The_region_has_a_sky_by_time_of_day_whose_objects_are_in_the_portal_dat_and_its_closure()
+    {
+        var portal = _w.Source.Portal;
+        var region = portal.ReadRecord<Region>(Region.DefaultId);
+        Assert.True(region.PartsMask.HasFlag(RegionParts.HasSkyInfo));
+        var day = Assert.Single(region.Sky!.DayGroups);
+        // Keyframes round the whole day, in order, each with its own sky (fog) colour, none black.
+        Assert.True(day.SkyTimes.Count >= 4, $"{day.SkyTimes.Count} keyframes");
+        Assert.Equal(0f, day.SkyTimes[0].Begin);
+        Assert.True(day.SkyTimes.Zip(day.SkyTimes.Skip(1)).All(p => p.First.Begin < p.Second.Begin && p.Second.Begin < 1), "keyframes in order within the day");
+        Assert.Equal(day.SkyTimes.Count, day.SkyTimes.Select(t => t.WorldFogColor.Value).Distinct().Count());
+        Assert.All(day.SkyTimes, t => Assert.True(Math.Max(t.WorldFogColor.R, Math.Max(t.WorldFogColor.G, t.WorldFogColor.B)) > 16, $"the sky at {t.Begin} is black"));
+        // The sky objects (a sun by day, a moon by night) are drawable models in the dat, and go with the Region when
+        // another world takes it (import openac --region).
+        Assert.Equal(2, day.SkyObjects.Count);
+        var closure = DatClosure.Of(portal, Region.DefaultId).Select(r => r.Id).ToHashSet();
+        foreach (var o in day.SkyObjects)
+        {
+            var gfx = portal.ReadRecord<GfxObj>(o.DefaultGfxObjId);
+            Assert.NotEmpty(gfx.Polygons);
+            Assert.Contains(o.DefaultGfxObjId, closure);
+            Assert.All(gfx.Surfaces, s => Assert.Contains(s, closure));
+        }
+        Assert.True(day.SkyObjects[0].BeginTime < 0.5f && 0.5f < day.SkyObjects[0].EndTime, "the sun is up at noon");
+        Assert.True(day.SkyObjects[1].BeginTime > day.SkyObjects[1].EndTime, "the moon's window wraps past midnight");
+    }
+
+    [Fact]
     public void The_grid_option_adds_an_n_by_n_grid_in_its_own_landblock()
     {
         var dir = Path.Combine(Path.GetTempPath(), $"lintel-sample-grid-{Guid.NewGuid():N}");

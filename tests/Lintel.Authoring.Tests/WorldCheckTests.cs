@@ -295,6 +295,23 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
     }
 
     [Fact]
+    public void ASkyObjectNamingAMissingModelIsReported()
+    {
+        var findings = Planted(Portal, e =>
+        {
+            var r = Get<Region>(e, Region.DefaultId);
+            var day = r.Sky!.DayGroups[0];
+            day.SkyObjects[1].DefaultGfxObjId = 0x0100BEEF;
+            day.SkyTimes[2].SkyObjectReplaces.Add(new SkyObjectReplace { ObjectIndex = 0, GfxObjId = 0x0100CAFE });
+            e.Put(r);
+        });
+        Assert.Equal(2, findings.Count);
+        Assert.All(findings, f => Assert.Equal((Region.DefaultId, FindingKind.DanglingId), (f.RecordId, f.Kind)));
+        Assert.Contains(findings, f => f.Message.Contains("sky object 1 0x0100BEEF"));
+        Assert.Contains(findings, f => f.Message.Contains("sky object 0 at 0.5 of the day 0x0100CAFE"));
+    }
+
+    [Fact]
     public void ASceneNamingAMissingModelIsReported()
     {
         var findings = Planted(Portal, e =>

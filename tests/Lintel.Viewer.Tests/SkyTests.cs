@@ -120,3 +120,75 @@ public class SkyTests : IClassFixture<SkyWorldFixture>, IClassFixture<BrowserFix
         }
     }
 }
+
+/// <summary>
+/// A fresh sample world, as plain <c>lintel serve</c> serves it, draws the sky its Region holds (not the page's fixed
+/// gradient): the API carries the Region's keyframes, and at each keyframe's time the page's sky is that keyframe's
+/// colour, the sun overhead at noon and the moon at midnight. The expected values are read from the dat itself.
+/// </summary>
+[Collection("browser")]
+public class SampleWorldSkyTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserFixture>
+{
+    private readonly ViewerFixture _server;
+    private readonly BrowserFixture _browser;
+
+    public SampleWorldSkyTests(ViewerFixture server, BrowserFixture browser)
+    {
+        _server = server;
+        _browser = browser;
+    }
+
+    [BrowserFact]
+    public async Task AFreshSampleWorldServesAndDrawsItsRegionsSky()
+    {
+        DayGroup day;
+        var surfaceColours = new Dictionary<uint, ColorArgb>();
+        using (var portal = DatFile.Open(Path.Combine(_server.Directory, "client_portal.dat")))
+        {
+            var region = portal.ReadRecord<Region>(Region.DefaultId);
+            Assert.NotNull(region.Sky);
+            day = region.Sky.DayGroups[0];
+            foreach (var o in day.SkyObjects)
+                surfaceColours[o.DefaultGfxObjId] = portal.ReadRecord<Surface>(portal.ReadRecord<GfxObj>(o.DefaultGfxObjId).Surfaces[0]).Color;
+        }
+        Assert.True(day.SkyTimes.Count >= 4);
+
+        using var http = new HttpClient();
+        using var world = System.Text.Json.JsonDocument.Parse(await http.GetStringAsync(new Uri(_server.Url, "/api/world")));
+        var times = world.RootElement.GetProperty("sky").GetProperty("times").EnumerateArray().ToArray();
+        Assert.Equal(day.SkyTimes.Select(t => t.Begin), times.Select(t => t.GetProperty("begin").GetSingle()));
+        Assert.Equal(day.SkyTimes.Select(t => new[] { (int)t.WorldFogColor.R, t.WorldFogColor.G, t.WorldFogColor.B }), times.Select(t => t.GetProperty("fog").EnumerateArray().Select(c => c.GetInt32()).ToArray()));
+
+        await using var page = await ViewerPage.OpenAsync(_browser.Browser, _server.Url, "place=street.middle&yaw=0&pitch=80&hud=0&time=0");
+        await page.LookAsync(0, 80);
+        foreach (var key in day.SkyTimes)
+        {
+            string t = key.Begin.ToString(System.Globalization.CultureInfo.InvariantCulture);
+            await page.EvalAsync<bool>($"() => {{ window.lintel.opts.timeOfDay = {t}; return true; }}");
+            await page.Page.WaitForTimeoutAsync(600); // a few frames at that time, the sky objects' models loaded
+            var (rgba, _) = await page.CaptureAsync();
+            Directory.CreateDirectory(Path.Combine(Path.GetTempPath(), "lintel-viewer-shots"));
+            await page.Page.ScreenshotAsync(new PageScreenshotOptions { Path = Path.Combine(Path.GetTempPath(), "lintel-viewer-shots", $"sample-sky-{t}.png") });
+            var c = key.WorldFogColor;
+            int sky = Count(rgba, c);
+            Assert.True(sky > ViewerPage.Width * ViewerPage.Height / 2, $"time {t}: {sky} pixels of the Region's sky colour ({c.R}, {c.G}, {c.B})");
+            // Each sky object shows exactly inside its window (at a keyframe inside it, it is up).
+            for (int k = 0; k < day.SkyObjects.Count; k++)
+            {
+                var o = day.SkyObjects[k];
+                bool up = o.BeginTime < o.EndTime ? key.Begin > o.BeginTime && key.Begin < o.EndTime : key.Begin > o.BeginTime || key.Begin < o.EndTime;
+                int shown = Count(rgba, surfaceColours[o.DefaultGfxObjId]);
+                if (up) Assert.True(shown > 100, $"time {t}: sky object {k} is up but shows in {shown} pixels");
+                else if (key.Begin != o.BeginTime && key.Begin != o.EndTime) Assert.Equal(0, shown);
+            }
+        }
+    }
+
+    private static int Count(byte[] rgba, ColorArgb c)
+    {
+        int n = 0;
+        for (int i = 0; i < ViewerPage.Width * ViewerPage.Height; i++)
+            if (Math.Abs(rgba[4 * i] - c.R) <= 2 && Math.Abs(rgba[4 * i + 1] - c.G) <= 2 && Math.Abs(rgba[4 * i + 2] - c.B) <= 2) n++;
+        return n;
+    }
+}

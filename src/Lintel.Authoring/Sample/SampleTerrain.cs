@@ -51,9 +51,16 @@ internal sealed class SampleTerrain
 
     /// <summary>
     /// The Region, shaped as retail's: the 32 terrain types each listing the scene types (none, woodland, rocky), the
-    /// scene table, and the terrain texturing (a TerrainTex per type, corner, side and road blend masks).
+    /// scene table, the terrain texturing (a TerrainTex per type, corner, side and road blend masks), and the sky
+    /// (<see cref="SampleSky"/>: keyframes of light and sky colour by time of day, a sun and a moon).
     /// </summary>
-    public Region CreateRegion() => RetailShapedRegion("Lintel sample world", Table);
+    public Region CreateRegion()
+    {
+        var region = RetailShapedRegion("Lintel sample world", Table);
+        region.Sky = SampleSky.Sky();
+        region.PartsMask |= RegionParts.HasSkyInfo;
+        return region;
+    }
 
     /// <summary>
     /// The sample world's Region shape for any authored world (the synthetic world uses it too): the scene tables

@@ -95,6 +95,7 @@ public static class SampleWorld
         portal.AddRange(SampleLandscape.Records());
         portal.AddRange(SampleAssets.Props());
         portal.AddRange(SampleScenery.Records());
+        portal.AddRange(SampleSky.Records());
         foreach (var s in blocks.SelectMany(b => b.Structures)) portal.AddRange(s.PortalDatRecords);
         return new SampleWorldContent(terrain, blocks, portal, manifest.Manifest);
     }

@@ -381,6 +381,15 @@ public static class WorldChecker
                 Expect(r.Id, d.TerrainTex.TextureId, 0x05, $"terrain type {d.TerrainType}'s texture");
                 if (d.TerrainTex.DetailTextureId != 0) Expect(r.Id, d.TerrainTex.DetailTextureId, 0x05, $"terrain type {d.TerrainType}'s detail texture");
             }
+            var days = r.Sky?.DayGroups ?? [];
+            for (int g = 0; g < days.Count; g++)
+            {
+                for (int k = 0; k < days[g].SkyObjects.Count; k++)
+                    if (days[g].SkyObjects[k].DefaultGfxObjId is uint gfx and not 0) Expect(r.Id, gfx, 0x01, $"day group {g}'s sky object {k}");
+                foreach (var time in days[g].SkyTimes)
+                    foreach (var x in time.SkyObjectReplaces)
+                        if (x.GfxObjId != 0) Expect(r.Id, x.GfxObjId, 0x01, $"day group {g}'s sky object {x.ObjectIndex} at {time.Begin:0.###} of the day");
+            }
         }
 
         // ------------------------------------------------------------ cell dat
