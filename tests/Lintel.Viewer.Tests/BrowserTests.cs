@@ -106,11 +106,16 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
     {
         await using var a = await Open("place=street.middle&yaw=0&pitch=0&sources=1&hud=0");
         await using var b = await Open("place=street.middle&yaw=180&pitch=0");
+        // Both bodies at rest before A turns to B (a loaded machine may still be settling B when its page opens).
+        await a.WaitAsync("() => window.lintel.frame.onWalkable");
+        await b.WaitAsync("() => window.lintel.frame.onWalkable");
         var pa = await a.PositionAsync();
         var pb = await b.PositionAsync();
         Assert.True(Vector3.Distance(pa, pb) > 0.9f, "the second body was placed clear of the first");
         float yaw = MathF.Atan2(pb.X - pa.X, pb.Y - pa.Y) * 180 / MathF.PI;
         await a.LookAsync((yaw + 360) % 360, -10);
+        int bId = await b.EvalAsync<int>("() => window.lintel.self");
+        await a.WaitAsync($"() => window.lintel.frame.steps.some(s => s.bodies.some(x => x.id === {bId}))");
         var (rgba, frame) = await a.CaptureAsync();
         int body = Enumerable.Range(0, ViewerPage.Width * ViewerPage.Height).Count(i => Pixels.IsBody(rgba, i));
         Assert.True(body > 500, $"A sees B's body ({body} pixels)");
