@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Bsp;
 
@@ -16,6 +17,7 @@ internal static class BspCollision
     /// (the struck polygons among them) make a frame the runtime must zero on entry. Apart, only the calls in those
     /// modes pay for it — not the placement checks and step-downs, which are two calls in three.
     /// </remarks>
+    [MethodImpl(SweepCompilation.HotInline)]
     public static TransitionState FindCollisions(Transition t, PhysicsBsp bsp, float scale)
     {
         var path = t.SpherePath;
@@ -53,6 +55,7 @@ internal static class BspCollision
     }
 
     /// <summary><c>find_collisions</c> in contact with the ground: the foot steps up what it strikes, the head slides along it.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     private static TransitionState GroundedCollisions(Transition t, PhysicsBsp bsp, Sphere a)
     {
         var path = t.SpherePath;
@@ -97,6 +100,7 @@ internal static class BspCollision
     }
 
     /// <summary>Retail <c>BSPTREE::step_sphere_down</c>: probe down by StepDownAmt·WalkInterp for a walkable polygon and rest on it.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     private static TransitionState StepSphereDown(Transition t, PhysicsBsp bsp, Sphere a, float scale)
     {
         var path = t.SpherePath;
@@ -127,6 +131,7 @@ internal static class BspCollision
         return new Plane(n, (local.D - Vector3.Dot(n, origin)) * scale);
     }
 
+    [MethodImpl(SweepCompilation.HotInline)]
     private static void SetContactPlaneFrom(Transition t, PhysicsPolygon polygon, float scale) =>
         t.CollisionInfo.SetContactPlane(ContactPlaneOf(t.SpherePath, polygon.Plane, scale), t.SpherePath.CheckPos.Cell, isWater: false);
 

@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -51,6 +52,7 @@ internal sealed class CellArray
     }
 
     /// <summary>Retail <c>add_cell</c>: duplicates (by id) are ignored. Returns the cell's index.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public int Add(ObjCell cell)
     {
         int found = IndexOf(cell.Id);
@@ -72,6 +74,7 @@ internal sealed class CellArray
     }
 
     /// <summary><see cref="Add"/> of a cell whose id the array does not hold (the caller has just asked <see cref="AddExisting"/>).</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public int AddNew(ObjCell cell)
     {
         _built = false;
@@ -82,6 +85,7 @@ internal sealed class CellArray
 
     public bool Contains(CellId id) => IndexOf(id) >= 0;
 
+    [MethodImpl(SweepCompilation.HotInline)]
     public int IndexOf(CellId id)
     {
         for (int i = 0; i < _count; i++)
@@ -121,6 +125,7 @@ internal sealed class CellArray
     /// <summary>
     /// Lintel: records that <c>find_cell_list</c> has just built the array from these inputs, with this result.
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public void RememberBuild(Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, bool picked, ObjCell? containing, bool hitsInterior)
     {
         _built = true;
@@ -142,6 +147,7 @@ internal sealed class CellArray
     /// has just settled on. Retail keeps a <c>cell_array_valid</c> flag in the sphere path; matching the inputs makes
     /// the reuse exact whatever path led here (the landblocks are immutable, so the same inputs give the same cells).
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public bool IsBuiltFor(Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, bool pick)
     {
         if (!_built || (pick && !_builtPicked) || _builtCell != pos.Cell || _builtSpheres != numSphere || _builtDoNotLoad != DoNotLoadCells) return false;
@@ -150,6 +156,7 @@ internal sealed class CellArray
         return numSphere <= 1 || Same(_builtSphere1, spheres[1]);
     }
 
+    [MethodImpl(SweepCompilation.HotInline)]
     private static bool Same(Sphere a, Sphere b) => a.Center == b.Center && a.Radius == b.Radius;
 
     private struct Entry

@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Bsp;
 using Lintel.World.Cells;
@@ -8,6 +9,7 @@ namespace Lintel.Physics;
 /// <summary>Per-cell collision dispatch (retail <c>find_collisions</c> of each cell type).</summary>
 internal static class CellCollisions
 {
+    [MethodImpl(SweepCompilation.HotInline)]
     public static TransitionState FindCollisions(Transition t, ObjCell cell) => cell switch
     {
         EnvCell env => FindEnvCellCollisions(t, env),
@@ -16,6 +18,7 @@ internal static class CellCollisions
     };
 
     /// <summary>Retail <c>CEnvCell::find_collisions</c>: the cell's own geometry, then the objects in it.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     private static TransitionState FindEnvCellCollisions(Transition t, EnvCell cell)
     {
         var state = FindEnvCollisions(t, cell);
@@ -100,6 +103,7 @@ internal static class CellCollisions
     }
 
     /// <summary>Retail <c>CEnvCell::find_env_collisions</c>: the cell's physics BSP in cell space.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     private static TransitionState FindEnvCollisions(Transition t, EnvCell cell)
     {
         var path = t.SpherePath;
@@ -118,6 +122,7 @@ internal static class CellCollisions
     /// (<c>CCylSphere::intersects_sphere</c> / <c>CSphere::intersects_sphere</c>); frames are in
     /// <paramref name="cell"/>'s landblock. Objects are not collided on initial placement.
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     private static TransitionState FindStaticCollisions(Transition t, IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes, CellId cell)
     {
         if ((parts.Count == 0 && shapes.Count == 0) || t.SpherePath.InsertType == InsertType.InitialPlacement) return TransitionState.OK;
@@ -152,6 +157,7 @@ internal static class CellCollisions
     /// Retail <c>CGfxObj::find_obj_collisions</c>: a part's physics BSP in the part's frame, tested only when a
     /// sphere reaches the tree's bounding sphere.
     /// </summary>
+    [MethodImpl(SweepCompilation.Hot)]
     private static TransitionState FindPartCollisions(Transition t, PhysicsBsp bsp, AFrame frame, CellId frameCell, float scale)
     {
         var path = t.SpherePath;
@@ -168,6 +174,7 @@ internal static class CellCollisions
     }
 
     /// <summary>Retail <c>CLandCell::find_collisions</c>: the terrain triangle under the foot, the building shell, then the static objects over the cell.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     private static TransitionState FindLandCellCollisions(Transition t, LandCell cell)
     {
         var state = FindTerrainCollisions(t, cell);
@@ -178,6 +185,7 @@ internal static class CellCollisions
     }
 
     /// <summary>Retail <c>CLandCell::find_env_collisions</c>: only the triangle directly under sphere 0's low point counts, less the water depth there.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     private static TransitionState FindTerrainCollisions(Transition t, LandCell cell)
     {
         var path = t.SpherePath;
@@ -212,6 +220,7 @@ internal static class CellCollisions
     /// Retail <c>OBJECTINFO::validate_walkable</c> (non-viewer): a vertical correction of the sphere's lowest point
     /// onto the terrain plane.
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     private static TransitionState ValidateWalkable(Transition t, Sphere sphere, Plane plane, bool isWater, float waterDepth, CellId landCell)
     {
         var path = t.SpherePath;

@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -23,6 +24,7 @@ internal sealed class CellDiscovery
     /// position, prune every candidate that is neither the current cell nor in its stab list. Retail breaks out
     /// of the pick and still prunes (ACE returns early and skips the prune).
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public ObjCell? FindCellList(CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres, SpherePath? path, bool pick)
     {
         if (array.IsBuiltFor(pos, numSphere, spheres, pick))
@@ -112,6 +114,7 @@ internal sealed class CellDiscovery
     /// again (adding it again would change nothing); a neighbour is reached through the portal's own link
     /// (retail <c>other_cell_ptr</c>, <see cref="EnvCell.PortalCell"/>), the graph only for one its landblock lacks.
     /// </summary>
+    [MethodImpl(SweepCompilation.Hot)]
     private void FindEnvTransitCells(EnvCell cell, int index, CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres)
     {
         bool checkOutside = false;
@@ -183,6 +186,7 @@ internal sealed class CellDiscovery
     /// Retail <c>CLandCell::add_all_outside_cells</c> (sphere variant): the land cell under each sphere centre and
     /// the neighbours whose edge lies within the sphere's radius.
     /// </summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public void AddAllOutsideCells(CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres)
     {
         if (array.AddedOutside) return;
@@ -222,6 +226,7 @@ internal sealed class CellDiscovery
         array.AddedOutside = true;
     }
 
+    [MethodImpl(SweepCompilation.HotInline)]
     private void AddOutsideCell(CellArray array, int gx, int gy)
     {
         if (!CellId.TryFromGlobalCell(gx, gy, out var id)) return;

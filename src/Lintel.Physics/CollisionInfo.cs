@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 
 namespace Lintel.Physics;
@@ -40,6 +41,7 @@ internal sealed class CollisionInfo
     public ImpactKind HitKind;
     public PhysicsBody? HitBody;
 
+    [MethodImpl(SweepCompilation.Hot)]
     public void Reset()
     {
         ContactPlaneValid = LastKnownContactPlaneValid = SlidingNormalValid = CollisionNormalValid = false;

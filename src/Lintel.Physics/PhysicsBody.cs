@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -281,6 +282,7 @@ public sealed class PhysicsBody
     /// carried over, so a caller at 30 Hz moves every tick (retail's strict test would step every other tick,
     /// with double steps, because 1/30 is not greater than 1/30).
     /// </summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public void Tick(double seconds, Vector3 walkVelocity) => Advance(OwnTransition, seconds, walkVelocity, PhysicsGlobals.MinQuantum - QuantumTolerance);
 
     /// <summary><see cref="Tick"/> with a borrowed transition (a crowd worker's).</summary>
@@ -296,6 +298,7 @@ public sealed class PhysicsBody
     /// <summary>Slack under which <see cref="Tick"/> treats a remainder as a whole minimum quantum (float time steps rarely sum exactly).</summary>
     private const double QuantumTolerance = 1e-6;
 
+    [MethodImpl(SweepCompilation.Hot)]
     private void Advance(Transition t, double seconds, Vector3 walkVelocity, double minQuantum)
     {
         if (Cell == null) throw new InvalidOperationException("the body has not been placed");
@@ -394,6 +397,7 @@ public sealed class PhysicsBody
         ApplyShadowCells(in _pendingShadowCells);
     }
 
+    [MethodImpl(SweepCompilation.HotInline)]
     private static ObjectInfoState KindState(ObjectKind kind)
     {
         var s = ObjectInfoState.None;
@@ -405,6 +409,7 @@ public sealed class PhysicsBody
     }
 
     /// <summary>Retail <c>UpdateObjectInternal</c>: one quantum.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     internal void UpdateObjectInternal(Transition t, float q, Vector3 walkVelocity)
     {
         LastSweep.Ran = false;
@@ -455,6 +460,7 @@ public sealed class PhysicsBody
     }
 
     /// <summary>Retail <c>get_object_info</c> and <c>OBJECTINFO::init</c>: the body's state as the sweep sees it.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     private void InitTransition(Transition t)
     {
         var state = ObjectInfoState.None;
@@ -493,6 +499,7 @@ public sealed class PhysicsBody
     /// the sweep (<c>sphere_path.curr_cell</c>) and is changed only when it differs from the held one. The one
     /// writer of <see cref="Cell"/>.
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     internal void SetPositionInternal(Transition t, CellChangeReason reason = CellChangeReason.Crossing)
     {
         var path = t.SpherePath;
@@ -523,6 +530,7 @@ public sealed class PhysicsBody
     /// ground to ground takes the speed into the surface away and gives back <see cref="Elasticity"/> of it; a
     /// stationary fall stops the body.
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     private void HandleAllCollisions(CollisionInfo ci, bool wasOnWalkable)
     {
         // A missile that hit something is a missile no more (retail, unless what it hit ignores collisions).

@@ -1,3 +1,4 @@
+using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -10,6 +11,7 @@ internal static class PlacementStart
     /// An EnvCell containing the foot centre (the named one or one of its stab list), else the land cell under the
     /// point — or the interior of that land cell's building when it holds the point. Null when no cell does.
     /// </summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public static (ObjCell Cell, Position Position)? Find(CellGraph graph, BodyShape shape, Position p)
     {
         var id = p.Cell;

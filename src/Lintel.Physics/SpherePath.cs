@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Bsp;
 using Lintel.World.Cells;
@@ -81,6 +82,7 @@ internal sealed class SpherePath
     public bool PlacementAllowsSliding = true;
 
     /// <summary>Retail <c>init_path</c>: the sweep starts anchored to the cell the object is already in.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public void InitPath(ObjCell? beginCell, Position? beginPos, Position endPos)
     {
         BeginCell = beginCell;
@@ -99,6 +101,7 @@ internal sealed class SpherePath
     }
 
     /// <summary>Retail <c>init_sphere</c>: at most two spheres, scaled.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public void InitSphere(ReadOnlySpan<Sphere> spheres, float scale)
     {
         NumSphere = Math.Min(spheres.Length, 2);
@@ -107,6 +110,7 @@ internal sealed class SpherePath
         LocalLowPoint = LocalSphere[0].Center - new Vector3(0, 0, LocalSphere[0].Radius);
     }
 
+    [MethodImpl(SweepCompilation.HotInline)]
     public void SetCheckPos(Position position, ObjCell? cell)
     {
         CheckPos = position;
@@ -115,6 +119,7 @@ internal sealed class SpherePath
         CacheGlobalSphere();
     }
 
+    [MethodImpl(SweepCompilation.Hot)]
     public void AddOffsetToCheckPos(Vector3 offset)
     {
         CellArrayValid = false;
@@ -124,6 +129,7 @@ internal sealed class SpherePath
     }
 
     /// <summary>Retail <c>adjust_check_pos</c>: rename the candidate's cell; an outdoor id rebases the frame into its landblock.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public void AdjustCheckPos(CellId cellId)
     {
         if (cellId.IsOutdoor)
@@ -136,11 +142,13 @@ internal sealed class SpherePath
         CheckPos = CheckPos with { Cell = cellId };
     }
 
+    [MethodImpl(SweepCompilation.Hot)]
     public void CacheGlobalCurrCenter()
     {
         for (int i = 0; i < NumSphere; i++) GlobalCurrCenter[i] = CurPos.Frame.LocalToGlobal(LocalSphere[i].Center);
     }
 
+    [MethodImpl(SweepCompilation.HotInline)]
     public void CacheGlobalSphere()
     {
         for (int i = 0; i < NumSphere; i++)
@@ -152,6 +160,7 @@ internal sealed class SpherePath
     /// Retail <c>cache_localspace_sphere</c>: the current and candidate spheres in the frame of a cell or part
     /// (<paramref name="frame"/>, landblock-local to <paramref name="frameCell"/>), divided by the part's scale.
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public void CacheLocalSpaceSphere(AFrame frame, CellId frameCell, float scale)
     {
         float inv = 1 / scale;

@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Cells;
 
@@ -47,6 +48,7 @@ internal sealed class Transition
 
     // ---- set-up ----
 
+    [MethodImpl(SweepCompilation.HotInline)]
     public void Init(ObjectInfoState state, float scale, float stepUpHeight, float stepDownHeight, bool hasGravity)
     {
         ObjectInfo.State = state;
@@ -70,6 +72,7 @@ internal sealed class Transition
         CollisionInfo.SetContactPlane(plane, cell, isWater, onShape);
     }
 
+    [MethodImpl(SweepCompilation.Hot)]
     public void InitLastKnownContactPlane(CellId cell, Plane plane, bool isWater, bool onShape)
     {
         CollisionInfo.LastKnownContactPlaneValid = true;
@@ -88,10 +91,12 @@ internal sealed class Transition
     // ---- the sweep ----
 
     /// <summary>Retail <c>find_valid_position</c>.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public bool FindValidPosition() =>
         SpherePath.InsertType == InsertType.Transition ? FindTransitionalPosition() : FindPlacementPosition();
 
     /// <summary>Retail <c>calc_num_steps</c>: every sub-step moves at most one foot-sphere radius.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     private void CalcNumSteps(out Vector3 offset, out Vector3 offsetPerStep, out int numSteps)
     {
         var path = SpherePath;
@@ -130,6 +135,7 @@ internal sealed class Transition
     }
 
     /// <summary>Retail <c>CTransition::find_transitional_position</c>: the sub-step loop.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public bool FindTransitionalPosition()
     {
         var path = SpherePath;
@@ -193,6 +199,7 @@ internal sealed class Transition
     }
 
     /// <summary>Retail <c>CTransition::adjust_offset</c>: shape a sub-step by the remembered wall and the ground plane, and pre-lift a sunk foot.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public Vector3 AdjustOffset(Vector3 offset)
     {
         var ci = CollisionInfo;
@@ -232,6 +239,7 @@ internal sealed class Transition
     }
 
     /// <summary>Retail <c>CTransition::transitional_insert</c>: resolve one candidate, with landing, negative hits and keep-grounded step-down.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public TransitionState TransitionalInsert(int attempts)
     {
         var path = SpherePath;
@@ -339,6 +347,7 @@ internal sealed class Transition
     }
 
     /// <summary>Retail <c>CTransition::insert_into_cell</c>.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public TransitionState InsertIntoCell(ObjCell? cell, int attempts)
     {
         if (cell == null) return TransitionState.Collided;
@@ -357,6 +366,7 @@ internal sealed class Transition
     /// the candidate to the containing cell — this is where a sweep crosses into a new cell. With no containing
     /// cell the object has left the indoor graph: adjust to the outdoor cell under it.
     /// </summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public TransitionState CheckOtherCells(ObjCell? current)
     {
         var path = SpherePath;
@@ -411,6 +421,7 @@ internal sealed class Transition
     /// never collided, and a body leaving a door fast and at an angle ended the tick 50 mm inside a jamb. Retail leaves
     /// this to the next sub-step; placement keeps retail's order.
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     private TransitionState LeftTheInterior(ObjCell? from, ObjCell to) =>
         from is EnvCell && to is LandCell && SpherePath.InsertType == InsertType.Transition ? TransitionState.Adjusted : TransitionState.OK;
 
@@ -419,6 +430,7 @@ internal sealed class Transition
     /// CurCell to the candidate cell; a blocked sub-step resets the candidate to (CurPos, CurCell), so a
     /// push-back never changes membership; a motionless one changes nothing.
     /// </summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public TransitionState ValidateTransition(TransitionState state)
     {
         var path = SpherePath;
@@ -488,6 +500,7 @@ internal sealed class Transition
         return state;
     }
 
+    [MethodImpl(SweepCompilation.HotInline)]
     private void AcceptCheckPos()
     {
         var path = SpherePath;
@@ -529,6 +542,7 @@ internal sealed class Transition
     // ---- steps, slides and probes ----
 
     /// <summary>Retail <c>CTransition::step_down</c>.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public bool StepDown(float height, float zVal)
     {
         var path = SpherePath;
@@ -552,6 +566,7 @@ internal sealed class Transition
     }
 
     /// <summary>Retail <c>CTransition::step_up</c>: a step down of up to StepUpHeight that starts from the blocked spot.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public bool StepUp(Vector3 collisionNormal)
     {
         var path = SpherePath;
@@ -574,6 +589,7 @@ internal sealed class Transition
     }
 
     /// <summary>Retail <c>SPHEREPATH::step_up_slide</c>.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public TransitionState StepUpSlide()
     {
         CollisionInfo.ClearContactPlane();
@@ -602,6 +618,7 @@ internal sealed class Transition
     /// Retail <c>CSphere::slide_sphere</c> on global sphere 0: move along the crease of the hit surface and the
     /// ground, or along the surface itself.
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public TransitionState SlideSphere(Vector3 collisionNormal, Vector3 currCenter) =>
         SlideSphere(collisionNormal, currCenter, SpherePath.GlobalSphere[0].Center);
 
@@ -615,6 +632,7 @@ internal sealed class Transition
     /// reversed step as the collision normal. ACE's port returns OK there, which accepts the overlapping candidate —
     /// a grounded head then walks into a floor's edge (issue 14, the pit rim).
     /// </remarks>
+    [MethodImpl(SweepCompilation.HotInline)]
     public TransitionState SlideSphere(Vector3 collisionNormal, Vector3 currCenter, Vector3 center)
     {
         var path = SpherePath;

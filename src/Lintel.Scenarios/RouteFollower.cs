@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 
 namespace Lintel.Scenarios;
@@ -42,6 +43,7 @@ public struct RouteFollower
     /// The walking velocity towards the next unreached waypoint at <paramref name="speed"/>, slowing on arrival;
     /// false when the route is done.
     /// </summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public bool TryNextVelocity(PhysicsBody body, float speed, out Vector3 velocity)
     {
         while (_next < _route.Count)
@@ -61,6 +63,7 @@ public struct RouteFollower
     }
 
     /// <summary>A point of the route's frame in the body's current landblock frame.</summary>
+    [MethodImpl(SweepCompilation.Hot)]
     private readonly Vector3 ToBody(PhysicsBody body, Vector3 point) =>
         point - LandDefs.GetBlockOffset(_frame.LandBlockId, body.Position.Cell.LandBlockId);
 }

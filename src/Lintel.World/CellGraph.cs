@@ -1,5 +1,6 @@
 using System.Collections.Concurrent;
 using System.Diagnostics.CodeAnalysis;
+using System.Runtime.CompilerServices;
 using Lintel.World.Caching;
 using Lintel.World.Cells;
 using Lintel.World.Sources;
@@ -63,6 +64,7 @@ public sealed class CellGraph
     public CellGraphOptions Options { get; }
 
     /// <summary>The landblock 0xXXYY, loading it if needed; null if the world has none.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public Landblock? GetLandblock(ushort landblock)
     {
         // Fast path, allocation-free and lock-free: the landblock is already loaded (or known to be missing).
@@ -100,6 +102,7 @@ public sealed class CellGraph
 
     /// <summary>Retail <c>GetVisible</c>: the cell with this id (land cell or EnvCell), loading its landblock; null if none.</summary>
     /// <exception cref="WorldDataException">The cell is in the world but could not be built (see <see cref="Landblock.Faults"/>).</exception>
+    [MethodImpl(SweepCompilation.HotInline)]
     public ObjCell? GetVisible(CellId id)
     {
         if (!id.IsLandCell && !id.IsEnvCell) return null;

@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.Dat.Records;
 
 namespace Lintel.World.Bsp;
@@ -59,6 +60,7 @@ public sealed class CellBsp
     }
 
     /// <summary>Retail <c>BSPTREE::point_inside_cell_bsp</c>: Front or Close continue positive; Behind is outside.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public bool PointInCell(Vector3 local)
     {
         var nodes = _nodes;
@@ -79,6 +81,7 @@ public sealed class CellBsp
     /// otherwise the sphere straddles, and the rest of the chain can only answer Outside or PartiallyInside. The
     /// recursion is unrolled into one pass with a "straddled" flag, which gives the same answers.
     /// </remarks>
+    [MethodImpl(SweepCompilation.HotInline)]
     public BoundingType SphereIntersectsCell(Vector3 center, float radius)
     {
         float margin = radius + Geometry.CellSphereMargin;

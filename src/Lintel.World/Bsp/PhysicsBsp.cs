@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.Dat.Records;
 
 namespace Lintel.World.Bsp;
@@ -160,10 +161,12 @@ public sealed class PhysicsBsp
     /// otherwise any polygon <see cref="PhysicsPolygon.HitsSphere"/>. When the sphere straddles a split, only the
     /// child on the centre's side (d &lt; 0 → negative) keeps <paramref name="centerCheck"/>; positive is still visited first.
     /// </remarks>
+    [MethodImpl(SweepCompilation.Hot)]
     public bool SphereIntersectsSolid(Sphere sphere, bool centerCheck) => SphereIntersectsSolid(0, sphere, centerCheck);
 
     // The recursive queries below descend a single child in a loop rather than a call (the tree is walked in the same
     // order; a straddled split still recurses into its first child): most nodes send the sphere one way only.
+    [MethodImpl(SweepCompilation.Hot)]
     private bool SphereIntersectsSolid(int index, Sphere sphere, bool centerCheck)
     {
         float reach = sphere.Radius - Geometry.Epsilon;
@@ -217,6 +220,7 @@ public sealed class PhysicsBsp
     /// a straddled node whose first child produced a polygon returns <paramref name="centerSolid"/> (so the result can be
     /// false while <paramref name="hitPoly"/> is set), otherwise its second child's answer.
     /// </returns>
+    [MethodImpl(SweepCompilation.HotInline)]
     public bool SphereIntersectsSolidPoly(Sphere sphere, float radius, bool centerCheck, out bool centerSolid, out PhysicsPolygon? hitPoly)
     {
         centerSolid = false;
@@ -224,6 +228,7 @@ public sealed class PhysicsBsp
         return SphereIntersectsSolidPoly(0, sphere, radius, ref centerSolid, ref hitPoly, centerCheck);
     }
 
+    [MethodImpl(SweepCompilation.HotInline)]
     private bool SphereIntersectsSolidPoly(int index, Sphere sphere, float radius, ref bool centerSolid, ref PhysicsPolygon? hitPoly, bool centerCheck)
     {
         if (index < 0) return false;
@@ -270,6 +275,7 @@ public sealed class PhysicsBsp
     /// <summary>Retail <c>BSPNODE::sphere_intersects_poly</c>: first polygon the sphere overlaps while moving into its front face.</summary>
     /// <param name="hit">The polygon struck (null when the method returns false).</param>
     /// <param name="contact">The struck polygon's contact point (the centre projected onto its plane).</param>
+    [MethodImpl(SweepCompilation.Hot)]
     public bool SphereIntersectsPoly(Sphere sphere, Vector3 movement, out PhysicsPolygon? hit, out Vector3 contact) =>
         SphereIntersectsPoly(sphere, movement, out hit, out contact, out _);
 
@@ -283,6 +289,7 @@ public sealed class PhysicsBsp
     /// <param name="contact">The contact point of <paramref name="hit"/>, else of <paramref name="negativeHit"/>, else zero.
     /// (Retail leaves the projection of the last polygon whose plane was in reach, which the sweep does not use.)</param>
     /// <param name="negativeHit">When the method returns false: the last polygon overlapped while not moving into it, or null.</param>
+    [MethodImpl(SweepCompilation.Hot)]
     public bool SphereIntersectsPoly(Sphere sphere, Vector3 movement, out PhysicsPolygon? hit, out Vector3 contact, out PhysicsPolygon? negativeHit)
     {
         PhysicsPolygon? struck = null;
@@ -298,6 +305,7 @@ public sealed class PhysicsBsp
         return false;
     }
 
+    [MethodImpl(SweepCompilation.Hot)]
     private bool SphereIntersectsPoly(int index, Sphere sphere, Vector3 movement, ref PhysicsPolygon? struck, ref Vector3 contact)
     {
         float reach = sphere.Radius - Geometry.Epsilon;
@@ -388,6 +396,7 @@ public sealed class PhysicsBsp
     /// <param name="walkInterp">SPHEREPATH::walk_interp, updated by each adjustment.</param>
     /// <param name="polygon">The last polygon the sphere was adjusted onto, or null.</param>
     /// <returns>Whether the sphere was moved (retail's <c>changed</c>).</returns>
+    [MethodImpl(SweepCompilation.Hot)]
     public bool FindWalkable(ref Sphere sphere, Vector3 movement, Vector3 up, float walkableAllowance, ref float walkInterp, out PhysicsPolygon? polygon)
     {
         polygon = null;
@@ -396,6 +405,7 @@ public sealed class PhysicsBsp
         return changed;
     }
 
+    [MethodImpl(SweepCompilation.Hot)]
     private void FindWalkable(int index, ref Sphere sphere, Vector3 movement, Vector3 up, float walkableAllowance, ref float walkInterp, ref PhysicsPolygon? polygon, ref bool changed)
     {
         while (index >= 0)

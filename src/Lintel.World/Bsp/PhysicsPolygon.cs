@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace Lintel.World.Bsp;
 
@@ -82,6 +83,7 @@ public sealed class PhysicsPolygon
     /// (and false as soon as the centre is beyond an edge line by more than the disk radius).
     /// </summary>
     /// <param name="contact">The centre projected onto the plane (set even when the test fails).</param>
+    [MethodImpl(SweepCompilation.HotInline)]
     public bool PolygonHitsSpherePrecise(Sphere sphere, out Vector3 contact)
     {
         var n = Plane.Normal;
@@ -196,6 +198,7 @@ public sealed class PhysicsPolygon
     /// </summary>
     /// <param name="sphere">Moved in place on success.</param>
     /// <param name="walkInterp">SPHEREPATH::walk_interp, read and (on success) written.</param>
+    [MethodImpl(SweepCompilation.Hot)]
     public bool AdjustSphereToPlane(ref Sphere sphere, Vector3 movement, ref float walkInterp)
     {
         float dist = Plane.Distance(sphere.Center);

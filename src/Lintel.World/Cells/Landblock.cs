@@ -1,3 +1,4 @@
+using System.Runtime.CompilerServices;
 using Lintel.World.Caching;
 using Lintel.World.Terrain;
 
@@ -77,14 +78,17 @@ public sealed class Landblock
     private static string Count(int n, string what) => n == 1 ? $"1 {what}" : $"{n} {what}s";
 
     /// <summary>Land cell (cx, cy), each 0..7.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public LandCell GetLandCell(int cx, int cy) => _landCells[cx * LandDefs.CellsPerBlock + cy];
 
     /// <summary>The land cell with this id (cell part 1..64), or null.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public LandCell? GetLandCell(CellId id) =>
         id.Landblock == Id && id.IsLandCell ? _landCells[id.CellPart - 1] : null;
 
     /// <summary>The EnvCell with this id, or null if the landblock has none.</summary>
     /// <exception cref="WorldDataException">The cell is in the dat but could not be built (it is in <see cref="Faults"/>).</exception>
+    [MethodImpl(SweepCompilation.HotInline)]
     public EnvCell? GetEnvCell(CellId id)
     {
         if (LookUpEnvCell(id) is { } c) return c;
@@ -95,6 +99,7 @@ public sealed class Landblock
     /// <summary>The EnvCell with this id, or null when the landblock has none or could not build it (never throws).</summary>
     public EnvCell? FindEnvCell(CellId id) => LookUpEnvCell(id);
 
+    [MethodImpl(SweepCompilation.HotInline)]
     private EnvCell? LookUpEnvCell(CellId id)
     {
         if (_envCellByPart is not { } byPart) return _envCells.TryGetValue(id, out var c) ? c : null;
@@ -127,6 +132,7 @@ public sealed class Landblock
 
     /// <summary>Retail <c>GetVisible</c> within this landblock: a land cell or an EnvCell by id.</summary>
     /// <exception cref="WorldDataException">The EnvCell is in the dat but could not be built.</exception>
+    [MethodImpl(SweepCompilation.HotInline)]
     public ObjCell? GetCell(CellId id) => id.IsLandCell ? GetLandCell(id) : id.IsEnvCell ? GetEnvCell(id) : null;
 
     private long Estimate()

@@ -1,3 +1,4 @@
+using System.Runtime.CompilerServices;
 namespace Lintel.World.Cells;
 
 /// <summary>
@@ -33,6 +34,7 @@ public abstract class ObjCell
     public abstract BoundingType SphereIntersectsCell(Sphere landblockSphere);
 
     /// <summary>True when <paramref name="id"/> is in this cell's stab list.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public bool StabListContains(CellId id)
     {
         var list = StabList;

@@ -1,4 +1,5 @@
 using System.Globalization;
+using System.Runtime.CompilerServices;
 
 namespace Lintel.World;
 
@@ -66,6 +67,7 @@ public readonly record struct CellId(uint Value) : IComparable<CellId>
     public static CellId FromParts(byte blockX, byte blockY, ushort cellPart) => new(((uint)blockX << 24) | ((uint)blockY << 16) | cellPart);
 
     /// <summary>The land cell (cx, cy), each 0..7, of a landblock: cell part 1 + 8·cx + cy.</summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public static CellId LandCell(byte blockX, byte blockY, int cx, int cy)
     {
         if ((uint)cx >= LandDefs.CellsPerBlock || (uint)cy >= LandDefs.CellsPerBlock)

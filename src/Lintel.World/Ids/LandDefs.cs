@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace Lintel.World;
 
@@ -21,6 +22,7 @@ public static class LandDefs
     /// get_block_offset(from, to): (Δx·192, Δy·192, 0) between the two ids' landblocks. Subtract it from a
     /// point in <paramref name="from"/>'s frame to express it in <paramref name="to"/>'s frame.
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public static Vector3 GetBlockOffset(CellId from, CellId to)
     {
         if (from.Landblock == to.Landblock) return Vector3.Zero;
@@ -32,6 +34,7 @@ public static class LandDefs
     /// origin, possibly outside 0..192) to the land cell under it, moving the origin into that cell's
     /// landblock. Returns false (and sets the id to 0) when the point is off the map.
     /// </summary>
+    [MethodImpl(SweepCompilation.Hot)]
     public static bool AdjustToOutside(ref CellId id, ref Vector3 origin)
     {
         if (!id.IsInRange || id.LandblockX == 0xFF || id.LandblockY == 0xFF)

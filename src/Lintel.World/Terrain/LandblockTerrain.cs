@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.Dat.Records;
 
 namespace Lintel.World.Terrain;
@@ -36,6 +37,7 @@ public readonly record struct TerrainTriangle
     /// triangle: the edges are walked backwards from (v0, v2), and the point is rejected as soon as it lies
     /// strictly outside one of them. Points on an edge or a vertex are inside (boundary inclusive).
     /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
     public bool PointInPoly2D(float x, float y) =>
         !OutsideEdge(A, C, x, y) && !OutsideEdge(C, B, x, y) && !OutsideEdge(B, A, x, y);
 
