@@ -135,7 +135,52 @@ public class CrowdTests
     }
 
     [Fact]
-    public void ACrowdTickAllocatesNothingOnceWarm()
+    public void ACrowdTickAllocatesNothingOnceWarm() => CrowdTicksAllocateNothing();
+
+    /// <summary>
+    /// Issue 24 item 8's flake, made to happen: another thread of the process allocates, so background GCs land inside
+    /// measured ticks (a GC retires the thread's allocation context, and the per-thread counter then counts its unused
+    /// remainder, 5–8 KB). On the main before ThreadAllocations (4663efc^) this failed 5 of 5 runs with the issue's
+    /// "8136 B in a tick that compiled nothing"; measured alone, without the noise, it passed there.
+    /// </summary>
+    [LongFact]
+    public void ACrowdTickAllocatesNothingWhileAnotherThreadAllocates()
+    {
+        using var noise = new AllocatingThread();
+        CrowdTicksAllocateNothing();
+    }
+
+    /// <summary>A thread that allocates until disposed: small arrays, and a large one every 1,000 (background GCs), paced.</summary>
+    private sealed class AllocatingThread : IDisposable
+    {
+        private volatile bool _stop;
+        private readonly Thread _thread;
+
+        public AllocatingThread()
+        {
+            _thread = new Thread(() =>
+            {
+                var keep = new byte[64][];
+                for (long n = 0; !_stop; n++)
+                {
+                    keep[n % 64] = new byte[512];
+                    if (n % 1000 != 0) continue;
+                    keep[(n / 1000) % 64] = new byte[200_000];
+                    Thread.Sleep(1); // a GC now and then, not in every tick: most ticks must stay measurable
+                }
+                GC.KeepAlive(keep);
+            }) { IsBackground = true, Name = "allocating noise" };
+            _thread.Start();
+        }
+
+        public void Dispose()
+        {
+            _stop = true;
+            _thread.Join();
+        }
+    }
+
+    private static void CrowdTicksAllocateNothing()
     {
         var graph = new CellGraph(new TerrainWorld((x, y) => 10));
         // One worker, so every allocation is on this thread (xunit runs other test classes in this process at once,
