@@ -10,15 +10,20 @@ namespace Lintel.World;
 public sealed record CellGraphOptions
 {
     /// <summary>
-    /// When the estimated memory of the loaded landblocks and the geometry they share (cell structures, models,
-    /// physics trees, colliders) exceeds this, the least recently used are unloaded.
+    /// When the estimated memory of the loaded landblocks, the geometry they share (cell structures, models, physics
+    /// trees, colliders), the portal records a <see cref="DatWorldSource"/> parsed (its <see cref="DatWorldSource.Records"/>,
+    /// read by physics and renderers alike) and what consumers derived from them and charged here (a renderer's meshes
+    /// and decoded textures) exceeds this, the least recently used are unloaded.
     /// </summary>
     public long MemoryBudgetBytes { get; init; } = 512L << 20;
 }
 
 /// <summary>What a <see cref="CellGraph"/> holds against its budget, and what keeping to it has cost.</summary>
-/// <param name="ResidentBytes">Estimated bytes of the loaded landblocks and of the shared geometry held or cached.</param>
-/// <param name="Residents">Landblocks and shared geometry entries charged now.</param>
+/// <param name="ResidentBytes">
+/// Estimated bytes of the loaded landblocks, the shared geometry and portal records held or cached, and what was derived
+/// from them and charged (<see cref="CellGraph.ChargeDerived"/>, <see cref="PortalRecords.ChargeDerived"/>).
+/// </param>
+/// <param name="Residents">Landblocks, shared geometry entries and portal records charged now.</param>
 /// <param name="Loads">Landblocks loaded (and charged) since the graph was made.</param>
 /// <param name="Evictions">Landblocks and shared geometry entries unloaded to keep to the budget (or explicitly).</param>
 /// <param name="TrimSteps">Entries examined while trimming (evictions plus second chances): O(1) amortised per load.</param>
@@ -58,9 +63,34 @@ public sealed class CellGraph
         Options = options ?? new CellGraphOptions();
         _residents = new ResidentSet(Options.MemoryBudgetBytes);
         _load = _source.LoadLandblock;
+        if (source is DatWorldSource dat)
+        {
+            dat.Records.Attach(_residents); // the first graph over a source owns its records' budget
+            Records = dat.Records;
+        }
     }
 
     public CellGraphOptions Options { get; }
+
+    /// <summary>
+    /// The portal records of the <see cref="DatWorldSource"/> this graph loads from (null for another source): where a
+    /// renderer reads GfxObjs, Setups, Environments and surfaces, so each is parsed once and counted in this budget
+    /// (the budget of the first graph made over the source, when there are several).
+    /// </summary>
+    public PortalRecords? Records { get; }
+
+    /// <summary>
+    /// Adds <paramref name="bytes"/> a consumer derived from <paramref name="landblock"/> and keeps as long as it (a
+    /// renderer's meshes of its terrain and cells, held in a <see cref="System.Runtime.CompilerServices.ConditionalWeakTable{TKey, TValue}"/>
+    /// keyed by its objects) to the landblock's charge, so the budget covers them and unloading the landblock releases
+    /// them; nothing when that landblock object is no longer loaded.
+    /// </summary>
+    public void ChargeDerived(Landblock landblock, long bytes)
+    {
+        ArgumentNullException.ThrowIfNull(landblock);
+        if (bytes > 0 && _landblocks.TryGetValue(landblock.Id, out var slot) && slot.Value.IsValueCreated && ReferenceEquals(slot.Value.Value, landblock))
+            _residents.AddDerived(slot, bytes);
+    }
 
     /// <summary>The landblock 0xXXYY, loading it if needed; null if the world has none.</summary>
     public Landblock? GetLandblock(ushort landblock)

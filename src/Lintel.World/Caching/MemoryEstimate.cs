@@ -66,4 +66,37 @@ internal static class MemoryEstimate
 
     public static long Of(GfxObj g) =>
         Object + 64 + List(g.Surfaces.Count, 4) + Of(g.Vertices) + Of(g.PhysicsPolygons) + Of(g.Polygons) + Of(g.PhysicsBsp) + Of(g.DrawingBsp);
+
+    public static long Of(Setup s)
+    {
+        long bytes = Object + 96 + List(s.Parts.Count, 4) + List(s.ParentIndices.Count, 4) + List(s.DefaultScales.Count, 12)
+            + List(s.HoldingLocations.Count, Reference) + s.HoldingLocations.Count * 56L + List(s.ConnectionPoints.Count, Reference) + s.ConnectionPoints.Count * 56L
+            + List(s.PlacementFrames.Count, Reference) + List(s.CylSpheres.Count, 24) + List(s.Spheres.Count, 16) + List(s.Lights.Count, Reference) + s.Lights.Count * 72L;
+        foreach (var p in s.PlacementFrames)
+            bytes += Object + 8 + Object + 16 + List(p.AnimationFrame.Frames.Count, 28) + List(p.AnimationFrame.Hooks.Count, Reference) + p.AnimationFrame.Hooks.Count * 48L;
+        return bytes;
+    }
+
+    public static long Of(EnvironmentRecord e)
+    {
+        long bytes = Object + 8 + List(e.CellStructs.Count, Reference);
+        foreach (var cs in e.CellStructs) bytes += Of(cs);
+        return bytes;
+    }
+
+    /// <summary>
+    /// A record the shared record cache keeps: the drawing records by their fields, any other by its payload's size
+    /// (<paramref name="payloadBytes"/>) twice over (a parsed record's objects and lists outweigh its bytes).
+    /// </summary>
+    public static long OfRecord(object record, int payloadBytes) => record switch
+    {
+        GfxObj g => Of(g),
+        Setup s => Of(s),
+        EnvironmentRecord e => Of(e),
+        Surface => Object + 48,
+        SurfaceTexture t => Object + 16 + List(t.RenderSurfaceIds.Count, 4),
+        RenderSurface r => Object + 40 + Array(r.SourceData.Length, 1),
+        Palette p => Object + 8 + List(p.Colors.Count, 4),
+        _ => Object + 2L * payloadBytes,
+    };
 }

@@ -26,6 +26,15 @@ internal abstract class Resident
     /// <summary>Estimated managed bytes this resident holds itself (its dependencies are charged on their own).</summary>
     internal abstract long Bytes { get; }
 
+    /// <summary>
+    /// Bytes a consumer keeps for as long as this resident is cached (a renderer's mesh or decoded texture of a record,
+    /// its meshes of a landblock), added by <see cref="ResidentSet.AddDerived"/>; changed only under the owner's lock.
+    /// </summary>
+    internal long Derived;
+
+    /// <summary>What this resident is charged: its own bytes and what was derived from it.</summary>
+    internal long ChargedBytes => Bytes + Derived;
+
     /// <summary>The residents this one refers to; they stay held while this one is charged.</summary>
     internal abstract IReadOnlyList<Resident> Dependencies { get; }
 
@@ -124,6 +133,44 @@ internal sealed class ResidentSet
         }
     }
 
+    /// <summary>
+    /// Charges a resident something outside any landblock reads (a record a renderer asked for) if it is not charged
+    /// yet, idle, at the new end of the list; marks it used if it is. Allocation-free; the lock only for a first charge.
+    /// </summary>
+    public void Use(Resident resident)
+    {
+        if (Volatile.Read(ref resident.Charged))
+        {
+            resident.Touch(Clock);
+            return;
+        }
+        lock (_lock)
+        {
+            if (!Mine(resident) || resident.Charged) return;
+            long now = ++_clock;
+            Charge(resident);
+            resident.Touch(now);
+            if (resident.Holders == 0) List(resident, now);
+            Trim(resident);
+        }
+    }
+
+    /// <summary>
+    /// Adds <paramref name="bytes"/> a consumer derived from <paramref name="resident"/> and keeps as long as it, to its
+    /// charge (in the set that owns it), then trims to the budget.
+    /// </summary>
+    public void AddDerived(Resident resident, long bytes)
+    {
+        var owner = Volatile.Read(ref resident.Owner) ?? this;
+        lock (owner._lock)
+        {
+            if (resident.Owner is { } o && o != owner) return; // taken by another set meanwhile: a rare race, left uncounted
+            resident.Derived += bytes;
+            if (resident.Charged) owner._total += bytes;
+            owner.Trim(resident);
+        }
+    }
+
     /// <summary>Evicts least recently used idle residents until the total is within the budget.</summary>
     public void Trim()
     {
@@ -163,9 +210,9 @@ internal sealed class ResidentSet
     private void Charge(Resident r)
     {
         if (r.Charged) return;
-        r.Charged = true;
+        Volatile.Write(ref r.Charged, true);
         _charged++;
-        _total += r.Bytes;
+        _total += r.ChargedBytes;
         var deps = r.Dependencies;
         for (int i = 0; i < deps.Count; i++)
             if (Mine(deps[i])) Hold(deps[i]);
@@ -186,9 +233,9 @@ internal sealed class ResidentSet
     private void EvictLocked(Resident r)
     {
         if (r.Listed) Unlist(r);
-        r.Charged = false;
+        Volatile.Write(ref r.Charged, false);
         _charged--;
-        _total -= r.Bytes;
+        _total -= r.ChargedBytes;
         _evicted++;
         r.OnEvicted();
         var deps = r.Dependencies;

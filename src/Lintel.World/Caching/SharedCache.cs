@@ -68,13 +68,16 @@ internal sealed class SharedCache<TKey, T>
     /// The entry for <paramref name="key"/>, building it if absent. A build that throws a
     /// <see cref="WorldDataException"/> or <see cref="DatFormatException"/> is cached as that fault.
     /// </summary>
-    public Shared<T> GetOrBuild(TKey key, Func<TKey, Built<T>> build)
+    public Shared<T> GetOrBuild(TKey key, Func<TKey, Built<T>> build) => GetOrBuild(key, static (k, b) => b(k), build);
+
+    /// <summary>As <see cref="GetOrBuild(TKey, Func{TKey, Built{T}})"/>, with the builder's state passed in (a static builder allocates nothing on a hit).</summary>
+    public Shared<T> GetOrBuild<TArg>(TKey key, Func<TKey, TArg, Built<T>> build, TArg arg)
     {
         if (_entries.TryGetValue(key, out var cached)) return cached;
         Shared<T> made;
         try
         {
-            var b = build(key);
+            var b = build(key, arg);
             made = new Shared<T>(b.Value, null, b.Bytes, b.Dependencies, e => Forget(key, e));
         }
         catch (Exception ex) when (ex is WorldDataException or DatFormatException)
@@ -83,6 +86,12 @@ internal sealed class SharedCache<TKey, T>
         }
         return _entries.GetOrAdd(key, made);
     }
+
+    /// <summary>The entry cached for <paramref name="key"/>, if any (never builds).</summary>
+    public bool TryGet(TKey key, [System.Diagnostics.CodeAnalysis.NotNullWhen(true)] out Shared<T>? entry) => _entries.TryGetValue(key, out entry);
+
+    /// <summary>The entries cached now.</summary>
+    public ICollection<Shared<T>> Entries => _entries.Values;
 
     private void Forget(TKey key, Shared<T> entry) => _entries.TryRemove(new KeyValuePair<TKey, Shared<T>>(key, entry));
 }

@@ -58,7 +58,7 @@ public sealed class BuildingModel
         Source = source;
         PartFrame = partFrame ?? AFrame.Identity;
         Scale = scale;
-        EstimatedBytes = 80 + Caching.MemoryEstimate.Of(source); // the physics tree is shared with static parts and counted there
+        EstimatedBytes = 80; // the physics tree is shared with static parts and counted there, the GfxObj in the source's PortalRecords
     }
 
     /// <summary>Estimated managed bytes of the model and its dat record, without the shared physics tree.</summary>

@@ -17,12 +17,12 @@ public sealed class CellStructure
         PhysicsBsp = physicsBsp;
         PortalPolygons = portalPolygons;
         Source = source;
-        long bytes = 64 + cellBsp.EstimatedBytes + physicsBsp.EstimatedBytes + Caching.MemoryEstimate.Of(source) + Caching.MemoryEstimate.Array(portalPolygons.Count, 8);
+        long bytes = 64 + cellBsp.EstimatedBytes + physicsBsp.EstimatedBytes + Caching.MemoryEstimate.Array(portalPolygons.Count, 8);
         foreach (var p in portalPolygons) bytes += 64 + Caching.MemoryEstimate.Array(p.Vertices.Length, 12);
         EstimatedBytes = bytes;
     }
 
-    /// <summary>Estimated managed bytes of the structure, its trees and its dat record (for the graph's memory budget).</summary>
+    /// <summary>Estimated managed bytes of the structure and its trees (for the graph's memory budget; the dat record is charged in the source's <see cref="Sources.PortalRecords"/>).</summary>
     internal long EstimatedBytes { get; }
 
     public uint EnvironmentId { get; }

@@ -15,8 +15,9 @@ namespace Lintel.World.Sources;
 /// <summary>
 /// Builds landblocks from a folder holding client_cell_1.dat and client_portal.dat (retail or Lintel-written).
 /// Geometry shared between landblocks (Environments' CellStructs, building shells, physics trees, model colliders,
-/// each landblock's outdoor colliders, which its neighbours reuse) is built once and cached; the cache entries are
-/// charged to the budget of the <see cref="CellGraph"/> that loads from this source, which evicts them when idle.
+/// each landblock's outdoor colliders, which its neighbours reuse) is built once and cached, from records parsed once
+/// in <see cref="Records"/>; the cache entries and the records are charged to the budget of the <see cref="CellGraph"/>
+/// that loads from this source, which evicts them when idle.
 /// The Scenes and model footprints the landscape scenery is generated from are small (one per id the portal dat holds)
 /// and kept for the source's life.
 /// Thread-safe: the dats are memory-mapped read-only and the caches are concurrent.
@@ -42,7 +43,8 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
             throw new WorldDataException($"{portal.Path}: no Region 0x{Region.DefaultId:X8}; the terrain height table lives there");
         Region = portal.ReadRecord<Region>(Region.DefaultId);
         _heightTable = Region.LandDefs.LandHeightTable;
-        _geometry = new PortalGeometry(portal);
+        Records = new PortalRecords(portal);
+        _geometry = new PortalGeometry(Records);
         SceneTables = new SceneTables(Region);
     }
 
@@ -89,6 +91,13 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
 
     public DatFile Cell { get; }
     public DatFile Portal { get; }
+
+    /// <summary>
+    /// The portal dat's records, parsed once and shared: the physics geometry reads them here, and so should a renderer
+    /// or anything else that draws this world, so that each is parsed once and counted in the budget of the
+    /// <see cref="CellGraph"/> made over this source.
+    /// </summary>
+    public PortalRecords Records { get; }
     public Region Region { get; }
 
     /// <summary>The Region's scenery tables (terrain type → scene types → Scenes).</summary>
@@ -247,14 +256,14 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
         switch (modelId >> 24)
         {
             case 0x01:
-                return LandScenes.WithinBlockSpheres(Portal.ReadRecord<DatGfxObj>(modelId));
+                return LandScenes.WithinBlockSpheres(Records.Get<DatGfxObj>(modelId));
             case 0x02:
-                var setup = Portal.ReadRecord<Setup>(modelId);
+                var setup = Records.Get<Setup>(modelId);
                 bool hasBsp = false;
                 foreach (uint part in setup.Parts)
                 {
                     if (part >> 24 != 0x01 || !Portal.Contains(part)) return null;
-                    hasBsp |= Portal.ReadRecord<DatGfxObj>(part).PhysicsBsp != null;
+                    hasBsp |= Records.Get<DatGfxObj>(part).PhysicsBsp != null;
                 }
                 return LandScenes.WithinBlockSpheres(setup, hasBsp);
             default:

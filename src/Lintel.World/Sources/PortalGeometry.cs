@@ -27,10 +27,14 @@ internal sealed class EnvironmentStructures(uint environmentId, Dictionary<uint,
 /// The geometry of a portal dat that landblocks share, each built once per id and kept as a resident of the graph's
 /// budget: cell structures (retail <c>CCellStruct</c>, all of an Environment's at once), building shell models, the
 /// physics tree of each GfxObj, and each model's colliders. A record that cannot be built is remembered as a fault
-/// (its message names the record, not whoever asked), so it is read and rejected once.
+/// (its message names the record, not whoever asked), so it is read and rejected once. The records themselves come
+/// from the source's <see cref="PortalRecords"/> (parsed once, shared with renderers); an entry that keeps a record
+/// (a structure its CellStruct, a building model its GfxObj) holds the record's entry and does not count its bytes.
 /// </summary>
-internal sealed class PortalGeometry(DatFile portal)
+internal sealed class PortalGeometry(PortalRecords records)
 {
+    private readonly DatFile portal = records.Portal;
+
     private readonly SharedCache<uint, EnvironmentStructures> _environments = new();
     private readonly SharedCache<uint, BuildingModel> _models = new();
     private readonly SharedCache<uint, PhysicsBsp> _partBsps = new();
@@ -52,7 +56,7 @@ internal sealed class PortalGeometry(DatFile portal)
     {
         if (!portal.Contains(envId))
             throw new WorldDataException($"Environment 0x{envId:X8} is not in {portal.Path}");
-        var env = portal.ReadRecord<EnvironmentRecord>(envId);
+        var (env, record) = Read<EnvironmentRecord>(envId);
         var built = new Dictionary<uint, CellStructure>(env.CellStructs.Count);
         var faults = new Dictionary<uint, string>();
         long bytes = 96;
@@ -69,7 +73,7 @@ internal sealed class PortalGeometry(DatFile portal)
                 bytes += SharedCache<uint, EnvironmentStructures>.FaultBytes;
             }
         }
-        return new Built<EnvironmentStructures>(new EnvironmentStructures(envId, built, faults), bytes, []);
+        return new Built<EnvironmentStructures>(new EnvironmentStructures(envId, built, faults), bytes, [record]);
     }
 
     private static CellStructure BuildStructure(uint envId, CellStruct cs)
@@ -110,17 +114,17 @@ internal sealed class PortalGeometry(DatFile portal)
         if (modelId >> 24 == 0x02)
         {
             if (!portal.Contains(modelId)) throw new WorldDataException($"building Setup 0x{modelId:X8} is not in {portal.Path}");
-            var setup = portal.ReadRecord<Setup>(modelId);
+            var setup = records.Get<Setup>(modelId);
             if (setup.Parts.Count == 0) throw new WorldDataException($"building Setup 0x{modelId:X8} has no parts");
             gfxId = setup.Parts[0];
             (partFrame, scale) = SetupRest.Part(setup, 0, "building"); // the shell, as any static part
         }
         if (gfxId >> 24 != 0x01) throw new WorldDataException($"building model 0x{gfxId:X8} is neither a GfxObj (0x01……) nor a Setup (0x02……)");
         if (!portal.Contains(gfxId)) throw new WorldDataException($"building model 0x{gfxId:X8} is not in {portal.Path}");
-        var gfx = portal.ReadRecord<DatGfxObj>(gfxId);
+        var (gfx, record) = Read<DatGfxObj>(gfxId);
         var bsp = _partBsps.GetOrBuild(gfxId, _ => PartBsp(gfx)); // one tree per GfxObj, shared with static parts
         var model = new BuildingModel(gfxId, bsp.Get($"building model 0x{gfxId:X8}"), gfx, partFrame, scale);
-        return new Built<BuildingModel>(model, model.EstimatedBytes, [bsp]);
+        return new Built<BuildingModel>(model, model.EstimatedBytes, [bsp, record]);
     }
 
     /// <summary>
@@ -144,7 +148,7 @@ internal sealed class PortalGeometry(DatFile portal)
         }
         else
         {
-            var setup = portal.ReadRecord<Setup>(modelId);
+            var setup = records.Get<Setup>(modelId);
             for (int k = 0; k < setup.Parts.Count; k++)
             {
                 if (Part(setup.Parts[k], deps) is not { } partBsp) continue;
@@ -164,10 +168,18 @@ internal sealed class PortalGeometry(DatFile portal)
         var entry = _partBsps.GetOrBuild(gfxId, id =>
         {
             if (!portal.Contains(id)) throw new WorldDataException($"model part 0x{id:X8} is not in {portal.Path}");
-            return PartBsp(portal.ReadRecord<DatGfxObj>(id));
+            return PartBsp(records.Get<DatGfxObj>(id));
         });
         if (!deps.Contains(entry)) deps.Add(entry);
         return entry.Get($"model part 0x{gfxId:X8}");
+    }
+
+    /// <summary>A record and its cache entry (for an entry that keeps the record to hold).</summary>
+    private (T Record, Resident Entry) Read<T>(uint id)
+        where T : class, Lintel.Dat.Records.IDatRecord<T>
+    {
+        var entry = records.Entry<T>(id);
+        return entry.Value is T record ? (record, entry) : throw new WorldDataException(entry.Fault?.Message ?? $"0x{id:X8} is not a {typeof(T).Name}");
     }
 
     /// <summary>A GfxObj's runtime collision tree, or null when it has none.</summary>
