@@ -30,7 +30,7 @@ public class ToolBenchmarks
         using (var dat = DatFile.Open(Path.Combine(_host.Directory, "client_portal.dat")))
             BinaryPrimitives.WriteInt32LittleEndian(bytes.AsSpan((int)dat.GetEntry(0x06000001).Offset + 4 + 20), 0x7FFFFFFF);
         File.WriteAllBytes(_corrupt, bytes);
-        _renderer = new FrameRenderer(_host.Graph, new DatAssetSource(_host.Source.Portal));
+        _renderer = new FrameRenderer(_host.Graph, new DatAssetSource(_host.Source.Records));
         var pview = new PView(_host.Graph);
         _street = Plan(pview, "cottage-door-from-street");
         _inside = Plan(pview, "cottage-door-from-inside");

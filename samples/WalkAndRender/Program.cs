@@ -45,7 +45,7 @@ try
     float yaw = MathF.Atan2(heading.X, heading.Y) * 180 / MathF.PI;
     var camera = new Camera(eye.Position.Cell.Landblock, eye.Position.Origin, yaw, 0, 70, 4 / 3f);
     var plan = new PView(graph).BuildFrame(camera, eye.CellId);
-    var frame = new FrameRenderer(graph, new DatAssetSource(source.Portal)).Render(plan, 640, 480);
+    var frame = new FrameRenderer(graph, new DatAssetSource(source.Records)).Render(plan, 640, 480);
     PngFile.Write(args[3], frame.Color);
     Console.WriteLine($"eye in {eye.CellId}: {plan.VisibleCells.Count()} cells visible, landscape {(plan.LandscapeDrawn ? "drawn" : "not drawn")}; wrote {args[3]}");
     return 0;

@@ -217,7 +217,7 @@ internal static class WalkCommands
         var setupId = new CellId(world.Manifest?.BodySetup ?? WorldManifest.DefaultBodySetup);
         if (!world.Source.Portal.Contains(setupId.Value))
             throw new CliUsageException($"the world has no body Setup 0x{setupId.Value:X8} in client_portal.dat");
-        return BodyShape.FromSetup(world.Source.Portal.ReadRecord<Setup>(setupId.Value));
+        return BodyShape.FromSetup(world.Source.Records.Get<Setup>(setupId.Value));
     }
 
     private static WalkScenario AdHoc(string from, string to, float speed)

@@ -20,7 +20,7 @@ public sealed class FrameRenderer
     private SoftwareRasterizer? _raster;
     private MeshRenderer? _meshRenderer;
 
-    /// <summary>A renderer for a world whose materials and models come from one source (a portal dat's <see cref="DatAssetSource"/>).</summary>
+    /// <summary>A renderer for a world whose materials and models come from one source (the world's <see cref="DatAssetSource"/>).</summary>
     public FrameRenderer(CellGraph graph, IAssetSource assets, MeshCache? meshes = null)
         : this(graph, assets, (IModelSource)assets, meshes)
     {
@@ -29,7 +29,7 @@ public sealed class FrameRenderer
     /// <param name="graph">The world the plans are made on (the one PView ran on).</param>
     /// <param name="materials">Where surfaces' materials come from.</param>
     /// <param name="models">Where statics' models come from; without it statics are not drawn.</param>
-    /// <param name="meshes">A cache to share between renderers (one is made otherwise).</param>
+    /// <param name="meshes">A cache to share between renderers (one charged to <paramref name="graph"/>'s budget is made otherwise).</param>
     public FrameRenderer(CellGraph graph, IMaterialSource materials, IModelSource? models = null, MeshCache? meshes = null)
     {
         ArgumentNullException.ThrowIfNull(graph);
@@ -37,7 +37,7 @@ public sealed class FrameRenderer
         _graph = graph;
         _materials = materials;
         _models = models;
-        _meshes = meshes ?? new MeshCache();
+        _meshes = meshes ?? new MeshCache(graph);
     }
 
     /// <summary>Executes <paramref name="plan"/> into a frame of <paramref name="width"/> × <paramref name="height"/> pixels.</summary>
@@ -166,7 +166,7 @@ public sealed class FrameRenderer
     {
         var raster = _raster!;
         raster.SetWriter(PixelSource.Terrain);
-        var terrain = _meshes.For(landblock.Terrain, f.Options.Terrain);
+        var terrain = _meshes.For(landblock, f.Options.Terrain);
         _meshRenderer!.Draw(terrain, new MeshPlacement(f.Camera, landblock.Id, AFrame.Identity, Vector3.One), null, f.Materials, f.Shading);
         raster.SetWriter(PixelSource.BuildingExterior);
         foreach (var building in landblock.Buildings)

@@ -51,6 +51,9 @@ public sealed class Material
 
     public bool HasTexture => _texels != null;
 
+    /// <summary>Estimated managed bytes (the object and its texels), for the graph's memory budget.</summary>
+    internal long EstimatedBytes => 72 + (_texels == null ? 0 : 24 + 4L * _texels.Length);
+
     /// <summary>The texture as an RGBA image (a copy), or null for a solid material: what a GPU renderer uploads.</summary>
     public RgbaImage? ToImage()
     {

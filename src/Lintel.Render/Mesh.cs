@@ -48,6 +48,13 @@ public sealed class Mesh
     public MeshPart[] Parts { get; }
 
     public int TriangleCount => TriangleNormals.Length;
+
+    /// <summary>Estimated managed bytes of the mesh's own arrays (for the graph's memory budget; a mesh made <see cref="WithAnchors"/> shares the rest).</summary>
+    internal long EstimatedBytes => 64 + 5 * 24 + Positions.Length * 12L + UVs.Length * 8L + (Colors?.Length ?? 0) * 4L + Indices.Length * 4L
+        + TriangleNormals.Length * 12L + Parts.Length * 16L;
+
+    /// <summary>Estimated bytes of what this mesh adds to the one it was made from <see cref="WithAnchors"/>.</summary>
+    internal long AnchorBytes => 64 + 24 + Anchors.Length * 48L;
 }
 
 /// <summary>

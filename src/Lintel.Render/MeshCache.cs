@@ -2,44 +2,112 @@ using System.Numerics;
 using System.Runtime.CompilerServices;
 using Lintel.Dat.Records;
 using Lintel.World;
+using Lintel.World.Cells;
 using Lintel.World.Terrain;
 using EnvCell = Lintel.World.Cells.EnvCell;
 
 namespace Lintel.Render;
 
 /// <summary>
-/// Meshes built once per CellStruct, GfxObj and landblock terrain, keyed weakly by the source object so that
-/// unloaded landblocks release theirs. Thread-safe.
+/// Meshes built once per CellStruct, GfxObj, EnvCell and landblock terrain, keyed weakly by the source object, so a
+/// mesh lives exactly as long as what it was built from. Made over a <see cref="CellGraph"/>, it charges each mesh to
+/// the graph's memory budget with its source: a GfxObj's or a CellStruct's to the portal record (in the graph's
+/// <see cref="CellGraph.Records"/>), an EnvCell's own and a terrain's to their landblock; evicting the record or
+/// unloading the landblock releases the mesh. Thread-safe; a cached mesh is found without allocating.
 /// </summary>
 public sealed class MeshCache
 {
+    private readonly CellGraph? _graph;
     private readonly ConditionalWeakTable<CellStruct, Mesh> _cells = [];
     private readonly ConditionalWeakTable<EnvCell, Mesh> _envCells = [];
     private readonly ConditionalWeakTable<GfxObj, Mesh> _models = [];
     private readonly ConditionalWeakTable<LandblockTerrain, TerrainMesh> _terrain = [];
 
+    /// <summary>A cache that charges nothing to any budget (synthetic scenes, one-off exports).</summary>
+    public MeshCache()
+    {
+    }
+
+    /// <summary>A cache whose meshes are charged to <paramref name="graph"/>'s memory budget with what they were built from.</summary>
+    public MeshCache(CellGraph graph)
+    {
+        ArgumentNullException.ThrowIfNull(graph);
+        _graph = graph;
+    }
+
+    /// <summary>A CellStruct's mesh (not charged to a budget: use <see cref="For(CellStructure)"/> for a world's cells).</summary>
     public Mesh For(CellStruct cellStruct) => _cells.GetValue(cellStruct, MeshBuilder.FromCellStruct);
 
-    public Mesh For(GfxObj gfxObj) => _models.GetValue(gfxObj, MeshBuilder.FromGfxObj);
+    /// <summary>A cell structure's mesh, charged to its Environment record.</summary>
+    public Mesh For(CellStructure structure)
+    {
+        ArgumentNullException.ThrowIfNull(structure);
+        return For(structure, _graph);
+    }
+
+    private Mesh For(CellStructure structure, CellGraph? graph)
+    {
+        return _cells.TryGetValue(structure.Source, out var cached) ? cached : Build(structure, graph);
+    }
+
+    // The misses are methods of their own: a lambda's captured locals would otherwise be allocated on every call.
+    private Mesh Build(CellStructure structure, CellGraph? graph)
+    {
+        var built = MeshBuilder.FromCellStruct(structure.Source);
+        var kept = _cells.GetValue(structure.Source, _ => built);
+        if (ReferenceEquals(kept, built)) graph?.Records?.ChargeDerived(structure.EnvironmentId, built.EstimatedBytes);
+        return kept;
+    }
+
+    public Mesh For(GfxObj gfxObj) => _models.TryGetValue(gfxObj, out var cached) ? cached : Build(gfxObj);
+
+    private Mesh Build(GfxObj gfxObj)
+    {
+        var built = MeshBuilder.FromGfxObj(gfxObj);
+        var kept = _models.GetValue(gfxObj, _ => built);
+        if (ReferenceEquals(kept, built)) _graph?.Records?.ChargeDerived(gfxObj, built.EstimatedBytes);
+        return kept;
+    }
 
     /// <summary>
     /// An EnvCell's mesh as it meets its neighbours: its CellStruct's, with the vertices of each loaded neighbour that lie
     /// on the boundary of the portal between them added to the edges there, so the two cells' walls and floors along a
     /// doorway or a hatch meet at the same points and the rasterizer leaves no crack between them (retail cells often
     /// differ there: a hatch's edge is one wall's full edge and part of the other's). A cell with no such vertex shares its
-    /// CellStruct's mesh.
+    /// CellStruct's mesh. What the cell's own mesh adds is charged to its landblock in <paramref name="graph"/>.
     /// </summary>
     public Mesh For(EnvCell cell, CellGraph graph)
     {
         ArgumentNullException.ThrowIfNull(cell);
         ArgumentNullException.ThrowIfNull(graph);
-        return _envCells.GetValue(cell, c =>
+        return _envCells.TryGetValue(cell, out var cached) ? cached : Build(cell, graph);
+    }
+
+    private Mesh Build(EnvCell cell, CellGraph graph)
+    {
+        var shared = For(cell.Structure, graph);
+        var junctions = NeighbourJunctions(cell, graph);
+        var mesh = junctions.Count == 0 ? shared : MeshBuilder.FromCellStruct(cell.Structure.Source, junctions);
+        var anchors = SharedPoints(cell, mesh, graph);
+        var built = anchors.Length == 0 ? mesh : mesh.WithAnchors(anchors);
+        var kept = _envCells.GetValue(cell, _ => built);
+        if (ReferenceEquals(kept, built) && !ReferenceEquals(built, shared))
+            ChargeLandblock(graph, cell.Id.Landblock, b => ReferenceEquals(b.FindEnvCell(cell.Id), cell), (mesh == shared ? 0 : mesh.EstimatedBytes) + (anchors.Length == 0 ? 0 : built.AnchorBytes));
+        return kept;
+    }
+
+    /// <summary>Charges <paramref name="bytes"/> to landblock <paramref name="id"/> of <paramref name="graph"/> if it is loaded and <paramref name="owns"/> the source.</summary>
+    private static void ChargeLandblock(CellGraph graph, ushort id, Func<Landblock, bool> owns, long bytes)
+    {
+        if (!graph.IsLoaded(id)) return;
+        try
         {
-            var junctions = NeighbourJunctions(c, graph);
-            var mesh = junctions.Count == 0 ? For(c.Structure.Source) : MeshBuilder.FromCellStruct(c.Structure.Source, junctions);
-            var anchors = SharedPoints(c, mesh, graph);
-            return anchors.Length == 0 ? mesh : mesh.WithAnchors(anchors);
-        });
+            if (graph.GetLandblock(id) is { } block && owns(block)) graph.ChargeDerived(block, bytes);
+        }
+        catch (Exception e) when (e is WorldDataException or Lintel.Dat.DatFormatException)
+        {
+            // unloaded and failing to load again meanwhile: nothing to charge
+        }
     }
 
     /// <summary>
@@ -137,12 +205,26 @@ public sealed class MeshCache
         return found;
     }
 
-    public Mesh For(LandblockTerrain terrain, TerrainPalette palette)
+    /// <summary>A landblock terrain's mesh (not charged to a budget: use <see cref="For(Landblock, TerrainPalette)"/> for a graph's landblock).</summary>
+    public Mesh For(LandblockTerrain terrain, TerrainPalette palette) => Terrain(terrain, palette, out _);
+
+    /// <summary>A loaded landblock's terrain mesh, charged to the landblock in the cache's graph.</summary>
+    public Mesh For(Landblock landblock, TerrainPalette palette)
     {
+        ArgumentNullException.ThrowIfNull(landblock);
+        var mesh = Terrain(landblock.Terrain, palette, out bool built);
+        if (built) _graph?.ChargeDerived(landblock, mesh.EstimatedBytes);
+        return mesh;
+    }
+
+    private Mesh Terrain(LandblockTerrain terrain, TerrainPalette palette, out bool built)
+    {
+        built = false;
         if (_terrain.TryGetValue(terrain, out var cached) && ReferenceEquals(cached.Palette, palette)) return cached.Mesh;
-        var built = new TerrainMesh(palette, MeshBuilder.FromTerrain(terrain, palette));
-        _terrain.AddOrUpdate(terrain, built);
-        return built.Mesh;
+        var made = new TerrainMesh(palette, MeshBuilder.FromTerrain(terrain, palette));
+        _terrain.AddOrUpdate(terrain, made);
+        built = true;
+        return made.Mesh;
     }
 
     private sealed record TerrainMesh(TerrainPalette Palette, Mesh Mesh);

@@ -8,7 +8,8 @@ namespace Lintel.Viewer;
 
 /// <summary>
 /// A world folder opened for the viewer: its dats, the one <see cref="CellGraph"/> every session shares, the
-/// manifest's named places, the body Setup sessions walk with and the assets the page draws.
+/// manifest's named places, the body Setup sessions walk with and the assets the page draws (read from the source's
+/// one <see cref="DatWorldSource.Records"/>, so the graph's budget covers them).
 /// </summary>
 public sealed class ViewerWorld : IDisposable
 {
@@ -18,7 +19,7 @@ public sealed class ViewerWorld : IDisposable
         Source = source;
         Manifest = manifest;
         Graph = new CellGraph(source);
-        Assets = new DatAssetSource(source.Portal);
+        Assets = new DatAssetSource(source.Records); // the records physics reads, charged to the graph's budget
         BodySetup = bodySetup;
         BodyShape = BodyShape.FromSetup(bodySetup);
         Landblocks = source.LandblockIds().ToArray();
@@ -41,7 +42,7 @@ public sealed class ViewerWorld : IDisposable
             if (setupId >> 24 != 0x02)
                 throw new WorldDataException($"{directory}: body Setup 0x{setupId:X8} is not a Setup id (0x02……)");
             if (!source.Portal.Contains(setupId)) throw new WorldDataException($"{source.Portal.Path}: no body Setup 0x{setupId:X8}");
-            return new ViewerWorld(directory, source, manifest, source.Portal.ReadRecord<Setup>(setupId));
+            return new ViewerWorld(directory, source, manifest, source.Records.Get<Setup>(setupId));
         }
         catch
         {

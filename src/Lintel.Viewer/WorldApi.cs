@@ -27,12 +27,13 @@ internal sealed class WorldApi
     private static readonly JsonSerializerOptions Json = new() { PropertyNamingPolicy = JsonNamingPolicy.CamelCase };
     private readonly ViewerWorld _world;
     private readonly MemoryCache _cache;
-    private readonly MeshCache _meshes = new();
+    private readonly MeshCache _meshes;
 
     /// <param name="cacheBytes">The most bytes of answers kept.</param>
     public WorldApi(ViewerWorld world, long cacheBytes = 64L << 20)
     {
         _world = world;
+        _meshes = new MeshCache(world.Graph); // charged to the world graph's budget, as the records they are built from
         _cache = new MemoryCache(new MemoryCacheOptions { SizeLimit = cacheBytes, TrackStatistics = true, CompactionPercentage = 0.25 });
     }
 
@@ -232,7 +233,7 @@ internal sealed class WorldApi
                     other = p.ExitsToOutside ? null : p.OtherCell.ToString(),
                     vertices = polys[p.PolygonIndex].Vertices.Select(V),
                 }),
-                mesh = MeshJson(_meshes.For(cell.Structure.Source)),
+                mesh = MeshJson(_meshes.For(cell.Structure)),
                 surfaces = cell.SurfaceIds.Select(Hex),
                 statics = cell.Statics.Select(s => new { model = Hex(s.ModelId), frame = F(s.Frame), scale = s.Scale }),
                 bounds = Bounds(cell),
@@ -263,7 +264,7 @@ internal sealed class WorldApi
         if (!_world.Source.Portal.Contains(id)) throw new ApiException(404, $"Surface 0x{id:X8} is not in this world");
         return Cached("surface" + id, () =>
         {
-            var m = Uncached().GetMaterial(id);
+            var m = _world.Assets.GetMaterial(id);
             return new
             {
                 // Numbers, not a byte array (which JSON would carry as base64).
@@ -288,16 +289,10 @@ internal sealed class WorldApi
         if (!_world.Source.Portal.Contains(id)) throw new ApiException(404, $"0x{id:X8} is not in this world");
         return CachedBytesFor("tex" + id, () =>
         {
-            RgbaImage? image = kind == 0x08 ? Uncached().GetMaterial(id).ToImage() : DecodeSurfaceTexture(id);
+            RgbaImage? image = kind == 0x08 ? _world.Assets.GetMaterial(id).ToImage() : DecodeSurfaceTexture(id);
             return PngFile.Encode(image ?? throw new ApiException(404, $"0x{id:X8} has no texture"));
         });
     }
-
-    /// <summary>
-    /// A material source of its own for one answer: <see cref="ViewerWorld.Assets"/> keeps every material it decodes,
-    /// which would hold every texture ever asked for; the answer itself is what the bounded cache keeps.
-    /// </summary>
-    private DatAssetSource Uncached() => new(_world.Source.Portal);
 
     private static int[] Average(RgbaImage image)
     {
@@ -318,14 +313,14 @@ internal sealed class WorldApi
     {
         try
         {
-            var portal = _world.Source.Portal;
-            var tex = portal.ReadRecord<SurfaceTexture>(id);
+            var records = _world.Source.Records; // the decoded image is not kept: the bounded cache keeps the PNG
+            var tex = records.Get<SurfaceTexture>(id);
             if (tex.RenderSurfaceIds.Count == 0) throw new ApiException(404, $"SurfaceTexture 0x{id:X8} lists no render surfaces");
-            var render = portal.ReadRecord<RenderSurface>(tex.RenderSurfaceIds[0]);
-            var palette = TextureDecoder.RequiresPalette(render.Format) && render.DefaultPaletteId is uint p and not 0 ? portal.ReadRecord<Palette>(p) : null;
+            var render = records.Get<RenderSurface>(tex.RenderSurfaceIds[0]);
+            var palette = TextureDecoder.RequiresPalette(render.Format) && render.DefaultPaletteId is uint p and not 0 ? records.Get<Palette>(p) : null;
             return TextureDecoder.Decode(render, palette, default);
         }
-        catch (Exception e) when (e is Lintel.Dat.DatFormatException or Lintel.Dat.Container.DatEntryNotFoundException or TextureDecodeException)
+        catch (Exception e) when (e is WorldDataException or Lintel.Dat.DatFormatException or TextureDecodeException)
         {
             throw new ApiException(404, $"SurfaceTexture 0x{id:X8}: {e.Message}");
         }
@@ -342,7 +337,7 @@ internal sealed class WorldApi
     /// <summary>An EnvCell's box in its landblock's frame (for the map).</summary>
     private object Bounds(Lintel.World.Cells.EnvCell cell)
     {
-        var mesh = _meshes.For(cell.Structure.Source);
+        var mesh = _meshes.For(cell.Structure);
         var min = new Vector3(float.MaxValue);
         var max = new Vector3(float.MinValue);
         foreach (var p in mesh.Positions.Length > 0 ? mesh.Positions : [Vector3.Zero])

@@ -21,7 +21,7 @@ public sealed record CellGraphOptions
 /// <summary>What a <see cref="CellGraph"/> holds against its budget, and what keeping to it has cost.</summary>
 /// <param name="ResidentBytes">
 /// Estimated bytes of the loaded landblocks, the shared geometry and portal records held or cached, and what was derived
-/// from them and charged (<see cref="CellGraph.ChargeDerived"/>, <see cref="PortalRecords.ChargeDerived"/>).
+/// from them and charged (<see cref="CellGraph.ChargeDerived"/>, <see cref="PortalRecords.ChargeDerived(Lintel.Dat.Records.IDatRecord, long)"/>).
 /// </param>
 /// <param name="Residents">Landblocks, shared geometry entries and portal records charged now.</param>
 /// <param name="Loads">Landblocks loaded (and charged) since the graph was made.</param>

@@ -25,7 +25,7 @@ public sealed class HoltburgWorld : IDisposable
         Source = DatWorldSource.Open(Directory);
         Graph = new CellGraph(Source);
         Manifest = WorldManifest.TryLoadFrom(Directory)!;
-        Assets = new DatAssetSource(Source.Portal);
+        Assets = new DatAssetSource(Source.Records);
         Dumps = OpenAcDumps.ReadFolder(FixtureFolder).Cells.ToDictionary(c => new CellId(c.CellId));
     }
 

@@ -10,7 +10,7 @@ public sealed class SampleWorldFixture : IDisposable
 {
     private readonly SampleWorldHost _host = new();
 
-    public SampleWorldFixture() => Assets = new DatAssetSource(_host.Source.Portal);
+    public SampleWorldFixture() => Assets = new DatAssetSource(_host.Source.Records);
 
     public WorldManifest Manifest => _host.Manifest;
     public CellGraph Graph => _host.Graph;

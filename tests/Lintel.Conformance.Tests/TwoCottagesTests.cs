@@ -50,7 +50,7 @@ public class TwoCottagesWorld : IDisposable
         Source = DatWorldSource.Open(Directory);
         Graph = new CellGraph(Source);
         Manifest = WorldManifest.TryLoadFrom(Directory)!;
-        Assets = new DatAssetSource(Source.Portal);
+        Assets = new DatAssetSource(Source.Records);
     }
 
     public string Root { get; }

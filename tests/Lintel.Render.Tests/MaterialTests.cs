@@ -1,6 +1,7 @@
 using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
+using Lintel.World.Sources;
 using Xunit;
 
 namespace Lintel.Render.Tests;
@@ -37,7 +38,7 @@ public class MaterialTests
     {
         using var dir = new TempDir();
         var dat = PortalDat(dir);
-        var source = new DatAssetSource(dat);
+        var source = new DatAssetSource(new PortalRecords(dat));
         Assert.False(source.GetMaterial(Solid).HasTexture);
         dat.Dispose();
         Assert.Throws<ObjectDisposedException>(() => source.GetMaterial(Argb));
@@ -51,7 +52,7 @@ public class MaterialTests
     {
         using var dir = new TempDir();
         using var dat = PortalDat(dir);
-        var source = new DatAssetSource(dat);
+        var source = new DatAssetSource(new PortalRecords(dat));
 
         var solid = source.GetMaterial(Solid);
         Assert.False(solid.HasTexture);
@@ -77,7 +78,7 @@ public class MaterialTests
     {
         using var dir = new TempDir();
         using var dat = PortalDat(dir);
-        var source = new DatAssetSource(dat);
+        var source = new DatAssetSource(new PortalRecords(dat));
         foreach (uint id in new[] { Broken, Missing })
         {
             var m = source.GetMaterial(id);
@@ -117,7 +118,7 @@ public class ModelPartTests
             ed.Commit();
         }
         using var dat = DatFile.Open(path);
-        var source = new DatAssetSource(dat);
+        var source = new DatAssetSource(new PortalRecords(dat));
         var parts = source.GetParts(0x02000050);
         Assert.Equal(2, parts.Count);
         Assert.Equal(new System.Numerics.Vector3(3, 0, 0), parts[1].Frame.Origin); // the resting placement (0x65) wins over the default

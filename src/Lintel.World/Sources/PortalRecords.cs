@@ -13,7 +13,7 @@ namespace Lintel.World.Sources;
 /// <see cref="DatWorldSource"/> that owns this cache (charged by its estimated size, evicted when idle and over budget,
 /// then parsed again on the next read); without a graph nothing is evicted. Data a consumer derives from a record and
 /// keeps as long as it (a mesh, a decoded texture, held in a <see cref="System.Runtime.CompilerServices.ConditionalWeakTable{TKey, TValue}"/>
-/// keyed by the record) is charged to the record with <see cref="ChargeDerived"/>. A record that cannot be read is
+/// keyed by the record) is charged to the record with <see cref="ChargeDerived(IDatRecord, long)"/>. A record that cannot be read is
 /// remembered with its reason, so it is read and rejected once. Records are shared: callers must not change them.
 /// Thread-safe; a lookup of a cached record allocates nothing.
 /// </summary>
@@ -63,15 +63,29 @@ public sealed class PortalRecords
     }
 
     /// <summary>
-    /// Adds <paramref name="bytes"/> a consumer derived from record <paramref name="id"/> and keeps exactly as long as
-    /// the record object (keyed by it in a <see cref="System.Runtime.CompilerServices.ConditionalWeakTable{TKey, TValue}"/>)
-    /// to the record's charge; nothing when the record is not cached now.
+    /// Adds <paramref name="bytes"/> a consumer derived from <paramref name="record"/> and keeps exactly as long as the
+    /// record object (keyed by it in a <see cref="System.Runtime.CompilerServices.ConditionalWeakTable{TKey, TValue}"/>)
+    /// to the record's charge; nothing when <paramref name="record"/> is not the one cached now.
+    /// </summary>
+    public void ChargeDerived(IDatRecord record, long bytes)
+    {
+        ArgumentNullException.ThrowIfNull(record);
+        if (bytes > 0 && _entries.TryGet(record.Id, out var entry) && ReferenceEquals(entry.Value, record)) Charge(entry, bytes);
+    }
+
+    private void Charge(Shared<object> entry, long bytes)
+    {
+        if (Volatile.Read(ref _budget) is { } budget) budget.AddDerived(entry, bytes);
+        else Interlocked.Add(ref entry.Derived, bytes); // charged with the record once a graph takes this cache's budget
+    }
+
+    /// <summary>
+    /// Adds <paramref name="bytes"/> derived from a part of record <paramref name="id"/> (a CellStruct of an Environment)
+    /// and kept as long as that part, to the record's charge; nothing when the record is not cached now.
     /// </summary>
     public void ChargeDerived(uint id, long bytes)
     {
-        if (bytes <= 0 || !_entries.TryGet(id, out var entry)) return;
-        if (Volatile.Read(ref _budget) is { } budget) budget.AddDerived(entry, bytes);
-        else Interlocked.Add(ref entry.Derived, bytes); // charged with the record once a graph takes this cache's budget
+        if (bytes > 0 && _entries.TryGet(id, out var entry) && entry.Value != null) Charge(entry, bytes);
     }
 
     /// <summary>The record's cache entry (a resident of the budget), parsing it on its first read.</summary>

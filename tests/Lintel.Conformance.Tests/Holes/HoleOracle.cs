@@ -90,7 +90,7 @@ public sealed class HoleOracle : IDisposable
     {
         _source = source;
         Graph = graph ?? new CellGraph(source);
-        Assets = new DatAssetSource(source.Portal);
+        Assets = new DatAssetSource(source.Records);
         Name = name;
     }
 
