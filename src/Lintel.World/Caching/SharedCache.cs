@@ -71,9 +71,12 @@ internal sealed class SharedCache<TKey, T>
     public Shared<T> GetOrBuild(TKey key, Func<TKey, Built<T>> build) => GetOrBuild(key, static (k, b) => b(k), build);
 
     /// <summary>As <see cref="GetOrBuild(TKey, Func{TKey, Built{T}})"/>, with the builder's state passed in (a static builder allocates nothing on a hit).</summary>
-    public Shared<T> GetOrBuild<TArg>(TKey key, Func<TKey, TArg, Built<T>> build, TArg arg)
+    public Shared<T> GetOrBuild<TArg>(TKey key, Func<TKey, TArg, Built<T>> build, TArg arg) =>
+        _entries.TryGetValue(key, out var cached) ? cached : Build(key, build, arg);
+
+    // A method of its own: the eviction callback's captured key would otherwise be allocated on every lookup.
+    private Shared<T> Build<TArg>(TKey key, Func<TKey, TArg, Built<T>> build, TArg arg)
     {
-        if (_entries.TryGetValue(key, out var cached)) return cached;
         Shared<T> made;
         try
         {
