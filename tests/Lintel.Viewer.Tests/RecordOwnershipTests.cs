@@ -1,7 +1,7 @@
 using Lintel.Dat.Records;
 using Lintel.Render;
-using Lintel.Visibility;
 using Lintel.Samples;
+using Lintel.Visibility;
 using Xunit;
 
 namespace Lintel.Viewer.Tests;
