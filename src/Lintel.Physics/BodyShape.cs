@@ -20,11 +20,11 @@ public sealed record BodyShape(Sphere[] Spheres, float StepUpHeight, float StepD
     /// gets <see cref="DummySphere"/>), its step-up and step-down heights, height and radius. Retail's human is Setup
     /// 0x02000001 in client_portal.dat:
     /// <code>
-    /// var human = BodyShape.FromSetup(source.Portal.ReadRecord&lt;Setup&gt;(0x02000001));
+    /// var human = BodyShape.FromSetup(source.Records.Get&lt;Setup&gt;(0x02000001));
     /// var body = new PhysicsBody(graph, human);
     /// </code>
-    /// <c>ReadRecord&lt;Setup&gt;</c> of an id that is not a Setup (0x02……) is an <see cref="ArgumentException"/> naming
-    /// what the id is; one that is not in the dat is a <see cref="Lintel.Dat.Container.DatEntryNotFoundException"/>.
+    /// <c>Records.Get&lt;Setup&gt;</c> of an id that is not a Setup (0x02……), or that is not in the dat, is a
+    /// <see cref="WorldDataException"/> naming what the id is.
     /// </summary>
     /// <exception cref="ArgumentException">A sphere's radius is not positive and finite, or its centre is not finite.</exception>
     public static BodyShape FromSetup(Setup setup)

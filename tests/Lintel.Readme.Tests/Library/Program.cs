@@ -14,7 +14,7 @@ var world = WorldManifest.TryLoadFrom(folder)             // manifest.json: the 
     ?? throw new WorldDataException($"{folder} has no {WorldManifest.FileName}");
 
 // The world's walking body (retail's human, Setup 0x02000001), placed at a named place: the street at the cottage door.
-var human = BodyShape.FromSetup(source.Portal.ReadRecord<Setup>(world.BodySetup));
+var human = BodyShape.FromSetup(source.Records.Get<Setup>(world.BodySetup));
 var body = new PhysicsBody(graph, human);
 int tick = 0;
 body.CellChanged += (_, e) => Console.WriteLine($"tick {tick}: {e.OldCell} → {e.NewCell} ({e.Reason})"); // placement: from 0x00000000

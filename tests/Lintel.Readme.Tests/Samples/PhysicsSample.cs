@@ -14,7 +14,7 @@ internal static class PhysicsSample
         // README:begin
         using var source = DatWorldSource.Open(worldDirectory);
         var graph = new CellGraph(source);
-        var human = source.Portal.ReadRecord<Setup>(0x02000001);
+        var human = source.Records.Get<Setup>(0x02000001);
         var body = new PhysicsBody(graph, BodyShape.FromSetup(human));
         body.CellChanged += (_, e) => Console.WriteLine($"{e.OldCell} → {e.NewCell} at {e.Position.Origin}");
 

@@ -15,7 +15,7 @@ internal static class ScenariosSample
         using var source = DatWorldSource.Open(worldDirectory);
         var graph = new CellGraph(source);
         var manifest = WorldManifest.TryLoadFrom(worldDirectory); // named places, for "startPlace" and "toPlace"
-        var shape = BodyShape.FromSetup(source.Portal.ReadRecord<Setup>(0x02000001));
+        var shape = BodyShape.FromSetup(source.Records.Get<Setup>(0x02000001));
 
         var scenario = WalkScenario.Parse(scenarioJson, "cottage-in.json");
         var result = new WalkRunner(graph, manifest, shape).Run(scenario, MembershipMode.Swept);
