@@ -24,7 +24,7 @@ public sealed record BodyShape(Sphere[] Spheres, float StepUpHeight, float StepD
     /// var body = new PhysicsBody(graph, human);
     /// </code>
     /// <c>Records.Get&lt;Setup&gt;</c> of an id that is not a Setup (0x02……), or that is not in the dat, is a
-    /// <see cref="WorldDataException"/> naming what the id is.
+    /// <see cref="Lintel.World.WorldDataException"/> naming what the id is.
     /// </summary>
     /// <exception cref="ArgumentException">A sphere's radius is not positive and finite, or its centre is not finite.</exception>
     public static BodyShape FromSetup(Setup setup)

@@ -73,10 +73,16 @@ public sealed class DatAssetSource : IAssetSource
             _ => null,
         };
         if (record == null) return [];
-        if (_parts.TryGetValue(record, out var parts) && Current(parts)) return parts;
+        bool had = _parts.TryGetValue(record, out var parts);
+        return had && Current(parts!) ? parts! : Build(record, had ? parts : null);
+    }
+
+    private ModelPart[] Build(object record, ModelPart[]? stale)
+    {
         var built = record is Setup s ? LoadParts(s) : [new ModelPart((GfxObj)record, AFrame.Identity, 1)];
         _parts.AddOrUpdate(record, built);
-        _records.ChargeDerived((IDatRecord)record, MemoryEstimateOf(built));
+        // A rebuild replaces parts already charged to the record: only what it adds is charged.
+        _records.ChargeDerived((IDatRecord)record, MemoryEstimateOf(built) - (stale == null ? 0 : MemoryEstimateOf(stale)));
         return built;
     }
 

@@ -220,10 +220,11 @@ public sealed class MeshCache
     private Mesh Terrain(LandblockTerrain terrain, TerrainPalette palette, out bool built)
     {
         built = false;
-        if (_terrain.TryGetValue(terrain, out var cached) && ReferenceEquals(cached.Palette, palette)) return cached.Mesh;
+        bool had = _terrain.TryGetValue(terrain, out var cached);
+        if (had && ReferenceEquals(cached!.Palette, palette)) return cached.Mesh;
         var made = new TerrainMesh(palette, MeshBuilder.FromTerrain(terrain, palette));
         _terrain.AddOrUpdate(terrain, made);
-        built = true;
+        built = !had; // another palette's mesh replaced is the same size: charged once
         return made.Mesh;
     }
 
