@@ -46,7 +46,7 @@ internal static class ExportCommands
                 {
                     try
                     {
-                        GltfExporter.Write(opened.Graph, new DatAssetSource(opened.Source.Records), scope, stream);
+                        GltfExporter.Write(opened.Graph, opened.Assets, scope, stream);
                     }
                     catch (ArgumentException e)
                     {

@@ -160,8 +160,7 @@ internal static class ViewCommands
     /// <summary>The renderer executing a plan PView has already built.</summary>
     internal static Lintel.Render.RenderedFrame RenderPlan(OpenedWorld world, FramePlan plan, int width, int height, bool overlay)
     {
-        var assets = new Lintel.Render.DatAssetSource(world.Source.Records);
-        return new Lintel.Render.FrameRenderer(world.Graph, assets).Render(plan, width, height, new Lintel.Render.RenderOptions { Overlay = overlay });
+        return new Lintel.Render.FrameRenderer(world.Graph, world.Assets, world.Meshes).Render(plan, width, height, new Lintel.Render.RenderOptions { Overlay = overlay });
     }
 
     internal static (int W, int H) ParseSize(string text)

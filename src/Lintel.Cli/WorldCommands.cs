@@ -300,11 +300,22 @@ internal sealed class OpenedWorld : IDisposable
         Source = source;
         Manifest = manifest;
         Graph = new CellGraph(source);
+        _assets = new(() => new Lintel.Render.DatAssetSource(source.Records));
+        _meshes = new(() => new Lintel.Render.MeshCache(Graph));
     }
+
+    private readonly Lazy<Lintel.Render.DatAssetSource> _assets;
+    private readonly Lazy<Lintel.Render.MeshCache> _meshes;
 
     public string Directory { get; }
     public DatWorldSource Source { get; }
     public CellGraph Graph { get; }
+
+    /// <summary>The world's materials and models, one for every frame a command renders (decoded once, charged to the graph's budget).</summary>
+    public Lintel.Render.DatAssetSource Assets => _assets.Value;
+
+    /// <summary>The world's meshes, shared by every frame a command renders.</summary>
+    public Lintel.Render.MeshCache Meshes => _meshes.Value;
     public WorldManifest? Manifest { get; }
 
     /// <summary>Opens --world, or the sample world (building it on first use).</summary>
