@@ -107,7 +107,7 @@ public sealed class ObjectShadows : IShadowObjectSource
             list = next;
         }
         _vacated = null;
-        if (_buckets.Length < _capacity) Rehash(_capacity);
+        if (_buckets.Length < BucketsFor(_capacity)) Rehash(_capacity);
     }
 
     /// <summary>Appends <paramref name="body"/> to the cell's list (retail <c>add_shadow_object</c>).</summary>
@@ -289,12 +289,22 @@ public sealed class ObjectShadows : IShadowObjectSource
             Array.Resize(ref _slots, _capacity);
             Array.Resize(ref _freeSlots, _capacity);
         }
-        if (!_concurrent && _buckets.Length < _capacity) Rehash(_capacity);
+        if (!_concurrent && _buckets.Length < BucketsFor(_capacity)) Rehash(_capacity);
     }
 
-    private void Rehash(int cells)
+    /// <summary>
+    /// Buckets for room of <paramref name="entries"/>: one per <see cref="EntriesPerBucket"/> entries. The chains stay
+    /// short (a crowd's bodies are 1.1 cells each against the 8 entries it reserves a body, so under one cell a bucket;
+    /// at worst, every entry alone in its cell, 8), and the table stays small enough to be cached: sized one bucket an
+    /// entry it was 4 MB for 60,000 bodies, each look-up of a cell a miss to memory.
+    /// </summary>
+    private static int BucketsFor(int entries) => (int)BitOperations.RoundUpToPowerOf2((uint)Math.Max(MinBuckets, entries / EntriesPerBucket));
+
+    private const int EntriesPerBucket = 8;
+
+    private void Rehash(int entries)
     {
-        int size = (int)BitOperations.RoundUpToPowerOf2((uint)Math.Max(MinBuckets, cells));
+        int size = BucketsFor(entries);
         _buckets = new ShadowList?[size];
         _shift = 32 - BitOperations.Log2((uint)size);
         for (int i = 0; i < _slotCount; i++)

@@ -88,6 +88,12 @@ public sealed class CrowdRun : IDisposable
         int columns = ColumnsFor(landblocks);
         _world = new ClonedTerrainWorld(source, 0x40, 0x40, columns);
         Graph = new CellGraph(_world, new CellGraphOptions { MemoryBudgetBytes = long.MaxValue });
+        // A server holds its landblocks before it steps bodies on them: load the grid and the ring round it (absent,
+        // but looked up by bodies near the edge) now, or the first body to wander into a landblock no body started
+        // on loads it in the middle of a measured tick (22 KB each: the bytes per tick of every grid not filled).
+        for (int x = -1; x <= columns; x++)
+            for (int y = -1; y <= columns; y++)
+                Graph.GetLandblock((ushort)(((0x40 + x) << 8) | (0x40 + y)));
         _crowd = new BodyCrowd(Graph, workers);
         _wander = new CrowdWander(columns, seed);
         Landblocks = landblocks;
@@ -175,18 +181,32 @@ public sealed class CrowdRun : IDisposable
     /// run measured meanwhile times the JIT as much as the crowd. Step a scratch crowd through it first (the JIT's
     /// work is per process), and the measured run's results stay those of its own seed and ticks.
     /// </summary>
-    public int StepUntilJitSettles(int quietTicks, int maxTicks)
+    public int StepUntilJitSettles(int quietTicks, int maxTicks) => StepUntilJitSettles(quietTicks, maxTicks, TimeSpan.Zero);
+
+    /// <summary>
+    /// <see cref="StepUntilJitSettles(int, int)"/>, the quiet spell also lasting at least <paramref name="quietTime"/>.
+    /// Counting ticks alone is fooled by a small crowd: the runtime only starts counting calls for recompilation once
+    /// 100 ms pass with no new method compiled, so 60 ticks of 1,000 bodies (30 ms) are quiet while every hot method
+    /// still runs its first, unoptimised code, and the measured run compiles them (a tick 3–4× as long).
+    /// </summary>
+    public int StepUntilJitSettles(int quietTicks, int maxTicks, TimeSpan quietTime)
     {
         ArgumentOutOfRangeException.ThrowIfNegative(quietTicks);
         ArgumentOutOfRangeException.ThrowIfNegative(maxTicks);
         long compiled = JitInfo.GetCompiledMethodCount();
         int quiet = 0, stepped = 0;
-        while (quiet < quietTicks && stepped < maxTicks)
+        long quietSince = Stopwatch.GetTimestamp();
+        while (stepped < maxTicks && !(quiet >= quietTicks && Stopwatch.GetElapsedTime(quietSince) >= quietTime))
         {
             Step();
             stepped++;
             long now = JitInfo.GetCompiledMethodCount();
-            quiet = now == compiled ? quiet + 1 : 0;
+            if (now == compiled) quiet++;
+            else
+            {
+                quiet = 0;
+                quietSince = Stopwatch.GetTimestamp();
+            }
             compiled = now;
         }
         return stepped;
