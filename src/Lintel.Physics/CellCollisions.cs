@@ -70,11 +70,6 @@ internal static class CellCollisions
         t.CollisionInfo.SetSource(ImpactKind.Body, other);
         var toCandidate = LandDefs.GetBlockOffset(path.CheckPos.Cell, other.Position.Cell);
         var spheres = other.Shape.Spheres;
-        if (OutOfReach(path, other.Position.Frame, toCandidate, spheres))
-        {
-            path.ObstructionEthereal = false;
-            return TransitionState.OK; // what the sphere tests give a pair that cannot touch, with none of their work
-        }
         var state = TransitionState.OK;
         for (int k = 0; k < spheres.Length && state == TransitionState.OK; k++)
         {
@@ -96,32 +91,6 @@ internal static class CellCollisions
         }
         path.ObstructionEthereal = false;
         return state;
-    }
-
-    /// <summary>
-    /// A broad phase for <see cref="FindObjCollisions"/> (Lintel's; retail tests every sphere pair): whether none of the
-    /// other body's spheres can reach any of the mover's, from a bound round the other body's origin, so the pair's
-    /// sphere tests would all miss. A miss has no effect in <see cref="ShapeCollision.SphereIntersectsSphere"/> (every
-    /// branch returns OK untouched when neither sphere is hit), so skipping the tests changes nothing. The bound is
-    /// generous by a centimetre and by the rotation's scale, so rounding never makes it reject a pair the tests would
-    /// hit; anything not a number is never rejected. In a dense crowd most bodies of a cell are metres apart: this
-    /// spares each such pair two sphere rotations and four distance tests.
-    /// </summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static bool OutOfReach(SpherePath path, AFrame frame, Vector3 toCandidate, Sphere[] spheres)
-    {
-        const float Slack = 0.01f; // metres: far beyond float rounding at landblock scale (1e-5 m)
-        float scale = MathF.Max(1, frame.Orientation.LengthSquared()) * 1.001f; // |rotated| ≤ |q|² |c|
-        float reach = 0;
-        foreach (var s in spheres) reach = MathF.Max(reach, s.Center.Length() * scale + s.Radius);
-        var origin = frame.Origin + toCandidate;
-        for (int i = 0; i < Math.Max(1, path.NumSphere); i++) // the tests always try the foot
-        {
-            var mover = path.GlobalSphere[i];
-            float within = reach + MathF.Max(mover.Radius, path.GlobalSphere[0].Radius) + Slack; // they reach with the foot's radius
-            if (!(Vector3.DistanceSquared(mover.Center, origin) > within * within)) return false;
-        }
-        return true;
     }
 
     /// <summary>The PK exemption of retail <c>FindObjCollisions</c>: two players pass through each other unless both are PK, both PK-lite, or either is impenetrable.</summary>
