@@ -169,6 +169,26 @@ public class CrowdTests
         Assert.True(peak > peakBefore, $"the run should crowd some cell beyond its warm-up peak of {peakBefore} (saw {peak})");
     }
 
+    [Fact]
+    public void ACrowdRunWalkingIntoALandblockNoBodyStartedOnAllocatesNothing()
+    {
+        // Three landblocks on a 2×2 grid: the fourth, 0x4141, starts empty, and the wander's turn from the world's edge
+        // aims at the centre, its corner. The world a run walks on is loaded before it steps (a server's is), so the
+        // first body to reach the empty landblock finds it loaded; before, that tick loaded it (22 KB).
+        using var run = new CrowdRun(Rolling(), TerrainWorld.Person, bodies: 300, landblocks: 3, workers: 1, seed: 9);
+        Assert.DoesNotContain(run.Crowd.Bodies, b => b.CellId.Landblock == 0x4141);
+        for (int i = 0; i < 30; i++) run.Step();
+        var ticks = new ThreadAllocations();
+        bool entered = false;
+        for (int i = 0; i < 1_500 && (ticks.Trusted < 270 || !entered); i++)
+        {
+            ticks.Measure(run.Step);
+            entered |= run.Crowd.Bodies.Any(b => b.CellId.Landblock == 0x4141);
+        }
+        Assert.True(entered, "some body should walk into the landblock no body started on");
+        ticks.AssertNone(atLeast: 270);
+    }
+
     private static int PeakBodiesInACell(BodyCrowd crowd)
     {
         var cells = new List<CellId>();
