@@ -37,6 +37,12 @@ public class CrowdTests
         Assert.Equal(0, run.StepUntilJitSettles(quietTicks: 0, maxTicks: 7));
         Assert.Throws<ArgumentOutOfRangeException>(() => run.StepUntilJitSettles(-1, 7));
         Assert.Throws<ArgumentOutOfRangeException>(() => run.StepUntilJitSettles(1, -1));
+        // The quiet spell must also last long enough (a small crowd's 60 ticks pass before the runtime starts counting
+        // calls): it is never shorter than asked, however fast the ticks, and the tick bound still ends it.
+        var clock = System.Diagnostics.Stopwatch.StartNew();
+        Assert.InRange(run.StepUntilJitSettles(quietTicks: 1, maxTicks: 1_000_000, quietTime: TimeSpan.FromMilliseconds(150)), 1, 1_000_000);
+        Assert.True(clock.Elapsed >= TimeSpan.FromMilliseconds(150), $"settled after {clock.Elapsed.TotalMilliseconds} ms");
+        Assert.Equal(7, run.StepUntilJitSettles(quietTicks: 1, maxTicks: 7, quietTime: TimeSpan.FromHours(1)));
     }
 
     /// <summary>
