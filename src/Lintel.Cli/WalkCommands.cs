@@ -175,7 +175,7 @@ internal static class WalkCommands
         var warmup = new Option<int>("--warmup") { Description = "Ticks stepped before measuring (the checksum counts them), 0..100000.", DefaultValueFactory = _ => 30 }.Within(0, 100_000);
         var jitSettle = new Option<int>("--jit-settle")
         {
-            Description = "First step a scratch crowd of the same size until the JIT has compiled nothing for this many ticks and at least 1 s (at most 20,000 ticks); 0: measure at once.",
+            Description = "First step a scratch crowd of the same size until the JIT has compiled nothing for this many ticks and at least 0.5 s (at most 5,000 ticks); 0: measure at once.",
             DefaultValueFactory = _ => 60,
         }.Within(0, 1_000);
         var seed = new Option<int>("--seed") { Description = "Seeds the bodies' starts and headings.", DefaultValueFactory = _ => 1 };
@@ -196,7 +196,7 @@ internal static class WalkCommands
             if (settle > 0)
             {
                 using var scratch = new CrowdRun(lb, shape, n, m, w, p.GetValue(seed));
-                jitTicks = scratch.StepUntilJitSettles(settle, 20_000, TimeSpan.FromSeconds(1));
+                jitTicks = scratch.StepUntilJitSettles(settle, 5_000, TimeSpan.FromSeconds(0.5));
             }
             using var run = new CrowdRun(lb, shape, n, m, w, p.GetValue(seed));
             var r = run.Measure(warm, t);
