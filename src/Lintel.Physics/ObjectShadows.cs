@@ -296,7 +296,7 @@ public sealed class ObjectShadows : IShadowObjectSource
     /// Buckets for room of <paramref name="entries"/>: one per <see cref="EntriesPerBucket"/> entries. The chains stay
     /// short (a crowd's bodies are 1.1 cells each against the 8 entries it reserves a body, so under one cell a bucket;
     /// at worst, every entry alone in its cell, 8), and the table stays small enough to be cached: sized one bucket an
-    /// entry it was 4 MB for 60,000 bodies, each look-up of a cell a miss to memory.
+    /// entry it was 4 MB for 60,000 bodies, beyond the L2 (no change in the tick could be measured on the loaded VM).
     /// </summary>
     private static int BucketsFor(int entries) => (int)BitOperations.RoundUpToPowerOf2((uint)Math.Max(MinBuckets, entries / EntriesPerBucket));
 
