@@ -12,7 +12,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
-version=4.16.0
+# 4.16.0 stops with a NullReferenceException in RoslynHelper.InjectMutation on this code (2026-12-24); 5.1.0 gets
+# through mutant generation (921 mutants for records).
+version=5.1.0
 tool=$root/.tools/stryker/dotnet-stryker
 if [[ ! -x $tool ]] || ! "$tool" --version 2>/dev/null | grep -q "$version"; then
   dotnet tool install dotnet-stryker --version "$version" --tool-path "$root/.tools/stryker" >/dev/null
