@@ -175,7 +175,8 @@ public class CrowdTests
                     Thread.Sleep(1); // a GC now and then, not in every tick: most ticks must stay measurable
                 }
                 GC.KeepAlive(keep);
-            }) { IsBackground = true, Name = "allocating noise" };
+            })
+            { IsBackground = true, Name = "allocating noise" };
             _thread.Start();
         }
 
