@@ -1,4 +1,3 @@
-using Lintel.Authoring.Sample;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
 using Xunit;
@@ -11,20 +10,12 @@ namespace Lintel.Viewer.Tests;
 /// (256², the size the page loads terrain textures at, so none is resampled): the highest frequency a texture holds.
 /// Its average is mid grey; seen far off, many texels fall in one pixel, and only a mipmapped texture averages them.
 /// </summary>
-public sealed class CheckerTerrainFixture : IAsyncLifetime
+public sealed class CheckerTerrainFixture() : EditedSampleWorldFixture("lintel-checker")
 {
     public const int Size = 256;
 
-    public string Directory { get; } = Path.Combine(Path.GetTempPath(), "lintel-checker-" + Guid.NewGuid().ToString("N"));
-
-    public ViewerWorld World { get; private set; } = null!;
-
-    public ViewerServer Server { get; private set; } = null!;
-
-    public async Task InitializeAsync()
+    protected override void EditPortal(string portal)
     {
-        SampleWorld.Build(Directory);
-        string portal = Path.Combine(Directory, "client_portal.dat");
         var surfaces = new List<uint>();
         using (var file = DatFile.Open(portal))
         {
@@ -48,22 +39,6 @@ public sealed class CheckerTerrainFixture : IAsyncLifetime
             foreach (uint id in surfaces.Distinct())
                 editor.Put(new RenderSurface { Id = id, Width = Size, Height = Size, Format = PixelFormat.CustomLscapeR8G8B8, SourceData = rgb });
             editor.Commit();
-        }
-        World = ViewerWorld.Open(Directory);
-        Server = new ViewerServer(World, new ViewerOptions { Port = 0 });
-        await Server.StartAsync();
-    }
-
-    public async Task DisposeAsync()
-    {
-        await Server.DisposeAsync();
-        World.Dispose();
-        try
-        {
-            System.IO.Directory.Delete(Directory, true);
-        }
-        catch (IOException)
-        {
         }
     }
 }

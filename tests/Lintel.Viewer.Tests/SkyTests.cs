@@ -1,6 +1,5 @@
 using System.Numerics;
 using Lintel.Authoring;
-using Lintel.Authoring.Sample;
 using Lintel.Dat;
 using Lintel.Dat.Container;
 using Lintel.Dat.Records;
@@ -13,21 +12,13 @@ namespace Lintel.Viewer.Tests;
 /// The sample world with a sky written into its Region, as a user's own dats carry one: two time-of-day keyframes of
 /// distinct colours and a "sun" (a yellow box 400 m up) that crosses the sky from 0.25 to 0.75 of the day.
 /// </summary>
-public sealed class SkyWorldFixture : IAsyncLifetime
+public sealed class SkyWorldFixture() : EditedSampleWorldFixture("lintel-sky")
 {
     public static readonly ColorArgb Dawn = new(0xFFC83C28), Noon = new(0xFF283CC8);
     public const uint SunGfx = 0x0100F0A1, SunSurface = 0x0800F0A1;
 
-    public string Directory { get; } = Path.Combine(Path.GetTempPath(), "lintel-sky-" + Guid.NewGuid().ToString("N"));
-
-    public ViewerWorld World { get; private set; } = null!;
-
-    public ViewerServer Server { get; private set; } = null!;
-
-    public async Task InitializeAsync()
+    protected override void EditPortal(string portal)
     {
-        SampleWorld.Build(Directory);
-        string portal = Path.Combine(Directory, "client_portal.dat");
         Region region;
         using (var file = DatFile.Open(portal)) region = file.ReadRecord<Region>(Region.DefaultId);
         region.Sky = new SkyDesc
@@ -56,22 +47,6 @@ public sealed class SkyWorldFixture : IAsyncLifetime
             editor.Put(new Surface { Id = SunSurface, Type = SurfaceType.Base1Solid | SurfaceType.Luminous, Color = new ColorArgb(0xFFFFE000), Diffuse = 1 });
             editor.Put(Props.Box(SunGfx, new Box3(new Vector3(-70, -70, 400), new Vector3(70, 70, 420)), SunSurface, collides: false));
             editor.Commit();
-        }
-        World = ViewerWorld.Open(Directory);
-        Server = new ViewerServer(World, new ViewerOptions { Port = 0 });
-        await Server.StartAsync();
-    }
-
-    public async Task DisposeAsync()
-    {
-        await Server.DisposeAsync();
-        World.Dispose();
-        try
-        {
-            System.IO.Directory.Delete(Directory, true);
-        }
-        catch (IOException)
-        {
         }
     }
 }
