@@ -126,11 +126,10 @@ public sealed class MeshCache
         void Add(EnvCell c)
         {
             var rotation = new DoubleRotation(c.Frame.Orientation);
-            var shift = Lintel.World.LandDefs.GetBlockOffset(cell.Id, c.Id); // a point of c's landblock in this one's frame is p + shift
             foreach (var v in c.Structure.Source.Vertices.Vertices)
             {
-                var (x, y, z) = rotation.Rotate(v.Position.X, v.Position.Y, v.Position.Z);
-                copies.Add((c, v.Position, x + c.Frame.Origin.X + shift.X, y + c.Frame.Origin.Y + shift.Y, z + c.Frame.Origin.Z + shift.Z));
+                var (x, y, z) = InLandblockOf(cell, c, rotation, v.Position);
+                copies.Add((c, v.Position, x, y, z));
             }
         }
         var cells = new List<EnvCell> { cell };
@@ -144,10 +143,7 @@ public sealed class MeshCache
         for (int i = 0; i < mesh.Positions.Length; i++)
         {
             var p = mesh.Positions[i];
-            var (x, y, z) = here.Rotate(p.X, p.Y, p.Z);
-            x += cell.Frame.Origin.X;
-            y += cell.Frame.Origin.Y;
-            z += cell.Frame.Origin.Z;
+            var (x, y, z) = InLandblockOf(cell, cell, here, p);
             foreach (var o in copies)
             {
                 double dx = o.X - x, dy = o.Y - y, dz = o.Z - z;
@@ -157,6 +153,18 @@ public sealed class MeshCache
             }
         }
         return [.. anchors];
+    }
+
+    /// <summary>
+    /// A point of <paramref name="cell"/>'s space placed by its frame (<paramref name="rotation"/> its orientation's) into
+    /// <paramref name="frameOf"/>'s landblock frame, in double, so that copies of one point from any cell compare exactly.
+    /// </summary>
+    private static (double X, double Y, double Z) InLandblockOf(EnvCell frameOf, EnvCell cell, in DoubleRotation rotation, Vector3 local)
+    {
+        var shift = Lintel.World.LandDefs.GetBlockOffset(frameOf.Id, cell.Id); // a point of cell's landblock in frameOf's is p + shift
+        var (x, y, z) = rotation.Rotate(local.X, local.Y, local.Z);
+        var o = cell.Frame.Origin;
+        return (x + o.X + shift.X, y + o.Y + shift.Y, z + o.Z + shift.Z);
     }
 
     /// <summary>Whether two of the cell's own vertices are one point a few ulps apart.</summary>
@@ -180,14 +188,10 @@ public sealed class MeshCache
             if (portal.ExitsToOutside || !graph.TryGetEnvCell(portal.OtherCell, out var other)) continue;
             var outline = cell.Structure.PortalPolygons[portal.PolygonIndex].Vertices;
             var there = new DoubleRotation(other.Frame.Orientation);
-            var shift = Lintel.World.LandDefs.GetBlockOffset(cell.Id, other.Id); // a point of the other's landblock in this one's frame is p + shift
             foreach (var v in other.Structure.Source.Vertices.Vertices)
             {
-                var (wx, wy, wz) = there.Rotate(v.Position.X, v.Position.Y, v.Position.Z);
-                var (lx, ly, lz) = here.Unrotate(
-                    wx + other.Frame.Origin.X + shift.X - cell.Frame.Origin.X,
-                    wy + other.Frame.Origin.Y + shift.Y - cell.Frame.Origin.Y,
-                    wz + other.Frame.Origin.Z + shift.Z - cell.Frame.Origin.Z);
+                var (wx, wy, wz) = InLandblockOf(cell, other, there, v.Position);
+                var (lx, ly, lz) = here.Unrotate(wx - cell.Frame.Origin.X, wy - cell.Frame.Origin.Y, wz - cell.Frame.Origin.Z);
                 var local = new Vector3((float)lx, (float)ly, (float)lz);
                 for (int i = 0; i < outline.Length; i++)
                 {
