@@ -26,10 +26,18 @@ public class UnweldedSeamTests
         int differing = 0;
         foreach (var cell in o.Graph.GetLandblock(0xB0B0)!.EnvCells)
         {
-            var mine = cell.Structure.Source.Vertices.Vertices.Select(v => cell.Frame.LocalToGlobal(v.Position)).ToList();
+            var own = cell.Structure.Source.Vertices.Vertices.Select(v => v.Position).ToHashSet();
+            var mine = own.Select(cell.Frame.LocalToGlobal).ToList();
             foreach (var portal in cell.Portals)
-                if (!portal.ExitsToOutside && o.Graph.GetEnvCell(portal.OtherCell) is { } other)
-                    differing += other.Structure.Source.Vertices.Vertices.Count(v => mine.Any(m => m != other.Frame.LocalToGlobal(v.Position) && m != v.Position && Vector3.Distance(m, other.Frame.LocalToGlobal(v.Position)) < 1e-4f) && !cell.Structure.Source.Vertices.Vertices.Any(w => w.Position == v.Position));
+            {
+                if (portal.ExitsToOutside || o.Graph.GetEnvCell(portal.OtherCell) is not { } other) continue;
+                // A neighbour's corner this cell does not hold as the same float, but holds within 0.1 mm.
+                foreach (var v in other.Structure.Source.Vertices.Vertices)
+                {
+                    var at = other.Frame.LocalToGlobal(v.Position);
+                    if (!own.Contains(v.Position) && mine.Exists(m => m != at && Vector3.Distance(m, at) < 1e-4f)) differing++;
+                }
+            }
         }
         // (How many depends on the runtime's float arithmetic: dozens on .NET 10, a few on .NET 8.)
         Assert.True(differing > 0, "no shared corner differs between cells: the unwelded world does not test the seams");
