@@ -409,7 +409,7 @@ public class SetupRegionTests
 
     private static float HeightFor(int i) => i * 2f + (i * i / 1000f);
 
-    private static Region FullRegion()
+    internal static Region FullRegion()
     {
         var landDefs = new LandDefs
         {

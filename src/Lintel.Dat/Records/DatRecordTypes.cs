@@ -50,6 +50,7 @@ public static class DatRecordTypes
             };
         }
         if (kind != DatKind.Portal) return DatRecordType.Unknown;
+        // Stryker disable once Bitwise : >> and >>> agree on an unsigned id
         return (id >> 24) switch
         {
             0x01 => DatRecordType.GfxObj,

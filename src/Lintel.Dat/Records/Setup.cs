@@ -113,12 +113,14 @@ public sealed class Setup : IDatRecord<Setup>, IDatTransferable<Setup>
         s.ConnectionPoints = t.List(s.ConnectionPoints, n);
 
         n = t.CountSigned32(s.PlacementFrames?.Count ?? 0, AnimationFrame.MinSize(numParts) + 4, "Setup placement frame count");
+        // Stryker disable once Conditional : reading, the record is new and its list empty either way; n only presizes it
         var placements = t.IsReading ? new List<PlacementFrame>(n) : s.PlacementFrames!;
         for (int i = 0; i < n; i++)
         {
             var p = t.IsReading ? new PlacementFrame() : placements[i];
             p.Placement = t.U32(p.Placement, "Setup placement key");
-            p.AnimationFrame = AnimationFrame.Transfer(ref t, t.IsReading ? null : p.AnimationFrame, numParts);
+            // Reading fills the new placement's own frame (its lists are replaced, not appended to).
+            p.AnimationFrame = AnimationFrame.Transfer(ref t, p.AnimationFrame, numParts);
             if (t.IsReading) placements.Add(p);
         }
         s.PlacementFrames = placements;
