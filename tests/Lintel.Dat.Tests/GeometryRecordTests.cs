@@ -25,8 +25,8 @@ public class GeometryRecordTests
 
     private static readonly JsonSerializerOptions Json = new() { IncludeFields = true };
 
-    /// <summary>A little-endian byte builder for hand-written vectors (independent of <see cref="DatWriter"/>).</summary>
-    private sealed class Bytes
+    /// <summary>A little-endian byte builder for hand-written vectors (independent of <see cref="DatWriter"/>); <see cref="GeometryPinTests"/> uses it too.</summary>
+    internal sealed class Bytes
     {
         private readonly List<byte> _b = [];
 
@@ -464,37 +464,56 @@ public class GeometryRecordTests
         Assert.Equal(0x01001234u, ex.RecordId);
     }
 
-    private static byte[] CellChain(int internalNodes)
+    /// <summary>A cell tree of <paramref name="internalNodes"/> nodes tagged <paramref name="tag"/> (one child each), then a leaf.</summary>
+    private static byte[] CellChain(int internalNodes, string tag = BPnn)
     {
         var b = new Bytes();
         for (int i = 0; i < internalNodes; i++)
-            b.Hex(BPnn).Plane(0, 0, 1, i); // tag BPnn, plane; positive child follows
+            b.Hex(tag).Plane(0, 0, 1, i); // tag, plane; the one child follows
         return b.Hex(LEAF).I32(0).ToArray(); // the deepest node
     }
 
-    [Fact]
-    public void Bsp_depth_is_limited()
+    [Theory]
+    [InlineData(BPnn, true)]  // a chain of positive children
+    [InlineData(BpnN, false)] // a chain of negative children
+    public void Bsp_depth_is_limited(string tag, bool positive)
     {
-        var ok = CellChain(BspNode.MaxDepth - 1); // 256 levels including the leaf
+        var ok = CellChain(BspNode.MaxDepth - 1, tag); // 256 levels including the leaf
         var r = new DatReader(ok);
         var root = BspNode.Read(ref r, BspTreeKind.Cell);
         Assert.True(r.AtEnd);
         Assert.Equal(HexOf(ok), Written(w => root.Write(w, BspTreeKind.Cell)));
 
-        var tooDeep = CellChain(BspNode.MaxDepth); // 257 levels
+        var tooDeep = CellChain(BspNode.MaxDepth, tag); // 257 levels
         var ex = Assert.Throws<DatFormatException>(() =>
         {
-            var r2 = new DatReader(tooDeep);
+            var r2 = new DatReader(tooDeep, 0x0D000042);
             BspNode.Read(ref r2, BspTreeKind.Cell);
         });
         Assert.Contains("256", ex.Message);
+        Assert.Equal(0x0D000042u, ex.RecordId);
+        Assert.Equal(20 * BspNode.MaxDepth, ex.PayloadOffset); // the 257th node's tag
 
-        var hostile = CellChain(200_000); // would overflow the stack without the guard
+        // The same limit on write: one more level above the 256 that wrote is refused, naming the limit.
+        var deeper = new BspNode { Tag = root.Tag, PositiveChild = positive ? root : null, NegativeChild = positive ? null : root };
+        var wex = Assert.Throws<InvalidOperationException>(() => deeper.Write(new DatWriter(), BspTreeKind.Cell));
+        Assert.Contains("256", wex.Message);
+
+        var hostile = CellChain(200_000, tag); // would overflow the stack without the guard
         Assert.Throws<DatFormatException>(() =>
         {
             var r3 = new DatReader(hostile);
             BspNode.Read(ref r3, BspTreeKind.Cell);
         });
+    }
+
+    [Fact]
+    public void Bsp_write_refuses_a_cyclic_tree()
+    {
+        var node = new BspNode { Tag = BspTag.BPnn };
+        node.PositiveChild = node;
+        var ex = Assert.Throws<InvalidOperationException>(() => node.Write(new DatWriter(), BspTreeKind.Physics));
+        Assert.Contains("cyclic", ex.Message);
     }
 
     [Fact]
