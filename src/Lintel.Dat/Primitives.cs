@@ -11,6 +11,9 @@ public record struct Frame(Vector3 Origin, Quaternion Orientation)
 /// <summary>A plane N·p + D = 0 (16 bytes: normal, then D).</summary>
 public record struct DatPlane(Vector3 Normal, float D);
 
+// DatTransfer reads a run of DatSphere, CylSphere or ColorArgb (like Vector2 and Vector3) as one copy of its bytes:
+// their fields are their file layout, 4-byte fields in file order, and must stay so.
+
 /// <summary>A sphere: centre, then radius (16 bytes).</summary>
 public record struct DatSphere(Vector3 Center, float Radius);
 
@@ -20,8 +23,11 @@ public record struct CylSphere(Vector3 Origin, float Radius, float Height);
 /// <summary>A colour stored as a little-endian u32 0xAARRGGBB (bytes B, G, R, A).</summary>
 public record struct ColorArgb(uint Value)
 {
-    public byte A => (byte)(Value >> 24);
-    public byte R => (byte)(Value >> 16);
-    public byte G => (byte)(Value >> 8);
-    public byte B => (byte)Value;
+    public byte A => Channel(24);
+    public byte R => Channel(16);
+    public byte G => Channel(8);
+    public byte B => Channel(0);
+
+    // Stryker disable once Bitwise : Value is unsigned, so >>> shifts as >> does
+    private byte Channel(int shift) => (byte)(Value >> shift);
 }

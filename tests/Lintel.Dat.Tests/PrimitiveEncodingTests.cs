@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Text;
 using CsCheck;
 using Lintel.Dat.IO;
 using Lintel.Dat.Records;
@@ -76,6 +77,85 @@ public class PrimitiveEncodingTests
             Assert.Equal(v, r.ReadCompressedUInt());
             Assert.True(r.AtEnd);
         });
+    }
+
+    [Theory]
+    [InlineData(0x40000000u)]
+    [InlineData(uint.MaxValue)]
+    public void CompressedUInt_refuses_a_value_past_30_bits_and_writes_nothing(uint value)
+    {
+        var w = new DatWriter();
+        var ex = Assert.Throws<ArgumentOutOfRangeException>(() => w.WriteCompressedUInt(value));
+        Assert.Equal("v", ex.ParamName);
+        Assert.Equal(value, ex.ActualValue);
+        Assert.Equal(0, w.Position);
+    }
+
+    [Fact]
+    public void Colour_is_stored_b_g_r_a_and_gives_each_channel()
+    {
+        var bytes = Hex("C4 D3 E2 F1"); // B, G, R, A
+        var r = new DatReader(bytes);
+        var c = r.ReadColor();
+        Assert.Equal(0xF1E2D3C4u, c.Value);
+        Assert.Equal((0xF1, 0xE2, 0xD3, 0xC4), (c.A, c.R, c.G, c.B));
+        Assert.Equal("C4D3E2F1", Written(w => w.WriteColor(c)));
+    }
+
+    [Fact]
+    public void A_read_past_the_end_names_what_it_wanted_and_the_bytes_left()
+    {
+        var ex = Assert.Throws<DatFormatException>(() =>
+        {
+            var r = new DatReader(new byte[6], recordId: 0x0A0B0C0D);
+            r.ReadUInt32();
+            r.ReadUInt32("colour");
+        });
+        Assert.Contains("colour (4 bytes) but only 2 bytes remain", ex.Expected);
+        Assert.Equal(4, ex.PayloadOffset);
+        Assert.Equal(0x0A0B0C0Du, ex.RecordId);
+    }
+
+    [Fact]
+    public void A_count_of_elements_that_take_no_bytes_may_reach_int_MaxValue_and_no_further()
+    {
+        var r = new DatReader(Hex("FF FF FF 7F"));
+        Assert.Equal(int.MaxValue, r.ReadCount32(0, "markers"));
+        Assert.True(r.AtEnd);
+
+        var ex = Assert.Throws<DatFormatException>(() =>
+        {
+            var past = new DatReader(Hex("00 00 00 80"), recordId: 7);
+            past.ReadCount32(0, "markers");
+        });
+        Assert.Contains("markers: count 2147483648", ex.Expected);
+        Assert.Equal(0, ex.PayloadOffset); // the count field itself
+    }
+
+    [Theory]
+    [InlineData(0, "0000")]
+    [InlineData(0xFFFE, "FEFF")] // the longest length the u16 holds
+    [InlineData(0xFFFF, "FFFFFFFF0000")] // 0xFFFF is the escape, so this length goes in the u32 after it
+    [InlineData(0x10000, "FFFF00000100")]
+    public void PString_escapes_a_length_of_0xFFFF_or_more_to_a_u32(int length, string header)
+    {
+        var text = string.Create(length, 0, static (chars, _) =>
+        {
+            for (int i = 0; i < chars.Length; i++) chars[i] = (char)(0x20 + i % 0xE0); // Latin-1, high half too
+        });
+        var w = new DatWriter();
+        w.WritePString(text);
+        var bytes = w.ToArray();
+
+        int start = header.Length / 2, end = start + length;
+        Assert.Equal(header, Convert.ToHexString(bytes, 0, start));
+        Assert.Equal(Encoding.Latin1.GetBytes(text), bytes[start..end]);
+        Assert.Equal((end + 3) & ~3, bytes.Length);
+        Assert.All(bytes[end..], b => Assert.Equal(0, b));
+
+        var r = new DatReader(bytes);
+        Assert.Equal(text, r.ReadPString());
+        Assert.True(r.AtEnd);
     }
 
     [Fact]

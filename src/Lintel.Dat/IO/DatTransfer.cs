@@ -178,18 +178,6 @@ internal ref struct DatTransfer
         return value;
     }
 
-    /// <summary>Low point, radius, height (20 bytes).</summary>
-    public CylSphere CylSphere(CylSphere value, string what)
-    {
-        if (_writer is null)
-        {
-            var s = _reader.ReadBytes(20, what);
-            return new CylSphere(Vector3At(s), F32At(s, 12), F32At(s, 16));
-        }
-        _writer.WriteCylSphere(value);
-        return value;
-    }
-
     public string PString(string? value, string what)
     {
         if (_writer is null) return _reader.ReadPString(what);
@@ -280,14 +268,7 @@ internal ref struct DatTransfer
     /// <summary>u32 values, read in one bounds-checked block.</summary>
     public List<uint> U32s(List<uint>? list, int count, string what)
     {
-        if (_writer is null)
-        {
-            count = _reader.CheckCount(count, 4, what);
-            var read = new List<uint>(count);
-            CollectionsMarshal.SetCount(read, count);
-            ReadLittleEndian(_reader.ReadBytes(4 * count, what), CollectionsMarshal.AsSpan(read));
-            return read;
-        }
+        if (_writer is null) return ReadRun32<uint>(count, what);
         if (list != null)
             foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteUInt32(v);
         return list!;
@@ -310,14 +291,7 @@ internal ref struct DatTransfer
 
     public List<ColorArgb> Colors(List<ColorArgb>? list, int count, string what)
     {
-        if (_writer is null)
-        {
-            count = _reader.CheckCount(count, 4, what);
-            var s = _reader.ReadBytes(4 * count, what);
-            var read = new List<ColorArgb>(count);
-            for (int i = 0; i < count; i++) read.Add(new ColorArgb(BinaryPrimitives.ReadUInt32LittleEndian(s.Slice(4 * i))));
-            return read;
-        }
+        if (_writer is null) return ReadRun32<ColorArgb>(count, what);
         if (list != null)
             foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteColor(v);
         return list!;
@@ -325,17 +299,7 @@ internal ref struct DatTransfer
 
     public List<Vector2> Vector2s(List<Vector2>? list, int count, string what)
     {
-        if (_writer is null)
-        {
-            count = _reader.CheckCount(count, 8, what);
-            var s = _reader.ReadBytes(8 * count, what);
-            var read = new List<Vector2>(count);
-            CollectionsMarshal.SetCount(read, count);
-            var into = CollectionsMarshal.AsSpan(read);
-            if (BitConverter.IsLittleEndian) s.CopyTo(MemoryMarshal.AsBytes(into));
-            else for (int i = 0; i < count; i++) into[i] = new Vector2(F32At(s, 8 * i), F32At(s, 8 * i + 4));
-            return read;
-        }
+        if (_writer is null) return ReadRun32<Vector2>(count, what);
         if (list != null)
         {
             foreach (var v in CollectionsMarshal.AsSpan(list))
@@ -349,17 +313,7 @@ internal ref struct DatTransfer
 
     public List<Vector3> Vector3s(List<Vector3>? list, int count, string what)
     {
-        if (_writer is null)
-        {
-            count = _reader.CheckCount(count, 12, what);
-            var s = _reader.ReadBytes(12 * count, what);
-            var read = new List<Vector3>(count);
-            CollectionsMarshal.SetCount(read, count);
-            var into = CollectionsMarshal.AsSpan(read);
-            if (BitConverter.IsLittleEndian) s.CopyTo(MemoryMarshal.AsBytes(into));
-            else for (int i = 0; i < count; i++) into[i] = Vector3At(s.Slice(12 * i));
-            return read;
-        }
+        if (_writer is null) return ReadRun32<Vector3>(count, what);
         if (list != null)
             foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteVector3(v);
         return list!;
@@ -381,13 +335,7 @@ internal ref struct DatTransfer
 
     public List<DatSphere> Spheres(List<DatSphere>? list, int count, string what)
     {
-        if (_writer is null)
-        {
-            count = _reader.CheckCount(count, 16, what);
-            var read = new List<DatSphere>(count);
-            for (int i = 0; i < count; i++) read.Add(Sphere(default, what));
-            return read;
-        }
+        if (_writer is null) return ReadRun32<DatSphere>(count, what);
         if (list != null)
             foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteSphere(v);
         return list!;
@@ -395,13 +343,7 @@ internal ref struct DatTransfer
 
     public List<CylSphere> CylSpheres(List<CylSphere>? list, int count, string what)
     {
-        if (_writer is null)
-        {
-            count = _reader.CheckCount(count, 20, what);
-            var read = new List<CylSphere>(count);
-            for (int i = 0; i < count; i++) read.Add(CylSphere(default, what));
-            return read;
-        }
+        if (_writer is null) return ReadRun32<CylSphere>(count, what);
         if (list != null)
             foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteCylSphere(v);
         return list!;
@@ -453,25 +395,40 @@ internal ref struct DatTransfer
     {
         if (_writer is null)
         {
-            var s = _reader.ReadBytes(4 * array.Length, what);
-            if (BitConverter.IsLittleEndian) s.CopyTo(MemoryMarshal.AsBytes(array.AsSpan()));
-            else for (int i = 0; i < array.Length; i++) array[i] = F32At(s, 4 * i);
+            ReadLittleEndian(_reader.ReadBytes(4 * array.Length, what), MemoryMarshal.Cast<float, uint>(array.AsSpan()));
             return;
         }
         foreach (var v in array) _writer.WriteSingle(v);
     }
 
-    // Bulk reads: the file is little-endian, so on a little-endian machine a run of values is one copy.
+    /// <summary>
+    /// <paramref name="count"/> values of a struct made of 4-byte fields only (u32, f32, vectors of f32), in the file's
+    /// order: the struct's size is its size on disk, so the run is one bounds check and one copy.
+    /// </summary>
+    private List<T> ReadRun32<T>(int count, string what)
+        where T : unmanaged
+    {
+        int size = Unsafe.SizeOf<T>();
+        count = _reader.CheckCount(count, size, what);
+        var read = new List<T>(count);
+        CollectionsMarshal.SetCount(read, count);
+        ReadLittleEndian(_reader.ReadBytes(size * count, what), MemoryMarshal.Cast<T, uint>(CollectionsMarshal.AsSpan(read)));
+        return read;
+    }
+
+    // Bulk reads: the file is little-endian, so a run of values is one copy, byte-swapped in place on a big-endian host.
     private static void ReadLittleEndian(ReadOnlySpan<byte> s, Span<ushort> into)
     {
-        if (BitConverter.IsLittleEndian) s.CopyTo(MemoryMarshal.AsBytes(into));
-        else BinaryPrimitives.ReverseEndianness(MemoryMarshal.Cast<byte, ushort>(s), into);
+        s.CopyTo(MemoryMarshal.AsBytes(into));
+        // Stryker disable once Statement : only a big-endian host runs it; on a little-endian one nothing can tell it is gone
+        if (!BitConverter.IsLittleEndian) BinaryPrimitives.ReverseEndianness(into, into);
     }
 
     private static void ReadLittleEndian(ReadOnlySpan<byte> s, Span<uint> into)
     {
-        if (BitConverter.IsLittleEndian) s.CopyTo(MemoryMarshal.AsBytes(into));
-        else BinaryPrimitives.ReverseEndianness(MemoryMarshal.Cast<byte, uint>(s), into);
+        s.CopyTo(MemoryMarshal.AsBytes(into));
+        // Stryker disable once Statement : only a big-endian host runs it; on a little-endian one nothing can tell it is gone
+        if (!BitConverter.IsLittleEndian) BinaryPrimitives.ReverseEndianness(into, into);
     }
 
     private static float F32At(ReadOnlySpan<byte> s, int offset) => BinaryPrimitives.ReadSingleLittleEndian(s.Slice(offset));

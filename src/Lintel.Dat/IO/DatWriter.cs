@@ -80,20 +80,19 @@ public sealed class DatWriter
 
     public void WriteColor(ColorArgb c) => WriteUInt32(c.Value);
 
-    /// <summary>Writes the shortest CompressedUInt form; the 4-byte form stores its low u16 little-endian.</summary>
+    /// <summary>
+    /// Writes the shortest CompressedUInt form: one byte; a big-endian u16 tagged 10 in its top bits; or a big-endian
+    /// u32 tagged 11, except that its low u16 is stored little-endian.
+    /// </summary>
     public void WriteCompressedUInt(uint v)
     {
         if (v < 0x80) WriteByte((byte)v);
-        else if (v < 0x4000)
-        {
-            WriteByte((byte)(0x80 | (v >> 8)));
-            WriteByte((byte)v);
-        }
+        else if (v < 0x4000) BinaryPrimitives.WriteUInt16BigEndian(Grow(2), (ushort)(0x8000 | v));
         else if (v < 0x40000000)
         {
-            WriteByte((byte)(0xC0 | (v >> 24)));
-            WriteByte((byte)(v >> 16));
-            WriteUInt16((ushort)v);
+            var s = Grow(4);
+            BinaryPrimitives.WriteUInt32BigEndian(s, 0xC000_0000 | v);
+            BinaryPrimitives.WriteUInt16LittleEndian(s[2..], (ushort)v);
         }
         else throw new ArgumentOutOfRangeException(nameof(v), v, "CompressedUInt holds at most 30 bits");
     }
