@@ -28,6 +28,5 @@ public record struct ColorArgb(uint Value)
     public byte G => Channel(8);
     public byte B => Channel(0);
 
-    // Stryker disable once Bitwise : Value is unsigned, so >>> shifts as >> does
     private byte Channel(int shift) => (byte)(Value >> shift);
 }

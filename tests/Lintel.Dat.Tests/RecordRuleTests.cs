@@ -404,6 +404,15 @@ public class RecordRuleTests
     }
 
     [Fact]
+    public void ReadingByKindFromNoDatIsRefusedByName()
+    {
+        var e = Assert.Throws<ArgumentNullException>(() => DatRecordTypes.ReadTyped(null!, default));
+        Assert.Equal("dat", e.ParamName);
+        Assert.Equal("dat", Assert.Throws<ArgumentNullException>(() => DatRecordTypes.Read(null!, default(DatEntry))).ParamName);
+        Assert.Equal("dat", Assert.Throws<ArgumentNullException>(() => DatRecordTypes.Read(null!, 0xA9B40100u)).ParamName);
+    }
+
+    [Fact]
     public void ADamagedRecordReadByItsKindNamesTheFileAndTheRecord()
     {
         using var dir = new TempDir();

@@ -420,14 +420,12 @@ internal ref struct DatTransfer
     private static void ReadLittleEndian(ReadOnlySpan<byte> s, Span<ushort> into)
     {
         s.CopyTo(MemoryMarshal.AsBytes(into));
-        // Stryker disable once Statement : only a big-endian host runs it; on a little-endian one nothing can tell it is gone
         if (!BitConverter.IsLittleEndian) BinaryPrimitives.ReverseEndianness(into, into);
     }
 
     private static void ReadLittleEndian(ReadOnlySpan<byte> s, Span<uint> into)
     {
         s.CopyTo(MemoryMarshal.AsBytes(into));
-        // Stryker disable once Statement : only a big-endian host runs it; on a little-endian one nothing can tell it is gone
         if (!BitConverter.IsLittleEndian) BinaryPrimitives.ReverseEndianness(into, into);
     }
 

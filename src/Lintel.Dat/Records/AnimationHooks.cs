@@ -252,7 +252,6 @@ public sealed class ReplaceObjectHook : AnimationHook
             offset = GfxObjId - GfxObjBase;
             if (offset > 0x3FFFFFFF)
                 throw new InvalidOperationException($"ReplaceObject hook GfxObj id 0x{GfxObjId:X8} is too large for a packed data id (offset above 0x3FFFFFFF)");
-            // Stryker disable once Bitwise : >> and >>> agree on the unsigned offset
             packed = !LongForm && offset <= 0x7FFF ? (ushort)offset : (ushort)(0x8000u | (LongFormBit14 ? 0x4000u : 0u) | (offset >> 16));
         }
         PartIndex = t.U16(PartIndex, "replace object hook part index");

@@ -50,7 +50,6 @@ public static class DatRecordTypes
             };
         }
         if (kind != DatKind.Portal) return DatRecordType.Unknown;
-        // Stryker disable once Bitwise : >> and >>> agree on an unsigned id
         return (id >> 24) switch
         {
             0x01 => DatRecordType.GfxObj,
@@ -103,7 +102,11 @@ public static class DatRecordTypes
     };
 
     /// <summary>Reads and parses an entry of a dat, with file context on errors; null for untyped records.</summary>
-    public static IDatRecord? Read(DatFile dat, uint id) => Read(dat, dat.GetEntry(id));
+    public static IDatRecord? Read(DatFile dat, uint id)
+    {
+        ArgumentNullException.ThrowIfNull(dat);
+        return Read(dat, dat.GetEntry(id));
+    }
 
     /// <summary>
     /// Parses the entry's payload as its typed record (no directory lookup), from the mapped bytes or a pooled buffer,
@@ -111,6 +114,7 @@ public static class DatRecordTypes
     /// </summary>
     public static IDatRecord? Read(DatFile dat, DatEntry entry)
     {
+        ArgumentNullException.ThrowIfNull(dat);
         var type = Classify(dat.Kind, entry.Id);
         if (!IsTyped(type)) return null;
         return dat.ReadPayload(entry, (dat, type), static (payload, state, in entry) =>

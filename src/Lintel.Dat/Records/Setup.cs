@@ -113,7 +113,6 @@ public sealed class Setup : IDatRecord<Setup>, IDatTransferable<Setup>
         s.ConnectionPoints = t.List(s.ConnectionPoints, n);
 
         n = t.CountSigned32(s.PlacementFrames?.Count ?? 0, AnimationFrame.MinSize(numParts) + 4, "Setup placement frame count");
-        // Stryker disable once Conditional : reading, the record is new and its list empty either way; n only presizes it
         var placements = t.IsReading ? new List<PlacementFrame>(n) : s.PlacementFrames!;
         for (int i = 0; i < n; i++)
         {

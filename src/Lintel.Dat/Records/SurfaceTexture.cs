@@ -34,7 +34,6 @@ public sealed class SurfaceTexture : IDatRecord<SurfaceTexture>, IDatTransferabl
 
     /// <summary>True for a RenderTexture (id prefix 0x15).</summary>
     [JsonIgnore]
-    // Stryker disable once Bitwise : >> and >>> agree on an unsigned id
     public bool IsRenderTexture => Id >> 24 == 0x15;
 
     public static SurfaceTexture Read(ref DatReader reader) => DatTransfer.Read<SurfaceTexture>(ref reader);

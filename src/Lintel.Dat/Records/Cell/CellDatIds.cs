@@ -39,11 +39,9 @@ public static class CellDatIds
     public static ushort CellPart(uint id) => (ushort)id;
 
     /// <summary>Landblock X (bits 31–24).</summary>
-    // Stryker disable once Bitwise : >> and >>> agree on an unsigned id
     public static byte LandblockX(uint id) => (byte)(id >> 24);
 
     /// <summary>Landblock Y (bits 23–16).</summary>
-    // Stryker disable once Bitwise : >> and >>> agree on an unsigned id
     public static byte LandblockY(uint id) => (byte)(id >> 16);
 
     /// <summary>Builds <c>0xXXYYcccc</c>.</summary>

@@ -19,15 +19,12 @@ public static class TerrainWord
     public static int Road(ushort word) => word & RoadMask;
 
     /// <summary>Terrain type (0..31), an index into the Region's terrain types.</summary>
-    // Stryker disable once Bitwise : >> and >>> agree on a masked u16, never negative
     public static int Type(ushort word) => (word & TypeMask) >> TypeShift;
 
     /// <summary>The unused bits 7–10 as a 0..15 value.</summary>
-    // Stryker disable once Bitwise : >> and >>> agree on a masked u16, never negative
     public static int Unused(ushort word) => (word & UnusedMask) >> UnusedShift;
 
     /// <summary>Scenery index (0..31) into the terrain type's scene types.</summary>
-    // Stryker disable once Bitwise : >> and >>> agree on a masked u16, never negative
     public static int Scenery(ushort word) => (word & SceneryMask) >> SceneryShift;
 
     /// <summary>True when the road bits are non-zero.</summary>

@@ -57,7 +57,6 @@ public static class BspTag
         Span<char> c = stackalloc char[4];
         for (int i = 0; i < 4; i++)
         {
-            // Stryker disable once Bitwise : tag is unsigned, so >>> shifts in the same zeros as >>
             byte b = (byte)(tag >> (24 - 8 * i));
             c[i] = b is >= 0x20 and < 0x7F ? (char)b : '.';
         }
