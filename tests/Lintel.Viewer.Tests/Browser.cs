@@ -9,13 +9,20 @@ namespace Lintel.Viewer.Tests;
 /// <summary>
 /// A browser test: runs in Debian's chromium (/usr/bin/chromium, or $LINTEL_CHROMIUM) driven by Playwright. When the
 /// browser is missing the test fails and says how to install it; set LINTEL_SKIP_BROWSER_TESTS=1 to skip these
-/// tests on purpose (CI never sets it: .ci/run installs chromium).
+/// tests on purpose (CI never sets it: .ci/run installs chromium). They test the page and the server it talks to,
+/// not the runtime, so the default <c>dotnet test</c> runs them on net10.0 only (on net8.0 they are two minutes of the
+/// suite's wall time); <c>LINTEL_BROWSER_TESTS=all</c> runs them on every runtime, as CI does.
 /// </summary>
 public sealed class BrowserFactAttribute : FactAttribute
 {
+    /// <summary>The runtime the browser tests run on by default (the newest the suite targets).</summary>
+    public const int DefaultRuntimeMajor = 10;
+
     public BrowserFactAttribute()
     {
         if (Environment.GetEnvironmentVariable("LINTEL_SKIP_BROWSER_TESTS") == "1") Skip = "LINTEL_SKIP_BROWSER_TESTS=1: browser tests skipped on request";
+        else if (Environment.Version.Major != DefaultRuntimeMajor && Environment.GetEnvironmentVariable("LINTEL_BROWSER_TESTS") != "all")
+            Skip = $"a browser test: runs on net{DefaultRuntimeMajor}.0 by default; LINTEL_BROWSER_TESTS=all runs it on this runtime too (CI does)";
     }
 }
 
