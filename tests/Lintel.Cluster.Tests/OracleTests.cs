@@ -16,6 +16,24 @@ public class OracleTests
     [InlineData(4, 1)]
     public async Task EveryTickMatchesTheSingleProcessChecksum(int silos, int regionSide)
     {
+        // Orleans places the regions (ActivationCountBasedPlacement, from activation counts each silo publishes now
+        // and then), so on a fresh cluster it can put all of them on one silo before any count is published (CI,
+        // 2026-12-24: 9 regions on 1 of 4 silos). Then the run proved nothing about silos apart: it is made again on a
+        // fresh cluster, up to three times. Every check of every attempt still fails the test at once.
+        for (int attempt = 1; ; attempt++)
+        {
+            int ranOn = await RunOnce(silos, regionSide);
+            if (ranOn >= 2 || silos == 1 || attempt == 3)
+            {
+                Assert.True(ranOn >= Math.Min(silos, 2) && ranOn <= silos, $"the regions ran on {ranOn} of {silos} silos (attempt {attempt})");
+                return;
+            }
+        }
+    }
+
+    /// <summary>One run of the oracle on a fresh cluster; returns how many silos the regions ran on.</summary>
+    private static async Task<int> RunOnce(int silos, int regionSide)
+    {
         const int ticks = 150;
         var scenario = new ClusterScenario { Bodies = 1000, Landblocks = 9, Seed = 7, RegionSide = regionSide, CheckpointEvery = 50, ReportIds = true, Name = $"oracle-{silos}-{regionSide}" };
         var expected = Worlds.SingleProcessChecksums(scenario, ticks);
@@ -39,10 +57,10 @@ public class OracleTests
             Assert.True(handOffs > 10, $"only {handOffs} hand-offs: the run crossed too few region edges to prove them");
             Assert.True(mirrors > 20, $"at most {mirrors} mirrors: too few bodies near region edges");
             Assert.True(bytes > 0);
-            // Orleans places the regions (ActivationCountBasedPlacement: the less busy of two silos drawn, by counts each
-            // silo publishes now and then), so on a loaded machine 9 regions may land on 3 of 4 silos. What the oracle
-            // needs is that the regions really ran apart: on more than one silo whenever there are several.
-            Assert.True(run.Silos >= Math.Min(Math.Min(silos, run.Regions.Count), 2) && run.Silos <= silos, $"the regions ran on {run.Silos} of {silos} silos");
+            // What the oracle needs is that the regions really ran apart: on more than one silo whenever there are
+            // several (9 regions may land on 3 of 4 silos; the caller retries a run that used one).
+            Assert.True(run.Regions.Count >= 2 || silos == 1, $"only {run.Regions.Count} region: nothing to run apart");
+            return run.Silos;
         }
         finally
         {
