@@ -48,6 +48,7 @@ public sealed class BodyCrowd : IDisposable
     private long _shadowEpoch; // the phase's shadow order, less the body's place: see Part.Apply
     private volatile bool _stopping;
     private Exception? _failure;
+    private readonly long[] _allocatedOnWorker; // what each crowd thread allocated in its shares of the ticks
 
     /// <param name="graph">The world (its cell graph is safe to share between threads).</param>
     /// <param name="workers">Threads to step bodies on (the caller's is one of them); 0 for one per processor.</param>
@@ -64,6 +65,7 @@ public sealed class BodyCrowd : IDisposable
         };
         Workers = workers == 0 ? Environment.ProcessorCount : workers;
         _transitions = new Transition[Workers];
+        _allocatedOnWorker = new long[Workers];
         for (int i = 0; i < Workers; i++) _transitions[i] = new Transition(graph) { Crowd = new CrowdWorker() };
         _threads = new Thread[Workers - 1];
         if (Workers > 1)
@@ -80,6 +82,22 @@ public sealed class BodyCrowd : IDisposable
 
     /// <summary>Threads the crowd steps bodies on.</summary>
     public int Workers { get; }
+
+    /// <summary>
+    /// The bytes the crowd's own threads have allocated while doing their shares of its ticks (choosing walks, stepping
+    /// bodies, re-registering shadows), each thread counted by <see cref="GC.GetAllocatedBytesForCurrentThread"/> from the
+    /// start to the end of each share: the difference between two readings between ticks is what those ticks allocated,
+    /// and nothing the process's other threads (the runtime's compiler among them) or the caller between ticks allocated.
+    /// </summary>
+    public long AllocatedBytesOnWorkers
+    {
+        get
+        {
+            long sum = 0;
+            foreach (long bytes in _allocatedOnWorker) sum += bytes;
+            return sum;
+        }
+    }
 
     /// <summary>The registry the crowd's bodies collide through.</summary>
     public ObjectShadows Shadows { get; } = new();
@@ -328,6 +346,7 @@ public sealed class BodyCrowd : IDisposable
 
     private void Work(int worker)
     {
+        long allocatedBefore = GC.GetAllocatedBytesForCurrentThread();
         try
         {
             while (true)
@@ -357,6 +376,11 @@ public sealed class BodyCrowd : IDisposable
         {
             Interlocked.CompareExchange(ref _failure, ex, null);
             Interlocked.Exchange(ref _next, int.MaxValue / 2); // the others stop taking work
+        }
+        finally
+        {
+            // Read by the caller's thread once every worker has reported the part done (the gate orders the write).
+            _allocatedOnWorker[worker] += GC.GetAllocatedBytesForCurrentThread() - allocatedBefore;
         }
     }
 

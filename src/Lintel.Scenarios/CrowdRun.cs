@@ -1,6 +1,7 @@
 using System.Diagnostics;
 using System.Numerics;
 using System.Runtime;
+using System.Runtime.CompilerServices;
 using Lintel.World;
 using Lintel.World.Cells;
 using Lintel.World.Sources;
@@ -213,19 +214,26 @@ public sealed class CrowdRun : IDisposable
     }
 
     /// <summary>Steps <paramref name="warmup"/> ticks, then measures <paramref name="ticks"/> more.</summary>
+    /// <remarks>
+    /// The bytes per tick are the crowd's threads' own (<see cref="BodyCrowd.AllocatedBytesOnWorkers"/>): counted for
+    /// the whole process they included 16,344 B that a runtime thread allocated once in about half the runs (54.5 B a
+    /// tick over 300 ticks; with one worker the stepping thread itself allocated nothing; none with dynamic PGO off).
+    /// Compiled optimised on its first call, so that its own loop is not recompiled in the middle of the measured ticks.
+    /// </remarks>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     public CrowdResult Measure(int warmup, int ticks)
     {
         for (int i = 0; i < warmup; i++) Step();
         var times = new double[ticks];
         int changesBefore = CellChanges();
-        long bytes = GC.GetTotalAllocatedBytes(precise: true);
+        long bytes = _crowd.AllocatedBytesOnWorkers;
         for (int i = 0; i < ticks; i++)
         {
             long start = Stopwatch.GetTimestamp();
             Step();
             times[i] = Stopwatch.GetElapsedTime(start).TotalMilliseconds;
         }
-        bytes = GC.GetTotalAllocatedBytes(precise: true) - bytes;
+        bytes = _crowd.AllocatedBytesOnWorkers - bytes;
         Array.Sort(times);
         return new CrowdResult(_crowd.Bodies.Count, Landblocks, _crowd.Workers, ticks, times[ticks / 2], times[Math.Min(ticks - 1, (int)Math.Ceiling(ticks * 0.99) - 1)],
             (double)bytes / ticks, CellChanges() - changesBefore, Checksum());

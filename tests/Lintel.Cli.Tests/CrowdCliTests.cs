@@ -24,7 +24,10 @@ public class CrowdCliTests(BuiltWorld w) : IClassFixture<BuiltWorld>
         Assert.Equal(20, two.GetProperty("ticks").GetInt32());
         Assert.True(two.GetProperty("tickMedianMs").GetDouble() > 0);
         Assert.True(two.GetProperty("tickP99Ms").GetDouble() >= two.GetProperty("tickMedianMs").GetDouble());
-        Assert.True(two.GetProperty("bytesPerTick").GetDouble() >= 0); // process-wide: other tests allocate meanwhile
+        // The crowd's own threads (BodyCrowd.AllocatedBytesOnWorkers), not the process, where other tests allocate
+        // meanwhile: a tick allocates nothing; the slack is for what a GC pause (those tests' garbage) or a method
+        // compiled on a crowd thread can add to a thread's count in 20 ticks.
+        Assert.InRange(two.GetProperty("bytesPerTick").GetDouble(), 0, 2_048);
         Assert.True(two.GetProperty("cellChanges").GetInt32() > 0);
         Assert.Equal(one.GetProperty("checksum").GetString(), two.GetProperty("checksum").GetString());
         Assert.Equal("AA04D8A75054F26B", one.GetProperty("checksum").GetString()); // what main gave (61bc54b) before the parallel re-registration
@@ -36,7 +39,9 @@ public class CrowdCliTests(BuiltWorld w) : IClassFixture<BuiltWorld>
     {
         var settled = Crowd(2, "--jit-settle", "5");
         var direct = Crowd(2, "--jit-settle", "0");
-        Assert.InRange(settled.GetProperty("jitWarmupTicks").GetInt32(), 5, 1_000);
+        // At least the quiet ticks asked for, at most the settle's bound of 5,000: the quiet spell must also last 0.5 s,
+        // which 300 bodies' ticks (a tenth of a millisecond each, optimised) may not reach before the bound.
+        Assert.InRange(settled.GetProperty("jitWarmupTicks").GetInt32(), 5, 5_000);
         Assert.Equal(0, direct.GetProperty("jitWarmupTicks").GetInt32());
         Assert.Equal(30, direct.GetProperty("warmupTicks").GetInt32());
         Assert.Equal("AA04D8A75054F26B", settled.GetProperty("checksum").GetString());

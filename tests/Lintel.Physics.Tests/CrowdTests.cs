@@ -26,6 +26,50 @@ public class CrowdTests
         Assert.NotEqual(one, Run(2, seed: 8)); // the checksum is of the run, not a constant
     }
 
+    /// <summary>
+    /// <see cref="BodyCrowd.AllocatedBytesOnWorkers"/> counts what the crowd's threads allocate during its ticks — on the
+    /// caller's thread and on the helper — and not what another thread of the process allocates meanwhile (the
+    /// whole-process count `lintel bench crowd` used to report included a runtime thread's 16 KB in half the runs).
+    /// </summary>
+    [Fact]
+    public void AllocatedBytesOnWorkersCountsTheCrowdsThreadsAndNoOtherThread()
+    {
+        var graph = new CellGraph(new TerrainWorld((x, y) => 10));
+        using var crowd = new BodyCrowd(graph, workers: 2);
+        var walk = new Vector3[600];
+        for (int i = 0; i < walk.Length; i++)
+            crowd.Add(TerrainWorld.Person, new Position(CellId.LandCell(0x40, 0x40, 7, 4), new Vector3(150 + (i % 30) * 1.5f, 80 + (i / 30) * 1.5f, 10)));
+        var threads = new System.Collections.Concurrent.ConcurrentDictionary<int, int>();
+        int calls = 0;
+        const int Chunk = 4_096;
+        var keep = new byte[64][];
+        int caller = Environment.CurrentManagedThreadId;
+        void Allocating(int first, int end)
+        {
+            threads[Environment.CurrentManagedThreadId] = 0;
+            keep[Interlocked.Increment(ref calls) % keep.Length] = new byte[Chunk];
+            if (Environment.CurrentManagedThreadId == caller) Thread.Sleep(2); // leave ranges to the helper, however busy the machine
+        }
+        for (int i = 0; i < 3; i++) crowd.Tick(1 / 30.0, walk, Allocating); // warm: compiled, the helper running
+
+        long before = crowd.AllocatedBytesOnWorkers;
+        calls = 0;
+        threads.Clear();
+        for (int tick = 0; tick < 20; tick++)
+        {
+            crowd.Tick(1 / 30.0, walk, Allocating);
+            var other = new Thread(() => keep[0] = new byte[1_000_000]); // another thread of the process, between ticks
+            other.Start();
+            other.Join();
+        }
+        long counted = crowd.AllocatedBytesOnWorkers - before;
+        Assert.True(threads.Count == 2, $"the walks were chosen on {threads.Count} thread(s), not on both of the crowd's");
+        long chosen = (long)calls * Chunk;
+        // At least what the walk choices allocated on both threads; far less than the other thread's 20 MB (the slack: the
+        // arrays' headers, and up to an allocation quantum a thread that a garbage collection may count as used).
+        Assert.InRange(counted, chosen, chosen + 20 * 64 * 1024);
+    }
+
     [Fact]
     public void StepUntilJitSettlesStopsAtItsBoundAndStepsTheRun()
     {
