@@ -1,5 +1,7 @@
 using System.Numerics;
 using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
+using System.Runtime.Intrinsics;
 using Lintel.Dat.Records;
 
 namespace Lintel.World.Bsp;
@@ -36,14 +38,28 @@ public sealed class PhysicsBsp
     // index to follow, is the same test and the same answer.
     private readonly Plane[] _leafPlanes;
 
+    // The same planes a component to an array, padded by a vector's width, for the four-at-a-time screen in front of
+    // InReach (MaybeInReach): a leaf's polygons are tested four planes to an instruction, and only those the screen
+    // lets through are asked InReach, one by one, in slot order, exactly as before.
+    private readonly float[] _slotNx, _slotNy, _slotNz, _slotD;
+
     private PhysicsBsp(Node[] nodes, int[] leafPolygons, PhysicsPolygon[] polygons)
     {
         _nodes = nodes;
         _leafPolygons = leafPolygons;
         _polygons = polygons;
         _leafPlanes = new Plane[leafPolygons.Length];
-        for (int k = 0; k < leafPolygons.Length; k++) _leafPlanes[k] = polygons[leafPolygons[k]].Plane;
-        long bytes = 40 + Caching.MemoryEstimate.Array(nodes.Length, 52) + Caching.MemoryEstimate.Array(leafPolygons.Length, 4 + 16) + Caching.MemoryEstimate.Array(polygons.Length, 8);
+        int padded = leafPolygons.Length + Vector128<float>.Count;
+        _slotNx = new float[padded];
+        _slotNy = new float[padded];
+        _slotNz = new float[padded];
+        _slotD = new float[padded];
+        for (int k = 0; k < leafPolygons.Length; k++)
+        {
+            var plane = _leafPlanes[k] = polygons[leafPolygons[k]].Plane;
+            (_slotNx[k], _slotNy[k], _slotNz[k], _slotD[k]) = (plane.Normal.X, plane.Normal.Y, plane.Normal.Z, plane.D);
+        }
+        long bytes = 40 + Caching.MemoryEstimate.Array(nodes.Length, 52) + Caching.MemoryEstimate.Array(leafPolygons.Length, 4 + 16 + 16) + Caching.MemoryEstimate.Array(polygons.Length, 8);
         foreach (var p in polygons) bytes += p.EstimatedBytes;
         EstimatedBytes = bytes;
     }
@@ -153,6 +169,30 @@ public sealed class PhysicsBsp
     /// </summary>
     private bool InReach(int slot, Sphere sphere) => !(sphere.Radius - Geometry.Epsilon < MathF.Abs(_leafPlanes[slot].Distance(sphere.Center)));
 
+    /// <summary>
+    /// A screen for <see cref="InReach"/> on slots <paramref name="slot"/> … +3 (bit i for slot + i, none past
+    /// <paramref name="end"/>): a bit is clear only where InReach is false. The four distances are summed in another
+    /// order than <see cref="Plane.Distance"/> sums them, so a plane is screened out only when it is beyond the reach by
+    /// more than 10⁻⁵ of the sum of the magnitudes added (twenty times the worst rounding of either sum); a NaN is let
+    /// through. Only the polygons let through are then tested, each as before: the answers are the same.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private uint MaybeInReach(int slot, int end, Vector3 center, float reach)
+    {
+        var nx = Vector128.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_slotNx), (nuint)slot);
+        var ny = Vector128.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_slotNy), (nuint)slot);
+        var nz = Vector128.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_slotNz), (nuint)slot);
+        var d = Vector128.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_slotD), (nuint)slot);
+        var px = nx * Vector128.Create(center.X);
+        var py = ny * Vector128.Create(center.Y);
+        var pz = nz * Vector128.Create(center.Z);
+        var distance = px + py + pz + d;
+        var magnitude = Vector128.Abs(px) + Vector128.Abs(py) + Vector128.Abs(pz) + Vector128.Abs(d);
+        var beyond = Vector128.GreaterThan(Vector128.Abs(distance), Vector128.Create(reach) + magnitude * Vector128.Create(1e-5f));
+        uint lanes = end - slot >= 4 ? 0xFu : (1u << (end - slot)) - 1;
+        return ~beyond.ExtractMostSignificantBits() & lanes;
+    }
+
     // ---------------------------------------------------------------- sphere_intersects_solid
 
     /// <summary>Retail <c>BSPNODE::sphere_intersects_solid</c>.</summary>
@@ -179,8 +219,14 @@ public sealed class PhysicsBsp
                 if (n.PolygonCount == 0) return false;
                 if (centerCheck && n.Solid) return true;
                 if (!Intersects(n, sphere)) return false;
-                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k++)
-                    if (InReach(k, sphere) && _polygons[_leafPolygons[k]].HitsSphere(sphere)) return true;
+                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k += 4)
+                {
+                    for (uint bits = MaybeInReach(k, end, sphere.Center, reach); bits != 0; bits &= bits - 1)
+                    {
+                        int slot = k + BitOperations.TrailingZeroCount(bits);
+                        if (InReach(slot, sphere) && _polygons[_leafPolygons[slot]].HitsSphere(sphere)) return true;
+                    }
+                }
                 return false;
             }
 
@@ -316,17 +362,21 @@ public sealed class PhysicsBsp
             {
                 // retail BSPLEAF::sphere_intersects_poly
                 if (n.PolygonCount == 0 || !Intersects(n, sphere)) return false;
-                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k++)
+                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k += 4)
                 {
-                    if (!InReach(k, sphere)) continue; // no overlap: neither struck nor hit
-                    var polygon = _polygons[_leafPolygons[k]];
-                    bool hits = polygon.PosHitsSphere(sphere, movement, out var c, out bool overlaps);
-                    if (overlaps)
+                    for (uint bits = MaybeInReach(k, end, sphere.Center, reach); bits != 0; bits &= bits - 1)
                     {
-                        struck = polygon;
-                        contact = c;
+                        int slot = k + BitOperations.TrailingZeroCount(bits);
+                        if (!InReach(slot, sphere)) continue; // no overlap: neither struck nor hit
+                        var polygon = _polygons[_leafPolygons[slot]];
+                        bool hits = polygon.PosHitsSphere(sphere, movement, out var c, out bool overlaps);
+                        if (overlaps)
+                        {
+                            struck = polygon;
+                            contact = c;
+                        }
+                        if (hits) return true;
                     }
-                    if (hits) return true;
                 }
                 return false;
             }
@@ -415,14 +465,23 @@ public sealed class PhysicsBsp
             {
                 // retail BSPLEAF::find_walkable
                 if (n.PolygonCount == 0 || !Intersects(n, sphere)) return;
-                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k++)
+                for (int k = n.FirstPolygon, end = k + n.PolygonCount; k < end; k += 4)
                 {
-                    if (!InReach(k, sphere)) continue; // the sphere as the leaf's earlier polygons left it
-                    var candidate = _polygons[_leafPolygons[k]];
-                    if (candidate.WalkableHitsSphere(sphere, up, walkableAllowance) && candidate.AdjustSphereToPlane(ref sphere, movement, ref walkInterp))
+                    uint bits = MaybeInReach(k, end, sphere.Center, sphere.Radius - Geometry.Epsilon);
+                    while (bits != 0)
                     {
-                        changed = true;
-                        polygon = candidate;
+                        int lane = BitOperations.TrailingZeroCount(bits);
+                        bits &= bits - 1;
+                        int slot = k + lane;
+                        if (!InReach(slot, sphere)) continue; // the sphere as the leaf's earlier polygons left it
+                        var candidate = _polygons[_leafPolygons[slot]];
+                        if (candidate.WalkableHitsSphere(sphere, up, walkableAllowance) && candidate.AdjustSphereToPlane(ref sphere, movement, ref walkInterp))
+                        {
+                            changed = true;
+                            polygon = candidate;
+                            // The sphere moved: the slots after this one are screened again, for where it is now.
+                            bits = MaybeInReach(k, end, sphere.Center, sphere.Radius - Geometry.Epsilon) & ~((2u << lane) - 1);
+                        }
                     }
                 }
                 return;
