@@ -48,7 +48,7 @@ public class BspReachScreenTests(ITestOutputHelper output)
             // On the edge of the reach: the exact distance, then up to four float steps either way of the centre.
             var centre = on + target.Plane.Normal * (side * reach);
             for (int step = rng.Next(9) - 4; step != 0; step -= Math.Sign(step))
-                centre = new Vector3(MathF.BitIncrement(centre.X) * (step > 0 ? 1 : 0) + MathF.BitDecrement(centre.X) * (step < 0 ? 1 : 0), centre.Y, centre.Z);
+                centre = centre with { X = step > 0 ? MathF.BitIncrement(centre.X) : MathF.BitDecrement(centre.X) };
             var sphere = new Sphere(centre, radius);
             if (MathF.Abs(MathF.Abs(target.Plane.Distance(centre)) - reach) < 1e-3f * (1 + distanceOut / 1000)) onTheEdge++;
             var movement = RandomUnit(rng) * 0.1f;
