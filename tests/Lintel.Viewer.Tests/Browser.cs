@@ -63,9 +63,11 @@ internal sealed class ViewerPage(IPage page) : IAsyncDisposable
 
     public IPage Page { get; } = page;
 
-    public static async Task<ViewerPage> OpenAsync(IBrowser browser, Uri server, string query)
+    /// <summary>Opens the viewer at <paramref name="query"/>; <paramref name="prepare"/> runs on the page before it loads (routes, listeners).</summary>
+    public static async Task<ViewerPage> OpenAsync(IBrowser browser, Uri server, string query, Func<IPage, Task>? prepare = null)
     {
         var page = await browser.NewPageAsync(new BrowserNewPageOptions { ViewportSize = new ViewportSize { Width = Width, Height = Height } });
+        if (prepare != null) await prepare(page);
         await page.GotoAsync(new Uri(server, "?" + query).ToString());
         var viewer = new ViewerPage(page);
         await viewer.WaitAsync("() => window.lintel.frames > 3 && window.lintel.self > 0");

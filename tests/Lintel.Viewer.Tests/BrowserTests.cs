@@ -16,7 +16,15 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
         _browser = browser;
     }
 
-    private Task<ViewerPage> Open(string query) => ViewerPage.OpenAsync(_browser.Browser, _server.Url, query);
+    private Task<ViewerPage> Open(string query, Func<Microsoft.Playwright.IPage, Task>? prepare = null) => ViewerPage.OpenAsync(_browser.Browser, _server.Url, query, prepare);
+
+    /// <summary>Holds every Surface the page asks for until <paramref name="release"/> completes (a slow link, or a slow server).</summary>
+    private static Func<Microsoft.Playwright.IPage, Task> HoldSurfaces(Task release) => page => page.RouteAsync("**/api/surface/**", async route =>
+    {
+        await release;
+        try { await route.ContinueAsync(); }
+        catch (Microsoft.Playwright.PlaywrightException) { } // the page closed while its request was held
+    });
 
     [BrowserFact]
     public async Task WalkingThroughTheCottageDoorChangesTheHudsCellOncePerCrossing()
@@ -99,6 +107,56 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
             }
             Assert.True(cell > ViewerPage.Width * ViewerPage.Height * 0.9, $"heading {yaw}: the cells cover the view ({cell} pixels)"); // sealed: no holes
         }
+    }
+
+    [BrowserFact]
+    public async Task WhileTheCellsSurfacesAreStillOnTheWayTheCellsCoverTheViewWithNoHole()
+    {
+        // The surfaces are held for the whole test: the page has the cells' meshes and nothing of their materials.
+        var release = new TaskCompletionSource();
+        try
+        {
+            await using var page = await Open("place=dungeon.crossing&yaw=0&pitch=0&sources=1&hud=0", HoldSurfaces(release.Task));
+            await page.LookAsync(0, 0);
+            var (rgba, _) = await page.CaptureAsync();
+            int cell = Enumerable.Range(0, ViewerPage.Width * ViewerPage.Height).Count(i => Pixels.Is(rgba, i, 128, 128, 128));
+            Assert.True(cell > ViewerPage.Width * ViewerPage.Height * 0.9, $"the cells cover the view before their surfaces arrive ({cell} pixels)");
+        }
+        finally { release.TrySetResult(); }
+    }
+
+    [BrowserFact]
+    public async Task ABodyWhoseModelHasArrivedIsDrawnBeforeItsSurfaces()
+    {
+        // B's Setup and its parts' GfxObjs reach A's page; their surfaces do not. The body must not vanish between its
+        // stand-in (drawn while the model is on its way) and its textured model.
+        var release = new TaskCompletionSource();
+        var answered = new System.Collections.Concurrent.ConcurrentDictionary<string, bool>(StringComparer.OrdinalIgnoreCase);
+        var models = new[] { _server.World.BodySetup.Id }.Concat(_server.World.BodySetup.Parts).Select(id => $"/api/model/0x{id:X8}").ToArray();
+        try
+        {
+            await using var a = await Open("place=street.middle&yaw=0&pitch=0&sources=1&hud=0", async page =>
+            {
+                await HoldSurfaces(release.Task)(page);
+                page.Response += (_, r) => answered[new Uri(r.Url).AbsolutePath] = true;
+            });
+            await using var b = await Open("place=street.middle&yaw=180&pitch=0");
+            await a.WaitAsync("() => window.lintel.frame.onWalkable");
+            await b.WaitAsync("() => window.lintel.frame.onWalkable");
+            var pa = await a.PositionAsync();
+            var pb = await b.PositionAsync();
+            float yaw = MathF.Atan2(pb.X - pa.X, pb.Y - pa.Y) * 180 / MathF.PI;
+            await a.LookAsync((yaw + 360) % 360, -10);
+            int bId = await b.EvalAsync<int>("() => window.lintel.self");
+            await a.WaitAsync($"() => window.lintel.frame.steps.some(s => s.bodies.some(x => x.id === {bId}))");
+            for (int i = 0; i < 600 && !models.All(answered.ContainsKey); i++) await a.Page.WaitForTimeoutAsync(50);
+            Assert.True(models.All(answered.ContainsKey), $"the body's models reached the page ({string.Join(", ", models.Where(m => !answered.ContainsKey(m)))} did not)");
+            await a.Page.WaitForTimeoutAsync(300); // frames drawn with the models in hand
+            var (rgba, _) = await a.CaptureAsync();
+            int body = Enumerable.Range(0, ViewerPage.Width * ViewerPage.Height).Count(i => Pixels.IsBody(rgba, i));
+            Assert.True(body > 500, $"A sees B's body while its surfaces are on the way ({body} pixels)");
+        }
+        finally { release.TrySetResult(); }
     }
 
     [BrowserFact]

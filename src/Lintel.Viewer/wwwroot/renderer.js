@@ -97,6 +97,9 @@ void main() { gl_Position = uViewProj * uModel * vec4(aPos, 1.0); }`;
 
 const LIGHT = (() => { const l = [0.35, 0.55, 0.76]; const n = Math.hypot(...l); return l.map(x => x / n); })();
 const BODY_COLOR = [0.9, 0.24, 0.78, 1];
+// A part whose Surface has not arrived yet is drawn opaque in this neutral grey: a hole for those frames would show
+// the sky through a wall, or nothing of a body whose model has arrived (which no longer draws its stand-in).
+const PENDING_SURFACE = [0.6, 0.6, 0.6, 1];
 // The wireframe's lines, on black (no sky): terrain and models apart.
 const WIRE_TERRAIN = [0.45, 1, 0.45, 1], WIRE_MODEL = [0.85, 0.95, 0.85, 1];
 
@@ -614,8 +617,8 @@ export class Renderer {
         let color = solid || [1, 1, 1, 1], tex = null, blend = 'opaque', lit = true;
         if (!solid && part.surface >= 0 && surfaces) {
           const m = this.material(surfaces[part.surface]);
-          if (!m) continue;
-          color = m.color; tex = m.tex; blend = m.blend; lit = !m.luminous && !this.unlit;
+          if (m) { color = m.color; tex = m.tex; blend = m.blend; lit = !m.luminous && !this.unlit; }
+          else color = PENDING_SURFACE;
         }
         if ((blend === 'translucent') !== (pass === 1)) continue;
         gl.uniform4fv(p.u.uColor, color);
