@@ -36,7 +36,18 @@ internal sealed class CellArray
     public int Count => _count;
 
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="index"/> is not below <see cref="Count"/> (the slots past it are empty).</exception>
-    public ObjCell this[int index] => (uint)index < (uint)_count ? _cells[index].Cell : throw new ArgumentOutOfRangeException(nameof(index), index, $"the array holds {_count} cells");
+    public ObjCell this[int index]
+    {
+        [MethodImpl(SweepCompilation.HotInline)]
+        get
+        {
+            if ((uint)index >= (uint)_count) ThrowIndex(index); // the message is built out of line, so the getter inlines
+            return _cells[index].Cell;
+        }
+    }
+
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private void ThrowIndex(int index) => throw new ArgumentOutOfRangeException(nameof(index), index, $"the array holds {_count} cells");
 
     /// <summary>The containing cell the last build picked (when it picked).</summary>
     public ObjCell? BuiltContaining { get; private set; }

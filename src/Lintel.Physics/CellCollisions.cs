@@ -22,7 +22,7 @@ internal static class CellCollisions
     private static TransitionState FindEnvCellCollisions(Transition t, EnvCell cell)
     {
         var state = FindEnvCollisions(t, cell);
-        if (state == TransitionState.OK) state = FindStaticCollisions(t, cell.StaticParts, cell.StaticShapes, cell.Id);
+        if (state == TransitionState.OK) state = FindStaticCollisions(t, cell.StaticPartArray, cell.StaticShapeArray, cell.Id);
         return state == TransitionState.OK ? FindBodyCollisions(t, cell.Id) : state;
     }
 
@@ -33,7 +33,7 @@ internal static class CellCollisions
     private static TransitionState FindBodyCollisions(Transition t, CellId cell)
     {
         if (t.Shadows is not { } shadows || t.SpherePath.InsertType == InsertType.InitialPlacement) return TransitionState.OK;
-        var bodies = shadows.In(cell);
+        var bodies = shadows.BodiesIn(cell);
         for (int i = bodies.Count - 1; i >= 0; i--) // retail walks the shadow list from its end
         {
             var other = bodies[i];
@@ -123,17 +123,17 @@ internal static class CellCollisions
     /// <paramref name="cell"/>'s landblock. Objects are not collided on initial placement.
     /// </summary>
     [MethodImpl(SweepCompilation.HotInline)]
-    private static TransitionState FindStaticCollisions(Transition t, IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes, CellId cell)
+    private static TransitionState FindStaticCollisions(Transition t, StaticPart[] parts, StaticShape[] shapes, CellId cell)
     {
-        if ((parts.Count == 0 && shapes.Count == 0) || t.SpherePath.InsertType == InsertType.InitialPlacement) return TransitionState.OK;
+        if ((parts.Length == 0 && shapes.Length == 0) || t.SpherePath.InsertType == InsertType.InitialPlacement) return TransitionState.OK;
         t.CollisionInfo.SetSource(ImpactKind.StaticObject);
-        for (int i = 0; i < parts.Count; i++)
+        for (int i = 0; i < parts.Length; i++)
         {
             var part = parts[i];
             var state = FindPartCollisions(t, part.Bsp, part.Frame, cell, part.Scale);
             if (state != TransitionState.OK) return StaticHit(t, state);
         }
-        for (int i = 0; i < shapes.Count; i++)
+        for (int i = 0; i < shapes.Length; i++)
         {
             var shape = shapes[i];
             // Into the candidate's landblock, where the sweep's spheres are (a step up may have moved the candidate on).
@@ -179,7 +179,7 @@ internal static class CellCollisions
     {
         var state = FindTerrainCollisions(t, cell);
         if (state == TransitionState.OK && cell.Building is { } building) state = FindBuildingCollisions(t, cell, building);
-        if (state == TransitionState.OK) state = FindStaticCollisions(t, cell.StaticParts, cell.StaticShapes, cell.Id);
+        if (state == TransitionState.OK) state = FindStaticCollisions(t, cell.StaticPartArray, cell.StaticShapeArray, cell.Id);
         if (state == TransitionState.OK) state = FindBodyCollisions(t, cell.Id);
         return state;
     }

@@ -118,14 +118,14 @@ internal sealed class CellDiscovery
     private void FindEnvTransitCells(EnvCell cell, int index, CellArray array, Position pos, int numSphere, ReadOnlySpan<Sphere> spheres)
     {
         bool checkOutside = false;
-        var portals = cell.Portals;
-        for (int p = 0; p < portals.Count; p++)
+        var portals = cell.PortalArray;
+        for (int p = 0; p < portals.Length; p++)
         {
             var portal = portals[p];
             if (portal.ExitsToOutside)
             {
                 // The exit's plane is infinite here: near it, the outdoor cells become candidates.
-                var plane = cell.Structure.PortalPolygons[portal.PolygonIndex].Plane;
+                var plane = cell.Structure.PortalPolygonArray[portal.PolygonIndex].Plane;
                 for (int s = 0; s < numSphere && !checkOutside; s++)
                 {
                     float d = plane.Distance(LocalCenter(array, index, cell, s, pos, spheres));
@@ -138,7 +138,7 @@ internal sealed class CellDiscovery
             if (other == null && !_graph.TryGetEnvCell(portal.OtherCell, out other))
             {
                 // A neighbour the world lacks or could not build is an error only when a sphere reaches its doorway.
-                var polygon = cell.Structure.PortalPolygons[portal.PolygonIndex];
+                var polygon = cell.Structure.PortalPolygonArray[portal.PolygonIndex];
                 for (int s = 0; s < numSphere; s++)
                     if (polygon.SphereTouches(LocalCenter(array, index, cell, s, pos, spheres), spheres[s].Radius + Geometry.Epsilon))
                         throw _graph.PortalError(cell.Id, p, portal.OtherCell);

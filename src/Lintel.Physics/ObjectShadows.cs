@@ -54,6 +54,25 @@ public sealed class ObjectShadows : IShadowObjectSource
     /// <summary>The bodies shadowed into a cell (empty if none), in the order they entered it; valid until the next move.</summary>
     public IReadOnlyList<PhysicsBody> In(CellId cell) => Find(cell) is { Count: > 0 } list ? list : None;
 
+    /// <summary>
+    /// <see cref="In"/> for the sweep: the same bodies in the same order, without an interface call for each (the
+    /// list is either the shared empty array or a cell's chunks, so a call through the interface was never devirtualised).
+    /// </summary>
+    [MethodImpl(SweepCompilation.HotInline)]
+    internal BodiesInCell BodiesIn(CellId cell) => new(Find(cell));
+
+    /// <summary>The bodies of one cell's shadow list (see <see cref="BodiesIn"/>); valid until the next move.</summary>
+    internal readonly struct BodiesInCell
+    {
+        private readonly ShadowList? _list;
+
+        internal BodiesInCell(ShadowList? list) => _list = list;
+
+        public int Count => _list?.Count ?? 0;
+
+        public PhysicsBody this[int index] => _list![index];
+    }
+
     /// <summary>Number of cells holding at least one body.</summary>
     public int OccupiedCells => _slotCount - _freeSlotCount;
 
@@ -379,7 +398,7 @@ public sealed class ObjectShadows : IShadowObjectSource
     /// chain's, and it carries the cell's place in the registry). Every chunk but the last is full, so body <c>i</c>
     /// is in chunk <c>i / Width</c>.
     /// </summary>
-    private sealed class ShadowList : IReadOnlyList<PhysicsBody>
+    internal sealed class ShadowList : IReadOnlyList<PhysicsBody>
     {
         public const int Width = 4;
         public Four Slots;
@@ -419,7 +438,7 @@ public sealed class ObjectShadows : IShadowObjectSource
     }
 
     [InlineArray(ShadowList.Width)]
-    private struct Four
+    internal struct Four
     {
         private PhysicsBody? _first;
     }

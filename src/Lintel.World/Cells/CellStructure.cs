@@ -15,7 +15,8 @@ public sealed class CellStructure
         StructureIndex = structureIndex;
         CellBsp = cellBsp;
         PhysicsBsp = physicsBsp;
-        PortalPolygons = portalPolygons;
+        ArgumentNullException.ThrowIfNull(portalPolygons);
+        PortalPolygonArray = portalPolygons as PortalPolygon[] ?? [.. portalPolygons];
         Source = source;
         long bytes = 64 + cellBsp.EstimatedBytes + physicsBsp.EstimatedBytes + Caching.MemoryEstimate.Array(portalPolygons.Count, 8);
         foreach (var p in portalPolygons) bytes += 64 + Caching.MemoryEstimate.Array(p.Vertices.Length, 12);
@@ -35,7 +36,10 @@ public sealed class CellStructure
     public PhysicsBsp PhysicsBsp { get; }
 
     /// <summary>Portal polygons by their position in the CellStruct's portal list.</summary>
-    public IReadOnlyList<PortalPolygon> PortalPolygons { get; }
+    public IReadOnlyList<PortalPolygon> PortalPolygons => PortalPolygonArray;
+
+    /// <summary><see cref="PortalPolygons"/> as its array, for the sweep.</summary>
+    internal readonly PortalPolygon[] PortalPolygonArray;
 
     /// <summary>The dat record (drawing polygons, vertices, drawing BSP) for renderers.</summary>
     public Lintel.Dat.Records.CellStruct Source { get; }

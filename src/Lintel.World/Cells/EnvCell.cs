@@ -16,10 +16,12 @@ public sealed class EnvCell : ObjCell
         : base(id, frame, stabList, seenOutside)
     {
         Structure = structure;
-        Portals = portals;
+        PortalArray = AsArray(portals);
         Statics = statics;
-        StaticParts = staticParts ?? [];
-        StaticShapes = staticShapes ?? [];
+        // Arrays whatever the caller passed (lists, arrays): the sweep reads these on every sub-step, and one concrete
+        // type behind the interface lets the JIT devirtualise its calls there.
+        StaticPartArray = AsArray(staticParts);
+        StaticShapeArray = AsArray(staticShapes);
         SurfaceIds = surfaceIds;
         EnvironmentId = environmentId;
     }
@@ -27,18 +29,37 @@ public sealed class EnvCell : ObjCell
     public CellStructure Structure { get; }
 
     /// <summary>Retail <c>CCellPortal</c>s: interior neighbours and exits to the outside.</summary>
-    public IReadOnlyList<EnvCellPortal> Portals { get; }
+    public IReadOnlyList<EnvCellPortal> Portals => PortalArray;
+
+    /// <summary><see cref="Portals"/> as its array, for the sweep.</summary>
+    internal readonly EnvCellPortal[] PortalArray;
 
     public IReadOnlyList<StaticObject> Statics { get; }
 
     /// <summary>The parts of <see cref="Statics"/> that collide: one per GfxObj with a physics BSP.</summary>
-    public IReadOnlyList<StaticPart> StaticParts { get; }
+    public IReadOnlyList<StaticPart> StaticParts => StaticPartArray;
+
+    /// <summary><see cref="StaticParts"/> as its array, for the sweep.</summary>
+    internal StaticPart[] StaticPartArray { get; private set; }
 
     /// <summary>
     /// The collision shapes of <see cref="Statics"/> whose Setup has no part with a physics BSP (their CylSpheres,
     /// else their Spheres), framed in the cell's landblock.
     /// </summary>
-    public IReadOnlyList<StaticShape> StaticShapes { get; }
+    public IReadOnlyList<StaticShape> StaticShapes => StaticShapeArray;
+
+    /// <summary><see cref="StaticShapes"/> as its array, for the sweep.</summary>
+    internal StaticShape[] StaticShapeArray { get; private set; }
+
+    /// <summary>
+    /// The loader's last word on the cell's colliders, before its landblock is published: its own statics and those of
+    /// the cells that see it reaching in, known only once every EnvCell of the landblock is built.
+    /// </summary>
+    internal void SetStaticColliders(IReadOnlyList<StaticPart> parts, IReadOnlyList<StaticShape> shapes)
+    {
+        StaticPartArray = AsArray(parts);
+        StaticShapeArray = AsArray(shapes);
+    }
 
     /// <summary>Full Surface ids (0x08……) that the CellStruct's polygon surface indices refer to.</summary>
     public IReadOnlyList<uint> SurfaceIds { get; }

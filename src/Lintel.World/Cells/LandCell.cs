@@ -19,21 +19,29 @@ public sealed class LandCell : ObjCell
         Second = second;
         Building = building;
         Water = water;
-        StaticParts = staticParts ?? [];
-        StaticShapes = staticShapes ?? [];
+        // Arrays whatever the caller passed (lists, arrays): the sweep reads these on every sub-step, and one concrete
+        // type behind the interface lets the JIT devirtualise its calls there.
+        StaticPartArray = AsArray(staticParts);
+        StaticShapeArray = AsArray(staticShapes);
     }
 
     /// <summary>
     /// The colliding parts of the landblock's static objects that reach over this cell (the retail shadow of a
     /// static object in every cell it overlaps): frames in the landblock's frame.
     /// </summary>
-    public IReadOnlyList<StaticPart> StaticParts { get; }
+    public IReadOnlyList<StaticPart> StaticParts => StaticPartArray;
+
+    /// <summary><see cref="StaticParts"/> as its array, for the sweep.</summary>
+    internal readonly StaticPart[] StaticPartArray;
 
     /// <summary>
     /// The collision shapes (CylSpheres, else Spheres) of the landblock's static objects without a physics BSP
     /// whose bounding sphere reaches over this cell: frames in the landblock's frame.
     /// </summary>
-    public IReadOnlyList<StaticShape> StaticShapes { get; }
+    public IReadOnlyList<StaticShape> StaticShapes => StaticShapeArray;
+
+    /// <summary><see cref="StaticShapes"/> as its array, for the sweep.</summary>
+    internal readonly StaticShape[] StaticShapeArray;
 
     public TerrainTriangle First { get; }
 

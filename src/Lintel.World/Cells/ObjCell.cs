@@ -25,6 +25,9 @@ public abstract class ObjCell
 
     public CellId Id { get; }
 
+    /// <summary>The list as an array: the same array when it is one, else a copy (an empty list for none).</summary>
+    private protected static T[] AsArray<T>(IReadOnlyList<T>? list) => list switch { null => [], T[] array => array, _ => [.. list] };
+
     /// <summary>Cell-to-landblock frame (retail <c>pos</c>).</summary>
     public AFrame Frame { get; }
 

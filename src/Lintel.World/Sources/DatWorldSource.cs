@@ -173,6 +173,7 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
         }
 
         ShadowEnvCellStatics(envCells, colliders);
+        foreach (var cell in envCells) cell.SetStaticColliders(colliders[cell.Id].Parts, colliders[cell.Id].Shapes);
 
         var buildings = new List<Building>();
         var buildingByCell = new Dictionary<int, Building>();
