@@ -1,4 +1,3 @@
-using System.Collections.Concurrent;
 using System.Diagnostics.CodeAnalysis;
 using System.Runtime.CompilerServices;
 using Lintel.World.Caching;
@@ -50,11 +49,66 @@ public sealed class CellGraph
 
         internal override IReadOnlyList<Resident> Dependencies => Value.Value?.Held ?? [];
 
-        internal override void OnEvicted() => graph._landblocks.TryRemove(new KeyValuePair<ushort, Slot>(id, this));
+        internal override void OnEvicted() => graph._landblocks.TryRemove(id, this);
+    }
+
+    /// <summary>
+    /// The landblocks loaded or loading, by id: 256 pages of 256 slots, a page made when first needed. Read without a
+    /// lock in two array loads — the sweep asks for a landblock several times a sub-step, and a concurrent dictionary's
+    /// look-up (hash, bucket, node) was about a hundredth of its time — and written by compare-and-swap.
+    /// </summary>
+    private sealed class SlotTable
+    {
+        private const int PageBits = 8, PageSize = 1 << PageBits;
+        private readonly Slot?[]?[] _pages = new Slot?[]?[PageSize];
+
+        [MethodImpl(SweepCompilation.HotInline)]
+        public bool TryGetValue(ushort id, [NotNullWhen(true)] out Slot? slot)
+        {
+            var page = Volatile.Read(ref _pages[id >> PageBits]);
+            slot = page is null ? null : Volatile.Read(ref page[id & (PageSize - 1)]);
+            return slot != null;
+        }
+
+        /// <summary>The slot for <paramref name="id"/>: the one there, else <paramref name="made"/> put there (<paramref name="added"/> true).</summary>
+        public Slot GetOrAdd(ushort id, Slot made, out bool added)
+        {
+            ref var pageRef = ref _pages[id >> PageBits];
+            var page = Volatile.Read(ref pageRef);
+            if (page is null)
+            {
+                var fresh = new Slot?[PageSize];
+                page = Interlocked.CompareExchange(ref pageRef, fresh, null) ?? fresh;
+            }
+            var there = Interlocked.CompareExchange(ref page[id & (PageSize - 1)], made, null);
+            added = there is null;
+            return there ?? made;
+        }
+
+        /// <summary>Empties <paramref name="id"/>'s place if it still holds <paramref name="expected"/>.</summary>
+        public bool TryRemove(ushort id, Slot expected)
+        {
+            var page = Volatile.Read(ref _pages[id >> PageBits]);
+            return page != null && ReferenceEquals(Interlocked.CompareExchange(ref page[id & (PageSize - 1)], null, expected), expected);
+        }
+
+        /// <summary>Every slot held at the moment each place is read.</summary>
+        public IEnumerable<Slot> Values
+        {
+            get
+            {
+                foreach (var page in _pages)
+                {
+                    if (page is null) continue;
+                    for (int i = 0; i < page.Length; i++)
+                        if (Volatile.Read(ref page[i]) is { } slot) yield return slot;
+                }
+            }
+        }
     }
 
     private readonly IWorldSource _source;
-    private readonly ConcurrentDictionary<ushort, Slot> _landblocks = new();
+    private readonly SlotTable _landblocks = new();
     private readonly ResidentSet _residents;
     private readonly Func<ushort, Landblock?> _load;
 
@@ -109,11 +163,7 @@ public sealed class CellGraph
     private Landblock? LoadLandblock(ushort landblock)
     {
         bool added = false;
-        var slot = _landblocks.GetOrAdd(landblock, lb =>
-        {
-            added = true;
-            return new Slot(this, lb, _load);
-        });
+        var slot = _landblocks.TryGetValue(landblock, out var held) ? held : _landblocks.GetOrAdd(landblock, new Slot(this, landblock, _load), out added);
         Landblock? value;
         try
         {
@@ -121,7 +171,7 @@ public sealed class CellGraph
         }
         catch
         {
-            _landblocks.TryRemove(new KeyValuePair<ushort, Slot>(landblock, slot)); // let a later call retry
+            _landblocks.TryRemove(landblock, slot); // let a later call retry
             throw;
         }
         if (added && value != null)
@@ -229,7 +279,7 @@ public sealed class CellGraph
     public bool Unload(ushort landblock)
     {
         if (!_landblocks.TryGetValue(landblock, out var slot)) return false;
-        _residents.Drop(slot, () => _landblocks.TryRemove(new KeyValuePair<ushort, Slot>(landblock, slot)));
+        _residents.Drop(slot, () => _landblocks.TryRemove(landblock, slot));
         return true;
     }
 
