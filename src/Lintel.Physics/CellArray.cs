@@ -55,9 +55,12 @@ internal sealed class CellArray
     /// <summary>Whether the last build's seed or portals reached an interior cell (retail sets <c>hits_interior_cell</c>), the pick aside.</summary>
     public bool BuiltHitsInterior { get; private set; }
 
+    [MethodImpl(SweepCompilation.HotInline)]
     public void Clear()
     {
-        Array.Clear(_cells, 0, _count); // no stale references to unloaded cells
+        // No stale references to unloaded cells. The few entries by hand: Array.Clear is a call and a generic clear for
+        // every sweep's two or three builds; AddNew writes a whole entry, so the cell is all that needs letting go.
+        for (int i = 0; i < _count; i++) _cells[i].Cell = null!;
         _count = 0;
         AddedOutside = false;
         _built = false;
