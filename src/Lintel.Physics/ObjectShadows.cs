@@ -61,16 +61,47 @@ public sealed class ObjectShadows : IShadowObjectSource
     [MethodImpl(SweepCompilation.HotInline)]
     internal BodiesInCell BodiesIn(CellId cell) => new(Find(cell));
 
-    /// <summary>The bodies of one cell's shadow list (see <see cref="BodiesIn"/>); valid until the next move.</summary>
-    internal readonly struct BodiesInCell
+    /// <summary>
+    /// The bodies of one cell's shadow list (see <see cref="BodiesIn"/>); valid until the next move. It remembers the
+    /// chunk it last read, so walking the list from its end (as retail does) finds each chunk once: through the list's
+    /// indexer every body cost a walk from the first chunk, which in a crowded cell grew with the square of its bodies.
+    /// </summary>
+    internal struct BodiesInCell
     {
         private readonly ShadowList? _list;
+        private ShadowList? _chunk;
+        private int _chunkIndex;
 
-        internal BodiesInCell(ShadowList? list) => _list = list;
+        internal BodiesInCell(ShadowList? list)
+        {
+            _list = list;
+            _chunk = list;
+            _chunkIndex = 0;
+        }
 
-        public int Count => _list?.Count ?? 0;
+        public readonly int Count => _list?.Count ?? 0;
 
-        public PhysicsBody this[int index] => _list![index];
+        /// <summary>Body <paramref name="index"/> of the list (0 ≤ index &lt; <see cref="Count"/>).</summary>
+        public PhysicsBody this[int index]
+        {
+            [MethodImpl(SweepCompilation.HotInline)]
+            get
+            {
+                if ((uint)index >= (uint)Count) ThrowIndex(index);
+                int chunkIndex = index / ShadowList.Width;
+                if (chunkIndex != _chunkIndex)
+                {
+                    var chunk = _list!;
+                    for (int c = 0; c < chunkIndex; c++) chunk = chunk.Next!;
+                    _chunk = chunk;
+                    _chunkIndex = chunkIndex;
+                }
+                return _chunk!.Slots[index % ShadowList.Width]!;
+            }
+        }
+
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private readonly void ThrowIndex(int index) => throw new ArgumentOutOfRangeException(nameof(index), index, $"the cell holds {Count} bodies");
     }
 
     /// <summary>Number of cells holding at least one body.</summary>

@@ -92,6 +92,34 @@ public class ObjectShadowsTests
     }
 
     [Fact]
+    public void TheSweepsViewOfACellGivesTheListFromItsEndAndInAnyOrder()
+    {
+        // The view FindBodyCollisions walks (from the end, as retail) remembers the chunk it last read: it must give
+        // exactly the list however it is read, whatever the length (empty, within one chunk, many chunks).
+        var shadows = new ObjectShadows();
+        var b = Bodies(shadows, 23);
+        var expected = new List<PhysicsBody>();
+        var rng = new Random(27);
+        for (int n = 0; n <= b.Length; n++)
+        {
+            var view = shadows.BodiesIn(A);
+            Assert.Equal(expected.Count, view.Count);
+            for (int i = view.Count - 1; i >= 0; i--) Assert.Same(expected[i], view[i]);
+            for (int k = 0; k < 3 * view.Count; k++)
+            {
+                int i = rng.Next(view.Count); // seed 27: any order, chunks revisited
+                Assert.Same(expected[i], view[i]);
+            }
+            Assert.Throws<ArgumentOutOfRangeException>(() => shadows.BodiesIn(A)[expected.Count]);
+            Assert.Throws<ArgumentOutOfRangeException>(() => shadows.BodiesIn(A)[-1]);
+            if (n == b.Length) break;
+            shadows.Add(A, b[n]);
+            expected.Add(b[n]);
+        }
+        Assert.Equal(0, shadows.BodiesIn(B).Count);
+    }
+
+    [Fact]
     public void RandomAddsRemovesAndReentriesMatchPlainLists()
     {
         var shadows = new ObjectShadows();
