@@ -168,8 +168,8 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
         var findings = Planted(Cell, e =>
         {
             var c = Get<Lintel.Dat.Records.EnvCell>(e, Main);
-            var toStairs = c.Portals.Single(p => p.OtherCellId == 0x0102);
-            toStairs.OtherPortalId = 7; // the stairs have two portals
+            int toStairs = c.Portals.FindIndex(p => p.OtherCellId == 0x0102);
+            c.Portals[toStairs] = c.Portals[toStairs] with { OtherPortalId = 7 }; // the stairs have two portals
             e.Put(c);
         });
         Assert.Equal([(Main, FindingKind.PortalMismatch), (Stairs, FindingKind.PortalMismatch)], findings.Select(f => (f.RecordId, f.Kind)));
@@ -181,8 +181,8 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
         var findings = Planted(Cell, e =>
         {
             var c = Get<Lintel.Dat.Records.EnvCell>(e, Main);
-            var toStairs = c.Portals.Single(p => p.OtherCellId == 0x0102);
-            toStairs.Flags ^= (PortalFlags)0x2; // flips portal_side on one side only
+            int toStairs = c.Portals.FindIndex(p => p.OtherCellId == 0x0102);
+            c.Portals[toStairs] = c.Portals[toStairs] with { Flags = c.Portals[toStairs].Flags ^ (PortalFlags)0x2 }; // flips portal_side on one side only
             e.Put(c);
         });
         Assert.Equal([(Main, FindingKind.PortalMismatch), (Stairs, FindingKind.PortalMismatch)], findings.Select(f => (f.RecordId, f.Kind)));

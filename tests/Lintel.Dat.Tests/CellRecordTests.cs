@@ -384,11 +384,11 @@ public class CellRecordTests
     public void PortalSide_Setter_TogglesOnlyBit2()
     {
         var cp = new CellPortal { Flags = (PortalFlags)0x5 };
-        cp.PortalSide = false;
+        cp = cp with { PortalSide = false };
         Assert.Equal(0x7, (ushort)cp.Flags);
-        cp.PortalSide = true;
+        cp = cp with { PortalSide = true };
         Assert.Equal(0x5, (ushort)cp.Flags);
-        cp.ExactMatch = false;
+        cp = cp with { ExactMatch = false };
         Assert.Equal(0x4, (ushort)cp.Flags);
 
         var bp = new BuildingPortal();

@@ -243,7 +243,7 @@ public class RecordEqualityTests
         // The two drops the issue names: a portal's OtherPortalId written as 0, a Setup light's falloff written as 0.
         var cell = SampleRecords.EnvCell(0xA9B40100, new Random(1));
         var parsed = DatRecord.Parse<Lintel.Dat.Records.EnvCell>(DatRecord.ToBytes(cell), cell.Id);
-        parsed.Portals[0].OtherPortalId = (ushort)(parsed.Portals[0].OtherPortalId + 1);
+        parsed.Portals[0] = parsed.Portals[0] with { OtherPortalId = (ushort)(parsed.Portals[0].OtherPortalId + 1) };
         Assert.ThrowsAny<Xunit.Sdk.XunitException>(() => RoundTrip.AssertSameContents(cell, parsed));
 
         var setup = SampleRecords.Person(0x02000001);

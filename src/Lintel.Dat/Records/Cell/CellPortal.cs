@@ -5,23 +5,25 @@ namespace Lintel.Dat.Records;
 
 /// <summary>
 /// One portal of an <see cref="EnvCell"/> (8 bytes): u16 flags, u16 polygon id, u16 other cell, u16 other portal.
+/// A read-only value (a cell's portals are one array, not an object each): to change a portal in a cell's list,
+/// replace it (<c>cell.Portals[i] = cell.Portals[i] with { OtherPortalId = 2 }</c>).
 /// </summary>
-public sealed class CellPortal : IDatTransferable<CellPortal>
+public readonly record struct CellPortal : IDatTransferable<CellPortal>
 {
     /// <summary>Serialised size.</summary>
     public const int Size = 8;
 
     /// <summary>Raw flags, unknown bits included (see <see cref="PortalFlags"/>).</summary>
-    public PortalFlags Flags { get; set; }
+    public PortalFlags Flags { get; init; }
 
     /// <summary>Key into the cell's CellStruct drawing-polygon dictionary; that polygon is the portal.</summary>
-    public ushort PolygonId { get; set; }
+    public ushort PolygonId { get; init; }
 
     /// <summary>Low 16 bits of the neighbouring EnvCell, or 0xFFFF when the portal opens to the outside.</summary>
-    public ushort OtherCellId { get; set; }
+    public ushort OtherCellId { get; init; }
 
     /// <summary>Index of the reciprocal portal in the neighbour's portal list.</summary>
-    public ushort OtherPortalId { get; set; }
+    public ushort OtherPortalId { get; init; }
 
     /// <summary>True when <see cref="OtherCellId"/> is the 0xFFFF "outside" sentinel.</summary>
     [JsonIgnore]
@@ -32,7 +34,7 @@ public sealed class CellPortal : IDatTransferable<CellPortal>
     public bool ExactMatch
     {
         get => Flags.IsExactMatch();
-        set => Flags = Flags.WithExactMatch(value);
+        init => Flags = Flags.WithExactMatch(value);
     }
 
     /// <summary>
@@ -43,7 +45,7 @@ public sealed class CellPortal : IDatTransferable<CellPortal>
     public bool PortalSide
     {
         get => Flags.ClientPortalSide();
-        set => Flags = Flags.WithClientPortalSide(value);
+        init => Flags = Flags.WithClientPortalSide(value);
     }
 
     /// <summary>
@@ -58,13 +60,12 @@ public sealed class CellPortal : IDatTransferable<CellPortal>
     public void Write(DatWriter writer) => DatTransfer.Write(writer, this);
 
     /// <summary>The layout: u16 flags, u16 polygon id, u16 other cell id, u16 other portal id (8 bytes).</summary>
-    static CellPortal IDatTransferable<CellPortal>.Transfer(ref DatTransfer t, CellPortal? value)
+    static CellPortal IDatTransferable<CellPortal>.Transfer(ref DatTransfer t, CellPortal value) => new()
     {
-        var p = value ?? new CellPortal();
-        p.Flags = (PortalFlags)t.U16((ushort)p.Flags, "cell portal flags");
-        p.PolygonId = t.U16(p.PolygonId, "cell portal polygon id");
-        p.OtherCellId = t.U16(p.OtherCellId, "cell portal other cell id");
-        p.OtherPortalId = t.U16(p.OtherPortalId, "cell portal other portal id");
-        return p;
-    }
+        // An initializer runs in the order written: the file's.
+        Flags = (PortalFlags)t.U16((ushort)value.Flags, "cell portal flags"),
+        PolygonId = t.U16(value.PolygonId, "cell portal polygon id"),
+        OtherCellId = t.U16(value.OtherCellId, "cell portal other cell id"),
+        OtherPortalId = t.U16(value.OtherPortalId, "cell portal other portal id"),
+    };
 }
