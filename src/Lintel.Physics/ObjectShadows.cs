@@ -63,8 +63,8 @@ public sealed class ObjectShadows : IShadowObjectSource
 
     /// <summary>
     /// The bodies of one cell's shadow list (see <see cref="BodiesIn"/>); valid until the next move. It remembers the
-    /// chunk it last read, so walking the list from its end (as retail does) finds each chunk once: through the list's
-    /// indexer every body cost a walk from the first chunk, which in a crowded cell grew with the square of its bodies.
+    /// chunk it last read, so walking the list from its end (as retail does) walks from the first chunk once per chunk
+    /// (the chunks link forwards only), not once per body as the list's indexer did: a quarter of the hops in a crowded cell.
     /// </summary>
     internal struct BodiesInCell
     {

@@ -168,6 +168,7 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
         var findings = Planted(Cell, e =>
         {
             var c = Get<Lintel.Dat.Records.EnvCell>(e, Main);
+            Assert.Single(c.Portals, p => p.OtherCellId == 0x0102);
             int toStairs = c.Portals.FindIndex(p => p.OtherCellId == 0x0102);
             c.Portals[toStairs] = c.Portals[toStairs] with { OtherPortalId = 7 }; // the stairs have two portals
             e.Put(c);
@@ -181,6 +182,7 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
         var findings = Planted(Cell, e =>
         {
             var c = Get<Lintel.Dat.Records.EnvCell>(e, Main);
+            Assert.Single(c.Portals, p => p.OtherCellId == 0x0102);
             int toStairs = c.Portals.FindIndex(p => p.OtherCellId == 0x0102);
             c.Portals[toStairs] = c.Portals[toStairs] with { Flags = c.Portals[toStairs].Flags ^ (PortalFlags)0x2 }; // flips portal_side on one side only
             e.Put(c);

@@ -100,6 +100,29 @@ public class RecordEqualityTests
     }
 
     /// <summary>
+    /// Every public property of every type a record holds that can be set is backed by a field the generator and the
+    /// comparer see: a property with a hand-written body hides its data from both, and a writer that dropped it would
+    /// pass every round trip above.
+    /// </summary>
+    [Fact]
+    public void EverySettablePropertyIsADataFieldTheGeneratorSees()
+    {
+        var hidden = new List<string>();
+        foreach (var t in ReachableTypes())
+        {
+            var data = RecordGenerator.DataFields(t).Select(RecordGenerator.MemberName).ToHashSet();
+            foreach (var p in t.GetProperties(System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.Public))
+            {
+                if (p.SetMethod is not { IsPublic: true } || p.GetIndexParameters().Length > 0) continue;
+                if (p.GetCustomAttributes(typeof(System.Text.Json.Serialization.JsonIgnoreAttribute), true).Length > 0) continue; // a view of other fields (a flag bit)
+                if (!data.Contains(p.Name)) hidden.Add($"{t.Name}.{p.Name}");
+            }
+        }
+        Assert.True(hidden.Count == 0, $"settable properties without a data field: {string.Join(", ", hidden.Order())}");
+        Assert.Contains("StaticObjects", RecordGenerator.DataFields(typeof(EnvCell)).Select(RecordGenerator.MemberName));
+    }
+
+    /// <summary>
     /// Every data type of the records namespace is reached from a record type (so the test above covers it), and every
     /// transferable type is one of them: a record type added without being reachable fails here.
     /// </summary>

@@ -278,7 +278,11 @@ internal static class RecordComparer
         foreach (var field in RecordGenerator.DataFields(type))
         {
             string name = $"{path}{(path.Length == 0 ? type.Name : "")}.{RecordGenerator.MemberName(field)}";
-            if (FirstDifference(field.GetValue(expected), field.GetValue(actual), name) is { } d) return d;
+            // What a user reads: through the property where there is one (a list a record makes only when asked for it,
+            // EnvCell.StaticObjects, is null behind a cell read without one and empty to everyone who looks).
+            var property = field.DeclaringType!.GetProperty(RecordGenerator.MemberName(field), BindingFlags.Instance | BindingFlags.Public | BindingFlags.DeclaredOnly);
+            object? Read(object record) => property?.GetMethod is { IsPublic: true } ? property.GetValue(record) : field.GetValue(record);
+            if (FirstDifference(Read(expected), Read(actual), name) is { } d) return d;
         }
         return null;
     }

@@ -18,6 +18,23 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
 
     private Task<ViewerPage> Open(string query, Func<Microsoft.Playwright.IPage, Task>? prepare = null) => ViewerPage.OpenAsync(_browser.Browser, _server.Url, query, prepare);
 
+    /// <summary>
+    /// Captures the page until more than <paramref name="least"/> pixels match (or for about 15 s): the count of the last
+    /// capture. For what a page on a loaded machine may draw a few frames late, not for what it must never draw.
+    /// </summary>
+    private static async Task<int> UntilPixels(ViewerPage page, Func<byte[], int, bool> match, int least)
+    {
+        int count = 0;
+        for (int attempt = 0; attempt < 60; attempt++)
+        {
+            var (rgba, _) = await page.CaptureAsync();
+            count = Enumerable.Range(0, ViewerPage.Width * ViewerPage.Height).Count(k => match(rgba, k));
+            if (count > least) break;
+            await page.Page.WaitForTimeoutAsync(250);
+        }
+        return count;
+    }
+
     /// <summary>Holds every Surface the page asks for until <paramref name="release"/> completes (a slow link, or a slow server).</summary>
     private static Func<Microsoft.Playwright.IPage, Task> HoldSurfaces(Task release) => page => page.RouteAsync("**/api/surface/**", async route =>
     {
@@ -118,8 +135,9 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
         {
             await using var page = await Open("place=dungeon.crossing&yaw=0&pitch=0&sources=1&hud=0", HoldSurfaces(release.Task));
             await page.LookAsync(0, 0);
-            var (rgba, _) = await page.CaptureAsync();
-            int cell = Enumerable.Range(0, ViewerPage.Width * ViewerPage.Height).Count(i => Pixels.Is(rgba, i, 128, 128, 128));
+            // The cells' meshes may still be arriving on a loaded machine: look again until they cover the view. With the
+            // surfaces held for good, a page that skips a part without its surface never gets there.
+            int cell = await UntilPixels(page, (rgba, k) => Pixels.Is(rgba, k, 128, 128, 128), (int)(ViewerPage.Width * ViewerPage.Height * 0.9));
             Assert.True(cell > ViewerPage.Width * ViewerPage.Height * 0.9, $"the cells cover the view before their surfaces arrive ({cell} pixels)");
         }
         finally { release.TrySetResult(); }
@@ -151,9 +169,7 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
             await a.WaitAsync($"() => window.lintel.frame.steps.some(s => s.bodies.some(x => x.id === {bId}))");
             for (int i = 0; i < 600 && !models.All(answered.ContainsKey); i++) await a.Page.WaitForTimeoutAsync(50);
             Assert.True(models.All(answered.ContainsKey), $"the body's models reached the page ({string.Join(", ", models.Where(m => !answered.ContainsKey(m)))} did not)");
-            await a.Page.WaitForTimeoutAsync(300); // frames drawn with the models in hand
-            var (rgba, _) = await a.CaptureAsync();
-            int body = Enumerable.Range(0, ViewerPage.Width * ViewerPage.Height).Count(i => Pixels.IsBody(rgba, i));
+            int body = await UntilPixels(a, Pixels.IsBody, 500); // frames drawn with the models in hand
             Assert.True(body > 500, $"A sees B's body while its surfaces are on the way ({body} pixels)");
         }
         finally { release.TrySetResult(); }

@@ -58,11 +58,9 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
     /// <summary>Static objects; written only when <see cref="EnvCellFlags.HasStaticObjs"/> is set.</summary>
     public List<Stab> StaticObjects
     {
-        get => _staticObjects ??= []; // a cell read without any makes its empty list only when asked for it
-        set => _staticObjects = value;
+        get => field ??= []; // a cell read without any makes its empty list only when asked for it
+        set;
     }
-
-    private List<Stab>? _staticObjects;
 
     /// <summary>Restriction object id; written only when <see cref="EnvCellFlags.HasRestrictionObj"/> is set.</summary>
     public uint RestrictionObj { get; set; }
@@ -140,7 +138,6 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
             int n = t.Count32(cell.StaticObjects?.Count ?? 0, Stab.Size, "EnvCell static-object count");
             cell.StaticObjects = t.List(cell.StaticObjects, n);
         }
-        else if (t.IsReading) cell._staticObjects = null;
         if (cell.HasRestrictionObj)
             cell.RestrictionObj = t.U32(cell.RestrictionObj, "EnvCell restriction object");
         return cell;
