@@ -19,8 +19,7 @@ public sealed class LandCell : ObjCell
         Second = second;
         Building = building;
         Water = water;
-        // Arrays whatever the caller passed (lists, arrays): the sweep reads these on every sub-step, and one concrete
-        // type behind the interface lets the JIT devirtualise its calls there.
+        // Arrays whatever the caller passed (see AsArray): the sweep reads these on every sub-step.
         StaticPartArray = AsArray(staticParts);
         StaticShapeArray = AsArray(staticShapes);
     }

@@ -13,7 +13,7 @@ public abstract class ObjCell
         Id = id;
         Frame = frame;
         ArgumentNullException.ThrowIfNull(stabList);
-        _stabIds = stabList as CellId[] ?? [.. stabList];
+        _stabIds = AsArray(stabList);
         if (_stabIds.Length > LinearStabs)
         {
             _stabSorted = new uint[_stabIds.Length];
@@ -25,7 +25,11 @@ public abstract class ObjCell
 
     public CellId Id { get; }
 
-    /// <summary>The list as an array: the same array when it is one, else a copy (an empty list for none).</summary>
+    /// <summary>
+    /// The list as an array: the same array when it is one, else a copy (an empty array for none). A cell keeps what the
+    /// sweep reads as arrays and reads them as such: the sweep's methods are compiled without dynamic PGO
+    /// (SweepCompilation), so a call through <see cref="IReadOnlyList{T}"/> there is never devirtualised.
+    /// </summary>
     private protected static T[] AsArray<T>(IReadOnlyList<T>? list) => list switch { null => [], T[] array => array, _ => [.. list] };
 
     /// <summary>Cell-to-landblock frame (retail <c>pos</c>).</summary>

@@ -397,7 +397,8 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
         load.Place(_geometry, $"EnvCell {id}", id, statics, usable, parts, shapes);
         load.Held.Add(structureEntry);
         colliders[id] = (parts, shapes);
-        return new Cells.EnvCell(id, frame, stabs, rec.SeenOutside, structure, portals, usable.Count == statics.Length ? statics : [.. usable], surfaces, envId, parts, shapes);
+        // Its colliders are set once the landblock's cells have shadowed their statics into each other (SetStaticColliders).
+        return new Cells.EnvCell(id, frame, stabs, rec.SeenOutside, structure, portals, usable.Count == statics.Length ? statics : [.. usable], surfaces, envId);
     }
 
     /// <summary>
