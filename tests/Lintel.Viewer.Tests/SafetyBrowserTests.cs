@@ -147,7 +147,12 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
         await page.CloseAsync();
     }
 
-    /// <summary>Twelve quick taps of space (each press and release well inside one 33 ms tick): twelve jumps.</summary>
+    /// <summary>
+    /// Twelve quick taps of space (each press and release well inside one 33 ms tick): twelve jumps, each seen by the
+    /// server and in the frames the page received; then a held space charges a higher jump. The heights come from every
+    /// frame the page took in, not from polling its latest one: a loaded machine can deliver a whole hop's frames between
+    /// two polls.
+    /// </summary>
     [BrowserFact]
     public async Task EveryTapOfSpaceJumpsAndAHeldSpaceChargesAHigherJump()
     {
@@ -155,40 +160,55 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
         int self = await page.EvalAsync<int>("() => window.lintel.self");
         var session = _server.Server.SocketSessions.Single(s => s.Id == self);
         await page.WaitAsync("() => window.lintel.frame.onWalkable");
+        // Every frame the page decodes goes through this setter: keep its height and ground flag.
+        await page.EvalAsync<bool>("""
+            () => {
+              const s = window.lintel; let f = s.frame; s.hops = [];
+              Object.defineProperty(s, 'frame', { configurable: true, get: () => f,
+                set: v => { f = v; if (s.hops.length < 10000) s.hops.push({ z: v.position[2], walk: v.onWalkable }); } });
+              return true;
+            }
+            """);
+        // Landed: a frame off the ground, then one on it again.
+        const string landed = "() => { const h = window.lintel.hops; const up = h.findIndex(x => !x.walk); return up >= 0 && h.slice(up).some(x => x.walk); }";
+        const string rise = "() => { const h = window.lintel.hops; const up = h.findIndex(x => !x.walk); return Math.max(...h.slice(up).map(x => x.z)) - h[0].z; }";
         int before = session.Jumps;
         float lowPeak = 0;
         for (int i = 0; i < 12; i++)
         {
             await page.WaitAsync("() => window.lintel.frame.onWalkable", 10_000);
-            float ground = (await page.PositionAsync()).Z;
+            await page.EvalAsync<bool>("() => { const s = window.lintel; s.hops = [{ z: s.frame.position[2], walk: true }]; return true; }");
             await page.Page.Keyboard.PressAsync("Space"); // down and up at once
-            await page.WaitAsync("() => !window.lintel.frame.onWalkable", 5_000);
-            float peak = ground;
-            while (!await page.EvalAsync<bool>("() => window.lintel.frame.onWalkable"))
-            {
-                peak = MathF.Max(peak, (await page.PositionAsync()).Z);
-                await page.Page.WaitForTimeoutAsync(15);
-            }
-            lowPeak = MathF.Max(lowPeak, peak - ground);
+            await UntilJumps(session, before + i + 1);
+            await page.WaitAsync(landed, 10_000);
+            lowPeak = MathF.Max(lowPeak, await page.EvalAsync<float>(rise));
         }
         Assert.Equal(before + 12, session.Jumps);
+        Assert.True(lowPeak > 0.3f, $"a tap rose only {lowPeak:F2} m"); // at least retail's 0.35 m minimum, less a tick's sampling
         // Held a second: the HUD's bar fills, and the jump goes higher than a tap's.
         await page.WaitAsync("() => window.lintel.frame.onWalkable", 10_000);
-        float z0 = (await page.PositionAsync()).Z;
+        await page.EvalAsync<bool>("() => { const s = window.lintel; s.hops = [{ z: s.frame.position[2], walk: true }]; return true; }");
         await page.KeyDownAsync("Space");
         await page.WaitAsync("() => window.lintel.frame.charging && window.lintel.frame.jumpCharge > 0.9", 10_000);
         // The HUD's bar shows it (drawn at the page's next animation frame, which a loaded machine delays).
         await page.WaitAsync("() => parseInt(document.getElementById('hud-jump').style.width) > 80 && document.getElementById('hud-jump-bar').classList.contains('charging')", 10_000);
         await Shot(page.Page, "jump-charging");
         await page.KeyUpAsync("Space");
-        await page.WaitAsync("() => !window.lintel.frame.onWalkable", 5_000);
-        float high = 0;
-        while (!await page.EvalAsync<bool>("() => window.lintel.frame.onWalkable"))
-        {
-            high = MathF.Max(high, (await page.PositionAsync()).Z - z0);
-            await page.Page.WaitForTimeoutAsync(15);
-        }
+        await UntilJumps(session, before + 13);
+        await page.WaitAsync(landed, 10_000);
+        float high = await page.EvalAsync<float>(rise);
         Assert.True(high > lowPeak + 0.5f, $"a charged jump rose {high:F2} m, a tap {lowPeak:F2} m");
+    }
+
+    /// <summary>Waits (up to 10 s) until the server has counted <paramref name="jumps"/> jumps for the session.</summary>
+    private static async Task UntilJumps(Lintel.Viewer.ViewerSession session, int jumps)
+    {
+        var clock = System.Diagnostics.Stopwatch.StartNew();
+        while (Volatile.Read(ref session.Jumps) < jumps)
+        {
+            if (clock.Elapsed > TimeSpan.FromSeconds(10)) Assert.Fail($"the server counted {Volatile.Read(ref session.Jumps)} jumps, not {jumps}");
+            await Task.Delay(10);
+        }
     }
 
     /// <summary>
