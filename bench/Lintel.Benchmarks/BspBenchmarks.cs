@@ -132,7 +132,7 @@ public class BspBenchmarks
                 ids.Add((ushort)vertices.Vertices.Count);
                 vertices.Vertices.Add(new SWVertex { Id = ids[^1], Position = v });
             }
-            polygons.Add(new Polygon { Id = (ushort)polygons.Count, Stippling = Polygon.StipplingNoPos, VertexIds = ids });
+            polygons.Add(new Polygon { Id = (ushort)polygons.Count, Stippling = Polygon.StipplingNoPos, VertexIds = [.. ids] });
         }
 
         var roomSphere = new DatSphere((Min + Max) / 2, Vector3.Distance(Min, Max) / 2 + 1e-3f);

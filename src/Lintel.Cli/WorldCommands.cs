@@ -184,7 +184,7 @@ internal static class WorldCommands
                     exactMatch = x.ExactMatch,
                 }),
                 stabList = e.StabList.Select(s => s.ToString()),
-                geometry = new { vertices = src.Vertices.Vertices.Count, drawingPolygons = src.Polygons.Count, physicsPolygons = src.PhysicsPolygons.Count, portalPolygons = src.PortalPolygonIds.Count },
+                geometry = new { vertices = src.Vertices.Vertices.Count, drawingPolygons = src.Polygons.Count, physicsPolygons = src.PhysicsPolygons.Count, portalPolygons = src.PortalPolygonIds.Length },
                 statics = e.Statics.Count,
                 colliders = Colliders(e.StaticParts, e.StaticShapes),
                 leftOut = leftOut.Select(f => new { kind = f.Kind.ToString(), message = f.Message }),
@@ -227,7 +227,7 @@ internal static class WorldCommands
             var src = e.Structure.Source;
             o.WriteLine($"{e.Id}  EnvCell  environment 0x{e.EnvironmentId:X8} structure {e.Structure.StructureIndex}  at ({string.Join(", ", Vec(e.Frame.Origin).Select(F))})");
             o.WriteLine($"seen_outside {(e.SeenOutside ? "yes" : "no")}");
-            o.WriteLine($"geometry     {src.Vertices.Vertices.Count} vertices, {src.Polygons.Count} drawing polygons, {src.PhysicsPolygons.Count} physics polygons, {src.PortalPolygonIds.Count} portal polygons");
+            o.WriteLine($"geometry     {src.Vertices.Vertices.Count} vertices, {src.Polygons.Count} drawing polygons, {src.PhysicsPolygons.Count} physics polygons, {src.PortalPolygonIds.Length} portal polygons");
             o.WriteLine($"portals      {e.Portals.Count}");
             for (int i = 0; i < e.Portals.Count; i++)
             {

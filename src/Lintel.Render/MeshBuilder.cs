@@ -78,7 +78,7 @@ public static class MeshBuilder
         var outline = new List<(int Corner, float T, Vector3 At)>(8);
         foreach (var polygon in polygons)
         {
-            if (skip.Contains(polygon.Id) || polygon.VertexIds.Count < 3) continue;
+            if (skip.Contains(polygon.Id) || polygon.VertexIds.Length < 3) continue;
             if (!Resolve(polygon, vertices, positions)) continue;
             var normal = World.Plane.FromPolygon(CollectionsMarshal.AsSpan(positions)).Normal;
             junctions.Outline(positions, outline);
@@ -90,7 +90,7 @@ public static class MeshBuilder
             }
             if (polygon.SidesType == Polygon.SidesClockwise)
             {
-                Corners(polygon, vertices, positions, polygon.NegUVIndices.Count > 0 ? polygon.NegUVIndices : polygon.PosUVIndices, outline, corners);
+                Corners(polygon, vertices, positions, polygon.NegUVIndices.Length > 0 ? polygon.NegUVIndices : polygon.PosUVIndices, outline, corners);
                 corners.Reverse();
                 b.AddPolygon(CollectionsMarshal.AsSpan(corners), -normal, polygon.NegSurface, twoSided: false, fromCentre: outline.Count > positions.Count);
             }
@@ -174,7 +174,7 @@ public static class MeshBuilder
         return true;
     }
 
-    private static void Corners(Polygon polygon, Dictionary<ushort, SWVertex> vertices, List<Vector3> positions, List<byte> uvIndices, List<(int Corner, float T, Vector3 At)> outline, List<Corner> corners)
+    private static void Corners(Polygon polygon, Dictionary<ushort, SWVertex> vertices, List<Vector3> positions, byte[] uvIndices, List<(int Corner, float T, Vector3 At)> outline, List<Corner> corners)
     {
         corners.Clear();
         foreach (var (i, t, at) in outline)
@@ -191,11 +191,11 @@ public static class MeshBuilder
         }
     }
 
-    private static Corner CornerAt(Polygon polygon, Dictionary<ushort, SWVertex> vertices, List<Vector3> positions, List<byte> uvIndices, int i)
+    private static Corner CornerAt(Polygon polygon, Dictionary<ushort, SWVertex> vertices, List<Vector3> positions, byte[] uvIndices, int i)
     {
         var uvs = vertices[polygon.VertexIds[i]].UVs;
-        int k = i < uvIndices.Count ? uvIndices[i] : 0;
-        return new Corner(positions[i], k < uvs.Count ? uvs[k] : Vector2.Zero, Rgba.White);
+        int k = i < uvIndices.Length ? uvIndices[i] : 0;
+        return new Corner(positions[i], k < uvs.Length ? uvs[k] : Vector2.Zero, Rgba.White);
     }
 
     private static void CollectPortalPolygons(BspNode node, HashSet<ushort> into)

@@ -232,7 +232,7 @@ public class BspTests
         }
         Assert.Equal(6, planes);
         Assert.Equal(1, node.Solid); // retail: a solid object's polygons live in solid leaves
-        Assert.Equal(6, node.PolygonIds.Count);
+        Assert.Equal(6, node.PolygonIds.Length);
         var leaves = Evaluators.Nodes(prop.PhysicsBsp!).Where(n => n.IsLeaf).ToList();
         Assert.Equal(Enumerable.Range(0, leaves.Count), leaves.Select(l => l.LeafIndex));
         foreach (var p in prop.PhysicsPolygons)

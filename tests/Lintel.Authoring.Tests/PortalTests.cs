@@ -22,7 +22,7 @@ public class PortalTests
             foreach (var cell in s.Cells)
             {
                 var cs = s.CellStructOf(cell);
-                Assert.Equal(cs.PortalPolygonIds.Count, cell.Portals.Count);
+                Assert.Equal(cs.PortalPolygonIds.Length, cell.Portals.Count);
                 for (int i = 0; i < cell.Portals.Count; i++)
                 {
                     var p = cell.Portals[i];

@@ -18,7 +18,7 @@ public class RoomGeometryTests
                 foreach (var p in cs.PhysicsPolygons.Concat(cs.Polygons.Where(p => !cs.PortalPolygonIds.Contains(p.Id))))
                 {
                     var v = Evaluators.Vertices(cs.Vertices, p);
-                    Assert.Equal(p.VertexIds.Count, p.PosUVIndices.Count);
+                    Assert.Equal(p.VertexIds.Length, p.PosUVIndices.Length);
                     Assert.Equal(0, p.SidesType);
                     if (!OnBoundary(v, min, max)) continue; // stair treads and ramps lie inside
                     Assert.True(Vector3.Dot(Evaluators.Normal(v), centre - v[0]) > 0, $"{s.Name} 0x{cell.Id:X8}: polygon {p.Id} faces away from the room");

@@ -1,7 +1,9 @@
 using System.Buffers.Binary;
 using System.Diagnostics;
+using System.Numerics;
 using System.Text.Json;
 using Lintel.Dat.Container;
+using Lintel.Dat.Records;
 using Lintel.Dat.Tests;
 using Xunit;
 
@@ -57,6 +59,28 @@ public class DatCliTests
         var verify = Run("dat", "verify", dir.File("client_cell_1.dat"), "--json");
         Assert.Equal(0, verify.Code);
         using (var doc = JsonDocument.Parse(verify.Out)) Assert.True(doc.RootElement.GetProperty("clean").GetBoolean());
+    }
+
+    /// <summary>A polygon's vertex ids and UV indices print as numbers (a byte run as base64 would be unreadable in a dump).</summary>
+    [Fact]
+    public void ShowPrintsAPolygonsIndexListsAsNumbers()
+    {
+        using var dir = new TempDir();
+        var path = dir.File("client_portal.dat");
+        using (var portal = DatEditor.Create(path, DatKind.Portal, 1024, overwrite: true))
+        {
+            var polygon = new Polygon { Id = 7, SidesType = Polygon.SidesClockwise, VertexIds = [0, 1, 2], PosUVIndices = [0, 2, 1], NegUVIndices = [1, 1, 0] };
+            var vertices = new VertexArray { Vertices = [.. new[] { Vector3.Zero, Vector3.UnitX, Vector3.UnitY }.Select((v, i) => new SWVertex { Id = (ushort)i, Position = v, UVs = [Vector2.Zero, Vector2.One, Vector2.UnitX] })] };
+            portal.Put(new GfxObj { Id = 0x01000001, Flags = GfxObj.FlagHasDrawing, Surfaces = [0x08000001], Vertices = vertices, Polygons = [polygon], DrawingBsp = new BspNode { PolygonIds = [7] } });
+            portal.Commit();
+        }
+        var show = Run("dat", "show", path, "0x01000001");
+        Assert.True(show.Code == 0, show.Err);
+        using var doc = JsonDocument.Parse(show.Out);
+        var p = doc.RootElement.GetProperty("record").GetProperty("polygons")[0];
+        Assert.Equal([0, 1, 2], p.GetProperty("vertexIds").EnumerateArray().Select(x => x.GetInt32()));
+        Assert.Equal([0, 2, 1], p.GetProperty("posUVIndices").EnumerateArray().Select(x => x.GetInt32()));
+        Assert.Equal([1, 1, 0], p.GetProperty("negUVIndices").EnumerateArray().Select(x => x.GetInt32()));
     }
 
     [Fact]

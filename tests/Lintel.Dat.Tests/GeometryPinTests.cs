@@ -129,7 +129,7 @@ public class GeometryPinTests
         Assert.Equal(most.VertexIds, Polygon.Read(ref r).VertexIds);
         Assert.True(r.AtEnd);
 
-        most.VertexIds.Add(255);
+        most.VertexIds = [.. most.VertexIds, 255];
         var ex = Assert.Throws<InvalidOperationException>(() => most.Write(new DatWriter()));
         Assert.Contains("polygon 3", ex.Message);
         Assert.Contains("256 vertices", ex.Message);
@@ -192,7 +192,7 @@ public class GeometryPinTests
         var r = new DatReader(bytes);
         Assert.Equal(v.UVs, SWVertex.Read(ref r).UVs);
 
-        v.UVs.Add(Vector2.One);
+        v.UVs = [.. v.UVs, Vector2.One];
         var ex = Assert.Throws<InvalidOperationException>(() => v.Write(new DatWriter()));
         Assert.Contains("vertex 12", ex.Message);
         Assert.Contains("65536 UVs", ex.Message);

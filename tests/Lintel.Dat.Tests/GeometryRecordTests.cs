@@ -148,8 +148,8 @@ public class GeometryRecordTests
         var r = new DatReader(bytes);
         var p = Polygon.Read(ref r);
         Assert.True(r.AtEnd);
-        Assert.Equal(pos ? 2 : 0, p.PosUVIndices.Count);
-        Assert.Equal(neg ? 2 : 0, p.NegUVIndices.Count);
+        Assert.Equal(pos ? 2 : 0, p.PosUVIndices.Length);
+        Assert.Equal(neg ? 2 : 0, p.NegUVIndices.Length);
         Assert.Equal(HexOf(bytes), Written(p.Write));
     }
 
@@ -174,9 +174,9 @@ public class GeometryRecordTests
         from id in Gen.UShort
         from posSurface in Gen.Short
         from negSurface in Gen.Short
-        from ids in Gen.UShort.List[n]
-        from posUv in Gen.Byte.List[n]
-        from negUv in Gen.Byte.List[n]
+        from ids in Gen.UShort.Array[n]
+        from posUv in Gen.Byte.Array[n]
+        from negUv in Gen.Byte.Array[n]
         select new Polygon
         {
             Id = id,
@@ -549,7 +549,7 @@ public class GeometryRecordTests
             from leafIndex in Gen.Int
             from solid in Gen.Int
             from sphere in GenSphere
-            from polys in Gen.UShort.List[0, 4]
+            from polys in Gen.UShort.Array[0, 4]
             select new BspNode
             {
                 Tag = BspTag.LEAF,
@@ -565,8 +565,8 @@ public class GeometryRecordTests
             from pos in BspTag.HasPositiveChild(tag) ? GenNode(kind, depth + 1).Select(n => (BspNode?)n) : Gen.Const<BspNode?>(() => null)
             from neg in BspTag.HasNegativeChild(tag) ? GenNode(kind, depth + 1).Select(n => (BspNode?)n) : Gen.Const<BspNode?>(() => null)
             from sphere in GenSphere
-            from polys in Gen.UShort.List[0, 4]
-            from portals in GenPortalRef.List[0, 3]
+            from polys in Gen.UShort.Array[0, 4]
+            from portals in GenPortalRef.Array[0, 3]
             let port = tag == BspTag.PORT
             select new BspNode
             {
@@ -694,7 +694,7 @@ public class GeometryRecordTests
         var c7 = env.FindCellStruct(7)!;
         Assert.Equal(3, c7.Vertices.Vertices.Count);
         Assert.Equal([1], c7.PortalPolygonIds);
-        Assert.Equal(4, c7.FindPolygon(1)!.VertexIds.Count);
+        Assert.Equal(4, c7.FindPolygon(1)!.VertexIds.Length);
         Assert.Equal(BspTag.PORT, c7.CellBsp.Tag);
         Assert.Equal(BspTag.BpnN, c7.CellBsp.NegativeChild!.Tag);
         Assert.Equal(BspTag.PORT, c7.PhysicsBsp.Tag);

@@ -164,8 +164,8 @@ internal sealed class RecordGenerator
             case Polygon p:
                 if (Chance(50)) p.SidesType = Polygon.SidesClockwise;
                 if (Chance(25)) p.Stippling = (byte)(p.Stippling & ~(Polygon.StipplingNoPos | Polygon.StipplingNoNeg));
-                p.PosUVIndices = p.HasPosUVIndices ? UVs(p.VertexIds.Count) : [];
-                p.NegUVIndices = p.HasNegUVIndices ? UVs(p.VertexIds.Count) : [];
+                p.PosUVIndices = p.HasPosUVIndices ? UVs(p.VertexIds.Length) : [];
+                p.NegUVIndices = p.HasNegUVIndices ? UVs(p.VertexIds.Length) : [];
                 break;
             case Setup s:
                 s.Flags = (SetupFlags)((uint)s.Flags & ~3u) | (Chance(75) ? SetupFlags.HasParent : 0) | (Chance(75) ? SetupFlags.HasDefaultScale : 0);
@@ -209,7 +209,7 @@ internal sealed class RecordGenerator
         }
     }
 
-    private List<byte> UVs(int n) => [.. Enumerable.Range(0, n).Select(_ => (byte)_rng.Next(1, 256))];
+    private byte[] UVs(int n) => [.. Enumerable.Range(0, n).Select(_ => (byte)_rng.Next(1, 256))];
 
     /// <summary>A BSP (sub)tree of the given kind, with exactly the fields that kind stores set and the rest default.</summary>
     private BspNode Bsp(BspTreeKind kind, int depth)
@@ -225,7 +225,7 @@ internal sealed class RecordGenerator
             {
                 node.Solid = _rng.Next(1, int.MaxValue);
                 node.BoundingSphere = (DatSphere)Value(typeof(DatSphere), 9)!;
-                node.PolygonIds = (List<ushort>)Value(typeof(List<ushort>), 1)!;
+                node.PolygonIds = (ushort[])Value(typeof(ushort[]), 1)!;
             }
             return node;
         }
@@ -238,13 +238,13 @@ internal sealed class RecordGenerator
             if (kind == BspTreeKind.Drawing)
             {
                 node.BoundingSphere = (DatSphere)Value(typeof(DatSphere), 9)!;
-                node.PolygonIds = (List<ushort>)Value(typeof(List<ushort>), 1)!;
-                node.Portals = (List<BspPortalRef>)Value(typeof(List<BspPortalRef>), 1)!;
+                node.PolygonIds = (ushort[])Value(typeof(ushort[]), 1)!;
+                node.Portals = (BspPortalRef[])Value(typeof(BspPortalRef[]), 1)!;
             }
             return node;
         }
         node.BoundingSphere = (DatSphere)Value(typeof(DatSphere), 9)!;
-        if (kind == BspTreeKind.Drawing) node.PolygonIds = (List<ushort>)Value(typeof(List<ushort>), 1)!;
+        if (kind == BspTreeKind.Drawing) node.PolygonIds = (ushort[])Value(typeof(ushort[]), 1)!;
         return node;
     }
 }

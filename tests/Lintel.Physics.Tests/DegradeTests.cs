@@ -142,7 +142,7 @@ public sealed class DegradeTests : IDisposable
     {
         if (node.IsLeaf)
         {
-            if (node.PolygonIds.Count > 0) node.PolygonIds[0] = 999;
+            if (node.PolygonIds.Length > 0) node.PolygonIds[0] = 999;
             return;
         }
         if (node.PositiveChild is { } p) BreakLeaves(p);

@@ -127,14 +127,16 @@ internal static class Scenes
                 PosSurface = surface,
                 NegSurface = surface,
             };
-            foreach (var p in corners)
+            var ids = new ushort[corners.Length];
+            for (int i = 0; i < corners.Length; i++)
             {
-                var v = new SWVertex { Id = (ushort)Vertices.Vertices.Count, Position = p, Normal = normal, UVs = [Planar(p, normal)] };
+                var v = new SWVertex { Id = (ushort)Vertices.Vertices.Count, Position = corners[i], Normal = normal, UVs = [Planar(corners[i], normal)] };
                 Vertices.Vertices.Add(v);
-                polygon.VertexIds.Add(v.Id);
-                polygon.PosUVIndices.Add(0);
-                if (sidesType == DatPolygon.SidesClockwise) polygon.NegUVIndices.Add(0);
+                ids[i] = v.Id;
             }
+            polygon.VertexIds = ids;
+            polygon.PosUVIndices = new byte[corners.Length];
+            if (sidesType == DatPolygon.SidesClockwise) polygon.NegUVIndices = new byte[corners.Length];
             Polygons.Add(polygon);
             return polygon;
         }

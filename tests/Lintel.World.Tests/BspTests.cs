@@ -172,7 +172,7 @@ internal static class BspGeometry
                 ids.Add(id);
             }
             var pid = (ushort)Polygons.Count;
-            Polygons.Add(new Polygon { Id = pid, SidesType = sidesType, Stippling = Polygon.StipplingNoPos, VertexIds = ids });
+            Polygons.Add(new Polygon { Id = pid, SidesType = sidesType, Stippling = Polygon.StipplingNoPos, VertexIds = [.. ids] });
             return pid;
         }
 

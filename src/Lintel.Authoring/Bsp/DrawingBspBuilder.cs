@@ -48,8 +48,8 @@ public static class DrawingBspBuilder
             }
         }
 
-        var polys = onPlane.Where(i => i.PortalIndex == null).Select(i => i.Polygon.Id).Order().ToList();
-        var refs = onPlane.Where(i => i.PortalIndex != null).Select(i => new BspPortalRef(i.Polygon.Id, i.PortalIndex!.Value)).OrderBy(r => r.PortalIndex).ToList();
+        var polys = onPlane.Where(i => i.PortalIndex == null).Select(i => i.Polygon.Id).Order().ToArray();
+        var refs = onPlane.Where(i => i.PortalIndex != null).Select(i => new BspPortalRef(i.Polygon.Id, i.PortalIndex!.Value)).OrderBy(r => r.PortalIndex).ToArray();
         var node = new BspNode
         {
             SplittingPlane = BspMath.ToDat(plane),
@@ -58,7 +58,7 @@ public static class DrawingBspBuilder
             Portals = refs,
         };
         bool hasPos = front.Count > 0, hasNeg = back.Count > 0;
-        if (refs.Count > 0)
+        if (refs.Length > 0)
         {
             node.Tag = BspTag.PORT;
             node.PositiveChild = Node(front, depth + 1, ref leafIndex);
@@ -66,7 +66,7 @@ public static class DrawingBspBuilder
             return node;
         }
         if (!hasPos && !hasNeg) hasPos = true; // every internal tag stores a child: an empty positive leaf
-        node.Tag = (hasPos, hasNeg, polys.Count > 0) switch
+        node.Tag = (hasPos, hasNeg, polys.Length > 0) switch
         {
             (true, true, true) => BspTag.BPIN,
             (true, true, false) => BspTag.BPnN,

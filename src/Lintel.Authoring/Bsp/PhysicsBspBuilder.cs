@@ -69,7 +69,7 @@ public static class PhysicsBspBuilder
         // Solid only for the closed surface of a convex object: outward faces, each on a chain plane.
         bool solid = facesOut && planes.Count >= 4 && set.All(p => planes.Any(q => BspMath.Classify(p, q) == PlaneSide.Coplanar));
         var sphere = BspMath.BoundingSphere(set);
-        var ids = set.Select(p => p.Id).Order().ToList();
+        var ids = set.Select(p => p.Id).Order().ToArray();
         int leafIndex = 0;
         if (planes.Count == 0)
         {

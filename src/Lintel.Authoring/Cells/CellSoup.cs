@@ -113,7 +113,7 @@ public static class CellSoupBuilder
             Id = soup.CellStructure,
             Vertices = a.Vertices,
             Polygons = a.Drawing,
-            PortalPolygonIds = a.PortalIds,
+            PortalPolygonIds = [.. a.PortalIds],
             CellBsp = cellBsp,
             PhysicsPolygons = a.Physics,
             PhysicsBsp = PhysicsBspBuilder.Build(a.PhysicsBspInput, physicsOptions),

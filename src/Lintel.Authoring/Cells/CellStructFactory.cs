@@ -20,7 +20,7 @@ internal static class CellStructFactory
         {
             Vertices = a.Vertices,
             Polygons = a.Drawing,
-            PortalPolygonIds = a.PortalIds,
+            PortalPolygonIds = [.. a.PortalIds],
             CellBsp = CellBspBuilder.Chain(InwardPlanes(room.Box, room.LocalOrigin)),
             PhysicsPolygons = a.Physics,
             PhysicsBsp = PhysicsBspBuilder.Build(a.PhysicsBspInput, options.PhysicsBsp),

@@ -45,7 +45,7 @@ internal sealed class MeshAssembler
     {
         if (list.Count >= ushort.MaxValue) throw new InvalidOperationException("more polygons than a u16 id can number");
         var normal = Vector3.Normalize(Lintel.World.Plane.FromPolygon(p.Vertices).Normal);
-        var ids = p.Vertices.Select(v => VertexId(v, normal)).ToList();
+        var ids = p.Vertices.Select(v => VertexId(v, normal)).ToArray();
         var poly = new Polygon
         {
             Id = (ushort)list.Count,

@@ -245,6 +245,74 @@ internal ref struct DatTransfer
         return list!;
     }
 
+    // ---- arrays: one object per run, none when the run is empty (the shared empty array) ----
+
+    /// <summary><paramref name="count"/> records of a transferable type, as an array.</summary>
+    public T[] ArrayOf<T>(T[]? array, int count)
+        where T : IDatTransferable<T>
+    {
+        if (_writer is null)
+        {
+            if (count == 0) return [];
+            var read = new T[count];
+            for (int i = 0; i < read.Length; i++) read[i] = T.Transfer(ref this, default);
+            return read;
+        }
+        if (array != null)
+            foreach (var item in array) T.Transfer(ref this, item);
+        return array!;
+    }
+
+    /// <summary>u16 values as an array, read in one bounds-checked block.</summary>
+    public ushort[] U16Array(ushort[]? array, int count, string what)
+    {
+        if (_writer is null)
+        {
+            count = _reader.CheckCount(count, 2, what);
+            if (count == 0) return [];
+            var read = new ushort[count];
+            ReadLittleEndian(_reader.ReadBytes(2 * count, what), read);
+            return read;
+        }
+        if (array != null)
+            foreach (var v in array) _writer.WriteUInt16(v);
+        return array!;
+    }
+
+    /// <summary>Bytes as an array, read in one block.</summary>
+    public byte[] U8Array(byte[]? array, int count, string what)
+    {
+        if (_writer is null)
+        {
+            var bytes = _reader.ReadBytes(count, what);
+            return bytes.IsEmpty ? [] : bytes.ToArray();
+        }
+        if (array != null) _writer.WriteBytes(array);
+        return array!;
+    }
+
+    /// <summary>(f32, f32) pairs as an array, read in one bounds-checked block.</summary>
+    public Vector2[] Vector2Array(Vector2[]? array, int count, string what)
+    {
+        if (_writer is null)
+        {
+            count = _reader.CheckCount(count, 8, what);
+            if (count == 0) return [];
+            var read = new Vector2[count];
+            ReadLittleEndian(_reader.ReadBytes(8 * count, what), MemoryMarshal.Cast<Vector2, uint>(read.AsSpan()));
+            return read;
+        }
+        if (array != null)
+        {
+            foreach (var v in array)
+            {
+                _writer.WriteSingle(v.X);
+                _writer.WriteSingle(v.Y);
+            }
+        }
+        return array!;
+    }
+
     /// <summary>One record of a transferable type (a new one when reading).</summary>
     public T Item<T>(T? value)
         where T : IDatTransferable<T> => T.Transfer(ref this, value);

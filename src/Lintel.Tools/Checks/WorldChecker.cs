@@ -590,8 +590,8 @@ public static class WorldChecker
         {
             var cs = Environment(c.EnvironmentFullId)?.FindCellStruct(c.CellStructure);
             var poly = cs?.FindPolygon(polygonId);
-            if (cs == null || poly == null || poly.VertexIds.Count < 3) return null;
-            var v = new Vector3[poly.VertexIds.Count];
+            if (cs == null || poly == null || poly.VertexIds.Length < 3) return null;
+            var v = new Vector3[poly.VertexIds.Length];
             for (int i = 0; i < v.Length; i++)
             {
                 if (cs.Vertices.Find(poly.VertexIds[i]) is not { } vertex) return null;

@@ -124,7 +124,7 @@ public sealed class PhysicsBsp
             n.IsLeaf = true;
             n.Solid = node.Solid != 0;
             n.FirstPolygon = leafPolygons.Count;
-            n.PolygonCount = node.PolygonIds.Count;
+            n.PolygonCount = node.PolygonIds.Length;
             foreach (ushort id in node.PolygonIds)
             {
                 if (!indexById.TryGetValue(id, out int polygonIndex))

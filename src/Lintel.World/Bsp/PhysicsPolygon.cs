@@ -66,7 +66,7 @@ public sealed class PhysicsPolygon
     public static PhysicsPolygon FromDat(Lintel.Dat.Records.Polygon polygon, Lintel.Dat.Records.VertexArray vertices)
     {
         var ids = polygon.VertexIds;
-        var positions = new Vector3[ids.Count];
+        var positions = new Vector3[ids.Length];
         for (int i = 0; i < positions.Length; i++)
         {
             var v = vertices.Find(ids[i])

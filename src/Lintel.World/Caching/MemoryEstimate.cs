@@ -18,7 +18,10 @@ internal static class MemoryEstimate
     public static long Array(long count, long elementBytes) => Align(24 + count * elementBytes);
 
     /// <summary>A <see cref="List{T}"/> holding <paramref name="count"/> elements (an empty list shares one empty array).</summary>
-    public static long List(long count, long elementBytes) => 32 + (count == 0 ? 0 : Array(count, elementBytes));
+    public static long List(long count, long elementBytes) => 32 + Runs(count, elementBytes);
+
+    /// <summary>An array a record holds of <paramref name="count"/> elements: none when empty (the runtime's shared empty array).</summary>
+    public static long Runs(long count, long elementBytes) => count == 0 ? 0 : Array(count, elementBytes);
 
     /// <summary>A <see cref="Dictionary{TKey, TValue}"/> of <paramref name="count"/> entries.</summary>
     public static long Dictionary(long count, long keyBytes, long valueBytes) =>
@@ -31,7 +34,7 @@ internal static class MemoryEstimate
     public static long Of(VertexArray vertices)
     {
         long bytes = Object + 16 + List(vertices.Vertices.Count, Reference);
-        foreach (var v in vertices.Vertices) bytes += 56 + List(v.UVs.Count, 8);
+        foreach (var v in vertices.Vertices) bytes += 56 + Runs(v.UVs.Length, 8);
         return bytes;
     }
 
@@ -39,7 +42,7 @@ internal static class MemoryEstimate
     {
         long bytes = List(polygons.Count, Reference);
         foreach (var p in polygons)
-            bytes += 56 + List(p.VertexIds.Count, 2) + List(p.PosUVIndices.Count, 1) + List(p.NegUVIndices.Count, 1);
+            bytes += 56 + Runs(p.VertexIds.Length, 2) + Runs(p.PosUVIndices.Length, 1) + Runs(p.NegUVIndices.Length, 1);
         return bytes;
     }
 
@@ -53,7 +56,7 @@ internal static class MemoryEstimate
         while (stack.Count > 0 && guard++ < 1 << 20)
         {
             var n = stack.Pop();
-            bytes += 96 + List(n.PolygonIds.Count, 2) + List(n.Portals.Count, 4);
+            bytes += 96 + Runs(n.PolygonIds.Length, 2) + Runs(n.Portals.Length, 4);
             if (n.PositiveChild is { } p) stack.Push(p);
             if (n.NegativeChild is { } q) stack.Push(q);
         }
@@ -61,7 +64,7 @@ internal static class MemoryEstimate
     }
 
     public static long Of(CellStruct cs) =>
-        Object + 64 + Of(cs.Vertices) + Of(cs.Polygons) + Of(cs.PhysicsPolygons) + List(cs.PortalPolygonIds.Count, 2)
+        Object + 64 + Of(cs.Vertices) + Of(cs.Polygons) + Of(cs.PhysicsPolygons) + Runs(cs.PortalPolygonIds.Length, 2)
         + Of(cs.CellBsp) + Of(cs.PhysicsBsp) + Of(cs.DrawingBsp);
 
     public static long Of(GfxObj g) =>

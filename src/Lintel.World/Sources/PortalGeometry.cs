@@ -78,7 +78,7 @@ internal sealed class PortalGeometry(PortalRecords records)
 
     private static CellStructure BuildStructure(uint envId, CellStruct cs)
     {
-        var portalPolygons = new PortalPolygon[cs.PortalPolygonIds.Count];
+        var portalPolygons = new PortalPolygon[cs.PortalPolygonIds.Length];
         for (int i = 0; i < portalPolygons.Length; i++)
         {
             ushort pid = cs.PortalPolygonIds[i];
@@ -97,7 +97,7 @@ internal sealed class PortalGeometry(PortalRecords records)
 
     private static Vector3[] Resolve(Polygon polygon, VertexArray vertices, uint ownerId)
     {
-        var result = new Vector3[polygon.VertexIds.Count];
+        var result = new Vector3[polygon.VertexIds.Length];
         for (int i = 0; i < result.Length; i++)
         {
             var v = vertices.Find(polygon.VertexIds[i]) ?? throw new WorldDataException($"0x{ownerId:X8}: polygon {polygon.Id} names vertex {polygon.VertexIds[i]}, which does not exist");

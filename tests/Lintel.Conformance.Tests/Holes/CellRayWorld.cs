@@ -76,7 +76,7 @@ public sealed class CellRayWorld
             var all = new List<Vector3d>();
             foreach (var poly in cs.Polygons)
             {
-                if (poly.VertexIds.Count < 3 || !poly.VertexIds.All(vertices.ContainsKey)) continue;
+                if (poly.VertexIds.Length < 3 || !poly.VertexIds.All(vertices.ContainsKey)) continue;
                 var v = poly.VertexIds.Select(id => Vector3d.From(cell.Frame.LocalToGlobal(vertices[id]))).ToArray();
                 var n = Newell(v);
                 if (n.Length() < 1e-12) continue;

@@ -53,7 +53,7 @@ public sealed class BspNode
     public DatSphere BoundingSphere { get; set; }
 
     /// <summary>Polygon ids (drawing internal and portal nodes, physics leaves), keys into the same tree kind's polygons.</summary>
-    public List<ushort> PolygonIds { get; set; }
+    public ushort[] PolygonIds { get; set; }
 
     /// <summary>Leaf index (leaves).</summary>
     public int LeafIndex { get; set; }
@@ -62,7 +62,7 @@ public sealed class BspNode
     public int Solid { get; set; }
 
     /// <summary>Portal references (drawing-tree portal nodes).</summary>
-    public List<BspPortalRef> Portals { get; set; }
+    public BspPortalRef[] Portals { get; set; }
 
     /// <summary>The tag as its four letters ("BPnN", "LEAF"), for people reading a dump.</summary>
     public string TagName => BspTag.ToAscii(Tag);
@@ -107,7 +107,7 @@ public sealed class BspNode
         var node = TransferNodeFields(ref t, value, kind, depth);
         if (t.IsReading)
         {
-            // The lists this node's tag and tree kind do not store (the reading constructor leaves them unset).
+            // The lists this node's tag and tree kind do not store (the reading constructor leaves them unset): the shared empty array.
             node.PolygonIds ??= [];
             node.Portals ??= [];
         }
@@ -162,10 +162,10 @@ public sealed class BspNode
             if (kind == BspTreeKind.Drawing)
             {
                 node.BoundingSphere = t.Sphere(node.BoundingSphere, "BSP bounding sphere");
-                int numPolys = t.Count32(node.PolygonIds?.Count ?? 0, 2, "BSP portal polygon count");
-                int numPortals = t.Count32(node.Portals?.Count ?? 0, 4, "BSP portal ref count");
-                node.PolygonIds = t.U16s(node.PolygonIds, numPolys, "BSP portal polygon ids");
-                node.Portals = t.List(node.Portals, t.CheckCount(numPortals, 4, "BSP portal refs"));
+                int numPolys = t.Count32(node.PolygonIds?.Length ?? 0, 2, "BSP portal polygon count");
+                int numPortals = t.Count32(node.Portals?.Length ?? 0, 4, "BSP portal ref count");
+                node.PolygonIds = t.U16Array(node.PolygonIds, numPolys, "BSP portal polygon ids");
+                node.Portals = t.ArrayOf(node.Portals, t.CheckCount(numPortals, 4, "BSP portal refs"));
             }
             return node;
         }
@@ -176,10 +176,10 @@ public sealed class BspNode
         return node;
     }
 
-    private static List<ushort> TransferPolygonIds(ref DatTransfer t, List<ushort>? ids)
+    private static ushort[] TransferPolygonIds(ref DatTransfer t, ushort[]? ids)
     {
-        int n = t.Count32(ids?.Count ?? 0, 2, "BSP polygon count");
-        return t.U16s(ids, n, "BSP polygon ids");
+        int n = t.Count32(ids?.Length ?? 0, 2, "BSP polygon count");
+        return t.U16Array(ids, n, "BSP polygon ids");
     }
 
     private void CheckChild(BspNode? child, bool expected, string side)

@@ -25,7 +25,7 @@ public sealed class CellStruct : IDatTransferable<CellStruct>
     public List<Polygon> Polygons { get; set; } = [];
 
     /// <summary>Ids of the drawing polygons that are portals, in portal-index order.</summary>
-    public List<ushort> PortalPolygonIds { get; set; } = [];
+    public ushort[] PortalPolygonIds { get; set; } = [];
 
     /// <summary>The cell tree (point-in-cell tests).</summary>
     public BspNode CellBsp { get; set; } = new();
@@ -77,10 +77,10 @@ public sealed class CellStruct : IDatTransferable<CellStruct>
         }
         int numPolygons = t.Count32(c.Polygons?.Count ?? 0, Polygon.MinKeyedSize, "CellStruct polygon count");
         int numPhysics = t.Count32(c.PhysicsPolygons?.Count ?? 0, Polygon.MinKeyedSize, "CellStruct physics polygon count");
-        int numPortals = t.Count32(c.PortalPolygonIds?.Count ?? 0, 2, "CellStruct portal count");
+        int numPortals = t.Count32(c.PortalPolygonIds?.Length ?? 0, 2, "CellStruct portal count");
         c.Vertices = t.Item(c.Vertices);
         c.Polygons = t.List(c.Polygons, t.CheckCount(numPolygons, Polygon.MinKeyedSize, "CellStruct polygons"));
-        c.PortalPolygonIds = t.U16s(c.PortalPolygonIds, numPortals, "CellStruct portal polygon ids");
+        c.PortalPolygonIds = t.U16Array(c.PortalPolygonIds, numPortals, "CellStruct portal polygon ids");
         t.Align4();
         c.CellBsp = BspNode.Transfer(ref t, c.CellBsp, BspTreeKind.Cell);
         c.PhysicsPolygons = t.List(c.PhysicsPolygons, t.CheckCount(numPhysics, Polygon.MinKeyedSize, "CellStruct physics polygons"));

@@ -73,13 +73,15 @@ public sealed class Polygon : IDatTransferable<Polygon>
     public short NegSurface { get; set; }
 
     /// <summary>Vertex ids (keys into the owner's <see cref="VertexArray"/>); stored as i16 on disk, same bits.</summary>
-    public List<ushort> VertexIds { get; set; }
+    public ushort[] VertexIds { get; set; }
 
     /// <summary>Per-corner UV index into that vertex's UV list (positive side); empty when not stored.</summary>
-    public List<byte> PosUVIndices { get; set; }
+    [JsonConverter(typeof(ByteRunJsonConverter))]
+    public byte[] PosUVIndices { get; set; }
 
     /// <summary>Per-corner UV index (negative side); empty when not stored.</summary>
-    public List<byte> NegUVIndices { get; set; }
+    [JsonConverter(typeof(ByteRunJsonConverter))]
+    public byte[] NegUVIndices { get; set; }
 
     /// <summary>Whether a positive UV list is stored: stippling bit 0x04 clear.</summary>
     [JsonIgnore]
@@ -118,15 +120,15 @@ public sealed class Polygon : IDatTransferable<Polygon>
     {
         var p = value ?? new Polygon(default(Unread));
         if (t.IsWriting) p.CheckWritable();
-        int n = t.U8((byte)(p.VertexIds?.Count ?? 0), "polygon vertex count");
+        int n = t.U8((byte)(p.VertexIds?.Length ?? 0), "polygon vertex count");
         p.Stippling = t.U8(p.Stippling, "polygon stippling");
         p.SidesType = t.I32(p.SidesType, "polygon sides type");
         p.PosSurface = t.I16(p.PosSurface, "polygon positive surface");
         p.NegSurface = t.I16(p.NegSurface, "polygon negative surface");
-        p.VertexIds = t.U16s(p.VertexIds, n, "polygon vertex ids");
-        if (p.HasPosUVIndices) p.PosUVIndices = t.U8s(p.PosUVIndices, n, "polygon positive UV indices");
+        p.VertexIds = t.U16Array(p.VertexIds, n, "polygon vertex ids");
+        if (p.HasPosUVIndices) p.PosUVIndices = t.U8Array(p.PosUVIndices, n, "polygon positive UV indices");
         else if (t.IsReading) p.PosUVIndices = [];
-        if (p.HasNegUVIndices) p.NegUVIndices = t.U8s(p.NegUVIndices, n, "polygon negative UV indices");
+        if (p.HasNegUVIndices) p.NegUVIndices = t.U8Array(p.NegUVIndices, n, "polygon negative UV indices");
         else if (t.IsReading) p.NegUVIndices = [];
         return p;
     }
@@ -142,19 +144,19 @@ public sealed class Polygon : IDatTransferable<Polygon>
 
     private void CheckWritable()
     {
-        int n = VertexIds.Count;
+        int n = VertexIds.Length;
         if (n > byte.MaxValue)
             throw new InvalidOperationException($"polygon {Id} has {n} vertices; at most 255 fit the u8 count");
         CheckUVs(PosUVIndices, HasPosUVIndices, "positive");
         CheckUVs(NegUVIndices, HasNegUVIndices, "negative");
     }
 
-    private void CheckUVs(List<byte> uvs, bool present, string side)
+    private void CheckUVs(byte[] uvs, bool present, string side)
     {
-        int want = present ? VertexIds.Count : 0;
-        if (uvs.Count != want)
+        int want = present ? VertexIds.Length : 0;
+        if (uvs.Length != want)
             throw new InvalidOperationException(
-                $"polygon {Id}: the {side} UV index list has {uvs.Count} entries but stippling 0x{Stippling:X2} / sides type {SidesType} " +
+                $"polygon {Id}: the {side} UV index list has {uvs.Length} entries but stippling 0x{Stippling:X2} / sides type {SidesType} " +
                 (present ? $"store one per vertex ({want})" : "store none"));
     }
 

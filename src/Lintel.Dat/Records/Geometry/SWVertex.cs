@@ -33,7 +33,7 @@ public sealed class SWVertex : IDatTransferable<SWVertex>
     public Vector3 Normal { get; set; }
 
     /// <summary>Texture coordinates; X is U, Y is V. Polygons select one per corner by index.</summary>
-    public List<Vector2> UVs { get; set; }
+    public Vector2[] UVs { get; set; }
 
     /// <summary>Reads one vertex (without its u16 key).</summary>
     public static SWVertex Read(ref DatReader r)
@@ -55,12 +55,12 @@ public sealed class SWVertex : IDatTransferable<SWVertex>
     private static SWVertex TransferBody(ref DatTransfer t, SWVertex? value)
     {
         var v = value ?? new SWVertex(default(Unread));
-        if (t.IsWriting && v.UVs?.Count > ushort.MaxValue)
-            throw new InvalidOperationException($"vertex {v.Id} has {v.UVs.Count} UVs; at most 65535 fit the u16 count");
-        int numUVs = t.Count16(v.UVs?.Count ?? 0, 8, "vertex UV count");
+        if (t.IsWriting && v.UVs?.Length > ushort.MaxValue)
+            throw new InvalidOperationException($"vertex {v.Id} has {v.UVs.Length} UVs; at most 65535 fit the u16 count");
+        int numUVs = t.Count16(v.UVs?.Length ?? 0, 8, "vertex UV count");
         v.Position = t.Vector3(v.Position, "vertex position");
         v.Normal = t.Vector3(v.Normal, "vertex normal");
-        v.UVs = t.Vector2s(v.UVs, numUVs, "vertex UVs");
+        v.UVs = t.Vector2Array(v.UVs, numUVs, "vertex UVs");
         return v;
     }
 
