@@ -15,7 +15,9 @@ internal sealed class ClientMessageException(string message) : Exception(message
 /// <param name="Pitch">Degrees up, −89 … 89.</param>
 /// <param name="Walk">Walk instead of run (shift).</param>
 /// <param name="Jump">The jump key is held: held on the ground it charges the jump, released it jumps (retail).</param>
-internal readonly record struct InputState(float Forward, float Strafe, float Yaw, float Pitch, bool Walk, bool Jump);
+/// <param name="JumpHeld">On the message that releases the jump key: how long the page saw it held, in seconds, from the
+/// key events' own times (as retail's client measures the charge it sends); null when the page did not say.</param>
+internal readonly record struct InputState(float Forward, float Strafe, float Yaw, float Pitch, bool Walk, bool Jump, float? JumpHeld = null);
 
 internal abstract record ClientMessage
 {
@@ -76,7 +78,8 @@ internal abstract record ClientMessage
                 "input" => new Input(new InputState(
                     Clamp(Num(root, "forward", 0), -1, 1), Clamp(Num(root, "strafe", 0), -1, 1),
                     Wrap(Num(root, "yaw", 0)), Range(Num(root, "pitch", 0), -89, 89, "pitch"),
-                    Bool(root, "walk"), Bool(root, "jump"))),
+                    Bool(root, "walk"), Bool(root, "jump"),
+                    root.TryGetProperty("jumpHeld", out _) ? Range(Num(root, "jumpHeld", 0), 0, 3600, "jumpHeld") : null)),
                 "teleport" => ParseTeleport(root),
                 "viewport" => new Viewport(Range(Num(root, "aspect", 16f / 9), 0.2f, 5, "aspect"), Range(Num(root, "fov", 70), 20, 120, "fov")),
                 _ => throw new ClientMessageException($"unknown message type \"{Shorten(type)}\""),

@@ -126,7 +126,10 @@ internal sealed class ViewerSession
     /// A new input state, in the order the page sent it. The jump key's edges are taken here, not at the tick, so a
     /// press and release that arrive within one tick still jump: a press on walkable ground starts the charge, a
     /// press in the air is dropped (retail <c>CMotionInterp::jump_charge_is_allowed</c> refuses a charge off the
-    /// ground); a release jumps with the charge's extent at the next tick.
+    /// ground); a release jumps with the charge's extent at the next tick. The extent is the hold the page measured from
+    /// its key events when it sends one (retail's client measures the charge and sends it with the jump), so a page or
+    /// a network that delays the release's message does not turn a tap into a charged jump; else the ticks between the
+    /// two messages.
     /// </summary>
     public void ApplyInput(InputState input, uint tick)
     {
@@ -134,7 +137,7 @@ internal sealed class ViewerSession
         if (input.Jump && !wasHeld) _chargeStartTick = Body.OnWalkable ? tick : -1;
         else if (!input.Jump && wasHeld && _chargeStartTick >= 0)
         {
-            _pendingJump = JumpCharge(tick);
+            _pendingJump = input.JumpHeld is float held ? Math.Min(1f, held / JumpChargeSeconds) : JumpCharge(tick);
             _chargeStartTick = -1;
         }
         Input = input;

@@ -149,7 +149,9 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
 
     /// <summary>
     /// Twelve quick taps of space (each press and release well inside one 33 ms tick): twelve jumps, each seen by the
-    /// server and in the frames the page received; then a held space charges a higher jump. The heights come from every
+    /// server and in the frames the page received; then a held space (real key events) charges a higher jump. The
+    /// charge is the hold the page measured between its key events, so a loaded machine that delivers a tap's release
+    /// late no longer jumps it as a charged one (CI saw a "tap" rise 1.71 m). The heights come from every
     /// frame the page took in, not from polling its latest one: a loaded machine can deliver a whole hop's frames between
     /// two polls.
     /// </summary>
@@ -178,7 +180,9 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
         {
             await page.WaitAsync("() => window.lintel.frame.onWalkable", 10_000);
             await page.EvalAsync<bool>("() => { const s = window.lintel; s.hops = [{ z: s.frame.position[2], walk: true }]; return true; }");
-            await page.Page.Keyboard.PressAsync("Space"); // down and up at once
+            // Down and up in one task: a tap shorter than a tick whatever the load (Playwright's key press waits for the
+            // page to take the down before it sends the up, which a page busy drawing holds back for a second).
+            await page.EvalAsync<bool>("() => { for (const type of ['keydown', 'keyup']) dispatchEvent(new KeyboardEvent(type, { code: 'Space', key: ' ' })); return true; }");
             await UntilJumps(session, before + i + 1);
             await page.WaitAsync(landed, 10_000);
             lowPeak = MathF.Max(lowPeak, await page.EvalAsync<float>(rise));

@@ -252,7 +252,7 @@ public class ServerTests : IClassFixture<ViewerFixture>
         string[] malformed =
         [
             "not json at all", "[1,2,3]", "{\"type\":\"dance\"}", "{\"type\":\"input\",\"yaw\":\"north\"}", "{\"type\":\"input\",\"pitch\":400}",
-            "{\"type\":\"input\",\"forward\":1e999}", "{\"type\":\"teleport\",\"place\":\"nowhere\"}", "{\"type\":\"teleport\",\"cell\":\"0xZZ\",\"position\":[0,0,0]}",
+            "{\"type\":\"input\",\"forward\":1e999}", "{\"type\":\"input\",\"jumpHeld\":-0.5}", "{\"type\":\"input\",\"jumpHeld\":\"long\"}", "{\"type\":\"teleport\",\"place\":\"nowhere\"}", "{\"type\":\"teleport\",\"cell\":\"0xZZ\",\"position\":[0,0,0]}",
             "{\"type\":\"teleport\",\"cell\":\"0xA9B40101\",\"position\":[1,2]}", "{\"type\":\"viewport\",\"aspect\":-1}", "{\"a\":" + new string('[', 100) + "}",
             "{\"type\":\"teleport\",\"place\":\"\\ud800\"}", "{\"type\":\"\\udc00input\"}", // lone surrogates: once an unhandled exception that ended the session
         ];

@@ -96,6 +96,40 @@ public class SimulationTests : IClassFixture<ViewerFixture>
     }
 
     /// <summary>
+    /// The release says how long the page saw the key held (from the key events' own times): a tap whose release reached
+    /// the server a second late (a page busy drawing, a slow network) still jumps as a tap, and a hold the page measured
+    /// at half a second jumps with half the charge however few ticks lay between the messages.
+    /// </summary>
+    [Fact]
+    public async Task TheChargeIsTheHoldThePageMeasuredNotTheTicksBetweenItsMessages()
+    {
+        using var sim = new Simulation(_f.World);
+        var s = await sim.Join("street.middle");
+        for (int i = 0; i < 30; i++) sim.Step();
+        Assert.True(s.Body.OnWalkable);
+        float Rise(float held, int ticksBetween)
+        {
+            float ground = s.Body.Position.Frame.Origin.Z, peak = ground;
+            sim.Post(s, new ClientMessage.Input(Held(true)));
+            for (int i = 0; i < ticksBetween; i++) sim.Step();
+            sim.Post(s, new ClientMessage.Input(Held(false) with { JumpHeld = held }));
+            for (int i = 0; i < 90; i++)
+            {
+                sim.Step();
+                peak = MathF.Max(peak, s.Body.Position.Frame.Origin.Z);
+            }
+            Assert.True(s.Body.OnWalkable);
+            return peak - ground;
+        }
+        static float Height(float extent) => ViewerSession.JumpVelocity(extent) * ViewerSession.JumpVelocity(extent) / (2 * 9.8f);
+        float lateTap = Rise(0.02f, 30), half = Rise(0.5f, 1);
+        Assert.Equal(2, s.Jumps);
+        _out.WriteLine($"a tap released 30 ticks late rose {lateTap:F2} m, a half-second hold sent after one tick {half:F2} m");
+        Assert.InRange(lateTap, Height(0.02f) - 0.02f, Height(0.02f) + ViewerSession.JumpVelocity(0.02f) / 30 + 0.02f);
+        Assert.InRange(half, Height(0.5f) - 0.02f, Height(0.5f) + ViewerSession.JumpVelocity(0.5f) / 30 + 0.02f);
+    }
+
+    /// <summary>
     /// The frame bound by counts: a socket that never finishes sending leaves every later frame undelivered (none is
     /// queued), and after <see cref="ViewerSession.MaxFramesBehind"/> of them in a row the session is dropped, with
     /// its reason; the text bound likewise after <see cref="ViewerSession.MaxQueuedTexts"/> unread texts.

@@ -60,16 +60,19 @@ async function start() {
   let yaw = parseFloat(params.get('yaw') ?? 'NaN'), pitch = parseFloat(params.get('pitch') ?? '0');
   if (!Number.isFinite(pitch)) pitch = 0;
   const look = { yaw, pitch };
-  // Jump as retail: held, it charges (the server measures the charge and the HUD shows it); released, it jumps. The
-  // key's edges are sent at once, not at the next input tick, so a quick tap is never lost.
+  // Jump as retail: held, it charges (the server shows the charge in the HUD); released, it jumps with the hold this
+  // page measured between the key's own event times (as retail's client sends its charge), so a page busy drawing
+  // between the two events does not make a tap a charged jump. The key's edges are sent at once, not at the next
+  // input tick, so a quick tap is never lost.
+  let jumpDownAt = 0;
   addEventListener('keydown', e => {
     if (e.target.tagName === 'SELECT') return;
     const fresh = !keys.has(e.code);
     keys.add(e.code);
-    if (e.code === 'Space') { e.preventDefault(); if (fresh) sendInput(true); }
+    if (e.code === 'Space') { e.preventDefault(); if (fresh) { jumpDownAt = e.timeStamp; sendInput(true); } }
   });
-  addEventListener('keyup', e => { const was = keys.delete(e.code); if (e.code === 'Space' && was) sendInput(true); });
-  addEventListener('blur', () => { const jumping = keys.has('Space'); keys.clear(); if (jumping) sendInput(true); });
+  addEventListener('keyup', e => { const was = keys.delete(e.code); if (e.code === 'Space' && was) sendInput(true, e.timeStamp - jumpDownAt); });
+  addEventListener('blur', () => { const jumping = keys.has('Space'); keys.clear(); if (jumping) sendInput(true, performance.now() - jumpDownAt); });
   canvas.addEventListener('click', () => canvas.requestPointerLock?.());
   addEventListener('mousemove', e => {
     if (document.pointerLockElement !== canvas) return;
@@ -135,11 +138,12 @@ async function start() {
   addEventListener('resize', sendViewport);
 
   let lastInput = '', lastSent = 0;
-  function sendInput(now) {
+  function sendInput(now, jumpHeldMs) {
     if (!Number.isFinite(look.yaw)) return;
     const fwd = (keys.has('KeyW') ? 1 : 0) - (keys.has('KeyS') ? 1 : 0);
     const strafe = (keys.has('KeyD') ? 1 : 0) - (keys.has('KeyA') ? 1 : 0);
     const m = { type: 'input', forward: fwd, strafe, yaw: round(look.yaw), pitch: round(look.pitch), walk: keys.has('ShiftLeft') || keys.has('ShiftRight'), jump: keys.has('Space') };
+    if (jumpHeldMs !== undefined) m.jumpHeld = Math.max(0, Math.round(jumpHeldMs)) / 1000;
     const text = JSON.stringify(m);
     // Send on every change, and twice a second anyway (a message sent before the socket opened is not lost).
     if ((now || text !== lastInput || performance.now() - lastSent > 500) && ws.readyState === WebSocket.OPEN) {
