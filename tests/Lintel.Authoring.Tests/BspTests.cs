@@ -58,7 +58,7 @@ public class BspTests
             var cs = s.CellStructOf(env);
             var pts = cs.Vertices.Vertices.Select(v => v.Position).ToList();
             Vector3 min = pts.Aggregate(Vector3.Min), max = pts.Aggregate(Vector3.Max);
-            var rng = new Random(env.Portals.Count);
+            var rng = new Random(env.Portals.Length);
             for (int i = 0; i < 200; i++)
             {
                 var inside = min + new Vector3(rng.NextSingle(), rng.NextSingle(), rng.NextSingle()) * (max - min);

@@ -22,8 +22,8 @@ public class PortalTests
             foreach (var cell in s.Cells)
             {
                 var cs = s.CellStructOf(cell);
-                Assert.Equal(cs.PortalPolygonIds.Length, cell.Portals.Count);
-                for (int i = 0; i < cell.Portals.Count; i++)
+                Assert.Equal(cs.PortalPolygonIds.Length, cell.Portals.Length);
+                for (int i = 0; i < cell.Portals.Length; i++)
                 {
                     var p = cell.Portals[i];
                     Assert.Equal(cs.PortalPolygonIds[i], p.PolygonId);
@@ -48,7 +48,7 @@ public class PortalTests
         var byPart = s.Cells.ToDictionary(c => (ushort)c.Id);
         foreach (var cell in s.Cells)
         {
-            for (int i = 0; i < cell.Portals.Count; i++)
+            for (int i = 0; i < cell.Portals.Length; i++)
             {
                 var p = cell.Portals[i];
                 var poly = Evaluators.PortalPolygon(s, cell, i);

@@ -89,8 +89,8 @@ public class RoomGeometryTests
         var s = Samples.Cottage();
         var main = s.Cell("main");
         var cs = s.CellStructOf(main);
-        int window = main.Portals.FindIndex(p => p.ExitsToOutside);
-        int door = main.Portals.FindIndex(p => p.OtherCellId == (ushort)s.CellId("vestibule"));
+        int window = Array.FindIndex(main.Portals, p => p.ExitsToOutside);
+        int door = Array.FindIndex(main.Portals, p => p.OtherCellId == (ushort)s.CellId("vestibule"));
         Assert.True(Crosses(cs, cs.FindPolygon(cs.PortalPolygonIds[window])!), "the window has no pane");
         Assert.False(Crosses(cs, cs.FindPolygon(cs.PortalPolygonIds[door])!), "the door is blocked");
     }

@@ -115,8 +115,8 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
                     Assert.Equal(rec.VisibleCells.Select(v => CellDatIds.CellId(rec.Id, v)), cell.StabList.Select(c => c.Value));
                     Assert.Equal(rec.EnvironmentFullId, cell.EnvironmentId);
                     Assert.Equal(rec.Position.Origin, cell.Frame.Origin);
-                    Assert.Equal(rec.Portals.Count, cell.Portals.Count);
-                    for (int i = 0; i < rec.Portals.Count; i++)
+                    Assert.Equal(rec.Portals.Length, cell.Portals.Count);
+                    for (int i = 0; i < rec.Portals.Length; i++)
                     {
                         var (p, q) = (rec.Portals[i], cell.Portals[i]);
                         Assert.Equal(p.ExitsToOutside, q.ExitsToOutside);

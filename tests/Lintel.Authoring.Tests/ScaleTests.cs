@@ -10,7 +10,7 @@ public class ScaleTests
         var s = Samples.Corridor(500);
         Assert.Equal(500, s.Cells.Count);
         Assert.True(s.Environment.CellStructs.Count <= 4);
-        Assert.All(s.Cells, c => Assert.Equal(499, c.VisibleCells.Count));
+        Assert.All(s.Cells, c => Assert.Equal(499, c.VisibleCells.Length));
     }
 
     [Fact]
@@ -26,7 +26,7 @@ public class ScaleTests
                 foreach (var c in world.March((ushort)cell.Id, world.RandomPoint(cell, rng), RayWorld.RandomDirection(rng)).Cells)
                     Assert.Contains(c, stab);
         }
-        Assert.True(s.Cells.Average(c => c.VisibleCells.Count) < 63);
+        Assert.True(s.Cells.Average(c => c.VisibleCells.Length) < 63);
         Assert.All(s.Cells, c => Assert.False(c.SeenOutside));
     }
 }

@@ -32,7 +32,7 @@ public class ValidationTests
         Assert.Throws<ArgumentException>(() => s.Connect(a, b, Opening.Door(1, 2, offset: -0.5f)));
         s.Connect(a, b, Opening.Door(1, 2, offset: 1));
         s.Connect(a, above, Opening.Hatch());
-        Assert.Equal(3, s.Build().Cell("a").Portals.Count);
+        Assert.Equal(3, s.Build().Cell("a").Portals.Length);
     }
 
     [Fact]

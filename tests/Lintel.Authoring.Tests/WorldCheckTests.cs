@@ -79,7 +79,7 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
         {
             e.Delete(Cellar);
             var crypt = Get<Lintel.Dat.Records.EnvCell>(e, Crypt);
-            crypt.VisibleCells.Add(0x0FFF);
+            crypt.VisibleCells = [.. crypt.VisibleCells, 0x0FFF];
             e.Put(crypt);
         });
         using (var editor = DatEditor.Open(Path.Combine(dir, Portal)))
@@ -169,7 +169,7 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
         {
             var c = Get<Lintel.Dat.Records.EnvCell>(e, Main);
             Assert.Single(c.Portals, p => p.OtherCellId == 0x0102);
-            int toStairs = c.Portals.FindIndex(p => p.OtherCellId == 0x0102);
+            int toStairs = Array.FindIndex(c.Portals, p => p.OtherCellId == 0x0102);
             c.Portals[toStairs] = c.Portals[toStairs] with { OtherPortalId = 7 }; // the stairs have two portals
             e.Put(c);
         });
@@ -183,7 +183,7 @@ public sealed class WorldCheckTests : IClassFixture<CheckedWorld>, IDisposable
         {
             var c = Get<Lintel.Dat.Records.EnvCell>(e, Main);
             Assert.Single(c.Portals, p => p.OtherCellId == 0x0102);
-            int toStairs = c.Portals.FindIndex(p => p.OtherCellId == 0x0102);
+            int toStairs = Array.FindIndex(c.Portals, p => p.OtherCellId == 0x0102);
             c.Portals[toStairs] = c.Portals[toStairs] with { Flags = c.Portals[toStairs].Flags ^ (PortalFlags)0x2 }; // flips portal_side on one side only
             e.Put(c);
         });

@@ -64,7 +64,7 @@ public class PvsCliTests
         using (var editor = Lintel.Dat.Container.DatEditor.Open(cellDat))
         {
             var cell = Lintel.Dat.Records.DatRecord.Parse<Lintel.Dat.Records.EnvCell>(editor.ReadBytes(0xA9B40145), 0xA9B40145);
-            cell.VisibleCells.Clear();
+            cell.VisibleCells = [];
             editor.Put(cell);
             editor.Commit();
         }

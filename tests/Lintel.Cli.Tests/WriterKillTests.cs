@@ -186,7 +186,7 @@ public class WriterKillTests(ITestOutputHelper output)
             foreach (var id in editor.Ids().Where(id => (id & 0xFFFF) is >= 0x0100 and < 0xFFFE).ToList())
             {
                 var cell = Lintel.Dat.Records.DatRecord.Parse<Lintel.Dat.Records.EnvCell>(editor.ReadBytes(id), id);
-                cell.VisibleCells.Clear();
+                cell.VisibleCells = [];
                 editor.Put(cell);
             }
             editor.Commit();

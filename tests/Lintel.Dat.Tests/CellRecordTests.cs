@@ -332,7 +332,7 @@ public class CellRecordTests
         var parsed = RoundTrip.AssertStable(cell);
         Assert.Equal(0x7000_0001u, parsed.RestrictionObj);
 
-        cell.Surfaces.AddRange(new ushort[256]);
+        cell.Surfaces = new ushort[256];
         Assert.Throws<ArgumentException>(() => DatRecord.ToBytes(cell));
     }
 
@@ -638,12 +638,12 @@ public class CellRecordTests
                     Id = id,
                     Flags = f,
                     RepeatedId = sameId || second == id ? null : second, // null is how a record repeating its own id reads back
-                    Surfaces = surfaces,
+                    Surfaces = [.. surfaces],
                     EnvironmentId = env,
                     CellStructure = cs,
                     Position = frame,
-                    Portals = portals,
-                    VisibleCells = visible,
+                    Portals = [.. portals],
+                    VisibleCells = [.. visible],
                     StaticObjects = (f & EnvCellFlags.HasStaticObjs) != 0 ? statics : [],
                     RestrictionObj = (f & EnvCellFlags.HasRestrictionObj) != 0 ? restriction : 0,
                 };
@@ -683,7 +683,7 @@ public class CellRecordTests
         GenEnvCell.Sample(cell =>
         {
             var bytes = DatRecord.ToBytes(cell);
-            int expected = 12 + 4 + 2 * cell.Surfaces.Count + 4 + 28 + 8 * cell.Portals.Count + 2 * cell.VisibleCells.Count
+            int expected = 12 + 4 + 2 * cell.Surfaces.Length + 4 + 28 + 8 * cell.Portals.Length + 2 * cell.VisibleCells.Length
                 + (cell.HasStaticObjs ? 4 + 32 * cell.StaticObjects.Count : 0) + (cell.HasRestrictionObj ? 4 : 0);
             Assert.Equal(expected, bytes.Length); // no padding anywhere
             var parsed = RoundTrip.AssertStable(cell);
@@ -691,7 +691,7 @@ public class CellRecordTests
             Assert.Equal(cell.RepeatedId == cell.Id ? null : cell.RepeatedId, parsed.RepeatedId);
             Assert.Equal(cell.Surfaces, parsed.Surfaces);
             Assert.Equal(cell.VisibleCells, parsed.VisibleCells);
-            Assert.Equal(cell.Portals.Count, parsed.Portals.Count);
+            Assert.Equal(cell.Portals.Length, parsed.Portals.Length);
             Assert.Equal(cell.StaticObjects.Count, parsed.StaticObjects.Count);
         }, iter: 500);
 

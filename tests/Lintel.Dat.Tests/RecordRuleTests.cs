@@ -31,19 +31,19 @@ public class RecordRuleTests
     public void AnEnvCellWritesUpTo255SurfacesAndPortalsAndRefusesOneMore()
     {
         var cell = new EnvCell { Id = 0x01020100, EnvironmentId = 5 };
-        cell.Surfaces.AddRange(new ushort[255]);
-        for (int i = 0; i < 255; i++) cell.Portals.Add(new CellPortal { OtherCellId = 0x0101, PolygonId = (ushort)i });
+        cell.Surfaces = new ushort[255];
+        cell.Portals = [.. Enumerable.Range(0, 255).Select(i => new CellPortal { OtherCellId = 0x0101, PolygonId = (ushort)i })];
         var parsed = RoundTrip.AssertStable(cell);
-        Assert.Equal(255, parsed.Surfaces.Count);
-        Assert.Equal(255, parsed.Portals.Count);
+        Assert.Equal(255, parsed.Surfaces.Length);
+        Assert.Equal(255, parsed.Portals.Length);
 
-        cell.Surfaces.Add(0);
+        cell.Surfaces = [.. cell.Surfaces, 0];
         var surfaces = Assert.Throws<ArgumentException>(() => DatRecord.ToBytes(cell));
         Assert.Contains("0x01020100", surfaces.Message, StringComparison.Ordinal);
         Assert.Contains("256 surfaces", surfaces.Message, StringComparison.Ordinal);
 
-        cell.Surfaces.RemoveAt(0);
-        cell.Portals.Add(new CellPortal { OtherCellId = 0x0101 });
+        cell.Surfaces = cell.Surfaces[1..];
+        cell.Portals = [.. cell.Portals, new CellPortal { OtherCellId = 0x0101 }];
         var portals = Assert.Throws<ArgumentException>(() => DatRecord.ToBytes(cell));
         Assert.Contains("256 portals", portals.Message, StringComparison.Ordinal);
     }
@@ -52,10 +52,10 @@ public class RecordRuleTests
     public void AnEnvCellWritesUpTo65535VisibleCellsAndRefusesOneMore()
     {
         var cell = new EnvCell { Id = 0x01020100, EnvironmentId = 5 };
-        cell.VisibleCells.AddRange(Enumerable.Range(0, ushort.MaxValue).Select(i => (ushort)i));
-        Assert.Equal(ushort.MaxValue, DatRecord.Parse<EnvCell>(DatRecord.ToBytes(cell), cell.Id).VisibleCells.Count);
+        cell.VisibleCells = [.. Enumerable.Range(0, ushort.MaxValue).Select(i => (ushort)i)];
+        Assert.Equal(ushort.MaxValue, DatRecord.Parse<EnvCell>(DatRecord.ToBytes(cell), cell.Id).VisibleCells.Length);
 
-        cell.VisibleCells.Add(7);
+        cell.VisibleCells = [.. cell.VisibleCells, 7];
         var e = Assert.Throws<ArgumentException>(() => DatRecord.ToBytes(cell));
         Assert.Contains("65536 visible cells", e.Message, StringComparison.Ordinal);
     }

@@ -109,7 +109,7 @@ internal static class AuthoredWorlds
         foreach (var c in cells)
         {
             c.Id += 1;
-            for (int i = 0; i < c.Portals.Count; i++)
+            for (int i = 0; i < c.Portals.Length; i++)
                 if (c.Portals[i].OtherCellId != 0xFFFF) c.Portals[i] = c.Portals[i] with { OtherCellId = (ushort)(c.Portals[i].OtherCellId + 1) };
             c.VisibleCells = [.. c.VisibleCells.Select(v => (ushort)(v + 1))];
             editor.Put(c);

@@ -97,11 +97,11 @@ internal sealed class StructureAssembler
         {
             Id = CellId(room.Index),
             Flags = seen.SeesOutside ? EnvCellFlags.SeenOutside : EnvCellFlags.None,
-            Surfaces = room.Surfaces.ToEnvCellList(),
+            Surfaces = [.. room.Surfaces.ToEnvCellList()],
             EnvironmentId = (ushort)_s.EnvironmentId,
             CellStructure = (ushort)cs.Id,
             Position = new Frame(_s.Frame.LocalToGlobal(room.LocalOrigin), _s.Frame.Orientation),
-            Portals = portals,
+            Portals = [.. portals],
             VisibleCells = [.. seen.Visible.Select(CellPart)],
             StaticObjects = [.. room.Statics.Select(st => new Stab(st.ModelId, new Frame(_s.Frame.LocalToGlobal(st.Position), Quaternion.Normalize(_s.Frame.Orientation * st.Orientation))))],
             HasStaticObjs = room.Statics.Count > 0,

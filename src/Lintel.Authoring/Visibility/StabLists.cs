@@ -57,7 +57,7 @@ public static class StabLists
             foreach (var c in block.Cells)
             {
                 var old = DatRecord.Parse<DatEnvCell>(editor.ReadBytes(c.Cell.Value), c.Cell.Value);
-                var stabs = c.StabList.Select(s => s.CellPart).ToList();
+                var stabs = c.StabList.Select(s => s.CellPart).ToArray();
                 if (old.VisibleCells.SequenceEqual(stabs) && old.SeenOutside == c.SeenOutside) continue;
                 old.VisibleCells = stabs;
                 old.SeenOutside = c.SeenOutside;

@@ -484,17 +484,17 @@ public static class WorldChecker
             var cs = env?.FindCellStruct(c.CellStructure);
             if (env == null) Add(c.Id, FindingKind.CellStructure, $"Environment 0x{c.EnvironmentFullId:X8} is not in the dats");
             else if (cs == null) Add(c.Id, FindingKind.CellStructure, $"Environment 0x{c.EnvironmentFullId:X8} has no cell structure {c.CellStructure}");
-            for (int i = 0; i < c.Surfaces.Count; i++)
+            for (int i = 0; i < c.Surfaces.Length; i++)
                 if (!portal.Contains(c.SurfaceFullId(i))) Add(c.Id, FindingKind.CellStructure, $"surface {i} (0x{c.SurfaceFullId(i):X8}) is not in the dats");
             if (cs != null)
             {
                 foreach (var p in cs.Polygons)
-                    if (p.PosSurface >= c.Surfaces.Count || (p.SidesType == Polygon.SidesClockwise && p.NegSurface >= c.Surfaces.Count))
+                    if (p.PosSurface >= c.Surfaces.Length || (p.SidesType == Polygon.SidesClockwise && p.NegSurface >= c.Surfaces.Length))
                     {
-                        Add(c.Id, FindingKind.CellStructure, $"polygon {p.Id} of cell structure {cs.Id} uses surface {Math.Max(p.PosSurface, p.NegSurface)}, but the cell lists {c.Surfaces.Count}");
+                        Add(c.Id, FindingKind.CellStructure, $"polygon {p.Id} of cell structure {cs.Id} uses surface {Math.Max(p.PosSurface, p.NegSurface)}, but the cell lists {c.Surfaces.Length}");
                         break;
                     }
-                for (int i = 0; i < c.Portals.Count; i++)
+                for (int i = 0; i < c.Portals.Length; i++)
                     if (!cs.PortalPolygonIds.Contains(c.Portals[i].PolygonId)) Add(c.Id, FindingKind.CellStructure, $"portal {i} names polygon {c.Portals[i].PolygonId}, which is not in cell structure {cs.Id}'s portal list");
             }
             for (int i = 0; i < c.StaticObjects.Count; i++)
@@ -521,7 +521,7 @@ public static class WorldChecker
                     var p = building.Portals[i];
                     uint inside = p.OtherCellFullId(info.Id);
                     if (!cell.Contains(inside)) Add(info.Id, FindingKind.MissingCell, $"building {b} door {i} leads to 0x{inside:X8}, which does not exist");
-                    else if (Read<DatEnvCell>(cell, inside) is { } c && (p.OtherPortalId >= c.Portals.Count || !c.Portals[p.OtherPortalId].ExitsToOutside))
+                    else if (Read<DatEnvCell>(cell, inside) is { } c && (p.OtherPortalId >= c.Portals.Length || !c.Portals[p.OtherPortalId].ExitsToOutside))
                         Add(info.Id, FindingKind.PortalMismatch, $"building {b} door {i} names portal {p.OtherPortalId} of 0x{inside:X8}, which is not an exit");
                     for (int k = 0; k < p.StabList.Count; k++)
                         if (!cell.Contains(p.StabFullId(info.Id, k))) StabAbsent(info.Id, $"building {b} door {i}'s stab list names 0x{p.StabFullId(info.Id, k):X8}");
@@ -545,7 +545,7 @@ public static class WorldChecker
                     uint other = CellDatIds.CellId(c.Id, s);
                     if (!cells.ContainsKey(other)) StabAbsent(c.Id, $"the stab list names 0x{other:X8}");
                 }
-                for (int i = 0; i < c.Portals.Count; i++)
+                for (int i = 0; i < c.Portals.Length; i++)
                 {
                     var p = c.Portals[i];
                     if (p.ExitsToOutside) continue;
@@ -555,9 +555,9 @@ public static class WorldChecker
                         Add(c.Id, FindingKind.MissingCell, $"portal {i} leads to 0x{otherId:X8}, which does not exist");
                         continue;
                     }
-                    if (p.OtherPortalId >= other.Portals.Count)
+                    if (p.OtherPortalId >= other.Portals.Length)
                     {
-                        Add(c.Id, FindingKind.PortalMismatch, $"portal {i} names portal {p.OtherPortalId} of 0x{otherId:X8}, which has {other.Portals.Count}");
+                        Add(c.Id, FindingKind.PortalMismatch, $"portal {i} names portal {p.OtherPortalId} of 0x{otherId:X8}, which has {other.Portals.Length}");
                         continue;
                     }
                     var back = other.Portals[p.OtherPortalId];

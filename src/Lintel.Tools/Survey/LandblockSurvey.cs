@@ -125,11 +125,11 @@ public sealed class LandblockSurvey
             if (rec.SeenOutside) seen++;
             var o = rec.Position.Origin;
             if (!(o.X >= 0 && o.X <= LandDefs.BlockLength && o.Y >= 0 && o.Y <= LandDefs.BlockLength)) far++;
-            portals += rec.Portals.Count;
+            portals += rec.Portals.Length;
             foreach (var p in rec.Portals)
                 if (p.ExitsToOutside) exits++;
             objects += rec.StaticObjects.Count;
-            stabs.Add(rec.VisibleCells.Count);
+            stabs.Add(rec.VisibleCells.Length);
             if (!environments.Contains(rec.EnvironmentFullId)) environments.Add(rec.EnvironmentFullId);
         }
         // Numbered from 0x0100 (retail): the ids of the count's range the dat lacks; else (an import's retail ids) the shortfall.

@@ -373,7 +373,7 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
             throw new WorldDataException($"its frame {frame.Origin} {frame.Orientation} is non-finite or has a zero rotation");
         var structureEntry = _geometry.Environment(envId);
         var structure = structureEntry.Get($"its Environment 0x{envId:X8}")!.Get(rec.CellStructure);
-        var portals = new EnvCellPortal[rec.Portals.Count];
+        var portals = new EnvCellPortal[rec.Portals.Length];
         for (int i = 0; i < portals.Length; i++)
         {
             var p = rec.Portals[i];
@@ -385,11 +385,11 @@ public sealed class DatWorldSource : IWorldSource, IScenerySource, IDisposable
             var other = p.ExitsToOutside ? CellId.None : id.WithCellPart(p.OtherCellId);
             portals[i] = new EnvCellPortal(other, p.OtherPortalId, polygonIndex, p.ExactMatch, p.PortalSide, (ushort)p.Flags);
         }
-        var stabs = new CellId[rec.VisibleCells.Count];
+        var stabs = new CellId[rec.VisibleCells.Length];
         for (int i = 0; i < stabs.Length; i++) stabs[i] = id.WithCellPart(rec.VisibleCells[i]);
         var statics = new StaticObject[rec.StaticObjects.Count];
         for (int i = 0; i < statics.Length; i++) statics[i] = new StaticObject(rec.StaticObjects[i].Id, AFrame.FromDat(rec.StaticObjects[i].Frame));
-        var surfaces = new uint[rec.Surfaces.Count];
+        var surfaces = new uint[rec.Surfaces.Length];
         for (int i = 0; i < surfaces.Length; i++) surfaces[i] = rec.SurfaceFullId(i);
         var usable = new List<StaticObject>(statics.Length);
         var parts = new List<StaticPart>();

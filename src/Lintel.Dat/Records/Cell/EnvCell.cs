@@ -38,7 +38,7 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
     public uint? RepeatedId { get; set; }
 
     /// <summary>Surface ids, low 16 bits (full id = 0x08000000 | v); the CellStruct's polygons index this list. At most 255.</summary>
-    public List<ushort> Surfaces { get; set; }
+    public ushort[] Surfaces { get; set; }
 
     /// <summary>Environment id, low 16 bits (full id = 0x0D000000 | v).</summary>
     public ushort EnvironmentId { get; set; }
@@ -50,10 +50,10 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
     public Frame Position { get; set; } = Frame.Identity;
 
     /// <summary>Portals to neighbouring cells or the outside. At most 255.</summary>
-    public List<CellPortal> Portals { get; set; }
+    public CellPortal[] Portals { get; set; }
 
     /// <summary>Low 16 bits of the same-landblock cells visible from this one (the client's stab_list). At most 65535.</summary>
-    public List<ushort> VisibleCells { get; set; }
+    public ushort[] VisibleCells { get; set; }
 
     /// <summary>Static objects; written only when <see cref="EnvCellFlags.HasStaticObjs"/> is set.</summary>
     public List<Stab> StaticObjects
@@ -122,16 +122,16 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
         uint second = t.U32(cell.RepeatedId ?? cell.Id, "EnvCell repeated id");
         if (t.IsReading) cell.RepeatedId = second == cell.Id ? null : second;
 
-        int numSurfaces = t.U8((byte)(cell.Surfaces?.Count ?? 0), "EnvCell surface count");
-        int numPortals = t.U8((byte)(cell.Portals?.Count ?? 0), "EnvCell portal count");
-        int numVisible = t.U16((ushort)(cell.VisibleCells?.Count ?? 0), "EnvCell visible-cell count");
+        int numSurfaces = t.U8((byte)(cell.Surfaces?.Length ?? 0), "EnvCell surface count");
+        int numPortals = t.U8((byte)(cell.Portals?.Length ?? 0), "EnvCell portal count");
+        int numVisible = t.U16((ushort)(cell.VisibleCells?.Length ?? 0), "EnvCell visible-cell count");
 
-        cell.Surfaces = t.U16s(cell.Surfaces, numSurfaces, "EnvCell surfaces");
+        cell.Surfaces = t.U16Array(cell.Surfaces, numSurfaces, "EnvCell surfaces");
         cell.EnvironmentId = t.U16(cell.EnvironmentId, "EnvCell environment id");
         cell.CellStructure = t.U16(cell.CellStructure, "EnvCell cell structure");
         cell.Position = t.Frame(cell.Position, "EnvCell position");
-        cell.Portals = t.List(cell.Portals, t.CheckCount(numPortals, CellPortal.Size, "EnvCell portals"));
-        cell.VisibleCells = t.U16s(cell.VisibleCells, numVisible, "EnvCell visible cells");
+        cell.Portals = t.ArrayOf(cell.Portals, t.CheckCount(numPortals, CellPortal.Size, "EnvCell portals"));
+        cell.VisibleCells = t.U16Array(cell.VisibleCells, numVisible, "EnvCell visible cells");
 
         if (cell.HasStaticObjs)
         {
@@ -145,7 +145,7 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
 
     private void CheckWritable()
     {
-        int surfaces = Surfaces?.Count ?? 0, portals = Portals?.Count ?? 0, visible = VisibleCells?.Count ?? 0, statics = StaticObjects?.Count ?? 0;
+        int surfaces = Surfaces?.Length ?? 0, portals = Portals?.Length ?? 0, visible = VisibleCells?.Length ?? 0, statics = StaticObjects?.Count ?? 0;
         if (surfaces > byte.MaxValue)
             throw new ArgumentException($"EnvCell 0x{Id:X8}: {surfaces} surfaces, the u8 count holds at most 255");
         if (portals > byte.MaxValue)
