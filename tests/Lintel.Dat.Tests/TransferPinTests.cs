@@ -232,4 +232,43 @@ public class TransferPinTests
         Assert.Contains("Setup cylspheres: count 2 needs at least 40 bytes but only 39 remain", ex.Expected);
         Assert.Equal(0, ex.PayloadOffset);
     }
+
+    /// <summary>
+    /// The records read as one copy of their run (their fields lie in memory as in the file) read exactly as their own
+    /// transfer reads them one by one, from random bytes (seeded, printed on failure): a field moved or retyped fails.
+    /// </summary>
+    [Theory]
+    [InlineData(1)]
+    [InlineData(2)]
+    [InlineData(3)]
+    public void ARunReadAsOneCopyIsItsRecordsReadOneByOne(int seed)
+    {
+        var rng = new Random(seed);
+        var bytes = new byte[8 * 40];
+        rng.NextBytes(bytes);
+        int count = rng.Next(1, 40);
+        Assert.Equal(OneByOne<CellPortal>(bytes, count), Blitted<CellPortal>(bytes, count, CellPortal.Size));
+        Assert.Equal(OneByOne<BspPortalRef>(bytes, count), Blitted<BspPortalRef>(bytes, count, 4));
+        Assert.Empty(Blitted<CellPortal>(bytes, 0, CellPortal.Size));
+        // A run longer than the bytes is refused, as record by record.
+        Assert.Throws<DatFormatException>(() => Blitted<CellPortal>(bytes.AsSpan(0, 8 * count - 1).ToArray(), count, CellPortal.Size));
+    }
+
+    private static T[] Blitted<T>(byte[] bytes, int count, int size)
+        where T : unmanaged, IDatTransferable<T>
+    {
+        var t = DatTransfer.Reading(new DatReader(bytes));
+        var run = t.BlittedArrayOf<T>(null, count, size, "test run");
+        Assert.Equal(size * count, t.Reader.Position);
+        return run;
+    }
+
+    private static T[] OneByOne<T>(byte[] bytes, int count)
+        where T : IDatTransferable<T>
+    {
+        var t = DatTransfer.Reading(new DatReader(bytes));
+        var run = new T[count];
+        for (int i = 0; i < count; i++) run[i] = T.Transfer(ref t, default);
+        return run;
+    }
 }

@@ -263,6 +263,25 @@ internal ref struct DatTransfer
         return array!;
     }
 
+    /// <summary>
+    /// <paramref name="count"/> records of <paramref name="size"/> bytes whose fields lie in memory as in the file (in
+    /// file order, little-endian, no padding): on a little-endian host read as one copy of the run; otherwise, and when
+    /// writing, record by record through their transfer. A test holds each such record's two readings equal.
+    /// </summary>
+    public T[] BlittedArrayOf<T>(T[]? array, int count, int size, string what)
+        where T : unmanaged, IDatTransferable<T>
+    {
+        if (_writer is null && BitConverter.IsLittleEndian && Unsafe.SizeOf<T>() == size)
+        {
+            count = _reader.CheckCount(count, size, what);
+            if (count == 0) return [];
+            var read = GC.AllocateUninitializedArray<T>(count);
+            _reader.ReadBytes(size * count, what).CopyTo(MemoryMarshal.AsBytes(read.AsSpan()));
+            return read;
+        }
+        return ArrayOf(array, count);
+    }
+
     /// <summary>u16 values as an array, read in one bounds-checked block.</summary>
     public ushort[] U16Array(ushort[]? array, int count, string what)
     {

@@ -1,3 +1,4 @@
+using System.Runtime.InteropServices;
 using System.Text.Json.Serialization;
 using Lintel.Dat.IO;
 
@@ -6,8 +7,10 @@ namespace Lintel.Dat.Records;
 /// <summary>
 /// One portal of an <see cref="EnvCell"/> (8 bytes): u16 flags, u16 polygon id, u16 other cell, u16 other portal.
 /// A read-only value (a cell's portals are one array, not an object each): to change a portal in a cell's list,
-/// replace it (<c>cell.Portals[i] = cell.Portals[i] with { OtherPortalId = 2 }</c>).
+/// replace it (<c>cell.Portals[i] = cell.Portals[i] with { OtherPortalId = 2 }</c>). Its four fields lie in memory
+/// as in the file (sequential, in file order), so a cell's portals read as one copy.
 /// </summary>
+[StructLayout(LayoutKind.Sequential)]
 public readonly record struct CellPortal : IDatTransferable<CellPortal>
 {
     /// <summary>Serialised size.</summary>

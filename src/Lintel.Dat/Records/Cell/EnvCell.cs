@@ -130,7 +130,7 @@ public sealed class EnvCell : IDatRecord<EnvCell>, IDatTransferable<EnvCell>
         cell.EnvironmentId = t.U16(cell.EnvironmentId, "EnvCell environment id");
         cell.CellStructure = t.U16(cell.CellStructure, "EnvCell cell structure");
         cell.Position = t.Frame(cell.Position, "EnvCell position");
-        cell.Portals = t.ArrayOf(cell.Portals, t.CheckCount(numPortals, CellPortal.Size, "EnvCell portals"));
+        cell.Portals = t.BlittedArrayOf(cell.Portals, numPortals, CellPortal.Size, "EnvCell portals");
         cell.VisibleCells = t.U16Array(cell.VisibleCells, numVisible, "EnvCell visible cells");
 
         if (cell.HasStaticObjs)

@@ -165,7 +165,7 @@ public sealed class BspNode
                 int numPolys = t.Count32(node.PolygonIds?.Length ?? 0, 2, "BSP portal polygon count");
                 int numPortals = t.Count32(node.Portals?.Length ?? 0, 4, "BSP portal ref count");
                 node.PolygonIds = t.U16Array(node.PolygonIds, numPolys, "BSP portal polygon ids");
-                node.Portals = t.ArrayOf(node.Portals, t.CheckCount(numPortals, 4, "BSP portal refs"));
+                node.Portals = t.BlittedArrayOf(node.Portals, numPortals, 4, "BSP portal refs");
             }
             return node;
         }
