@@ -66,7 +66,7 @@ internal static class Evaluators
     /// <summary>Polygon ids referenced anywhere below a node (leaves for physics; node lists for drawing).</summary>
     public static HashSet<ushort> SubtreePolygons(BspNode node) => [.. Nodes(node).SelectMany(n => n.PolygonIds)];
 
-    public static Vector3[] Vertices(VertexArray va, Polygon p) => [.. p.VertexIds.Select(id => va.Find(id)!.Position)];
+    public static Vector3[] Vertices(VertexArray va, Polygon p) => [.. p.VertexIds.Select(id => va.Find(id)!.Value.Position)];
 
     public static Vector3 Normal(Vector3[] v)
     {

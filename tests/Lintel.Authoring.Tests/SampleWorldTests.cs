@@ -605,7 +605,7 @@ public sealed class SampleWorldTests : IClassFixture<SampleWorldFixture>
 
     private static Vector3 Normal(CellStruct cs, Polygon poly)
     {
-        var v = poly.VertexIds.Select(i => cs.Vertices.Find(i)!.Position).ToArray();
+        var v = poly.VertexIds.Select(i => cs.Vertices.Find(i)!.Value.Position).ToArray();
         return Vector3.Normalize(Vector3.Cross(v[1] - v[0], v[2] - v[0]));
     }
 

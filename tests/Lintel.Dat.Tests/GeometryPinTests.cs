@@ -209,7 +209,7 @@ public class GeometryPinTests
         Assert.Same(polys[0], polys.FindById(2));
         Assert.Null(polys.FindById(3));
         List<SWVertex> verts = [new() { Id = 2 }, new() { Id = 0 }];
-        Assert.Same(verts[0], verts.FindById(2));
+        Assert.Equal((ushort)2, verts.FindById(2)?.Id);
         Assert.Null(verts.FindById(3));
         List<CellStruct> cells = [new() { Id = 2 }, new() { Id = 0 }];
         Assert.Same(cells[0], cells.FindById(2));

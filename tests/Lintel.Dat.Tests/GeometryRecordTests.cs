@@ -253,7 +253,7 @@ public class GeometryRecordTests
         Assert.Equal(1, va.VertexType);
         Assert.Equal([5, 3], va.Vertices.Select(v => v.Id));
         Assert.Equal(new Vector2(0.25f, 0.75f), va.Vertices[0].UVs[0]);
-        Assert.Equal(new Vector3(-1, -2, -3), va.Find(3)!.Position);
+        Assert.Equal(new Vector3(-1, -2, -3), va.Find(3)!.Value.Position);
         Assert.Null(va.Find(4));
         Assert.Equal(HexOf(bytes), Written(va.Write));
     }
@@ -905,7 +905,7 @@ public class GeometryRecordTests
         Assert.Same(polys[0], polys.FindById(4));
         Assert.Null(polys.FindById(2));
         List<SWVertex> verts = [new() { Id = 0 }, new() { Id = 9 }];
-        Assert.Same(verts[1], verts.FindById(9));
+        Assert.Equal((ushort)9, verts.FindById(9)?.Id);
         Assert.Null(verts.FindById(1));
     }
 }

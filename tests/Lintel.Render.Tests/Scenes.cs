@@ -88,7 +88,7 @@ internal static class Scenes
     public static World.Cells.EnvCell Room(CellStruct room, Vector3 origin, CellId? id = null, IReadOnlyList<StaticObject>? statics = null)
     {
         var door = room.FindPolygon(100)!;
-        var doorVertices = door.VertexIds.Select(v => room.Vertices.Find(v)!.Position).ToArray();
+        var doorVertices = door.VertexIds.Select(v => room.Vertices.Find(v)!.Value.Position).ToArray();
         var structure = new CellStructure(0x0D000001, 0, CellBsp.FromDat(new BspNode()), PhysicsBsp.FromDat(new BspNode(), [], new VertexArray()),
             [new PortalPolygon(100, doorVertices)], room);
         return new World.Cells.EnvCell(id ?? RoomId, new AFrame(origin, Quaternion.Identity), [], seenOutside: true, structure,

@@ -24,7 +24,7 @@ internal static class LandblockRays
             var list = new List<PolygonRays.Face>();
             foreach (var poly in cs.Polygons)
             {
-                var v = poly.VertexIds.Select(id => cell.Frame.LocalToGlobal(cs.Vertices.Find(id)!.Position)).ToArray();
+                var v = poly.VertexIds.Select(id => cell.Frame.LocalToGlobal(cs.Vertices.Find(id)!.Value.Position)).ToArray();
                 list.Add(new PolygonRays.Face(v, portalBehind.TryGetValue(poly.Id, out var behind) ? behind : PolygonRays.Wall));
             }
             faces.Add(list);

@@ -213,7 +213,7 @@ internal sealed class SoupBuilding
             for (int i = 0; i < _cells[c].Portals.Count; i++)
             {
                 var poly = cs.FindPolygon(built[c].Cell.Portals[i].PolygonId)!;
-                var global = poly.VertexIds.Select(id => frame.LocalToGlobal(cs.Vertices.Find(id)!.Position)).Reverse().ToArray(); // towards the neighbour
+                var global = poly.VertexIds.Select(id => frame.LocalToGlobal(cs.Vertices.Find(id)!.Value.Position)).Reverse().ToArray(); // towards the neighbour
                 var o = _cells[c].Portals[i];
                 var other = o.A == _cells[c] ? o.B : o.A;
                 portals.Add(other == null ? new PvsPortal(global, -1) : new PvsPortal(global, other.Index, other.Portals.IndexOf(o)));

@@ -33,8 +33,9 @@ internal static class MemoryEstimate
 
     public static long Of(VertexArray vertices)
     {
-        long bytes = Object + 16 + List(vertices.Vertices.Count, Reference);
-        foreach (var v in vertices.Vertices) bytes += 56 + Runs(v.UVs.Length, 8);
+        // The vertices are values in the list's array (id, position, normal and the UV array's reference: 40 bytes).
+        long bytes = Object + 16 + List(vertices.Vertices.Count, 40);
+        foreach (var v in vertices.Vertices) bytes += Runs(v.UVs.Length, 8);
         return bytes;
     }
 
