@@ -257,6 +257,9 @@ public class TransferPinTests
     private static T[] Blitted<T>(byte[] bytes, int count, int size)
         where T : unmanaged, IDatTransferable<T>
     {
+        // Else the reader falls back to record by record, and the comparison would hold the fallback against itself.
+        Assert.Equal(size, System.Runtime.CompilerServices.Unsafe.SizeOf<T>());
+        Assert.True(BitConverter.IsLittleEndian, "a big-endian host reads these runs record by record");
         var t = DatTransfer.Reading(new DatReader(bytes));
         var run = t.BlittedArrayOf<T>(null, count, size, "test run");
         Assert.Equal(size * count, t.Reader.Position);

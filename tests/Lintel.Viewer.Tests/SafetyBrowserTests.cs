@@ -158,10 +158,16 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
     [BrowserFact]
     public async Task EveryTapOfSpaceJumpsAndAHeldSpaceChargesAHigherJump()
     {
-        await using var page = await ViewerPage.OpenAsync(_browser.Browser, _server.Url, "place=street.middle&yaw=0&pitch=0&hud=1");
+        // Every text the page sends, kept: each release must say how long the page saw the key held.
+        await using var page = await ViewerPage.OpenAsync(_browser.Browser, _server.Url, "place=street.middle&yaw=0&pitch=0&hud=1", p => p.AddInitScriptAsync("""
+            (() => { const send = WebSocket.prototype.send; window.sent = [];
+                     WebSocket.prototype.send = function (d) { if (typeof d === 'string') window.sent.push(JSON.parse(d)); return send.call(this, d); }; })()
+            """));
         int self = await page.EvalAsync<int>("() => window.lintel.self");
         var session = _server.Server.SocketSessions.Single(s => s.Id == self);
         await page.WaitAsync("() => window.lintel.frame.onWalkable");
+        // The hold the page sent with its last release of the jump key.
+        const string lastHeld = "() => { const r = window.sent.filter(m => m.type === 'input' && m.jumpHeld !== undefined); return r.length ? r[r.length - 1].jumpHeld : -1; }";
         // Every frame the page decodes goes through this setter: keep its height and ground flag.
         await page.EvalAsync<bool>("""
             () => {
@@ -184,6 +190,8 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
             // page to take the down before it sends the up, which a page busy drawing holds back for a second).
             await page.EvalAsync<bool>("() => { for (const type of ['keydown', 'keyup']) dispatchEvent(new KeyboardEvent(type, { code: 'Space', key: ' ' })); return true; }");
             await UntilJumps(session, before + i + 1);
+            float held = await page.EvalAsync<float>(lastHeld);
+            Assert.True(held is >= 0 and < 0.05f, $"tap {i}: the page sent a hold of {held} s");
             await page.WaitAsync(landed, 10_000);
             lowPeak = MathF.Max(lowPeak, await page.EvalAsync<float>(rise));
         }
@@ -199,6 +207,8 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
         await Shot(page.Page, "jump-charging");
         await page.KeyUpAsync("Space");
         await UntilJumps(session, before + 13);
+        float heldLong = await page.EvalAsync<float>(lastHeld);
+        Assert.True(heldLong >= 0.9f, $"the held jump: the page sent a hold of {heldLong} s");
         await page.WaitAsync(landed, 10_000);
         float high = await page.EvalAsync<float>(rise);
         Assert.True(high > lowPeak + 0.5f, $"a charged jump rose {high:F2} m, a tap {lowPeak:F2} m");

@@ -266,14 +266,15 @@ internal ref struct DatTransfer
     /// <summary>
     /// <paramref name="count"/> records of <paramref name="size"/> bytes whose fields lie in memory as in the file (in
     /// file order, little-endian, no padding): on a little-endian host read as one copy of the run; otherwise, and when
-    /// writing, record by record through their transfer. A test holds each such record's two readings equal.
+    /// writing, record by record through their transfer. The count is checked against the bytes left first either way,
+    /// so a short run fails with the same error on every host. A test holds each such record's two readings equal.
     /// </summary>
     public T[] BlittedArrayOf<T>(T[]? array, int count, int size, string what)
         where T : unmanaged, IDatTransferable<T>
     {
+        if (_writer is null) count = _reader.CheckCount(count, size, what);
         if (_writer is null && BitConverter.IsLittleEndian && Unsafe.SizeOf<T>() == size)
         {
-            count = _reader.CheckCount(count, size, what);
             if (count == 0) return [];
             var read = GC.AllocateUninitializedArray<T>(count);
             _reader.ReadBytes(size * count, what).CopyTo(MemoryMarshal.AsBytes(read.AsSpan()));

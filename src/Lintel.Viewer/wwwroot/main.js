@@ -143,7 +143,7 @@ async function start() {
     const fwd = (keys.has('KeyW') ? 1 : 0) - (keys.has('KeyS') ? 1 : 0);
     const strafe = (keys.has('KeyD') ? 1 : 0) - (keys.has('KeyA') ? 1 : 0);
     const m = { type: 'input', forward: fwd, strafe, yaw: round(look.yaw), pitch: round(look.pitch), walk: keys.has('ShiftLeft') || keys.has('ShiftRight'), jump: keys.has('Space') };
-    if (jumpHeldMs !== undefined) m.jumpHeld = Math.max(0, Math.round(jumpHeldMs)) / 1000;
+    if (jumpHeldMs !== undefined) m.jumpHeld = Math.min(3600, Math.max(0, Math.round(jumpHeldMs) / 1000)); // the server's range
     const text = JSON.stringify(m);
     // Send on every change, and twice a second anyway (a message sent before the socket opened is not lost).
     if ((now || text !== lastInput || performance.now() - lastSent > 500) && ws.readyState === WebSocket.OPEN) {
