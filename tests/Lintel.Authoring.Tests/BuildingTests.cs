@@ -52,7 +52,7 @@ public class BuildingTests
         Assert.All(ports, n => Assert.True(n.PositiveChild != null && n.NegativeChild != null));
         for (int k = 0; k < 2; k++)
         {
-            var poly = Shell.FindPolygon(refs[k].PolygonId)!;
+            var poly = Shell.FindPolygon(refs[k].PolygonId)!.Value;
             var v = Evaluators.Vertices(Shell.Vertices, poly);
             var exit = ExitInStructureSpace(k == 0 ? "vestibule" : "main", k);
             var n = Evaluators.Normal(exit);

@@ -57,7 +57,7 @@ public class CellSoupTests
         Assert.Equal(7u, cs.Id);
         Assert.Equal(2, cs.PortalPolygonIds.Length);
         Assert.Equal(cs.PortalPolygonIds, cell.Portals.Select(p => p.PolygonId));
-        Assert.Equal(7, cs.FindPolygon(cs.PortalPolygonIds[0])!.VertexIds.Length); // the heptagon survives as one polygon
+        Assert.Equal(7, cs.FindPolygon(cs.PortalPolygonIds[0])!.Value.VertexIds.Length); // the heptagon survives as one polygon
         Assert.Equal(7, cs.PhysicsPolygons.Count); // six walls and the pane, kept as given
         Assert.Equal([CellDatIds.OutsideCell, (ushort)0x0151], cell.Portals.Select(p => p.OtherCellId));
         Assert.True(cell.Portals[0].PortalSide && !cell.Portals[1].PortalSide);

@@ -83,7 +83,7 @@ internal static class Evaluators
     public static Vector3[] PortalPolygon(BuiltStructure s, EnvCell cell, int i)
     {
         var cs = s.CellStructOf(cell);
-        return [.. Vertices(cs.Vertices, cs.FindPolygon(cell.Portals[i].PolygonId)!).Select(v => ToLandblock(cell, v))];
+        return [.. Vertices(cs.Vertices, cs.FindPolygon(cell.Portals[i].PolygonId)!.Value).Select(v => ToLandblock(cell, v))];
     }
 
     /// <summary>Whether a point on a convex polygon's plane lies inside it, at least <paramref name="margin"/> from every edge.</summary>

@@ -25,7 +25,7 @@ public class RoomGeometryTests
                 }
                 foreach (var id in cs.PortalPolygonIds)
                 {
-                    var portal = cs.FindPolygon(id)!;
+                    var portal = cs.FindPolygon(id)!.Value;
                     Assert.Equal(1, portal.SidesType);
                     var v = Evaluators.Vertices(cs.Vertices, portal);
                     var mid = v.Aggregate(Vector3.Add) / v.Length;
@@ -91,8 +91,8 @@ public class RoomGeometryTests
         var cs = s.CellStructOf(main);
         int window = Array.FindIndex(main.Portals, p => p.ExitsToOutside);
         int door = Array.FindIndex(main.Portals, p => p.OtherCellId == (ushort)s.CellId("vestibule"));
-        Assert.True(Crosses(cs, cs.FindPolygon(cs.PortalPolygonIds[window])!), "the window has no pane");
-        Assert.False(Crosses(cs, cs.FindPolygon(cs.PortalPolygonIds[door])!), "the door is blocked");
+        Assert.True(Crosses(cs, cs.FindPolygon(cs.PortalPolygonIds[window])!.Value), "the window has no pane");
+        Assert.False(Crosses(cs, cs.FindPolygon(cs.PortalPolygonIds[door])!.Value), "the door is blocked");
     }
 
     private static bool Crosses(CellStruct cs, Polygon portal)

@@ -206,7 +206,7 @@ public class GeometryPinTests
     {
         // The id equals the list's length, so it is no position; the element holding it is found by the scan.
         List<Polygon> polys = [new() { Id = 2 }, new() { Id = 0 }];
-        Assert.Same(polys[0], polys.FindById(2));
+        Assert.Equal((ushort)2, polys.FindById(2)?.Id);
         Assert.Null(polys.FindById(3));
         List<SWVertex> verts = [new() { Id = 2 }, new() { Id = 0 }];
         Assert.Equal((ushort)2, verts.FindById(2)?.Id);

@@ -694,7 +694,7 @@ public class GeometryRecordTests
         var c7 = env.FindCellStruct(7)!;
         Assert.Equal(3, c7.Vertices.Vertices.Count);
         Assert.Equal([1], c7.PortalPolygonIds);
-        Assert.Equal(4, c7.FindPolygon(1)!.VertexIds.Length);
+        Assert.Equal(4, c7.FindPolygon(1)!.Value.VertexIds.Length);
         Assert.Equal(BspTag.PORT, c7.CellBsp.Tag);
         Assert.Equal(BspTag.BpnN, c7.CellBsp.NegativeChild!.Tag);
         Assert.Equal(BspTag.PORT, c7.PhysicsBsp.Tag);
@@ -703,7 +703,7 @@ public class GeometryRecordTests
         Assert.Equal([new BspPortalRef(1, 0)], c7.DrawingBsp!.Portals);
         var c9 = env.FindCellStruct(9)!;
         Assert.Null(c9.DrawingBsp);
-        Assert.Equal(3, c9.FindPhysicsPolygon(3)!.Id);
+        Assert.Equal(3, c9.FindPhysicsPolygon(3)!.Value.Id);
         Assert.Null(env.FindCellStruct(8));
     }
 
@@ -808,7 +808,7 @@ public class GeometryRecordTests
         Assert.Single(g.PhysicsPolygons);
         Assert.Equal(BspTag.PORT, g.PhysicsBsp!.Tag);
         Assert.Equal(new Vector3(0.5f, 0.25f, 2), g.SortCenter);
-        Assert.Equal(5, g.FindPolygon(5)!.Id);
+        Assert.Equal(5, g.FindPolygon(5)!.Value.Id);
         Assert.Equal([new BspPortalRef(5, 0)], g.DrawingBsp!.PositiveChild!.Portals);
         Assert.Equal(0x11000042u, g.DidDegrade);
     }
@@ -900,9 +900,9 @@ public class GeometryRecordTests
     public void Lookup_by_id_works_when_ids_are_not_positions()
     {
         List<Polygon> polys = [new() { Id = 4 }, new() { Id = 0 }, new() { Id = 1 }];
-        Assert.Same(polys[1], polys.FindById(0));
-        Assert.Same(polys[2], polys.FindById(1));
-        Assert.Same(polys[0], polys.FindById(4));
+        Assert.Equal((ushort)0, polys.FindById(0)?.Id);
+        Assert.Equal((ushort)1, polys.FindById(1)?.Id);
+        Assert.Equal((ushort)4, polys.FindById(4)?.Id);
         Assert.Null(polys.FindById(2));
         List<SWVertex> verts = [new() { Id = 0 }, new() { Id = 9 }];
         Assert.Equal((ushort)9, verts.FindById(9)?.Id);

@@ -161,11 +161,13 @@ internal sealed class RecordGenerator
                 if (Chance(75)) c.DrawingBsp = Bsp(BspTreeKind.Drawing, 1);
                 else (c.DrawingBsp, c.DrawingBspFlag) = (null, 0);
                 break;
-            case Polygon p:
-                if (Chance(50)) p.SidesType = Polygon.SidesClockwise;
-                if (Chance(25)) p.Stippling = (byte)(p.Stippling & ~(Polygon.StipplingNoPos | Polygon.StipplingNoNeg));
-                p.PosUVIndices = p.HasPosUVIndices ? UVs(p.VertexIds.Length) : [];
-                p.NegUVIndices = p.HasNegUVIndices ? UVs(p.VertexIds.Length) : [];
+            case Polygon:
+                // A value: fix the boxed one in place (a pattern variable would be a copy).
+                ref var poly = ref System.Runtime.CompilerServices.Unsafe.Unbox<Polygon>(o);
+                if (Chance(50)) poly.SidesType = Polygon.SidesClockwise;
+                if (Chance(25)) poly.Stippling = (byte)(poly.Stippling & ~(Polygon.StipplingNoPos | Polygon.StipplingNoNeg));
+                poly.PosUVIndices = poly.HasPosUVIndices ? UVs(poly.VertexIds.Length) : [];
+                poly.NegUVIndices = poly.HasNegUVIndices ? UVs(poly.VertexIds.Length) : [];
                 break;
             case Setup s:
                 s.Flags = (SetupFlags)((uint)s.Flags & ~3u) | (Chance(75) ? SetupFlags.HasParent : 0) | (Chance(75) ? SetupFlags.HasDefaultScale : 0);

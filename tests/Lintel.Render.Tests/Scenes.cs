@@ -87,7 +87,7 @@ internal static class Scenes
     /// <summary>The EnvCell of <see cref="BoxRoom"/> placed at <paramref name="origin"/> (landblock frame), its door an exit.</summary>
     public static World.Cells.EnvCell Room(CellStruct room, Vector3 origin, CellId? id = null, IReadOnlyList<StaticObject>? statics = null)
     {
-        var door = room.FindPolygon(100)!;
+        var door = room.FindPolygon(100)!.Value;
         var doorVertices = door.VertexIds.Select(v => room.Vertices.Find(v)!.Value.Position).ToArray();
         var structure = new CellStructure(0x0D000001, 0, CellBsp.FromDat(new BspNode()), PhysicsBsp.FromDat(new BspNode(), [], new VertexArray()),
             [new PortalPolygon(100, doorVertices)], room);

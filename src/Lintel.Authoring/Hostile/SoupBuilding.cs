@@ -212,7 +212,7 @@ internal sealed class SoupBuilding
             var portals = new List<PvsPortal>();
             for (int i = 0; i < _cells[c].Portals.Count; i++)
             {
-                var poly = cs.FindPolygon(built[c].Cell.Portals[i].PolygonId)!;
+                var poly = cs.FindPolygon(built[c].Cell.Portals[i].PolygonId)!.Value;
                 var global = poly.VertexIds.Select(id => frame.LocalToGlobal(cs.Vertices.Find(id)!.Value.Position)).Reverse().ToArray(); // towards the neighbour
                 var o = _cells[c].Portals[i];
                 var other = o.A == _cells[c] ? o.B : o.A;

@@ -589,8 +589,7 @@ public static class WorldChecker
         private Vector3? Normal(DatEnvCell c, ushort polygonId)
         {
             var cs = Environment(c.EnvironmentFullId)?.FindCellStruct(c.CellStructure);
-            var poly = cs?.FindPolygon(polygonId);
-            if (cs == null || poly == null || poly.VertexIds.Length < 3) return null;
+            if (cs?.FindPolygon(polygonId) is not { } poly || poly.VertexIds.Length < 3) return null;
             var v = new Vector3[poly.VertexIds.Length];
             for (int i = 0; i < v.Length; i++)
             {

@@ -41,9 +41,10 @@ internal static class MemoryEstimate
 
     public static long Of(List<Polygon> polygons)
     {
-        long bytes = List(polygons.Count, Reference);
+        // The polygons are values in the list's array (three array references and the header's fields: 40 bytes).
+        long bytes = List(polygons.Count, 40);
         foreach (var p in polygons)
-            bytes += 56 + Runs(p.VertexIds.Length, 2) + Runs(p.PosUVIndices.Length, 1) + Runs(p.NegUVIndices.Length, 1);
+            bytes += Runs(p.VertexIds.Length, 2) + Runs(p.PosUVIndices.Length, 1) + Runs(p.NegUVIndices.Length, 1);
         return bytes;
     }
 

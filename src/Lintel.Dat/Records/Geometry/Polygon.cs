@@ -9,23 +9,15 @@ namespace Lintel.Dat.Records;
 /// numVertices × u8 positive UV indices unless stippling has <see cref="StipplingNoPos"/>, then numVertices × u8
 /// negative UV indices only if sidesType is <see cref="SidesClockwise"/> and stippling lacks
 /// <see cref="StipplingNoNeg"/>. Inside a polygon list each polygon is preceded by its u16 <see cref="Id"/>.
-/// The plane is not stored; compute it from the vertices.
+/// The plane is not stored; compute it from the vertices. A value (a polygon list is one array of them, not an object
+/// each): to change a polygon in a list, replace it (<c>polygons[i] = polygons[i] with { PosSurface = 2 }</c>).
 /// </summary>
-public sealed class Polygon : IDatTransferable<Polygon>
+public struct Polygon : IDatTransferable<Polygon>
 {
     /// <summary>A polygon with no vertices.</summary>
     public Polygon()
     {
-        VertexIds = [];
-        PosUVIndices = [];
-        NegUVIndices = [];
     }
-
-#pragma warning disable CS8618 // the reading constructor: the transfer assigns every list before the record is returned
-    private Polygon(Unread _)
-    {
-    }
-#pragma warning restore CS8618
 
     /// <summary>Stippling bit: positive side stippled.</summary>
     public const byte StipplingPositive = 0x01;
@@ -58,38 +50,50 @@ public sealed class Polygon : IDatTransferable<Polygon>
     public const int MinKeyedSize = 2 + MinSize;
 
     /// <summary>The polygon's key in its list (BSP nodes and portals refer to polygons by this id).</summary>
-    public ushort Id { get; set; }
+    public ushort Id { readonly get; set; }
 
     /// <summary>Raw stippling flags (unknown bits such as 0x10 kept).</summary>
-    public byte Stippling { get; set; }
+    public byte Stippling { readonly get; set; }
 
     /// <summary>Raw sides type / cull mode (see the Sides* constants).</summary>
-    public int SidesType { get; set; }
+    public int SidesType { readonly get; set; }
 
     /// <summary>Index into the owner's surface list for the positive side.</summary>
-    public short PosSurface { get; set; }
+    public short PosSurface { readonly get; set; }
 
     /// <summary>Index into the owner's surface list for the negative side.</summary>
-    public short NegSurface { get; set; }
+    public short NegSurface { readonly get; set; }
 
     /// <summary>Vertex ids (keys into the owner's <see cref="VertexArray"/>); stored as i16 on disk, same bits.</summary>
-    public ushort[] VertexIds { get; set; }
+    public ushort[] VertexIds
+    {
+        readonly get => field ?? []; // default(Polygon), an array element never set, has none
+        set;
+    }
 
     /// <summary>Per-corner UV index into that vertex's UV list (positive side); empty when not stored.</summary>
     [JsonConverter(typeof(ByteRunJsonConverter))]
-    public byte[] PosUVIndices { get; set; }
+    public byte[] PosUVIndices
+    {
+        readonly get => field ?? [];
+        set;
+    }
 
     /// <summary>Per-corner UV index (negative side); empty when not stored.</summary>
     [JsonConverter(typeof(ByteRunJsonConverter))]
-    public byte[] NegUVIndices { get; set; }
+    public byte[] NegUVIndices
+    {
+        readonly get => field ?? [];
+        set;
+    }
 
     /// <summary>Whether a positive UV list is stored: stippling bit 0x04 clear.</summary>
     [JsonIgnore]
-    public bool HasPosUVIndices => HasPos(Stippling);
+    public readonly bool HasPosUVIndices => HasPos(Stippling);
 
     /// <summary>Whether a negative UV list is stored: sides type 2 and stippling bit 0x08 clear.</summary>
     [JsonIgnore]
-    public bool HasNegUVIndices => HasNeg(Stippling, SidesType);
+    public readonly bool HasNegUVIndices => HasNeg(Stippling, SidesType);
 
     private static bool HasPos(byte stippling) => (stippling & StipplingNoPos) == 0;
 
@@ -99,13 +103,13 @@ public sealed class Polygon : IDatTransferable<Polygon>
     public static Polygon Read(ref DatReader r)
     {
         var t = DatTransfer.Reading(r);
-        var p = TransferBody(ref t, null);
+        var p = TransferBody(ref t, default);
         r = t.Reader;
         return p;
     }
 
     /// <summary>Writes one polygon (without its u16 key). Throws when the counts or UV lists do not fit the polygon's stippling.</summary>
-    public void Write(DatWriter w)
+    public readonly void Write(DatWriter w)
     {
         var t = DatTransfer.Writing(w);
         TransferBody(ref t, this);
@@ -116,11 +120,10 @@ public sealed class Polygon : IDatTransferable<Polygon>
     /// ids, then one u8 UV index per vertex for the positive side (unless NoPos) and for the negative side (only
     /// when the sides type is clockwise and not NoNeg). No padding.
     /// </summary>
-    private static Polygon TransferBody(ref DatTransfer t, Polygon? value)
+    private static Polygon TransferBody(ref DatTransfer t, Polygon p)
     {
-        var p = value ?? new Polygon(default(Unread));
         if (t.IsWriting) p.CheckWritable();
-        int n = t.U8((byte)(p.VertexIds?.Length ?? 0), "polygon vertex count");
+        int n = t.U8((byte)p.VertexIds.Length, "polygon vertex count");
         p.Stippling = t.U8(p.Stippling, "polygon stippling");
         p.SidesType = t.I32(p.SidesType, "polygon sides type");
         p.PosSurface = t.I16(p.PosSurface, "polygon positive surface");
@@ -134,15 +137,15 @@ public sealed class Polygon : IDatTransferable<Polygon>
     }
 
     /// <summary>A polygon as lists store it: u16 key (<see cref="Id"/>), then the polygon.</summary>
-    static Polygon IDatTransferable<Polygon>.Transfer(ref DatTransfer t, Polygon? value)
+    static Polygon IDatTransferable<Polygon>.Transfer(ref DatTransfer t, Polygon value)
     {
-        ushort id = t.U16(value?.Id ?? 0, "polygon id");
+        ushort id = t.U16(value.Id, "polygon id");
         var p = TransferBody(ref t, value);
         p.Id = id;
         return p;
     }
 
-    private void CheckWritable()
+    private readonly void CheckWritable()
     {
         int n = VertexIds.Length;
         if (n > byte.MaxValue)
@@ -151,7 +154,7 @@ public sealed class Polygon : IDatTransferable<Polygon>
         CheckUVs(NegUVIndices, HasNegUVIndices, "negative");
     }
 
-    private void CheckUVs(byte[] uvs, bool present, string side)
+    private readonly void CheckUVs(byte[] uvs, bool present, string side)
     {
         int want = present ? VertexIds.Length : 0;
         if (uvs.Length != want)
