@@ -192,7 +192,7 @@ public class TransferPinTests
         var t = DatTransfer.Reading(new DatReader(bytes));
         Assert.Equal(u32s, t.U32s(null, u32s.Length, "u32s"));
         Assert.Equal(colors, t.Colors(null, colors.Length, "colours"));
-        Assert.Equal(uvs, t.Vector2s(null, uvs.Length, "UVs"));
+        Assert.Equal(uvs, t.Vector2Array(null, uvs.Length, "UVs"));
         Assert.Equal(points, t.Vector3s(null, points.Length, "points"));
         Assert.Equal(spheres, t.Spheres(null, spheres.Length, "spheres"));
         Assert.Equal(cylinders, t.CylSpheres(null, cylinders.Length, "cylinders"));
@@ -210,7 +210,7 @@ public class TransferPinTests
         var tw = DatTransfer.Writing(back);
         tw.U32s([.. u32s], u32s.Length, "u32s");
         tw.Colors([.. colors], colors.Length, "colours");
-        tw.Vector2s([.. uvs], uvs.Length, "UVs");
+        tw.Vector2Array(uvs, uvs.Length, "UVs");
         tw.Vector3s([.. points], points.Length, "points");
         tw.Spheres([.. spheres], spheres.Length, "spheres");
         tw.CylSpheres([.. cylinders], cylinders.Length, "cylinders");

@@ -18,7 +18,7 @@ public sealed record RoomSurfaces(uint Wall, uint Floor, uint Ceiling, uint Stai
     /// <summary>Placeholder ids 0x08000100–0x08000103 (the world author supplies the Surface records).</summary>
     public static RoomSurfaces Default { get; } = new(0x08000100, 0x08000101, 0x08000102, 0x08000103);
 
-    internal List<ushort> ToEnvCellList()
+    internal ushort[] ToEnvCellSurfaces()
     {
         uint[] all = [Wall, Floor, Ceiling, Stairs];
         foreach (var id in all)

@@ -92,16 +92,16 @@ internal sealed class StructureAssembler
             OtherCellId = p.IsExit ? CellDatIds.OutsideCell : CellPart(p.OtherRoom),
             // An exit names its building portal (0xFFFF outside buildings): the reciprocal of BldPortal.OtherPortalId.
             OtherPortalId = p.IsExit ? (_s.Building is null ? ushort.MaxValue : (ushort)exits.FindIndex(e => e.Portal == p)) : (ushort)p.OtherPortal,
-        }).ToList();
+        }).ToArray();
         return new EnvCell
         {
             Id = CellId(room.Index),
             Flags = seen.SeesOutside ? EnvCellFlags.SeenOutside : EnvCellFlags.None,
-            Surfaces = [.. room.Surfaces.ToEnvCellList()],
+            Surfaces = room.Surfaces.ToEnvCellSurfaces(),
             EnvironmentId = (ushort)_s.EnvironmentId,
             CellStructure = (ushort)cs.Id,
             Position = new Frame(_s.Frame.LocalToGlobal(room.LocalOrigin), _s.Frame.Orientation),
-            Portals = [.. portals],
+            Portals = portals,
             VisibleCells = [.. seen.Visible.Select(CellPart)],
             StaticObjects = [.. room.Statics.Select(st => new Stab(st.ModelId, new Frame(_s.Frame.LocalToGlobal(st.Position), Quaternion.Normalize(_s.Frame.Orientation * st.Orientation))))],
             HasStaticObjs = room.Statics.Count > 0,

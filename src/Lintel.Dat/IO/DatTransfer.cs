@@ -314,14 +314,7 @@ internal ref struct DatTransfer
     /// <summary>(f32, f32) pairs as an array, read in one bounds-checked block.</summary>
     public Vector2[] Vector2Array(Vector2[]? array, int count, string what)
     {
-        if (_writer is null)
-        {
-            count = _reader.CheckCount(count, 8, what);
-            if (count == 0) return [];
-            var read = new Vector2[count];
-            ReadLittleEndian(_reader.ReadBytes(8 * count, what), MemoryMarshal.Cast<Vector2, uint>(read.AsSpan()));
-            return read;
-        }
+        if (_writer is null) return ReadArrayRun32<Vector2>(count, what);
         if (array != null)
         {
             foreach (var v in array)
@@ -362,40 +355,11 @@ internal ref struct DatTransfer
         return list!;
     }
 
-    /// <summary>Bytes as a list, read in one block.</summary>
-    public List<byte> U8s(List<byte>? list, int count, string what)
-    {
-        if (_writer is null)
-        {
-            var bytes = _reader.ReadBytes(count, what);
-            var read = new List<byte>(bytes.Length);
-            CollectionsMarshal.SetCount(read, bytes.Length);
-            bytes.CopyTo(CollectionsMarshal.AsSpan(read));
-            return read;
-        }
-        if (list != null) _writer.WriteBytes(CollectionsMarshal.AsSpan(list));
-        return list!;
-    }
-
     public List<ColorArgb> Colors(List<ColorArgb>? list, int count, string what)
     {
         if (_writer is null) return ReadRun32<ColorArgb>(count, what);
         if (list != null)
             foreach (var v in CollectionsMarshal.AsSpan(list)) _writer.WriteColor(v);
-        return list!;
-    }
-
-    public List<Vector2> Vector2s(List<Vector2>? list, int count, string what)
-    {
-        if (_writer is null) return ReadRun32<Vector2>(count, what);
-        if (list != null)
-        {
-            foreach (var v in CollectionsMarshal.AsSpan(list))
-            {
-                _writer.WriteSingle(v.X);
-                _writer.WriteSingle(v.Y);
-            }
-        }
         return list!;
     }
 
@@ -496,13 +460,27 @@ internal ref struct DatTransfer
     private List<T> ReadRun32<T>(int count, string what)
         where T : unmanaged
     {
-        int size = Unsafe.SizeOf<T>();
-        count = _reader.CheckCount(count, size, what);
+        count = _reader.CheckCount(count, Unsafe.SizeOf<T>(), what);
         var read = new List<T>(count);
         CollectionsMarshal.SetCount(read, count);
-        ReadLittleEndian(_reader.ReadBytes(size * count, what), MemoryMarshal.Cast<T, uint>(CollectionsMarshal.AsSpan(read)));
+        FillRun32(CollectionsMarshal.AsSpan(read), what);
         return read;
     }
+
+    /// <summary>The same run as an array (none allocated when it is empty).</summary>
+    private T[] ReadArrayRun32<T>(int count, string what)
+        where T : unmanaged
+    {
+        count = _reader.CheckCount(count, Unsafe.SizeOf<T>(), what);
+        if (count == 0) return [];
+        var read = new T[count];
+        FillRun32(read.AsSpan(), what);
+        return read;
+    }
+
+    private void FillRun32<T>(Span<T> into, string what)
+        where T : unmanaged =>
+        ReadLittleEndian(_reader.ReadBytes(Unsafe.SizeOf<T>() * into.Length, what), MemoryMarshal.Cast<T, uint>(into));
 
     // Bulk reads: the file is little-endian, so a run of values is one copy, byte-swapped in place on a big-endian host.
     private static void ReadLittleEndian(ReadOnlySpan<byte> s, Span<ushort> into)
