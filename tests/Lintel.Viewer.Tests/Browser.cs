@@ -90,6 +90,9 @@ internal sealed class ViewerPage(IPage page) : IAsyncDisposable
     /// <summary>The canvas as RGBA pixels, with the current frame plan the page drew it from.</summary>
     public async Task<(byte[] Rgba, JsonElement Frame)> CaptureAsync()
     {
+        // The page draws its latest plan in its next animation frame, not when the plan arrives: wait for two of them,
+        // so the canvas shows (at least) the plan read here — on a loaded machine the page may not have drawn it yet.
+        await Page.EvaluateAsync("() => new Promise(done => requestAnimationFrame(() => requestAnimationFrame(() => done(true))))");
         var before = await EvalAsync<JsonElement>("() => JSON.parse(JSON.stringify(window.lintel.frame, (k, v) => v instanceof Float32Array ? Array.from(v) : v))");
         var png = await Page.Locator("#view").ScreenshotAsync();
         var image = ImageResult.FromMemory(png, ColorComponents.RedGreenBlueAlpha);

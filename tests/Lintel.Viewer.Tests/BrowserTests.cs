@@ -190,8 +190,7 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
         await a.LookAsync((yaw + 360) % 360, -10);
         int bId = await b.EvalAsync<int>("() => window.lintel.self");
         await a.WaitAsync($"() => window.lintel.frame.steps.some(s => s.bodies.some(x => x.id === {bId}))");
-        var (rgba, frame) = await a.CaptureAsync();
-        int body = Enumerable.Range(0, ViewerPage.Width * ViewerPage.Height).Count(i => Pixels.IsBody(rgba, i));
+        int body = await UntilPixels(a, Pixels.IsBody, 500); // the stand-in at once, the model when it has arrived
         Assert.True(body > 500, $"A sees B's body ({body} pixels)");
         // B looks back at A and sees it too (its frames carry A's body).
         await b.LookAsync((yaw + 180 + 360) % 360, -10);
