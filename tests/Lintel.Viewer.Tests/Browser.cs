@@ -101,6 +101,22 @@ internal sealed class ViewerPage(IPage page) : IAsyncDisposable
         return (image.Data, before);
     }
 
+    /// <summary>
+    /// Captures until <paramref name="done"/> holds for the pixels (or for about 15 s) and returns the last capture: for
+    /// what a page on a loaded machine may draw a few frames late (a model or texture still on its way), never for what
+    /// it must not draw at all.
+    /// </summary>
+    public async Task<(byte[] Rgba, JsonElement Frame)> CaptureUntilAsync(Func<byte[], bool> done)
+    {
+        var capture = await CaptureAsync();
+        for (int attempt = 1; attempt < 60 && !done(capture.Rgba); attempt++)
+        {
+            await Page.WaitForTimeoutAsync(250);
+            capture = await CaptureAsync();
+        }
+        return capture;
+    }
+
     public Task KeyDownAsync(string key) => Page.Keyboard.DownAsync(key);
 
     public Task KeyUpAsync(string key) => Page.Keyboard.UpAsync(key);

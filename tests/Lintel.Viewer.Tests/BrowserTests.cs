@@ -18,21 +18,12 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
 
     private Task<ViewerPage> Open(string query, Func<Microsoft.Playwright.IPage, Task>? prepare = null) => ViewerPage.OpenAsync(_browser.Browser, _server.Url, query, prepare);
 
-    /// <summary>
-    /// Captures the page until more than <paramref name="least"/> pixels match (or for about 15 s): the count of the last
-    /// capture. For what a page on a loaded machine may draw a few frames late, not for what it must never draw.
-    /// </summary>
+    /// <summary>The number of pixels that match once more than <paramref name="least"/> do (or after about 15 s): see <see cref="ViewerPage.CaptureUntilAsync"/>.</summary>
     private static async Task<int> UntilPixels(ViewerPage page, Func<byte[], int, bool> match, int least)
     {
-        int count = 0;
-        for (int attempt = 0; attempt < 60; attempt++)
-        {
-            var (rgba, _) = await page.CaptureAsync();
-            count = Enumerable.Range(0, ViewerPage.Width * ViewerPage.Height).Count(k => match(rgba, k));
-            if (count > least) break;
-            await page.Page.WaitForTimeoutAsync(250);
-        }
-        return count;
+        int Count(byte[] rgba) => Enumerable.Range(0, ViewerPage.Width * ViewerPage.Height).Count(k => match(rgba, k));
+        var (rgba, _) = await page.CaptureUntilAsync(rgba => Count(rgba) > least);
+        return Count(rgba);
     }
 
     /// <summary>Holds every Surface the page asks for until <paramref name="release"/> completes (a slow link, or a slow server).</summary>

@@ -55,7 +55,15 @@ public class SafetyBrowserTests : IClassFixture<ViewerFixture>, IClassFixture<Br
             await Shot(page, "network-mode-failed");
             throw new InvalidOperationException($"refused: {string.Join("; ", failed)}; page: {await page.EvaluateAsync<string>("() => JSON.stringify({ f: window.lintel?.failure, e: window.lintel?.errors, c: window.lintel?.connected, r: window.lintel?.closeReason })")}");
         }
-        await page.WaitForTimeoutAsync(1500);
+        // The world's data arrives over the same authenticated link; on a loaded machine that may take a while.
+        try
+        {
+            await viewer.WaitAsync("() => window.lintel.drawCalls > 1", 20_000);
+        }
+        catch (TimeoutException)
+        {
+            // The assertion below says what the page drew and what was refused.
+        }
         await Shot(page, "network-mode");
         Assert.True(await page.EvaluateAsync<int>("() => window.lintel.drawCalls") > 1, $"draws {await page.EvaluateAsync<int>("() => window.lintel.drawCalls")}; refused {string.Join("; ", failed)}");
         Assert.Empty(failed); // viewer.css, main.js and its modules, the API and the socket: none was refused

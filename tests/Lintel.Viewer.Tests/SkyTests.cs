@@ -73,8 +73,8 @@ public class SkyTests : IClassFixture<SkyWorldFixture>, IClassFixture<BrowserFix
         {
             string t = time.ToString(System.Globalization.CultureInfo.InvariantCulture);
             await page.EvalAsync<bool>($"() => {{ window.lintel.opts.timeOfDay = {t}; return true; }}");
-            await page.Page.WaitForTimeoutAsync(600); // a few frames at that time, the sun's model loaded
-            var (rgba, _) = await page.CaptureAsync();
+            // The sky's colour at once; the sun when its model has arrived (a loaded machine may take longer than a few frames).
+            var (rgba, _) = await page.CaptureUntilAsync(rgba => !sun || Yellow(rgba) > 500);
             Directory.CreateDirectory(Path.Combine(Path.GetTempPath(), "lintel-viewer-shots"));
             await page.Page.ScreenshotAsync(new PageScreenshotOptions { Path = Path.Combine(Path.GetTempPath(), "lintel-viewer-shots", $"sky-{t}.png") });
             // Between the keyframes at 0 (dawn) and 0.5 (noon), wrapping at midnight: the colour the day is at.
@@ -82,16 +82,23 @@ public class SkyTests : IClassFixture<SkyWorldFixture>, IClassFixture<BrowserFix
             var (from, to) = time < 0.5f ? (SkyWorldFixture.Dawn, SkyWorldFixture.Noon) : (SkyWorldFixture.Noon, SkyWorldFixture.Dawn);
             int Mix(byte a, byte b) => (int)MathF.Round(a + (b - a) * f);
             var expected = (Mix(from.R, to.R), Mix(from.G, to.G), Mix(from.B, to.B));
-            int sky = 0, yellow = 0;
+            int sky = 0, yellow = Yellow(rgba);
             for (int i = 0; i < ViewerPage.Width * ViewerPage.Height; i++)
             {
                 int r = rgba[4 * i], g = rgba[4 * i + 1], b = rgba[4 * i + 2];
                 if (Math.Abs(r - expected.Item1) <= 2 && Math.Abs(g - expected.Item2) <= 2 && Math.Abs(b - expected.Item3) <= 2) sky++;
-                if (r > 240 && g > 210 && b < 20) yellow++;
             }
             Assert.True(sky > ViewerPage.Width * ViewerPage.Height / 4, $"time {t}: {sky} pixels of the sky's colour {expected}");
             if (sun) Assert.True(yellow > 500, $"time {t}: the sun shows ({yellow} pixels)");
             else Assert.Equal(0, yellow);
+        }
+
+        static int Yellow(byte[] rgba)
+        {
+            int n = 0;
+            for (int i = 0; i < ViewerPage.Width * ViewerPage.Height; i++)
+                if (rgba[4 * i] > 240 && rgba[4 * i + 1] > 210 && rgba[4 * i + 2] < 20) n++;
+            return n;
         }
     }
 }
@@ -140,8 +147,10 @@ public class SampleWorldSkyTests : IClassFixture<ViewerFixture>, IClassFixture<B
         {
             string t = key.Begin.ToString(System.Globalization.CultureInfo.InvariantCulture);
             await page.EvalAsync<bool>($"() => {{ window.lintel.opts.timeOfDay = {t}; return true; }}");
-            await page.Page.WaitForTimeoutAsync(600); // a few frames at that time, the sky objects' models loaded
-            var (rgba, _) = await page.CaptureAsync();
+            // The keyframe's colour at once; each sky object that is up when its model has arrived (a loaded machine may
+            // take longer than a few frames).
+            bool Up(SkyObject o) => o.BeginTime < o.EndTime ? key.Begin > o.BeginTime && key.Begin < o.EndTime : key.Begin > o.BeginTime || key.Begin < o.EndTime;
+            var (rgba, _) = await page.CaptureUntilAsync(rgba => day.SkyObjects.All(o => !Up(o) || Count(rgba, surfaceColours[o.DefaultGfxObjId]) > 100));
             Directory.CreateDirectory(Path.Combine(Path.GetTempPath(), "lintel-viewer-shots"));
             await page.Page.ScreenshotAsync(new PageScreenshotOptions { Path = Path.Combine(Path.GetTempPath(), "lintel-viewer-shots", $"sample-sky-{t}.png") });
             var c = key.WorldFogColor;
@@ -151,7 +160,7 @@ public class SampleWorldSkyTests : IClassFixture<ViewerFixture>, IClassFixture<B
             for (int k = 0; k < day.SkyObjects.Count; k++)
             {
                 var o = day.SkyObjects[k];
-                bool up = o.BeginTime < o.EndTime ? key.Begin > o.BeginTime && key.Begin < o.EndTime : key.Begin > o.BeginTime || key.Begin < o.EndTime;
+                bool up = Up(o);
                 int shown = Count(rgba, surfaceColours[o.DefaultGfxObjId]);
                 if (up) Assert.True(shown > 100, $"time {t}: sky object {k} is up but shows in {shown} pixels");
                 else if (key.Begin != o.BeginTime && key.Begin != o.EndTime) Assert.Equal(0, shown);
