@@ -75,6 +75,7 @@ internal static class ColdStart
             Setting("QuickJit", "System.Runtime.TieredCompilation.QuickJit", "TC_QuickJit"),
             Setting("QuickJitForLoops", "System.Runtime.TieredCompilation.QuickJitForLoops", "TC_QuickJitForLoops"),
             Setting("TieredPGO", "System.Runtime.TieredPGO", "TieredPGO"),
+            Setting("CallCountingDelayMs", "System.Runtime.TieredCompilation.CallCountingDelayMs", "TC_CallCountingDelayMs"),
             Setting("ReadyToRun", "System.Runtime.ReadyToRun", "ReadyToRun"),
             System.Runtime.InteropServices.RuntimeInformation.FrameworkDescription);
     }

@@ -34,6 +34,10 @@ public class ColdStartCliTests(BuiltWorld w) : IClassFixture<BuiltWorld>
         Assert.True(steady > 0);
         Assert.Equal(walk / steady, r.GetProperty("ratio").GetDouble(), 0.01);
         Assert.Contains("TieredPGO=", r.GetProperty("jit").GetString());
+        // The tool's runtimeconfig shortens the wait before the runtime counts calls for optimised recompiles (the
+        // project file says why): a build without it, or a variable that overrides it, shows here.
+        if (Environment.GetEnvironmentVariable("DOTNET_TC_CallCountingDelayMs") == null)
+            Assert.Contains("CallCountingDelayMs=10", r.GetProperty("jit").GetString());
     }
 
     [Fact]
