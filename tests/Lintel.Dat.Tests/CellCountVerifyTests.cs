@@ -59,3 +59,42 @@ public class CellCountVerifyTests
         Assert.Contains("beyond the 1 its landblock info 0xA9B4FFFE lists (with 1 more)", report.Warnings[1].Message);
     }
 }
+
+/// <summary>
+/// A verify reads every directory node once and keeps none of them (on a retail-size cell dat they were tens of
+/// megabytes held for the file's life); lookups afterwards read the nodes they need and find every entry.
+/// </summary>
+public class VerifyMemoryTests
+{
+    [Fact]
+    public void AVerifyKeepsNoDirectoryNodeAndLookupsStillFindEveryEntry()
+    {
+        using var dir = new TempDir();
+        var path = dir.File("client_cell_1.dat");
+        var ids = new List<uint>();
+        using (var editor = DatEditor.Create(path, DatKind.Cell, 256))
+        {
+            editor.FixedDate = 1_700_000_000;
+            for (uint block = 0; block < 8; block++)
+            {
+                editor.Put(new LandBlockInfo { Id = block << 16 | 0xFFFE, NumCells = 60 });
+                ids.Add(block << 16 | 0xFFFE);
+                for (ushort part = 0x0100; part < 0x0100 + 60; part++)
+                {
+                    editor.Put(new EnvCell { Id = block << 16 | part, EnvironmentId = 0x0101 });
+                    ids.Add(block << 16 | part);
+                }
+            }
+            editor.Commit();
+        }
+        using var dat = DatFile.Open(path);
+        var report = DatVerifier.Verify(dat);
+        Assert.True(report.IsClean, string.Join("\n", report.Problems));
+        Assert.Equal(ids.Count, report.Entries);
+        Assert.True(report.Entries > 2 * 61, "the directory has several nodes");
+        Assert.Equal(0, dat.CachedNodeCount);
+        foreach (uint id in ids)
+            Assert.True(dat.TryGetEntry(id, out var e) && e.Id == id, $"0x{id:X8} found after the verify");
+        Assert.True(dat.CachedNodeCount > 1, "the lookups cache the nodes they read");
+    }
+}

@@ -119,14 +119,24 @@ public sealed unsafe class DatFile : IDisposable
 
     // ---- directory ----
 
-    internal DirectoryNode GetNode(uint offset)
+    internal DirectoryNode GetNode(uint offset) => GetNode(offset, keep: true);
+
+    /// <summary>How many directory nodes the lookups have cached.</summary>
+    internal int CachedNodeCount => _nodes.Count;
+
+    /// <summary>
+    /// The directory node at <paramref name="offset"/>: the one cached, or read; <paramref name="keep"/> caches a node read
+    /// (lookups come back to it), a whole-file walk such as a verify does not (it reads each node once: caching them all
+    /// kept tens of megabytes alive for nothing).
+    /// </summary>
+    internal DirectoryNode GetNode(uint offset, bool keep)
     {
         ObjectDisposedException.ThrowIf(_disposed, this);
         if (_nodes.TryGetValue(offset, out var node)) return node;
         Span<byte> buf = stackalloc byte[DirectoryNode.ByteSize];
         ReadChain(offset, DirectoryNode.ByteSize, buf, null);
         node = DirectoryNode.Parse(buf, offset, Length, Path);
-        return _nodes.GetOrAdd(offset, node);
+        return keep ? _nodes.GetOrAdd(offset, node) : node;
     }
 
     /// <summary>

@@ -49,10 +49,13 @@ public static class DatVerifier
         int bs = h.BlockSize;
         long blockCount = (dat.Length + bs - 1) / bs;
         var owner = new int[blockCount]; // 0 = free, otherwise 1 + index of the chain that uses the block
+        // Every entry and directory node has a chain of at least one block: the block count bounds both lists, so they
+        // are made once at about their size rather than grown and copied (up to a million; past that they grow).
+        int expected = (int)Math.Min(blockCount, 1 << 20);
         // Each chain is named (for a message) only when a problem names it: an entry's id or a directory node's offset.
-        var chains = new List<(bool Node, uint Key)>();
+        var chains = new List<(bool Node, uint Key)>(expected);
         static string ChainName((bool Node, uint Key) c) => c.Node ? $"directory node 0x{c.Key:X}" : $"entry 0x{c.Key:X8}";
-        var entries = new List<DatEntry>();
+        var entries = new List<DatEntry>(expected);
 
         void WalkChain(uint offset, long size, uint? id)
         {
@@ -125,7 +128,7 @@ public static class DatVerifier
             DirectoryNode node;
             try
             {
-                node = dat.GetNode(offset);
+                node = dat.GetNode(offset, keep: false);
             }
             catch (DatFormatException ex)
             {
