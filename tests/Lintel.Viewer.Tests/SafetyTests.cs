@@ -205,8 +205,14 @@ public class SafetyTests : IClassFixture<ViewerFixture>
         Assert.True(memoryAfter - memoryBefore < 16L << 20, $"memory grew by {(memoryAfter - memoryBefore) >> 20} MB");
     }
 
+    /// <summary>
+    /// Shutdown sends every session a close frame with its reason first, then waits for the sockets at most 0.8 s and
+    /// for Kestrel at most 0.3 s: about a second, whatever the clients do (one here never reads a byte; the shutdown does
+    /// not wait for it). The bound asserted is five times those deadlines, so that a busy machine (CI once took 1.7 s
+    /// with every core loaded) does not fail it; a shutdown that hangs fails at 10 s rather than hanging the run.
+    /// </summary>
     [Fact]
-    public async Task ShutdownClosesEverySocketWithinASecondWithAReason()
+    public async Task ShutdownClosesEverySocketWithAReasonAndWaitsForNoClient()
     {
         using var host = new SampleWorldHost();
         using var world = ViewerWorld.Open(host.Directory);
@@ -215,11 +221,13 @@ public class SafetyTests : IClassFixture<ViewerFixture>
         var clients = new List<TestClient>();
         for (int i = 0; i < 3; i++) clients.Add(await TestClient.ConnectAsync(server.LocalUrl!, "place=cottage.main"));
         foreach (var c in clients) await c.WaitAsync(() => c.FrameCount > 0);
+        using var silent = await RawWebSocket.ConnectAsync(server.LocalUrl!, "/ws?place=cottage.main", receiveBuffer: 4096);
+        await WaitFor(() => server.Sessions == clients.Count + 1 ? (object)true : null, TimeSpan.FromSeconds(10));
         var clock = System.Diagnostics.Stopwatch.StartNew();
-        await server.DisposeAsync();
+        await server.DisposeAsync().AsTask().WaitAsync(TimeSpan.FromSeconds(10));
         clock.Stop();
-        _out.WriteLine($"shutdown with {clients.Count} sessions took {clock.ElapsedMilliseconds} ms");
-        Assert.True(clock.Elapsed < TimeSpan.FromSeconds(1.5), $"shutdown took {clock.ElapsedMilliseconds} ms");
+        _out.WriteLine($"shutdown with {clients.Count + 1} sessions (one never reading) took {clock.ElapsedMilliseconds} ms");
+        Assert.True(clock.Elapsed < TimeSpan.FromSeconds(5.5), $"shutdown took {clock.ElapsedMilliseconds} ms");
         foreach (var c in clients)
         {
             await c.WaitAsync(() => c.Socket.State != WebSocketState.Open, 2000);
