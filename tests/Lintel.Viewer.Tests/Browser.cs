@@ -92,7 +92,8 @@ internal sealed class ViewerPage(IPage page) : IAsyncDisposable
     {
         // The page draws its latest plan in its next animation frame, not when the plan arrives: wait for two of them,
         // so the canvas shows (at least) the plan read here — on a loaded machine the page may not have drawn it yet.
-        await Page.EvaluateAsync("() => new Promise(done => requestAnimationFrame(() => requestAnimationFrame(() => done(true))))");
+        // (At most 5 s: a page that stopped drawing gives the capture it has, and the assertions say what is wrong.)
+        await Page.EvaluateAsync("() => new Promise(done => { setTimeout(() => done(false), 5000); requestAnimationFrame(() => requestAnimationFrame(() => done(true))); })");
         var before = await EvalAsync<JsonElement>("() => JSON.parse(JSON.stringify(window.lintel.frame, (k, v) => v instanceof Float32Array ? Array.from(v) : v))");
         var png = await Page.Locator("#view").ScreenshotAsync();
         var image = ImageResult.FromMemory(png, ColorComponents.RedGreenBlueAlpha);
@@ -102,7 +103,7 @@ internal sealed class ViewerPage(IPage page) : IAsyncDisposable
     }
 
     /// <summary>
-    /// Captures until <paramref name="done"/> holds for the pixels (or for about 15 s) and returns the last capture: for
+    /// Captures until <paramref name="done"/> holds for the pixels (or 60 captures, 250 ms apart: at least 15 s) and returns the last capture: for
     /// what a page on a loaded machine may draw a few frames late (a model or texture still on its way), never for what
     /// it must not draw at all.
     /// </summary>

@@ -18,7 +18,7 @@ public class BrowserTests : IClassFixture<ViewerFixture>, IClassFixture<BrowserF
 
     private Task<ViewerPage> Open(string query, Func<Microsoft.Playwright.IPage, Task>? prepare = null) => ViewerPage.OpenAsync(_browser.Browser, _server.Url, query, prepare);
 
-    /// <summary>The number of pixels that match once more than <paramref name="least"/> do (or after about 15 s): see <see cref="ViewerPage.CaptureUntilAsync"/>.</summary>
+    /// <summary>The number of pixels that match once more than <paramref name="least"/> do (or after at least 15 s): see <see cref="ViewerPage.CaptureUntilAsync"/>.</summary>
     private static async Task<int> UntilPixels(ViewerPage page, Func<byte[], int, bool> match, int least)
     {
         int Count(byte[] rgba) => Enumerable.Range(0, ViewerPage.Width * ViewerPage.Height).Count(k => match(rgba, k));

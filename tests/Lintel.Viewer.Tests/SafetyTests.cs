@@ -206,13 +206,14 @@ public class SafetyTests : IClassFixture<ViewerFixture>
     }
 
     /// <summary>
-    /// Shutdown sends every session a close frame with its reason first, then waits for the sockets at most 0.8 s and
-    /// for Kestrel at most 0.3 s: about a second, whatever the clients do (one here never reads a byte; the shutdown does
-    /// not wait for it). The bound asserted is five times those deadlines, so that a busy machine (CI once took 1.7 s
-    /// with every core loaded) does not fail it; a shutdown that hangs fails at 10 s rather than hanging the run.
+    /// Shutdown sends every session a close frame with its reason first; a socket whose client does not answer it is
+    /// aborted after half a second (one client here never reads a byte), the server waits for the sockets at most 0.8 s
+    /// and for Kestrel at most 0.3 s: about a second, whatever the clients do. The bound asserted is five times those
+    /// deadlines, so that a busy machine (CI once took 1.7 s with every core loaded) does not fail it; a shutdown that
+    /// hangs fails at 10 s rather than hanging the run.
     /// </summary>
     [Fact]
-    public async Task ShutdownClosesEverySocketWithAReasonAndWaitsForNoClient()
+    public async Task ShutdownClosesEverySocketWithAReasonWithinItsDeadlines()
     {
         using var host = new SampleWorldHost();
         using var world = ViewerWorld.Open(host.Directory);

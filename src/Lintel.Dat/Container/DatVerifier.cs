@@ -50,7 +50,8 @@ public static class DatVerifier
         long blockCount = (dat.Length + bs - 1) / bs;
         var owner = new int[blockCount]; // 0 = free, otherwise 1 + index of the chain that uses the block
         // Every entry and directory node has a chain of at least one block: the block count bounds both lists, so they
-        // are made once at about their size rather than grown and copied (up to a million; past that they grow).
+        // are made once at that bound rather than grown and copied (at most a million, 32 MB; past that they grow).
+        // Close to their size in a cell dat (a block or two per entry); more than needed where entries span many blocks.
         int expected = (int)Math.Min(blockCount, 1 << 20);
         // Each chain is named (for a message) only when a problem names it: an entry's id or a directory node's offset.
         var chains = new List<(bool Node, uint Key)>(expected);
