@@ -119,8 +119,6 @@ public sealed unsafe class DatFile : IDisposable
 
     // ---- directory ----
 
-    internal DirectoryNode GetNode(uint offset) => GetNode(offset, keep: true);
-
     /// <summary>How many directory nodes the lookups have cached.</summary>
     internal int CachedNodeCount => _nodes.Count;
 
@@ -129,7 +127,7 @@ public sealed unsafe class DatFile : IDisposable
     /// (lookups come back to it), a whole-file walk such as a verify does not (it reads each node once: caching them all
     /// kept tens of megabytes alive for nothing).
     /// </summary>
-    internal DirectoryNode GetNode(uint offset, bool keep)
+    internal DirectoryNode GetNode(uint offset, bool keep = true)
     {
         ObjectDisposedException.ThrowIf(_disposed, this);
         if (_nodes.TryGetValue(offset, out var node)) return node;

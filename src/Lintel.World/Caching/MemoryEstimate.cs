@@ -1,3 +1,4 @@
+using System.Runtime.CompilerServices;
 using Lintel.Dat.Records;
 
 namespace Lintel.World.Caching;
@@ -33,16 +34,16 @@ internal static class MemoryEstimate
 
     public static long Of(VertexArray vertices)
     {
-        // The vertices are values in the list's array (id, position, normal and the UV array's reference: 40 bytes).
-        long bytes = Object + 16 + List(vertices.Vertices.Count, 40);
+        // The vertices are values in the list's array (id, position, normal and the UV array's reference).
+        long bytes = Object + 16 + List(vertices.Vertices.Count, Unsafe.SizeOf<SWVertex>());
         foreach (var v in vertices.Vertices) bytes += Runs(v.UVs.Length, 8);
         return bytes;
     }
 
     public static long Of(List<Polygon> polygons)
     {
-        // The polygons are values in the list's array (three array references and the header's fields: 40 bytes).
-        long bytes = List(polygons.Count, 40);
+        // The polygons are values in the list's array (three array references and the header's fields).
+        long bytes = List(polygons.Count, Unsafe.SizeOf<Polygon>());
         foreach (var p in polygons)
             bytes += Runs(p.VertexIds.Length, 2) + Runs(p.PosUVIndices.Length, 1) + Runs(p.NegUVIndices.Length, 1);
         return bytes;
