@@ -192,12 +192,7 @@ internal static class WalkCommands
             using var opened = OpenedWorld.Open(p.GetValue(world), console);
             var lb = opened.Graph.GetLandblock((ushort)lbId) ?? throw new CliUsageException($"--landblock 0x{lbId:X4}: the world has no such landblock");
             var shape = BodyShapeFor(opened);
-            int jitTicks = 0;
-            if (settle > 0)
-            {
-                using var scratch = new CrowdRun(lb, shape, n, m, w, p.GetValue(seed));
-                jitTicks = scratch.StepUntilJitSettles(settle, 5_000, TimeSpan.FromSeconds(0.5));
-            }
+            int jitTicks = settle > 0 ? SettleJit(lb, shape, n, m, w, p.GetValue(seed), settle) : 0;
             using var run = new CrowdRun(lb, shape, n, m, w, p.GetValue(seed));
             var r = run.Measure(warm, t);
             if (p.GetValue(json))
@@ -207,6 +202,18 @@ internal static class WalkCommands
             return 0;
         }));
         return cmd;
+    }
+
+    /// <summary>
+    /// Steps a scratch crowd like the measured one until the runtime's compiler has settled (`bench crowd --jit-settle`);
+    /// returns the ticks it took. A method of its own so the scratch crowd is unreachable once it returns: in the
+    /// command's handler (compiled once, without optimisation) a local would keep its bodies alive through the run.
+    /// </summary>
+    [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.NoInlining)]
+    private static int SettleJit(Lintel.World.Cells.Landblock source, BodyShape shape, int bodies, int landblocks, int workers, int seed, int settle)
+    {
+        using var scratch = new CrowdRun(source, shape, bodies, landblocks, workers, seed);
+        return scratch.StepUntilJitSettles(settle, 5_000, TimeSpan.FromSeconds(0.5));
     }
 
     /// <summary>How close across the ground an ad-hoc walk must end to its --to target to have reached it, metres.</summary>

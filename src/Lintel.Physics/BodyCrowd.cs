@@ -26,6 +26,7 @@ public sealed class BodyCrowd : IDisposable
     private readonly CellGraph _graph;
     private readonly List<PhysicsBody> _bodies = [];
     private readonly Transition[] _transitions;
+    private readonly Transition _placement; // places the bodies added, so that no body makes a transition of its own (see Add)
     private readonly Thread[] _threads;
     private readonly PhaseGate? _gate;
     // Grouping, rebuilt every tick without allocating (a counting sort of the bodies by landblock):
@@ -67,6 +68,7 @@ public sealed class BodyCrowd : IDisposable
         _transitions = new Transition[Workers];
         _allocatedOnWorker = new long[Workers];
         for (int i = 0; i < Workers; i++) _transitions[i] = new Transition(graph) { Crowd = new CrowdWorker() };
+        _placement = new Transition(graph);
         _threads = new Thread[Workers - 1];
         if (Workers > 1)
         {
@@ -105,14 +107,19 @@ public sealed class BodyCrowd : IDisposable
     /// <summary>The bodies, in the order they were added (the order they step in within a landblock).</summary>
     public IReadOnlyList<PhysicsBody> Bodies => _bodies;
 
-    /// <summary>Adds a body and places it (retail placement: the nearest clear spot within 4 m).</summary>
+    /// <summary>
+    /// Adds a body and places it (retail placement: the nearest clear spot within 4 m). The crowd's own transitions
+    /// place and step it: a body of a crowd holds no transition of its own (about 3 KB that would sit between the
+    /// bodies a tick walks over, doubling the memory it touches), unless something asks it to tick or place itself.
+    /// </summary>
+    /// <exception cref="ArgumentException">The position is not finite or the cell id is out of range.</exception>
     /// <exception cref="PlacementException">No cell holds the point, or every spot near it is blocked.</exception>
     /// <exception cref="InvalidOperationException">Called in the middle of a tick.</exception>
     public PhysicsBody Add(BodyShape shape, Position at)
     {
         ThrowIfInTick();
         var body = new PhysicsBody(_graph, shape, Shadows);
-        body.Place(at);
+        body.PlaceWith(_placement, at, keepVelocity: false);
         body.ShadowsDeferred = true;
         body.ShadowOrder = ((5 * Ticks) << 32) | (uint)_bodies.Count; // placed between ticks, after every body before it
         _bodies.Add(body);

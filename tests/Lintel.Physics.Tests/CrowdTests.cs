@@ -184,6 +184,40 @@ public class CrowdTests
         Assert.Equal(0x4140, east.CellId.Landblock);
     }
 
+    /// <summary>
+    /// A crowd places and steps its bodies with its own transitions, so 10,000 bodies do not carry 10,000 transitions
+    /// (about 3 KB each: the bodies a tick walks over were spread over twice the memory, 435 MB resident at 60,000 bodies
+    /// against 245 MB without). Bytes allocated by adding bodies are counted on this thread; a body placed by itself still
+    /// makes its own, and placing by the crowd gives the same spot as placing alone.
+    /// </summary>
+    [Fact]
+    public void ACrowdsBodiesHoldNoTransitionOfTheirOwn()
+    {
+        var graph = new CellGraph(new TerrainWorld((x, y) => 10 + 0.1f * x));
+        using var crowd = new BodyCrowd(graph, workers: 2);
+        Position At(int i) => new(CellId.LandCell(0x40, 0x40, 7, 4), new Vector3(150 + (i % 20) * 1.5f, 80 + (i / 20) * 1.5f, 30));
+        crowd.Add(TerrainWorld.Person, At(0)); // compiled and warm
+        const int Added = 200;
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        for (int i = 1; i <= Added; i++) crowd.Add(TerrainWorld.Person, At(i));
+        double perBody = (GC.GetAllocatedBytesForCurrentThread() - before) / (double)Added;
+        Assert.True(perBody < 1_200, $"adding a body to a crowd allocated {perBody:F0} B (580 B without a transition of its own, 2,210 B with one)");
+
+        var walk = new Vector3[crowd.Bodies.Count];
+        for (int tick = 0; tick < 10; tick++) crowd.Tick(1 / 30.0, walk);
+        Assert.All(crowd.Bodies, b => Assert.False(b.HasOwnTransition));
+        Assert.All(crowd.Bodies, b => Assert.False(b.LastSweep.Ran)); // the diagnostics are of a body's own sweeps
+
+        var alone = new PhysicsBody(graph, TerrainWorld.Person);
+        alone.Place(At(7));
+        Assert.True(alone.HasOwnTransition);
+        using var single = new BodyCrowd(graph, workers: 1);
+        var placedByCrowd = single.Add(TerrainWorld.Person, At(7));
+        Assert.Equal(alone.Position, placedByCrowd.Position);
+        Assert.Equal(alone.CellId, placedByCrowd.CellId);
+        Assert.Throws<ArgumentException>(() => crowd.Add(TerrainWorld.Person, new Position(At(0).Cell, new Vector3(float.NaN, 0, 0))));
+    }
+
     [Fact]
     public void ACrowdTickAllocatesNothingOnceWarm() => CrowdTicksAllocateNothing();
 
