@@ -132,6 +132,38 @@ public class PrimitiveEncodingTests
         Assert.Equal(0, ex.PayloadOffset); // the count field itself
     }
 
+    /// <summary>
+    /// The reader's checks are one unsigned compare on the fast path (a negative length or count is a large unsigned
+    /// one), their errors made apart: a negative count and a negative length still fail, naming what and where.
+    /// </summary>
+    [Fact]
+    public void A_negative_count_or_length_is_a_format_error_not_a_read()
+    {
+        var ex = Assert.Throws<DatFormatException>(() =>
+        {
+            var r = new DatReader(Hex("01 02 03 04 FF FF FF FF"), recordId: 9);
+            r.ReadUInt32();
+            r.ReadCountSigned32(1, "portals");
+        });
+        Assert.Contains("portals: a non-negative count, found -1", ex.Expected);
+        Assert.Equal(4, ex.PayloadOffset);
+
+        var bytes = Assert.Throws<DatFormatException>(() =>
+        {
+            var r = new DatReader(new byte[8], recordId: 9);
+            r.ReadBytes(-1, "tail");
+        });
+        Assert.Contains("tail (-1 bytes) but only 8 bytes remain", bytes.Expected);
+        Assert.Equal(0, bytes.PayloadOffset);
+
+        var tooMany = Assert.Throws<DatFormatException>(() =>
+        {
+            var r = new DatReader(Hex("03 00 00 00 AA BB"), recordId: 9);
+            r.ReadCount32(2, "ids");
+        });
+        Assert.Contains("ids: count 3 needs at least 6 bytes but only 2 remain", tooMany.Expected);
+    }
+
     [Theory]
     [InlineData(0, "0000")]
     [InlineData(0xFFFE, "FEFF")] // the longest length the u16 holds

@@ -1,5 +1,6 @@
 using System.Buffers.Binary;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using System.Text;
 
 namespace Lintel.Dat.IO;
@@ -31,14 +32,18 @@ public ref struct DatReader
 
     public readonly DatFormatException Error(string expected) => new(expected, recordId: RecordId, payloadOffset: _pos);
 
+    // Every field read goes through here: inlined into each, its error (a message built from three values) made apart.
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private ReadOnlySpan<byte> Take(int n, string what)
     {
-        if (n < 0 || n > _data.Length - _pos)
-            throw Error($"{what} ({n} bytes) but only {_data.Length - _pos} bytes remain");
+        if ((uint)n > (uint)(_data.Length - _pos)) ThrowShort(n, what); // a negative n is a large unsigned one
         var s = _data.Slice(_pos, n);
         _pos += n;
         return s;
     }
+
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private readonly void ThrowShort(int n, string what) => throw Error($"{what} ({n} bytes) but only {_data.Length - _pos} bytes remain");
 
     public byte ReadByte(string what = "u8") => Take(1, what)[0];
     public sbyte ReadSByte(string what = "i8") => (sbyte)Take(1, what)[0];
@@ -87,14 +92,21 @@ public ref struct DatReader
     /// </summary>
     public readonly int CheckCount(long count, int minElementSize, string what) => CheckCountAt(count, minElementSize, what, _pos);
 
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private readonly int CheckCountAt(long count, int minElementSize, string what, int countOffset)
+    {
+        // (ulong) makes a negative count a large one; within int range the product cannot overflow.
+        if ((ulong)count <= int.MaxValue && count * Math.Max(minElementSize, 0) <= Remaining) return (int)count;
+        return ThrowBadCount(count, minElementSize, what, countOffset);
+    }
+
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private readonly int ThrowBadCount(long count, int minElementSize, string what, int countOffset)
     {
         if (count < 0)
             throw new DatFormatException($"{what}: a non-negative count, found {count}", recordId: RecordId, payloadOffset: countOffset);
         long need = count * Math.Max(minElementSize, 0);
-        if (count > int.MaxValue || need > Remaining)
-            throw new DatFormatException($"{what}: count {count} needs at least {need} bytes but only {Remaining} remain", recordId: RecordId, payloadOffset: countOffset);
-        return (int)count;
+        throw new DatFormatException($"{what}: count {count} needs at least {need} bytes but only {Remaining} remain", recordId: RecordId, payloadOffset: countOffset);
     }
 
     // The Read*Count helpers report a bad count at the offset of the count field itself.
