@@ -1,3 +1,6 @@
+using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
+
 namespace Lintel.Physics;
 
 /// <summary>
@@ -16,30 +19,49 @@ internal readonly record struct CrowdSlot(int Phase, ushort Bucket)
 /// stepping at the same time from another landblock (which would make the result depend on thread timing). The
 /// sweep only reports whom it meets; the crowd decides what that means.
 /// </summary>
+/// <remarks>
+/// Written for every body a worker steps, so it must not share a cache line with another worker's state: the workers'
+/// objects are made one after another, and this one, small, sat on the line where the next worker's transition began —
+/// each write took the line from the other core (the crowd's two workers ran 1.2× one, against 1.4× before it was
+/// split from the transition). Its state sits a cache line in from each end of a padded block.
+/// </remarks>
 internal sealed class CrowdWorker
 {
-    private CrowdSlot _stepping;
-    private bool _conflict;
+    private Padded _state;
 
     /// <summary>A body in <paramref name="slot"/> is about to be stepped.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public void Begin(CrowdSlot slot)
     {
-        _stepping = slot;
-        _conflict = false;
+        _state.Stepping = slot;
+        _state.Conflict = false;
     }
 
     /// <summary>The sweep met <paramref name="other"/> among the shadows (retail's shadow list walk).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public void Meet(PhysicsBody other)
     {
         var slot = other.Crowd;
-        if (slot.Phase == _stepping.Phase && slot.Bucket != _stepping.Bucket) _conflict = true;
+        if (slot.Phase == _state.Stepping.Phase && slot.Bucket != _state.Stepping.Bucket) _state.Conflict = true;
     }
 
     /// <summary>Whether the body just stepped met a body moving at the same time elsewhere; clears it.</summary>
     public bool TakeConflict()
     {
-        bool c = _conflict;
-        _conflict = false;
+        bool c = _state.Conflict;
+        _state.Conflict = false;
         return c;
+    }
+
+    private const int CacheLine = 64;
+
+    [StructLayout(LayoutKind.Explicit, Size = 3 * CacheLine)]
+    private struct Padded
+    {
+        [FieldOffset(CacheLine)]
+        public CrowdSlot Stepping;
+
+        [FieldOffset(CacheLine + 8)]
+        public bool Conflict;
     }
 }

@@ -218,6 +218,27 @@ public class CrowdTests
         Assert.Throws<ArgumentException>(() => crowd.Add(TerrainWorld.Person, new Position(At(0).Cell, new Vector3(float.NaN, 0, 0))));
     }
 
+    /// <summary>
+    /// What a crowd worker writes for every body it steps lies at least a cache line from either end of its block, so
+    /// it cannot share a line with the next worker's transition, made right after it (the crowd's two workers ran 1.2×
+    /// one instead of 1.4× while it did). Read from the layout the runtime is given, since no timing belongs in a test.
+    /// </summary>
+    [Fact]
+    public void ACrowdWorkersStateSitsACacheLineFromEitherEndOfItsBlock()
+    {
+        var padded = typeof(CrowdWorker).GetNestedType("Padded", System.Reflection.BindingFlags.NonPublic)!;
+        Assert.Single(typeof(CrowdWorker).GetFields(System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.NonPublic | System.Reflection.BindingFlags.Public));
+        var layout = padded.StructLayoutAttribute!;
+        Assert.Equal(System.Runtime.InteropServices.LayoutKind.Explicit, layout.Value);
+        int size = System.Runtime.CompilerServices.Unsafe.SizeOf<CrowdSlot>();
+        foreach (var field in padded.GetFields())
+        {
+            int offset = ((System.Runtime.InteropServices.FieldOffsetAttribute)field.GetCustomAttributes(typeof(System.Runtime.InteropServices.FieldOffsetAttribute), false)[0]).Value;
+            Assert.True(offset >= 64, $"{field.Name} at {offset}");
+            Assert.True(offset + size <= layout.Size - 64, $"{field.Name} at {offset} of {layout.Size}");
+        }
+    }
+
     [Fact]
     public void ACrowdTickAllocatesNothingOnceWarm() => CrowdTicksAllocateNothing();
 
