@@ -1,6 +1,7 @@
 using System.CommandLine;
 using System.Diagnostics;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using Lintel.Dat.Records;
 using Lintel.Physics;
 using Lintel.Scenarios;
@@ -209,7 +210,7 @@ internal static class WalkCommands
     /// returns the ticks it took. A method of its own so the scratch crowd is unreachable once it returns: in the
     /// command's handler (compiled once, without optimisation) a local would keep its bodies alive through the run.
     /// </summary>
-    [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.NoInlining)]
+    [MethodImpl(MethodImplOptions.NoInlining)]
     private static int SettleJit(Lintel.World.Cells.Landblock source, BodyShape shape, int bodies, int landblocks, int workers, int seed, int settle)
     {
         using var scratch = new CrowdRun(source, shape, bodies, landblocks, workers, seed);

@@ -109,8 +109,9 @@ public sealed class BodyCrowd : IDisposable
 
     /// <summary>
     /// Adds a body and places it (retail placement: the nearest clear spot within 4 m). The crowd's own transitions
-    /// place and step it: a body of a crowd holds no transition of its own (about 3 KB that would sit between the
-    /// bodies a tick walks over, doubling the memory it touches), unless something asks it to tick or place itself.
+    /// place and step it: a body of a crowd holds no transition of its own (1.6 KB each, which spread the bodies a tick
+    /// walks over across twice the memory), unless something asks it to tick or place itself. Its
+    /// <see cref="PhysicsBody.LastSweep"/> reads as a sweep that never ran.
     /// </summary>
     /// <exception cref="ArgumentException">The position is not finite or the cell id is out of range.</exception>
     /// <exception cref="PlacementException">No cell holds the point, or every spot near it is blocked.</exception>
@@ -120,6 +121,7 @@ public sealed class BodyCrowd : IDisposable
         ThrowIfInTick();
         var body = new PhysicsBody(_graph, shape, Shadows);
         body.PlaceWith(_placement, at, keepVelocity: false);
+        _placement.Mover = null; // a body taken out of the crowd later is not kept alive by the transition that placed it
         body.ShadowsDeferred = true;
         body.ShadowOrder = ((5 * Ticks) << 32) | (uint)_bodies.Count; // placed between ticks, after every body before it
         _bodies.Add(body);

@@ -29,6 +29,9 @@ internal sealed class CrowdWorker
 {
     private Padded _state;
 
+    // Begin and Meet are a store and a compare, called for every body stepped and every body met: inlined into the
+    // crowd's loop and the sweep's shadow walk rather than called.
+
     /// <summary>A body in <paramref name="slot"/> is about to be stepped.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public void Begin(CrowdSlot slot)

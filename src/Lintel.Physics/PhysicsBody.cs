@@ -92,8 +92,8 @@ public sealed class PhysicsBody
     /// <summary>The body's own transition, for ticks and placements it runs itself (and for <see cref="LastSweep"/>).</summary>
     internal Transition OwnTransition => _transition ??= new Transition(_graph);
 
-    /// <summary>Whether the body has made its own transition (a body only a crowd has placed and ticked has not).</summary>
-    internal bool HasOwnTransition => _transition != null;
+    /// <summary>The body's own transition if it has made one (a body only a crowd has placed and ticked has not).</summary>
+    internal Transition? OwnTransitionIfMade => _transition;
 
     /// <summary>The world the body moves in.</summary>
     internal CellGraph Graph => _graph;
@@ -255,16 +255,17 @@ public sealed class PhysicsBody
     /// <param name="keepVelocity">Keep the body's velocity (a teleport mid-flight); by default placement stops it.</param>
     /// <exception cref="ArgumentException">The position is not finite or the cell id is out of range.</exception>
     /// <exception cref="PlacementException">No cell holds the point, or every spot near it is blocked.</exception>
-    public void Place(Position requested, bool keepVelocity = false) => PlaceWith(OwnTransition, requested, keepVelocity);
+    public void Place(Position requested, bool keepVelocity = false) => PlaceWith(null, requested, keepVelocity);
 
-    /// <summary><see cref="Place"/> with a borrowed transition (a crowd's: see <see cref="BodyCrowd.Add"/>).</summary>
-    internal void PlaceWith(Transition t, Position requested, bool keepVelocity)
+    /// <summary><see cref="Place"/> with a borrowed transition (a crowd's: see <see cref="BodyCrowd.Add"/>), or the body's own when null.</summary>
+    internal void PlaceWith(Transition? borrowed, Position requested, bool keepVelocity)
     {
         var o = requested.Frame.Origin;
         if (!float.IsFinite(o.X) || !float.IsFinite(o.Y) || !float.IsFinite(o.Z))
             throw new ArgumentException($"position {o} in {requested.Cell} is not finite", nameof(requested));
         if (!requested.Cell.IsInRange) throw new ArgumentException($"{requested.Cell} is not a valid cell id", nameof(requested));
         var start = PlacementStart.Find(_graph, Shape, requested) ?? throw new PlacementException($"no cell contains {o} near {requested.Cell}");
+        var t = borrowed ?? OwnTransition; // made only once the arguments are known good
         InitTransition(t);
         t.SpherePath.InitPath(start.Cell, null, start.Position);
         TransitionCount++;

@@ -133,8 +133,9 @@ public class PrimitiveEncodingTests
     }
 
     /// <summary>
-    /// The reader's checks are one unsigned compare on the fast path (a negative length or count is a large unsigned
-    /// one), their errors made apart: a negative count and a negative length still fail, naming what and where.
+    /// The reader's checks take unsigned compares on the fast path (a negative length or count is a large unsigned
+    /// one), their errors made apart: a negative count, a negative length and a count the bytes left cannot hold still
+    /// fail, naming what and where.
     /// </summary>
     [Fact]
     public void A_negative_count_or_length_is_a_format_error_not_a_read()
@@ -162,6 +163,7 @@ public class PrimitiveEncodingTests
             r.ReadCount32(2, "ids");
         });
         Assert.Contains("ids: count 3 needs at least 6 bytes but only 2 remain", tooMany.Expected);
+        Assert.Equal(0, tooMany.PayloadOffset); // the count field itself
     }
 
     [Theory]

@@ -186,9 +186,9 @@ public class CrowdTests
 
     /// <summary>
     /// A crowd places and steps its bodies with its own transitions, so 10,000 bodies do not carry 10,000 transitions
-    /// (about 3 KB each: the bodies a tick walks over were spread over twice the memory, 435 MB resident at 60,000 bodies
-    /// against 245 MB without). Bytes allocated by adding bodies are counted on this thread; a body placed by itself still
-    /// makes its own, and placing by the crowd gives the same spot as placing alone.
+    /// of 1.6 KB each that they never tick with. Bytes allocated by adding bodies are counted on this thread; a body's
+    /// sweep diagnostics read as a sweep that never ran, without making one; a body placed by itself still makes its
+    /// own; and a crowd whose placing transition has placed other bodies first puts a body exactly where it lands alone.
     /// </summary>
     [Fact]
     public void ACrowdsBodiesHoldNoTransitionOfTheirOwn()
@@ -205,17 +205,31 @@ public class CrowdTests
 
         var walk = new Vector3[crowd.Bodies.Count];
         for (int tick = 0; tick < 10; tick++) crowd.Tick(1 / 30.0, walk);
-        Assert.All(crowd.Bodies, b => Assert.False(b.HasOwnTransition));
-        Assert.All(crowd.Bodies, b => Assert.False(b.LastSweep.Ran)); // the diagnostics are of a body's own sweeps
+        Assert.All(crowd.Bodies, b => Assert.Null(b.OwnTransitionIfMade));
+        var sweep = crowd.Bodies[5].LastSweep;
+        _ = (sweep.Ran, sweep.SubSteps, sweep.CellArrayCount, sweep.SweptCell, sweep.Probe); // compiled
+        long read = GC.GetAllocatedBytesForCurrentThread();
+        var seen = (sweep.Ran, sweep.SubSteps, sweep.CellArrayCount, sweep.SweptCell, sweep.Probe);
+        long readBytes = GC.GetAllocatedBytesForCurrentThread() - read;
+        Assert.Equal((false, 0, 0, CellId.None, default(Position)), seen);
+        Assert.Equal(0, readBytes);
+        Assert.Null(crowd.Bodies[5].OwnTransitionIfMade);
+        Assert.Throws<ArgumentOutOfRangeException>(() => sweep.CellArrayAt(0));
 
         var alone = new PhysicsBody(graph, TerrainWorld.Person);
         alone.Place(At(7));
-        Assert.True(alone.HasOwnTransition);
+        Assert.NotNull(alone.OwnTransitionIfMade);
         using var single = new BodyCrowd(graph, workers: 1);
+        for (int i = 0; i < 5; i++) // other spots first, far from the one compared (none of them is near enough to meet it)
+            single.Add(TerrainWorld.Person, new Position(CellId.LandCell(0x40, 0x40, 1 + i, 6), new Vector3(30 + 24 * i, 150 + 2 * i, 40)));
         var placedByCrowd = single.Add(TerrainWorld.Person, At(7));
         Assert.Equal(alone.Position, placedByCrowd.Position);
         Assert.Equal(alone.CellId, placedByCrowd.CellId);
+        Assert.Equal(alone.Contact, placedByCrowd.Contact);
         Assert.Throws<ArgumentException>(() => crowd.Add(TerrainWorld.Person, new Position(At(0).Cell, new Vector3(float.NaN, 0, 0))));
+        var rejected = new PhysicsBody(graph, TerrainWorld.Person);
+        Assert.Throws<ArgumentException>(() => rejected.Place(new Position(At(0).Cell, new Vector3(0, float.PositiveInfinity, 0))));
+        Assert.Null(rejected.OwnTransitionIfMade); // checked before anything is made
     }
 
     /// <summary>
@@ -226,16 +240,20 @@ public class CrowdTests
     [Fact]
     public void ACrowdWorkersStateSitsACacheLineFromEitherEndOfItsBlock()
     {
+        const int CacheLine = 64;
+        const System.Reflection.BindingFlags Fields = System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.NonPublic | System.Reflection.BindingFlags.Public;
         var padded = typeof(CrowdWorker).GetNestedType("Padded", System.Reflection.BindingFlags.NonPublic)!;
-        Assert.Single(typeof(CrowdWorker).GetFields(System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.NonPublic | System.Reflection.BindingFlags.Public));
+        Assert.Single(typeof(CrowdWorker).GetFields(Fields)); // all its state is in the block
         var layout = padded.StructLayoutAttribute!;
         Assert.Equal(System.Runtime.InteropServices.LayoutKind.Explicit, layout.Value);
-        int size = System.Runtime.CompilerServices.Unsafe.SizeOf<CrowdSlot>();
-        foreach (var field in padded.GetFields())
+        int widest = System.Runtime.CompilerServices.Unsafe.SizeOf<CrowdSlot>();
+        var fields = padded.GetFields(Fields);
+        Assert.NotEmpty(fields);
+        foreach (var field in fields)
         {
             int offset = ((System.Runtime.InteropServices.FieldOffsetAttribute)field.GetCustomAttributes(typeof(System.Runtime.InteropServices.FieldOffsetAttribute), false)[0]).Value;
-            Assert.True(offset >= 64, $"{field.Name} at {offset}");
-            Assert.True(offset + size <= layout.Size - 64, $"{field.Name} at {offset} of {layout.Size}");
+            Assert.True(offset >= CacheLine, $"{field.Name} at {offset}");
+            Assert.True(offset + widest <= layout.Size - CacheLine, $"{field.Name} at {offset} of {layout.Size}");
         }
     }
 

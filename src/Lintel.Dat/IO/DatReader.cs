@@ -1,4 +1,5 @@
 using System.Buffers.Binary;
+using System.Diagnostics.CodeAnalysis;
 using System.Numerics;
 using System.Runtime.CompilerServices;
 using System.Text;
@@ -42,6 +43,7 @@ public ref struct DatReader
         return s;
     }
 
+    [DoesNotReturn]
     [MethodImpl(MethodImplOptions.NoInlining)]
     private readonly void ThrowShort(int n, string what) => throw Error($"{what} ({n} bytes) but only {_data.Length - _pos} bytes remain");
 
@@ -100,6 +102,7 @@ public ref struct DatReader
         return ThrowBadCount(count, minElementSize, what, countOffset);
     }
 
+    [DoesNotReturn]
     [MethodImpl(MethodImplOptions.NoInlining)]
     private readonly int ThrowBadCount(long count, int minElementSize, string what, int countOffset)
     {
