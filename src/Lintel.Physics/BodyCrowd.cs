@@ -110,7 +110,7 @@ public sealed class BodyCrowd : IDisposable
     /// <summary>
     /// Adds a body and places it (retail placement: the nearest clear spot within 4 m). The crowd's own transitions
     /// place and step it: a body of a crowd holds no transition of its own (1.6 KB each, which spread the bodies a tick
-    /// walks over across twice the memory), unless something asks it to tick or place itself. Its
+    /// walks over across nearly four times the memory), unless something asks it to tick or place itself. Its
     /// <see cref="PhysicsBody.LastSweep"/> reads as a sweep that never ran.
     /// </summary>
     /// <exception cref="ArgumentException">The position is not finite or the cell id is out of range.</exception>

@@ -22,8 +22,8 @@ internal readonly record struct CrowdSlot(int Phase, ushort Bucket)
 /// <remarks>
 /// Written for every body a worker steps, so it must not share a cache line with another worker's state: the workers'
 /// objects are made one after another, and this one, small, sat on the line where the next worker's transition began —
-/// each write took the line from the other core (the crowd's two workers ran 1.2× one, against 1.4× before it was
-/// split from the transition). Its state sits a cache line in from each end of a padded block.
+/// each write took the line from the other core (the crowd's two workers ran 1.2–1.3× one, against 1.4× before it
+/// was split from the transition). Its state sits a cache line in from each end of a padded block.
 /// </remarks>
 internal sealed class CrowdWorker
 {
